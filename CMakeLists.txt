@@ -1,0 +1,39 @@
+cmake_minimum_required(VERSION 3.16)
+project(phri VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+endif()
+
+option(PHRI_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(PHRI_BUILD_BENCHMARKS "Build the Google Benchmark tools" ON)
+
+include(GNUInstallDirs)
+include(cmake/PhriDependencies.cmake)
+include(cmake/PhriLcmTypes.cmake)
+
+# Data files installed with the project (robot, scene, tasks, configs).
+set(PHRI_DATA_INSTALL_DIR "${CMAKE_INSTALL_DATADIR}/phri")
+
+add_subdirectory(common)
+add_subdirectory(tools)
+
+if(PHRI_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+install(DIRECTORY deploy/ DESTINATION "${PHRI_DATA_INSTALL_DIR}"
+        PATTERN "install-deps.sh" EXCLUDE)
+install(PROGRAMS deploy/install-deps.sh DESTINATION "${PHRI_DATA_INSTALL_DIR}")
+
+include(cmake/PhriPackage.cmake)

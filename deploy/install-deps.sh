@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package that phri's build, tests and tools need.
+# Idempotent: packages already present are left alone. Run as root (or with sudo).
+set -euo pipefail
+
+packages=(
+  # toolchain
+  build-essential cmake ninja-build pkg-config ccache git
+  # middleware: LCM (library, lcm-gen / lcm-logger / lcm-logplayer, Java for lcm-spy); lcm.pc needs glib
+  liblcm-dev liblcm-bin liblcm-java libglib2.0-dev
+  # math, optimisation, collision, robot description, physics
+  libeigen3-dev coinor-libipopt-dev libfcl-dev liburdfdom-dev libbullet-dev
+  # config, interchange, command lines, logging
+  libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libspdlog-dev libfmt-dev
+  # tests and benchmarks
+  libgtest-dev libgmock-dev libbenchmark-dev
+  # network namespaces for multi-process tests
+  iproute2
+  # plots and statistics in reports (Debian's python, not a virtualenv)
+  python3 python3-numpy python3-scipy python3-matplotlib
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages already installed"
+  exit 0
+fi
+
+SUDO=""
+[ "$(id -u)" -eq 0 ] || SUDO="sudo"
+echo "install-deps: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -q
+$SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"

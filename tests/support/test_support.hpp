@@ -1,0 +1,78 @@
+#pragma once
+// Helpers shared by phri's tests: paths to shipped files, seeded random configurations,
+// running the phri CLI, temporary files.
+#include <Eigen/Core>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <string>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "robot/robot_model.hpp"
+
+namespace phri::test {
+
+inline std::string sourcePath(const std::string& relative) { return std::string(PHRI_SOURCE_DIR) + "/" + relative; }
+inline std::string jacoUrdf() { return sourcePath("deploy/robots/j2s7s300.urdf"); }
+inline std::string planarUrdf() { return sourcePath("tests/fixtures/planar_arm.urdf"); }
+inline std::string defaultTask() { return sourcePath("deploy/tasks/default.yaml"); }
+
+/// Uniform configuration inside the joint limits (continuous joints in [0, 2π)).
+inline Eigen::VectorXd randomConfiguration(const RobotModel& robot, std::mt19937& rng) {
+  Eigen::VectorXd q(robot.dof());
+  for (int i = 0; i < robot.dof(); ++i) {
+    const JointLimits& limits = robot.movableJoint(i).limits;
+    const double lo = limits.has_position_limits ? limits.lower : 0.0;
+    const double hi = limits.has_position_limits ? limits.upper : 6.283185307179586;
+    q[i] = std::uniform_real_distribution<double>(lo, hi)(rng);
+  }
+  return q;
+}
+
+/// A fresh directory under the system temp dir, removed when the object dies.
+class TempDir {
+ public:
+  TempDir() {
+    static int counter = 0;
+    path_ = std::filesystem::temp_directory_path() /
+            ("phri-test-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
+    std::filesystem::create_directories(path_);
+  }
+  ~TempDir() { std::filesystem::remove_all(path_); }
+  std::string file(const std::string& name, const std::string& contents = "") const {
+    const std::string p = (path_ / name).string();
+    std::ofstream(p) << contents;
+    return p;
+  }
+  std::string path(const std::string& name) const { return (path_ / name).string(); }
+
+ private:
+  std::filesystem::path path_;
+};
+
+struct CommandResult {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+};
+
+/// Runs the phri CLI with `arguments` (already shell-quoted), capturing stdout and stderr.
+inline CommandResult runCli(const std::string& arguments) {
+  TempDir dir;
+  const std::string out = dir.path("out"), err = dir.path("err");
+  const std::string command = std::string(PHRI_CLI) + " " + arguments + " >" + out + " 2>" + err;
+  const int status = std::system(command.c_str());
+  CommandResult result;
+  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  const auto slurp = [](const std::string& p) {
+    std::ifstream f(p);
+    return std::string(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>());
+  };
+  result.out = slurp(out);
+  result.err = slurp(err);
+  return result;
+}
+
+}  // namespace phri::test

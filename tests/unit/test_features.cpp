@@ -1,0 +1,142 @@
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "features/builtin_features.hpp"
+#include "io/task_file.hpp"
+#include "robot/forward_kinematics.hpp"
+#include "test_support.hpp"
+#include "util/error.hpp"
+
+namespace phri {
+namespace {
+
+// A trajectory around the task's straight line, shaken so the end effector wanders into the
+// human's and laptop's discs at some waypoints.
+Eigen::MatrixXd shakenTrajectory(const Task& task, std::mt19937& rng, double amplitude) {
+  Eigen::MatrixXd w = task.straightLine().waypoints;
+  std::uniform_real_distribution<double> noise(-amplitude, amplitude);
+  for (int i = 1; i < w.rows(); ++i) {
+    for (int j = 0; j < w.cols(); ++j) w(i, j) += noise(rng);
+  }
+  return w;
+}
+
+TEST(Features, EveryGradientMatchesFiniteDifferences) {
+  const Task task = loadTask(test::defaultTask());
+  FeatureSet features = task.featureSet();
+  std::mt19937 rng(11);
+  const double h = 1e-6;
+  for (int trial = 0; trial < 6; ++trial) {
+    const Eigen::MatrixXd w = shakenTrajectory(task, rng, 0.6);
+    std::vector<Eigen::MatrixXd> gradients;
+    features.evaluate(w, gradients);
+    for (int f = 0; f < features.size(); ++f) {
+      double worst = 0.0, scale = 1e-3;
+      for (int i = 0; i < w.rows(); ++i) {
+        for (int j = 0; j < w.cols(); ++j) {
+          Eigen::MatrixXd wp = w, wm = w;
+          wp(i, j) += h;
+          wm(i, j) -= h;
+          const double numeric = (features.evaluate(wp)[f] - features.evaluate(wm)[f]) / (2 * h);
+          worst = std::max(worst, std::abs(numeric - gradients[f](i, j)));
+          scale = std::max(scale, std::abs(numeric));
+        }
+      }
+      EXPECT_LE(worst / scale, 1e-5) << features.feature(f).name() << " trial " << trial;
+    }
+  }
+}
+
+TEST(Features, GradientWithRespectToQOfEachConfigurationFeature) {
+  const Task task = loadTask(test::defaultTask());
+  TrajectoryKinematics kinematics(*task.robot, task.frame);
+  std::mt19937 rng(12);
+  const double h = 1e-6;
+  for (const auto& feature : task.features) {
+    const auto* configuration = dynamic_cast<const ConfigurationFeature*>(feature.get());
+    if (!configuration) continue;
+    for (int trial = 0; trial < 30; ++trial) {
+      // Near the human, so the proximity features are active.
+      Eigen::VectorXd q = test::randomConfiguration(*task.robot, rng);
+      Eigen::RowVectorXd analytic;
+      const double value = configuration->value(kinematics.at(q, true), &analytic);
+      ASSERT_TRUE(std::isfinite(value));
+      for (int j = 0; j < q.size(); ++j) {
+        Eigen::VectorXd qp = q, qm = q;
+        qp[j] += h;
+        qm[j] -= h;
+        const double numeric = (configuration->value(kinematics.at(qp, false), nullptr) -
+                                configuration->value(kinematics.at(qm, false), nullptr)) / (2 * h);
+        EXPECT_NEAR(analytic[j], numeric, 1e-6) << feature->name() << " joint " << j;
+      }
+    }
+  }
+}
+
+TEST(Features, TableSumsLink7HeightOverWaypointsOneToLast) {
+  const Task task = loadTask(test::defaultTask());
+  FeatureSet features = task.featureSet();
+  const Eigen::MatrixXd w = task.straightLine().waypoints;
+  ASSERT_EQ(w.rows(), 41);
+  ForwardKinematics fk(*task.robot);
+  const int link7 = task.robot->linkIndex("j2s7s300_link_7");
+  double expected = 0.0;
+  for (int i = 1; i < 41; ++i) {
+    fk.update(w.row(i).transpose());
+    expected += fk.linkPose(link7).translation().z();
+  }
+  EXPECT_NEAR(features.evaluate(w)[features.find("table")], expected, 1e-12);
+}
+
+TEST(Features, ProximitySubsamplesFourTimesPerSegment) {
+  const Task task = loadTask(test::defaultTask());
+  const Eigen::MatrixXd w = task.straightLine().waypoints;
+  ForwardKinematics fk(*task.robot);
+  const int link7 = task.robot->linkIndex("j2s7s300_link_7");
+  const Eigen::Vector2d human(0.0, -0.4);
+  double expected = 0.0;
+  for (int t = 0; t + 1 < w.rows(); ++t) {
+    for (int k = 1; k <= 4; ++k) {
+      fk.update((w.row(t) + k / 4.0 * (w.row(t + 1) - w.row(t))).transpose());
+      expected += std::max(0.0, 0.7 - (fk.linkPose(link7).translation().head<2>() - human).norm());
+    }
+  }
+  FeatureSet features = task.featureSet();
+  const double value = features.evaluate(w)[features.find("human")];
+  EXPECT_GT(value, 1.0);  // the default motion passes within 0.7 m of the person
+  EXPECT_NEAR(value, expected, 1e-12);
+}
+
+TEST(Features, EfficiencyIsSquaredPathLength) {
+  const Task task = loadTask(test::defaultTask());
+  FeatureSet features = task.featureSet();
+  const Trajectory line = task.straightLine();
+  const double step2 = ((*task.goal_joints - task.start) / 40.0).squaredNorm();
+  EXPECT_NEAR(features.evaluate(line.waypoints)[features.find("efficiency")], 40.0 * step2, 1e-12);
+}
+
+TEST(Features, SegmentEvaluationAddsUpToTheWhole) {
+  const Task task = loadTask(test::defaultTask());
+  FeatureSet features = task.featureSet();
+  std::mt19937 rng(13);
+  const Eigen::MatrixXd w = shakenTrajectory(task, rng, 0.3);
+  const Eigen::VectorXd whole = features.evaluate(w);
+  features.kinematics().reset(w, false);
+  for (int f = 0; f < features.size(); ++f) {
+    const double parts = features.feature(f).evaluateSegments(features.kinematics(), 0, 17, nullptr) +
+                         features.feature(f).evaluateSegments(features.kinematics(), 17, 40, nullptr);
+    EXPECT_NEAR(parts, whole[f], 1e-12) << features.feature(f).name();
+  }
+}
+
+TEST(Features, SubsetKeepsOrderAndRejectsUnknownNames) {
+  const Task task = loadTask(test::defaultTask());
+  const FeatureSet all = task.featureSet();
+  const FeatureSet some = all.subset({"human", "table"});
+  EXPECT_EQ(some.names(), (std::vector<std::string>{"human", "table"}));
+  EXPECT_THROW(all.subset({"elbow_height"}), InputError);
+}
+
+}  // namespace
+}  // namespace phri

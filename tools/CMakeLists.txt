@@ -1,0 +1,4 @@
+add_subdirectory(phri)
+if(PHRI_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
