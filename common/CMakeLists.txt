@@ -31,3 +31,7 @@ foreach(header ${PHRI_COMMON_HEADERS})
   get_filename_component(dir "${header}" DIRECTORY)
   install(FILES "${header}" DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/phri/${dir}")
 endforeach()
+
+target_compile_definitions(phri_common PRIVATE
+  PHRI_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/deploy"
+  PHRI_INSTALLED_DATA_DIR="${CMAKE_INSTALL_PREFIX}/${PHRI_DATA_INSTALL_DIR}")

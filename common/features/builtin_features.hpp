@@ -14,6 +14,7 @@ class EfficiencyFeature : public Feature {
  public:
   EfficiencyFeature() : Feature("efficiency") {}
   bool needsKinematics() const override { return false; }
+  bool learnable() const override { return false; }
   double evaluateSegments(TrajectoryKinematics& kinematics, int first, int last,
                           Eigen::MatrixXd* gradient) const override;
 };

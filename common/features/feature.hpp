@@ -21,6 +21,9 @@ class Feature {
   const std::string& name() const { return name_; }
   /// True for features measured through the feature frame (all but efficiency).
   virtual bool needsKinematics() const { return true; }
+  /// False for features whose weight is never learned from corrections (efficiency: it is
+  /// the planner's smoothness term, not part of the person's hypothesis space).
+  virtual bool learnable() const { return true; }
 
   /// Φ(ξ) of the trajectory `kinematics` was reset to. When `gradient` is non-null it must be
   /// waypoints × dof and dΦ/dξ is *added* to it; `kinematics` must then carry Jacobians.

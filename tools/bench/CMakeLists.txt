@@ -1,4 +1,6 @@
 # Google Benchmark tools (not tests): figures go to docs/benchmarks.md.
-add_executable(phri_bench_kinematics bench_kinematics.cpp)
-target_link_libraries(phri_bench_kinematics PRIVATE phri::common benchmark::benchmark)
-target_compile_definitions(phri_bench_kinematics PRIVATE PHRI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+foreach(bench kinematics inference)
+  add_executable(phri_bench_${bench} bench_${bench}.cpp)
+  target_link_libraries(phri_bench_${bench} PRIVATE phri::common benchmark::benchmark)
+  target_compile_definitions(phri_bench_${bench} PRIVATE PHRI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endforeach()

@@ -10,6 +10,8 @@ int main(int argc, char** argv) {
   phri::cli::addFkCommand(app);
   phri::cli::addFeaturesCommand(app);
   phri::cli::addLineCommand(app);
+  phri::cli::addInferCommand(app);
+  phri::cli::addFitRelevanceCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -1,0 +1,101 @@
+#include "inference/beta_estimator.hpp"
+
+#include <cmath>
+
+#include "inference/windowed_feature.hpp"
+#include "util/error.hpp"
+
+namespace phri {
+namespace {
+
+std::vector<std::string> learnableNames(const FeatureSet& set) {
+  std::vector<std::string> names;
+  for (int i = 0; i < set.size(); ++i) {
+    if (set.feature(i).learnable()) names.push_back(set.feature(i).name());
+  }
+  return names;
+}
+
+}  // namespace
+
+std::unique_ptr<OptimalCorrectionSolver> makeCorrectionSolver(const std::string& name, const std::string& where) {
+  if (name == "newton") return std::make_unique<ProjectionSqpSolver>();
+  if (name == "ipopt") return std::make_unique<IpoptCorrectionSolver>();
+  throw InputError(where, "unknown u* solver '" + name + "' (newton, ipopt)");
+}
+
+BetaEstimator::BetaEstimator(const FeatureSet& known, TrajectoryDeformation deformation,
+                             RelevanceModel relevance, BetaEstimatorOptions options)
+    : known_(known.subset(learnableNames(known))),
+      names_(known_.names()),
+      deformation_(std::move(deformation)),
+      relevance_(std::move(relevance)),
+      options_(std::move(options)),
+      solver_(makeCorrectionSolver(options_.solver, "u* solver")) {
+  if (relevance_.variant != options_.variant) {
+    throw InputError("relevance model", std::string("was fitted to the '") + toString(relevance_.variant) +
+                                            "' β̂ variant but the estimator computes '" + toString(options_.variant) + "'");
+  }
+  for (const auto& name : names_) relevance_.of(name);  // throws for a feature without fits
+}
+
+PushEstimate BetaEstimator::estimate(const Trajectory& plan, double push_time, const Eigen::VectorXd& u_h) {
+  if (u_h.size() != plan.dof()) {
+    throw InputError("push u_H", "has " + std::to_string(u_h.size()) + " joint torques; the trajectory has " +
+                                     std::to_string(plan.dof()) + " joints");
+  }
+  if (!u_h.allFinite()) throw InputError("push u_H", "contains a non-finite torque");
+  if (!std::isfinite(push_time) || push_time < plan.times[0]) {
+    throw InputError("push time", "must be finite and not before the trajectory's start");
+  }
+  return estimateAt(plan, deformation_.windowStart(plan, push_time), u_h);
+}
+
+PushEstimate BetaEstimator::estimateWithWindow(const Trajectory& plan, int window_start, const Eigen::VectorXd& u_h) {
+  if (window_start < 1 || window_start + deformation_.window() > plan.numWaypoints()) {
+    throw InputError("deformation window start", std::to_string(window_start) + " does not fit " +
+                                                     std::to_string(deformation_.window()) + " waypoints after the start of a " +
+                                                     std::to_string(plan.numWaypoints()) + "-waypoint trajectory");
+  }
+  return estimateAt(plan, window_start, u_h);
+}
+
+PushEstimate BetaEstimator::estimateAt(const Trajectory& plan, std::optional<int> window_start,
+                                       const Eigen::VectorXd& u_h) {
+  if (u_h.size() != plan.dof()) {
+    throw InputError("push u_H", "has " + std::to_string(u_h.size()) + " joint torques; the trajectory has " +
+                                     std::to_string(plan.dof()) + " joints");
+  }
+  if (!u_h.allFinite()) throw InputError("push u_H", "contains a non-finite torque");
+  PushEstimate estimate;
+  estimate.u_h_norm2 = u_h.squaredNorm();
+  estimate.window_start = window_start;
+  // K of the authors' β̂: the size of the hypothesis space; k of the paper's: the action's.
+  const int dimension = options_.variant == BetaVariant::kAuthors ? static_cast<int>(names_.size())
+                                                                 : static_cast<int>(u_h.size());
+  for (int i = 0; i < known_.size(); ++i) {
+    FeatureEstimate f;
+    f.name = names_[i];
+    f.u_star = Eigen::VectorXd::Zero(u_h.size());
+    if (!estimate.window_start) {
+      f.correction.status = CorrectionStatus::kNoFeatureChange;
+      f.correction.u = f.u_star;
+      estimate.features.push_back(f);
+      continue;
+    }
+    WindowedFeature windowed(known_.feature(i), known_.kinematics(), plan.waypoints, *estimate.window_start,
+                             deformation_);
+    f.delta_phi = windowed.value(u_h) - windowed.value(Eigen::VectorXd::Zero(u_h.size()));
+    f.correction = solver_->solve(windowed, f.delta_phi, u_h, options_.tolerances);
+    f.u_star = f.correction.u;
+    f.u_star_norm2 = f.u_star.squaredNorm();
+    if (f.usable()) {
+      f.beta = betaHat(options_.variant, estimate.u_h_norm2, f.u_star_norm2, dimension);
+      f.p_relevant = relevance_.probabilityRelevant(f.name, f.beta);
+    }
+    estimate.features.push_back(f);
+  }
+  return estimate;
+}
+
+}  // namespace phri

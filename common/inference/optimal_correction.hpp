@@ -1,0 +1,78 @@
+#pragma once
+/// @file
+/// The optimal correction u*_H of Bobu et al. 2018 (opt:optimal_uH): the smallest push that
+/// produces the same value of one feature as the person's push did,
+///   minimise ‖u‖²  subject to  Φ_i(ξ_R + μA⁻¹U) = Φ_i(ξ_H).
+
+#include <Eigen/Core>
+#include <string>
+
+#include "inference/windowed_feature.hpp"
+
+namespace phri {
+
+enum class CorrectionStatus {
+  kConverged,        ///< constraint and stationarity tolerances met
+  kNoFeatureChange,  ///< ΔΦ_i = 0: u* = 0 trivially; β̂ carries no information
+  kNoPush,           ///< u_H = 0: nothing to explain
+  kNotConverged,     ///< iteration limit hit; u is the last iterate and must not be trusted
+  kUnreachable,      ///< the feature does not respond to the window (zero gradient) off target
+};
+
+/// "converged", "no_feature_change", ... as used in JSON and logs.
+const char* toString(CorrectionStatus status);
+
+struct CorrectionResult {
+  CorrectionStatus status = CorrectionStatus::kNotConverged;
+  Eigen::VectorXd u;                 ///< u*_H, N·m
+  double constraint_residual = 0.0;  ///< |Φ_i(ξ(u)) − Φ_i(ξ_H)|
+  double stationarity = 0.0;         ///< ‖2u + λ∇c‖ at the multiplier that minimises it
+  int iterations = 0;
+  int evaluations = 0;               ///< feature value (+ gradient) evaluations
+};
+
+struct CorrectionTolerances {
+  double relative_constraint = 1e-9;  ///< |c| <= this · |ΔΦ_i|
+  double stationarity = 1e-8;         ///< ‖2u + λ∇c‖ <= this · max(1, ‖u‖)
+  int max_iterations = 50;
+};
+
+/// Solves opt:optimal_uH for one feature. `delta_phi` is Φ_i(ξ_H) − Φ_i(ξ_R) and `u_h` the
+/// person's push (a feasible point).
+class OptimalCorrectionSolver {
+ public:
+  virtual ~OptimalCorrectionSolver() = default;
+  virtual std::string name() const = 0;
+  virtual CorrectionResult solve(WindowedFeature& feature, double delta_phi, const Eigen::VectorXd& u_h,
+                                 const CorrectionTolerances& tolerances) const = 0;
+};
+
+/// Sequential quadratic programming with the exact Hessian of the objective (2I) and analytic
+/// constraint gradients: each step is the minimum-norm point of the linearised constraint,
+///   u⁺ = g (gᵀu − c(u)) / ‖g‖²,  g = ∇c(u),
+/// with backtracking on the ℓ1 merit ‖u‖² + ρ|c|. It omits the constraint's curvature from the
+/// Hessian of the Lagrangian (Gauss–Newton), so it converges linearly at a rate ∝ |λ|·‖∇²c‖,
+/// which is tiny here: the deformation is small (|μ| = 0.01) and c nearly linear in u.
+/// About 3–6 iterations, one feature gradient each (Nocedal & Wright, Numerical Optimization,
+/// 2nd ed., §18.1 with a Gauss–Newton Hessian).
+class ProjectionSqpSolver : public OptimalCorrectionSolver {
+ public:
+  std::string name() const override { return "newton"; }
+  CorrectionResult solve(WindowedFeature& feature, double delta_phi, const Eigen::VectorXd& u_h,
+                         const CorrectionTolerances& tolerances) const override;
+};
+
+/// The same problem solved by Ipopt (interior point, Wächter & Biegler 2006) with analytic
+/// gradients and a limited-memory quasi-Newton Hessian. Slower (MUMPS per-call overhead);
+/// kept as an independent check of ProjectionSqpSolver.
+class IpoptCorrectionSolver : public OptimalCorrectionSolver {
+ public:
+  std::string name() const override { return "ipopt"; }
+  CorrectionResult solve(WindowedFeature& feature, double delta_phi, const Eigen::VectorXd& u_h,
+                         const CorrectionTolerances& tolerances) const override;
+};
+
+/// Measures how well `u` solves the problem: constraint residual and stationarity.
+void measureOptimality(WindowedFeature& feature, double target, CorrectionResult& result);
+
+}  // namespace phri

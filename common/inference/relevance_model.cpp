@@ -1,0 +1,99 @@
+#include "inference/relevance_model.hpp"
+
+#include <cfloat>
+#include <cmath>
+#include <sstream>
+
+#include "io/trajectory_file.hpp"
+#include "io/yaml_read.hpp"
+#include "util/error.hpp"
+
+namespace phri {
+namespace {
+
+ChiSquared readChiSquared(const YamlContext& node) {
+  ChiSquared d;
+  d.df = readDouble(node, "df");
+  d.scale = readDouble(node, "scale");
+  if (!(d.df > 0.0)) throw InputError(node.where + ": df", "must be positive");
+  if (!(d.scale > 0.0)) throw InputError(node.where + ": scale", "must be positive");
+  return d;
+}
+
+FeatureRelevance readFeature(const YamlContext& node) {
+  if (!node.has("relevant") || !node.has("irrelevant")) {
+    throw InputError(node.where, "needs 'relevant' and 'irrelevant' χ² entries");
+  }
+  return {readChiSquared(node.child("relevant")), readChiSquared(node.child("irrelevant"))};
+}
+
+void writeChiSquared(std::ostream& out, const char* key, const ChiSquared& d) {
+  out.precision(17);
+  out << "    " << key << ": {df: " << d.df << ", scale: " << d.scale << "}\n";
+}
+
+}  // namespace
+
+RelevanceModel RelevanceModel::load(const std::string& path) {
+  const YamlContext root = loadYamlFile(path);
+  RelevanceModel model;
+  model.variant = parseBetaVariant(readString(root, "variant"), path + ": variant");
+  model.prior_relevant = readDouble(root, "prior_relevant", 0.5);
+  if (!(model.prior_relevant > 0.0 && model.prior_relevant < 1.0)) {
+    throw InputError(path + ": prior_relevant", "must be strictly between 0 and 1");
+  }
+  if (root.has("features")) {
+    const YamlContext features = root.child("features");
+    if (!features.node.IsMap()) throw InputError(features.where, "expected a mapping of feature names");
+    for (const auto& entry : features.node) {
+      const std::string name = entry.first.as<std::string>();
+      model.features[name] = readFeature(features.child(name));
+    }
+  }
+  if (root.has("default")) model.fallback = readFeature(root.child("default"));
+  if (model.features.empty() && !model.fallback) throw InputError(path, "has no 'features' and no 'default'");
+  return model;
+}
+
+void RelevanceModel::save(const std::string& path, const std::string& comment) const {
+  std::ostringstream out;
+  std::istringstream lines(comment);
+  for (std::string line; std::getline(lines, line);) out << "# " << line << "\n";
+  out.precision(17);
+  out << "variant: " << toString(variant) << "\n";
+  out << "prior_relevant: " << prior_relevant << "\n";
+  out << "features:\n";
+  for (const auto& [name, f] : features) {
+    out << "  " << name << ":\n";
+    writeChiSquared(out, "relevant", f.relevant);
+    writeChiSquared(out, "irrelevant", f.irrelevant);
+  }
+  if (fallback) {
+    out << "default:\n";
+    writeChiSquared(out, "relevant", fallback->relevant);
+    writeChiSquared(out, "irrelevant", fallback->irrelevant);
+  }
+  writeFileAtomically(path, out.str());
+}
+
+const FeatureRelevance& RelevanceModel::of(const std::string& feature) const {
+  const auto it = features.find(feature);
+  if (it != features.end()) return it->second;
+  if (fallback) return *fallback;
+  throw InputError("relevance model", "has no χ² fits for feature '" + feature + "' and no default");
+}
+
+double RelevanceModel::probabilityRelevant(const std::string& feature, double beta) const {
+  if (std::isnan(beta) || beta < 0.0) {
+    throw InputError("β̂ of feature '" + feature + "'", "must be a non-negative number");
+  }
+  const FeatureRelevance& f = of(feature);
+  const double x = std::min(beta, DBL_MAX);
+  const double log1 = f.relevant.logPdf(x) + std::log(prior_relevant);
+  const double log0 = f.irrelevant.logPdf(x) + std::log(1.0 - prior_relevant);
+  // P1 = 1 / (1 + e^{log0 − log1}), evaluated without overflow.
+  const double d = log0 - log1;
+  return d > 0.0 ? std::exp(-d) / (1.0 + std::exp(-d)) : 1.0 / (1.0 + std::exp(d));
+}
+
+}  // namespace phri

@@ -1,0 +1,44 @@
+#include "inference/theta_learner.hpp"
+
+#include "util/error.hpp"
+
+namespace phri {
+
+ThetaLearner::ThetaLearner(std::vector<std::string> features, Eigen::VectorXd theta, LearnerConfig config)
+    : features_(std::move(features)), config_(std::move(config)) {
+  for (const auto& name : features_) {
+    if (!config_.gains.count(name)) throw InputError("learning gains", "none configured for feature '" + name + "'");
+  }
+  setTheta(theta);
+}
+
+void ThetaLearner::setTheta(const Eigen::VectorXd& theta) {
+  if (theta.size() != static_cast<Eigen::Index>(features_.size())) {
+    throw InputError("θ̂", "has " + std::to_string(theta.size()) + " weights for " +
+                              std::to_string(features_.size()) + " learned features");
+  }
+  if (!theta.allFinite()) throw InputError("θ̂", "contains a non-finite weight");
+  theta_ = theta;
+}
+
+ThetaUpdate ThetaLearner::update(const PushEstimate& estimate) {
+  ThetaUpdate result;
+  result.before = theta_;
+  for (size_t i = 0; i < features_.size(); ++i) {
+    ThetaStep step;
+    step.theta = theta_[i];
+    step.weight = 0.0;
+    for (const FeatureEstimate& f : estimate.features) {
+      if (f.name != features_[i] || !f.usable()) continue;
+      const LearningGains& gains = config_.gains.at(features_[i]);
+      step = config_.method == LearningMethod::kFixed ? fixedUpdate(theta_[i], f.delta_phi, gains)
+                                                      : adaptiveUpdate(theta_[i], f.delta_phi, f.p_relevant, gains);
+    }
+    theta_[i] = step.theta;
+    result.steps.push_back(step);
+  }
+  result.after = theta_;
+  return result;
+}
+
+}  // namespace phri

@@ -1,0 +1,40 @@
+#pragma once
+/// @file
+/// Objective-weight updates from one correction, per learned feature i:
+///  - fixed (eq:corl_update, Bajcsy et al. 2017):   θ'_i = θ_i − α_i ΔΦ_i
+///  - adaptive (eq:theta_update, Bobu et al. 2018):  θ'_i = θ_i − α_i w_i(θ'_i) ΔΦ_i with
+///      w_i(x) = P1 e^{−x ΔΦ_i} / (P1 e^{−x ΔΦ_i} + P0 (λ_i/π)^{1/2} e^{−λ_i ΔΦ_i²}),
+///    P1 = P(r=1 | β̂_i) = 1 − P0, i.e. the MAP of the paper's posterior with k = 1 per feature.
+/// Both then clip θ'_i to [−cap_i, cap_i]. Efficiency is never learned.
+
+#include <string>
+
+namespace phri {
+
+enum class LearningMethod { kFixed, kAdaptive };
+LearningMethod parseLearningMethod(const std::string& text, const std::string& where);
+const char* toString(LearningMethod method);
+
+struct LearningGains {
+  double alpha = 1.0;       ///< step size α_i (the prior's variance)
+  double cap = 1.0;         ///< |θ_i| <= cap
+  double lambda = 3.14159;  ///< λ_i of the r = 0 Gaussian on ΔΦ
+};
+
+struct ThetaStep {
+  double theta = 0.0;      ///< θ'_i after clipping
+  double weight = 1.0;     ///< w_i(θ'_i) before clipping (1 for the fixed method)
+  double residual = 0.0;   ///< |f(θ')| of the MAP equation before clipping
+  int iterations = 0;
+  bool converged = true;   ///< false: θ is unchanged and the failure must be reported
+};
+
+/// eq:corl_update for one feature.
+ThetaStep fixedUpdate(double theta, double delta_phi, const LearningGains& gains);
+
+/// eq:theta_update for one feature: solves f(x) = x − θ + α w(x) ΔΦ = 0 by Newton's method
+/// with the exact derivative f'(x) = 1 − α ΔΦ² w(1 − w), safeguarded by bisection inside the
+/// bracket [θ − αΔΦ, θ] (f changes sign there), to |f| <= 1e-12·max(1, |θ|).
+ThetaStep adaptiveUpdate(double theta, double delta_phi, double p_relevant, const LearningGains& gains);
+
+}  // namespace phri

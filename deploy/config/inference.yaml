@@ -1,0 +1,22 @@
+# β-estimator and θ-learner parameters (DESIGN.md section 5). Paths are relative to this file.
+beta:
+  variant: authors     # authors: K‖u*‖²/(2|‖u_H‖²−‖u*‖²|); paper: k/(2(‖u_H‖²−‖u*‖²)) (eq:beta_map)
+  solver: newton       # u*_H solver: newton (projection SQP) or ipopt
+  relative_constraint_tolerance: 1.0e-9   # |Φ_i(ξ(u*)) − Φ_i(ξ_H)| <= this · |ΔΦ_i|
+  stationarity_tolerance: 1.0e-8          # ‖2u* + λ∇c‖ <= this · max(1, ‖u*‖)
+  max_iterations: 50
+
+# χ² fits of P(β̂ | r) per feature, made with the same β̂ variant as above.
+relevance_model: relevance.yaml
+
+learning:
+  method: adaptive     # adaptive (eq:theta_update) or fixed (eq:corl_update)
+  # α: step size; cap: |θ| <= cap; λ: width of the r = 0 Gaussian on ΔΦ. The authors' values for
+  # table, cup, human and laptop (their λ for the laptop is not published: we use the human's,
+  # both being proximity features); origin is not in their study and takes the table's.
+  gains:
+    table:  {alpha: 2,   cap: 1,  lambda: 3.141592653589793}
+    cup:    {alpha: 2,   cap: 1,  lambda: 3.141592653589793}
+    laptop: {alpha: 100, cap: 10, lambda: 15}
+    human:  {alpha: 20,  cap: 10, lambda: 15}
+    origin: {alpha: 2,   cap: 1,  lambda: 3.141592653589793}

@@ -1,0 +1,109 @@
+// Black-box tests of `phri infer` and `phri fit-relevance`.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+#include <random>
+#include <sstream>
+
+#include "inference/relevance_model.hpp"
+#include "io/task_file.hpp"
+#include "io/trajectory_file.hpp"
+#include "test_support.hpp"
+
+namespace phri {
+namespace {
+
+void expectOneLineError(const test::CommandResult& result, const std::string& fragment) {
+  EXPECT_EQ(result.exit_code, 2) << result.err;
+  ASSERT_FALSE(result.err.empty());
+  EXPECT_EQ(result.err.find('\n'), result.err.size() - 1) << "not one line: " << result.err;
+  EXPECT_NE(result.err.find(fragment), std::string::npos) << result.err;
+}
+
+struct InferFixture {
+  test::TempDir dir;
+  std::string trajectory = dir.path("line.json");
+  InferFixture() { writeTrajectoryFile(loadTask(test::defaultTask()).straightLine(), trajectory); }
+  test::CommandResult run(const std::string& extra) {
+    return test::runCli("infer --task " + test::defaultTask() + " --trajectory " + trajectory + " " + extra);
+  }
+};
+
+TEST(InferCli, ReportsEveryKnownFeatureAndBothUpdates) {
+  InferFixture fx;
+  const auto result = fx.run("--push-time 4.1 --push 3,-4,2,1,0.5,0.2,0.1 --known table,cup --theta 0.1,-0.2");
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  const auto json = nlohmann::json::parse(result.out);
+  ASSERT_EQ(json["features"].size(), 2u);
+  for (const char* name : {"table", "cup"}) {
+    const auto& f = json["features"][name];
+    EXPECT_EQ(f["status"], "converged");
+    EXPECT_EQ(f["u_star"].size(), 7u);
+    EXPECT_LT(f["u_star_norm2"].get<double>(), f["u_h_norm2"].get<double>());
+    EXPECT_GE(f["p_relevant"].get<double>(), 0.0);
+    EXPECT_LE(f["p_relevant"].get<double>(), 1.0);
+    // fixed: θ' = θ − α ΔΦ with α = 2 (shipped config), clipped to ±1.
+    const double theta0 = std::string(name) == "table" ? 0.1 : -0.2;
+    const double expected = std::clamp(theta0 - 2.0 * f["delta_phi"].get<double>(), -1.0, 1.0);
+    EXPECT_NEAR(json["theta_fixed"][name].get<double>(), expected, 1e-12);
+    // adaptive lies between no update and the fixed one.
+    const double adaptive = json["theta_adaptive"][name].get<double>();
+    EXPECT_LE(std::min(theta0, expected) - 1e-12, adaptive);
+    EXPECT_GE(std::max(theta0, expected) + 1e-12, adaptive);
+  }
+  EXPECT_EQ(json["window_start"], 9);
+  EXPECT_EQ(json["variant"], "authors");
+}
+
+TEST(InferCli, BadInputGivesOneLineAndExitCode2) {
+  InferFixture fx;
+  expectOneLineError(fx.run("--push-time 4 --push 1,2,3"), "--push: has 3 torques");
+  expectOneLineError(fx.run("--push-time 4 --push 1,2,3,4,5,6,nan"), "--push: 'nan' is not finite");
+  expectOneLineError(fx.run("--push-time 4 --push 1,2,3,4,5,6,7 --known table,elbow"), "feature 'elbow'");
+  expectOneLineError(fx.run("--push-time 4 --push 1,2,3,4,5,6,7 --known table --theta 1,2"), "--theta: has 2 weights");
+  expectOneLineError(fx.run("--push-time -3 --push 1,2,3,4,5,6,7"), "push time");
+  expectOneLineError(fx.run("--push-time 4 --push 1,2,3,4,5,6,7 --config /nonexistent.yaml"), "/nonexistent.yaml: no such file");
+}
+
+TEST(FitRelevanceCli, FitsEachFeatureAndWritesAModelTheEstimatorReads) {
+  test::TempDir dir;
+  std::mt19937 rng(9);
+  std::chi_squared_distribution<double> relevant(3.0), irrelevant(1.5);
+  std::ostringstream csv;
+  csv << "feature,relevant,beta\n";
+  for (int i = 0; i < 3000; ++i) {
+    csv << "table,1," << 0.4 * relevant(rng) << "\n" << "table,0," << 0.15 * irrelevant(rng) << "\n";
+  }
+  const std::string model_path = dir.path("model.yaml");
+  const auto result = test::runCli("fit-relevance --samples " + dir.file("s.csv", csv.str()) + " --out " + model_path);
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  const auto json = nlohmann::json::parse(result.out);
+  // Within 10%: the sampling spread of the ML estimate at 3000 samples (scipy's chi2.fit on
+  // the same samples gives the same numbers to 1e-5).
+  EXPECT_NEAR(json["fits"]["table"]["relevant"]["df"].get<double>(), 3.0, 0.3);
+  EXPECT_NEAR(json["fits"]["table"]["irrelevant"]["df"].get<double>(), 1.5, 0.15);
+  EXPECT_NEAR(json["fits"]["table"]["irrelevant"]["scale"].get<double>(), 0.15, 0.015);
+  EXPECT_LT(json["fits"]["table"]["relevant"]["ks_statistic"].get<double>(), 0.05);
+  const RelevanceModel model = RelevanceModel::load(model_path);
+  EXPECT_NEAR(model.of("table").relevant.df, json["fits"]["table"]["relevant"]["df"].get<double>(), 1e-12);
+  EXPECT_EQ(model.variant, BetaVariant::kAuthors);
+}
+
+TEST(FitRelevanceCli, BadRowsAreNamedByLine) {
+  test::TempDir dir;
+  const auto fit = [&](const std::string& csv) {
+    return test::runCli("fit-relevance --samples " + dir.file("bad.csv", csv));
+  };
+  expectOneLineError(fit("feature,relevant,beta\ntable,1,0.5\ntable,2,0.3\n"), "bad.csv:3: relevant must be 0 or 1");
+  expectOneLineError(fit("feature,relevant,beta\ntable,1,abc\n"), "bad.csv:2: beta: 'abc' is not a number");
+  expectOneLineError(fit("feature,relevant,beta\ntable,1,nan\n"), "bad.csv:2: beta: 'nan' is not finite");
+  expectOneLineError(fit("feature,relevant,beta\ntable,1,-0.5\n"), "bad.csv:2: beta must be positive");
+  expectOneLineError(fit("feature,relevant,beta\ntable,1\n"), "bad.csv:2: has 2 columns");
+  expectOneLineError(fit("feat,rel,b\n"), "bad.csv:1: header must name");
+  expectOneLineError(fit("feature,relevant,beta\ntable,1,0.5\ntable,1,0.6\ntable,0,0.1\n"),
+                     "feature 'table' needs at least 2 samples with relevant = 0");
+  expectOneLineError(test::runCli("fit-relevance --samples /nonexistent.csv"), "/nonexistent.csv: cannot open");
+}
+
+}  // namespace
+}  // namespace phri

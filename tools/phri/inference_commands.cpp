@@ -1,0 +1,183 @@
+// phri infer, phri fit-relevance.
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "commands.hpp"
+#include "inference/inference_config.hpp"
+#include "io/task_file.hpp"
+#include "io/trajectory_file.hpp"
+#include "util/error.hpp"
+
+namespace phri::cli {
+namespace {
+
+std::vector<std::string> learnableFeatureNames(const FeatureSet& set) {
+  std::vector<std::string> names;
+  for (int i = 0; i < set.size(); ++i) {
+    if (set.feature(i).learnable()) names.push_back(set.feature(i).name());
+  }
+  return names;
+}
+
+nlohmann::json thetaJson(const std::vector<std::string>& names, const Eigen::VectorXd& theta) {
+  nlohmann::json out = nlohmann::json::object();
+  for (size_t i = 0; i < names.size(); ++i) out[names[i]] = theta[i];
+  return out;
+}
+
+}  // namespace
+
+void addInferCommand(CLI::App& app) {
+  auto* cmd = app.add_subcommand("infer", "β̂, P(relevant) and both θ̂ updates for one push on a trajectory");
+  struct Options {
+    std::string task, trajectory, push, known, theta, config;
+    double push_time = 0.0;
+  };
+  auto o = std::make_shared<Options>();
+  cmd->add_option("--task", o->task, "task YAML")->required();
+  cmd->add_option("--trajectory", o->trajectory, "trajectory JSON being tracked (ξ_R)")->required();
+  cmd->add_option("--push-time", o->push_time, "trajectory time of the push, s")->required();
+  cmd->add_option("--push", o->push, "u_H: joint torques u1,...,un, N·m")->required();
+  cmd->add_option("--known", o->known, "the robot's hypothesis space f1,f2,... (default: every learnable task feature)");
+  cmd->add_option("--theta", o->theta, "θ̂ before the push, one per known feature (default: zeros)");
+  cmd->add_option("--config", o->config, "inference config YAML (default: the shipped deploy/config/inference.yaml)");
+  cmd->callback([o] {
+    const Task task = loadTask(o->task);
+    const Trajectory plan = readTrajectoryFile(o->trajectory);
+    if (plan.dof() != task.robot->dof()) {
+      throw InputError(o->trajectory, "waypoints have " + std::to_string(plan.dof()) + " joints; the task's robot has " +
+                                          std::to_string(task.robot->dof()));
+    }
+    const Eigen::VectorXd u_h = parseNumberList(o->push, "--push");
+    if (u_h.size() != plan.dof()) {
+      throw InputError("--push", "has " + std::to_string(u_h.size()) + " torques for a " + std::to_string(plan.dof()) + "-joint arm");
+    }
+    const InferenceConfig config = loadInferenceConfig(o->config.empty() ? defaultInferenceConfigPath() : o->config);
+    const FeatureSet all = task.featureSet();
+    const std::vector<std::string> known_names = o->known.empty() ? learnableFeatureNames(all) : parseNameList(o->known);
+    const FeatureSet known = all.subset(known_names);
+
+    BetaEstimator estimator(known, TrajectoryDeformation(task.deformation_window, task.deformation_mu),
+                            config.relevance, config.estimator);
+    const PushEstimate estimate = estimator.estimate(plan, o->push_time, u_h);
+    const auto& names = estimator.featureNames();
+    Eigen::VectorXd theta = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(names.size()));
+    if (!o->theta.empty()) {
+      theta = parseNumberList(o->theta, "--theta");
+      if (theta.size() != static_cast<Eigen::Index>(names.size())) {
+        throw InputError("--theta", "has " + std::to_string(theta.size()) + " weights for " +
+                                        std::to_string(names.size()) + " known learnable features");
+      }
+    }
+    LearnerConfig fixed_config = config.learner, adaptive_config = config.learner;
+    fixed_config.method = LearningMethod::kFixed;
+    adaptive_config.method = LearningMethod::kAdaptive;
+    ThetaLearner fixed(names, theta, fixed_config), adaptive(names, theta, adaptive_config);
+    fixed.update(estimate);
+    adaptive.update(estimate);
+
+    nlohmann::json features = nlohmann::json::object();
+    for (const FeatureEstimate& f : estimate.features) {
+      features[f.name] = {{"delta_phi", f.delta_phi},
+                          {"u_star", std::vector<double>(f.u_star.data(), f.u_star.data() + f.u_star.size())},
+                          {"u_star_norm2", f.u_star_norm2},
+                          {"u_h_norm2", estimate.u_h_norm2},
+                          {"beta", f.beta},
+                          {"p_relevant", f.p_relevant},
+                          {"status", toString(f.status())},
+                          {"iterations", f.correction.iterations},
+                          {"constraint_residual", f.correction.constraint_residual},
+                          {"stationarity", f.correction.stationarity}};
+    }
+    nlohmann::json out = {{"features", features},
+                          {"theta_fixed", thetaJson(names, fixed.theta())},
+                          {"theta_adaptive", thetaJson(names, adaptive.theta())},
+                          {"variant", toString(config.estimator.variant)},
+                          {"solver", config.estimator.solver},
+                          {"window_start", estimate.window_start ? nlohmann::json(*estimate.window_start) : nlohmann::json()}};
+    std::cout << out.dump(2) << "\n";
+  });
+}
+
+void addFitRelevanceCommand(CLI::App& app) {
+  auto* cmd = app.add_subcommand("fit-relevance", "maximum-likelihood χ² fits of P(β̂ | r) per feature from labelled samples");
+  auto samples_path = std::make_shared<std::string>();
+  auto out_path = std::make_shared<std::string>();
+  auto variant_text = std::make_shared<std::string>("authors");
+  cmd->add_option("--samples", *samples_path, "CSV with columns feature,relevant,beta")->required();
+  cmd->add_option("--out", *out_path, "relevance model YAML to write");
+  cmd->add_option("--variant", *variant_text, "the β̂ variant the samples were computed with (authors, paper)");
+  cmd->callback([=] {
+    const BetaVariant variant = parseBetaVariant(*variant_text, "--variant");
+    std::ifstream file(*samples_path);
+    if (!file) throw InputError(*samples_path, "cannot open samples file");
+    std::string line;
+    if (!std::getline(file, line)) throw InputError(*samples_path, "is empty (expected a header feature,relevant,beta)");
+    const std::vector<std::string> header = parseNameList(line);
+    int col_feature = -1, col_relevant = -1, col_beta = -1;
+    for (size_t i = 0; i < header.size(); ++i) {
+      std::string h = header[i];
+      h.erase(h.find_last_not_of(" \r\t") + 1);
+      if (h == "feature") col_feature = static_cast<int>(i);
+      if (h == "relevant") col_relevant = static_cast<int>(i);
+      if (h == "beta") col_beta = static_cast<int>(i);
+    }
+    if (col_feature < 0 || col_relevant < 0 || col_beta < 0) {
+      throw InputError(*samples_path + ":1", "header must name the columns feature, relevant and beta");
+    }
+    std::map<std::string, std::vector<double>> groups[2];
+    for (int number = 2; std::getline(file, line); ++number) {
+      if (line.find_first_not_of(" \r\t") == std::string::npos) continue;
+      const std::string where = *samples_path + ":" + std::to_string(number);
+      std::vector<std::string> cells;
+      std::stringstream row(line);
+      for (std::string cell; std::getline(row, cell, ',');) {
+        cell.erase(0, cell.find_first_not_of(" \t"));
+        cell.erase(cell.find_last_not_of(" \r\t") + 1);
+        cells.push_back(cell);
+      }
+      if (cells.size() != header.size()) {
+        throw InputError(where, "has " + std::to_string(cells.size()) + " columns, the header " + std::to_string(header.size()));
+      }
+      const std::string& relevant = cells[col_relevant];
+      if (relevant != "0" && relevant != "1") throw InputError(where, "relevant must be 0 or 1, got '" + relevant + "'");
+      const double beta = parseNumberList(cells[col_beta], where + ": beta")[0];
+      if (!(beta > 0.0)) throw InputError(where, "beta must be positive for a χ² fit, got " + cells[col_beta]);
+      if (cells[col_feature].empty()) throw InputError(where, "empty feature name");
+      groups[relevant == "1"][cells[col_feature]].push_back(beta);
+    }
+    RelevanceModel model;
+    model.variant = variant;
+    nlohmann::json report = nlohmann::json::object();
+    std::map<std::string, bool> names;
+    for (int r = 0; r < 2; ++r) for (const auto& [name, _] : groups[r]) names[name] = true;
+    if (names.empty()) throw InputError(*samples_path, "has no samples");
+    for (const auto& [name, _] : names) {
+      FeatureRelevance fits;
+      for (int r = 0; r < 2; ++r) {
+        const auto it = groups[r].find(name);
+        if (it == groups[r].end() || it->second.size() < 2) {
+          throw InputError(*samples_path, "feature '" + name + "' needs at least 2 samples with relevant = " + std::to_string(r));
+        }
+        const ChiSquaredFit fit = fitChiSquared(it->second);
+        (r ? fits.relevant : fits.irrelevant) = fit.distribution;
+        report[name][r ? "relevant" : "irrelevant"] = {{"df", fit.distribution.df},
+                                                       {"scale", fit.distribution.scale},
+                                                       {"log_likelihood", fit.log_likelihood},
+                                                       {"ks_statistic", fit.ks_statistic},
+                                                       {"samples", fit.samples}};
+      }
+      model.features[name] = fits;
+    }
+    if (!out_path->empty()) {
+      model.save(*out_path, "P(β̂ | r): maximum-likelihood χ² fits (loc 0) by `phri fit-relevance`\nfrom " +
+                                *samples_path + ", β̂ variant " + toString(variant) + ".");
+    }
+    std::cout << nlohmann::json{{"variant", toString(variant)}, {"fits", report}}.dump(2) << "\n";
+  });
+}
+
+}  // namespace phri::cli
