@@ -1,5 +1,6 @@
 #include "inference/optimal_correction.hpp"
 
+#include <Eigen/LU>
 #include <cmath>
 
 namespace phri {
@@ -76,16 +77,54 @@ CorrectionResult ProjectionSqpSolver::solve(WindowedFeature& feature, double del
     const Eigen::VectorXd projected = g * ((g.dot(u) - c) / g2);
     const double multiplier = 2.0 * projected.norm() / std::sqrt(g2);  // |λ| of the linearised problem
     const double weight = std::max(rho, 2.0 * multiplier);
-    const double merit = u.squaredNorm() + weight * std::abs(c);
-    // Backtrack on the ℓ1 merit; the full step is almost always accepted.
+    Eigen::VectorXd target_u = projected;
+    if (it >= projection_steps_) {
+      // Full Newton–KKT step: [2I + λ∇²c, g; gᵀ, 0] [Δu; λ⁺] = −[2u; c].
+      const int n = static_cast<int>(u.size());
+      const double lambda = -2.0 * g.dot(u) / g2;
+      Eigen::MatrixXd hessian(n, n);
+      const double h = 1e-6 * std::max(1.0, u.norm());
+      Eigen::VectorXd gh;
+      for (int j = 0; j < n; ++j) {
+        Eigen::VectorXd uh = u;
+        uh[j] += h;
+        feature.value(uh, gh);
+        ++result.evaluations;
+        hessian.col(j) = (gh - g) / h;
+      }
+      Eigen::MatrixXd kkt = Eigen::MatrixXd::Zero(n + 1, n + 1);
+      kkt.topLeftCorner(n, n) = 2.0 * Eigen::MatrixXd::Identity(n, n) + lambda * 0.5 * (hessian + hessian.transpose());
+      kkt.topRightCorner(n, 1) = g;
+      kkt.bottomLeftCorner(1, n) = g.transpose();
+      Eigen::VectorXd rhs(n + 1);
+      rhs.head(n) = -2.0 * u;
+      rhs[n] = -c;
+      const Eigen::FullPivLU<Eigen::MatrixXd> lu(kkt);
+      if (lu.isInvertible()) {
+        const Eigen::VectorXd step = lu.solve(rhs);
+        if (step.allFinite()) target_u = u + step.head(n);
+      }
+    }
+    const bool newton_phase = it >= projection_steps_;
+    // Projection steps backtrack on the ℓ1 merit. Newton steps backtrack on the KKT residual
+    // instead: near the solution the ℓ1 merit rejects them (the Maratos effect) although they
+    // converge quadratically.
+    const auto kkt_residual = [](const Eigen::VectorXd& uu, const Eigen::VectorXd& gg, double cc) {
+      const double gg2 = gg.squaredNorm();
+      const double lambda = gg2 > 0.0 ? -2.0 * gg.dot(uu) / gg2 : 0.0;
+      return (2.0 * uu + lambda * gg).squaredNorm() + cc * cc;
+    };
+    const double merit = newton_phase ? kkt_residual(u, g, c) : u.squaredNorm() + weight * std::abs(c);
     double step = 1.0;
     Eigen::VectorXd candidate, candidate_g;
     double candidate_c = 0.0;
     for (int halving = 0; halving < 30; ++halving) {
-      candidate = u + step * (projected - u);
+      candidate = u + step * (target_u - u);
       candidate_c = feature.value(candidate, candidate_g) - target;
       ++result.evaluations;
-      if (candidate.squaredNorm() + weight * std::abs(candidate_c) <= merit + 1e-16 * (1.0 + merit)) break;
+      const double candidate_merit = newton_phase ? kkt_residual(candidate, candidate_g, candidate_c)
+                                                  : candidate.squaredNorm() + weight * std::abs(candidate_c);
+      if (candidate_merit <= merit + 1e-16 * (1.0 + merit)) break;
       step *= 0.5;
     }
     u = candidate;

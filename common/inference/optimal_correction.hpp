@@ -47,19 +47,27 @@ class OptimalCorrectionSolver {
                                  const CorrectionTolerances& tolerances) const = 0;
 };
 
-/// Sequential quadratic programming with the exact Hessian of the objective (2I) and analytic
-/// constraint gradients: each step is the minimum-norm point of the linearised constraint,
-///   u⁺ = g (gᵀu − c(u)) / ‖g‖²,  g = ∇c(u),
-/// with backtracking on the ℓ1 merit ‖u‖² + ρ|c|. It omits the constraint's curvature from the
-/// Hessian of the Lagrangian (Gauss–Newton), so it converges linearly at a rate ∝ |λ|·‖∇²c‖,
-/// which is tiny here: the deformation is small (|μ| = 0.01) and c nearly linear in u.
-/// About 3–6 iterations, one feature gradient each (Nocedal & Wright, Numerical Optimization,
-/// 2nd ed., §18.1 with a Gauss–Newton Hessian).
+/// Newton's method on the KKT conditions 2u + λ∇c(u) = 0, c(u) = 0 (Nocedal & Wright,
+/// Numerical Optimization, 2nd ed., §18.1), c(u) = Φ_i(ξ(u)) − Φ_i(ξ_H), with analytic
+/// constraint gradients and backtracking on the ℓ1 merit ‖u‖² + ρ|c|.
+///
+/// The first `projection_steps` iterations drop the constraint's curvature from the Hessian of
+/// the Lagrangian (Gauss–Newton): each is the minimum-norm point of the linearised constraint,
+/// u⁺ = g (gᵀu − c)/‖g‖², and costs one gradient. That converges linearly at a rate ∝ |λ|·‖∇²c‖,
+/// which is tiny for most pushes (|μ| = 0.01 keeps c nearly linear), so most solves end here in
+/// 3–6 iterations. When it has not, the full Newton–KKT step follows, with ∇²c from forward
+/// differences of the analytic gradient (dof extra gradients): on the authors' pilot pushes
+/// this is what converges the few strongly curved cases (human, cup) that stall at
+/// stationarity ≈ 1e-7 under Gauss–Newton alone.
 class ProjectionSqpSolver : public OptimalCorrectionSolver {
  public:
+  explicit ProjectionSqpSolver(int projection_steps = 6) : projection_steps_(projection_steps) {}
   std::string name() const override { return "newton"; }
   CorrectionResult solve(WindowedFeature& feature, double delta_phi, const Eigen::VectorXd& u_h,
                          const CorrectionTolerances& tolerances) const override;
+
+ private:
+  int projection_steps_;
 };
 
 /// The same problem solved by Ipopt (interior point, Wächter & Biegler 2006) with analytic

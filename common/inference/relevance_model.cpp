@@ -39,6 +39,7 @@ RelevanceModel RelevanceModel::load(const std::string& path) {
   RelevanceModel model;
   model.variant = parseBetaVariant(readString(root, "variant"), path + ": variant");
   model.prior_relevant = readDouble(root, "prior_relevant", 0.5);
+  model.monotone_in_beta = readBool(root, "monotone_in_beta", true);
   if (!(model.prior_relevant > 0.0 && model.prior_relevant < 1.0)) {
     throw InputError(path + ": prior_relevant", "must be strictly between 0 and 1");
   }
@@ -62,6 +63,7 @@ void RelevanceModel::save(const std::string& path, const std::string& comment) c
   out.precision(17);
   out << "variant: " << toString(variant) << "\n";
   out << "prior_relevant: " << prior_relevant << "\n";
+  out << "monotone_in_beta: " << (monotone_in_beta ? "true" : "false") << "\n";
   out << "features:\n";
   for (const auto& [name, f] : features) {
     out << "  " << name << ":\n";
@@ -88,7 +90,13 @@ double RelevanceModel::probabilityRelevant(const std::string& feature, double be
     throw InputError("β̂ of feature '" + feature + "'", "must be a non-negative number");
   }
   const FeatureRelevance& f = of(feature);
-  const double x = std::min(beta, DBL_MAX);
+  double x = std::min(beta, DBL_MAX);
+  if (monotone_in_beta) {
+    // d/dx of the log-likelihood ratio: a/x + b.
+    const double a = 0.5 * (f.relevant.df - f.irrelevant.df);
+    const double b = 0.5 * (1.0 / f.irrelevant.scale - 1.0 / f.relevant.scale);
+    if (a > 0.0 && b < 0.0) x = std::min(x, a / -b);
+  }
   const double log1 = f.relevant.logPdf(x) + std::log(prior_relevant);
   const double log0 = f.irrelevant.logPdf(x) + std::log(1.0 - prior_relevant);
   // P1 = 1 / (1 + e^{log0 − log1}), evaluated without overflow.

@@ -30,6 +30,14 @@ class RelevanceModel {
 
   BetaVariant variant = BetaVariant::kAuthors;
   double prior_relevant = 0.5;
+  /// Hold P(r = 1 | β̂) at its peak beyond the peak of the likelihood ratio (YAML key
+  /// `monotone_in_beta`, default true). With loc 0 the log-likelihood ratio of two χ² fits is
+  /// a·log β̂ + b·β̂ + c; when the irrelevant fit has the longer tail (b < 0 < a) it peaks at
+  /// β̂* = a/|b| and then falls, so a near-perfectly efficient push would count as irrelevant.
+  /// That contradicts the model's premise (efficient pushes are relevant, Bobu et al. §3) and
+  /// comes from a few large irrelevant samples; on the authors' real pilot pushes every fitted
+  /// feature has this shape.
+  bool monotone_in_beta = true;
   std::map<std::string, FeatureRelevance> features;
   std::optional<FeatureRelevance> fallback;
 

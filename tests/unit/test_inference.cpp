@@ -167,11 +167,29 @@ TEST(BetaEstimator, PushOnAnUnknownFeatureGivesLowBetaForEveryKnownOne) {
     EXPECT_LT(f.beta, 0.01) << f.name;
     EXPECT_LT(f.p_relevant, 0.2) << f.name;
   }
-  // The same effort straight along the table gradient is a relevant, efficient push.
+  // The same effort straight along the table gradient is a relevant, efficient push. (The
+  // shipped fits, made on real pushes, never give the table more than P ≈ 0.66.)
   const Eigen::VectorXd along_table = known_gradients.col(0).normalized() * -6.0;
   const PushEstimate relevant = estimator.estimateWithWindow(fx.plan, start, along_table);
   EXPECT_GT(relevant.features[0].beta, 1.0);
-  EXPECT_GT(relevant.features[0].p_relevant, 0.9);
+  EXPECT_GT(relevant.features[0].p_relevant, 0.5);
+  EXPECT_GT(relevant.features[0].p_relevant, irrelevant.features[0].p_relevant + 0.4);
+}
+
+TEST(RelevanceModel, PosteriorNeverFallsAsBetaGrows) {
+  Fixture fx;
+  for (const std::string name : {"table", "cup", "human"}) {
+    double previous = 0.0;
+    for (double beta = 1e-6; beta < 1e7; beta *= 1.5) {
+      const double p = fx.config.relevance.probabilityRelevant(name, beta);
+      EXPECT_GE(p, previous - 1e-12) << name << " at β̂ = " << beta;
+      previous = p;
+    }
+  }
+  RelevanceModel raw = fx.config.relevance;
+  raw.monotone_in_beta = false;
+  // Without the hold, the real-data fits invert for very efficient pushes (longer irrelevant tail).
+  EXPECT_LT(raw.probabilityRelevant("table", 1e3), 0.01);
 }
 
 TEST(RelevanceModel, PosteriorIsFiniteAndBoundedForExtremeBeta) {

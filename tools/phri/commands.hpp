@@ -14,6 +14,7 @@ void addFeaturesCommand(CLI::App& app);
 void addLineCommand(CLI::App& app);
 void addInferCommand(CLI::App& app);
 void addFitRelevanceCommand(CLI::App& app);
+void addScoreRecordedCommand(CLI::App& app);
 
 /// "1,2.5,-3" → vector; throws InputError naming `option` for an empty list, a non-number or
 /// a non-finite value.

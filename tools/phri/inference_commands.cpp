@@ -107,9 +107,11 @@ void addFitRelevanceCommand(CLI::App& app) {
   auto samples_path = std::make_shared<std::string>();
   auto out_path = std::make_shared<std::string>();
   auto variant_text = std::make_shared<std::string>("authors");
+  auto default_feature = std::make_shared<std::string>();
   cmd->add_option("--samples", *samples_path, "CSV with columns feature,relevant,beta")->required();
   cmd->add_option("--out", *out_path, "relevance model YAML to write");
   cmd->add_option("--variant", *variant_text, "the β̂ variant the samples were computed with (authors, paper)");
+  cmd->add_option("--default", *default_feature, "also write this feature's fits as the default for features without their own");
   cmd->callback([=] {
     const BetaVariant variant = parseBetaVariant(*variant_text, "--variant");
     std::ifstream file(*samples_path);
@@ -171,6 +173,11 @@ void addFitRelevanceCommand(CLI::App& app) {
                                                        {"samples", fit.samples}};
       }
       model.features[name] = fits;
+    }
+    if (!default_feature->empty()) {
+      const auto it = model.features.find(*default_feature);
+      if (it == model.features.end()) throw InputError("--default", "no samples of feature '" + *default_feature + "'");
+      model.fallback = it->second;
     }
     if (!out_path->empty()) {
       model.save(*out_path, "P(β̂ | r): maximum-likelihood χ² fits (loc 0) by `phri fit-relevance`\nfrom " +

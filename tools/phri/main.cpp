@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
   phri::cli::addLineCommand(app);
   phri::cli::addInferCommand(app);
   phri::cli::addFitRelevanceCommand(app);
+  phri::cli::addScoreRecordedCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

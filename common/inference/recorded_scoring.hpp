@@ -1,0 +1,40 @@
+#pragma once
+/// @file
+/// Re-scores recorded human pushes with phri's production β-estimator, one row per push and
+/// known feature, beside the authors' own logged values.
+
+#include <string>
+#include <vector>
+
+#include "inference/inference_config.hpp"
+#include "io/recorded_pushes.hpp"
+#include "io/task_file.hpp"
+
+namespace phri {
+
+struct ScoredFeature {
+  int push = 0;                  ///< the record's index in the file
+  int participant = -1;
+  std::string feature;
+  bool relevant = false;         ///< the person was correcting this feature
+  int known_count = 0;           ///< K, the size of the hypothesis space
+  double delta_phi = 0.0;
+  double authors_delta_phi = 0.0;
+  double u_h_norm2 = 0.0;
+  double u_star_norm2 = 0.0;
+  double beta_authors = 0.0;     ///< ours, authors' formula
+  double beta_paper = 0.0;       ///< ours, eq:beta_map
+  double authors_beta = 0.0;     ///< theirs, as logged
+  double authors_weight = 0.0;   ///< their solved relevance weight w_i
+  double p_relevant = 0.0;       ///< P(r = 1 | β̂) of the configured variant and model
+  CorrectionStatus status = CorrectionStatus::kNotConverged;
+  /// ‖u*‖² the authors' β̂ implies: β = K x / (2(‖u_H‖² − x)) ⇒ x = 2β‖u_H‖² / (K + 2β).
+  double authorsImpliedUStarNorm2() const { return 2 * authors_beta * u_h_norm2 / (known_count + 2 * authors_beta); }
+};
+
+/// Scores every push of `data` against `task`'s features (the deformation window and μ of the
+/// task; the window start from each record) with `config`'s estimator and relevance model.
+std::vector<ScoredFeature> scoreRecordedPushes(const RecordedPushFile& data, const Task& task,
+                                               const InferenceConfig& config);
+
+}  // namespace phri

@@ -1,0 +1,90 @@
+#include "report_writer.hpp"
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+#include "io/trajectory_file.hpp"
+
+namespace phri::cli {
+namespace {
+
+std::string scriptPath(const std::string& name) {
+  for (const std::string dir : {std::string(PHRI_SOURCE_DIR) + "/tools/report", std::string(PHRI_INSTALLED_REPORT_DIR)}) {
+    if (std::filesystem::exists(dir + "/" + name)) return dir + "/" + name;
+  }
+  return "";
+}
+
+std::string fixed(const nlohmann::json& value, int digits) {
+  if (!value.is_number()) return "–";
+  std::ostringstream out;
+  out << std::fixed << std::setprecision(digits) << value.get<double>();
+  return out.str();
+}
+
+}  // namespace
+
+bool runReportScript(const std::string& name, const std::string& arguments) {
+  const std::string script = scriptPath(name);
+  if (script.empty()) {
+    std::cerr << "phri: report script " << name << " not found: plots skipped\n";
+    return false;
+  }
+  // Debian's python3 carries matplotlib (deploy/install-deps.sh); a virtualenv's may not.
+  const std::string python = std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+  const std::string command = python + " '" + script + "' " + arguments;
+  if (std::system(command.c_str()) != 0) {
+    std::cerr << "phri: " << name << " failed (python3 with matplotlib needed): plots skipped\n";
+    return false;
+  }
+  return true;
+}
+
+void writeScoreReport(const std::string& dir, const nlohmann::json& s) {
+  const bool plots = runReportScript("plot_scores.py", "'" + dir + "'");
+  std::ostringstream md;
+  md << "# Recorded pushes re-scored by phri\n\n"
+     << "Data: `" << s["data"].get<std::string>() << "` — " << s["pushes_scored"] << " of " << s["pushes_read"]
+     << " pushes scored (" << s["rejected"].size() << " skipped), " << s["rows"]
+     << " (push, known feature) rows. P(r | β̂) from the `" << s["variant"].get<std::string>() << "` β̂ variant.\n\n";
+  md << "## ΔΦ against the authors' logged values\n\n"
+     << "Largest |ΔΦ_ours − ΔΦ_theirs| over all rows: " << std::scientific << std::setprecision(2)
+     << s["delta_phi"]["max_abs_difference"].get<double>() << "; rows over 1e-9: " << s["delta_phi"]["rows_over_1e-9"] << ".\n\n";
+  md << "## u*_H\n\nOutcome of our solver per row: ";
+  for (const auto& [status, count] : s["u_star_status"].items()) md << "`" << status << "` " << count << "; ";
+  const auto& u = s["authors_u_star"];
+  md << "\n\nThe authors' u* came from 10 SLSQP iterations started at u = 0. The ‖u*‖² their β̂ implies "
+     << "(β̂ = K x / (2(‖u_H‖² − x)) solved for x), divided by our converged ‖u*‖²: median " << fixed(u["median_ratio_theirs_over_ours"], 3)
+     << ", 10th–90th percentile " << fixed(u["q10_ratio"], 3) << "–" << fixed(u["q90_ratio"], 3) << "; theirs is smaller on "
+     << fixed(u["share_theirs_smaller"].get<double>() * 100.0, 1) << "% of " << u["compared_rows"]
+     << " rows. A smaller ‖u*‖² than the minimum means their u* did not reach the constraint: "
+     << "their β̂ is then too small.\n\n";
+  md << "## Relevance detection (ROC AUC)\n\n| score | ";
+  std::vector<std::string> features;
+  for (const auto& [feature, _] : s["auc"].begin().value().items()) features.push_back(feature);
+  for (const auto& f : features) md << f << " | ";
+  md << "\n|---|";
+  for (size_t i = 0; i < features.size(); ++i) md << "---|";
+  md << "\n";
+  for (const auto& [score, by_feature] : s["auc"].items()) {
+    md << "| " << score << " | ";
+    for (const auto& f : features) md << fixed(by_feature[f], 3) << " | ";
+    md << "\n";
+  }
+  md << "\nIn-sample fits are fitted and evaluated on the same rows (optimistic); the raw β̂ rows rank by β̂ itself.\n\n";
+  if (plots) {
+    md << "## Plots\n\n"
+       << "![β̂ distributions](beta_histograms.png)\n\n"
+       << "![ours vs theirs](beta_scatter.png)\n\n"
+       << "![ROC](roc.png)\n";
+  } else {
+    md << "(Plots were not made: python3 with matplotlib was not available.)\n";
+  }
+  writeFileAtomically(dir + "/report.md", md.str());
+}
+
+}  // namespace phri::cli

@@ -1,0 +1,180 @@
+// phri score-recorded: the production β-estimator on recorded real pushes, beside the
+// authors' own logged ΔΦ and β̂.
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <functional>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+
+#include "commands.hpp"
+#include "inference/recorded_scoring.hpp"
+#include "inference/roc.hpp"
+#include "io/trajectory_file.hpp"
+#include "report_writer.hpp"
+#include "util/data_paths.hpp"
+#include "util/error.hpp"
+
+namespace phri::cli {
+namespace {
+
+
+double median(std::vector<double> values) {
+  if (values.empty()) return std::nan("");
+  std::sort(values.begin(), values.end());
+  const size_t n = values.size();
+  return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
+double quantile(std::vector<double> values, double q) {
+  if (values.empty()) return std::nan("");
+  std::sort(values.begin(), values.end());
+  return values[static_cast<size_t>(std::lround(q * (values.size() - 1)))];
+}
+
+/// In-sample χ² fits of one β̂ variant on these rows (the model `fit-relevance` would make).
+RelevanceModel fitInSample(const std::vector<ScoredFeature>& rows, BetaVariant variant) {
+  std::map<std::string, std::vector<double>> samples[2];
+  for (const auto& row : rows) {
+    const double beta = variant == BetaVariant::kAuthors ? row.beta_authors : row.beta_paper;
+    if (beta > 0.0) samples[row.relevant][row.feature].push_back(beta);
+  }
+  RelevanceModel model;
+  model.variant = variant;
+  for (const auto& [feature, relevant] : samples[1]) {
+    const auto irrelevant = samples[0].find(feature);
+    if (relevant.size() < 2 || irrelevant == samples[0].end() || irrelevant->second.size() < 2) continue;
+    model.features[feature] = {fitChiSquared(relevant).distribution, fitChiSquared(irrelevant->second).distribution};
+  }
+  return model;
+}
+
+double posterior(const RelevanceModel& model, const ScoredFeature& row, BetaVariant variant) {
+  if (!model.features.count(row.feature)) return std::nan("");
+  return model.probabilityRelevant(row.feature, variant == BetaVariant::kAuthors ? row.beta_authors : row.beta_paper);
+}
+
+void writeSamples(const std::vector<ScoredFeature>& rows, BetaVariant variant, const std::string& path) {
+  std::ofstream out(path);
+  out.precision(17);
+  out << "feature,relevant,beta\n";
+  for (const auto& row : rows) {
+    const double beta = variant == BetaVariant::kAuthors ? row.beta_authors : row.beta_paper;
+    if (beta > 0.0) out << row.feature << "," << row.relevant << "," << beta << "\n";
+  }
+}
+
+}  // namespace
+
+void addScoreRecordedCommand(CLI::App& app) {
+  auto* cmd = app.add_subcommand("score-recorded", "re-score recorded human pushes (authors' pilot-data schema) with phri's β-estimator");
+  struct Options {
+    std::string data, variant = "authors", relevance, out, task, config;
+  };
+  auto o = std::make_shared<Options>();
+  cmd->add_option("--data", o->data, "recorded pushes JSON")->required();
+  cmd->add_option("--variant", o->variant, "β̂ variant for P(r | β̂): authors or paper");
+  cmd->add_option("--relevance", o->relevance, "relevance model YAML (default: the inference config's)");
+  cmd->add_option("--out", o->out, "output directory")->required();
+  cmd->add_option("--task", o->task, "task YAML (default: the shipped default task)");
+  cmd->add_option("--config", o->config, "inference config YAML (default: the shipped one)");
+  cmd->callback([o] {
+    const Task task = loadTask(o->task.empty() ? dataPath("tasks/default.yaml") : o->task);
+    InferenceConfig config = loadInferenceConfig(o->config.empty() ? defaultInferenceConfigPath() : o->config);
+    config.estimator.variant = parseBetaVariant(o->variant, "--variant");
+    if (!o->relevance.empty()) config.relevance = RelevanceModel::load(o->relevance);
+    const RecordedPushFile data = readRecordedPushes(o->data, task.robot->dof(), task.deformation_window, task.deformation_mu);
+    for (const auto& reason : data.rejected) std::cerr << "phri: " << o->data << ": skipped " << reason << "\n";
+    if (data.pushes.empty()) throw InputError(o->data, "has no valid pushes");
+    const std::vector<ScoredFeature> rows = scoreRecordedPushes(data, task, config);
+
+    std::filesystem::create_directories(o->out);
+    {
+      std::ofstream csv(o->out + "/scores.csv");
+      csv.precision(17);
+      csv << "push,feature,relevant,delta_phi,authors_delta_phi,u_star_norm2,beta_authors,beta_paper,authors_beta,p_relevant\n";
+      for (const auto& r : rows) {
+        csv << r.push << "," << r.feature << "," << r.relevant << "," << r.delta_phi << "," << r.authors_delta_phi << ","
+            << r.u_star_norm2 << "," << r.beta_authors << "," << r.beta_paper << "," << r.authors_beta << "," << r.p_relevant << "\n";
+      }
+    }
+    writeSamples(rows, BetaVariant::kAuthors, o->out + "/samples_authors.csv");
+    writeSamples(rows, BetaVariant::kPaper, o->out + "/samples_paper.csv");
+
+    // Agreement with the authors' logged values.
+    double max_dphi_error = 0.0;
+    int dphi_over = 0;
+    std::map<std::string, int> statuses;
+    std::vector<double> ratio;  // their implied ‖u*‖² / ours
+    int theirs_smaller = 0;
+    for (const auto& r : rows) {
+      const double e = std::abs(r.delta_phi - r.authors_delta_phi);
+      max_dphi_error = std::max(max_dphi_error, e);
+      dphi_over += e > 1e-9;
+      ++statuses[toString(r.status)];
+      if (r.status == CorrectionStatus::kConverged && r.u_star_norm2 > 0.0 && r.authors_beta > 0.0) {
+        ratio.push_back(r.authorsImpliedUStarNorm2() / r.u_star_norm2);
+        theirs_smaller += ratio.back() < 1.0;
+      }
+    }
+
+    // Relevance detection: ROC AUC per feature and over all rows, for each score.
+    const RelevanceModel fit_authors = fitInSample(rows, BetaVariant::kAuthors);
+    const RelevanceModel fit_paper = fitInSample(rows, BetaVariant::kPaper);
+    const std::vector<std::pair<std::string, std::function<double(const ScoredFeature&)>>> scores = {
+        {"beta_authors (ours)", [](const ScoredFeature& r) { return r.beta_authors; }},
+        {"beta_paper (ours)", [](const ScoredFeature& r) { return r.beta_paper; }},
+        {"authors_beta (theirs, logged)", [](const ScoredFeature& r) { return r.authors_beta; }},
+        {"posterior P(r=1), configured model", [](const ScoredFeature& r) { return r.p_relevant; }},
+        {"posterior P(r=1), beta_authors, in-sample fit", [&](const ScoredFeature& r) { return posterior(fit_authors, r, BetaVariant::kAuthors); }},
+        {"posterior P(r=1), beta_paper, in-sample fit", [&](const ScoredFeature& r) { return posterior(fit_paper, r, BetaVariant::kPaper); }},
+    };
+    std::set<std::string> features;
+    for (const auto& r : rows) features.insert(r.feature);
+    nlohmann::json auc = nlohmann::json::object();
+    std::ofstream roc(o->out + "/roc.csv");
+    roc.precision(17);
+    roc << "score,feature,fpr,tpr\n";
+    for (const auto& [name, score] : scores) {
+      for (const std::string& feature : [&] { auto f = std::vector<std::string>(features.begin(), features.end()); f.push_back("all"); return f; }()) {
+        std::vector<double> s;
+        std::vector<bool> labels;
+        for (const auto& r : rows) {
+          if (feature != "all" && r.feature != feature) continue;
+          const double value = score(r);
+          if (std::isnan(value)) continue;
+          s.push_back(value);
+          labels.push_back(r.relevant);
+        }
+        const double area = rocAuc(s, labels);
+        auc[name][feature] = std::isnan(area) ? nlohmann::json() : nlohmann::json(area);
+        for (const RocPoint& p : rocCurve(s, labels)) roc << '"' << name << "\"," << feature << "," << p.false_positive_rate << "," << p.true_positive_rate << "\n";
+      }
+    }
+    roc.close();
+    nlohmann::json summary = {
+        {"data", o->data},
+        {"pushes_read", data.pushes.size() + data.rejected.size()},
+        {"pushes_scored", data.pushes.size()},
+        {"rejected", data.rejected},
+        {"rows", rows.size()},
+        {"variant", toString(config.estimator.variant)},
+        {"delta_phi", {{"max_abs_difference", max_dphi_error}, {"rows_over_1e-9", dphi_over}}},
+        {"u_star_status", statuses},
+        {"authors_u_star", {{"compared_rows", ratio.size()},
+                            {"median_ratio_theirs_over_ours", median(ratio)},
+                            {"q10_ratio", quantile(ratio, 0.1)},
+                            {"q90_ratio", quantile(ratio, 0.9)},
+                            {"share_theirs_smaller", ratio.empty() ? 0.0 : double(theirs_smaller) / ratio.size()}}},
+        {"auc", auc},
+    };
+    std::ofstream(o->out + "/summary.json") << summary.dump(2) << "\n";
+    writeScoreReport(o->out, summary);
+    std::cout << summary.dump(2) << "\n";
+  });
+}
+
+}  // namespace phri::cli
