@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The README's main job. Builds phri (installing Debian packages first) and runs it on the
-# paper's task. What it runs grows with the project; see README "Status".
+# paper's task. Until the services land (see README "Status") it runs the inference core on two
+# scripted corrections, one relevant and one the robot cannot represent.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash deploy/install-deps.sh >/dev/null
@@ -8,11 +9,14 @@ cmake -S . -B build -G Ninja >/dev/null
 cmake --build build -j2 >/dev/null
 phri=build/tools/phri/phri
 task=deploy/tasks/default.yaml
-start=$(sed -n "s/^start: *\[\(.*\)\]/\1/p" "$task" | tr -d " ")
-echo "== link 7 at the authors' start pose =="
-"$phri" fk --robot deploy/robots/j2s7s300.urdf --q "$start" --link j2s7s300_link_7
-echo "== features of the straight-line plan from start to goal =="
 line=$(mktemp --suffix=.json)
 trap 'rm -f "$line"' EXIT
-"$phri" line --task "$task" --out "$line" >/dev/null
-"$phri" features --task "$task" --trajectory "$line"
+"$phri" line --task "$task" --out "$line"
+
+# At 4.1 s these joint torques (Kinova sign) move link 7 mostly downward: a table correction.
+push_down=0.5,6.0,-0.3,5.0,-0.2,1.0,-0.1
+summarise() { /usr/bin/python3 tools/report/summarise_infer.py; }
+echo "== Task 1: the robot knows the table feature; the person pushes the cup down toward the table =="
+"$phri" infer --task "$task" --trajectory "$line" --push-time 4.1 --push "$push_down" --known table | summarise
+echo "== Task 2: the robot knows only cup orientation; the same push (irrelevant to it) =="
+"$phri" infer --task "$task" --trajectory "$line" --push-time 4.1 --push "$push_down" --known cup | summarise

@@ -16,7 +16,7 @@ phri_add_test(test_features unit/test_features.cpp)
 phri_add_test(test_trajectory unit/test_trajectory.cpp unit/test_task_file.cpp)
 phri_add_test(test_cli unit/test_cli.cpp)
 add_dependencies(test_cli phri)
-phri_add_test(test_inference unit/test_inference.cpp unit/test_inference_cli.cpp)
+phri_add_test(test_inference unit/test_inference.cpp unit/test_inference_cli.cpp unit/test_recorded.cpp)
 
 # `cmake --install` + find_package(phri) from another project.
 add_test(NAME package.find_package_and_link

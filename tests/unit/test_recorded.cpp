@@ -1,0 +1,116 @@
+// Recorded-push scoring: a synthetic file in the authors' schema made here, and the real
+// pilot data when ../shared is present.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "inference/recorded_scoring.hpp"
+#include "test_support.hpp"
+
+namespace phri {
+namespace {
+
+using nlohmann::json;
+
+json matrixJson(const Eigen::MatrixXd& m) {
+  json rows = json::array();
+  for (int r = 0; r < m.rows(); ++r) {
+    json row = json::array();
+    for (int c = 0; c < m.cols(); ++c) row.push_back(m(r, c));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+/// One record as the authors' files have it, with their "logged" ΔΦ computed here from the
+/// whole trajectories (Φ(ξ_H) − Φ(ξ_R) over all waypoints), independently of phri's windowed sums.
+json record(const Task& task, const Eigen::VectorXd& u_h, int start, std::vector<std::string> known,
+            const std::string& corrected) {
+  const Trajectory plan = task.straightLine();
+  Eigen::MatrixXd deformed = plan.waypoints;
+  TrajectoryDeformation(task.deformation_window, task.deformation_mu).apply(deformed, start, u_h);
+  FeatureSet features = task.featureSet();
+  const Eigen::VectorXd before = features.evaluate(plan.waypoints), after = features.evaluate(deformed);
+  json dphi = json::object(), beta = json::object();
+  for (const auto& name : known) {
+    const std::string ours = name == "coffee" ? "cup" : name;
+    dphi[name] = after[features.find(ours)] - before[features.find(ours)];
+    beta[name] = 0.5;
+  }
+  return {{"run", "synthetic"}, {"participant", 0}, {"known", known}, {"corrected", corrected},
+          {"u_h", std::vector<double>(u_h.data(), u_h.data() + u_h.size())}, {"deform_start_index", start},
+          {"plan", matrixJson(plan.waypoints)}, {"deformed", matrixJson(deformed)},
+          {"authors", {{"dPhi", dphi}, {"beta", beta}}}};
+}
+
+TEST(ScoreRecorded, SyntheticFileScoresGoodRecordsAndNamesBadOnes) {
+  const Task task = loadTask(test::defaultTask());
+  Eigen::VectorXd u(7);
+  u << 4.0, -5.0, 2.0, 1.0, -0.5, 0.3, 0.1;
+  json pushes = json::array();
+  pushes.push_back(record(task, u, 9, {"table", "coffee"}, "table"));
+  json short_push = record(task, u, 9, {"table"}, "table");
+  short_push["u_h"].erase(6);
+  pushes.push_back(short_push);
+  json inconsistent = record(task, u, 9, {"table"}, "table");
+  inconsistent["deformed"][10][3] = inconsistent["deformed"][10][3].get<double>() + 1e-3;
+  pushes.push_back(inconsistent);
+  pushes.push_back(record(task, -u, 15, {"human"}, "accident"));
+  json null_push = record(task, u, 9, {"table"}, "table");
+  null_push["u_h"][2] = nullptr;
+  pushes.push_back(null_push);
+  pushes.push_back(json("not a record"));
+
+  test::TempDir dir;
+  const std::string data = dir.file("pushes.json", json{{"pushes", pushes}}.dump());
+  const std::string out = dir.path("scored");
+  const auto result = test::runCli("score-recorded --data " + data + " --out " + out);
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  for (const char* fragment : {"skipped push 1: u_h must be a list of 7 numbers", "skipped push 2: deformed is not plan + mu*H*u_h",
+                               "skipped push 4: u_h[2] is not a number", "skipped push 5: is not a JSON object"}) {
+    EXPECT_NE(result.err.find(fragment), std::string::npos) << fragment << " in:\n" << result.err;
+  }
+  std::ifstream csv(out + "/scores.csv");
+  std::string header, line;
+  std::getline(csv, header);
+  EXPECT_EQ(header, "push,feature,relevant,delta_phi,authors_delta_phi,u_star_norm2,beta_authors,beta_paper,authors_beta,p_relevant");
+  std::vector<std::string> lines;
+  while (std::getline(csv, line)) lines.push_back(line);
+  ASSERT_EQ(lines.size(), 3u);  // push 0: table, cup; push 3: human
+  EXPECT_EQ(lines[0].rfind("0,table,1,", 0), 0u) << lines[0];
+  EXPECT_EQ(lines[1].rfind("0,cup,0,", 0), 0u) << lines[1];
+  EXPECT_EQ(lines[2].rfind("3,human,0,", 0), 0u) << lines[2];
+  const json summary = json::parse(result.out);
+  EXPECT_LE(summary["delta_phi"]["max_abs_difference"].get<double>(), 1e-12);
+  EXPECT_EQ(summary["pushes_scored"], 2);
+  EXPECT_EQ(summary["rejected"].size(), 4u);
+  EXPECT_TRUE(std::filesystem::exists(out + "/report.md"));
+}
+
+TEST(ScoreRecorded, NotAPushFileIsAOneLineError) {
+  test::TempDir dir;
+  const auto result = test::runCli("score-recorded --data " + dir.file("x.json", "{\"runs\": []}") + " --out " + dir.path("o"));
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_NE(result.err.find("expected an object with a list 'pushes'"), std::string::npos) << result.err;
+}
+
+TEST(ScoreRecorded, RealPilotPushesReproduceTheAuthorsDeltaPhi) {
+  const std::string path = test::sourcePath("../shared/data/authors-pilot/pushes.json");
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << "skipped: no data (" << path << ")";
+  const Task task = loadTask(test::defaultTask());
+  const InferenceConfig config = loadInferenceConfig(defaultInferenceConfigPath());
+  const RecordedPushFile data = readRecordedPushes(path, 7, task.deformation_window, task.deformation_mu);
+  EXPECT_EQ(data.pushes.size(), 554u);
+  EXPECT_TRUE(data.rejected.empty()) << data.rejected.front();
+  const auto rows = scoreRecordedPushes(data, task, config);
+  ASSERT_GT(rows.size(), 800u);
+  for (const auto& row : rows) {
+    EXPECT_NEAR(row.delta_phi, row.authors_delta_phi, 1e-9) << "push " << row.push << " " << row.feature;
+    // u* converged and feasible on every push that changed the feature.
+    if (row.delta_phi != 0.0) EXPECT_EQ(row.status, CorrectionStatus::kConverged) << "push " << row.push << " " << row.feature;
+  }
+}
+
+}  // namespace
+}  // namespace phri
