@@ -14,6 +14,14 @@ std::vector<std::string> FeatureSet::names() const {
   return result;
 }
 
+std::vector<std::string> FeatureSet::learnableNames() const {
+  std::vector<std::string> result;
+  for (const auto& f : features_) {
+    if (f->learnable()) result.push_back(f->name());
+  }
+  return result;
+}
+
 int FeatureSet::find(const std::string& name) const {
   for (int i = 0; i < size(); ++i) {
     if (features_[i]->name() == name) return i;

@@ -18,6 +18,8 @@ class FeatureSet {
   int size() const { return static_cast<int>(features_.size()); }
   const Feature& feature(int i) const { return *features_.at(i); }
   std::vector<std::string> names() const;
+  /// Names of the features whose weights are learned (all but efficiency), in order.
+  std::vector<std::string> learnableNames() const;
   /// Index of the feature called `name`, or -1.
   int find(const std::string& name) const;
   /// The features named, in the order given; throws InputError for an unknown name.

@@ -6,18 +6,6 @@
 #include "util/error.hpp"
 
 namespace phri {
-namespace {
-
-std::vector<std::string> learnableNames(const FeatureSet& set) {
-  std::vector<std::string> names;
-  for (int i = 0; i < set.size(); ++i) {
-    if (set.feature(i).learnable()) names.push_back(set.feature(i).name());
-  }
-  return names;
-}
-
-}  // namespace
-
 std::unique_ptr<OptimalCorrectionSolver> makeCorrectionSolver(const std::string& name, const std::string& where) {
   if (name == "newton") return std::make_unique<ProjectionSqpSolver>();
   if (name == "ipopt") return std::make_unique<IpoptCorrectionSolver>();
@@ -26,7 +14,7 @@ std::unique_ptr<OptimalCorrectionSolver> makeCorrectionSolver(const std::string&
 
 BetaEstimator::BetaEstimator(const FeatureSet& known, TrajectoryDeformation deformation,
                              RelevanceModel relevance, BetaEstimatorOptions options)
-    : known_(known.subset(learnableNames(known))),
+    : known_(known.subset(known.learnableNames())),
       names_(known_.names()),
       deformation_(std::move(deformation)),
       relevance_(std::move(relevance)),

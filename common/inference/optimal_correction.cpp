@@ -27,28 +27,25 @@ void measureOptimality(WindowedFeature& feature, double target, CorrectionResult
   result.stationarity = (2.0 * result.u + lambda * g).norm();
 }
 
-namespace {
-
-bool tolerancesMet(const CorrectionResult& r, double delta_phi, const CorrectionTolerances& tol) {
+bool meetsTolerances(const CorrectionResult& r, double delta_phi, const CorrectionTolerances& tol) {
   return r.constraint_residual <= tol.relative_constraint * std::abs(delta_phi) &&
          r.stationarity <= tol.stationarity * std::max(1.0, r.u.norm());
 }
 
-}  // namespace
+std::optional<CorrectionResult> trivialCorrection(double delta_phi, const Eigen::VectorXd& u_h) {
+  if (u_h.squaredNorm() != 0.0 && delta_phi != 0.0) return std::nullopt;
+  CorrectionResult result;
+  result.u = Eigen::VectorXd::Zero(u_h.size());
+  result.status = u_h.squaredNorm() == 0.0 ? CorrectionStatus::kNoPush : CorrectionStatus::kNoFeatureChange;
+  return result;
+}
 
 CorrectionResult ProjectionSqpSolver::solve(WindowedFeature& feature, double delta_phi,
                                             const Eigen::VectorXd& u_h,
                                             const CorrectionTolerances& tolerances) const {
+  if (auto trivial = trivialCorrection(delta_phi, u_h)) return *trivial;
   CorrectionResult result;
   result.u = Eigen::VectorXd::Zero(u_h.size());
-  if (u_h.squaredNorm() == 0.0) {
-    result.status = CorrectionStatus::kNoPush;
-    return result;
-  }
-  if (delta_phi == 0.0) {
-    result.status = CorrectionStatus::kNoFeatureChange;
-    return result;
-  }
   // c(u) = Φ_i(ξ(u)) − Φ_i(ξ_H) over the window's segments; c(0) = −ΔΦ_i, c(u_H) = 0.
   const double base = feature.value(result.u);
   const double target = base + delta_phi;
@@ -135,7 +132,7 @@ CorrectionResult ProjectionSqpSolver::solve(WindowedFeature& feature, double del
     const double gg = g.squaredNorm();
     const double lambda = gg > 0.0 ? -2.0 * g.dot(u) / gg : 0.0;
     result.stationarity = (2.0 * u + lambda * g).norm();
-    if (tolerancesMet(result, delta_phi, tolerances)) {
+    if (meetsTolerances(result, delta_phi, tolerances)) {
       result.status = CorrectionStatus::kConverged;
       return result;
     }

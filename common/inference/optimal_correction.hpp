@@ -5,6 +5,7 @@
 ///   minimise ‖u‖²  subject to  Φ_i(ξ_R + μA⁻¹U) = Φ_i(ξ_H).
 
 #include <Eigen/Core>
+#include <optional>
 #include <string>
 
 #include "inference/windowed_feature.hpp"
@@ -82,5 +83,10 @@ class IpoptCorrectionSolver : public OptimalCorrectionSolver {
 
 /// Measures how well `u` solves the problem: constraint residual and stationarity.
 void measureOptimality(WindowedFeature& feature, double target, CorrectionResult& result);
+/// True when `result`'s residuals are within `tolerances` for a change of `delta_phi`.
+bool meetsTolerances(const CorrectionResult& result, double delta_phi, const CorrectionTolerances& tolerances);
+/// The outcome without solving when there is nothing to solve (u_H = 0, or ΔΦ_i = 0: u* = 0);
+/// std::nullopt otherwise. Every solver starts with it.
+std::optional<CorrectionResult> trivialCorrection(double delta_phi, const Eigen::VectorXd& u_h);
 
 }  // namespace phri

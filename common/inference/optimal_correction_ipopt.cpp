@@ -88,16 +88,9 @@ class CorrectionNlp : public Ipopt::TNLP {
 CorrectionResult IpoptCorrectionSolver::solve(WindowedFeature& feature, double delta_phi,
                                               const Eigen::VectorXd& u_h,
                                               const CorrectionTolerances& tolerances) const {
+  if (auto trivial = trivialCorrection(delta_phi, u_h)) return *trivial;
   CorrectionResult result;
   result.u = Eigen::VectorXd::Zero(u_h.size());
-  if (u_h.squaredNorm() == 0.0) {
-    result.status = CorrectionStatus::kNoPush;
-    return result;
-  }
-  if (delta_phi == 0.0) {
-    result.status = CorrectionStatus::kNoFeatureChange;
-    return result;
-  }
   const double target = feature.value(result.u) + delta_phi;
   // Start from the person's push: feasible, and the gradient there is never degenerate.
   Ipopt::SmartPtr<CorrectionNlp> nlp = new CorrectionNlp(feature, target, u_h);
@@ -117,9 +110,8 @@ CorrectionResult IpoptCorrectionSolver::solve(WindowedFeature& feature, double d
   result.evaluations = nlp->evaluations;
   result.iterations = Ipopt::IsValid(app->Statistics()) ? app->Statistics()->IterationCount() : 0;
   measureOptimality(feature, target, result);
-  const bool met = result.constraint_residual <= tolerances.relative_constraint * std::abs(delta_phi) &&
-                   result.stationarity <= tolerances.stationarity * std::max(1.0, result.u.norm());
-  result.status = met ? CorrectionStatus::kConverged : CorrectionStatus::kNotConverged;
+  result.status = meetsTolerances(result, delta_phi, tolerances) ? CorrectionStatus::kConverged
+                                                                 : CorrectionStatus::kNotConverged;
   return result;
 }
 

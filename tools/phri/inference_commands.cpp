@@ -14,14 +14,6 @@
 namespace phri::cli {
 namespace {
 
-std::vector<std::string> learnableFeatureNames(const FeatureSet& set) {
-  std::vector<std::string> names;
-  for (int i = 0; i < set.size(); ++i) {
-    if (set.feature(i).learnable()) names.push_back(set.feature(i).name());
-  }
-  return names;
-}
-
 nlohmann::json thetaJson(const std::vector<std::string>& names, const Eigen::VectorXd& theta) {
   nlohmann::json out = nlohmann::json::object();
   for (size_t i = 0; i < names.size(); ++i) out[names[i]] = theta[i];
@@ -57,7 +49,7 @@ void addInferCommand(CLI::App& app) {
     }
     const InferenceConfig config = loadInferenceConfig(o->config.empty() ? defaultInferenceConfigPath() : o->config);
     const FeatureSet all = task.featureSet();
-    const std::vector<std::string> known_names = o->known.empty() ? learnableFeatureNames(all) : parseNameList(o->known);
+    const std::vector<std::string> known_names = o->known.empty() ? all.learnableNames() : parseNameList(o->known);
     const FeatureSet known = all.subset(known_names);
 
     BetaEstimator estimator(known, TrajectoryDeformation(task.deformation_window, task.deformation_mu),
