@@ -67,6 +67,37 @@ TEST(OptimalCorrection, LinearFeatureHasTheClosedFormSolution) {
   EXPECT_NEAR(betaHat(BetaVariant::kPaper, h2, u2, 7), 7 / (2 * (h2 - u2)), 1e-15);
 }
 
+TEST(OptimalCorrection, NonConvergenceAndAnUnreachableTargetAreReported) {
+  Fixture fx;
+  const Eigen::VectorXd u_h = push({4.0, -6.0, 2.0, 3.0, -1.0, 0.8, 0.4});
+  const Feature& human = fx.features.feature(fx.features.find("human"));
+  WindowedFeature windowed(human, fx.features.kinematics(), fx.plan.waypoints, 7, fx.deformation);
+  const double delta_phi = windowed.value(u_h) - windowed.value(Eigen::VectorXd::Zero(7));
+  CorrectionTolerances one_step;
+  one_step.max_iterations = 1;
+  const CorrectionResult cut = ProjectionSqpSolver().solve(windowed, delta_phi, u_h, one_step);
+  EXPECT_EQ(cut.status, CorrectionStatus::kNotConverged);
+  EXPECT_STREQ(toString(cut.status), "not_converged");
+  // A feature the window cannot move (zero gradient everywhere) asked to change by 0.1.
+  LinearFeature flat(Eigen::VectorXd::Zero(7));
+  TrajectoryKinematics kinematics(*fx.task.robot, fx.task.frame);
+  WindowedFeature frozen(flat, kinematics, fx.plan.waypoints, 7, fx.deformation);
+  const CorrectionResult stuck = ProjectionSqpSolver().solve(frozen, 0.1, u_h, CorrectionTolerances{});
+  EXPECT_EQ(stuck.status, CorrectionStatus::kUnreachable);
+  EXPECT_NEAR(stuck.constraint_residual, 0.1, 1e-12);
+}
+
+TEST(Beta, AnAlreadyOptimalPushGivesALargeFiniteBeta) {
+  // ‖u*‖² = ‖u_H‖² (the push was optimal) or a hair above it (solver tolerance).
+  for (double u_star2 : {25.0, 25.0 + 1e-13}) {
+    for (BetaVariant variant : {BetaVariant::kAuthors, BetaVariant::kPaper}) {
+      const double beta = betaHat(variant, 25.0, u_star2, 3);
+      EXPECT_TRUE(std::isfinite(beta));
+      EXPECT_GT(beta, 1e9);
+    }
+  }
+}
+
 /// Scales direction d until Φ_i(ξ(t·d)) hits the target (bisection on t > 0); -1 if none found.
 double feasibleScale(WindowedFeature& f, const Eigen::VectorXd& d, double target) {
   double lo = 0.0, hi = 1.0;
