@@ -7,6 +7,7 @@
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 #include <BulletDynamics/Featherstone/btMultiBodyJointLimitConstraint.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLink.h>
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 #include <Eigen/Eigenvalues>
 #include <cmath>
 
@@ -53,8 +54,13 @@ struct BulletArm::World {
   btMultiBodyDynamicsWorld world{&dispatcher, &broadphase, &solver, &configuration};
   std::unique_ptr<btMultiBody> body;
   std::vector<std::unique_ptr<btMultiBodyJointLimitConstraint>> limits;
+  // Bullet's island manager hands constraints to the solver only for bodies that have
+  // colliders, so every link gets a tiny sphere that collides with nothing (mask 0).
+  btSphereShape tag_shape{0.001};
+  std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
   ~World() {
     for (auto& limit : limits) world.removeMultiBodyConstraint(limit.get());
+    for (auto& collider : colliders) world.removeCollisionObject(collider.get());
     if (body) world.removeMultiBody(body.get());
   }
 };
@@ -155,6 +161,17 @@ BulletArm::BulletArm(const RobotModel& model, const BulletArmOptions& options)
   mb->setHasSelfCollision(false);
   mb->setCanSleep(false);
   world_->world.addMultiBody(mb);
+  for (int b = -1; b < num_bodies; ++b) {
+    world_->colliders.push_back(std::make_unique<btMultiBodyLinkCollider>(mb, b));
+    btMultiBodyLinkCollider* collider = world_->colliders.back().get();
+    collider->setCollisionShape(&world_->tag_shape);
+    world_->world.addCollisionObject(collider, 0, 0);
+    if (b < 0) {
+      mb->setBaseCollider(collider);
+    } else {
+      mb->getLink(b).m_collider = collider;
+    }
+  }
   if (options.joint_limits) {
     for (int i = 0; i < n; ++i) {
       const JointLimits& limits = model.movableJoint(i).limits;

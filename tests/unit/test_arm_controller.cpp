@@ -1,0 +1,166 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "io/task_file.hpp"
+#include "sim/simulated_arm.hpp"
+#include "test_support.hpp"
+
+namespace phri {
+namespace {
+
+constexpr int64_t kNow = 5'000'000;
+
+class ArmControllerTest : public ::testing::Test {
+ protected:
+  ArmControllerTest()
+      : task_(loadTask(test::defaultTask())),
+        controller_(*task_.robot, {}, [this](const std::string& m) { events_.push_back(m); }) {
+    controller_.reset(kNow, task_.start);
+  }
+  TimedPlan plan(int64_t id) const { return TimedPlan{id, kNow, task_.straightLine()}; }
+  // Offers `p` and expects a refusal mentioning `words`, after which the arm holds.
+  void expectRefused(const TimedPlan& p, const std::string& words, ArmMode after = ArmMode::kHolding) {
+    const auto reason = controller_.offerPlan(p, kNow, task_.start);
+    ASSERT_TRUE(reason.has_value()) << words;
+    EXPECT_NE(reason->find(words), std::string::npos) << *reason;
+    EXPECT_EQ(reason->find('\n'), std::string::npos);
+    EXPECT_EQ(controller_.mode(), after) << *reason;
+  }
+  Task task_;
+  std::vector<std::string> events_;
+  ArmController controller_;
+};
+
+TEST_F(ArmControllerTest, AcceptsAValidPlan) {
+  EXPECT_FALSE(controller_.offerPlan(plan(1), kNow, task_.start).has_value());
+  EXPECT_EQ(controller_.mode(), ArmMode::kTracking);
+  EXPECT_EQ(controller_.planId(), 1);
+  EXPECT_NEAR(controller_.trajectoryTime(kNow + 2'500'000), 2.5, 1e-12);
+}
+
+TEST_F(ArmControllerTest, RefusesNonFinitePlans) {
+  TimedPlan p = plan(1);
+  p.trajectory.waypoints(3, 2) = std::numeric_limits<double>::quiet_NaN();
+  expectRefused(p, "finite");
+}
+
+TEST_F(ArmControllerTest, RefusesMalformedPlans) {
+  TimedPlan p = plan(1);
+  p.trajectory.times[4] = p.trajectory.times[3];
+  expectRefused(p, "plan 1");
+  TimedPlan q = plan(2);
+  q.trajectory.waypoints.conservativeResize(Eigen::NoChange, 6);
+  expectRefused(q, "plan 2");
+  TimedPlan r = plan(3);
+  r.trajectory.joint_names = std::vector<std::string>(7, "elbow");
+  expectRefused(r, "joint names");
+}
+
+TEST_F(ArmControllerTest, RefusesPlansOutsideThePositionLimits) {
+  TimedPlan p = plan(1);
+  p.trajectory.waypoints(20, 1) = 0.5;  // joint 2's lower limit is 0.82 rad
+  expectRefused(p, "outside");
+}
+
+TEST_F(ArmControllerTest, RefusesPlansFasterThanTheVelocityLimits) {
+  TimedPlan p = plan(1);
+  p.trajectory.waypoints(20, 0) += 0.4;  // 0.8 rad/s over 0.5 s, limit 0.628
+  expectRefused(p, "rad/s");
+}
+
+TEST_F(ArmControllerTest, RefusesPlansThatStartAwayFromTheArm) {
+  TimedPlan p = plan(1);
+  p.trajectory.waypoints.array() += 0.3;  // the whole motion, shifted
+  expectRefused(p, "from the arm");
+}
+
+TEST_F(ArmControllerTest, RefusesPlansThatAreOverOrTooFarAhead) {
+  TimedPlan p = plan(1);
+  p.start_utime = kNow - 30'000'000;
+  expectRefused(p, "already over");
+  TimedPlan q = plan(2);
+  q.start_utime = kNow + 60'000'000;
+  expectRefused(q, "future");
+}
+
+TEST_F(ArmControllerTest, DropsOutOfOrderPlansWithoutStopping) {
+  ASSERT_FALSE(controller_.offerPlan(plan(5), kNow, task_.start).has_value());
+  expectRefused(plan(4), "out of order", ArmMode::kTracking);
+  // The same plan again is a refresh, not a restart.
+  TimedPlan again = plan(5);
+  again.start_utime += 1'000'000;
+  EXPECT_FALSE(controller_.offerPlan(again, kNow + 1'000'000, task_.start).has_value());
+  EXPECT_NEAR(controller_.trajectoryTime(kNow + 1'000'000), 1.0, 1e-12);
+}
+
+TEST_F(ArmControllerTest, WatchdogHoldsWhenTheCommanderGoesQuiet) {
+  ASSERT_FALSE(controller_.offerPlan(plan(1), kNow, task_.start).has_value());
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(7);
+  // Heartbeats every second keep it tracking ...
+  for (int s = 1; s <= 5; ++s) {
+    controller_.commandAlive(kNow + s * 1'000'000);
+    controller_.update(kNow + s * 1'000'000 + 500'000, task_.start, zero);
+    ASSERT_EQ(controller_.mode(), ArmMode::kTracking) << s;
+  }
+  // ... and 3 s of silence stops it, holding where the arm is.
+  Eigen::VectorXd here = task_.start;
+  here[0] += 0.01;
+  controller_.update(kNow + 8'000'001, here, zero);
+  EXPECT_EQ(controller_.mode(), ArmMode::kHolding);
+  EXPECT_LT((controller_.setpoint() - here).norm(), 1e-12);
+  EXPECT_NE(events_.back().find("watchdog"), std::string::npos);
+}
+
+TEST_F(ArmControllerTest, EstopLatchesUntilReleased) {
+  ASSERT_FALSE(controller_.offerPlan(plan(1), kNow, task_.start).has_value());
+  controller_.setEstop(true, kNow + 100, task_.start, "test");
+  EXPECT_EQ(controller_.mode(), ArmMode::kEstop);
+  expectRefused(plan(2), "emergency stop", ArmMode::kEstop);
+  controller_.update(kNow + 60'000'000, task_.start, Eigen::VectorXd::Zero(7));  // no watchdog way out
+  EXPECT_EQ(controller_.mode(), ArmMode::kEstop);
+  controller_.setEstop(false, kNow + 200, task_.start, "test");
+  EXPECT_EQ(controller_.mode(), ArmMode::kHolding);
+}
+
+TEST_F(ArmControllerTest, ClampsTorqueToTheEffortLimits) {
+  Eigen::VectorXd far = task_.start;
+  far.array() += 1.0;  // 120 N·m of stiffness on joint 1, whose limit is 40
+  const Eigen::VectorXd tau = controller_.update(kNow, far, Eigen::VectorXd::Zero(7));
+  for (int j = 0; j < 7; ++j) {
+    EXPECT_LE(std::abs(tau[j]), task_.robot->movableJoint(j).limits.effort + 1e-12) << j;
+  }
+  EXPECT_NEAR(std::abs(tau[0]), 40.0, 1e-12);
+}
+
+TEST_F(ArmControllerTest, BrakesSpeedAboveTheVelocityLimit) {
+  Eigen::VectorXd fast = Eigen::VectorXd::Zero(7), slow = Eigen::VectorXd::Zero(7);
+  fast[6] = 1.8;  // limit 0.838 rad/s
+  slow[6] = 0.8;
+  const double brake_fast = controller_.update(kNow, task_.start, fast)[6];
+  const double brake_slow = controller_.update(kNow, task_.start, slow)[6];
+  const double gravity = controller_.update(kNow, task_.start, Eigen::VectorXd::Zero(7))[6];
+  const double d = controller_.config().damping[6];
+  EXPECT_NEAR(brake_slow - gravity, -d * 0.8, 1e-3);
+  EXPECT_LT(brake_fast - gravity, -d * 1.8 - 0.5 * d);
+}
+
+TEST(SimulatedArmEstop, StopsAMovingArmAndHoldsIt) {
+  const Task task = loadTask(test::defaultTask());
+  SimulatedArmConfig config;
+  config.initial_q = task.start;
+  SimulatedArm arm(*task.robot, config, 0);
+  ASSERT_FALSE(arm.offerPlan(TimedPlan{1, 0, task.straightLine()}).has_value());
+  for (int i = 0; i < 2000; ++i) arm.step();
+  arm.setEstop(true, "test");
+  for (int i = 0; i < 300; ++i) arm.step();  // settles
+  const Eigen::VectorXd stopped = arm.physics().q();
+  for (int i = 0; i < 3000; ++i) arm.step();
+  EXPECT_EQ(arm.status().mode, ArmMode::kEstop);
+  EXPECT_LT((arm.physics().q() - stopped).cwiseAbs().maxCoeff(), 1e-3);
+  EXPECT_GT((stopped - task.start).cwiseAbs().maxCoeff(), 0.05);  // it had been moving
+}
+
+}  // namespace
+}  // namespace phri

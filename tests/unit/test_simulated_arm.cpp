@@ -1,0 +1,147 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "io/task_file.hpp"
+#include "sim/simulated_arm.hpp"
+#include "test_support.hpp"
+
+namespace phri {
+namespace {
+
+constexpr int64_t kStart = 1'000'000'000;  // µs; an arbitrary clock origin
+
+class SimulatedArmTest : public ::testing::Test {
+ protected:
+  SimulatedArmTest() : task_(loadTask(test::defaultTask())) { config_.initial_q = task_.start; }
+  const RobotModel& robot() const { return *task_.robot; }
+  TimedPlan straightPlan(int64_t id, int64_t start_utime) const {
+    return TimedPlan{id, start_utime, task_.straightLine()};
+  }
+  static void run(SimulatedArm& arm, double seconds) {
+    const int steps = static_cast<int>(std::lround(seconds * 1e6 / static_cast<double>(arm.stepPeriodUs())));
+    for (int i = 0; i < steps; ++i) arm.step();
+  }
+  Task task_;
+  SimulatedArmConfig config_;
+};
+
+TEST_F(SimulatedArmTest, HoldsAPoseUnderGravity) {
+  SimulatedArm arm(robot(), config_, kStart);
+  double drift = 0.0;
+  for (int i = 0; i < 10000; ++i) {  // 10 s
+    arm.step();
+    drift = std::max(drift, (arm.physics().q() - task_.start).cwiseAbs().maxCoeff());
+  }
+  EXPECT_LT(drift, 1e-3);
+  EXPECT_EQ(arm.status().mode, ArmMode::kIdle);
+}
+
+TEST_F(SimulatedArmTest, WithoutGravityCompensationTheArmSags) {
+  // Shows the hold test above measures the compensation, not a stiff arm.
+  config_.control.gravity_compensation = false;
+  SimulatedArm arm(robot(), config_, kStart);
+  run(arm, 2.0);
+  EXPECT_GT((arm.physics().q() - task_.start).cwiseAbs().maxCoeff(), 1e-2);
+}
+
+TEST_F(SimulatedArmTest, TracksATwentySecondPlanWithinTwoCentiradians) {
+  SimulatedArm arm(robot(), config_, kStart);
+  const TimedPlan plan = straightPlan(1, kStart);
+  ASSERT_FALSE(arm.offerPlan(plan).has_value());
+  double worst = 0.0;
+  while (arm.utime() < kStart + 20'000'000) {
+    arm.step();
+    if (arm.utime() % 1'000'000 == 0) arm.commandAlive();  // the planner's 1 Hz heartbeat
+    if (arm.statusDue()) {
+      const ArmStatus s = arm.status();
+      ASSERT_EQ(s.mode, ArmMode::kTracking);
+      EXPECT_EQ(s.plan_id, 1);
+      worst = std::max(worst, (plan.trajectory.positionAt(s.trajectory_time) - s.q).cwiseAbs().maxCoeff());
+    }
+  }
+  EXPECT_LT(worst, 0.02);
+  run(arm, 0.5);
+  const ArmStatus end = arm.status();
+  EXPECT_EQ(end.mode, ArmMode::kIdle);
+  EXPECT_EQ(end.plan_id, -1);
+  EXPECT_LT((end.q - task_.goal_joints.value()).cwiseAbs().maxCoeff(), 0.02);
+}
+
+TEST_F(SimulatedArmTest, AnEndEffectorWrenchShowsUpAsJacobianTransposeWithinTheNoise) {
+  const double sigma = 0.05;
+  config_.sensor_noise = Eigen::VectorXd::Constant(7, sigma);
+  config_.sensor_bias = Eigen::VectorXd::LinSpaced(7, -0.3, 0.3);
+  SimulatedArm arm(robot(), config_, kStart);
+  TimedWrench w;
+  w.link = "j2s7s300_end_effector";
+  w.point = Eigen::Vector3d(0.0, 0.0, 0.01);
+  w.force = Eigen::Vector3d(3.0, -4.0, -10.0);
+  w.torque = Eigen::Vector3d(0.2, 0.0, -0.1);
+  w.duration = 3.0;
+  ASSERT_FALSE(arm.applyWrench(w).has_value());
+  ForwardKinematics fk(robot());
+  const int link = robot().linkIndex(w.link);
+  Jacobian j;
+  Eigen::Matrix<double, 6, 1> wrench;
+  wrench << w.force, w.torque;
+  for (int i = 0; i < 2000; ++i) {
+    arm.step();
+    if (!arm.statusDue()) continue;
+    const ArmStatus s = arm.status();
+    fk.update(s.q);
+    fk.worldPointJacobian(link, fk.linkPose(link) * w.point, j);
+    const Eigen::VectorXd expected = j.transpose() * wrench + config_.sensor_bias;
+    EXPECT_LT((s.tau_external - expected).cwiseAbs().maxCoeff(), 5 * sigma) << "t " << i;
+  }
+  // The push really acts in Bullet: at rest the impedance balances it, K(q_d − q) = −Jᵀw.
+  const ArmStatus s = arm.status();
+  fk.update(s.q);
+  fk.worldPointJacobian(link, fk.linkPose(link) * w.point, j);
+  const Eigen::VectorXd deflection = s.q - task_.start;
+  const Eigen::VectorXd predicted = arm.controller().config().stiffness.cwiseInverse().cwiseProduct(j.transpose() * wrench);
+  EXPECT_LT((deflection - predicted).cwiseAbs().maxCoeff(), 0.1 * predicted.cwiseAbs().maxCoeff())
+      << deflection.transpose() << "\n" << predicted.transpose();
+  // After its duration the wrench is gone.
+  run(arm, 1.5);
+  EXPECT_LT((arm.externalTorque()).norm(), 1e-12);
+}
+
+TEST_F(SimulatedArmTest, RefusesBadWrenches) {
+  SimulatedArm arm(robot(), config_, kStart);
+  TimedWrench w;
+  w.link = "no_such_link";
+  w.duration = 1.0;
+  EXPECT_NE(arm.applyWrench(w).value_or("").find("no link"), std::string::npos);
+  w.link = "j2s7s300_link_7";
+  w.force.x() = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_TRUE(arm.applyWrench(w).has_value());
+  w.force.x() = 1.0;
+  w.utime = 100;
+  EXPECT_FALSE(arm.applyWrench(w).has_value());
+  w.utime = 50;
+  EXPECT_NE(arm.applyWrench(w).value_or("").find("out of order"), std::string::npos);
+}
+
+TEST_F(SimulatedArmTest, JointLimitsHoldAgainstTheMotor) {
+  // Joint 2 driven hard past its lower limit by its own motor: Bullet's limit constraint stops it.
+  SimulatedArm arm(robot(), config_, kStart);
+  BulletArm& physics = arm.physics();
+  const double lower = robot().movableJoint(1).limits.lower;
+  Eigen::VectorXd q = task_.start;
+  q[1] = lower + 0.05;
+  physics.setState(q, Eigen::VectorXd::Zero(7));
+  Eigen::VectorXd tau = Eigen::VectorXd::Zero(7);
+  tau[1] = -80.0;
+  double lowest = q[1];
+  for (int i = 0; i < 500; ++i) {
+    physics.step(1e-3, tau);
+    lowest = std::min(lowest, physics.q()[1]);
+  }
+  EXPECT_GT(lowest, lower - 0.01);
+  EXPECT_LT(physics.q()[1], lower + 0.01);  // it did reach the stop
+}
+
+}  // namespace
+}  // namespace phri
