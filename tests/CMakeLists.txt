@@ -15,6 +15,7 @@ phri_add_test(test_robot unit/test_robot_model.cpp unit/test_forward_kinematics.
 phri_add_test(test_features unit/test_features.cpp)
 phri_add_test(test_trajectory unit/test_trajectory.cpp unit/test_task_file.cpp)
 phri_add_test(test_dynamics unit/test_dynamics.cpp)
+phri_add_test(test_torque_monitor unit/test_torque_monitor.cpp)
 phri_add_test(test_sim unit/test_simulated_arm.cpp unit/test_arm_controller.cpp)
 phri_add_test(test_cli unit/test_cli.cpp)
 add_dependencies(test_cli phri)
