@@ -1,0 +1,96 @@
+#pragma once
+/// @file
+/// A simulated person with a hidden objective θ* who pushes the arm when its motion displeases
+/// them.
+
+#include <Eigen/Core>
+#include <map>
+#include <memory>
+#include <optional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "features/feature.hpp"
+#include "features/feature_set.hpp"
+#include "sim/arm_types.hpp"
+
+namespace phri {
+
+struct SimulatedHumanConfig {
+  /// The person's true weights θ* by feature name, over the task's per-configuration features
+  /// (table, cup, human, laptop, origin); the robot may know other features or fewer.
+  std::map<std::string, double> theta_star;
+  /// They accept the motion while c(q) = Σ θ*_i φ_i(q) stays at or below this over what they
+  /// see: the arm now and the published plan `lookahead` s ahead.
+  double acceptable_cost = 0.0;
+  double lookahead = 2.0;         ///< s
+  double lookahead_step = 0.25;   ///< s between the plan samples they look at
+  double push_duration = 1.0;     ///< s, force profile F·sin²(πt/T)
+  double force = 15.0;            ///< peak force, N
+  double lever = 0.1;             ///< m: a torque of force·lever for purely rotational wishes
+  /// 1: always the best direction; lower: Gaussian direction noise of std (1 − skill) per
+  /// wrench component before normalising (the person's rationality).
+  double skill = 0.9;
+  double magnitude_noise = 0.1;   ///< relative std of the peak force
+  double cooldown = 3.0;          ///< s after letting go before judging again
+  int max_pushes_per_plan = 3;
+  std::string link = "j2s7s300_end_effector";     ///< where the hand goes
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();  ///< in that link's frame, m
+  double wrench_hold = 0.05;      ///< s each published wrench lasts unless replaced
+  uint64_t seed = 1;
+};
+
+/// The person of Bobu et al. (2018), Method: a human who has a true objective θ* — possibly over
+/// features the robot does not have (the misspecified case) — and physically corrects the robot
+/// when its motion is worse than they accept. Each push is ≈1 s of smooth force at the end
+/// effector along the steepest descent of their cost c(q) = Σ θ*_i φ_i(q) with respect to the
+/// hand's position and orientation (the wrench that, for any positive-definite compliance,
+/// moves the arm to lower c first), corrupted by seeded noise that models their skill.
+/// Decisions use the ARM_STATUS utime only, so a seed fixes every push.
+class SimulatedHuman {
+ public:
+  /// `features` must hold every feature named in θ* (throws InputError otherwise, or when one is
+  /// not a per-configuration feature, or a parameter is out of range).
+  SimulatedHuman(const FeatureSet& features, SimulatedHumanConfig config);
+
+  /// The plan the robot published (what the person expects the arm to do).
+  void setPlan(const TimedPlan& plan) { plan_ = plan; }
+  /// Watches one ARM_STATUS sample; returns the wrench to apply now while pushing.
+  std::optional<TimedWrench> observe(const ArmStatus& status);
+
+  struct Push {
+    int64_t start_utime = 0;
+    int64_t plan_id = -1;
+    Eigen::Vector3d force = Eigen::Vector3d::Zero();   ///< peak, world, N
+    Eigen::Vector3d torque = Eigen::Vector3d::Zero();  ///< peak, world, N·m
+    double cost = 0.0;                                 ///< the displeasing c that caused it
+  };
+  const std::vector<Push>& pushes() const { return pushes_; }
+  bool pushing() const { return pushing_; }
+
+  /// c(q) = Σ θ*_i φ_i(q).
+  double cost(const Eigen::VectorXd& q);
+  /// ∂c/∂p (world, per m) and ∂c/∂ω (world small rotation of the feature frame, per rad).
+  Eigen::Matrix<double, 6, 1> costGradient(const Eigen::VectorXd& q);
+  /// The unit steepest-descent wrench direction [force; torque/lever] at q, noise free.
+  Eigen::Matrix<double, 6, 1> bestDirection(const Eigen::VectorXd& q);
+
+ private:
+  double cost(const FrameSample& sample) const;
+  void startPush(const ArmStatus& status, const Eigen::VectorXd& worst_q, double worst_cost);
+  TimedWrench wrench(const ArmStatus& status, double scale);
+
+  FeatureSet features_;
+  SimulatedHumanConfig config_;
+  std::vector<std::pair<const ConfigurationFeature*, double>> terms_;  // owned by features_
+  std::optional<TimedPlan> plan_;
+  std::mt19937_64 rng_;
+  std::vector<Push> pushes_;
+  bool pushing_ = false;
+  int64_t seq_ = 0;
+  int64_t calm_until_ = 0;
+  std::map<int64_t, int> pushes_per_plan_;
+};
+
+}  // namespace phri

@@ -1,0 +1,200 @@
+#include <gtest/gtest.h>
+
+#include "io/task_file.hpp"
+#include "robot/forward_kinematics.hpp"
+#include "sim/simulated_arm.hpp"
+#include "sim/simulated_human.hpp"
+#include "sim/torque_monitor.hpp"
+#include "test_support.hpp"
+#include "util/error.hpp"
+
+namespace phri {
+namespace {
+
+class SimulatedHumanTest : public ::testing::Test {
+ protected:
+  SimulatedHumanTest() : task_(loadTask(test::defaultTask())), features_(task_.featureSet()) {}
+  // The arm at the task's start, tracking plan 1 of the straight line, at trajectory time t.
+  ArmStatus statusAt(double t, int64_t utime) const {
+    ArmStatus s;
+    s.utime = utime;
+    s.q = task_.straightLine().positionAt(t);
+    s.dq = Eigen::VectorXd::Zero(7);
+    s.tau_external = Eigen::VectorXd::Zero(7);
+    s.mode = ArmMode::kTracking;
+    s.plan_id = 1;
+    s.trajectory_time = t;
+    return s;
+  }
+  // Feeds a 100 Hz stream of the planned motion and returns every wrench the person made.
+  std::vector<TimedWrench> watch(SimulatedHuman& human, double seconds) const {
+    human.setPlan(TimedPlan{1, 0, task_.straightLine()});
+    std::vector<TimedWrench> out;
+    for (int i = 0; i < seconds * 100; ++i) {
+      if (auto w = human.observe(statusAt(0.01 * i, 10'000 * i))) out.push_back(*w);
+    }
+    return out;
+  }
+  Task task_;
+  FeatureSet features_;
+};
+
+TEST_F(SimulatedHumanTest, WantingTheCupLowerPushesDownward) {
+  SimulatedHumanConfig config;
+  config.theta_star = {{"table", 1.0}};
+  config.acceptable_cost = 0.3;  // m: the hand is at 0.93 m
+  config.skill = 1.0;
+  SimulatedHuman human(features_, config);
+  const auto wrenches = watch(human, 2.0);
+  ASSERT_EQ(human.pushes().size(), 1u);
+  const auto& push = human.pushes()[0];
+  EXPECT_LT((push.force.normalized() - Eigen::Vector3d(0, 0, -1)).norm(), 1e-6);
+  EXPECT_LT(push.torque.norm(), 1e-6);
+  // The profile is smooth: it rises from zero and peaks mid-push at the push's force.
+  ASSERT_GE(wrenches.size(), 100u);
+  EXPECT_LT(wrenches.front().force.norm(), 1e-9);
+  double peak = 0.0;
+  for (const auto& w : wrenches) peak = std::max(peak, w.force.norm());
+  EXPECT_NEAR(peak, push.force.norm(), 1e-2 * push.force.norm());
+  EXPECT_LT(wrenches.back().force.norm(), 1e-9);  // let go
+}
+
+TEST_F(SimulatedHumanTest, ANoisyPersonStillPushesMostlyDown) {
+  SimulatedHumanConfig config;
+  config.theta_star = {{"table", 1.0}};
+  config.acceptable_cost = 0.3;
+  config.skill = 0.8;
+  for (uint64_t seed = 1; seed <= 20; ++seed) {
+    config.seed = seed;
+    SimulatedHuman human(features_, config);
+    watch(human, 1.5);
+    ASSERT_EQ(human.pushes().size(), 1u);
+    EXPECT_GT(-human.pushes()[0].force.normalized().z(), 0.7) << seed;
+  }
+}
+
+TEST_F(SimulatedHumanTest, WantingDistancePushesAwayFromTheHuman) {
+  SimulatedHumanConfig config;
+  config.theta_star = {{"human", 1.0}};
+  config.acceptable_cost = 0.05;
+  config.skill = 1.0;
+  SimulatedHuman human(features_, config);
+  watch(human, 2.0);
+  ASSERT_EQ(human.pushes().size(), 1u);
+  ForwardKinematics fk(*task_.robot);
+  fk.update(task_.start);
+  const Eigen::Vector3d hand = fk.linkPose(task_.frame.link).translation();
+  const Eigen::Vector3d person = task_.scene.find("human")->pose.translation();
+  Eigen::Vector3d away = hand - person;
+  away.z() = 0.0;
+  EXPECT_GT(human.pushes()[0].force.normalized().dot(away.normalized()), 0.999);
+}
+
+TEST_F(SimulatedHumanTest, TheSameSeedGivesTheSamePushes) {
+  SimulatedHumanConfig config;
+  config.theta_star = {{"table", 1.0}, {"cup", 0.5}};
+  config.acceptable_cost = 0.3;
+  config.skill = 0.5;
+  config.cooldown = 1.0;
+  config.seed = 42;
+  SimulatedHuman a(features_, config), b(features_, config);
+  const auto wa = watch(a, 10.0), wb = watch(b, 10.0);
+  ASSERT_GE(a.pushes().size(), 2u);
+  ASSERT_EQ(wa.size(), wb.size());
+  for (size_t i = 0; i < wa.size(); ++i) {
+    EXPECT_EQ(wa[i].force, wb[i].force);
+    EXPECT_EQ(wa[i].torque, wb[i].torque);
+  }
+  config.seed = 43;
+  SimulatedHuman c(features_, config);
+  watch(c, 10.0);
+  EXPECT_NE(c.pushes()[0].force, a.pushes()[0].force);
+}
+
+TEST_F(SimulatedHumanTest, AcceptedMotionGetsNoPush) {
+  SimulatedHumanConfig config;
+  config.theta_star = {{"table", 1.0}};
+  config.acceptable_cost = 1.0;  // above the whole motion
+  SimulatedHuman human(features_, config);
+  EXPECT_TRUE(watch(human, 5.0).empty());
+}
+
+TEST_F(SimulatedHumanTest, CupWishesTurnTheHand) {
+  SimulatedHumanConfig config;
+  config.theta_star = {{"cup", 1.0}};
+  config.acceptable_cost = -10.0;  // always displeased
+  config.skill = 1.0;
+  SimulatedHuman human(features_, config);
+  watch(human, 1.5);
+  ASSERT_EQ(human.pushes().size(), 1u);
+  const auto& push = human.pushes()[0];
+  EXPECT_LT(push.force.norm(), 1e-6);  // orientation only depends on the rotation
+  // A small turn along the torque lowers the cup cost.
+  const Eigen::Matrix<double, 6, 1> g = human.costGradient(task_.start);
+  EXPECT_LT(g.tail<3>().dot(push.torque), 0.0);
+}
+
+TEST_F(SimulatedHumanTest, RefusesBadConfiguration) {
+  SimulatedHumanConfig config;
+  EXPECT_THROW(SimulatedHuman(features_, config), InputError);  // no θ*
+  config.theta_star = {{"no_such_feature", 1.0}};
+  EXPECT_THROW(SimulatedHuman(features_, config), InputError);
+  config.theta_star = {{"efficiency", 1.0}};
+  EXPECT_THROW(SimulatedHuman(features_, config), InputError);
+  config.theta_star = {{"table", 1.0}};
+  config.skill = 1.5;
+  EXPECT_THROW(SimulatedHuman(features_, config), InputError);
+}
+
+// The physical half of the loop in one process: the person pushes the simulated arm down, the
+// arm yields, and the torque monitor reports the push against the plan being tracked.
+TEST_F(SimulatedHumanTest, APushMovesTheArmAndTheMonitorSeesIt) {
+  SimulatedArmConfig arm_config;
+  arm_config.initial_q = task_.start;
+  arm_config.sensor_noise = (Eigen::VectorXd(7) << 0.5, 0.5, 0.4, 0.4, 0.2, 0.2, 0.2).finished();
+  arm_config.seed = 3;
+  SimulatedArm arm(*task_.robot, arm_config, 0);
+  SimulatedHumanConfig config;
+  config.theta_star = {{"table", 1.0}};
+  config.acceptable_cost = 0.5;
+  config.force = 20.0;
+  config.max_pushes_per_plan = 1;
+  SimulatedHuman human(features_, config);
+  TorqueMonitorConfig monitor_config;
+  TorqueMonitor monitor(7, monitor_config);
+  // Still for the monitor's bias, then the plan.
+  for (int i = 0; i < 1000; ++i) {
+    arm.step();
+    if (arm.statusDue()) monitor.process(arm.status());
+  }
+  const TimedPlan plan{1, arm.utime(), task_.straightLine()};
+  ASSERT_FALSE(arm.offerPlan(plan).has_value());
+  human.setPlan(plan);
+  ForwardKinematics fk(*task_.robot);
+  std::vector<InteractionEvent> events;
+  double lowest_dip = 0.0;  // hand height below the plan's, m
+  for (int i = 0; i < 5000; ++i) {
+    arm.step();
+    if (arm.utime() % 1'000'000 == 0) arm.commandAlive();
+    if (!arm.statusDue()) continue;
+    const ArmStatus s = arm.status();
+    if (auto w = human.observe(s)) ASSERT_FALSE(arm.applyWrench(*w).has_value());
+    if (auto e = monitor.process(s).event) events.push_back(*e);
+    fk.update(s.q);
+    const double z = fk.linkPose(task_.frame.link).translation().z();
+    fk.update(plan.trajectory.positionAt(s.trajectory_time));
+    lowest_dip = std::max(lowest_dip, fk.linkPose(task_.frame.link).translation().z() - z);
+  }
+  ASSERT_EQ(human.pushes().size(), 1u);
+  EXPECT_GT(lowest_dip, 0.02);
+  ASSERT_GE(events.size(), 3u);
+  EXPECT_EQ(events.front().phase, InteractionEvent::Phase::kStart);
+  EXPECT_EQ(events.back().phase, InteractionEvent::Phase::kEnd);
+  EXPECT_EQ(events.front().plan_id, 1);
+  const double push_time = 1e-6 * static_cast<double>(human.pushes()[0].start_utime - plan.start_utime);
+  EXPECT_GT(events.front().trajectory_time, push_time);
+  EXPECT_LT(events.front().trajectory_time, push_time + 0.5);
+}
+
+}  // namespace
+}  // namespace phri
