@@ -25,6 +25,7 @@ include(cmake/PhriLcmTypes.cmake)
 set(PHRI_DATA_INSTALL_DIR "${CMAKE_INSTALL_DATADIR}/phri")
 
 add_subdirectory(common)
+add_subdirectory(services)
 add_subdirectory(tools)
 
 if(PHRI_BUILD_TESTS)

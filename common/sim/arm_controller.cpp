@@ -108,6 +108,10 @@ std::optional<std::string> ArmController::offerPlan(const TimedPlan& plan, int64
   return std::nullopt;
 }
 
+void ArmController::refuse(const std::string& reason, const Eigen::VectorXd& q) {
+  if (mode_ != ArmMode::kEstop) hold(ArmMode::kHolding, q, reason);
+}
+
 void ArmController::commandAlive(int64_t now) { last_alive_ = std::max(last_alive_, now); }
 
 void ArmController::setEstop(bool engage, int64_t now, const Eigen::VectorXd& q, const std::string& why) {

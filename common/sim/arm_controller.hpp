@@ -63,6 +63,9 @@ class ArmController {
   /// A plan with the current plan_id refreshes the watchdog; an older plan_id is dropped without
   /// changing mode; any other refusal makes the arm hold.
   std::optional<std::string> offerPlan(const TimedPlan& plan, int64_t now, const Eigen::VectorXd& q);
+  /// A plan that could not even be decoded (bad TRAJECTORY message): the arm holds, as for any
+  /// refused plan, unless an emergency stop is latched.
+  void refuse(const std::string& reason, const Eigen::VectorXd& q);
   /// The commander showed it is alive (e.g. its HEARTBEAT) at driver time `now`.
   void commandAlive(int64_t now);
   /// Engages (latched) or releases the emergency stop.

@@ -53,6 +53,7 @@ class SimulatedArm {
 
   /// Offers a plan to the controller at the current time; the refusal reason, if any.
   std::optional<std::string> offerPlan(const TimedPlan& plan) { return controller_.offerPlan(plan, utime_, arm_.q()); }
+  void refusePlan(const std::string& reason) { controller_.refuse(reason, arm_.q()); }
   void setEstop(bool engage, const std::string& why) { controller_.setEstop(engage, utime_, arm_.q(), why); }
   void commandAlive() { controller_.commandAlive(utime_); }
   /// Applies `wrench` from now for its duration, replacing the previous one. Returns the reason

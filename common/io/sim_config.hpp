@@ -1,0 +1,58 @@
+#pragma once
+/// @file
+/// Config files (YAML) of the three physical-loop services: phri-arm-sim, phri-torque-monitor
+/// and phri-human-sim. deploy/config/*.yaml are the documented examples; errors name the file
+/// and key.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "io/task_file.hpp"
+#include "robot/robot_model.hpp"
+#include "sim/simulated_arm.hpp"
+#include "sim/simulated_human.hpp"
+#include "sim/torque_monitor.hpp"
+
+namespace phri {
+
+/// Channel names with the configured prefix ("ROBOT2_" + "ARM_STATUS").
+struct Channels {
+  std::string prefix;
+  std::string operator()(const std::string& base) const { return prefix + base; }
+};
+
+struct ArmSimServiceConfig {
+  std::string source;
+  std::shared_ptr<const RobotModel> robot;
+  SimulatedArmConfig arm;
+  enum class Clock { kRealtime, kLockstep };
+  Clock clock = Clock::kRealtime;
+  /// Sim seconds to run before exiting; 0 runs until a signal.
+  double run_for = 0.0;
+  /// Service name whose HEARTBEAT keeps the driver's watchdog fed (besides TRAJECTORY).
+  std::string commander = "phri-planner";
+  Channels channels;
+};
+
+struct TorqueMonitorServiceConfig {
+  std::string source;
+  int dof = 7;
+  TorqueMonitorConfig monitor;
+  Channels channels;
+};
+
+struct HumanSimServiceConfig {
+  std::string source;
+  Task task;
+  std::string preset;                     ///< the paper's task it stands for, may be empty
+  std::vector<std::string> robot_knows;   ///< for the log: the features the robot is given
+  SimulatedHumanConfig human;
+  Channels channels;
+};
+
+ArmSimServiceConfig loadArmSimConfig(const std::string& path);
+TorqueMonitorServiceConfig loadTorqueMonitorConfig(const std::string& path);
+HumanSimServiceConfig loadHumanSimConfig(const std::string& path);
+
+}  // namespace phri

@@ -1,0 +1,40 @@
+# phri-arm-sim: the Bullet simulation of the JACO, speaking the arm-driver contract of
+# docs/driver-contract.md. Paths are relative to this file. Units: SI, radians.
+robot: ../robots/j2s7s300.urdf
+initial_q: [1.8186, 2.6459, 0.0663, 1.7767, 3.9130, 3.7856, 5.4245]  # the task's start
+
+# realtime: paced to the wall clock, utime = wall clock. lockstep: as fast as the CPU allows,
+# utime = simulated time from 0 (start the other services on the same bus; they follow utime).
+clock: realtime
+run_for: 0            # sim s before exiting; 0 = until SIGINT/SIGTERM
+physics_rate: 1000    # Hz, fixed step
+status_rate: 100      # Hz, ARM_STATUS (the JACO's rate)
+channel_prefix: ""
+gravity: [0, 0, -9.81]
+
+joints:               # what the simulated arm loses; omit a list to use the URDF's <dynamics>
+  damping: [0.1, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1]   # N·m·s/rad
+  friction: [0, 0, 0, 0, 0, 0, 0]                # N·m, Coulomb, smoothed as f·tanh(q̇/ε)
+  friction_smoothing: 0.05                        # ε, rad/s
+  limits: true                                    # URDF position limits as Bullet constraints
+
+control:              # joint impedance + gravity compensation (RNEA)
+  stiffness: [120, 120, 120, 120, 30, 30, 30]     # N·m/rad
+  damping: [8, 8, 8, 8, 0.6, 0.6, 0.6]            # N·m·s/rad (wrist < 1.5: 1 kHz explicit step)
+  gravity_compensation: true
+  damping_feedforward: true
+
+safety:
+  max_start_deviation: 0.1   # rad: a plan must start (at "now") this close to the arm
+  max_start_delay: 5.0       # s a plan may start in the future
+  limit_margin: 0.0          # rad a plan keeps inside the position limits
+  velocity_scale: 1.0        # plan speed ≤ scale × URDF velocity limit
+  watchdog_timeout: 3.0      # s without TRAJECTORY or commander HEARTBEAT before holding; 0 = off
+  velocity_brake: 2.0        # extra damping (× control.damping) on speed above the limit
+  commander: phri-planner    # whose HEARTBEAT feeds the watchdog
+
+sensor:               # tau_external = Jᵀw + bias + N(0, noise²), seeded
+  noise: [0.5, 0.5, 0.4, 0.4, 0.2, 0.2, 0.2]     # N·m
+  bias: [0, 0, 0, 0, 0, 0, 0]                    # N·m
+  measured_noise: [0, 0, 0, 0, 0, 0, 0]          # N·m on tau_measured
+  seed: 1

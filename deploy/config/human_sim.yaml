@@ -1,0 +1,29 @@
+# phri-human-sim: a simulated person with a hidden objective θ* who pushes the simulated arm.
+task: ../tasks/default.yaml   # features (and the scene they refer to) the person judges with
+
+# The paper's four tasks (Bobu et al. 2018, section 6 of shared/DESIGN.md). The person always
+# corrects one feature; whether that is relevant depends on what the robot knows, which is
+# the learner's config: robot_knows is logged so runs can be matched.
+preset: table_relevant
+presets:
+  table_relevant:   {theta_star: {table: 1.0}, acceptable_cost: 0.5, robot_knows: [efficiency, table]}
+  table_irrelevant: {theta_star: {table: 1.0}, acceptable_cost: 0.5, robot_knows: [efficiency, cup]}
+  cup_relevant:     {theta_star: {cup: 1.0}, acceptable_cost: 0.1, robot_knows: [efficiency, cup]}
+  cup_irrelevant:   {theta_star: {cup: 1.0}, acceptable_cost: 0.1, robot_knows: [efficiency, table]}
+# theta_star: {human: 1.0}   # top-level keys override the preset (e.g. a feature the robot lacks)
+# acceptable_cost: 0.05
+
+lookahead: 2.0        # s of the published plan the person watches ahead
+lookahead_step: 0.25  # s
+push_duration: 1.0    # s, force F·sin²(πt/T)
+force: 15.0           # N, peak
+lever: 0.1            # m: torque = force × lever for orientation wishes
+skill: 0.9            # 1 = always the best direction; direction noise std = 1 − skill
+magnitude_noise: 0.1  # relative std of the peak force
+cooldown: 3.0         # s after letting go
+max_pushes_per_plan: 3
+link: j2s7s300_end_effector
+point: [0, 0, 0]      # m in that link
+wrench_hold: 0.05     # s each HUMAN_WRENCH lasts unless the next replaces it
+seed: 1
+channel_prefix: ""

@@ -1,0 +1,134 @@
+// phri-arm-sim: the Bullet simulation of the arm behind the arm-driver LCM contract
+// (docs/driver-contract.md). Logic: phri::SimulatedArm; this file wires config and LCM.
+#include <CLI/CLI.hpp>
+#include <lcm/lcm-cpp.hpp>
+
+#include <chrono>
+
+#include "io/lcm_arm.hpp"
+#include "io/sim_config.hpp"
+#include "service_support.hpp"
+#include "sim/realtime_pacer.hpp"
+#include "util/error.hpp"
+
+namespace phri {
+namespace {
+
+constexpr const char* kName = "phri-arm-sim";
+
+class ArmSimService {
+ public:
+  ArmSimService(const ArmSimServiceConfig& config, lcm::LCM& lcm, int64_t start_utime)
+      : config_(config),
+        lcm_(lcm),
+        arm_(*config.robot, config.arm, start_utime, [](const std::string& m) { spdlog::info("{}", m); }),
+        names_(config.robot->movableJointNames()) {
+    const Channels& ch = config.channels;
+    for (auto* sub : {lcm.subscribe(ch("TRAJECTORY"), &ArmSimService::onTrajectory, this),
+                      lcm.subscribe(ch("HUMAN_WRENCH"), &ArmSimService::onWrench, this),
+                      lcm.subscribe(ch("ESTOP"), &ArmSimService::onEstop, this),
+                      lcm.subscribe(ch("HEARTBEAT"), &ArmSimService::onHeartbeat, this)}) {
+      sub->setQueueCapacity(1000);  // LCM's 30 would silently drop wrench bursts
+    }
+  }
+
+  int run() {
+    const bool realtime = config_.clock == ArmSimServiceConfig::Clock::kRealtime;
+    RealtimePacer pacer(std::chrono::microseconds(arm_.stepPeriodUs()));
+    service::Every heartbeat(std::chrono::milliseconds(1000));
+    const int64_t start = arm_.utime();
+    const auto wall_start = std::chrono::steady_clock::now();
+    int64_t steps = 0;
+    spdlog::info("{} clock, {:.0f} Hz physics, {:.0f} Hz status on {}", realtime ? "real-time" : "lockstep",
+                 config_.arm.physics_rate, config_.arm.status_rate, config_.channels("ARM_STATUS"));
+    while (!service::stopRequested()) {
+      while (lcm_.handleTimeout(0) > 0) {
+      }
+      arm_.step();
+      ++steps;
+      if (arm_.statusDue()) {
+        const phri::arm_status_t msg = lcmio::toLcm(arm_.status(), names_);
+        lcm_.publish(config_.channels("ARM_STATUS"), &msg);
+      }
+      if (heartbeat.due()) {
+        const auto hb = lcmio::makeHeartbeat(arm_.utime(), kName, phri::heartbeat_t::STATE_RUNNING, last_seq_,
+                                             toString(arm_.controller().mode()));
+        lcm_.publish(config_.channels("HEARTBEAT"), &hb);
+      }
+      if (config_.run_for > 0.0 && 1e-6 * static_cast<double>(arm_.utime() - start) >= config_.run_for) break;
+      if (realtime) pacer.wait();
+    }
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    const double sim = 1e-6 * static_cast<double>(arm_.utime() - start);
+    spdlog::info("stopping after {} steps: {:.3f} s simulated in {:.3f} s wall, real-time factor {:.2f}", steps, sim,
+                 wall, wall > 0 ? sim / wall : 0.0);
+    if (realtime) {
+      spdlog::info("step lateness p50 {:.1f} us, p99 {:.1f} us, max {:.1f} us, {} ticks skipped", pacer.percentile(50) / 1e3,
+                   pacer.percentile(99) / 1e3, pacer.percentile(100) / 1e3, pacer.skipped());
+    }
+    const auto hb = lcmio::makeHeartbeat(arm_.utime(), kName, phri::heartbeat_t::STATE_STOPPING, last_seq_, "");
+    lcm_.publish(config_.channels("HEARTBEAT"), &hb);
+    return 0;
+  }
+
+ private:
+  void onTrajectory(const lcm::ReceiveBuffer*, const std::string& channel, const phri::trajectory_t* msg) {
+    try {
+      const TimedPlan plan = lcmio::fromLcm(*msg, arm_.model().dof(), channel);
+      if (auto reason = arm_.offerPlan(plan)) {
+        spdlog::warn("rejected: {}", *reason);
+      } else {
+        last_seq_ = plan.plan_id;
+      }
+    } catch (const InputError& e) {
+      spdlog::warn("rejected: {}", e.what());
+      arm_.refusePlan(e.what());
+    }
+  }
+  void onWrench(const lcm::ReceiveBuffer*, const std::string& channel, const phri::human_wrench_t* msg) {
+    try {
+      if (auto reason = arm_.applyWrench(lcmio::fromLcm(*msg, channel))) spdlog::warn("{}: dropped: {}", channel, *reason);
+    } catch (const InputError& e) {
+      spdlog::warn("dropped: {}", e.what());
+    }
+  }
+  void onEstop(const lcm::ReceiveBuffer*, const std::string& channel, const phri::estop_t* msg) {
+    const auto request = lcmio::fromLcm(*msg, channel);
+    arm_.setEstop(request.engage, request.source + ": " + request.reason);
+  }
+  void onHeartbeat(const lcm::ReceiveBuffer*, const std::string&, const phri::heartbeat_t* msg) {
+    if (msg->name == config_.commander && msg->state != phri::heartbeat_t::STATE_STOPPING) arm_.commandAlive();
+  }
+
+  const ArmSimServiceConfig& config_;
+  lcm::LCM& lcm_;
+  SimulatedArm arm_;
+  std::vector<std::string> names_;
+  int64_t last_seq_ = -1;
+};
+
+}  // namespace
+}  // namespace phri
+
+int main(int argc, char** argv) {
+  CLI::App app{"phri-arm-sim: Bullet simulation of the arm behind the arm-driver LCM contract"};
+  std::string config_path, lcm_url;
+  app.add_option("--config", config_path, "YAML config (deploy/config/arm_sim.yaml)")->required();
+  app.add_option("--lcm-url", lcm_url, "LCM URL, e.g. udpm://239.255.76.67:7667?ttl=0 (default: LCM's)");
+  CLI11_PARSE(app, argc, argv);
+  phri::service::setUp(phri::kName);
+  try {
+    const phri::ArmSimServiceConfig config = phri::loadArmSimConfig(config_path);
+    lcm::LCM lcm(lcm_url);
+    if (!lcm.good()) {
+      spdlog::error("{}: cannot open LCM", lcm_url.empty() ? "default LCM URL" : lcm_url);
+      return 1;
+    }
+    const bool realtime = config.clock == phri::ArmSimServiceConfig::Clock::kRealtime;
+    phri::ArmSimService service(config, lcm, realtime ? phri::service::wallUtime() : 0);
+    return service.run();
+  } catch (const phri::InputError& e) {
+    spdlog::error("{}", e.what());
+    return 2;
+  }
+}

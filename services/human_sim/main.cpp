@@ -1,0 +1,112 @@
+// phri-human-sim: a simulated person who watches the arm and pushes it (HUMAN_WRENCH) when its
+// motion is worse than they accept for their hidden θ*. Logic: phri::SimulatedHuman.
+#include <CLI/CLI.hpp>
+#include <lcm/lcm-cpp.hpp>
+
+#include "io/lcm_arm.hpp"
+#include "io/sim_config.hpp"
+#include "service_support.hpp"
+#include "util/error.hpp"
+
+namespace phri {
+namespace {
+
+constexpr const char* kName = "phri-human-sim";
+
+class HumanSimService {
+ public:
+  HumanSimService(const HumanSimServiceConfig& config, lcm::LCM& lcm)
+      : config_(config), lcm_(lcm), human_(config.task.featureSet(), config.human), dof_(config.task.robot->dof()) {
+    lcm.subscribe(config.channels("ARM_STATUS"), &HumanSimService::onStatus, this)->setQueueCapacity(1000);
+    lcm.subscribe(config.channels("TRAJECTORY"), &HumanSimService::onTrajectory, this)->setQueueCapacity(100);
+  }
+
+  int run() {
+    std::string theta;
+    for (const auto& [name, w] : config_.human.theta_star) theta += fmt::format("{}{}={}", theta.empty() ? "" : ", ", name, w);
+    spdlog::info("person{}: theta* {{{}}}, accepts cost <= {}; robot knows [{}]; seed {}",
+                 config_.preset.empty() ? "" : " (" + config_.preset + ")", theta, config_.human.acceptable_cost,
+                 fmt::join(config_.robot_knows, ", "), config_.human.seed);
+    service::Every heartbeat(std::chrono::milliseconds(1000));
+    while (!service::stopRequested()) {
+      lcm_.handleTimeout(100);
+      if (heartbeat.due()) publishHeartbeat(phri::heartbeat_t::STATE_RUNNING);
+    }
+    spdlog::info("stopping after {} pushes", human_.pushes().size());
+    publishHeartbeat(phri::heartbeat_t::STATE_STOPPING);
+    return 0;
+  }
+
+ private:
+  void publishHeartbeat(int8_t state) {
+    const auto hb = lcmio::makeHeartbeat(last_utime_ ? last_utime_ : service::wallUtime(), kName, state, last_seq_,
+                                         human_.pushing() ? "pushing" : "watching");
+    lcm_.publish(config_.channels("HEARTBEAT"), &hb);
+  }
+
+  void onTrajectory(const lcm::ReceiveBuffer*, const std::string& channel, const phri::trajectory_t* msg) {
+    try {
+      human_.setPlan(lcmio::fromLcm(*msg, dof_, channel));
+    } catch (const InputError& e) {
+      spdlog::warn("ignored: {}", e.what());
+    }
+  }
+
+  void onStatus(const lcm::ReceiveBuffer*, const std::string& channel, const phri::arm_status_t* msg) {
+    ArmStatus status;
+    try {
+      status = lcmio::fromLcm(*msg, dof_, channel);
+    } catch (const InputError& e) {
+      if (dropped_++ < 10 || dropped_ % 1000 == 0) spdlog::warn("dropped ({} so far): {}", dropped_, e.what());
+      return;
+    }
+    if (last_utime_ && status.utime <= last_utime_) {
+      if (dropped_++ < 10 || dropped_ % 1000 == 0) spdlog::warn("{}: dropped stale utime {}", channel, status.utime);
+      return;
+    }
+    last_utime_ = status.utime;
+    last_seq_ = status.seq;
+    const size_t before = human_.pushes().size();
+    const auto wrench = human_.observe(status);
+    if (human_.pushes().size() > before) {
+      const auto& p = human_.pushes().back();
+      spdlog::info("push on plan {} at t = {:.2f} s (cost {:.3f}): force [{:.1f}, {:.1f}, {:.1f}] N, torque [{:.2f}, {:.2f}, {:.2f}] N·m",
+                   p.plan_id, status.trajectory_time, p.cost, p.force.x(), p.force.y(), p.force.z(), p.torque.x(),
+                   p.torque.y(), p.torque.z());
+    }
+    if (!wrench) return;
+    const phri::human_wrench_t out = lcmio::toLcm(*wrench);
+    lcm_.publish(config_.channels("HUMAN_WRENCH"), &out);
+  }
+
+  const HumanSimServiceConfig& config_;
+  lcm::LCM& lcm_;
+  SimulatedHuman human_;
+  int dof_;
+  int64_t last_utime_ = 0, last_seq_ = -1, dropped_ = 0;
+};
+
+}  // namespace
+}  // namespace phri
+
+int main(int argc, char** argv) {
+  CLI::App app{"phri-human-sim: a simulated person with a hidden objective who pushes the simulated arm"};
+  std::string config_path, lcm_url;
+  app.add_option("--config", config_path, "YAML config (deploy/config/human_sim.yaml)")->required();
+  app.add_option("--lcm-url", lcm_url, "LCM URL, e.g. udpm://239.255.76.67:7667?ttl=0 (default: LCM's)");
+  CLI11_PARSE(app, argc, argv);
+  phri::service::setUp(phri::kName);
+  try {
+    const phri::HumanSimServiceConfig config = phri::loadHumanSimConfig(config_path);
+    lcm::LCM lcm(lcm_url);
+    if (!lcm.good()) {
+      spdlog::error("{}: cannot open LCM", lcm_url.empty() ? "default LCM URL" : lcm_url);
+      return 1;
+    }
+    phri::HumanSimService service(config, lcm);
+    return service.run();
+  } catch (const phri::InputError& e) {
+    spdlog::error("{}", e.what());
+    return 2;
+  }
+}
