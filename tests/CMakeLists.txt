@@ -26,3 +26,11 @@ add_dependencies(test_cli phri)
 add_test(NAME package.find_package_and_link
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package_consumer/run.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(package.find_package_and_link PROPERTIES TIMEOUT 300)
+
+# Multi-process: the three physical-loop services in a private network namespace.
+add_executable(loop_commander integration/loop_commander.cpp)
+target_link_libraries(loop_commander PRIVATE phri::common)
+add_test(NAME integration.physical_loop
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/physical_loop.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(integration.physical_loop PROPERTIES TIMEOUT 60)
+add_dependencies(loop_commander phri-arm-sim phri-torque-monitor phri-human-sim)

@@ -86,7 +86,9 @@ std::optional<TimedWrench> SimulatedHuman::observe(const ArmStatus& s) {
     calm_until_ = s.utime + std::llround(config_.cooldown * 1e6);
     return wrench(s, 0.0);
   }
+  // Judged only once the motion has begun (a plan may be anchored a little in the future).
   if (s.mode != ArmMode::kTracking || !plan_ || s.plan_id != plan_->plan_id || s.utime < calm_until_ ||
+      s.trajectory_time < 0.0 ||
       pushes_per_plan_[s.plan_id] >= config_.max_pushes_per_plan) {
     return std::nullopt;
   }

@@ -1,0 +1,71 @@
+// Test helper for physical_loop.sh: stands in for the planner. Waits for ARM_STATUS, publishes
+// the task's straight line as TRAJECTORY anchored at the arm's utime, sends the commander's
+// HEARTBEAT at 1 Hz, and counts what comes back. Exits 0 only if the loop closed: statuses at
+// the configured rate, the plan tracked, the person pushed, the monitor reported it.
+#include <lcm/lcm-cpp.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <string>
+
+#include "io/lcm_arm.hpp"
+#include "io/task_file.hpp"
+
+int main(int argc, char** argv) {
+  if (argc != 4) {
+    std::fprintf(stderr, "usage: %s LCM_URL TASK.yaml SECONDS\n", argv[0]);
+    return 2;
+  }
+  lcm::LCM bus(argv[1]);
+  if (!bus.good()) return 2;
+  const phri::Task task = phri::loadTask(argv[2]);
+  const double seconds = std::stod(argv[3]);
+  struct Counts {
+    int statuses = 0, tracking = 0, wrenches = 0, pushes = 0, starts = 0, ends = 0;
+    int64_t first_utime = -1, plan_id = 7;
+    double max_force = 0.0;
+  } n;
+  struct Handler {
+    Counts* n;
+    void status(const lcm::ReceiveBuffer*, const std::string&, const phri::arm_status_t* m) {
+      ++n->statuses;
+      if (n->first_utime < 0) n->first_utime = m->utime;
+      if (m->mode == phri::arm_status_t::MODE_TRACKING && m->plan_id == n->plan_id) ++n->tracking;
+    }
+    void wrench(const lcm::ReceiveBuffer*, const std::string&, const phri::human_wrench_t* m) {
+      ++n->wrenches;
+      const double f = std::sqrt(m->force[0] * m->force[0] + m->force[1] * m->force[1] + m->force[2] * m->force[2]);
+      n->max_force = std::max(n->max_force, f);
+    }
+    void interaction(const lcm::ReceiveBuffer*, const std::string&, const phri::interaction_t* m) {
+      if (m->plan_id != n->plan_id) return;
+      if (m->phase == phri::interaction_t::PHASE_START) ++n->starts;
+      if (m->phase == phri::interaction_t::PHASE_END) ++n->ends;
+    }
+  } handler{&n};
+  bus.subscribe("ARM_STATUS", &Handler::status, &handler)->setQueueCapacity(1000);
+  bus.subscribe("HUMAN_WRENCH", &Handler::wrench, &handler)->setQueueCapacity(1000);
+  bus.subscribe("INTERACTION", &Handler::interaction, &handler)->setQueueCapacity(1000);
+  const auto start = std::chrono::steady_clock::now();
+  const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+  bool sent = false;
+  double next_heartbeat = 0.0;
+  while (elapsed() < seconds) {  // bounded by the wall clock
+    bus.handleTimeout(20);
+    if (!sent && n.statuses > 50) {  // 0.5 s of stillness first: the monitor measures its bias
+      const phri::TimedPlan plan{n.plan_id, n.first_utime + 700'000, task.straightLine()};
+      const phri::trajectory_t msg = phri::lcmio::toLcm(plan, n.first_utime);
+      bus.publish("TRAJECTORY", &msg);
+      sent = true;
+    }
+    if (elapsed() >= next_heartbeat) {
+      const auto hb = phri::lcmio::makeHeartbeat(0, "phri-planner", phri::heartbeat_t::STATE_RUNNING, -1, "test");
+      bus.publish("HEARTBEAT", &hb);
+      next_heartbeat += 1.0;
+    }
+  }
+  std::printf("statuses %d (%.1f Hz), tracking %d, wrenches %d (max %.1f N), interaction starts %d ends %d\n",
+              n.statuses, n.statuses / seconds, n.tracking, n.wrenches, n.max_force, n.starts, n.ends);
+  const bool ok = n.statuses > 0.8 * 100 * seconds && n.tracking > 100 && n.max_force > 5.0 && n.starts >= 1 && n.ends >= 1;
+  return ok ? 0 : 1;
+}
