@@ -42,7 +42,12 @@ class ArmSimService {
     spdlog::info("{} clock, {:.0f} Hz physics, {:.0f} Hz status on {}", realtime ? "real-time" : "lockstep",
                  config_.arm.physics_rate, config_.arm.status_rate, config_.channels("ARM_STATUS"));
     while (!service::stopRequested()) {
-      while (lcm_.handleTimeout(0) > 0) {
+      // Real time: messages every 1 ms step. Lockstep: once per status period, because the poll
+      // system call would otherwise cost more than the physics; that is the same 10 ms of sim
+      // time a hardware driver's status loop gives.
+      if (realtime || arm_.statusDue()) {
+        while (lcm_.handleTimeout(0) > 0) {
+        }
       }
       arm_.step();
       ++steps;
@@ -115,10 +120,18 @@ int main(int argc, char** argv) {
   std::string config_path, lcm_url;
   app.add_option("--config", config_path, "YAML config (deploy/config/arm_sim.yaml)")->required();
   app.add_option("--lcm-url", lcm_url, "LCM URL, e.g. udpm://239.255.76.67:7667?ttl=0 (default: LCM's)");
+  std::string clock;
+  double run_for = -1.0;
+  app.add_option("--clock", clock, "override the config's clock")->check(CLI::IsMember({"realtime", "lockstep"}));
+  app.add_option("--run-for", run_for, "override the config's run_for, sim s (0: until a signal)")->check(CLI::NonNegativeNumber);
   CLI11_PARSE(app, argc, argv);
   phri::service::setUp(phri::kName);
   try {
-    const phri::ArmSimServiceConfig config = phri::loadArmSimConfig(config_path);
+    phri::ArmSimServiceConfig config = phri::loadArmSimConfig(config_path);
+    if (!clock.empty()) {
+      config.clock = clock == "lockstep" ? phri::ArmSimServiceConfig::Clock::kLockstep : phri::ArmSimServiceConfig::Clock::kRealtime;
+    }
+    if (run_for >= 0.0) config.run_for = run_for;
     lcm::LCM lcm(lcm_url);
     if (!lcm.good()) {
       spdlog::error("{}: cannot open LCM", lcm_url.empty() ? "default LCM URL" : lcm_url);

@@ -1,0 +1,58 @@
+// Google Benchmark of the simulator's hot path: one 1 kHz physics step of the JACO with
+// impedance control and RNEA gravity compensation. The "rtf" counter is simulated seconds per
+// wall second in lockstep (target >= 20). Figures: docs/benchmarks.md, "Simulator".
+#include <benchmark/benchmark.h>
+
+#include "dynamics/rnea.hpp"
+#include "io/task_file.hpp"
+#include "sim/simulated_arm.hpp"
+
+namespace {
+
+const phri::Task& task() {
+  static const phri::Task t = phri::loadTask(std::string(PHRI_SOURCE_DIR) + "/deploy/tasks/default.yaml");
+  return t;
+}
+
+void BM_InverseDynamics(benchmark::State& state) {
+  phri::InverseDynamics id(*task().robot);
+  const Eigen::VectorXd q = task().start, dq = Eigen::VectorXd::Constant(7, 0.1), ddq = Eigen::VectorXd::Zero(7);
+  for (auto _ : state) benchmark::DoNotOptimize(id.compute(q, dq, ddq));
+}
+BENCHMARK(BM_InverseDynamics);
+
+void BM_BulletStep(benchmark::State& state) {
+  phri::BulletArm arm(*task().robot, {});
+  arm.setState(task().start, Eigen::VectorXd::Zero(7));
+  const Eigen::VectorXd tau = Eigen::VectorXd::Zero(7);
+  for (auto _ : state) arm.step(1e-3, tau);
+}
+BENCHMARK(BM_BulletStep);
+
+// A full step while tracking the 20 s plan, with status (and sensor noise) every 10th step as
+// the service publishes it; restarts the plan when it ends.
+void BM_SimulatedArmStep(benchmark::State& state) {
+  phri::SimulatedArmConfig config;
+  config.initial_q = task().start;
+  config.sensor_noise = Eigen::VectorXd::Constant(7, 0.3);
+  config.control.watchdog_timeout = 0.0;
+  auto arm = std::make_unique<phri::SimulatedArm>(*task().robot, config, 0);
+  arm->offerPlan(phri::TimedPlan{1, 0, task().straightLine()});
+  int64_t steps = 0;
+  for (auto _ : state) {
+    arm->step();
+    if (arm->statusDue()) benchmark::DoNotOptimize(arm->status());
+    if (++steps % 20000 == 0) {
+      state.PauseTiming();
+      arm = std::make_unique<phri::SimulatedArm>(*task().robot, config, 0);
+      arm->offerPlan(phri::TimedPlan{1, 0, task().straightLine()});
+      state.ResumeTiming();
+    }
+  }
+  state.counters["rtf"] = benchmark::Counter(1e-3 * static_cast<double>(steps), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_SimulatedArmStep);
+
+}  // namespace
+
+BENCHMARK_MAIN();
