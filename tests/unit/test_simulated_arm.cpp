@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "io/task_file.hpp"
@@ -34,6 +35,7 @@ TEST_F(SimulatedArmTest, HoldsAPoseUnderGravity) {
     arm.step();
     drift = std::max(drift, (arm.physics().q() - task_.start).cwiseAbs().maxCoeff());
   }
+  std::printf("[ measured ] hold drift over 10 s: %.3g rad\n", drift);
   EXPECT_LT(drift, 1e-3);
   EXPECT_EQ(arm.status().mode, ArmMode::kIdle);
 }
@@ -61,6 +63,7 @@ TEST_F(SimulatedArmTest, TracksATwentySecondPlanWithinTwoCentiradians) {
       worst = std::max(worst, (plan.trajectory.positionAt(s.trajectory_time) - s.q).cwiseAbs().maxCoeff());
     }
   }
+  std::printf("[ measured ] worst tracking error over the 20 s plan: %.4f rad\n", worst);
   EXPECT_LT(worst, 0.02);
   run(arm, 0.5);
   const ArmStatus end = arm.status();
@@ -86,15 +89,23 @@ TEST_F(SimulatedArmTest, AnEndEffectorWrenchShowsUpAsJacobianTransposeWithinTheN
   Jacobian j;
   Eigen::Matrix<double, 6, 1> wrench;
   wrench << w.force, w.torque;
+  double worst = 0.0, sum_sq = 0.0;
+  int samples = 0;
   for (int i = 0; i < 2000; ++i) {
     arm.step();
     if (!arm.statusDue()) continue;
     const ArmStatus s = arm.status();
     fk.update(s.q);
     fk.worldPointJacobian(link, fk.linkPose(link) * w.point, j);
-    const Eigen::VectorXd expected = j.transpose() * wrench + config_.sensor_bias;
-    EXPECT_LT((s.tau_external - expected).cwiseAbs().maxCoeff(), 5 * sigma) << "t " << i;
+    const Eigen::VectorXd residual = s.tau_external - (j.transpose() * wrench + config_.sensor_bias);
+    worst = std::max(worst, residual.cwiseAbs().maxCoeff());
+    sum_sq += residual.squaredNorm();
+    samples += 7;
   }
+  std::printf("[ measured ] tau_external - J^T w: rms %.4f N m (noise sigma %.2f), max %.4f\n",
+              std::sqrt(sum_sq / samples), sigma, worst);
+  EXPECT_LT(worst, 5 * sigma);
+  EXPECT_NEAR(std::sqrt(sum_sq / samples), sigma, 0.2 * sigma);  // the residual is the noise
   // The push really acts in Bullet: at rest the impedance balances it, K(q_d − q) = −Jᵀw.
   const ArmStatus s = arm.status();
   fk.update(s.q);

@@ -1,0 +1,21 @@
+# EXAMPLE for a hardware driver (phri-arm-kinova, not part of phri): what it needs to keep the
+# arm-driver contract of docs/driver-contract.md on a Kinova JACO2 7-DOF (j2s7s300).
+robot: ../robots/j2s7s300.urdf   # the same URDF as the simulator and the planner
+status_rate: 100                 # Hz: the JACO2's torque/angle feedback rate
+channel_prefix: ""
+commander: phri-planner          # whose HEARTBEAT feeds the watchdog
+kinova:
+  connection: usb                # Kinova SDK (JACO2 API) over USB
+  control: torque                # the SDK's torque mode, with its gravity compensation off
+# Conventions the driver converts to (DESIGN section 5):
+angle_offset: [0, 0, 3.141592653589793, 0, 0, 0, 0]   # q = Kinova angle (rad) + offset
+external_torque_sign: -1         # Kinova's sign is opposite (the authors' data needs mu < 0); + must mean "pushed toward +q"
+# Same control and safety settings as deploy/config/arm_sim.yaml, so behaviour matches:
+control:
+  stiffness: [120, 120, 120, 120, 30, 30, 30]
+  damping: [8, 8, 8, 8, 0.6, 0.6, 0.6]
+safety:
+  max_start_deviation: 0.1
+  max_start_delay: 5.0
+  velocity_scale: 1.0
+  watchdog_timeout: 3.0
