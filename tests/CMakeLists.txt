@@ -34,3 +34,10 @@ add_test(NAME integration.physical_loop
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/physical_loop.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(integration.physical_loop PROPERTIES TIMEOUT 60)
 add_dependencies(loop_commander phri-arm-sim phri-torque-monitor phri-human-sim)
+
+phri_add_test(test_services_cli unit/test_services_cli.cpp)
+target_compile_definitions(test_services_cli PRIVATE
+  PHRI_ARM_SIM="$<TARGET_FILE:phri-arm-sim>"
+  PHRI_TORQUE_MONITOR="$<TARGET_FILE:phri-torque-monitor>"
+  PHRI_HUMAN_SIM="$<TARGET_FILE:phri-human-sim>")
+add_dependencies(test_services_cli phri-arm-sim phri-torque-monitor phri-human-sim)

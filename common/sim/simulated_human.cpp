@@ -74,7 +74,11 @@ Eigen::Matrix<double, 6, 1> SimulatedHuman::bestDirection(const Eigen::VectorXd&
 
 std::optional<TimedWrench> SimulatedHuman::observe(const ArmStatus& s) {
   const int n = features_.model().dof();
-  if (s.q.size() != n || !s.q.allFinite()) return std::nullopt;
+  // Broken or stale samples (a replayed or reordered status) are not seen at all.
+  if (s.q.size() != n || !s.q.allFinite() || !std::isfinite(s.trajectory_time)) return std::nullopt;
+  if (seen_any_ && s.utime <= last_utime_) return std::nullopt;
+  seen_any_ = true;
+  last_utime_ = s.utime;
   if (pushing_) {
     const Push& push = pushes_.back();
     const double t = 1e-6 * static_cast<double>(s.utime - push.start_utime);

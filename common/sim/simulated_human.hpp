@@ -56,7 +56,8 @@ class SimulatedHuman {
 
   /// The plan the robot published (what the person expects the arm to do).
   void setPlan(const TimedPlan& plan) { plan_ = plan; }
-  /// Watches one ARM_STATUS sample; returns the wrench to apply now while pushing.
+  /// Watches one ARM_STATUS sample; returns the wrench to apply now while pushing. Samples of the
+  /// wrong size, non-finite, or not newer than the last one are ignored.
   std::optional<TimedWrench> observe(const ArmStatus& status);
 
   struct Push {
@@ -90,6 +91,8 @@ class SimulatedHuman {
   bool pushing_ = false;
   int64_t seq_ = 0;
   int64_t calm_until_ = 0;
+  bool seen_any_ = false;
+  int64_t last_utime_ = 0;
   std::map<int64_t, int> pushes_per_plan_;
 };
 

@@ -60,7 +60,7 @@ class HumanSimService {
       if (dropped_++ < 10 || dropped_ % 1000 == 0) spdlog::warn("dropped ({} so far): {}", dropped_, e.what());
       return;
     }
-    if (last_utime_ && status.utime <= last_utime_) {
+    if (last_utime_ && status.utime <= last_utime_) {  // SimulatedHuman ignores it too; say why
       if (dropped_++ < 10 || dropped_ % 1000 == 0) spdlog::warn("{}: dropped stale utime {}", channel, status.utime);
       return;
     }

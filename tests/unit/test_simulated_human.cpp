@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "io/task_file.hpp"
 #include "robot/forward_kinematics.hpp"
 #include "sim/simulated_arm.hpp"
@@ -109,6 +111,32 @@ TEST_F(SimulatedHumanTest, TheSameSeedGivesTheSamePushes) {
   SimulatedHuman c(features_, config);
   watch(c, 10.0);
   EXPECT_NE(c.pushes()[0].force, a.pushes()[0].force);
+}
+
+TEST_F(SimulatedHumanTest, BrokenAndStaleSamplesChangeNothing) {
+  SimulatedHumanConfig config;
+  config.theta_star = {{"table", 1.0}};
+  config.acceptable_cost = 0.3;
+  config.seed = 5;
+  SimulatedHuman clean(features_, config), dirty(features_, config);
+  const TimedPlan plan{1, 0, task_.straightLine()};
+  clean.setPlan(plan);
+  dirty.setPlan(plan);
+  for (int i = 1; i < 300; ++i) {
+    const ArmStatus s = statusAt(0.01 * i, 10'000 * i);
+    ArmStatus broken = s;
+    if (i % 2) {
+      broken.q[3] = std::numeric_limits<double>::quiet_NaN();
+    } else {
+      broken.q.conservativeResize(5);
+    }
+    EXPECT_FALSE(dirty.observe(broken).has_value());
+    const auto a = clean.observe(s), b = dirty.observe(s);
+    ASSERT_EQ(a.has_value(), b.has_value());
+    if (a) EXPECT_EQ(a->force, b->force);
+    EXPECT_FALSE(dirty.observe(statusAt(0.01 * i, 10'000 * (i - 1))).has_value());  // stale
+  }
+  EXPECT_EQ(clean.pushes().size(), dirty.pushes().size());
 }
 
 TEST_F(SimulatedHumanTest, AcceptedMotionGetsNoPush) {
