@@ -28,7 +28,9 @@ struct SimulatedHumanConfig {
   double lookahead_step = 0.25;   ///< s between the plan samples they look at
   double push_duration = 1.0;     ///< s, force profile F·sin²(πt/T)
   double force = 15.0;            ///< peak force, N
-  double lever = 0.1;             ///< m: a torque of force·lever for purely rotational wishes
+  /// m: a purely rotational wish gets a torque of force·lever (a hand twisting the gripper;
+  /// 15 N × 0.25 m ≈ 4 N·m, enough to show on the wrist joints above their 1.5 N·m threshold).
+  double lever = 0.25;
   /// 1: always the best direction; lower: Gaussian direction noise of std (1 − skill) per
   /// wrench component before normalising (the person's rationality).
   double skill = 0.9;

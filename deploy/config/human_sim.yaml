@@ -17,7 +17,7 @@ lookahead: 2.0        # s of the published plan the person watches ahead
 lookahead_step: 0.25  # s
 push_duration: 1.0    # s, force F·sin²(πt/T)
 force: 15.0           # N, peak
-lever: 0.1            # m: torque = force × lever for orientation wishes
+lever: 0.25           # m: torque = force × lever for orientation wishes (≈ 4 N·m)
 skill: 0.9            # 1 = always the best direction; direction noise std = 1 − skill
 magnitude_noise: 0.1  # relative std of the peak force
 cooldown: 3.0         # s after letting go

@@ -20,7 +20,7 @@ struct LoopResult {
   int statuses = 0;
 };
 
-LoopResult runLoop(uint64_t human_seed) {
+LoopResult runLoop(uint64_t human_seed, const std::string& feature = "table", double acceptable = 0.5) {
   const Task task = loadTask(test::defaultTask());
   const int dof = task.robot->dof();
   lcm::LCM bus("memq://");
@@ -32,8 +32,8 @@ LoopResult runLoop(uint64_t human_seed) {
   SimulatedArm arm(*task.robot, arm_config, 0);
   TorqueMonitor monitor(dof, {});
   SimulatedHumanConfig human_config;
-  human_config.theta_star = {{"table", 1.0}};
-  human_config.acceptable_cost = 0.5;
+  human_config.theta_star = {{feature, 1.0}};
+  human_config.acceptable_cost = acceptable;
   human_config.seed = human_seed;
   SimulatedHuman human(task.featureSet(), human_config);
 
@@ -109,6 +109,14 @@ TEST(PhysicalLoopMemq, PushesBecomeInteractionsOnTheTrackedPlan) {
   }
   EXPECT_GE(starts, 2);  // the person pushes more than once in 11 s (3 s cooldown)
   EXPECT_EQ(starts, ends);
+}
+
+TEST(PhysicalLoopMemq, CupCorrectionsAreDetectedToo) {
+  // Tasks 3 and 4 of the paper: the person tilts the hand; the wrist joints must register it.
+  const LoopResult a = runLoop(1, "cup", 0.1);
+  int starts = 0;
+  for (const auto& e : a.interactions) starts += e.phase == phri::interaction_t::PHASE_START;
+  EXPECT_GE(starts, 2);
 }
 
 TEST(PhysicalLoopMemq, IsDeterministicForOneSeed) {
