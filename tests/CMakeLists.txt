@@ -14,6 +14,11 @@ endfunction()
 phri_add_test(test_robot unit/test_robot_model.cpp unit/test_forward_kinematics.cpp)
 phri_add_test(test_features unit/test_features.cpp)
 phri_add_test(test_trajectory unit/test_trajectory.cpp unit/test_task_file.cpp)
+phri_add_test(test_dynamics unit/test_dynamics.cpp)
+phri_add_test(test_torque_monitor unit/test_torque_monitor.cpp)
+phri_add_test(test_sim_io unit/test_sim_io.cpp)
+phri_add_test(test_simulated_human unit/test_simulated_human.cpp unit/test_physical_loop_memq.cpp)
+phri_add_test(test_sim unit/test_simulated_arm.cpp unit/test_arm_controller.cpp)
 phri_add_test(test_cli unit/test_cli.cpp)
 add_dependencies(test_cli phri)
 phri_add_test(test_inference unit/test_inference.cpp unit/test_inference_cli.cpp unit/test_recorded.cpp)
@@ -22,3 +27,18 @@ phri_add_test(test_inference unit/test_inference.cpp unit/test_inference_cli.cpp
 add_test(NAME package.find_package_and_link
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package_consumer/run.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(package.find_package_and_link PROPERTIES TIMEOUT 300)
+
+# Multi-process: the three physical-loop services in a private network namespace.
+add_executable(loop_commander integration/loop_commander.cpp)
+target_link_libraries(loop_commander PRIVATE phri::common)
+add_test(NAME integration.physical_loop
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/physical_loop.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(integration.physical_loop PROPERTIES TIMEOUT 60)
+add_dependencies(loop_commander phri-arm-sim phri-torque-monitor phri-human-sim)
+
+phri_add_test(test_services_cli unit/test_services_cli.cpp)
+target_compile_definitions(test_services_cli PRIVATE
+  PHRI_ARM_SIM="$<TARGET_FILE:phri-arm-sim>"
+  PHRI_TORQUE_MONITOR="$<TARGET_FILE:phri-torque-monitor>"
+  PHRI_HUMAN_SIM="$<TARGET_FILE:phri-human-sim>")
+add_dependencies(test_services_cli phri-arm-sim phri-torque-monitor phri-human-sim)
