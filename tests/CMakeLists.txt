@@ -21,7 +21,7 @@ phri_add_test(test_simulated_human unit/test_simulated_human.cpp unit/test_physi
 phri_add_test(test_sim unit/test_simulated_arm.cpp unit/test_arm_controller.cpp)
 phri_add_test(test_cli unit/test_cli.cpp)
 add_dependencies(test_cli phri)
-phri_add_test(test_inference unit/test_inference.cpp unit/test_inference_cli.cpp unit/test_recorded.cpp)
+phri_add_test(test_inference unit/test_inference.cpp unit/test_inference_cli.cpp unit/test_recorded.cpp unit/test_inference_nodes.cpp)
 
 # `cmake --install` + find_package(phri) from another project.
 add_test(NAME package.find_package_and_link
@@ -42,3 +42,11 @@ target_compile_definitions(test_services_cli PRIVATE
   PHRI_TORQUE_MONITOR="$<TARGET_FILE:phri-torque-monitor>"
   PHRI_HUMAN_SIM="$<TARGET_FILE:phri-human-sim>")
 add_dependencies(test_services_cli phri-arm-sim phri-torque-monitor phri-human-sim)
+
+# The β-estimator and θ-learner services as processes (own network namespace).
+add_executable(inference_probe integration/inference_probe.cpp)
+target_link_libraries(inference_probe PRIVATE phri::common)
+add_dependencies(inference_probe phri-beta-estimator phri-theta-learner)
+add_test(NAME integration.inference_services
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/inference_services.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(integration.inference_services PROPERTIES TIMEOUT 120)

@@ -155,6 +155,21 @@ phri::interaction_t toLcm(const InteractionEvent& e) {
   return msg;
 }
 
+InteractionEvent fromLcm(const phri::interaction_t& msg, int dof, const std::string& channel) {
+  if (msg.num_joints != dof) throw InputError(channel, fmt::format("num_joints is {}, expected {}", msg.num_joints, dof));
+  if (msg.phase < 0 || msg.phase > 2) throw InputError(channel, fmt::format("unknown phase {}", msg.phase));
+  if (!std::isfinite(msg.trajectory_time)) throw InputError(channel, "trajectory_time is not finite");
+  InteractionEvent e;
+  e.utime = msg.utime;
+  e.seq = msg.seq;
+  e.plan_id = msg.plan_id;
+  e.trajectory_time = msg.trajectory_time;
+  e.u_h = joints(msg.u_h, dof, channel, "u_h");
+  e.q = joints(msg.q, dof, channel, "q");
+  e.phase = static_cast<InteractionEvent::Phase>(msg.phase);
+  return e;
+}
+
 EstopRequest fromLcm(const phri::estop_t& msg, const std::string& channel) {
   (void)channel;  // every field of an estop is usable; an ESTOP is never refused
   return EstopRequest{msg.utime, msg.engage, msg.source, msg.reason};

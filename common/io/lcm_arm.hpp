@@ -35,6 +35,8 @@ phri::human_wrench_t toLcm(const TimedWrench& wrench);
 TimedWrench fromLcm(const phri::human_wrench_t& msg, const std::string& channel);
 
 phri::interaction_t toLcm(const InteractionEvent& event);
+/// An event from INTERACTION with `dof` joints.
+InteractionEvent fromLcm(const phri::interaction_t& msg, int dof, const std::string& channel);
 
 /// What an ESTOP asks for.
 struct EstopRequest {

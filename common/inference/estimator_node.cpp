@@ -1,0 +1,86 @@
+#include "inference/estimator_node.hpp"
+
+#include "util/error.hpp"
+
+namespace phri {
+
+BetaEstimatorNode::BetaEstimatorNode(BetaEstimator estimator, int remembered_plans)
+    : estimator_(std::move(estimator)), remembered_plans_(std::max(1, remembered_plans)) {}
+
+std::optional<std::string> BetaEstimatorNode::onPlan(const TimedPlan& plan) {
+  if (plan.plan_id <= newest_plan_id_) {
+    return "plan " + std::to_string(plan.plan_id) + " is not newer than plan " + std::to_string(newest_plan_id_);
+  }
+  try {
+    plan.trajectory.validate("plan " + std::to_string(plan.plan_id));
+  } catch (const InputError& e) {
+    return std::string(e.what());
+  }
+  newest_plan_id_ = plan.plan_id;
+  plans_.push_back(plan);
+  while (plans_.size() > remembered_plans_) plans_.pop_front();
+  return std::nullopt;
+}
+
+const TimedPlan* BetaEstimatorNode::findPlan(int64_t plan_id) const {
+  for (const auto& plan : plans_) {
+    if (plan.plan_id == plan_id) return &plan;
+  }
+  return nullptr;
+}
+
+BetaEstimatorNode::Result BetaEstimatorNode::onInteraction(const InteractionEvent& event) {
+  Result result;
+  const std::string what = "interaction " + std::to_string(event.seq);
+  if (event.utime <= last_utime_) {
+    result.dropped = what + ": utime " + std::to_string(event.utime) + " is not after the last one handled (" +
+                     std::to_string(last_utime_) + ")";
+    return result;
+  }
+  if (event.seq <= last_seq_) {
+    result.dropped = what + ": already estimated";
+    return result;
+  }
+  if (!event.u_h.allFinite() || !std::isfinite(event.trajectory_time)) {
+    result.dropped = what + ": non-finite torque or time";
+    return result;
+  }
+  const TimedPlan* plan = findPlan(event.plan_id);
+  if (!plan) {
+    result.dropped = what + ": unknown plan_id " + std::to_string(event.plan_id);
+    return result;
+  }
+  if (event.u_h.size() != plan->trajectory.dof()) {
+    result.dropped = what + ": " + std::to_string(event.u_h.size()) + " torques for a " +
+                     std::to_string(plan->trajectory.dof()) + "-joint plan";
+    return result;
+  }
+  last_utime_ = event.utime;
+  if (event.phase == InteractionEvent::Phase::kStart || !peak_ || peak_->seq != event.seq) peak_ = event;
+  if (event.u_h.squaredNorm() > peak_->u_h.squaredNorm()) peak_ = event;
+  if (event.phase != InteractionEvent::Phase::kEnd) return result;
+
+  const InteractionEvent peak = *peak_;
+  peak_.reset();
+  last_seq_ = event.seq;
+  const TimedPlan* peak_plan = findPlan(peak.plan_id);
+  if (!peak_plan) {
+    result.dropped = what + ": plan " + std::to_string(peak.plan_id) + " of the push's peak is no longer remembered";
+    return result;
+  }
+  BetaReport report;
+  report.utime = peak.utime;
+  report.interaction_seq = peak.seq;
+  report.plan_id = peak.plan_id;
+  report.trajectory_time = peak.trajectory_time;
+  try {
+    report.estimate = estimator_.estimate(peak_plan->trajectory, std::max(0.0, peak.trajectory_time), peak.u_h);
+  } catch (const InputError& e) {
+    result.dropped = what + ": " + e.what();
+    return result;
+  }
+  result.report = std::move(report);
+  return result;
+}
+
+}  // namespace phri

@@ -1,0 +1,61 @@
+#pragma once
+/// @file
+/// The β-estimator service's logic, without LCM: remembers the recent plans by id and turns
+/// each physical interaction on one of them into a β-estimate.
+///
+/// One push, one estimate: the monitor reports a push as start, ongoing samples and end; the
+/// node keeps the sample with the largest ‖u_H‖ (the peak of the person's effort, the sample
+/// most like the single (t_push, u_H) the authors recorded per correction) and estimates on the
+/// end. Decisions use message utimes only, so replaying a log reproduces them.
+
+#include <deque>
+#include <optional>
+#include <string>
+
+#include "inference/beta_estimator.hpp"
+#include "sim/arm_types.hpp"
+#include "sim/torque_monitor.hpp"
+
+namespace phri {
+
+/// What the node publishes for one push.
+struct BetaReport {
+  int64_t utime = 0;            ///< utime of the peak sample the estimate is made from
+  int64_t interaction_seq = 0;
+  int64_t plan_id = -1;
+  double trajectory_time = 0.0; ///< of the peak sample
+  PushEstimate estimate;
+};
+
+class BetaEstimatorNode {
+ public:
+  /// Keeps the last `remembered_plans` plans (a push may refer to a plan just replaced).
+  explicit BetaEstimatorNode(BetaEstimator estimator, int remembered_plans = 8);
+
+  /// A new plan. Returns why it was ignored, if it was (an id at or below one already seen,
+  /// or a joint count unlike the estimator's).
+  std::optional<std::string> onPlan(const TimedPlan& plan);
+
+  struct Result {
+    std::optional<BetaReport> report;
+    std::optional<std::string> dropped;  ///< why the event was ignored; state untouched
+  };
+  /// One INTERACTION event.
+  Result onInteraction(const InteractionEvent& event);
+
+  const BetaEstimator& estimator() const { return estimator_; }
+  int64_t lastSeqHandled() const { return last_seq_; }
+
+ private:
+  const TimedPlan* findPlan(int64_t plan_id) const;
+
+  BetaEstimator estimator_;
+  size_t remembered_plans_;
+  std::deque<TimedPlan> plans_;  // oldest first
+  int64_t newest_plan_id_ = -1;
+  std::optional<InteractionEvent> peak_;  // the push in progress
+  int64_t last_utime_ = 0;
+  int64_t last_seq_ = -1;
+};
+
+}  // namespace phri

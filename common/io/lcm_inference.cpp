@@ -1,0 +1,113 @@
+#include "io/lcm_inference.hpp"
+
+#include <cmath>
+
+#include "util/error.hpp"
+
+namespace phri::lcmio {
+namespace {
+
+// CorrectionStatus ↔ feature_estimate_t::STATUS_* (same order by construction).
+int8_t toLcmStatus(CorrectionStatus status) {
+  switch (status) {
+    case CorrectionStatus::kConverged: return phri::feature_estimate_t::STATUS_OK;
+    case CorrectionStatus::kNoFeatureChange: return phri::feature_estimate_t::STATUS_NO_FEATURE_CHANGE;
+    case CorrectionStatus::kNoPush: return phri::feature_estimate_t::STATUS_NO_PUSH;
+    case CorrectionStatus::kNotConverged: return phri::feature_estimate_t::STATUS_NOT_CONVERGED;
+    case CorrectionStatus::kUnreachable: return phri::feature_estimate_t::STATUS_UNREACHABLE;
+  }
+  return phri::feature_estimate_t::STATUS_NOT_CONVERGED;
+}
+
+CorrectionStatus fromLcmStatus(int8_t status, const std::string& channel) {
+  switch (status) {
+    case phri::feature_estimate_t::STATUS_OK: return CorrectionStatus::kConverged;
+    case phri::feature_estimate_t::STATUS_NO_FEATURE_CHANGE: return CorrectionStatus::kNoFeatureChange;
+    case phri::feature_estimate_t::STATUS_NO_PUSH: return CorrectionStatus::kNoPush;
+    case phri::feature_estimate_t::STATUS_NOT_CONVERGED: return CorrectionStatus::kNotConverged;
+    case phri::feature_estimate_t::STATUS_UNREACHABLE: return CorrectionStatus::kUnreachable;
+  }
+  throw InputError(channel, "unknown feature status " + std::to_string(status));
+}
+
+}  // namespace
+
+phri::beta_estimate_t toLcm(const BetaReport& report) {
+  phri::beta_estimate_t msg;
+  msg.utime = report.utime;
+  msg.interaction_seq = report.interaction_seq;
+  msg.plan_id = report.plan_id;
+  msg.u_h_norm2 = report.estimate.u_h_norm2;
+  msg.num_features = static_cast<int32_t>(report.estimate.features.size());
+  for (const FeatureEstimate& f : report.estimate.features) {
+    phri::feature_estimate_t out;
+    out.name = f.name;
+    out.delta_phi = f.delta_phi;
+    out.u_star_norm2 = f.u_star_norm2;
+    out.beta = f.beta;
+    out.p_relevant = f.p_relevant;
+    out.status = toLcmStatus(f.status());
+    msg.features.push_back(out);
+  }
+  return msg;
+}
+
+BetaReport fromLcm(const phri::beta_estimate_t& msg, const std::string& channel) {
+  if (msg.num_features < 0 || static_cast<size_t>(msg.num_features) != msg.features.size()) {
+    throw InputError(channel, "num_features does not match the features sent");
+  }
+  if (!std::isfinite(msg.u_h_norm2) || msg.u_h_norm2 < 0) throw InputError(channel, "u_h_norm2 is not a non-negative number");
+  BetaReport report;
+  report.utime = msg.utime;
+  report.interaction_seq = msg.interaction_seq;
+  report.plan_id = msg.plan_id;
+  report.estimate.u_h_norm2 = msg.u_h_norm2;
+  for (const auto& in : msg.features) {
+    if (in.name.empty()) throw InputError(channel, "a feature estimate has no name");
+    if (!std::isfinite(in.delta_phi) || !std::isfinite(in.beta) || !std::isfinite(in.u_star_norm2) || in.beta < 0) {
+      throw InputError(channel, "feature '" + in.name + "' has a non-finite or negative value");
+    }
+    if (!(in.p_relevant >= 0.0 && in.p_relevant <= 1.0)) {
+      throw InputError(channel, "feature '" + in.name + "' has p_relevant outside [0, 1]");
+    }
+    FeatureEstimate f;
+    f.name = in.name;
+    f.delta_phi = in.delta_phi;
+    f.u_star_norm2 = in.u_star_norm2;
+    f.beta = in.beta;
+    f.p_relevant = in.p_relevant;
+    f.correction.status = fromLcmStatus(in.status, channel);
+    report.estimate.features.push_back(f);
+  }
+  return report;
+}
+
+phri::theta_t toLcm(const ThetaState& state) {
+  phri::theta_t msg;
+  msg.utime = state.utime;
+  msg.seq = state.seq;
+  msg.interaction_seq = state.interaction_seq;
+  msg.num_features = static_cast<int32_t>(state.features.size());
+  msg.feature_names = state.features;
+  msg.theta.assign(state.theta.data(), state.theta.data() + state.theta.size());
+  msg.method = toString(state.method);
+  return msg;
+}
+
+ThetaState fromLcm(const phri::theta_t& msg, const std::string& channel) {
+  if (msg.num_features < 0 || static_cast<size_t>(msg.num_features) != msg.feature_names.size() ||
+      msg.feature_names.size() != msg.theta.size()) {
+    throw InputError(channel, "num_features does not match the names and weights sent");
+  }
+  ThetaState state;
+  state.utime = msg.utime;
+  state.seq = msg.seq;
+  state.interaction_seq = msg.interaction_seq;
+  state.features = msg.feature_names;
+  state.theta = Eigen::Map<const Eigen::VectorXd>(msg.theta.data(), static_cast<Eigen::Index>(msg.theta.size()));
+  if (!state.theta.allFinite()) throw InputError(channel, "θ̂ is not finite");
+  state.method = parseLearningMethod(msg.method, channel + ": method");
+  return state;
+}
+
+}  // namespace phri::lcmio

@@ -1,0 +1,8 @@
+# phri-theta-learner: BETA_ESTIMATE → THETA. Paths relative to this file.
+channel_prefix: ""
+inference: inference.yaml          # learning gains; `method` below overrides its method
+method: adaptive                   # adaptive (eq:theta_update) or fixed (eq:corl_update)
+known: [table]                     # learned features, in THETA's order
+initial_theta: [0.0]
+state_file: phri-theta-state.json  # θ̂ persisted here (relative to the working directory)
+republish_period: 1.0              # s between THETA republishes when nothing changed

@@ -1,0 +1,114 @@
+// phri-beta-estimator: TRAJECTORY + INTERACTION → BETA_ESTIMATE. Logic: phri::BetaEstimatorNode;
+// this file wires config and LCM.
+#include <CLI/CLI.hpp>
+#include <lcm/lcm-cpp.hpp>
+
+#include "inference/estimator_node.hpp"
+#include "io/inference_service_config.hpp"
+#include "io/lcm_arm.hpp"
+#include "io/lcm_inference.hpp"
+#include "service_support.hpp"
+#include "util/error.hpp"
+
+namespace phri {
+namespace {
+
+constexpr const char* kName = "phri-beta-estimator";
+
+class BetaEstimatorService {
+ public:
+  BetaEstimatorService(const BetaEstimatorServiceConfig& config, lcm::LCM& lcm)
+      : config_(config),
+        lcm_(lcm),
+        dof_(config.task.robot->dof()),
+        node_(BetaEstimator(config.task.featureSet().subset(config.known),
+                            TrajectoryDeformation(config.task.deformation_window, config.task.deformation_mu),
+                            config.inference.relevance, config.inference.estimator),
+              config.remembered_plans) {
+    lcm.subscribe(config.channels("TRAJECTORY"), &BetaEstimatorService::onTrajectory, this)->setQueueCapacity(100);
+    lcm.subscribe(config.channels("INTERACTION"), &BetaEstimatorService::onInteraction, this)->setQueueCapacity(1000);
+  }
+
+  int run() {
+    service::Every heartbeat(std::chrono::milliseconds(1000));
+    spdlog::info("estimating β̂ for [{}] ({} β̂, {} solver)", fmt::join(node_.estimator().featureNames(), ", "),
+                 toString(config_.inference.estimator.variant), config_.inference.estimator.solver);
+    while (!service::stopRequested()) {
+      lcm_.handleTimeout(100);
+      if (heartbeat.due()) publishHeartbeat(phri::heartbeat_t::STATE_RUNNING);
+    }
+    spdlog::info("stopping: {} estimates, {} messages dropped", estimates_, dropped_);
+    publishHeartbeat(phri::heartbeat_t::STATE_STOPPING);
+    return 0;
+  }
+
+ private:
+  void publishHeartbeat(int8_t state) {
+    const auto hb = lcmio::makeHeartbeat(last_utime_ ? last_utime_ : service::wallUtime(), kName, state,
+                                         node_.lastSeqHandled(), std::to_string(estimates_) + " estimates");
+    lcm_.publish(config_.channels("HEARTBEAT"), &hb);
+  }
+
+  void drop(const std::string& reason) {
+    if (dropped_++ < 20 || dropped_ % 1000 == 0) spdlog::warn("dropped ({} so far): {}", dropped_, reason);
+  }
+
+  void onTrajectory(const lcm::ReceiveBuffer*, const std::string& channel, const phri::trajectory_t* msg) {
+    try {
+      if (const auto reason = node_.onPlan(lcmio::fromLcm(*msg, dof_, channel))) drop(*reason);
+    } catch (const InputError& e) {
+      drop(e.what());
+    }
+  }
+
+  void onInteraction(const lcm::ReceiveBuffer*, const std::string& channel, const phri::interaction_t* msg) {
+    BetaEstimatorNode::Result result;
+    try {
+      result = node_.onInteraction(lcmio::fromLcm(*msg, dof_, channel));
+    } catch (const InputError& e) {
+      result.dropped = e.what();
+    }
+    if (result.dropped) return drop(*result.dropped);
+    if (!result.report) return;
+    last_utime_ = result.report->utime;
+    const phri::beta_estimate_t out = lcmio::toLcm(*result.report);
+    lcm_.publish(config_.channels("BETA_ESTIMATE"), &out);
+    ++estimates_;
+    for (const FeatureEstimate& f : result.report->estimate.features) {
+      spdlog::info("interaction {} plan {} t {:.2f} s: {} ΔΦ {:+.4f} β̂ {:.4f} P(relevant) {:.3f} ({})",
+                   result.report->interaction_seq, result.report->plan_id, result.report->trajectory_time, f.name,
+                   f.delta_phi, f.beta, f.p_relevant, toString(f.status()));
+    }
+  }
+
+  const BetaEstimatorServiceConfig& config_;
+  lcm::LCM& lcm_;
+  int dof_;
+  BetaEstimatorNode node_;
+  int64_t last_utime_ = 0, dropped_ = 0, estimates_ = 0;
+};
+
+}  // namespace
+}  // namespace phri
+
+int main(int argc, char** argv) {
+  CLI::App app{"phri-beta-estimator: relevance (β̂, P(r | β̂)) of each physical correction"};
+  std::string config_path, lcm_url;
+  app.add_option("--config", config_path, "YAML config (deploy/config/beta_estimator.yaml)")->required();
+  app.add_option("--lcm-url", lcm_url, "LCM URL, e.g. udpm://239.255.76.67:7667?ttl=0 (default: LCM's)");
+  CLI11_PARSE(app, argc, argv);
+  phri::service::setUp(phri::kName);
+  try {
+    const phri::BetaEstimatorServiceConfig config = phri::loadBetaEstimatorServiceConfig(config_path);
+    lcm::LCM lcm(lcm_url);
+    if (!lcm.good()) {
+      spdlog::error("{}: cannot open LCM", lcm_url.empty() ? "default LCM URL" : lcm_url);
+      return 1;
+    }
+    phri::BetaEstimatorService service(config, lcm);
+    return service.run();
+  } catch (const phri::InputError& e) {
+    spdlog::error("{}", e.what());
+    return 2;
+  }
+}

@@ -1,0 +1,111 @@
+// phri-theta-learner: BETA_ESTIMATE → THETA. Logic: phri::ThetaLearnerNode; this file wires
+// config and LCM. θ̂ survives restarts in the state file (and, without one, from the bus).
+#include <CLI/CLI.hpp>
+#include <lcm/lcm-cpp.hpp>
+
+#include "inference/learner_node.hpp"
+#include "io/inference_service_config.hpp"
+#include "io/lcm_arm.hpp"
+#include "io/lcm_inference.hpp"
+#include "service_support.hpp"
+#include "util/error.hpp"
+
+namespace phri {
+namespace {
+
+constexpr const char* kName = "phri-theta-learner";
+
+class ThetaLearnerService {
+ public:
+  ThetaLearnerService(const ThetaLearnerServiceConfig& config, lcm::LCM& lcm)
+      : config_(config),
+        lcm_(lcm),
+        node_(ThetaLearner(config.known, config.initial_theta, config.inference.learner), config.state_file) {
+    lcm.subscribe(config.channels("BETA_ESTIMATE"), &ThetaLearnerService::onEstimate, this)->setQueueCapacity(100);
+    lcm.subscribe(config.channels("THETA"), &ThetaLearnerService::onTheta, this)->setQueueCapacity(100);
+  }
+
+  int run() {
+    service::Every heartbeat(std::chrono::milliseconds(1000));
+    service::Every republish(std::chrono::milliseconds(static_cast<int64_t>(1000 * config_.republish_period)));
+    spdlog::info("{} θ̂ [{}] = [{:.4f}] ({}), seq {}", node_.resumed() ? "resumed" : "initial", fmt::join(config_.known, ", "),
+                 fmt::join(node_.state().theta.data(), node_.state().theta.data() + node_.state().theta.size(), ", "),
+                 toString(node_.state().method), node_.state().seq);
+    while (!service::stopRequested()) {
+      lcm_.handleTimeout(50);
+      if (republish.due()) publishTheta();
+      if (heartbeat.due()) publishHeartbeat(phri::heartbeat_t::STATE_RUNNING);
+    }
+    publishHeartbeat(phri::heartbeat_t::STATE_STOPPING);
+    return 0;
+  }
+
+ private:
+  void publishTheta() {
+    const phri::theta_t msg = lcmio::toLcm(node_.state());
+    lcm_.publish(config_.channels("THETA"), &msg);
+  }
+
+  void publishHeartbeat(int8_t state) {
+    const auto hb = lcmio::makeHeartbeat(node_.state().utime ? node_.state().utime : service::wallUtime(), kName, state,
+                                         node_.state().interaction_seq, "θ̂ seq " + std::to_string(node_.state().seq));
+    lcm_.publish(config_.channels("HEARTBEAT"), &hb);
+  }
+
+  void drop(const std::string& reason) {
+    if (dropped_++ < 20 || dropped_ % 1000 == 0) spdlog::warn("dropped ({} so far): {}", dropped_, reason);
+  }
+
+  void onEstimate(const lcm::ReceiveBuffer*, const std::string& channel, const phri::beta_estimate_t* msg) {
+    ThetaLearnerNode::Result result;
+    try {
+      result = node_.onEstimate(lcmio::fromLcm(*msg, channel));
+    } catch (const InputError& e) {
+      result.dropped = e.what();
+    }
+    if (result.dropped) return drop(*result.dropped);
+    const auto& u = result.update;
+    spdlog::info("interaction {}: θ̂ [{:.4f}] → [{:.4f}]", node_.state().interaction_seq,
+                 fmt::join(u.before.data(), u.before.data() + u.before.size(), ", "),
+                 fmt::join(u.after.data(), u.after.data() + u.after.size(), ", "));
+    if (result.changed) publishTheta();
+  }
+
+  void onTheta(const lcm::ReceiveBuffer*, const std::string& channel, const phri::theta_t* msg) {
+    try {
+      if (node_.adopt(lcmio::fromLcm(*msg, channel))) spdlog::info("adopted θ̂ seq {} from the bus", node_.state().seq);
+    } catch (const InputError& e) {
+      drop(e.what());
+    }
+  }
+
+  const ThetaLearnerServiceConfig& config_;
+  lcm::LCM& lcm_;
+  ThetaLearnerNode node_;
+  int64_t dropped_ = 0;
+};
+
+}  // namespace
+}  // namespace phri
+
+int main(int argc, char** argv) {
+  CLI::App app{"phri-theta-learner: learns θ̂ from β-estimates (fixed or adaptive update)"};
+  std::string config_path, lcm_url;
+  app.add_option("--config", config_path, "YAML config (deploy/config/theta_learner.yaml)")->required();
+  app.add_option("--lcm-url", lcm_url, "LCM URL, e.g. udpm://239.255.76.67:7667?ttl=0 (default: LCM's)");
+  CLI11_PARSE(app, argc, argv);
+  phri::service::setUp(phri::kName);
+  try {
+    const phri::ThetaLearnerServiceConfig config = phri::loadThetaLearnerServiceConfig(config_path);
+    lcm::LCM lcm(lcm_url);
+    if (!lcm.good()) {
+      spdlog::error("{}: cannot open LCM", lcm_url.empty() ? "default LCM URL" : lcm_url);
+      return 1;
+    }
+    phri::ThetaLearnerService service(config, lcm);
+    return service.run();
+  } catch (const phri::InputError& e) {
+    spdlog::error("{}", e.what());
+    return 2;
+  }
+}

@@ -1,0 +1,151 @@
+// Test helper for inference_services.sh: plays the arm side toward phri-beta-estimator and
+// phri-theta-learner. Publishes a plan and one push as the torque monitor would, then bad
+// messages on every input channel, and checks what comes back.
+//   inference_probe LCM_URL TASK.yaml learn   → exit 0 if a THETA with seq >= 1 arrives and
+//                                               both services keep their heartbeats after the
+//                                               bad messages; prints "theta SEQ VALUE".
+//   inference_probe LCM_URL TASK.yaml listen  → prints the first THETA heard ("theta SEQ VALUE").
+#include <lcm/lcm-cpp.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <functional>
+#include <cstdio>
+#include <limits>
+#include <set>
+#include <string>
+
+#include "io/lcm_arm.hpp"
+#include "io/lcm_inference.hpp"
+#include "io/task_file.hpp"
+
+namespace {
+
+struct Heard {
+  int64_t theta_seq = -1;
+  double theta = 0.0;
+  int estimates = 0;
+  std::set<std::string> alive;
+  void onTheta(const lcm::ReceiveBuffer*, const std::string&, const phri::theta_t* m) {
+    // Our own bad THETA comes back to us too: only well-formed ones count.
+    if (m->seq > theta_seq && m->theta.size() == 1 && std::isfinite(m->theta[0])) {
+      theta_seq = m->seq;
+      theta = m->theta[0];
+    }
+  }
+  void onEstimate(const lcm::ReceiveBuffer*, const std::string&, const phri::beta_estimate_t*) { ++estimates; }
+  void onHeartbeat(const lcm::ReceiveBuffer*, const std::string&, const phri::heartbeat_t* m) { alive.insert(m->name); }
+};
+
+bool spin(lcm::LCM& bus, double seconds, const std::function<bool()>& done) {
+  const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  while (std::chrono::steady_clock::now() < until) {
+    bus.handleTimeout(20);
+    if (done()) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc != 4) {
+    std::fprintf(stderr, "usage: %s LCM_URL TASK.yaml learn|listen\n", argv[0]);
+    return 2;
+  }
+  lcm::LCM bus(argv[1]);
+  if (!bus.good()) return 2;
+  const phri::Task task = phri::loadTask(argv[2]);
+  const std::string mode = argv[3];
+  Heard heard;
+  bus.subscribe("THETA", &Heard::onTheta, &heard);
+  bus.subscribe("BETA_ESTIMATE", &Heard::onEstimate, &heard);
+  bus.subscribe("HEARTBEAT", &Heard::onHeartbeat, &heard);
+  if (!spin(bus, 10, [&] { return heard.alive.count("phri-theta-learner") && heard.alive.count("phri-beta-estimator"); })) {
+    std::fprintf(stderr, "inference_probe: no heartbeat from both services\n");
+    return 1;
+  }
+  if (mode == "listen") {
+    if (!spin(bus, 5, [&] { return heard.theta_seq >= 0; })) return 1;
+    std::printf("theta %lld %.17g\n", static_cast<long long>(heard.theta_seq), heard.theta);
+    return 0;
+  }
+
+  phri::TimedPlan plan;
+  plan.plan_id = 11;
+  plan.start_utime = 1'000'000;
+  plan.trajectory = task.straightLine();
+  const phri::trajectory_t plan_msg = phri::lcmio::toLcm(plan, plan.start_utime);
+  bus.publish("TRAJECTORY", &plan_msg);
+  spin(bus, 0.3, [] { return false; });
+  phri::InteractionEvent push;
+  push.plan_id = 11;
+  push.seq = 1;
+  push.q = Eigen::VectorXd::Zero(7);
+  const Eigen::VectorXd down = (Eigen::VectorXd(7) << 0.5, 6.0, -0.3, 5.0, -0.2, 1.0, -0.1).finished();
+  for (int k = 0; k < 3; ++k) {
+    push.utime = 5'100'000 + 10'000 * k;
+    push.trajectory_time = 4.1 + 0.01 * k;
+    push.phase = k == 0 ? phri::InteractionEvent::Phase::kStart
+                        : (k == 2 ? phri::InteractionEvent::Phase::kEnd : phri::InteractionEvent::Phase::kOngoing);
+    push.u_h = (k == 1 ? 1.0 : 0.5) * down;
+    const phri::interaction_t msg = phri::lcmio::toLcm(push);
+    bus.publish("INTERACTION", &msg);
+  }
+  if (!spin(bus, 5, [&] { return heard.theta_seq >= 1; })) {
+    std::fprintf(stderr, "inference_probe: no THETA change after the push (%d estimates)\n", heard.estimates);
+    return 1;
+  }
+  const int64_t learned_seq = heard.theta_seq;
+  const double learned = heard.theta;
+
+  // Bad messages on every input channel: NaN, wrong sizes, unknown plan, stale utime.
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  phri::interaction_t bad_interaction = phri::lcmio::toLcm(push);
+  bad_interaction.seq = 2;
+  bad_interaction.utime = 9'000'000;
+  bad_interaction.u_h[2] = nan;
+  bus.publish("INTERACTION", &bad_interaction);
+  bad_interaction = phri::lcmio::toLcm(push);
+  bad_interaction.seq = 3;
+  bad_interaction.num_joints = 6;
+  bus.publish("INTERACTION", &bad_interaction);
+  bad_interaction = phri::lcmio::toLcm(push);
+  bad_interaction.seq = 4;
+  bad_interaction.plan_id = 999;
+  bad_interaction.utime = 9'100'000;
+  bus.publish("INTERACTION", &bad_interaction);
+  phri::trajectory_t bad_plan = plan_msg;
+  bad_plan.plan_id = 12;
+  bad_plan.waypoints[3][1] = nan;
+  bus.publish("TRAJECTORY", &bad_plan);
+  bad_plan = plan_msg;
+  bad_plan.plan_id = 13;
+  bad_plan.num_joints = 6;  // each row still holds 7, so the message encodes; it claims 6
+  bus.publish("TRAJECTORY", &bad_plan);
+  phri::beta_estimate_t bad_estimate;
+  bad_estimate.utime = 1;
+  bad_estimate.interaction_seq = 1000;
+  bad_estimate.u_h_norm2 = nan;
+  bad_estimate.num_features = 0;
+  bus.publish("BETA_ESTIMATE", &bad_estimate);
+  phri::theta_t bad_theta;
+  bad_theta.num_features = 1;
+  bad_theta.seq = 1000;
+  bad_theta.feature_names = {"table"};
+  bad_theta.theta = {nan};
+  bad_theta.method = "adaptive";
+  bus.publish("THETA", &bad_theta);
+
+  heard.alive.clear();
+  if (!spin(bus, 3, [&] { return heard.alive.count("phri-theta-learner") && heard.alive.count("phri-beta-estimator"); })) {
+    std::fprintf(stderr, "inference_probe: a service stopped after the bad messages\n");
+    return 1;
+  }
+  if (heard.theta_seq != learned_seq || heard.theta != learned) {
+    std::fprintf(stderr, "inference_probe: a bad message changed θ̂\n");
+    return 1;
+  }
+  std::printf("theta %lld %.17g\n", static_cast<long long>(heard.theta_seq), heard.theta);
+  return 0;
+}

@@ -1,0 +1,40 @@
+#!/bin/bash
+# Multi-process test of phri-beta-estimator and phri-theta-learner: a push becomes a θ̂
+# change; bad messages on every channel are dropped without a crash or a change; the learner,
+# killed with SIGKILL and restarted, resumes θ̂ from its state file. Runs inside a private
+# network namespace it creates, with its own LCM port. Usage: inference_services.sh BUILD SOURCE
+set -euo pipefail
+build=$1 source=$2
+if [[ "${PHRI_IN_NETNS:-}" != 1 ]]; then
+  exec env PHRI_IN_NETNS=1 unshare -rn "$0" "$@"
+fi
+ip link set lo up
+ip route add 224.0.0.0/4 dev lo
+url='udpm://239.255.76.67:7783?ttl=0'
+work=$(mktemp -d)
+# SIGTERM: `timeout` passes it on to the service it runs.
+trap 'kill $(jobs -p) 2>/dev/null || true; wait 2>/dev/null || true; rm -rf "$work"' EXIT
+cfg=$source/deploy/config
+sed "s|^state_file:.*|state_file: $work/theta.json|; s|^inference: .*|inference: $cfg/inference.yaml|" \
+  "$cfg/theta_learner.yaml" > "$work/theta_learner.yaml"
+timeout 60 "$build/services/phri-beta-estimator" --config "$cfg/beta_estimator.yaml" --lcm-url "$url" \
+  >/dev/null 2>"$work/estimator.log" &
+# Not under `timeout`: this one is killed with SIGKILL below, by its own pid.
+"$build/services/phri-theta-learner" --config "$work/theta_learner.yaml" --lcm-url "$url" >/dev/null 2>"$work/learner1.log" &
+learner=$!
+probe="$build/tests/inference_probe"
+fail() { echo "FAIL: $*"; for f in "$work"/*.log; do echo "--- $f"; cat "$f"; done; exit 1; }
+learned=$(timeout 30 "$probe" "$url" "$source/deploy/tasks/default.yaml" learn) || fail "learning round"
+echo "learned: $learned"
+grep -q "dropped" "$work/estimator.log" || fail "the estimator logged no dropped message"
+grep -q "dropped" "$work/learner1.log" || fail "the learner logged no dropped message"
+kill -9 "$learner"
+wait "$learner" 2>/dev/null || true
+[[ -s "$work/theta.json" ]] || fail "no θ̂ state file"
+timeout 60 "$build/services/phri-theta-learner" --config "$work/theta_learner.yaml" --lcm-url "$url" \
+  >/dev/null 2>"$work/learner2.log" &
+resumed=$(timeout 30 "$probe" "$url" "$source/deploy/tasks/default.yaml" listen) || fail "no THETA after restart"
+echo "after restart: $resumed"
+[[ "$resumed" == "$learned" ]] || fail "θ̂ after restart ($resumed) differs from before ($learned)"
+grep -q "resumed" "$work/learner2.log" || fail "the restarted learner did not resume"
+echo "inference services: ok"
