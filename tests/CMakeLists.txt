@@ -21,6 +21,7 @@ phri_add_test(test_simulated_human unit/test_simulated_human.cpp unit/test_physi
 phri_add_test(test_sim unit/test_simulated_arm.cpp unit/test_arm_controller.cpp)
 phri_add_test(test_cli unit/test_cli.cpp)
 add_dependencies(test_cli phri)
+phri_add_test(test_launch unit/test_launch.cpp)
 phri_add_test(test_inference unit/test_inference.cpp unit/test_inference_cli.cpp unit/test_recorded.cpp unit/test_inference_nodes.cpp)
 
 # `cmake --install` + find_package(phri) from another project.
@@ -50,3 +51,6 @@ add_dependencies(inference_probe phri-beta-estimator phri-theta-learner)
 add_test(NAME integration.inference_services
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/inference_services.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(integration.inference_services PROPERTIES TIMEOUT 120)
+add_test(NAME integration.launcher
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/launcher.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(integration.launcher PROPERTIES TIMEOUT 60)

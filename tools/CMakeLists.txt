@@ -1,4 +1,5 @@
 add_subdirectory(phri)
+add_subdirectory(launch)
 if(PHRI_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()

@@ -1,0 +1,46 @@
+#!/bin/bash
+# phri-launch with the real β-estimator and θ-learner: both start, a SIGKILLed service is
+# restarted, SIGTERM to the launcher stops everything, and --systemd writes units. Inside a
+# private network namespace it creates, with its own LCM port. Usage: launcher.sh BUILD SOURCE
+set -euo pipefail
+build=$1 source=$2
+if [[ "${PHRI_IN_NETNS:-}" != 1 ]]; then
+  exec env PHRI_IN_NETNS=1 unshare -rn "$0" "$@"
+fi
+ip link set lo up
+ip route add 224.0.0.0/4 dev lo
+work=$(mktemp -d)
+trap 'kill $(jobs -p) 2>/dev/null || true; wait 2>/dev/null || true; rm -rf "$work"' EXIT
+cfg=$source/deploy/config
+sed "s|^state_file:.*|state_file: $work/theta.json|; s|^inference: .*|inference: $cfg/inference.yaml|" \
+  "$cfg/theta_learner.yaml" > "$work/theta_learner.yaml"
+cat > "$work/stack.yaml" <<YAML
+lcm_url: udpm://239.255.76.67:7784?ttl=0
+restart: {initial_backoff: 0.2, max_backoff: 1, stable_after: 10, max_restarts: 5, stop_grace: 3}
+services:
+  - {exec: phri-beta-estimator, config: $cfg/beta_estimator.yaml}
+  - {exec: phri-theta-learner, config: $work/theta_learner.yaml, host: brain}
+  - {exec: phri-arm-sim, config: $cfg/arm_sim.yaml, host: robot}
+YAML
+fail() { echo "FAIL: $*"; cat "$work/launch.log"; exit 1; }
+timeout 30 "$build/tools/launch/phri-launch" --stack "$work/stack.yaml" --host brain --run-for 20 \
+  >/dev/null 2>"$work/launch.log" &
+launcher=$!
+for _ in $(seq 50); do grep -q "started phri-theta-learner" "$work/launch.log" && break; sleep 0.1; done
+sleep 1
+grep -q "started phri-arm-sim" "$work/launch.log" && fail "started a service of another host"
+learner=$(grep -o "started phri-theta-learner (pid [0-9]*" "$work/launch.log" | grep -o "[0-9]*$")
+kill -9 "$learner"
+for _ in $(seq 50); do [[ $(grep -c "started phri-theta-learner" "$work/launch.log") -ge 2 ]] && break; sleep 0.1; done
+[[ $(grep -c "started phri-theta-learner" "$work/launch.log") -ge 2 ]] || fail "the killed learner was not restarted"
+grep -q "phri-theta-learner killed by signal 9" "$work/launch.log" || fail "the crash was not logged"
+kill -TERM "$launcher"
+wait "$launcher" || fail "phri-launch exited non-zero"
+grep -q "stopped phri-beta-estimator" "$work/launch.log" || fail "estimator not stopped cleanly"
+grep -q "stopped phri-theta-learner" "$work/launch.log" || fail "learner not stopped cleanly"
+"$build/tools/launch/phri-launch" --stack "$work/stack.yaml" --host brain --systemd "$work/units" >/dev/null
+grep -q "^ExecStart=.*phri-theta-learner' *--config\|^ExecStart=.*phri-theta-learner '--config'" "$work/units/phri-theta-learner.service" \
+  || fail "systemd unit lacks ExecStart: $(cat "$work/units/phri-theta-learner.service")"
+grep -q "^Restart=on-failure" "$work/units/phri-theta-learner.service" || fail "systemd unit lacks Restart"
+[[ -f "$work/units/phri-brain.target" ]] || fail "no target unit"
+echo "launcher: ok"

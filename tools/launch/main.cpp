@@ -1,0 +1,92 @@
+// phri-launch: starts the services a stack file names for this host, restarts crashed ones
+// with backoff, forwards SIGINT/SIGTERM and stops them all cleanly; or writes systemd units.
+#include <CLI/CLI.hpp>
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include <atomic>
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "io/stack_file.hpp"
+#include "util/error.hpp"
+
+namespace {
+
+std::atomic<bool> g_stop{false};
+void onSignal(int) { g_stop = true; }
+
+/// Where the service executables are: --bin-dir, else beside phri-launch (installed), else the
+/// build tree's services/ directory.
+std::string findExecutable(const std::string& name, const std::string& bin_dir) {
+  namespace fs = std::filesystem;
+  const fs::path self = fs::read_symlink("/proc/self/exe").parent_path();
+  std::vector<fs::path> dirs;
+  if (!bin_dir.empty()) dirs.push_back(bin_dir);
+  dirs.push_back(self);
+  dirs.push_back(self / ".." / ".." / "services");
+  for (const auto& dir : dirs) {
+    const fs::path candidate = dir / name;
+    if (fs::exists(candidate)) return fs::canonical(candidate).string();
+  }
+  throw phri::InputError(name, "executable not found (looked in --bin-dir, beside phri-launch and in the build tree)");
+}
+
+void writeSystemdUnits(const phri::Stack& stack, const std::vector<phri::ServiceSpec>& specs, const std::string& dir,
+                       const std::string& host) {
+  std::filesystem::create_directories(dir);
+  const std::string target = "phri-" + (host.empty() ? std::string("stack") : host) + ".target";
+  std::ofstream(dir + "/" + target) << "[Unit]\nDescription=phri services (" << stack.source << ")\n\n[Install]\nWantedBy=multi-user.target\n";
+  for (const auto& spec : specs) {
+    std::ofstream unit(dir + "/" + spec.name + ".service");
+    unit << "[Unit]\nDescription=" << spec.name << " (phri)\nPartOf=" << target << "\nAfter=network-online.target\n\n"
+         << "[Service]\nExecStart=" << spec.executable;
+    for (const auto& a : spec.args) unit << " '" << a << "'";
+    unit << "\nRestart=on-failure\nRestartSec=" << stack.restart.initial_backoff << "\nKillSignal=SIGTERM\nTimeoutStopSec="
+         << stack.restart.stop_grace << "\n\n[Install]\nWantedBy=" << target << "\n";
+    std::cout << dir << "/" << spec.name << ".service\n";
+  }
+  std::cout << dir << "/" << target << "\n";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"phri-launch: runs a host's phri services and keeps them running"};
+  std::string stack_path, host, lcm_url, bin_dir, systemd_dir;
+  double run_for = 0.0;
+  app.add_option("--stack", stack_path, "stack YAML (deploy/config/stack_sim.yaml)")->required();
+  app.add_option("--host", host, "run only the services for this host (and those without a host)");
+  app.add_option("--lcm-url", lcm_url, "override the stack's LCM URL");
+  app.add_option("--bin-dir", bin_dir, "directory of the service executables");
+  app.add_option("--run-for", run_for, "stop everything after this many seconds (0: until a signal)");
+  app.add_option("--systemd", systemd_dir, "write systemd units into this directory instead of running");
+  CLI11_PARSE(app, argc, argv);
+  spdlog::set_default_logger(spdlog::stderr_color_mt("phri-launch"));
+  spdlog::set_pattern("%Y-%m-%dT%H:%M:%S.%e [%n] %^%l%$ %v");
+  try {
+    const phri::Stack stack = phri::loadStack(stack_path);
+    const std::string url = lcm_url.empty() ? stack.lcm_url : lcm_url;
+    std::vector<phri::ServiceSpec> specs;
+    for (const auto& s : stack.services) {
+      if (!host.empty() && !s.host.empty() && s.host != host) continue;
+      phri::ServiceSpec spec{s.exec, findExecutable(s.exec, bin_dir), {"--config", s.config}};
+      if (!url.empty()) spec.args.insert(spec.args.end(), {"--lcm-url", url});
+      specs.push_back(spec);
+    }
+    if (specs.empty()) throw phri::InputError(stack_path, "names no service for host '" + host + "'");
+    if (!systemd_dir.empty()) {
+      writeSystemdUnits(stack, specs, systemd_dir, host);
+      return 0;
+    }
+    std::signal(SIGINT, onSignal);
+    std::signal(SIGTERM, onSignal);
+    phri::Supervisor supervisor(specs, stack.restart, [](const std::string& line) { spdlog::info("{}", line); });
+    return supervisor.run([] { return g_stop.load(); }, run_for);
+  } catch (const phri::InputError& e) {
+    spdlog::error("{}", e.what());
+    return 2;
+  }
+}
