@@ -54,3 +54,11 @@ set_tests_properties(integration.inference_services PROPERTIES TIMEOUT 120)
 add_test(NAME integration.launcher
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/launcher.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(integration.launcher PROPERTIES TIMEOUT 60)
+
+# Record with lcm-logger, replay with lcm-logplayer, compare (own network namespace).
+add_executable(log_compare integration/log_compare.cpp)
+target_link_libraries(log_compare PRIVATE phri::common)
+add_dependencies(log_compare inference_probe)
+add_test(NAME integration.replay
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/replay.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(integration.replay PROPERTIES TIMEOUT 120)

@@ -5,6 +5,8 @@
 //                                               both services keep their heartbeats after the
 //                                               bad messages; prints "theta SEQ VALUE".
 //   inference_probe LCM_URL TASK.yaml listen  → prints the first THETA heard ("theta SEQ VALUE").
+//   inference_probe LCM_URL TASK.yaml pushes  → publishes a plan and 6 varied pushes; exit 0
+//                                               once all 6 were estimated (for replay tests).
 #include <lcm/lcm-cpp.hpp>
 
 #include <chrono>
@@ -64,6 +66,40 @@ int main(int argc, char** argv) {
   if (!spin(bus, 10, [&] { return heard.alive.count("phri-theta-learner") && heard.alive.count("phri-beta-estimator"); })) {
     std::fprintf(stderr, "inference_probe: no heartbeat from both services\n");
     return 1;
+  }
+  if (mode == "pushes") {
+    phri::TimedPlan plan;
+    plan.plan_id = 21;
+    plan.start_utime = 2'000'000;
+    plan.trajectory = task.straightLine();
+    const phri::trajectory_t plan_msg = phri::lcmio::toLcm(plan, plan.start_utime);
+    bus.publish("TRAJECTORY", &plan_msg);
+    spin(bus, 0.3, [] { return false; });
+    const int pushes = 6;
+    for (int p = 0; p < pushes; ++p) {
+      phri::InteractionEvent e;
+      e.plan_id = 21;
+      e.seq = p + 1;
+      e.q = Eigen::VectorXd::Zero(7);
+      Eigen::VectorXd u(7);
+      for (int j = 0; j < 7; ++j) u[j] = std::sin(1.7 * (p + 1) * (j + 1)) * (j < 4 ? 5.0 : 1.0);
+      for (int k = 0; k < 3; ++k) {
+        e.utime = 3'000'000 + 2'000'000 * p + 10'000 * k;
+        e.trajectory_time = 1e-6 * (e.utime - plan.start_utime);
+        e.phase = k == 0 ? phri::InteractionEvent::Phase::kStart
+                         : (k == 2 ? phri::InteractionEvent::Phase::kEnd : phri::InteractionEvent::Phase::kOngoing);
+        e.u_h = (k == 1 ? 1.0 : 0.4) * u;
+        const phri::interaction_t msg = phri::lcmio::toLcm(e);
+        bus.publish("INTERACTION", &msg);
+      }
+      spin(bus, 0.05, [] { return false; });
+    }
+    if (!spin(bus, 5, [&] { return heard.estimates >= pushes; })) {
+      std::fprintf(stderr, "inference_probe: %d of %d pushes estimated\n", heard.estimates, pushes);
+      return 1;
+    }
+    spin(bus, 0.5, [] { return false; });  // let the last THETA reach the logger
+    return 0;
   }
   if (mode == "listen") {
     if (!spin(bus, 5, [&] { return heard.theta_seq >= 0; })) return 1;
