@@ -15,6 +15,8 @@ phri_add_test(test_robot unit/test_robot_model.cpp unit/test_forward_kinematics.
 phri_add_test(test_features unit/test_features.cpp)
 phri_add_test(test_trajectory unit/test_trajectory.cpp unit/test_task_file.cpp)
 phri_add_test(test_cli unit/test_cli.cpp)
+phri_add_test(test_planner unit/test_planner.cpp)
+add_dependencies(test_planner phri)
 add_dependencies(test_cli phri)
 
 # `cmake --install` + find_package(phri) from another project.

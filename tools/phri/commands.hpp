@@ -12,6 +12,7 @@ namespace phri::cli {
 void addFkCommand(CLI::App& app);
 void addFeaturesCommand(CLI::App& app);
 void addLineCommand(CLI::App& app);
+void addPlanCommand(CLI::App& app);
 
 /// "1,2.5,-3" → vector; throws InputError naming `option` for an empty list, a non-number or
 /// a non-finite value.

@@ -10,6 +10,7 @@ int main(int argc, char** argv) {
   phri::cli::addFkCommand(app);
   phri::cli::addFeaturesCommand(app);
   phri::cli::addLineCommand(app);
+  phri::cli::addPlanCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

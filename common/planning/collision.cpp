@@ -1,0 +1,285 @@
+#include "planning/collision.hpp"
+
+#include <fcl/fcl.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "util/error.hpp"
+
+namespace phri {
+namespace {
+
+/// Closest points of segments [p0,p1] and [q0,q1] (Ericson, Real-Time Collision Detection, 5.1.9).
+void closestSegmentPoints(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, const Eigen::Vector3d& q0,
+                          const Eigen::Vector3d& q1, Eigen::Vector3d& a, Eigen::Vector3d& b) {
+  const Eigen::Vector3d d1 = p1 - p0, d2 = q1 - q0, r = p0 - q0;
+  const double aa = d1.squaredNorm(), ee = d2.squaredNorm(), f = d2.dot(r);
+  constexpr double kTiny = 1e-14;
+  double s = 0.0, t = 0.0;
+  if (aa <= kTiny && ee <= kTiny) {
+    s = t = 0.0;
+  } else if (aa <= kTiny) {
+    t = std::clamp(f / ee, 0.0, 1.0);
+  } else {
+    const double c = d1.dot(r);
+    if (ee <= kTiny) {
+      s = std::clamp(-c / aa, 0.0, 1.0);
+    } else {
+      const double bb = d1.dot(d2), denom = aa * ee - bb * bb;
+      s = denom > kTiny ? std::clamp((bb * f - c * ee) / denom, 0.0, 1.0) : 0.0;
+      t = (bb * s + f) / ee;
+      if (t < 0.0) {
+        t = 0.0;
+        s = std::clamp(-c / aa, 0.0, 1.0);
+      } else if (t > 1.0) {
+        t = 1.0;
+        s = std::clamp((bb - c) / aa, 0.0, 1.0);
+      }
+    }
+  }
+  a = p0 + s * d1;
+  b = q0 + t * d2;
+}
+
+Eigen::Vector3d closestOnSegment(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, const Eigen::Vector3d& x) {
+  const Eigen::Vector3d d = p1 - p0;
+  const double n = d.squaredNorm();
+  return n > 1e-14 ? Eigen::Vector3d(p0 + std::clamp((x - p0).dot(d) / n, 0.0, 1.0) * d) : p0;
+}
+
+/// Any unit vector perpendicular to `v` (v need not be unit).
+Eigen::Vector3d perpendicular(const Eigen::Vector3d& v) {
+  Eigen::Vector3d axis = std::abs(v.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+  const Eigen::Vector3d p = v.cross(axis);
+  return p.norm() > 1e-12 ? Eigen::Vector3d(p.normalized()) : Eigen::Vector3d::UnitZ();
+}
+
+std::shared_ptr<fcl::CollisionGeometryd> objectGeometry(const SceneObject& object) {
+  switch (object.shape) {
+    case SceneObject::Shape::kBox:
+      return std::make_shared<fcl::Boxd>(2.0 * object.half_extents);
+    case SceneObject::Shape::kCylinder:
+      return std::make_shared<fcl::Cylinderd>(object.radius, object.length);
+    case SceneObject::Shape::kSphere:
+      return std::make_shared<fcl::Sphered>(object.radius);
+    case SceneObject::Shape::kNone:
+      break;
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+struct CollisionChecker::Impl {
+  std::vector<std::unique_ptr<fcl::CollisionObjectd>> capsules;  // per robot shape
+  std::vector<std::unique_ptr<fcl::CollisionObjectd>> objects;   // per collision object
+  std::vector<Eigen::AlignedBox3d> object_boxes;
+  std::vector<Eigen::AlignedBox3d> capsule_boxes;
+};
+
+CollisionChecker::CollisionChecker(const RobotModel& robot, const Scene& scene, CollisionOptions options)
+    : robot_(robot), options_(options), fk_(robot), impl_(std::make_unique<Impl>()) {
+  if (!(options_.check_distance > 0.0)) throw InputError("collision check_distance", "must be positive");
+  for (int l = 0; l < robot.numLinks(); ++l) {
+    for (const CollisionShape& shape : robot.link(l).collisions) {
+      Capsule capsule;
+      capsule.link = l;
+      const Eigen::Vector3d half_axis = shape.origin.linear().col(2) * (0.5 * shape.length);
+      switch (shape.kind) {
+        case CollisionShape::Kind::kCylinder:
+          capsule.radius = shape.radius;
+          capsule.a = shape.origin.translation() - half_axis;
+          capsule.b = shape.origin.translation() + half_axis;
+          break;
+        case CollisionShape::Kind::kSphere:
+          capsule.radius = shape.radius;
+          capsule.a = capsule.b = shape.origin.translation();
+          break;
+        case CollisionShape::Kind::kBox:
+          // The capsule that holds the box: axis along its longest side.
+          {
+            Eigen::Index longest = 0;
+            const Eigen::Vector3d h = 0.5 * shape.box_size;
+            h.maxCoeff(&longest);
+            const int i = (longest + 1) % 3, j = (longest + 2) % 3;
+            capsule.radius = std::hypot(h[i], h[j]);
+            const Eigen::Vector3d along = shape.origin.linear().col(longest) * std::max(0.0, h[longest] - capsule.radius);
+            capsule.a = shape.origin.translation() - along;
+            capsule.b = shape.origin.translation() + along;
+          }
+          break;
+      }
+      shapes_.push_back(capsule);
+      impl_->capsules.push_back(std::make_unique<fcl::CollisionObjectd>(
+          std::make_shared<fcl::Capsuled>(capsule.radius, (capsule.b - capsule.a).norm())));
+    }
+  }
+  for (const SceneObject& object : scene.objects) {
+    if (!object.collision || object.shape == SceneObject::Shape::kNone) continue;
+    objects_.push_back(object);
+    auto geometry = objectGeometry(object);
+    auto fcl_object = std::make_unique<fcl::CollisionObjectd>(geometry);
+    fcl_object->setTransform(fcl::Transform3d(object.pose.matrix()));
+    fcl_object->computeAABB();
+    const auto& box = fcl_object->getAABB();
+    impl_->object_boxes.emplace_back(box.min_, box.max_);
+    impl_->objects.push_back(std::move(fcl_object));
+  }
+  impl_->capsule_boxes.resize(shapes_.size());
+
+  // Static links (no movable joint above them) stand on the scene by design.
+  const auto moving = [&](int link) { return !robot.movableAncestors(link).empty(); };
+  for (int s = 0; s < static_cast<int>(shapes_.size()); ++s) {
+    const int link = shapes_[s].link;
+    if (!moving(link)) continue;
+    for (int o = 0; o < static_cast<int>(objects_.size()); ++o) pairs_.push_back({s, o, -1});
+  }
+  if (options_.self_collision) {
+    for (int s = 0; s < static_cast<int>(shapes_.size()); ++s) {
+      for (int t = s + 1; t < static_cast<int>(shapes_.size()); ++t) {
+        const int a = shapes_[s].link, b = shapes_[t].link;
+        if (a == b || robot.adjacent(a, b) || (!moving(a) && !moving(b))) continue;
+        pairs_.push_back({s, -1, t});
+      }
+    }
+  }
+
+  // Reach: no point lies farther from any joint than the chain of joint offsets plus the
+  // farthest capsule surface from its link frame; a point moves at most that far per radian.
+  for (const Joint& joint : robot.joints()) reach_ += joint.origin.translation().norm();
+  double farthest = 0.0;
+  for (const Capsule& capsule : shapes_) farthest = std::max({farthest, capsule.a.norm() + capsule.radius, capsule.b.norm() + capsule.radius});
+  reach_ += farthest;
+  world_a_.resize(shapes_.size());
+  world_b_.resize(shapes_.size());
+}
+
+CollisionChecker::~CollisionChecker() = default;
+
+std::string CollisionChecker::describe(int index) const {
+  const CollisionPair& pair = pairs_.at(index);
+  const std::string first = robot_.link(shapes_[pair.shape].link).name;
+  const std::string second = pair.self() ? robot_.link(shapes_[pair.other_shape].link).name : objects_[pair.object].name;
+  return first + " / " + second;
+}
+
+void CollisionChecker::place(const Eigen::VectorXd& q) {
+  fk_.update(q);
+  for (size_t s = 0; s < shapes_.size(); ++s) {
+    const Capsule& capsule = shapes_[s];
+    const Eigen::Isometry3d& pose = fk_.linkPose(capsule.link);
+    world_a_[s] = pose * capsule.a;
+    world_b_[s] = pose * capsule.b;
+    const Eigen::Vector3d r = Eigen::Vector3d::Constant(capsule.radius);
+    impl_->capsule_boxes[s] = Eigen::AlignedBox3d(world_a_[s].cwiseMin(world_b_[s]) - r, world_a_[s].cwiseMax(world_b_[s]) + r);
+  }
+}
+
+double CollisionChecker::lowerBound(const CollisionPair& pair) const {
+  const Eigen::AlignedBox3d& a = impl_->capsule_boxes[pair.shape];
+  const Eigen::AlignedBox3d& b = pair.self() ? impl_->capsule_boxes[pair.other_shape] : impl_->object_boxes[pair.object];
+  const Eigen::Vector3d gap = (a.min() - b.max()).cwiseMax(b.min() - a.max()).cwiseMax(0.0);
+  return gap.norm();
+}
+
+double CollisionChecker::measure(const CollisionPair& pair, Eigen::Vector3d& point_a, Eigen::Vector3d& point_b,
+                                 Eigen::Vector3d& normal) {
+  const int s = pair.shape;
+  if (pair.self()) {
+    const int t = pair.other_shape;
+    closestSegmentPoints(world_a_[s], world_b_[s], world_a_[t], world_b_[t], point_a, point_b);
+    const Eigen::Vector3d gap = point_a - point_b;
+    const double centre_distance = gap.norm();
+    normal = centre_distance > 1e-12 ? Eigen::Vector3d(gap / centre_distance)
+                                     : perpendicular(world_b_[s] - world_a_[s]);
+    return centre_distance - shapes_[s].radius - shapes_[t].radius;
+  }
+  // FCL capsules lie along their local z, centred at the origin.
+  fcl::CollisionObjectd& capsule = *impl_->capsules[s];
+  const Eigen::Vector3d axis = world_b_[s] - world_a_[s];
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.translation() = 0.5 * (world_a_[s] + world_b_[s]);
+  if (axis.norm() > 1e-12) {
+    pose.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis).toRotationMatrix();
+  }
+  capsule.setTransform(fcl::Transform3d(pose.matrix()));
+  capsule.computeAABB();
+  fcl::DistanceRequestd request(true, true);
+  fcl::DistanceResultd result;
+  fcl::distance(&capsule, impl_->objects[pair.object].get(), request, result);
+  const double distance = result.min_distance;
+  point_a = result.nearest_points[0];
+  point_b = result.nearest_points[1];
+  // The separating direction: from the object's witness point to the capsule's axis is exact
+  // for a capsule outside a convex body; in penetration the witness points give it.
+  const Eigen::Vector3d witness = distance >= 0.0 ? Eigen::Vector3d(point_a - point_b) : Eigen::Vector3d(point_b - point_a);
+  if (witness.norm() > 1e-9) {
+    normal = witness.normalized();
+  } else {
+    const Eigen::Vector3d from_object = closestOnSegment(world_a_[s], world_b_[s], point_b) - point_b;
+    normal = from_object.norm() > 1e-12 ? Eigen::Vector3d(from_object.normalized()) : perpendicular(axis);
+  }
+  return distance;
+}
+
+double CollisionChecker::contacts(const Eigen::VectorXd& q, std::vector<Contact>& out, bool with_gradients) {
+  out.clear();
+  place(q);
+  double closest = options_.check_distance;
+  Eigen::Vector3d point_a, point_b, normal;
+  for (int p = 0; p < static_cast<int>(pairs_.size()); ++p) {
+    const CollisionPair& pair = pairs_[p];
+    if (lowerBound(pair) >= options_.check_distance) continue;
+    const double distance = measure(pair, point_a, point_b, normal);
+    if (distance >= options_.check_distance) continue;
+    closest = std::min(closest, distance);
+    Contact contact;
+    contact.pair = p;
+    contact.distance = distance;
+    if (with_gradients) {
+      // d(sd)/dq = n̂ᵀ (J_A(p_A) − J_B(p_B)); any point on the normal line gives the same value.
+      fk_.worldPointJacobian(shapes_[pair.shape].link, point_a, jacobian_a_);
+      contact.gradient = (normal.transpose() * jacobian_a_.topRows<3>()).transpose();
+      if (pair.self()) {
+        fk_.worldPointJacobian(shapes_[pair.other_shape].link, point_b, jacobian_b_);
+        contact.gradient -= (normal.transpose() * jacobian_b_.topRows<3>()).transpose();
+      }
+    }
+    out.push_back(std::move(contact));
+  }
+  return closest;
+}
+
+Clearance CollisionChecker::clearance(const Eigen::VectorXd& q) {
+  place(q);
+  Clearance result;
+  Eigen::Vector3d point_a, point_b, normal;
+  for (int p = 0; p < static_cast<int>(pairs_.size()); ++p) {
+    const CollisionPair& pair = pairs_[p];
+    double& closest = pair.self() ? result.self : result.scene;
+    int& which = pair.self() ? result.self_pair : result.scene_pair;
+    if (lowerBound(pair) >= closest) continue;
+    const double distance = measure(pair, point_a, point_b, normal);
+    if (distance < closest) {
+      closest = distance;
+      which = p;
+    }
+  }
+  return result;
+}
+
+int CollisionChecker::substeps(const Eigen::VectorXd& q0, const Eigen::VectorXd& q1, double step) {
+  // The largest displacement of any capsule end between the two configurations: an estimate of
+  // the motion in between (the post-check bounds it rigorously with reach()).
+  place(q0);
+  std::vector<Eigen::Vector3d> a = world_a_, b = world_b_;
+  place(q1);
+  double moved = 0.0;
+  for (size_t s = 0; s < shapes_.size(); ++s) {
+    moved = std::max({moved, (world_a_[s] - a[s]).norm(), (world_b_[s] - b[s]).norm()});
+  }
+  return std::max(1, static_cast<int>(std::ceil(moved / step)));
+}
+
+}  // namespace phri

@@ -1,0 +1,120 @@
+#pragma once
+/// @file
+/// Signed distances between a robot and its scene (and between the robot's own links) with FCL,
+/// linearised in the joints: the collision model of TrajOpt (Schulman et al., "Motion planning
+/// with sequential convex optimization and convex collision checking", IJRR 2014, section 4:
+/// sd(A(q), O) ≈ sd(A(q₀), O) + n̂ᵀ J_pA(q₀) (q − q₀), eq. 17–18).
+///
+/// Robot shapes are capsules (a URDF cylinder becomes the capsule of the same axis and radius,
+/// a sphere a capsule of length zero): the JACO's links are cylinders with spheres of the same
+/// radius at the joints, so the capsule is the link's own shape. Robot–scene distances come
+/// from FCL (libccd GJK/EPA). Robot–robot distances are the closed form of two capsules
+/// (segment–segment distance minus radii): FCL's EPA took up to 300 ms for one penetrating
+/// sphere–cylinder pair and its independent GJK solver aborts on penetration (measured, FCL 0.7).
+
+#include <Eigen/Core>
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "robot/forward_kinematics.hpp"
+#include "robot/robot_model.hpp"
+#include "robot/scene.hpp"
+
+namespace phri {
+
+struct CollisionOptions {
+  /// Pairs farther apart than this (lower bound from bounding boxes) are not measured, m.
+  /// Must exceed every margin the caller will use (TrajOpt's d_check).
+  double check_distance = 0.10;
+  /// Also check non-adjacent pairs of the robot's own links.
+  bool self_collision = true;
+};
+
+/// One measured pair at one configuration: signed distance (negative in penetration) and its
+/// gradient with respect to the configuration.
+struct Contact {
+  int pair = -1;              ///< index into CollisionChecker::pairs()
+  double distance = 0.0;      ///< m
+  Eigen::VectorXd gradient;   ///< ∂distance/∂q, size dof
+};
+
+/// A pair of collision shapes the checker measures: a robot link shape against a scene object,
+/// or two shapes on non-adjacent links (`object` = -1, `other_link` ≥ 0).
+struct CollisionPair {
+  int shape = -1;        ///< robot capsule (index into shapes())
+  int object = -1;       ///< collision object (index into objects()), or -1 for a self pair
+  int other_shape = -1;  ///< the second robot capsule of a self pair
+  bool self() const { return object < 0; }
+};
+
+/// Smallest signed distances at one configuration, robot–scene and robot–robot, m.
+struct Clearance {
+  double scene = std::numeric_limits<double>::infinity();
+  double self = std::numeric_limits<double>::infinity();
+  int scene_pair = -1;  ///< the closest pair of each kind, or -1 when there is none
+  int self_pair = -1;
+};
+
+/// FCL geometry of a robot and its scene's collision objects, with the distance queries the
+/// planner needs. Links that no joint moves (the base) are not checked against the scene: they
+/// stand on it by design. Not thread-safe; use one per thread.
+class CollisionChecker {
+ public:
+  CollisionChecker(const RobotModel& robot, const Scene& scene, CollisionOptions options = {});
+  ~CollisionChecker();
+  CollisionChecker(const CollisionChecker&) = delete;
+  CollisionChecker& operator=(const CollisionChecker&) = delete;
+
+  const RobotModel& robot() const { return robot_; }
+  const CollisionOptions& options() const { return options_; }
+  const std::vector<CollisionPair>& pairs() const { return pairs_; }
+  /// A robot capsule: its link and, in the link frame, its axis end points and radius.
+  struct Capsule {
+    int link = -1;
+    Eigen::Vector3d a = Eigen::Vector3d::Zero(), b = Eigen::Vector3d::Zero();
+    double radius = 0.0;
+  };
+  const std::vector<Capsule>& shapes() const { return shapes_; }
+  /// The scene objects with `collision: true`, in scene order.
+  const std::vector<SceneObject>& objects() const { return objects_; }
+  /// "j2s7s300_link_7 / table" for pair `index`.
+  std::string describe(int index) const;
+  /// An upper bound on how far any robot point moves per radian of any one joint, m/rad.
+  double reach() const { return reach_; }
+
+  /// Every pair closer than check_distance at q, with gradients when `with_gradients`.
+  /// Returns the smallest signed distance over all pairs (check_distance when none is closer).
+  double contacts(const Eigen::VectorXd& q, std::vector<Contact>& out, bool with_gradients);
+  /// The smallest signed distances at q over every pair, without culling.
+  Clearance clearance(const Eigen::VectorXd& q);
+
+  /// Sub-steps for the segment q0 → q1 so that no capsule end moves more than `step` m
+  /// between checks (measured at the segment's ends).
+  int substeps(const Eigen::VectorXd& q0, const Eigen::VectorXd& q1, double step);
+
+ private:
+  struct Impl;
+  /// Poses every robot capsule for configuration q.
+  void place(const Eigen::VectorXd& q);
+  /// Signed distance of a pair at the placed configuration, with the witness points on each
+  /// body's surface side and the unit normal that separates them (pointing toward the first).
+  double measure(const CollisionPair& pair, Eigen::Vector3d& point_a, Eigen::Vector3d& point_b,
+                 Eigen::Vector3d& normal);
+  /// Lower bound of a pair's distance from axis-aligned boxes, m.
+  double lowerBound(const CollisionPair& pair) const;
+
+  const RobotModel& robot_;
+  CollisionOptions options_;
+  ForwardKinematics fk_;
+  std::unique_ptr<Impl> impl_;
+  std::vector<Capsule> shapes_;
+  std::vector<SceneObject> objects_;
+  std::vector<CollisionPair> pairs_;
+  double reach_ = 0.0;
+  std::vector<Eigen::Vector3d> world_a_, world_b_;  // placed capsule axes
+  Jacobian jacobian_a_, jacobian_b_;
+};
+
+}  // namespace phri

@@ -1,0 +1,116 @@
+#pragma once
+/// @file
+/// A thin adapter from a sparse nonlinear program to Ipopt's TNLP interface (Wächter & Biegler,
+/// "On the implementation of an interior-point filter line-search algorithm for large-scale
+/// nonlinear programming", Math. Prog. 2006), and a sparse convex QP on top of it.
+
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace phri {
+
+/// A nonlinear program  min f(x)  s.t.  x_l ≤ x ≤ x_u,  g_l ≤ g(x) ≤ g_u  with fixed sparsity.
+/// Ipopt calls the evaluation functions in any order; `new_x` says x changed since the last call.
+class NlpProblem {
+ public:
+  virtual ~NlpProblem() = default;
+  virtual int numVariables() const = 0;
+  virtual int numConstraints() const = 0;
+  virtual void bounds(Eigen::VectorXd& x_lower, Eigen::VectorXd& x_upper, Eigen::VectorXd& g_lower,
+                      Eigen::VectorXd& g_upper) const = 0;
+  /// Sparsity of ∂g/∂x (row, column pairs) and of the Lagrangian Hessian's lower triangle.
+  virtual void jacobianStructure(std::vector<int>& rows, std::vector<int>& columns) const = 0;
+  virtual void hessianStructure(std::vector<int>& rows, std::vector<int>& columns) const = 0;
+
+  virtual double objective(const double* x, bool new_x) = 0;
+  virtual void gradient(const double* x, bool new_x, double* gradient) = 0;
+  virtual void constraints(const double* x, bool new_x, double* g) = 0;
+  virtual void jacobianValues(const double* x, bool new_x, double* values) = 0;
+  /// σ ∇²f + Σ λ_i ∇²g_i in hessianStructure() order.
+  virtual void hessianValues(const double* x, bool new_x, double sigma, const double* lambda, double* values) = 0;
+
+  /// Flags Ipopt uses to skip re-evaluations and refactorisations of constant parts.
+  virtual bool linearConstraints() const { return false; }
+  virtual bool constantHessian() const { return false; }
+};
+
+/// Ipopt settings the planner uses (defaults: quiet, MUMPS with the per-call work cut down).
+struct IpoptSettings {
+  double tolerance = 1e-8;
+  double constraint_tolerance = 1e-8;
+  int max_iterations = 200;
+  bool limited_memory_hessian = false;  ///< quasi-Newton Hessian instead of hessianValues()
+  double mu_init = 0.1;                 ///< barrier start; small for warm starts
+  bool warm_start = false;              ///< start from the given x (pushed into the bounds less)
+  int print_level = 0;
+  std::string linear_solver = "mumps";
+};
+
+struct IpoptOutcome {
+  bool solved = false;        ///< Solve_Succeeded or Solved_To_Acceptable_Level
+  std::string status;         ///< Ipopt's return status by name
+  int iterations = 0;
+  double objective = 0.0;
+  Eigen::VectorXd x;
+  Eigen::VectorXd constraint_multipliers;
+};
+
+/// Runs Ipopt on NlpProblems. Holds one IpoptApplication, so options are parsed once.
+class IpoptSolver {
+ public:
+  explicit IpoptSolver(IpoptSettings settings = {});
+  ~IpoptSolver();
+  IpoptSolver(const IpoptSolver&) = delete;
+  IpoptSolver& operator=(const IpoptSolver&) = delete;
+
+  const IpoptSettings& settings() const { return settings_; }
+  /// Solves from x0 (clipped into the bounds by Ipopt). Never throws for solver failures.
+  IpoptOutcome solve(NlpProblem& problem, const Eigen::VectorXd& x0);
+  /// Ipopt iterations over every solve() so far.
+  long totalIterations() const { return total_iterations_; }
+
+ private:
+  struct Impl;
+  IpoptSettings settings_;
+  std::unique_ptr<Impl> impl_;
+  long total_iterations_ = 0;
+};
+
+/// A sparse convex QP  min ½xᵀHx + cᵀx  s.t.  x_l ≤ x ≤ x_u,  a_l ≤ Ax ≤ a_u.
+/// Triplets list H's lower triangle (duplicates are summed) and A's entries.
+struct SparseQp : NlpProblem {
+  int n = 0;
+  std::vector<int> h_rows, h_cols;
+  std::vector<double> h_values;
+  Eigen::VectorXd c;
+  Eigen::VectorXd x_lower, x_upper;
+  std::vector<int> a_rows, a_cols;
+  std::vector<double> a_values;
+  Eigen::VectorXd a_lower, a_upper;
+
+  /// Clears everything and sizes the problem for n variables, no constraints.
+  void reset(int variables);
+  /// Appends a constraint row lower ≤ Σ values·x[columns] ≤ upper; returns its index.
+  int addRow(const std::vector<std::pair<int, double>>& entries, double lower, double upper);
+  double value(const Eigen::VectorXd& x) const;
+
+  int numVariables() const override { return n; }
+  int numConstraints() const override { return static_cast<int>(a_lower.size()); }
+  void bounds(Eigen::VectorXd& xl, Eigen::VectorXd& xu, Eigen::VectorXd& gl, Eigen::VectorXd& gu) const override;
+  void jacobianStructure(std::vector<int>& rows, std::vector<int>& columns) const override;
+  void hessianStructure(std::vector<int>& rows, std::vector<int>& columns) const override;
+  double objective(const double* x, bool new_x) override;
+  void gradient(const double* x, bool new_x, double* gradient) override;
+  void constraints(const double* x, bool new_x, double* g) override;
+  void jacobianValues(const double* x, bool new_x, double* values) override;
+  void hessianValues(const double* x, bool new_x, double sigma, const double* lambda, double* values) override;
+  bool linearConstraints() const override { return true; }
+  bool constantHessian() const override { return true; }
+
+ private:
+  std::vector<double> row_lower_, row_upper_;
+};
+
+}  // namespace phri

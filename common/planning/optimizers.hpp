@@ -1,0 +1,43 @@
+#pragma once
+/// @file
+/// The two optimisers of a TrajectoryProblem: TrajOpt's ℓ1-penalty sequential convex
+/// optimisation with Ipopt QP subproblems, and one Ipopt NLP over the whole problem.
+
+#include <Eigen/Core>
+#include <string>
+
+#include "planning/ipopt_solver.hpp"
+#include "planning/trajectory_problem.hpp"
+
+namespace phri {
+
+enum class OptimizerStatus { kConverged, kInfeasible, kIterationLimit };
+
+struct OptimizerOutcome {
+  OptimizerStatus status = OptimizerStatus::kIterationLimit;
+  std::string message;
+  Eigen::MatrixXd waypoints;
+  int iterations = 0;          ///< SQP: accepted convexifications; NLP: Ipopt iterations
+  int subproblems = 0;         ///< QPs solved (SQP) or NLPs (1)
+  long ipopt_iterations = 0;   ///< interior-point iterations over every Ipopt call
+  double cost = 0.0;
+  double max_violation = 0.0;  ///< largest constraint violation at the result (m, rad)
+};
+
+/// TrajOpt's sequential convex optimisation (Schulman et al., IJRR 2014, Algorithm 1):
+/// the ℓ1 merit f(x) + μ(Σ|h_i(x)| + Σ max(0, g_j(x))), convexified at each iterate (quadratic
+/// efficiency term exact, features and constraints linearised), each convex model minimised
+/// within a box trust region by Ipopt as a QP; steps accepted on the ratio of actual to
+/// predicted merit improvement, the trust region shrunk or expanded, and μ raised until the
+/// constraints hold.
+OptimizerOutcome optimizeSqp(TrajectoryProblem& problem, const Eigen::MatrixXd& seed, IpoptSolver& qp_solver);
+
+/// The same problem as one NLP for Ipopt: collision rows min over a segment's sub-steps and a
+/// link's pairs (clipped at the check distance), the constant efficiency Hessian as a
+/// Gauss–Newton model of the Lagrangian's (or L-BFGS, by option).
+OptimizerOutcome optimizeNlp(TrajectoryProblem& problem, const Eigen::MatrixXd& seed, IpoptSolver& nlp_solver);
+
+/// Largest violation of the collision (margin, no buffer), goal and velocity constraints.
+double maxViolation(TrajectoryProblem& problem, const Eigen::MatrixXd& waypoints);
+
+}  // namespace phri

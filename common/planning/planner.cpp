@@ -1,0 +1,336 @@
+#include "planning/planner.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <random>
+
+#include "util/error.hpp"
+
+namespace phri {
+
+std::string statusName(PlanStatus status) {
+  switch (status) {
+    case PlanStatus::kConverged: return "converged";
+    case PlanStatus::kInfeasible: return "infeasible";
+    case PlanStatus::kIterationLimit: return "iteration_limit";
+    case PlanStatus::kBadInput: return "bad_input";
+    case PlanStatus::kStartInCollision: return "start_in_collision";
+  }
+  return "unknown";
+}
+
+namespace {
+
+IpoptSettings qpSettings() {
+  IpoptSettings s;
+  s.tolerance = 1e-7;
+  s.constraint_tolerance = 1e-8;
+  s.max_iterations = 100;
+  return s;
+}
+
+IpoptSettings nlpSettings(const PlannerOptions& o) {
+  IpoptSettings s;
+  s.tolerance = 1e-6;
+  s.constraint_tolerance = 1e-6;
+  s.max_iterations = o.nlp_max_iterations;
+  s.limited_memory_hessian = o.nlp_limited_memory;
+  return s;
+}
+
+CollisionOptions collisionOptions(const PlannerOptions& o) {
+  CollisionOptions c;
+  c.check_distance = o.check_distance;
+  c.self_collision = o.self_collision;
+  return c;
+}
+
+}  // namespace
+
+Planner::Planner(const Task& task, PlannerOptions options)
+    : task_(task),
+      options_(options),
+      checker_(std::make_unique<CollisionChecker>(*task.robot, task.scene, collisionOptions(options))),
+      qp_solver_(std::make_unique<IpoptSolver>(qpSettings())),
+      nlp_solver_(std::make_unique<IpoptSolver>(nlpSettings(options))) {}
+
+Planner::~Planner() = default;
+
+PlanRequest Planner::defaultRequest() const {
+  PlanRequest request;
+  request.start = task_.start;
+  request.goal.joints = task_.goal_joints;
+  if (!task_.goal_joints) request.goal.position = task_.goal_position;
+  request.duration = task_.duration;
+  request.spacing = task_.waypoint_spacing;
+  request.theta = Eigen::VectorXd::Zero(static_cast<int>(task_.features.size()));
+  for (size_t i = 0; i < task_.features.size(); ++i) {
+    if (task_.features[i]->name() == "efficiency") request.theta[i] = 1.0;
+  }
+  return request;
+}
+
+std::string Planner::validate(const PlanRequest& r) const {
+  const RobotModel& robot = *task_.robot;
+  const int dof = robot.dof();
+  if (r.start.size() != dof || !r.start.allFinite()) return "start must be " + std::to_string(dof) + " finite joint values";
+  if (r.theta.size() != static_cast<int>(task_.features.size()) || !r.theta.allFinite()) {
+    return "theta must be " + std::to_string(task_.features.size()) + " finite weights, one per task feature";
+  }
+  if (!(r.duration > 0.0) || !(r.spacing > 0.0) || r.spacing > r.duration || !std::isfinite(r.duration)) {
+    return "duration and spacing must be positive, spacing at most the duration";
+  }
+  if (r.goal.joints.has_value() == r.goal.position.has_value()) return "exactly one goal (joints or position) is needed";
+  if (r.goal.joints && (r.goal.joints->size() != dof || !r.goal.joints->allFinite())) {
+    return "goal must be " + std::to_string(dof) + " finite joint values";
+  }
+  if (r.goal.position && !r.goal.position->allFinite()) return "goal position must be finite";
+  for (int j = 0; j < dof; ++j) {
+    const JointLimits& limits = robot.movableJoint(j).limits;
+    if (!limits.has_position_limits) continue;
+    const auto outside = [&](double v) { return v < limits.lower - 1e-9 || v > limits.upper + 1e-9; };
+    if (outside(r.start[j])) return "start joint " + std::to_string(j + 1) + " is outside its limits";
+    if (r.goal.joints && outside((*r.goal.joints)[j])) return "goal joint " + std::to_string(j + 1) + " is outside its limits";
+  }
+  if (r.init) {
+    if (r.init->cols() != dof || r.init->rows() < 2 || !r.init->allFinite()) return "init must be finite waypoints of " + std::to_string(dof) + " joints";
+  }
+  return "";
+}
+
+std::vector<Eigen::MatrixXd> Planner::seeds(const PlanRequest& r, int N) const {
+  const RobotModel& robot = *task_.robot;
+  const Eigen::VectorXd end = r.goal.joints ? *r.goal.joints : r.start;
+  std::vector<Eigen::MatrixXd> result;
+  if (r.init) {
+    // Resample the given seed to N waypoints (linear in its index), pinned to the start.
+    Eigen::MatrixXd seed(N, robot.dof());
+    const int M = static_cast<int>(r.init->rows());
+    for (int t = 0; t < N; ++t) {
+      const double u = N > 1 ? static_cast<double>(t) * (M - 1) / (N - 1) : 0.0;
+      const int i = std::min(static_cast<int>(u), M - 2);
+      const double f = u - i;
+      seed.row(t) = (1.0 - f) * r.init->row(i) + f * r.init->row(i + 1);
+    }
+    seed.row(0) = r.start.transpose();
+    result.push_back(seed);
+  }
+  const auto line = [&](const Eigen::VectorXd& a, const Eigen::VectorXd& b, int from, int to, Eigen::MatrixXd& w) {
+    for (int t = from; t <= to; ++t) {
+      const double s = to > from ? static_cast<double>(t - from) / (to - from) : 1.0;
+      w.row(t) = ((1.0 - s) * a + s * b).transpose();
+    }
+  };
+  Eigen::MatrixXd straight(N, robot.dof());
+  line(r.start, end, 0, N - 1, straight);
+  result.push_back(straight);
+  // Further seeds: through a mid-point perturbed by a seeded uniform draw, within the limits.
+  std::mt19937 rng(options_.seed);
+  std::uniform_real_distribution<double> draw(-options_.init_perturbation, options_.init_perturbation);
+  while (static_cast<int>(result.size()) < std::max(options_.num_inits, r.init ? 2 : 1)) {
+    Eigen::VectorXd mid = 0.5 * (r.start + end);
+    for (int j = 0; j < robot.dof(); ++j) {
+      mid[j] += draw(rng);
+      const JointLimits& limits = robot.movableJoint(j).limits;
+      if (limits.has_position_limits) mid[j] = std::clamp(mid[j], limits.lower, limits.upper);
+    }
+    Eigen::MatrixXd w(N, robot.dof());
+    line(r.start, mid, 0, N / 2, w);
+    line(mid, end, N / 2, N - 1, w);
+    result.push_back(w);
+  }
+  return result;
+}
+
+void Planner::polishGoal(TrajectoryProblem& problem, Eigen::MatrixXd& w) {
+  // Newton steps on the last waypoint alone (least-norm, damped): the ℓ1 SQP meets the goal to
+  // its constraint tolerance; this takes it to goal_tolerance without moving anything else.
+  if (!problem.goal().position) return;
+  Eigen::VectorXd residual;
+  Eigen::MatrixXd jacobian;
+  for (int k = 0; k < 20; ++k) {
+    problem.goalResidual(w, residual, &jacobian);
+    if (residual.norm() < 0.1 * options_.goal_tolerance) return;
+    const Eigen::Matrix3d jjt = jacobian * jacobian.transpose() + 1e-9 * Eigen::Matrix3d::Identity();
+    const Eigen::VectorXd step = -jacobian.transpose() * jjt.ldlt().solve(residual);
+    w.row(w.rows() - 1) += step.transpose();
+  }
+}
+
+PostCheck Planner::postCheck(const Eigen::MatrixXd& w, const PlanRequest& r) {
+  PostCheck check;
+  const RobotModel& robot = *task_.robot;
+  const int dof = robot.dof();
+  const auto fail = [&](const std::string& problem) {
+    check.passed = false;
+    check.problem = problem;
+    return check;
+  };
+  if (w.cols() != dof || w.rows() < 2) return fail("wrong waypoint shape");
+  if (!w.allFinite()) return fail("non-finite waypoint");
+  if ((w.row(0).transpose() - r.start).lpNorm<Eigen::Infinity>() > 1e-9) return fail("does not start at the start");
+  if (r.goal.joints && (w.row(w.rows() - 1).transpose() - *r.goal.joints).lpNorm<Eigen::Infinity>() > 1e-6) {
+    return fail("does not end at the goal configuration");
+  }
+  if (r.goal.position) {
+    TrajectoryKinematics kinematics(robot, task_.frame);
+    const FrameSample end = kinematics.at(w.row(w.rows() - 1).transpose(), false);
+    if ((end.position - *r.goal.position).norm() > options_.goal_tolerance) return fail("does not reach the goal position");
+  }
+  for (int t = 0; t < w.rows(); ++t) {
+    for (int j = 0; j < dof; ++j) {
+      const JointLimits& limits = robot.movableJoint(j).limits;
+      if (limits.has_position_limits && (w(t, j) < limits.lower - 1e-9 || w(t, j) > limits.upper + 1e-9)) {
+        return fail("waypoint " + std::to_string(t) + " joint " + std::to_string(j + 1) + " outside its limits");
+      }
+      if (t > 0 && limits.velocity > 0.0 && std::abs(w(t, j) - w(t - 1, j)) > limits.velocity * r.spacing * (1 + 1e-9)) {
+        return fail("segment " + std::to_string(t - 1) + " joint " + std::to_string(j + 1) + " exceeds its velocity limit");
+      }
+    }
+  }
+  // Conservative advancement: between checks no point moves more than reach·‖Δq‖₁·Δs (twice
+  // that relative to another link), so a step of (clearance − margin) / that rate cannot skip
+  // a violation; it is never longer than postcheck_length of motion either.
+  check.scene_clearance = check.self_clearance = std::numeric_limits<double>::infinity();
+  for (int t = 0; t + 1 < w.rows(); ++t) {
+    const Eigen::VectorXd q0 = w.row(t).transpose(), q1 = w.row(t + 1).transpose();
+    const double rate = 2.0 * checker_->reach() * (q1 - q0).lpNorm<1>();  // m per unit s
+    double s = t == 0 ? 0.0 : 1e-12;  // waypoint t was the end of segment t − 1
+    while (true) {
+      const Eigen::VectorXd q = (1.0 - s) * q0 + s * q1;
+      const Clearance c = checker_->clearance(q);
+      ++check.configurations;
+      check.scene_clearance = std::min(check.scene_clearance, c.scene);
+      check.self_clearance = std::min(check.self_clearance, c.self);
+      if (c.scene < options_.margin || c.self < options_.self_margin) {
+        const int pair = c.scene < options_.margin ? c.scene_pair : c.self_pair;
+        return fail("segment " + std::to_string(t) + " at s=" + std::to_string(s) + ": " + checker_->describe(pair) +
+                    " closer than the margin");
+      }
+      if (s >= 1.0 || rate <= 0.0) break;
+      const double slack = std::min(c.scene - options_.margin, c.self - options_.self_margin);
+      const double step = std::clamp(slack, 1e-4, options_.postcheck_length) / rate;
+      if (slack < 1e-4) {
+        // Too close to certify by advancement: sample at 0.1 mm, the resolution of the check.
+        s = std::min(1.0, s + 1e-4 / rate);
+      } else {
+        s = std::min(1.0, s + step);
+      }
+    }
+  }
+  check.passed = true;
+  return check;
+}
+
+PlanResult Planner::plan(const PlanRequest& request) {
+  const auto started = std::chrono::steady_clock::now();
+  PlanResult result;
+  const auto finish = [&]() -> PlanResult& {
+    result.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
+    return result;
+  };
+  if (const std::string problem = validate(request); !problem.empty()) {
+    result.status = PlanStatus::kBadInput;
+    result.message = problem;
+    return finish();
+  }
+  const Clearance start_clearance = checker_->clearance(request.start);
+  if (start_clearance.scene < options_.margin || start_clearance.self < options_.self_margin) {
+    const bool scene = start_clearance.scene < options_.margin;
+    const double d = scene ? start_clearance.scene : start_clearance.self;
+    result.status = PlanStatus::kStartInCollision;
+    result.message = std::string(d < 0.0 ? "start is in collision: " : "start is inside the safety margin: ") +
+                     checker_->describe(scene ? start_clearance.scene_pair : start_clearance.self_pair) +
+                     " at " + std::to_string(d) + " m";
+    return finish();
+  }
+  if (request.goal.joints) {
+    const Clearance c = checker_->clearance(*request.goal.joints);
+    if (c.scene < options_.margin || c.self < options_.self_margin) {
+      result.status = PlanStatus::kInfeasible;
+      result.message = "goal configuration is in collision or inside the safety margin: " +
+                       checker_->describe(c.scene < options_.margin ? c.scene_pair : c.self_pair);
+      return finish();
+    }
+  }
+
+  // Weights: the efficiency feature's θ (if the task has one) is the smoothness weight.
+  std::vector<std::string> names;
+  std::vector<double> weights;
+  double efficiency_weight = options_.efficiency_weight;
+  for (size_t i = 0; i < task_.features.size(); ++i) {
+    const std::string& name = task_.features[i]->name();
+    if (name == "efficiency") {
+      efficiency_weight = request.theta[i];
+    } else if (request.theta[i] != 0.0) {
+      names.push_back(name);
+      weights.push_back(request.theta[i]);
+    }
+  }
+  if (!(efficiency_weight > 0.0)) {
+    result.status = PlanStatus::kBadInput;
+    result.message = "the efficiency weight must be positive (it makes every convex subproblem strictly convex)";
+    return finish();
+  }
+  const int N = static_cast<int>(std::llround(request.duration / request.spacing)) + 1;
+  FeatureSet all = task_.featureSet();
+  TrajectoryProblem problem(*task_.robot, all.subset(names), Eigen::Map<const Eigen::VectorXd>(weights.data(), weights.size()),
+                            efficiency_weight, *checker_, task_.frame, options_, request.start, request.goal, N,
+                            request.spacing);
+
+  bool have = false;
+  for (const Eigen::MatrixXd& seed : seeds(request, N)) {
+    ++result.inits_tried;
+    OptimizerOutcome outcome = options_.mode == PlannerMode::kSqp ? optimizeSqp(problem, seed, *qp_solver_)
+                                                                  : optimizeNlp(problem, seed, *nlp_solver_);
+    polishGoal(problem, outcome.waypoints);
+    result.iterations += outcome.iterations;
+    result.subproblems += outcome.subproblems;
+    result.ipopt_iterations += outcome.ipopt_iterations;
+    const PostCheck check = postCheck(outcome.waypoints, request);
+    const bool better = !have || (check.passed && !result.check.passed);
+    if (better) {
+      have = true;
+      result.check = check;
+      result.trajectory.waypoints = outcome.waypoints;
+      result.cost = problem.cost(outcome.waypoints, nullptr);
+      result.max_violation = maxViolation(problem, outcome.waypoints);
+      result.status = outcome.status == OptimizerStatus::kConverged      ? PlanStatus::kConverged
+                      : outcome.status == OptimizerStatus::kIterationLimit ? PlanStatus::kIterationLimit
+                                                                           : PlanStatus::kInfeasible;
+      result.message = outcome.message;
+    }
+    if (check.passed) break;
+  }
+  result.usable = result.check.passed && result.status != PlanStatus::kInfeasible;
+  if (!result.check.passed) {
+    if (result.status == PlanStatus::kConverged) result.status = PlanStatus::kInfeasible;
+    result.message += "; post-check failed: " + result.check.problem;
+  }
+  result.trajectory.joint_names = task_.robot->movableJointNames();
+  result.trajectory.times.resize(N);
+  for (int t = 0; t < N; ++t) result.trajectory.times[t] = std::min(t * request.spacing, request.duration);
+  result.trajectory.times[N - 1] = std::max(request.duration, result.trajectory.times[N - 2] + 1e-9);
+  result.min_clearance = std::min(result.check.scene_clearance, result.check.self_clearance);
+  result.features = all.evaluate(result.trajectory.waypoints);
+  return finish();
+}
+
+PlanResult Planner::replan(const Trajectory& previous, double now, const Eigen::VectorXd& q_now,
+                           const Eigen::VectorXd& theta) {
+  PlanRequest request = defaultRequest();
+  request.start = q_now;
+  request.theta = theta;
+  if (previous.numWaypoints() >= 2) request.spacing = previous.times[1] - previous.times[0];
+  const double end = previous.times[previous.times.size() - 1];
+  request.duration = end - now;
+  if (!(request.duration >= request.spacing)) request.duration = request.spacing;
+  const int N = static_cast<int>(std::llround(request.duration / request.spacing)) + 1;
+  Eigen::MatrixXd seed(N, previous.dof());
+  for (int t = 0; t < N; ++t) seed.row(t) = previous.positionAt(now + std::min(t * request.spacing, request.duration)).transpose();
+  seed.row(0) = q_now.transpose();
+  request.init = seed;
+  return plan(request);
+}
+
+}  // namespace phri

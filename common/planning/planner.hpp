@@ -1,0 +1,98 @@
+#pragma once
+/// @file
+/// The trajectory planner: minimises θ̂ᵀΦ(ξ) plus the efficiency term subject to start, goal,
+/// joint position and velocity limits and collision avoidance (TrajOpt, Schulman et al., IJRR
+/// 2014), seeds it (warm start from a previous plan, or several seeds), and hands back a plan
+/// only after an independent post-check.
+
+#include <Eigen/Core>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "io/task_file.hpp"
+#include "planning/optimizers.hpp"
+#include "planning/planner_options.hpp"
+
+namespace phri {
+
+enum class PlanStatus {
+  kConverged,        ///< optimiser converged and the post-check passed
+  kInfeasible,       ///< constraints could not be met (e.g. unreachable goal, goal in collision)
+  kIterationLimit,   ///< optimiser stopped on its iteration limit
+  kBadInput,         ///< request inconsistent with the task (sizes, non-finite, limits)
+  kStartInCollision  ///< the start is in collision or inside the safety margin
+};
+std::string statusName(PlanStatus status);
+
+struct PlanRequest {
+  Eigen::VectorXd start;          ///< rad; waypoint 0
+  PlanningGoal goal;
+  double duration = 20.0;         ///< s
+  double spacing = 0.5;           ///< s between waypoints
+  Eigen::VectorXd theta;          ///< one weight per task feature, in the task's order
+  std::optional<Eigen::MatrixXd> init;  ///< seed waypoints (rows), e.g. the previous plan
+};
+
+/// Result of the independent check of a finished trajectory.
+struct PostCheck {
+  bool passed = false;
+  std::string problem;            ///< why it failed, empty when passed
+  double scene_clearance = 0.0;   ///< smallest robot–scene signed distance found, m
+  double self_clearance = 0.0;    ///< smallest robot–robot signed distance found, m
+  int configurations = 0;         ///< configurations checked
+};
+
+struct PlanResult {
+  PlanStatus status = PlanStatus::kBadInput;
+  std::string message;
+  bool usable = false;            ///< post-check passed; only then use `trajectory`
+  Trajectory trajectory;
+  int iterations = 0;             ///< accepted SQP steps (SQP) or Ipopt iterations (NLP)
+  int subproblems = 0;            ///< Ipopt solves
+  long ipopt_iterations = 0;      ///< interior-point iterations, all solves
+  int inits_tried = 0;
+  double time_ms = 0.0;
+  double cost = 0.0;              ///< θ̂ᵀΦ + efficiency term
+  double max_violation = 0.0;     ///< m / rad
+  double min_clearance = 0.0;     ///< min(scene − margin, self − self margin) + margin: the smallest distance, m
+  PostCheck check;
+  Eigen::VectorXd features;       ///< Φ per task feature
+};
+
+/// Plans for one task (robot, scene, features). Holds the collision model and Ipopt
+/// applications; not thread-safe.
+class Planner {
+ public:
+  Planner(const Task& task, PlannerOptions options = {});
+  ~Planner();
+
+  const PlannerOptions& options() const { return options_; }
+  /// The task's own request: its start, goal, timing, and θ = 1 for efficiency, 0 otherwise.
+  PlanRequest defaultRequest() const;
+
+  PlanResult plan(const PlanRequest& request);
+  /// Replans from time `now` of `previous` at configuration `q_now` with new weights: the
+  /// remaining part of `previous` (resampled at the request's spacing, first waypoint q_now)
+  /// is the seed; cold seeds follow only if it fails.
+  PlanResult replan(const Trajectory& previous, double now, const Eigen::VectorXd& q_now, const Eigen::VectorXd& theta);
+
+  /// Independent check: finite, start and goal, joint and velocity limits, and collision-free
+  /// with the margins along every segment by conservative advancement (a sub-step is never
+  /// longer than the clearance left allows, at most postcheck_length of robot motion).
+  PostCheck postCheck(const Eigen::MatrixXd& waypoints, const PlanRequest& request);
+
+  CollisionChecker& checker() { return *checker_; }
+
+ private:
+  std::string validate(const PlanRequest& request) const;
+  std::vector<Eigen::MatrixXd> seeds(const PlanRequest& request, int num_waypoints) const;
+  void polishGoal(TrajectoryProblem& problem, Eigen::MatrixXd& waypoints);
+
+  Task task_;
+  PlannerOptions options_;
+  std::unique_ptr<CollisionChecker> checker_;
+  std::unique_ptr<IpoptSolver> qp_solver_, nlp_solver_;
+};
+
+}  // namespace phri

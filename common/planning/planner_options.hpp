@@ -1,0 +1,68 @@
+#pragma once
+/// @file
+/// Parameters of the trajectory planner, with defaults from TrajOpt (Schulman et al., IJRR 2014,
+/// Algorithm 1 and section 6) as collected in DESIGN section 5. A task file may override any of
+/// them in a `planner:` section with the same names.
+
+#include <string>
+
+#include "planning/collision.hpp"
+
+namespace phri {
+
+enum class PlannerMode {
+  kSqp,  ///< TrajOpt's ℓ1-penalty SQP, each convex subproblem a QP solved by Ipopt
+  kNlp,  ///< the whole problem as one NLP in Ipopt (nonlinear collision and goal rows)
+};
+
+struct PlannerOptions {
+  PlannerMode mode = PlannerMode::kSqp;
+
+  // Collision (TrajOpt section 4).
+  double margin = 0.02;           ///< robot–scene safety margin the plan must keep, m
+  double self_margin = 0.01;      ///< robot–robot safety margin, m
+  double margin_buffer = 0.005;   ///< the optimiser aims for margin + buffer, so fine post-checks pass
+  double check_distance = 0.08;   ///< pairs farther apart are not linearised, m (TrajOpt's d_check)
+  double substep_length = 0.03;   ///< no robot point moves farther between checked sub-steps, m
+  double postcheck_length = 0.005;  ///< sub-step length of the independent post-check, m
+  bool self_collision = true;
+
+  // Objective: Σ θ_i Φ_i + efficiency_weight · Σ‖w_{t+1} − w_t‖² when the task lists no
+  // efficiency feature (with one, its θ is the weight).
+  double efficiency_weight = 1.0;
+
+  // TrajOpt's SQP (Algorithm 1): trust region and ℓ1 penalty.
+  double trust_box = 0.1;          ///< initial trust region half-width, rad
+  double min_trust_box = 1e-4;     ///< below this the step is too small to improve: stop
+  double trust_shrink = 0.1;
+  double trust_expand = 1.5;
+  double improve_ratio_threshold = 0.25;  ///< accept a step when actual/predicted exceeds this
+  double min_approx_improve = 1e-4;       ///< stop when the model improves less (absolute)
+  double min_approx_improve_frac = 1e-4;  ///< … or less than this fraction of the merit
+  double initial_penalty = 10.0;   ///< μ, ℓ1 penalty on constraint violation
+  double penalty_scale = 10.0;
+  int max_penalty_increases = 5;
+  int max_sqp_iterations = 40;     ///< convexifications per penalty level
+  double constraint_tolerance = 1e-4;  ///< max violation accepted at the end (m, rad)
+
+  // Full-NLP mode.
+  int nlp_max_iterations = 300;
+  bool nlp_limited_memory = false;  ///< L-BFGS instead of the constant Gauss–Newton Hessian
+
+  // Goal.
+  double goal_tolerance = 1e-6;    ///< end-effector goal position, m (joint goals are exact)
+
+  // Seeds.
+  int num_inits = 3;               ///< seeds tried in turn until one passes the post-check
+  unsigned seed = 1;               ///< for the perturbed seeds
+  double init_perturbation = 0.6;  ///< rad, amplitude of a perturbed seed's mid-point
+};
+
+std::string modeName(PlannerMode mode);
+/// "sqp" | "nlp"; throws InputError naming `input` otherwise.
+PlannerMode parseMode(const std::string& text, const std::string& input);
+
+/// Reads a task file's optional `planner:` section over the defaults. Throws InputError.
+PlannerOptions loadPlannerOptions(const std::string& task_path);
+
+}  // namespace phri

@@ -1,0 +1,153 @@
+#include "planning/trajectory_problem.hpp"
+
+#include <map>
+
+namespace phri {
+
+TrajectoryProblem::TrajectoryProblem(const RobotModel& robot, FeatureSet features, Eigen::VectorXd weights,
+                                     double efficiency_weight, CollisionChecker& checker, FeatureFrame frame,
+                                     const PlannerOptions& options, Eigen::VectorXd start, PlanningGoal goal,
+                                     int num_waypoints, double spacing)
+    : robot_(robot),
+      features_(std::move(features)),
+      weights_(std::move(weights)),
+      efficiency_weight_(efficiency_weight),
+      checker_(checker),
+      goal_kinematics_(robot, frame),
+      options_(options),
+      start_(std::move(start)),
+      goal_(std::move(goal)),
+      num_waypoints_(num_waypoints),
+      dof_(robot.dof()),
+      spacing_(spacing) {
+  max_step_.resize(dof_);
+  for (int j = 0; j < dof_; ++j) {
+    const double v = robot.movableJoint(j).limits.velocity;
+    max_step_[j] = v > 0.0 ? v * spacing_ : 2e19;
+  }
+}
+
+Eigen::MatrixXd TrajectoryProblem::waypoints(const Eigen::VectorXd& x) const {
+  Eigen::MatrixXd w(num_waypoints_, dof_);
+  w.row(0) = start_.transpose();
+  for (int t = 1; t < num_waypoints_; ++t) w.row(t) = x.segment(index(t, 0), dof_).transpose();
+  return w;
+}
+
+Eigen::VectorXd TrajectoryProblem::variables(const Eigen::MatrixXd& w) const {
+  Eigen::VectorXd x(numVariables());
+  for (int t = 1; t < num_waypoints_; ++t) x.segment(index(t, 0), dof_) = w.row(t).transpose();
+  return x;
+}
+
+void TrajectoryProblem::bounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const {
+  lower.resize(numVariables());
+  upper.resize(numVariables());
+  for (int t = 1; t < num_waypoints_; ++t) {
+    for (int j = 0; j < dof_; ++j) {
+      const JointLimits& limits = robot_.movableJoint(j).limits;
+      lower[index(t, j)] = limits.has_position_limits ? limits.lower : -2e19;
+      upper[index(t, j)] = limits.has_position_limits ? limits.upper : 2e19;
+    }
+  }
+  if (goal_.joints) {
+    lower.tail(dof_) = *goal_.joints;
+    upper.tail(dof_) = *goal_.joints;
+  }
+}
+
+double TrajectoryProblem::cost(const Eigen::MatrixXd& w, Eigen::VectorXd* gradient) {
+  double value = 0.0;
+  Eigen::MatrixXd dw;  // ∂cost/∂w, waypoints × dof
+  if (gradient) dw.setZero(num_waypoints_, dof_);
+  if (features_.size() > 0) {
+    if (gradient) {
+      const Eigen::VectorXd phi = features_.evaluate(w, gradients_);
+      value += weights_.dot(phi);
+      for (int i = 0; i < features_.size(); ++i) dw += weights_[i] * gradients_[i];
+    } else {
+      value += weights_.dot(features_.evaluate(w));
+    }
+  }
+  for (int t = 0; t + 1 < num_waypoints_; ++t) {
+    const Eigen::RowVectorXd step = w.row(t + 1) - w.row(t);
+    value += efficiency_weight_ * step.squaredNorm();
+    if (gradient) {
+      dw.row(t + 1) += 2.0 * efficiency_weight_ * step;
+      dw.row(t) -= 2.0 * efficiency_weight_ * step;
+    }
+  }
+  if (gradient) *gradient = variables(dw);
+  return value;
+}
+
+void TrajectoryProblem::efficiencyHessian(std::vector<int>& rows, std::vector<int>& columns,
+                                          std::vector<double>& values) const {
+  rows.clear(), columns.clear(), values.clear();
+  const double w = 2.0 * efficiency_weight_;
+  for (int t = 1; t < num_waypoints_; ++t) {
+    const double diagonal = t + 1 < num_waypoints_ ? 2.0 * w : w;
+    for (int j = 0; j < dof_; ++j) {
+      rows.push_back(index(t, j)), columns.push_back(index(t, j)), values.push_back(diagonal);
+      if (t + 1 < num_waypoints_) {
+        rows.push_back(index(t + 1, j)), columns.push_back(index(t, j)), values.push_back(-w);
+      }
+    }
+  }
+}
+
+Eigen::VectorXd TrajectoryProblem::featureValues(const Eigen::MatrixXd& w) {
+  Eigen::VectorXd values(features_.size() + 1);
+  if (features_.size() > 0) values.head(features_.size()) = features_.evaluate(w);
+  double efficiency = 0.0;
+  for (int t = 0; t + 1 < num_waypoints_; ++t) efficiency += (w.row(t + 1) - w.row(t)).squaredNorm();
+  values[features_.size()] = efficiency;
+  return values;
+}
+
+void TrajectoryProblem::goalResidual(const Eigen::MatrixXd& w, Eigen::VectorXd& residual, Eigen::MatrixXd* jacobian) {
+  if (!goal_.position) {
+    residual.resize(0);
+    if (jacobian) jacobian->resize(0, dof_);
+    return;
+  }
+  const FrameSample sample = goal_kinematics_.at(w.row(num_waypoints_ - 1).transpose(), jacobian != nullptr);
+  residual = sample.position - *goal_.position;
+  if (jacobian) *jacobian = sample.jacobian.topRows<3>();
+}
+
+double TrajectoryProblem::margin(int pair) const {
+  return checker_.pairs()[pair].self() ? options_.self_margin : options_.margin;
+}
+
+void TrajectoryProblem::collisionTerms(const Eigen::MatrixXd& w, std::vector<CollisionTerm>& terms,
+                                       bool with_gradients) {
+  terms.clear();
+  std::map<int, size_t> worst;  // pair → index in terms, within one segment
+  Eigen::VectorXd q(dof_);
+  for (int t = 0; t + 1 < num_waypoints_; ++t) {
+    worst.clear();
+    const Eigen::VectorXd q0 = w.row(t).transpose(), q1 = w.row(t + 1).transpose();
+    const int substeps = checker_.substeps(q0, q1, options_.substep_length);
+    for (int k = 1; k <= substeps; ++k) {
+      const double s = static_cast<double>(k) / substeps;
+      q = (1.0 - s) * q0 + s * q1;
+      checker_.contacts(q, contacts_, with_gradients);
+      for (Contact& contact : contacts_) {
+        const double value = margin(contact.pair) + options_.margin_buffer - contact.distance;
+        const auto it = worst.find(contact.pair);
+        if (it != worst.end() && terms[it->second].value >= value) continue;
+        CollisionTerm term{t, s, contact.pair, value, {}};
+        if (with_gradients) term.gradient = -contact.gradient;
+        if (it == worst.end()) {
+          worst.emplace(contact.pair, terms.size());
+          terms.push_back(std::move(term));
+        } else {
+          terms[it->second] = std::move(term);
+        }
+      }
+    }
+  }
+}
+
+}  // namespace phri

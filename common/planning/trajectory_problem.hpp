@@ -1,0 +1,96 @@
+#pragma once
+/// @file
+/// The trajectory optimisation problem both planner modes solve (TrajOpt, Schulman et al.,
+/// IJRR 2014, eq. 1 with the costs of Bobu et al. 2018):
+///   min_ξ  Σ_i θ_i Φ_i(ξ) + w_e Σ_t ‖w_{t+1} − w_t‖²
+///   s.t.   w_0 = start,  goal(w_{N−1}),  joint limits,  |w_{t+1} − w_t| ≤ v_max Δt,
+///          sd(link, object | link) ≥ margin at every checked sub-step of every segment.
+
+#include <Eigen/Core>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "features/feature_set.hpp"
+#include "planning/collision.hpp"
+#include "planning/planner_options.hpp"
+
+namespace phri {
+
+/// Where the trajectory must end: a joint configuration, or the feature frame's origin at a
+/// world position.
+struct PlanningGoal {
+  std::optional<Eigen::VectorXd> joints;
+  std::optional<Eigen::Vector3d> position;
+};
+
+/// One linearised collision constraint: the worst checked sub-step of one pair in one segment.
+struct CollisionTerm {
+  int segment = 0;       ///< between waypoints segment and segment + 1
+  double s = 0.0;        ///< sub-step fraction in (0, 1]
+  int pair = -1;         ///< CollisionChecker pair
+  double value = 0.0;    ///< (margin + buffer) − sd; the constraint is value ≤ 0
+  Eigen::VectorXd gradient;  ///< ∂value/∂q at the sub-step configuration
+};
+
+/// Objective, constraints and their derivatives in the free variables x: waypoints 1..N−1,
+/// row by row (x[(t−1)·dof + j] = w_t[j]). Waypoint 0 is the start and never moves.
+class TrajectoryProblem {
+ public:
+  /// `features` are the weighted features (efficiency excluded), `weights` their θ.
+  TrajectoryProblem(const RobotModel& robot, FeatureSet features, Eigen::VectorXd weights, double efficiency_weight,
+                    CollisionChecker& checker, FeatureFrame frame, const PlannerOptions& options,
+                    Eigen::VectorXd start, PlanningGoal goal, int num_waypoints, double spacing);
+
+  int numWaypoints() const { return num_waypoints_; }
+  int dof() const { return dof_; }
+  int numVariables() const { return (num_waypoints_ - 1) * dof_; }
+  int index(int waypoint, int joint) const { return (waypoint - 1) * dof_ + joint; }
+  const Eigen::VectorXd& start() const { return start_; }
+  const PlanningGoal& goal() const { return goal_; }
+  const PlannerOptions& options() const { return options_; }
+  CollisionChecker& checker() { return checker_; }
+  double spacing() const { return spacing_; }
+
+  Eigen::MatrixXd waypoints(const Eigen::VectorXd& x) const;
+  Eigen::VectorXd variables(const Eigen::MatrixXd& waypoints) const;
+
+  /// Joint limits (continuous joints ±2e19) with a joint goal fixed at the last waypoint.
+  void bounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const;
+  /// Largest |w_{t+1,j} − w_{t,j}| per joint: velocity limit × spacing (+∞ without a limit).
+  const Eigen::VectorXd& maxStep() const { return max_step_; }
+
+  /// The objective; with `gradient` non-null, ∂/∂x into it (resized).
+  double cost(const Eigen::MatrixXd& waypoints, Eigen::VectorXd* gradient);
+  /// Lower triangle of the efficiency term's Hessian in x (constant, block tridiagonal).
+  void efficiencyHessian(std::vector<int>& rows, std::vector<int>& columns, std::vector<double>& values) const;
+  /// Φ per weighted feature and the efficiency value, for reports.
+  Eigen::VectorXd featureValues(const Eigen::MatrixXd& waypoints);
+
+  /// Goal residual (size 0 for a joint goal, 3 for a position goal) and ∂/∂w_{N−1} (3×dof).
+  void goalResidual(const Eigen::MatrixXd& waypoints, Eigen::VectorXd& residual, Eigen::MatrixXd* jacobian);
+
+  /// Collision terms of every pair within check distance, the worst sub-step per segment.
+  void collisionTerms(const Eigen::MatrixXd& waypoints, std::vector<CollisionTerm>& terms, bool with_gradients);
+  /// The margin (without buffer) of a pair.
+  double margin(int pair) const;
+
+ private:
+  const RobotModel& robot_;
+  FeatureSet features_;
+  Eigen::VectorXd weights_;
+  double efficiency_weight_;
+  CollisionChecker& checker_;
+  TrajectoryKinematics goal_kinematics_;
+  PlannerOptions options_;
+  Eigen::VectorXd start_;
+  PlanningGoal goal_;
+  int num_waypoints_;
+  int dof_;
+  double spacing_;
+  Eigen::VectorXd max_step_;
+  std::vector<Eigen::MatrixXd> gradients_;
+  std::vector<Contact> contacts_;
+};
+
+}  // namespace phri
