@@ -80,7 +80,9 @@ struct CollisionChecker::Impl {
 
 CollisionChecker::CollisionChecker(const RobotModel& robot, const Scene& scene, CollisionOptions options)
     : robot_(robot), options_(options), fk_(robot), impl_(std::make_unique<Impl>()) {
-  if (!(options_.check_distance > 0.0)) throw InputError("collision check_distance", "must be positive");
+  if (!(options_.check_distance > 0.0) || !(options_.self_check_distance > 0.0)) {
+    throw InputError("collision check distances", "must be positive");
+  }
   for (int l = 0; l < robot.numLinks(); ++l) {
     for (const CollisionShape& shape : robot.link(l).collisions) {
       Capsule capsule;
@@ -230,9 +232,10 @@ double CollisionChecker::contacts(const Eigen::VectorXd& q, std::vector<Contact>
   Eigen::Vector3d point_a, point_b, normal;
   for (int p = 0; p < static_cast<int>(pairs_.size()); ++p) {
     const CollisionPair& pair = pairs_[p];
-    if (lowerBound(pair) >= options_.check_distance) continue;
+    const double reach = pair.self() ? options_.self_check_distance : options_.check_distance;
+    if (lowerBound(pair) >= reach) continue;
     const double distance = measure(pair, point_a, point_b, normal);
-    if (distance >= options_.check_distance) continue;
+    if (distance >= reach) continue;
     closest = std::min(closest, distance);
     Contact contact;
     contact.pair = p;

@@ -28,6 +28,9 @@ struct CollisionOptions {
   /// Pairs farther apart than this (lower bound from bounding boxes) are not measured, m.
   /// Must exceed every margin the caller will use (TrajOpt's d_check).
   double check_distance = 0.10;
+  /// The same for robot–robot pairs: links next-but-one are always a few cm apart by design,
+  /// so a short reach keeps them out of the subproblems until they matter.
+  double self_check_distance = 0.03;
   /// Also check non-adjacent pairs of the robot's own links.
   bool self_collision = true;
 };
@@ -84,7 +87,7 @@ class CollisionChecker {
   /// An upper bound on how far any robot point moves per radian of any one joint, m/rad.
   double reach() const { return reach_; }
 
-  /// Every pair closer than check_distance at q, with gradients when `with_gradients`.
+  /// Every pair closer than its check distance at q, with gradients when `with_gradients`.
   /// Returns the smallest signed distance over all pairs (check_distance when none is closer).
   double contacts(const Eigen::VectorXd& q, std::vector<Contact>& out, bool with_gradients);
   /// The smallest signed distances at q over every pair, without culling.

@@ -24,7 +24,7 @@ class TrajectoryNlp : public NlpProblem {
     }
     num_groups_ = static_cast<int>(group_of_link.size());
     const PlannerOptions& o = p_.options();
-    clip_ = o.check_distance - std::max(o.margin, o.self_margin) - o.margin_buffer;
+    clip_ = std::min(o.check_distance - o.margin, o.self_check_distance - o.self_margin) - o.margin_buffer;
     for (int t = 0; t + 1 < N; ++t) {
       for (int j = 0; j < dof; ++j) {
         if (p_.maxStep()[j] < 1e19) velocity_.push_back({t, j});

@@ -21,9 +21,9 @@ std::string statusName(PlanStatus status) {
 
 namespace {
 
-IpoptSettings qpSettings() {
+IpoptSettings qpSettings(const PlannerOptions& o) {
   IpoptSettings s;
-  s.tolerance = 1e-7;
+  s.tolerance = o.qp_tolerance;
   s.constraint_tolerance = 1e-8;
   s.max_iterations = 100;
   return s;
@@ -41,6 +41,7 @@ IpoptSettings nlpSettings(const PlannerOptions& o) {
 CollisionOptions collisionOptions(const PlannerOptions& o) {
   CollisionOptions c;
   c.check_distance = o.check_distance;
+  c.self_check_distance = o.self_check_distance;
   c.self_collision = o.self_collision;
   return c;
 }
@@ -51,7 +52,7 @@ Planner::Planner(const Task& task, PlannerOptions options)
     : task_(task),
       options_(options),
       checker_(std::make_unique<CollisionChecker>(*task.robot, task.scene, collisionOptions(options))),
-      qp_solver_(std::make_unique<IpoptSolver>(qpSettings())),
+      qp_solver_(std::make_unique<IpoptSolver>(qpSettings(options))),
       nlp_solver_(std::make_unique<IpoptSolver>(nlpSettings(options))) {}
 
 Planner::~Planner() = default;

@@ -22,9 +22,9 @@ PlannerOptions loadPlannerOptions(const std::string& task_path) {
   const YamlContext p = root.child("planner");
   if (!p.node.IsMap()) throw InputError(p.where, "expected a mapping");
   static const std::set<std::string> known = {
-      "mode", "margin", "self_margin", "margin_buffer", "check_distance", "substep_length", "postcheck_length",
+      "mode", "margin", "self_margin", "margin_buffer", "check_distance", "self_check_distance", "substep_length", "postcheck_length",
       "self_collision", "efficiency_weight", "trust_box", "min_trust_box", "trust_shrink", "trust_expand",
-      "improve_ratio_threshold", "min_approx_improve", "min_approx_improve_frac", "initial_penalty",
+      "improve_ratio_threshold", "min_approx_improve", "min_approx_improve_frac", "qp_tolerance", "initial_penalty",
       "penalty_scale", "max_penalty_increases", "max_sqp_iterations", "constraint_tolerance",
       "nlp_max_iterations", "nlp_limited_memory", "goal_tolerance", "num_inits", "seed", "init_perturbation"};
   for (const auto& entry : p.node) {
@@ -44,6 +44,7 @@ PlannerOptions loadPlannerOptions(const std::string& task_path) {
   nonnegative("self_margin", o.self_margin);
   nonnegative("margin_buffer", o.margin_buffer);
   positive("check_distance", o.check_distance);
+  positive("self_check_distance", o.self_check_distance);
   positive("substep_length", o.substep_length);
   positive("postcheck_length", o.postcheck_length);
   o.self_collision = readBool(p, "self_collision", o.self_collision);
@@ -55,6 +56,7 @@ PlannerOptions loadPlannerOptions(const std::string& task_path) {
   positive("improve_ratio_threshold", o.improve_ratio_threshold);
   nonnegative("min_approx_improve", o.min_approx_improve);
   nonnegative("min_approx_improve_frac", o.min_approx_improve_frac);
+  positive("qp_tolerance", o.qp_tolerance);
   positive("initial_penalty", o.initial_penalty);
   positive("penalty_scale", o.penalty_scale);
   o.max_penalty_increases = readInt(p, "max_penalty_increases", o.max_penalty_increases);
@@ -72,8 +74,11 @@ PlannerOptions loadPlannerOptions(const std::string& task_path) {
   if (o.max_penalty_increases < 0 || o.max_sqp_iterations < 1 || o.nlp_max_iterations < 1 || o.num_inits < 1) {
     throw InputError(p.where, "iteration counts must be positive (max_penalty_increases may be 0)");
   }
-  if (o.check_distance <= std::max(o.margin, o.self_margin) + o.margin_buffer) {
-    throw InputError(p.where + ": check_distance", "must exceed the margins plus margin_buffer");
+  if (o.check_distance <= o.margin + o.margin_buffer) {
+    throw InputError(p.where + ": check_distance", "must exceed margin plus margin_buffer");
+  }
+  if (o.self_check_distance <= o.self_margin + o.margin_buffer) {
+    throw InputError(p.where + ": self_check_distance", "must exceed self_margin plus margin_buffer");
   }
   return o;
 }

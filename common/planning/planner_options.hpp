@@ -23,6 +23,7 @@ struct PlannerOptions {
   double self_margin = 0.01;      ///< robot–robot safety margin, m
   double margin_buffer = 0.005;   ///< the optimiser aims for margin + buffer, so fine post-checks pass
   double check_distance = 0.08;   ///< pairs farther apart are not linearised, m (TrajOpt's d_check)
+  double self_check_distance = 0.025;  ///< the same for robot–robot pairs, m
   double substep_length = 0.03;   ///< no robot point moves farther between checked sub-steps, m
   double postcheck_length = 0.005;  ///< sub-step length of the independent post-check, m
   bool self_collision = true;
@@ -38,7 +39,10 @@ struct PlannerOptions {
   double trust_expand = 1.5;
   double improve_ratio_threshold = 0.25;  ///< accept a step when actual/predicted exceeds this
   double min_approx_improve = 1e-4;       ///< stop when the model improves less (absolute)
-  double min_approx_improve_frac = 1e-4;  ///< … or less than this fraction of the merit
+  double min_approx_improve_frac = 1e-3;  ///< … or less than this fraction of the merit
+  /// Ipopt's tolerance on each QP: the ratio test absorbs inexact steps, and the last digits
+  /// cost interior-point iterations (1e-4 took the cold median from 1.6 s to 0.7 s).
+  double qp_tolerance = 1e-4;
   double initial_penalty = 10.0;   ///< μ, ℓ1 penalty on constraint violation
   double penalty_scale = 10.0;
   int max_penalty_increases = 5;

@@ -1,0 +1,198 @@
+// Planner benchmark (not a test): a seeded problem set in the JACO table scene with random box
+// obstacles and random start/goal pairs; cold plans, warm replans after a one-correction θ̂
+// change, and the scaling of plan time with the number of waypoints. Figures go to
+// docs/benchmarks.md ("## Planner").
+//
+//   phri_bench_planner [--seed 1] [--problems 30] [--mode sqp|nlp] [--scaling] [--inits 3]
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "features/trajectory_kinematics.hpp"
+#include "io/task_file.hpp"
+#include "planning/planner.hpp"
+
+namespace {
+
+using phri::PlanRequest;
+using phri::PlanResult;
+
+struct Problem {
+  phri::Task task;
+  Eigen::VectorXd start, goal;
+};
+
+double percentile(std::vector<double> values, double p) {
+  if (values.empty()) return 0.0;
+  std::sort(values.begin(), values.end());
+  const double rank = p * (values.size() - 1);
+  const size_t lo = static_cast<size_t>(rank);
+  const size_t hi = std::min(lo + 1, values.size() - 1);
+  return values[lo] + (rank - lo) * (values[hi] - values[lo]);
+}
+
+Eigen::VectorXd randomConfiguration(const phri::RobotModel& robot, std::mt19937& rng) {
+  Eigen::VectorXd q(robot.dof());
+  for (int i = 0; i < robot.dof(); ++i) {
+    const phri::JointLimits& limits = robot.movableJoint(i).limits;
+    const double lo = limits.has_position_limits ? limits.lower : 0.0;
+    const double hi = limits.has_position_limits ? limits.upper : 2.0 * M_PI;
+    q[i] = std::uniform_real_distribution<double>(lo, hi)(rng);
+  }
+  return q;
+}
+
+/// Problem k of the set: 1–3 boxes over the table, start and goal with the hand above the
+/// table and clear of everything by 5 cm, reachable within the velocity limits.
+Problem makeProblem(const phri::Task& base, std::mt19937& rng) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const auto uniform = [&](double a, double b) { return a + (b - a) * unit(rng); };
+  while (true) {
+    Problem p{base, {}, {}};
+    const int boxes = 1 + static_cast<int>(unit(rng) * 3);
+    for (int b = 0; b < boxes; ++b) {
+      phri::SceneObject box;
+      box.name = "box" + std::to_string(b);
+      box.shape = phri::SceneObject::Shape::kBox;
+      box.collision = true;
+      box.half_extents = Eigen::Vector3d(uniform(0.03, 0.10), uniform(0.03, 0.10), uniform(0.03, 0.15));
+      box.pose.translation() = Eigen::Vector3d(uniform(-0.75, -0.2), uniform(-0.6, 0.6), uniform(-0.1, 0.4));
+      box.pose.linear() = Eigen::AngleAxisd(uniform(0.0, M_PI), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+      p.task.scene.objects.push_back(box);
+    }
+    phri::CollisionChecker checker(*p.task.robot, p.task.scene);
+    phri::TrajectoryKinematics kinematics(*p.task.robot, p.task.frame);
+    const auto acceptable = [&](const Eigen::VectorXd& q) {
+      const Eigen::Vector3d hand = kinematics.at(q, false).position;
+      const phri::Clearance c = checker.clearance(q);
+      return hand.z() > 0.0 && hand.z() < 0.6 && hand.x() < -0.1 && c.scene > 0.05 && c.self > 0.015;
+    };
+    for (int attempt = 0; attempt < 2000; ++attempt) {
+      const Eigen::VectorXd a = randomConfiguration(*p.task.robot, rng);
+      if (!acceptable(a)) continue;
+      for (int second = 0; second < 200; ++second) {
+        const Eigen::VectorXd b = randomConfiguration(*p.task.robot, rng);
+        // Half the velocity limit over the whole duration leaves room for detours.
+        if ((b - a).cwiseAbs().maxCoeff() > 3.0 || !acceptable(b)) continue;
+        p.start = a, p.goal = b;
+        p.task.start = a, p.task.goal_joints = b;
+        return p;
+      }
+    }
+  }
+}
+
+struct Run {
+  std::vector<double> cold_ms, warm_ms;
+  int cold_ok = 0, warm_ok = 0, warm_tried = 0, straight_in_collision = 0;
+  long cold_ipopt = 0, warm_ipopt = 0;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  unsigned seed = 1;
+  int problems = 30, inits = 3;
+  std::string mode = "sqp";
+  bool scaling = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    const auto next = [&]() -> std::string { return i + 1 < argc ? argv[++i] : ""; };
+    if (arg == "--seed") seed = static_cast<unsigned>(std::stoul(next()));
+    else if (arg == "--problems") problems = std::stoi(next());
+    else if (arg == "--mode") mode = next();
+    else if (arg == "--inits") inits = std::stoi(next());
+    else if (arg == "--scaling") scaling = true;
+    else {
+      std::cerr << "usage: phri_bench_planner [--seed N] [--problems N] [--mode sqp|nlp] [--inits N] [--scaling]\n";
+      return 2;
+    }
+  }
+  const phri::Task base = phri::loadTask(std::string(PHRI_SOURCE_DIR) + "/deploy/tasks/default.yaml");
+  phri::PlannerOptions options;
+  options.mode = phri::parseMode(mode, "--mode");
+  options.num_inits = inits;
+  std::mt19937 rng(seed);
+  std::vector<Problem> set;
+  for (int k = 0; k < problems; ++k) set.push_back(makeProblem(base, rng));
+  const int table = base.featureSet().find("table");
+
+  Run run;
+  for (int k = 0; k < problems; ++k) {
+    phri::Planner planner(set[k].task, options);
+    PlanRequest request = planner.defaultRequest();
+    request.theta[table] = 0.1;
+    {
+      phri::CollisionChecker checker(*set[k].task.robot, set[k].task.scene);
+      const phri::Trajectory line = set[k].task.straightLine();
+      for (int t = 0; t + 1 < line.numWaypoints(); ++t) {
+        bool hit = false;
+        for (int s = 0; s <= 10 && !hit; ++s) {
+          hit = checker.clearance(line.waypoints.row(t).transpose() * (1 - s / 10.0) +
+                                  line.waypoints.row(t + 1).transpose() * (s / 10.0)).scene < options.margin;
+        }
+        if (hit) {
+          ++run.straight_in_collision;
+          break;
+        }
+      }
+    }
+    const PlanResult cold = planner.plan(request);
+    run.cold_ms.push_back(cold.time_ms);
+    run.cold_ipopt += cold.ipopt_iterations;
+    run.cold_ok += cold.usable;
+    std::printf("problem %2d cold: %-16s %8.1f ms  %5ld ipopt it  %d inits  clearance %.3f\n", k,
+                phri::statusName(cold.status).c_str(), cold.time_ms, cold.ipopt_iterations, cold.inits_tried,
+                cold.min_clearance);
+    if (!cold.usable) continue;
+    // One correction at t = 5 s raises θ_table by 0.1; replan from the arm's state then.
+    Eigen::VectorXd theta = request.theta;
+    theta[table] += 0.1;
+    const PlanResult warm = planner.replan(cold.trajectory, 5.0, cold.trajectory.positionAt(5.0), theta);
+    ++run.warm_tried;
+    run.warm_ms.push_back(warm.time_ms);
+    run.warm_ipopt += warm.ipopt_iterations;
+    run.warm_ok += warm.usable;
+    std::printf("problem %2d warm: %-16s %8.1f ms  %5ld ipopt it\n", k, phri::statusName(warm.status).c_str(),
+                warm.time_ms, warm.ipopt_iterations);
+  }
+  std::printf("\nmode %s, seed %u, %d problems (%d with the straight line in collision), %d inits\n", mode.c_str(),
+              seed, problems, run.straight_in_collision, inits);
+  std::printf("| | success | median ms | p95 ms | mean Ipopt iterations |\n|---|---|---|---|---|\n");
+  std::printf("| cold plan | %d/%d (%.0f%%) | %.1f | %.1f | %.0f |\n", run.cold_ok, problems, 100.0 * run.cold_ok / problems,
+              percentile(run.cold_ms, 0.5), percentile(run.cold_ms, 0.95), double(run.cold_ipopt) / problems);
+  if (run.warm_tried) {
+    std::printf("| warm replan | %d/%d (%.0f%%) | %.1f | %.1f | %.0f |\n", run.warm_ok, run.warm_tried,
+                100.0 * run.warm_ok / run.warm_tried, percentile(run.warm_ms, 0.5), percentile(run.warm_ms, 0.95),
+                double(run.warm_ipopt) / run.warm_tried);
+  }
+
+  if (scaling) {
+    std::printf("\n| waypoints N | median ms | success | mean Ipopt iterations |\n|---|---|---|---|\n");
+    const int count = std::min(problems, 10);
+    for (int N : {10, 20, 41, 80}) {
+      std::vector<double> ms;
+      int ok = 0;
+      long ipopt = 0;
+      for (int k = 0; k < count; ++k) {
+        phri::Planner planner(set[k].task, options);
+        PlanRequest request = planner.defaultRequest();
+        request.theta[table] = 0.1;
+        request.spacing = request.duration / (N - 1);
+        const PlanResult result = planner.plan(request);
+        ms.push_back(result.time_ms);
+        ok += result.usable;
+        ipopt += result.ipopt_iterations;
+      }
+      std::printf("| %d | %.1f | %d/%d | %.0f |\n", N, percentile(ms, 0.5), ok, count, double(ipopt) / count);
+    }
+  }
+  return 0;
+}
