@@ -29,6 +29,10 @@ BetaEstimatorServiceConfig loadBetaEstimatorServiceConfig(const std::string& pat
   config.source = path;
   config.task = loadTask(resolvePath(readString(root, "task"), path));
   config.inference = loadInferenceConfig(resolvePath(readString(root, "inference"), path));
+  // The deformation's sign follows the driver's torque sign (docs/driver-contract.md): the
+  // simulator's + pushes toward +q, Kinova's recorded data the other way.
+  config.task.deformation_mu = readDouble(root, "deformation_mu", config.task.deformation_mu);
+  if (config.task.deformation_mu == 0.0) throw InputError(path + ": deformation_mu", "must be non-zero");
   config.known = readNames(root, "known");
   config.task.featureSet().subset(config.known);  // every known feature must be the task's
   config.remembered_plans = readInt(root, "remembered_plans", config.remembered_plans);

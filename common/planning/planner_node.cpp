@@ -1,0 +1,132 @@
+#include "planning/planner_node.hpp"
+
+#include "util/error.hpp"
+
+namespace phri {
+
+PlannerNode::PlannerNode(const Task& task, PlannerOptions options, Eigen::VectorXd theta, double start_delay,
+                         double replan_lookahead)
+    : task_(task),
+      planner_(task, options),
+      theta_(std::move(theta)),
+      start_delay_(start_delay),
+      replan_lookahead_(replan_lookahead) {
+  if (theta_.size() != static_cast<Eigen::Index>(task.features.size())) {
+    throw InputError("planner θ", "has " + std::to_string(theta_.size()) + " weights for " +
+                                      std::to_string(task.features.size()) + " task features");
+  }
+}
+
+bool PlannerNode::finished() const {
+  if (!current_ || !status_) return false;
+  return current_->finishedAt(status_->utime);
+}
+
+PlannerNode::Result PlannerNode::onStatus(const ArmStatus& status) {
+  Result result;
+  if (status_ && status.utime <= status_->utime) {
+    result.dropped = "ARM_STATUS utime " + std::to_string(status.utime) + " is not after the last one";
+    return result;
+  }
+  if (status.q.size() != task_.robot->dof() || !status.q.allFinite()) {
+    result.dropped = "ARM_STATUS has a bad configuration";
+    return result;
+  }
+  status_ = status;
+  if (first_utime_ < 0) first_utime_ = status.utime;
+  if (!current_ && 1e-6 * static_cast<double>(status.utime - first_utime_) < start_delay_) return result;
+  if (!current_ || theta_pending_) {
+    theta_pending_ = false;
+    return planFrom(status, current_.has_value());
+  }
+  return result;
+}
+
+PlannerNode::Result PlannerNode::onTheta(const ThetaState& theta) {
+  Result result;
+  if (theta.seq <= theta_seq_) return result;  // a republish of what we already use
+  Eigen::VectorXd updated = theta_;
+  for (size_t i = 0; i < theta.features.size(); ++i) {
+    int index = -1;
+    for (size_t f = 0; f < task_.features.size(); ++f) {
+      if (task_.features[f]->name() == theta.features[i]) index = static_cast<int>(f);
+    }
+    if (index < 0) {
+      result.dropped = "THETA names feature '" + theta.features[i] + "' the task does not have";
+      return result;
+    }
+    updated[index] = theta.theta[i];
+  }
+  theta_seq_ = theta.seq;
+  const bool changed = updated != theta_;
+  theta_ = updated;
+  if (!changed) return result;
+  if (!status_ || !current_) {
+    theta_pending_ = true;
+    return result;
+  }
+  if (finished()) {
+    result.dropped = "θ̂ changed after the task finished: not replanning";
+    return result;
+  }
+  return planFrom(*status_, current_.has_value());
+}
+
+PlannerNode::Result PlannerNode::planFrom(const ArmStatus& status, bool warm) {
+  Result result;
+  PlanResult plan;
+  Trajectory prefix;  // the kept part of the tracked plan, from now to the replan's start
+  if (warm && current_) {
+    const Trajectory& old = current_->trajectory;
+    const double now = std::max(0.0, current_->timeAt(status.utime));
+    const int k0 = std::min(old.firstWaypointAfter(now + replan_lookahead_), old.numWaypoints() - 1);
+    const double t0 = old.times[k0];
+    if (t0 - now < 1e-6 || k0 == old.numWaypoints() - 1) {
+      result.dropped = "too close to the end of the plan to replan";
+      return result;
+    }
+    std::vector<Eigen::VectorXd> rows{old.positionAt(now)};
+    std::vector<double> times{0.0};
+    for (int k = old.firstWaypointAfter(now); k < k0; ++k) {
+      rows.push_back(old.waypoints.row(k).transpose());
+      times.push_back(old.times[k] - now);
+    }
+    prefix.joint_names = old.joint_names;
+    prefix.times = Eigen::Map<const Eigen::VectorXd>(times.data(), static_cast<Eigen::Index>(times.size()));
+    prefix.waypoints.resize(static_cast<Eigen::Index>(rows.size()), old.dof());
+    for (size_t r = 0; r < rows.size(); ++r) prefix.waypoints.row(static_cast<Eigen::Index>(r)) = rows[r].transpose();
+    plan = planner_.replan(old, t0, old.waypoints.row(k0).transpose(), theta_);
+    if (plan.usable) {
+      // prefix, then the new plan from t0 (its first waypoint is the old plan's waypoint k0)
+      const Trajectory& tail = plan.trajectory;
+      const Eigen::Index n = prefix.numWaypoints(), m = tail.numWaypoints();
+      Trajectory joined;
+      joined.joint_names = tail.joint_names.empty() ? prefix.joint_names : tail.joint_names;
+      joined.times.resize(n + m);
+      joined.times << prefix.times, (tail.times.array() - tail.times[0] + (t0 - now)).matrix();
+      joined.waypoints.resize(n + m, old.dof());
+      joined.waypoints << prefix.waypoints, tail.waypoints;
+      plan.trajectory = joined;
+    }
+  } else {
+    PlanRequest request = planner_.defaultRequest();
+    request.start = status.q;
+    request.theta = theta_;
+    plan = planner_.plan(request);
+  }
+  result.result = plan;
+  if (!plan.usable) {
+    result.dropped = "plan not usable (" + statusName(plan.status) + ": " + plan.message + "); keeping the current one";
+    return result;
+  }
+  TimedPlan timed;
+  // Ids follow the arm's clock, so they keep increasing across planner restarts.
+  timed.plan_id = std::max(status.utime, current_ ? current_->plan_id + 1 : int64_t{0});
+  timed.start_utime = status.utime;
+  timed.trajectory = plan.trajectory;
+  current_ = timed;
+  result.plan = timed;
+  return result;
+}
+
+}  // namespace phri

@@ -1,0 +1,62 @@
+#pragma once
+/// @file
+/// The planner service's logic, without LCM: plans the task from the arm's measured state, and
+/// replans from the current time and state, warm-started from the plan being tracked, whenever
+/// the learned θ̂ changes.
+
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "inference/learner_node.hpp"
+#include "planning/planner.hpp"
+#include "sim/arm_types.hpp"
+
+namespace phri {
+
+class PlannerNode {
+ public:
+  /// `theta` holds one weight per task feature (task order); THETA messages overwrite the
+  /// weights of the features they name. The task's start is replaced by the arm's state.
+  /// The first plan waits `start_delay` s of arm time after the first status, so the torque
+  /// monitor can measure its sensor bias while the arm is still. A replan keeps the tracked
+  /// plan for at least `replan_lookahead` s (to its next waypoint after that) and optimises
+  /// from there: the arm never has to jump to where a slow replan started, and the plan it
+  /// receives starts exactly where it is being driven.
+  PlannerNode(const Task& task, PlannerOptions options, Eigen::VectorXd theta, double start_delay = 0.0,
+              double replan_lookahead = 1.0);
+
+  struct Result {
+    std::optional<TimedPlan> plan;       ///< to publish
+    std::optional<PlanResult> result;    ///< the planner's report when it planned
+    std::optional<std::string> dropped;  ///< why the input was ignored
+  };
+
+  /// ARM_STATUS. Plans the task on the first status (plan ids are the status utimes, so they
+  /// keep increasing across planner restarts).
+  Result onStatus(const ArmStatus& status);
+  /// THETA. On a θ̂ newer than the last one used, replans from the latest status.
+  Result onTheta(const ThetaState& theta);
+
+  const Eigen::VectorXd& theta() const { return theta_; }
+  int64_t lastThetaSeq() const { return theta_seq_; }
+  const std::optional<TimedPlan>& current() const { return current_; }
+  /// True once the tracked plan's time has run out: the task is done, no more replanning.
+  bool finished() const;
+
+ private:
+  Result planFrom(const ArmStatus& status, bool warm);
+
+  const Task& task_;
+  Planner planner_;
+  Eigen::VectorXd theta_;
+  int64_t theta_seq_ = -1;
+  std::optional<ArmStatus> status_;
+  std::optional<TimedPlan> current_;
+  bool theta_pending_ = false;  // θ̂ changed before there was a state to plan from
+  double start_delay_;
+  double replan_lookahead_;
+  int64_t first_utime_ = -1;
+};
+
+}  // namespace phri

@@ -1,0 +1,133 @@
+// phri-planner: ARM_STATUS + THETA → TRAJECTORY. Logic: phri::PlannerNode; this file wires
+// config and LCM. Its HEARTBEAT also feeds the arm driver's command watchdog.
+#include <CLI/CLI.hpp>
+#include <lcm/lcm-cpp.hpp>
+
+#include "io/lcm_arm.hpp"
+#include "io/lcm_inference.hpp"
+#include "io/yaml_read.hpp"
+#include "planning/planner_node.hpp"
+#include "service_support.hpp"
+#include "util/error.hpp"
+
+namespace phri {
+namespace {
+
+constexpr const char* kName = "phri-planner";
+
+struct PlannerServiceConfig {
+  Task task;
+  PlannerOptions options;
+  Eigen::VectorXd theta;
+  std::string prefix;
+  double start_delay = 1.0;
+  double replan_lookahead = 1.0;
+};
+
+PlannerServiceConfig loadConfig(const std::string& path) {
+  const YamlContext root = loadYamlFile(path);
+  const std::string task_path = resolvePath(readString(root, "task"), path);
+  PlannerServiceConfig config{loadTask(task_path), loadPlannerOptions(task_path), {}, readString(root, "channel_prefix", "")};
+  config.start_delay = readDouble(root, "start_delay", config.start_delay);
+  config.replan_lookahead = readDouble(root, "replan_lookahead", config.replan_lookahead);
+  config.theta = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(config.task.features.size()));
+  if (root.has("initial_theta")) {
+    const YamlContext initial = root.child("initial_theta");
+    for (size_t f = 0; f < config.task.features.size(); ++f) {
+      config.theta[f] = readDouble(initial, config.task.features[f]->name(), 0.0);
+    }
+  }
+  return config;
+}
+
+class PlannerService {
+ public:
+  PlannerService(const PlannerServiceConfig& config, lcm::LCM& lcm)
+      : config_(config), lcm_(lcm), node_(config.task, config.options, config.theta, config.start_delay, config.replan_lookahead) {
+    lcm.subscribe(channel("ARM_STATUS"), &PlannerService::onStatus, this)->setQueueCapacity(200);
+    lcm.subscribe(channel("THETA"), &PlannerService::onTheta, this)->setQueueCapacity(100);
+  }
+
+  int run() {
+    service::Every heartbeat(std::chrono::milliseconds(1000));
+    spdlog::info("planning {} ({} mode) once the arm reports its state", config_.task.source, modeName(config_.options.mode));
+    while (!service::stopRequested()) {
+      lcm_.handleTimeout(50);
+      if (heartbeat.due()) publishHeartbeat(phri::heartbeat_t::STATE_RUNNING);
+    }
+    publishHeartbeat(phri::heartbeat_t::STATE_STOPPING);
+    return 0;
+  }
+
+ private:
+  std::string channel(const std::string& base) const { return config_.prefix + base; }
+
+  void publishHeartbeat(int8_t state) {
+    const auto hb = lcmio::makeHeartbeat(last_utime_ ? last_utime_ : service::wallUtime(), kName, state,
+                                         node_.lastThetaSeq(), node_.finished() ? "task finished" : "planning");
+    lcm_.publish(channel("HEARTBEAT"), &hb);
+  }
+
+  void handle(const PlannerNode::Result& result) {
+    if (result.dropped) spdlog::warn("{}", *result.dropped);
+    if (!result.plan) return;
+    phri::trajectory_t msg = lcmio::toLcm(*result.plan, last_utime_);
+    msg.theta_seq = node_.lastThetaSeq();
+    msg.num_features = static_cast<int32_t>(config_.task.features.size());
+    msg.feature_names.clear();
+    for (const auto& f : config_.task.features) msg.feature_names.push_back(f->name());
+    msg.theta.assign(node_.theta().data(), node_.theta().data() + node_.theta().size());
+    lcm_.publish(channel("TRAJECTORY"), &msg);
+    const PlanResult& r = *result.result;
+    spdlog::info("plan {} ({} waypoints, {:.1f} s) for θ̂ seq {}: {} in {:.0f} ms, {} Ipopt iterations, clearance {:.3f} m",
+                 result.plan->plan_id, r.trajectory.numWaypoints(), r.trajectory.duration(), node_.lastThetaSeq(),
+                 statusName(r.status), r.time_ms, r.ipopt_iterations, r.min_clearance);
+  }
+
+  void onStatus(const lcm::ReceiveBuffer*, const std::string& ch, const phri::arm_status_t* msg) {
+    try {
+      last_utime_ = std::max(last_utime_, msg->utime);
+      handle(node_.onStatus(lcmio::fromLcm(*msg, config_.task.robot->dof(), ch)));
+    } catch (const InputError& e) {
+      spdlog::warn("dropped: {}", e.what());
+    }
+  }
+
+  void onTheta(const lcm::ReceiveBuffer*, const std::string& ch, const phri::theta_t* msg) {
+    try {
+      handle(node_.onTheta(lcmio::fromLcm(*msg, ch)));
+    } catch (const InputError& e) {
+      spdlog::warn("dropped: {}", e.what());
+    }
+  }
+
+  const PlannerServiceConfig& config_;
+  lcm::LCM& lcm_;
+  PlannerNode node_;
+  int64_t last_utime_ = 0;
+};
+
+}  // namespace
+}  // namespace phri
+
+int main(int argc, char** argv) {
+  CLI::App app{"phri-planner: plans and replans the task for the current θ̂"};
+  std::string config_path, lcm_url;
+  app.add_option("--config", config_path, "YAML config (deploy/config/planner.yaml)")->required();
+  app.add_option("--lcm-url", lcm_url, "LCM URL, e.g. udpm://239.255.76.67:7667?ttl=0 (default: LCM's)");
+  CLI11_PARSE(app, argc, argv);
+  phri::service::setUp(phri::kName);
+  try {
+    const phri::PlannerServiceConfig config = phri::loadConfig(config_path);
+    lcm::LCM lcm(lcm_url);
+    if (!lcm.good()) {
+      spdlog::error("{}: cannot open LCM", lcm_url.empty() ? "default LCM URL" : lcm_url);
+      return 1;
+    }
+    phri::PlannerService service(config, lcm);
+    return service.run();
+  } catch (const phri::InputError& e) {
+    spdlog::error("{}", e.what());
+    return 2;
+  }
+}
