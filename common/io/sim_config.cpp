@@ -77,6 +77,7 @@ ArmSimServiceConfig loadArmSimConfigUnchecked(const std::string& path) {
   arm.control.damping = nonNegative(control, "damping", n);
   arm.control.gravity_compensation = readBool(control, "gravity_compensation", true);
   arm.control.damping_feedforward = readBool(control, "damping_feedforward", true);
+  arm.stable_pd = readBool(control, "stable_pd", true);
 
   const YamlContext safety = section(root, "safety");
   ArmControllerConfig& c = arm.control;

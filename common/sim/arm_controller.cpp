@@ -129,7 +129,8 @@ void ArmController::hold(ArmMode mode, const Eigen::VectorXd& q, const std::stri
   log(fmt::format("{}; {} at the current position", why, toString(mode)));
 }
 
-Eigen::VectorXd ArmController::update(int64_t now, const Eigen::VectorXd& q, const Eigen::VectorXd& dq) {
+Eigen::VectorXd ArmController::update(int64_t now, const Eigen::VectorXd& q, const Eigen::VectorXd& dq,
+                                      const Eigen::VectorXd& external) {
   const int n = model_.dof();
   if (mode_ == ArmMode::kTracking) {
     if (config_.watchdog_timeout > 0.0 && 1e-6 * static_cast<double>(now - last_alive_) > config_.watchdog_timeout) {
@@ -148,16 +149,35 @@ Eigen::VectorXd ArmController::update(int64_t now, const Eigen::VectorXd& q, con
   } else {
     q_desired_ = q_hold_;
   }
-  Eigen::VectorXd tau = config_.stiffness.cwiseProduct(q_desired_ - q) + config_.damping.cwiseProduct(dq_desired - dq);
+  // Spring-damper p plus the brake on speed above the limit (extra damping on the excess).
+  const double dt = config_.control_period;
+  Eigen::VectorXd damping = config_.damping;
+  Eigen::VectorXd p = config_.stiffness.cwiseProduct(q_desired_ - q - dt * dq) + config_.damping.cwiseProduct(dq_desired - dq);
+  for (int j = 0; j < n; ++j) {
+    const double vmax = model_.movableJoint(j).limits.velocity;
+    if (vmax <= 0.0) continue;
+    const double excess = dq[j] - std::clamp(dq[j], -vmax, vmax);
+    if (excess != 0.0) {
+      const double brake = config_.velocity_brake * config_.damping[j];
+      p[j] -= brake * excess;
+      damping[j] += brake;
+    }
+  }
+  Eigen::VectorXd tau = p;
+  if (dt > 0.0) {
+    // Stable PD (Tan et al. 2011): the damper acts on the velocity after the step. With gravity
+    // and Coriolis compensated, M q̈ = τ_pd + τ_ext and τ_pd = p − Δt D q̈ give
+    // (M + Δt D) q̈ = p + τ_ext. At rest under a steady push q̈ = 0, so the static stiffness
+    // stays K.
+    Eigen::MatrixXd implicit = dynamics_.massMatrix(q);
+    implicit.diagonal() += dt * damping;
+    const Eigen::VectorXd ddq = implicit.ldlt().solve(p + (external.size() ? external : Eigen::VectorXd::Zero(n)));
+    tau = p - dt * damping.cwiseProduct(ddq);
+  }
   if (config_.gravity_compensation) tau += dynamics_.compute(q, dq, Eigen::VectorXd::Zero(n));
   for (int j = 0; j < n; ++j) {
     const Joint& joint = model_.movableJoint(j);
     if (config_.damping_feedforward) tau[j] += joint.damping * dq_desired[j];
-    const double vmax = joint.limits.velocity;
-    if (vmax > 0.0) {
-      const double excess = dq[j] - std::clamp(dq[j], -vmax, vmax);
-      tau[j] -= config_.velocity_brake * config_.damping[j] * excess;
-    }
     const double effort = joint.limits.effort;
     if (effort > 0.0) tau[j] = std::clamp(tau[j], -effort, effort);
   }

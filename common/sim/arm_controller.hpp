@@ -31,6 +31,12 @@ struct ArmControllerConfig {
   double watchdog_timeout = 3.0;
   /// Extra damping, as a multiple of `damping`, on speed above the URDF velocity limit.
   double velocity_brake = 2.0;
+  /// s > 0: compute the impedance as a stable PD for this control period (Tan, Liu & Turk,
+  /// "Stable Proportional-Derivative Controllers", IEEE CG&A 2011), i.e. as if the spring and
+  /// damper acted on the state at the end of the step. Needed in simulation: near the JACO's
+  /// aligned-axis poses (joint 2, 4 or 6 near π) two joints drive one light link, whose tiny
+  /// inertia makes explicit damping of 8 N·m·s/rad diverge at 1 kHz. 0: the plain PD law.
+  double control_period = 0.0;
 };
 
 /// Default impedance gains: stiff enough to track a planned motion within 0.02 rad, soft enough
@@ -44,6 +50,10 @@ void defaultGains(const RobotModel& model, Eigen::VectorXd& stiffness, Eigen::Ve
 ///   idle ──accepted plan──▶ tracking ──plan over──▶ idle (holding the last waypoint)
 ///     tracking ──rejected plan | watchdog──▶ holding (where the arm was)
 ///     any ──ESTOP engage──▶ estop (latched; hold) ──release──▶ holding
+///
+/// With `control_period` > 0 the spring-damper torque p = K(q_d − q − Δt q̇) + D(q̇_d − q̇) is
+/// applied as p − Δt D q̈⁺ with q̈⁺ = (M + Δt D)⁻¹(p + τ_ext) (M from RNEA): the damper acts on
+/// the next step's velocity, stable whatever the link inertias.
 ///
 /// Safety is here, not in the planner: plans that are malformed, non-finite, out of position
 /// or velocity limits, already over, too far in the future or starting away from the measured
@@ -72,8 +82,11 @@ class ArmController {
   void setEstop(bool engage, int64_t now, const Eigen::VectorXd& q, const std::string& why);
 
   /// Actuator torque for the measured state at driver time `now`; updates the mode (plan end,
-  /// watchdog). Clamped to the effort limits.
-  Eigen::VectorXd update(int64_t now, const Eigen::VectorXd& q, const Eigen::VectorXd& dq);
+  /// watchdog). Clamped to the effort limits. `external` (optional, N·m) is the external joint
+  /// torque the stable PD's one-step prediction includes (Tan et al. 2011); a simulator knows
+  /// it exactly, without it a steady push meets a slightly different stiffness.
+  Eigen::VectorXd update(int64_t now, const Eigen::VectorXd& q, const Eigen::VectorXd& dq,
+                         const Eigen::VectorXd& external = Eigen::VectorXd());
 
   ArmMode mode() const { return mode_; }
   /// The tracked plan's id, -1 unless tracking.

@@ -15,6 +15,12 @@ Eigen::VectorXd orZero(const Eigen::VectorXd& v, int n, const char* what) {
   return v;
 }
 
+ArmControllerConfig withPeriod(const SimulatedArmConfig& config) {
+  ArmControllerConfig control = config.control;
+  if (config.stable_pd && config.physics_rate > 0.0) control.control_period = 1.0 / config.physics_rate;
+  return control;
+}
+
 }  // namespace
 
 SimulatedArm::SimulatedArm(const RobotModel& model, const SimulatedArmConfig& config, int64_t start_utime,
@@ -22,7 +28,7 @@ SimulatedArm::SimulatedArm(const RobotModel& model, const SimulatedArmConfig& co
     : model_(model),
       config_(config),
       arm_(model, config.physics),
-      controller_(model, config.control, std::move(log)),
+      controller_(model, withPeriod(config), std::move(log)),
       fk_(model),
       utime_(start_utime),
       rng_(config.seed) {
@@ -69,7 +75,8 @@ Eigen::VectorXd SimulatedArm::externalTorque() {
 
 void SimulatedArm::step() {
   const Eigen::VectorXd q = arm_.q(), dq = arm_.dq();
-  last_tau_ = controller_.update(utime_, q, dq);
+  // The stable PD predicts the step with the external torque, which the simulation knows.
+  last_tau_ = controller_.update(utime_, q, dq, config_.stable_pd ? externalTorque() : Eigen::VectorXd());
   if (wrench_ && utime_ < wrench_->until) {
     const Eigen::Vector3d point = arm_.linkPose(wrench_->link) * wrench_->wrench.point;
     arm_.addWrench(wrench_->link, point, wrench_->wrench.force, wrench_->wrench.torque);

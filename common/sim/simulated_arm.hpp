@@ -21,6 +21,8 @@ struct SimulatedArmConfig {
   Eigen::VectorXd initial_q;     ///< rad; empty: all zero
   BulletArmOptions physics;
   ArmControllerConfig control;
+  /// Run the impedance as a stable PD over the physics step (sets control.control_period).
+  bool stable_pd = true;
   /// Torque sensor model of tau_external: Jᵀw + bias + N(0, σ²), per joint, N·m; empty = 0.
   Eigen::VectorXd sensor_noise, sensor_bias;
   /// Noise on tau_measured, N·m per joint; empty = 0.

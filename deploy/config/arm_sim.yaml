@@ -20,9 +20,10 @@ joints:               # what the simulated arm loses; omit a list to use the URD
 
 control:              # joint impedance + gravity compensation (RNEA)
   stiffness: [120, 120, 120, 120, 30, 30, 30]     # N·m/rad
-  damping: [8, 8, 8, 8, 0.6, 0.6, 0.6]            # N·m·s/rad (wrist < 1.5: 1 kHz explicit step)
+  damping: [8, 8, 8, 8, 0.6, 0.6, 0.6]            # N·m·s/rad
   gravity_compensation: true
   damping_feedforward: true
+  stable_pd: true     # implicit damper (Tan et al. 2011): stable near aligned-axis poses at 1 kHz
 
 safety:
   max_start_deviation: 0.1   # rad: a plan must start (at "now") this close to the arm

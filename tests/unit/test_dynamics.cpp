@@ -73,6 +73,34 @@ TEST(BulletArm, LinkPosesMatchForwardKinematics) {
   }
 }
 
+// Bullet ignores btMultibodyLink damping and friction: BulletArm applies them as torques.
+TEST(BulletArm, AppliesConfiguredDampingAndFriction) {
+  const RobotModel robot = RobotModel::fromUrdfString(kPendulum, "pendulum");
+  BulletArmOptions options;
+  options.gravity.setZero();
+  options.damping = Eigen::VectorXd::Constant(1, 0.2);
+  options.friction = Eigen::VectorXd::Zero(1);
+  {
+    BulletArm arm(robot, options);
+    for (int i = 0; i < 20000; ++i) arm.step(1e-3, Eigen::VectorXd::Constant(1, 0.1));
+    EXPECT_NEAR(arm.dq()[0], 0.1 / 0.2, 1e-3);  // terminal speed τ/d
+  }
+  options.damping.setZero();
+  options.friction = Eigen::VectorXd::Constant(1, 0.3);
+  {
+    BulletArm arm(robot, options);
+    for (int i = 0; i < 2000; ++i) arm.step(1e-3, Eigen::VectorXd::Constant(1, 0.2));
+    EXPECT_LT(std::abs(arm.dq()[0]), 0.05);  // below breakaway: only the smoothing band creeps
+  }
+  {
+    BulletArm arm(robot, options);
+    for (int i = 0; i < 2000; ++i) arm.step(1e-3, Eigen::VectorXd::Constant(1, 0.6));
+    // Above it: accelerates at (τ − f)/I, I = 0.003 + 2·0.5².
+    // (tanh smoothing lets a little more through while |q̇| < ε: hence 5%.)
+    EXPECT_NEAR(arm.dq()[0], 2.0 * (0.6 - 0.3) / 0.503, 0.06);
+  }
+}
+
 // Forward dynamics (Bullet's articulated-body algorithm) inverts our inverse dynamics: with
 // τ = RNEA(q, q̇, q̈), one semi-implicit Euler step changes q̇ by q̈·dt.
 TEST(InverseDynamics, AgreesWithBulletForwardDynamics) {

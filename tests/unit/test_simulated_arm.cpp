@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <iostream>
 #include <limits>
 
 #include "io/task_file.hpp"
@@ -70,6 +71,49 @@ TEST_F(SimulatedArmTest, TracksATwentySecondPlanWithinTwoCentiradians) {
   EXPECT_EQ(end.mode, ArmMode::kIdle);
   EXPECT_EQ(end.plan_id, -1);
   EXPECT_LT((end.q - task_.goal_joints.value()).cwiseAbs().maxCoeff(), 0.02);
+}
+
+// A curved, planner-like plan: every joint on its own sinusoid, 41 waypoints 0.5 s apart, up to
+// 72% of the velocity limits. It passes joint 2 = π and joint 6 = π, where two joint axes align
+// and one light link is driven by two joints.
+Trajectory curvedPlan(const Task& task) {
+  Trajectory traj = task.straightLine();
+  for (int w = 0; w < traj.numWaypoints(); ++w) {
+    const double t = traj.times[w];
+    for (int j = 0; j < 7; ++j) {
+      const double vmax = 0.8 * task.robot->movableJoint(j).limits.velocity;
+      const double omega = 2 * M_PI / (6.0 + j);  // rad/s; speed amplitude = amplitude·ω
+      traj.waypoints(w, j) = task.start[j] + 0.9 * (vmax / omega) * std::sin(omega * t);
+    }
+  }
+  return traj;
+}
+
+double worstTrackingError(SimulatedArm& arm, const Trajectory& traj, int64_t start) {
+  EXPECT_FALSE(arm.offerPlan(TimedPlan{1, start, traj}).has_value());
+  double worst = 0.0;
+  while (arm.utime() < start + 20'000'000) {
+    arm.step();
+    if (arm.utime() % 1'000'000 == 0) arm.commandAlive();
+    if (!arm.statusDue()) continue;
+    const ArmStatus s = arm.status();
+    EXPECT_EQ(s.mode, ArmMode::kTracking);
+    worst = std::max(worst, (traj.positionAt(s.trajectory_time) - s.q).cwiseAbs().maxCoeff());
+  }
+  return worst;
+}
+
+TEST_F(SimulatedArmTest, TracksACurvedPlanThroughAlignedAxisPoses) {
+  SimulatedArm arm(robot(), config_, kStart);
+  const double worst = worstTrackingError(arm, curvedPlan(task_), kStart);
+  std::printf("[ measured ] worst tracking error over the curved 20 s plan: %.4f rad\n", worst);
+  EXPECT_LT(worst, 0.02);
+}
+
+TEST_F(SimulatedArmTest, ExplicitPdDivergesThereWhichIsWhyStablePdIsOn) {
+  config_.stable_pd = false;
+  SimulatedArm arm(robot(), config_, kStart);
+  EXPECT_GT(worstTrackingError(arm, curvedPlan(task_), kStart), 0.1);
 }
 
 TEST_F(SimulatedArmTest, AnEndEffectorWrenchShowsUpAsJacobianTransposeWithinTheNoise) {
