@@ -39,6 +39,9 @@ class InverseDynamics {
  private:
   void run(const Eigen::VectorXd& q, const Eigen::VectorXd& dq, const Eigen::VectorXd& ddq,
            const Eigen::Vector3d& root_acceleration, Eigen::VectorXd& tau);
+  // Configuration-only quantities (poses, axes, world inertias), recomputed only when q
+  // changes: a control step asks for M(q) (dof passes) and the bias torque at one q.
+  void prepare(const Eigen::VectorXd& q);
 
   const RobotModel& model_;
   Eigen::Vector3d gravity_;
@@ -46,6 +49,9 @@ class InverseDynamics {
   // Per-link scratch, world frame: angular velocity/acceleration, origin acceleration,
   // accumulated force and moment about the link origin.
   std::vector<Eigen::Vector3d> omega_, alpha_, accel_, force_, moment_;
+  Eigen::VectorXd prepared_q_;
+  std::vector<Eigen::Vector3d> axis_, com_offset_, parent_offset_;  // world: joint axis, origin→com, parent origin→origin
+  std::vector<Eigen::Matrix3d> inertia_world_;
 };
 
 }  // namespace phri

@@ -14,12 +14,28 @@ const phri::Task& task() {
   return t;
 }
 
+// A new configuration every call (forward kinematics included), as in a control step.
 void BM_InverseDynamics(benchmark::State& state) {
   phri::InverseDynamics id(*task().robot);
-  const Eigen::VectorXd q = task().start, dq = Eigen::VectorXd::Constant(7, 0.1), ddq = Eigen::VectorXd::Zero(7);
-  for (auto _ : state) benchmark::DoNotOptimize(id.compute(q, dq, ddq));
+  Eigen::VectorXd q = task().start;
+  const Eigen::VectorXd dq = Eigen::VectorXd::Constant(7, 0.1), ddq = Eigen::VectorXd::Zero(7);
+  for (auto _ : state) {
+    q[0] += 1e-6;
+    benchmark::DoNotOptimize(id.compute(q, dq, ddq));
+  }
 }
 BENCHMARK(BM_InverseDynamics);
+
+// M(q) by 7 unit-acceleration passes sharing one forward kinematics.
+void BM_MassMatrix(benchmark::State& state) {
+  phri::InverseDynamics id(*task().robot);
+  Eigen::VectorXd q = task().start;
+  for (auto _ : state) {
+    q[0] += 1e-6;
+    benchmark::DoNotOptimize(id.massMatrix(q));
+  }
+}
+BENCHMARK(BM_MassMatrix);
 
 void BM_BulletStep(benchmark::State& state) {
   phri::BulletArm arm(*task().robot, {});
