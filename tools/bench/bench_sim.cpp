@@ -67,7 +67,8 @@ void BM_SimulatedArmStep(benchmark::State& state) {
   }
   state.counters["rtf"] = benchmark::Counter(1e-3 * static_cast<double>(steps), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_SimulatedArmStep);
+// Wall time: lockstep speed is what a wall clock sees.
+BENCHMARK(BM_SimulatedArmStep)->UseRealTime();
 
 }  // namespace
 
