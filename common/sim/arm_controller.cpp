@@ -92,11 +92,14 @@ std::optional<std::string> ArmController::offerPlan(const TimedPlan& plan, int64
   }
   if (plan.plan_id == newest_plan_id_) {
     // A republished plan only proves the commander is alive; the first copy anchored the motion.
+    if (newest_refused_) return fmt::format("plan {}: already refused", plan.plan_id);
     if (mode_ == ArmMode::kTracking) last_alive_ = now;
     return std::nullopt;
   }
   newest_plan_id_ = plan.plan_id;
+  newest_refused_ = false;
   if (auto reason = checkPlan(plan, now, q)) {
+    newest_refused_ = true;
     hold(ArmMode::kHolding, q, *reason);
     return reason;
   }

@@ -109,6 +109,7 @@ class ArmController {
   ArmMode mode_ = ArmMode::kIdle;
   TimedPlan plan_;
   int64_t newest_plan_id_ = -1;
+  bool newest_refused_ = false;
   int64_t last_alive_ = 0;
   Eigen::VectorXd q_hold_, q_desired_;
 };

@@ -62,6 +62,18 @@ TEST_F(ArmControllerTest, RefusesPlansOutsideThePositionLimits) {
   TimedPlan p = plan(1);
   p.trajectory.waypoints(20, 1) = 0.5;  // joint 2's lower limit is 0.82 rad
   expectRefused(p, "outside");
+  expectRefused(p, "already refused");  // republishing it does not make it acceptable
+}
+
+TEST_F(ArmControllerTest, ARefusedPlanWhileTrackingStopsTheArm) {
+  ASSERT_FALSE(controller_.offerPlan(plan(1), kNow, task_.start).has_value());
+  TimedPlan bad = plan(2);
+  bad.trajectory.waypoints(0, 0) = std::numeric_limits<double>::infinity();
+  expectRefused(bad, "finite");
+  EXPECT_EQ(controller_.planId(), -1);
+  // A later good plan from the holding pose is accepted again.
+  EXPECT_FALSE(controller_.offerPlan(plan(3), kNow, task_.start).has_value());
+  EXPECT_EQ(controller_.mode(), ArmMode::kTracking);
 }
 
 TEST_F(ArmControllerTest, RefusesPlansFasterThanTheVelocityLimits) {
