@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <limits>
 
 #include "io/task_file.hpp"
@@ -214,6 +215,7 @@ TEST_F(SimulatedHumanTest, APushMovesTheArmAndTheMonitorSeesIt) {
     lowest_dip = std::max(lowest_dip, fk.linkPose(task_.frame.link).translation().z() - z);
   }
   ASSERT_EQ(human.pushes().size(), 1u);
+  std::printf("[ measured ] a %.0f N push lowered the hand %.3f m below the plan\n", config.force, lowest_dip);
   EXPECT_GT(lowest_dip, 0.02);
   ASSERT_GE(events.size(), 3u);
   EXPECT_EQ(events.front().phase, InteractionEvent::Phase::kStart);
