@@ -5,7 +5,9 @@
 #include <lcm/lcm-cpp.hpp>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <map>
 #include <string>
 
 #include "io/lcm_arm.hpp"
@@ -22,6 +24,7 @@ int main(int argc, char** argv) {
   const double seconds = std::stod(argv[3]);
   struct Counts {
     int statuses = 0, tracking = 0, wrenches = 0, pushes = 0, starts = 0, ends = 0;
+    std::map<std::string, int> heartbeats;
     int64_t first_utime = -1, plan_id = 7;
     double max_force = 0.0;
   } n;
@@ -37,6 +40,9 @@ int main(int argc, char** argv) {
       const double f = std::sqrt(m->force[0] * m->force[0] + m->force[1] * m->force[1] + m->force[2] * m->force[2]);
       n->max_force = std::max(n->max_force, f);
     }
+    void heartbeat(const lcm::ReceiveBuffer*, const std::string&, const phri::heartbeat_t* m) {
+      if (m->state == phri::heartbeat_t::STATE_RUNNING) ++n->heartbeats[m->name];
+    }
     void interaction(const lcm::ReceiveBuffer*, const std::string&, const phri::interaction_t* m) {
       if (m->plan_id != n->plan_id) return;
       if (m->phase == phri::interaction_t::PHASE_START) ++n->starts;
@@ -46,6 +52,7 @@ int main(int argc, char** argv) {
   bus.subscribe("ARM_STATUS", &Handler::status, &handler)->setQueueCapacity(1000);
   bus.subscribe("HUMAN_WRENCH", &Handler::wrench, &handler)->setQueueCapacity(1000);
   bus.subscribe("INTERACTION", &Handler::interaction, &handler)->setQueueCapacity(1000);
+  bus.subscribe("HEARTBEAT", &Handler::heartbeat, &handler)->setQueueCapacity(1000);
   const auto start = std::chrono::steady_clock::now();
   const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
   bool sent = false;
@@ -66,6 +73,11 @@ int main(int argc, char** argv) {
   }
   std::printf("statuses %d (%.1f Hz), tracking %d, wrenches %d (max %.1f N), interaction starts %d ends %d\n",
               n.statuses, n.statuses / seconds, n.tracking, n.wrenches, n.max_force, n.starts, n.ends);
-  const bool ok = n.statuses > 0.8 * 100 * seconds && n.tracking > 100 && n.max_force > 5.0 && n.starts >= 1 && n.ends >= 1;
+  bool ok = n.statuses > 0.8 * 100 * seconds && n.tracking > 100 && n.max_force > 5.0 && n.starts >= 1 && n.ends >= 1;
+  for (const char* name : {"phri-arm-sim", "phri-torque-monitor", "phri-human-sim"}) {
+    const int beats = n.heartbeats[name];  // 1 Hz each
+    std::printf("heartbeats from %s: %d\n", name, beats);
+    ok = ok && beats >= seconds - 2 && beats <= seconds + 2;
+  }
   return ok ? 0 : 1;
 }

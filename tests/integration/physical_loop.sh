@@ -15,13 +15,18 @@ logs=$(mktemp -d)
 trap 'kill $(jobs -p) 2>/dev/null || true; rm -rf "$logs"' EXIT
 svc=$build/services cfg=$source/deploy/config
 timeout 30 "$svc/phri-torque-monitor" --config "$cfg/torque_monitor.yaml" --lcm-url "$url" 2>"$logs/monitor" &
+monitor=$!
 timeout 30 "$svc/phri-human-sim" --config "$cfg/human_sim.yaml" --lcm-url "$url" 2>"$logs/human" &
+human=$!
 sleep 0.5
 timeout 30 "$svc/phri-arm-sim" --config "$cfg/arm_sim.yaml" --lcm-url "$url" 2>"$logs/arm" &
 arm=$!
 status=0
 timeout 30 "$build/tests/loop_commander" "$url" "$source/deploy/tasks/default.yaml" 8 || status=$?
-kill -TERM $(jobs -p) 2>/dev/null || true
-wait "$arm" || { echo "phri-arm-sim did not stop cleanly"; status=1; }
+# SIGTERM: each service must stop by itself, exit 0 (timeout(1) forwards the signal).
+kill -TERM "$arm" "$monitor" "$human"
+for pid in "$arm" "$monitor" "$human"; do
+  wait "$pid" || { echo "a service (pid $pid) did not stop cleanly: $?"; status=1; }
+done
 for f in arm monitor human; do echo "--- $f"; cat "$logs/$f"; done
 exit $status
