@@ -157,7 +157,7 @@ phri::interaction_t toLcm(const InteractionEvent& e) {
 
 EstopRequest fromLcm(const phri::estop_t& msg, const std::string& channel) {
   (void)channel;  // every field of an estop is usable; an ESTOP is never refused
-  return EstopRequest{msg.utime, msg.engage, msg.source, msg.reason};
+  return EstopRequest{msg.utime, msg.engage != 0, msg.source, msg.reason};
 }
 
 phri::heartbeat_t makeHeartbeat(int64_t utime, const std::string& name, int8_t state, int64_t last_seq,
