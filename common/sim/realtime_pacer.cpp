@@ -1,5 +1,7 @@
 #include "sim/realtime_pacer.hpp"
 
+#include <sys/prctl.h>
+
 #include <algorithm>
 #include <cmath>
 #include <thread>
@@ -9,6 +11,9 @@ namespace phri {
 RealtimePacer::RealtimePacer(std::chrono::nanoseconds period, int max_lag)
     : period_(period), max_lag_(max_lag), next_(std::chrono::steady_clock::now() + period) {
   lateness_.reserve(1 << 16);
+  // Linux delays timer wake-ups by up to 50 µs by default to batch them; at 1 kHz that slack
+  // is most of the median lateness, so ask for 1 µs (unprivileged, this thread only).
+  prctl(PR_SET_TIMERSLACK, 1000UL, 0, 0, 0);
 }
 
 int64_t RealtimePacer::wait() {

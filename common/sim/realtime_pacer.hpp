@@ -11,6 +11,7 @@ namespace phri {
 /// Sleeps until each tick of a fixed period on the monotonic clock (absolute deadlines, so
 /// error does not accumulate) and records each tick's lateness — the step jitter. When the loop
 /// falls more than `max_lag` periods behind it skips ahead instead of bursting to catch up.
+/// Sets the calling thread's timer slack to 1 µs.
 class RealtimePacer {
  public:
   explicit RealtimePacer(std::chrono::nanoseconds period, int max_lag = 10);
