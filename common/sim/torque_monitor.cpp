@@ -77,7 +77,8 @@ TorqueMonitor::Result TorqueMonitor::process(const ArmStatus& s) {
     return result;
   }
   const Eigen::VectorXd u = s.tau_external - bias_;
-  const bool executing = s.mode == ArmMode::kTracking && s.plan_id >= 0;
+  // A plan anchored in the future is not executing yet: there is no trajectory time to deform at.
+  const bool executing = s.mode == ArmMode::kTracking && s.plan_id >= 0 && s.trajectory_time >= 0.0;
   const Eigen::ArrayXd ratio = u.cwiseAbs().array() / config_.thresholds.array();
   if (!executing) {
     above_ = below_ = 0;

@@ -109,6 +109,10 @@ TEST(TorqueMonitor, IgnoresPushesWhenNoTrajectoryRuns) {
   Eigen::VectorXd push = kZero;
   push[0] = 20.0;
   for (int i = 0; i < 50; ++i) EXPECT_FALSE(monitor.process(stream.next(push, false)).event);
+  // Tracking a plan that has not started yet (negative trajectory time) is not executing either.
+  ArmStatus waiting = stream.next(push);
+  waiting.trajectory_time = -0.5;
+  EXPECT_FALSE(monitor.process(waiting).event);
   // A push in progress ends when the trajectory stops.
   ASSERT_TRUE(monitor.process(stream.next(push)).event.has_value());
   const auto end = monitor.process(stream.next(push, false)).event;
