@@ -32,7 +32,7 @@ add_executable(loop_commander integration/loop_commander.cpp)
 target_link_libraries(loop_commander PRIVATE phri::common)
 add_test(NAME integration.physical_loop
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/physical_loop.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
-set_tests_properties(integration.physical_loop PROPERTIES TIMEOUT 60)
+set_tests_properties(integration.physical_loop PROPERTIES TIMEOUT 60 SKIP_RETURN_CODE 77)
 add_dependencies(loop_commander phri-arm-sim phri-torque-monitor phri-human-sim)
 
 phri_add_test(test_services_cli unit/test_services_cli.cpp)

@@ -6,6 +6,9 @@
 set -euo pipefail
 build=$1 source=$2
 if [[ "${PHRI_IN_NETNS:-}" != 1 ]]; then
+  # Without user namespaces there is no safe network to test on: skip (ctest code 77), never
+  # fall back to the real interfaces.
+  unshare -rn true 2>/dev/null || { echo "unshare -rn unavailable: skipped"; exit 77; }
   exec env PHRI_IN_NETNS=1 unshare -rn "$0" "$@"
 fi
 ip link set lo up
