@@ -1,22 +1,11 @@
 #!/usr/bin/env bash
-# The README's main job. Builds phri (installing Debian packages first) and runs it on the
-# paper's task. Until the services land (see README "Status") it runs the inference core on two
-# scripted corrections, one relevant and one the robot cannot represent.
+# The README's main job: builds phri (installing its Debian packages first), then runs the
+# paper's correction task in simulation with every service as its own process, in a private
+# network namespace (deploy/run-system.sh). Options go to run-system.sh:
+#   bash deploy/demo.sh [--task 1|2|3|4] [--method adaptive|fixed] [--seconds 30] [--log FILE]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash deploy/install-deps.sh >/dev/null
 cmake -S . -B build -G Ninja >/dev/null
 cmake --build build -j2 >/dev/null
-phri=build/tools/phri/phri
-task=deploy/tasks/default.yaml
-line=$(mktemp --suffix=.json)
-trap 'rm -f "$line"' EXIT
-"$phri" line --task "$task" --out "$line"
-
-# At 4.1 s these joint torques (Kinova sign) move link 7 mostly downward: a table correction.
-push_down=0.5,6.0,-0.3,5.0,-0.2,1.0,-0.1
-summarise() { /usr/bin/python3 tools/report/summarise_infer.py; }
-echo "== Task 1: the robot knows the table feature; the person pushes the cup down toward the table =="
-"$phri" infer --task "$task" --trajectory "$line" --push-time 4.1 --push "$push_down" --known table | summarise
-echo "== Task 2: the robot knows only cup orientation; the same push (irrelevant to it) =="
-"$phri" infer --task "$task" --trajectory "$line" --push-time 4.1 --push "$push_down" --known cup | summarise
+exec deploy/run-system.sh "$@"

@@ -1,5 +1,7 @@
 #include "planning/planner_node.hpp"
 
+#include <cmath>
+
 #include "util/error.hpp"
 
 namespace phri {
@@ -95,7 +97,16 @@ PlannerNode::Result PlannerNode::planFrom(const ArmStatus& status, bool warm) {
     prefix.times = Eigen::Map<const Eigen::VectorXd>(times.data(), static_cast<Eigen::Index>(times.size()));
     prefix.waypoints.resize(static_cast<Eigen::Index>(rows.size()), old.dof());
     for (size_t r = 0; r < rows.size(); ++r) prefix.waypoints.row(static_cast<Eigen::Index>(r)) = rows[r].transpose();
-    plan = planner_.replan(old, t0, old.waypoints.row(k0).transpose(), theta_);
+    // The planner derives its spacing from the seed's first step, which a joined plan (partial
+    // first step) does not have: seed it with the tracked plan resampled at the task's spacing.
+    const double end = old.times[old.numWaypoints() - 1];
+    const int samples = static_cast<int>(std::floor(end / task_.waypoint_spacing + 1e-9)) + 1;
+    Trajectory uniform;
+    uniform.joint_names = old.joint_names;
+    uniform.times = Eigen::VectorXd::LinSpaced(samples, 0.0, task_.waypoint_spacing * (samples - 1));
+    uniform.waypoints.resize(samples, old.dof());
+    for (int k = 0; k < samples; ++k) uniform.waypoints.row(k) = old.positionAt(uniform.times[k]).transpose();
+    plan = planner_.replan(uniform, t0, old.waypoints.row(k0).transpose(), theta_);
     if (plan.usable) {
       // prefix, then the new plan from t0 (its first waypoint is the old plan's waypoint k0)
       const Trajectory& tail = plan.trajectory;

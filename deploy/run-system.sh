@@ -1,0 +1,62 @@
+#!/usr/bin/env bash
+# Runs all six services as separate processes — simulated arm, torque monitor, simulated
+# person, β-estimator, θ-learner, planner — under phri-launch, for one of the paper's tasks, in
+# a private network namespace of its own (nothing leaves this machine), for a bounded time,
+# and prints each interaction as the estimator and learner log it. Records an LCM log.
+#   deploy/run-system.sh [--task 1|2|3|4] [--method adaptive|fixed] [--seconds 30] [--log FILE]
+# Tasks (Bobu et al. 2018): 1 knows table, person corrects table; 2 knows cup, corrects table;
+# 3 knows cup, corrects cup; 4 knows table, corrects cup. Expects a build in build/.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+task=1 method=adaptive seconds=30 log=""
+while [[ $# -gt 0 ]]; do
+  case $1 in
+    --task) task=$2; shift 2 ;;
+    --method) method=$2; shift 2 ;;
+    --seconds) seconds=$2; shift 2 ;;
+    --log) log=$2; shift 2 ;;
+    *) echo "run-system.sh: unknown option $1" >&2; exit 2 ;;
+  esac
+done
+case $task in
+  1) known=table preset=table_relevant ;;
+  2) known=cup preset=table_irrelevant ;;
+  3) known=cup preset=cup_relevant ;;
+  4) known=table preset=cup_irrelevant ;;
+  *) echo "run-system.sh: --task must be 1, 2, 3 or 4" >&2; exit 2 ;;
+esac
+[[ $method == adaptive || $method == fixed ]] || { echo "run-system.sh: --method must be adaptive or fixed" >&2; exit 2; }
+if [[ "${PHRI_IN_NETNS:-}" != 1 ]]; then
+  exec env PHRI_IN_NETNS=1 unshare -rn "$0" --task "$task" --method "$method" --seconds "$seconds" --log "${log:-$PWD/phri-task$task-$method.lcmlog}"
+fi
+ip link set lo up
+ip route add 224.0.0.0/4 dev lo
+work=$(mktemp -d)
+trap 'kill $(jobs -p) 2>/dev/null || true; wait 2>/dev/null || true; rm -rf "$work"' EXIT
+cfg=$PWD/deploy/config
+url="udpm://239.255.76.67:7667?ttl=0"
+sed "s|^preset:.*|preset: $preset|; s|^task: .*|task: $PWD/deploy/tasks/default.yaml|" "$cfg/human_sim.yaml" > "$work/human.yaml"
+sed "s|^known:.*|known: [$known]|; s|^task: .*|task: $PWD/deploy/tasks/default.yaml|; s|^inference: .*|inference: $cfg/inference.yaml|" \
+  "$cfg/beta_estimator.yaml" > "$work/estimator.yaml"
+sed "s|^known:.*|known: [$known]|; s|^method:.*|method: $method|; s|^state_file:.*|state_file: $work/theta.json|; s|^inference: .*|inference: $cfg/inference.yaml|" \
+  "$cfg/theta_learner.yaml" > "$work/learner.yaml"
+cat > "$work/stack.yaml" <<YAML
+lcm_url: $url
+services:
+  - {exec: phri-arm-sim, config: $cfg/arm_sim.yaml}
+  - {exec: phri-torque-monitor, config: $cfg/torque_monitor.yaml}
+  - {exec: phri-human-sim, config: $work/human.yaml}
+  - {exec: phri-beta-estimator, config: $work/estimator.yaml}
+  - {exec: phri-theta-learner, config: $work/learner.yaml}
+  - {exec: phri-planner, config: $cfg/planner.yaml}
+YAML
+echo "task $task ($preset; the robot knows [$known]), $method learning, $seconds s, log $log"
+timeout $((seconds + 20)) lcm-logger -f -q --lcm-url="$url" "$log" &
+timeout $((seconds + 15)) build/tools/launch/phri-launch --stack "$work/stack.yaml" --run-for "$seconds" 2>"$work/all.log" &
+launcher=$!
+# One line per interaction and θ̂ change, as the services log them.
+tail -F -n +1 "$work/all.log" 2>/dev/null | grep --line-buffered -E "phri-(beta-estimator|theta-learner)\] info (interaction|initial)|phri-human-sim\] info push|watchdog|rejected" &
+wait "$launcher" || true
+sleep 0.5
+echo "θ̂ path: $(grep -o 'θ̂ \[[^]]*\] → \[[^]]*\]' "$work/all.log" | sed 's/θ̂ //' | tr '\n' ' ')"
+echo "interactions: $(grep -c 'phri-beta-estimator\] info interaction' "$work/all.log" || true)"
