@@ -135,6 +135,14 @@ IpoptSolver::IpoptSolver(IpoptSettings settings) : settings_(std::move(settings)
   options.SetIntegerValue("max_refinement_steps", 0);
   options.SetIntegerValue("min_refinement_steps", 0);
   options.SetStringValue("fixed_variable_treatment", "make_parameter");
+  if (settings_.acceptable_objective_change > 0.0) {
+    options.SetNumericValue("acceptable_tol", 1e10);
+    options.SetNumericValue("acceptable_dual_inf_tol", 1e10);
+    options.SetNumericValue("acceptable_compl_inf_tol", 1e-2);
+    options.SetNumericValue("acceptable_constr_viol_tol", settings_.constraint_tolerance);
+    options.SetNumericValue("acceptable_obj_change_tol", settings_.acceptable_objective_change);
+    options.SetIntegerValue("acceptable_iter", 10);
+  }
   if (settings_.limited_memory_hessian) options.SetStringValue("hessian_approximation", "limited-memory");
   if (settings_.warm_start) {
     options.SetStringValue("warm_start_init_point", "yes");

@@ -44,6 +44,10 @@ struct IpoptSettings {
   bool limited_memory_hessian = false;  ///< quasi-Newton Hessian instead of hessianValues()
   double mu_init = 0.1;                 ///< barrier start; small for warm starts
   bool warm_start = false;              ///< start from the given x (pushed into the bounds less)
+  /// > 0: also stop ("acceptable") once, for 10 iterations in a row, the iterate is feasible
+  /// and the objective changes by less than this fraction — for nonsmooth rows whose dual
+  /// infeasibility cannot vanish.
+  double acceptable_objective_change = 0.0;
   int print_level = 0;
   std::string linear_solver = "mumps";
 };

@@ -7,24 +7,30 @@
 namespace phri {
 namespace {
 
-/// Rows: velocity limits, then goal position, then one collision row per (segment, link group):
-/// c = min over the group's pairs and the segment's sub-steps of sd − margin − buffer, clipped
-/// at the check distance so rows of distant pairs are constant and inactive (c ≥ 0).
+/// Rows: velocity limits, then goal position, then one collision row per (segment, group), a
+/// group being a link's scene pairs or its robot–robot pairs: c = min over the group's pairs and
+/// the segment's sub-steps of sd − margin − buffer, clipped at the group's check distance so
+/// rows of distant pairs are constant and inactive (c ≥ 0).
 class TrajectoryNlp : public NlpProblem {
  public:
   TrajectoryNlp(TrajectoryProblem& problem, bool constant_hessian) : p_(problem), constant_hessian_(constant_hessian) {
     const int N = p_.numWaypoints(), dof = p_.dof();
     const auto& pairs = p_.checker().pairs();
     const auto& shapes = p_.checker().shapes();
-    std::map<int, int> group_of_link;
+    const PlannerOptions& o = p_.options();
+    const CollisionOptions& c = p_.checker().options();
+    std::map<int, int> group_of_key;  // 2·link + (1 for robot–robot)
     for (const CollisionPair& pair : pairs) {
       const int link = pair.self() ? std::max(shapes[pair.shape].link, shapes[pair.other_shape].link) : shapes[pair.shape].link;
-      if (!group_of_link.count(link)) group_of_link.emplace(link, static_cast<int>(group_of_link.size()));
-      pair_group_.push_back(group_of_link[link]);
+      const int key = 2 * link + (pair.self() ? 1 : 0);
+      if (!group_of_key.count(key)) {
+        group_of_key.emplace(key, static_cast<int>(group_of_key.size()));
+        group_clip_.push_back(pair.self() ? c.self_check_distance - o.self_margin - o.margin_buffer
+                                          : c.check_distance - o.margin - o.margin_buffer);
+      }
+      pair_group_.push_back(group_of_key[key]);
     }
-    num_groups_ = static_cast<int>(group_of_link.size());
-    const PlannerOptions& o = p_.options();
-    clip_ = std::min(o.check_distance - o.margin, o.self_check_distance - o.self_margin) - o.margin_buffer;
+    num_groups_ = static_cast<int>(group_of_key.size());
     for (int t = 0; t + 1 < N; ++t) {
       for (int j = 0; j < dof; ++j) {
         if (p_.maxStep()[j] < 1e19) velocity_.push_back({t, j});
@@ -139,7 +145,8 @@ class TrajectoryNlp : public NlpProblem {
     p_.goalResidual(w_, goal_, goal_rows_ ? &goal_jacobian_ : nullptr);
     p_.collisionTerms(w_, terms_, true);
     const int slots = (p_.numWaypoints() - 1) * num_groups_;
-    collision_value_.assign(slots, clip_);
+    collision_value_.resize(slots);
+    for (int slot = 0; slot < slots; ++slot) collision_value_[slot] = group_clip_[slot % num_groups_];
     active_.assign(slots, -1);
     for (size_t i = 0; i < terms_.size(); ++i) {
       const CollisionTerm& term = terms_[i];
@@ -156,7 +163,7 @@ class TrajectoryNlp : public NlpProblem {
   bool constant_hessian_;
   std::vector<int> pair_group_;
   int num_groups_ = 0;
-  double clip_ = 0.0;
+  std::vector<double> group_clip_;
   std::vector<std::pair<int, int>> velocity_;
   int goal_rows_ = 0, collision_offset_ = 0, num_constraints_ = 0;
   std::vector<int> hess_rows_, hess_cols_;
@@ -176,8 +183,12 @@ class TrajectoryNlp : public NlpProblem {
 }  // namespace
 
 OptimizerOutcome optimizeNlp(TrajectoryProblem& problem, const Eigen::MatrixXd& seed, IpoptSolver& nlp_solver) {
+  // Ipopt's line search needs continuous rows: a sub-step count that follows x would make
+  // them jump, so it is frozen at twice what the seed needs (the post-check is exact anyway).
+  problem.freezeSubsteps(seed, 2.0, 3);
   TrajectoryNlp nlp(problem, !nlp_solver.settings().limited_memory_hessian);
   const IpoptOutcome solved = nlp_solver.solve(nlp, problem.variables(seed));
+  problem.unfreezeSubsteps();
   OptimizerOutcome outcome;
   outcome.waypoints = problem.waypoints(solved.x);
   outcome.iterations = solved.iterations;

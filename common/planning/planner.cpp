@@ -35,12 +35,13 @@ IpoptSettings nlpSettings(const PlannerOptions& o) {
   s.constraint_tolerance = 1e-6;
   s.max_iterations = o.nlp_max_iterations;
   s.limited_memory_hessian = o.nlp_limited_memory;
+  s.acceptable_objective_change = o.nlp_acceptable_change;
   return s;
 }
 
 CollisionOptions collisionOptions(const PlannerOptions& o) {
   CollisionOptions c;
-  c.check_distance = o.check_distance;
+  c.check_distance = o.mode == PlannerMode::kNlp ? o.nlp_check_distance : o.check_distance;
   c.self_check_distance = o.self_check_distance;
   c.self_collision = o.self_collision;
   return c;

@@ -26,7 +26,7 @@ PlannerOptions loadPlannerOptions(const std::string& task_path) {
       "self_collision", "efficiency_weight", "trust_box", "min_trust_box", "trust_shrink", "trust_expand",
       "improve_ratio_threshold", "min_approx_improve", "min_approx_improve_frac", "qp_tolerance", "initial_penalty",
       "penalty_scale", "max_penalty_increases", "max_sqp_iterations", "constraint_tolerance",
-      "nlp_max_iterations", "nlp_limited_memory", "goal_tolerance", "num_inits", "seed", "init_perturbation"};
+      "nlp_max_iterations", "nlp_limited_memory", "nlp_check_distance", "nlp_acceptable_change", "goal_tolerance", "num_inits", "seed", "init_perturbation"};
   for (const auto& entry : p.node) {
     const std::string key = entry.first.as<std::string>();
     if (!known.count(key)) throw InputError(p.where + ": " + key, "unknown planner option");
@@ -64,6 +64,8 @@ PlannerOptions loadPlannerOptions(const std::string& task_path) {
   positive("constraint_tolerance", o.constraint_tolerance);
   o.nlp_max_iterations = readInt(p, "nlp_max_iterations", o.nlp_max_iterations);
   o.nlp_limited_memory = readBool(p, "nlp_limited_memory", o.nlp_limited_memory);
+  positive("nlp_check_distance", o.nlp_check_distance);
+  nonnegative("nlp_acceptable_change", o.nlp_acceptable_change);
   positive("goal_tolerance", o.goal_tolerance);
   o.num_inits = readInt(p, "num_inits", o.num_inits);
   o.seed = static_cast<unsigned>(readInt(p, "seed", static_cast<int>(o.seed)));

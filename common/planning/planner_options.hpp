@@ -52,6 +52,12 @@ struct PlannerOptions {
   // Full-NLP mode.
   int nlp_max_iterations = 300;
   bool nlp_limited_memory = false;  ///< L-BFGS instead of the constant Gauss–Newton Hessian
+  /// Ipopt has no trust region: rows of distant pairs must carry gradients, or a full step
+  /// lands inside an obstacle it could not see (measured: 0.08 m stalled in restoration).
+  double nlp_check_distance = 0.3;
+  /// Stop once feasible and the objective changes by less than this over 10 iterations: the
+  /// min-over-sub-steps rows are nonsmooth and Ipopt's dual infeasibility stalls near 0.1.
+  double nlp_acceptable_change = 1e-2;
 
   // Goal.
   double goal_tolerance = 1e-6;    ///< end-effector goal position, m (joint goals are exact)

@@ -1,5 +1,6 @@
 #include "planning/trajectory_problem.hpp"
 
+#include <cmath>
 #include <map>
 
 namespace phri {
@@ -116,6 +117,14 @@ void TrajectoryProblem::goalResidual(const Eigen::MatrixXd& w, Eigen::VectorXd& 
   if (jacobian) *jacobian = sample.jacobian.topRows<3>();
 }
 
+void TrajectoryProblem::freezeSubsteps(const Eigen::MatrixXd& w, double factor, int minimum) {
+  frozen_substeps_.assign(num_waypoints_ - 1, minimum);
+  for (int t = 0; t + 1 < num_waypoints_; ++t) {
+    const int needed = checker_.substeps(w.row(t).transpose(), w.row(t + 1).transpose(), options_.substep_length);
+    frozen_substeps_[t] = std::max(minimum, static_cast<int>(std::ceil(factor * needed)));
+  }
+}
+
 double TrajectoryProblem::margin(int pair) const {
   return checker_.pairs()[pair].self() ? options_.self_margin : options_.margin;
 }
@@ -128,7 +137,7 @@ void TrajectoryProblem::collisionTerms(const Eigen::MatrixXd& w, std::vector<Col
   for (int t = 0; t + 1 < num_waypoints_; ++t) {
     worst.clear();
     const Eigen::VectorXd q0 = w.row(t).transpose(), q1 = w.row(t + 1).transpose();
-    const int substeps = checker_.substeps(q0, q1, options_.substep_length);
+    const int substeps = frozen_substeps_.empty() ? checker_.substeps(q0, q1, options_.substep_length) : frozen_substeps_[t];
     for (int k = 1; k <= substeps; ++k) {
       const double s = static_cast<double>(k) / substeps;
       q = (1.0 - s) * q0 + s * q1;

@@ -72,6 +72,10 @@ class TrajectoryProblem {
 
   /// Collision terms of every pair within check distance, the worst sub-step per segment.
   void collisionTerms(const Eigen::MatrixXd& waypoints, std::vector<CollisionTerm>& terms, bool with_gradients);
+  /// Fixes the sub-step count of every segment (at `factor` × what `waypoints` need, at least
+  /// `minimum`) so the collision terms are continuous in x; an empty call unfreezes them.
+  void freezeSubsteps(const Eigen::MatrixXd& waypoints, double factor, int minimum);
+  void unfreezeSubsteps() { frozen_substeps_.clear(); }
   /// The margin (without buffer) of a pair.
   double margin(int pair) const;
 
@@ -91,6 +95,7 @@ class TrajectoryProblem {
   Eigen::VectorXd max_step_;
   std::vector<Eigen::MatrixXd> gradients_;
   std::vector<Contact> contacts_;
+  std::vector<int> frozen_substeps_;
 };
 
 }  // namespace phri
