@@ -14,6 +14,7 @@
 #include <sstream>
 #include <string>
 #include <vector>
+#include <time.h>
 
 #include "features/trajectory_kinematics.hpp"
 #include "io/task_file.hpp"
@@ -89,8 +90,15 @@ Problem makeProblem(const phri::Task& base, std::mt19937& rng) {
   }
 }
 
+/// CPU time of this thread, ms: on a shared machine it separates our work from waiting.
+double cpuMs() {
+  timespec ts;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
+}
+
 struct Run {
-  std::vector<double> cold_ms, warm_ms;
+  std::vector<double> cold_ms, warm_ms, cold_cpu, warm_cpu;
   int cold_ok = 0, warm_ok = 0, warm_tried = 0, straight_in_collision = 0;
   long cold_ipopt = 0, warm_ipopt = 0;
 };
@@ -144,7 +152,9 @@ int main(int argc, char** argv) {
         }
       }
     }
+    double cpu = cpuMs();
     const PlanResult cold = planner.plan(request);
+    run.cold_cpu.push_back(cpuMs() - cpu);
     run.cold_ms.push_back(cold.time_ms);
     run.cold_ipopt += cold.ipopt_iterations;
     run.cold_ok += cold.usable;
@@ -155,7 +165,9 @@ int main(int argc, char** argv) {
     // One correction at t = 5 s raises θ_table by 0.1; replan from the arm's state then.
     Eigen::VectorXd theta = request.theta;
     theta[table] += 0.1;
+    cpu = cpuMs();
     const PlanResult warm = planner.replan(cold.trajectory, 5.0, cold.trajectory.positionAt(5.0), theta);
+    run.warm_cpu.push_back(cpuMs() - cpu);
     ++run.warm_tried;
     run.warm_ms.push_back(warm.time_ms);
     run.warm_ipopt += warm.ipopt_iterations;
@@ -165,20 +177,22 @@ int main(int argc, char** argv) {
   }
   std::printf("\nmode %s, seed %u, %d problems (%d with the straight line in collision), %d inits\n", mode.c_str(),
               seed, problems, run.straight_in_collision, inits);
-  std::printf("| | success | median ms | p95 ms | mean Ipopt iterations |\n|---|---|---|---|---|\n");
-  std::printf("| cold plan | %d/%d (%.0f%%) | %.1f | %.1f | %.0f |\n", run.cold_ok, problems, 100.0 * run.cold_ok / problems,
-              percentile(run.cold_ms, 0.5), percentile(run.cold_ms, 0.95), double(run.cold_ipopt) / problems);
+  std::printf("| | success | median ms | p95 ms | median CPU ms | p95 CPU ms | mean Ipopt iterations |\n"
+              "|---|---|---|---|---|---|---|\n");
+  std::printf("| cold plan | %d/%d (%.0f%%) | %.1f | %.1f | %.1f | %.1f | %.0f |\n", run.cold_ok, problems,
+              100.0 * run.cold_ok / problems, percentile(run.cold_ms, 0.5), percentile(run.cold_ms, 0.95),
+              percentile(run.cold_cpu, 0.5), percentile(run.cold_cpu, 0.95), double(run.cold_ipopt) / problems);
   if (run.warm_tried) {
-    std::printf("| warm replan | %d/%d (%.0f%%) | %.1f | %.1f | %.0f |\n", run.warm_ok, run.warm_tried,
+    std::printf("| warm replan | %d/%d (%.0f%%) | %.1f | %.1f | %.1f | %.1f | %.0f |\n", run.warm_ok, run.warm_tried,
                 100.0 * run.warm_ok / run.warm_tried, percentile(run.warm_ms, 0.5), percentile(run.warm_ms, 0.95),
-                double(run.warm_ipopt) / run.warm_tried);
+                percentile(run.warm_cpu, 0.5), percentile(run.warm_cpu, 0.95), double(run.warm_ipopt) / run.warm_tried);
   }
 
   if (scaling) {
-    std::printf("\n| waypoints N | median ms | success | mean Ipopt iterations |\n|---|---|---|---|\n");
+    std::printf("\n| waypoints N | median ms | median CPU ms | success | mean Ipopt iterations |\n|---|---|---|---|---|\n");
     const int count = std::min(problems, 10);
     for (int N : {10, 20, 41, 80}) {
-      std::vector<double> ms;
+      std::vector<double> ms, cpu_ms;
       int ok = 0;
       long ipopt = 0;
       for (int k = 0; k < count; ++k) {
@@ -186,12 +200,15 @@ int main(int argc, char** argv) {
         PlanRequest request = planner.defaultRequest();
         request.theta[table] = 0.1;
         request.spacing = request.duration / (N - 1);
+        const double cpu = cpuMs();
         const PlanResult result = planner.plan(request);
+        cpu_ms.push_back(cpuMs() - cpu);
         ms.push_back(result.time_ms);
         ok += result.usable;
         ipopt += result.ipopt_iterations;
       }
-      std::printf("| %d | %.1f | %d/%d | %.0f |\n", N, percentile(ms, 0.5), ok, count, double(ipopt) / count);
+      std::printf("| %d | %.1f | %.1f | %d/%d | %.0f |\n", N, percentile(ms, 0.5), percentile(cpu_ms, 0.5), ok, count,
+                  double(ipopt) / count);
     }
   }
   return 0;
