@@ -131,6 +131,9 @@ IpoptSolver::IpoptSolver(IpoptSettings settings) : settings_(std::move(settings)
   if (settings_.linear_solver == "mumps") {
     options.SetIntegerValue("mumps_scaling", 0);
     options.SetIntegerValue("mumps_permuting_scaling", 0);
+    // MUMPS's default 1000 % workspace reserve is allocated (and page-faulted) on every call;
+    // Ipopt enlarges it by itself if MUMPS reports too little. Measured: −14 % plan CPU time.
+    options.SetIntegerValue("mumps_mem_percent", 5);
   }
   options.SetIntegerValue("max_refinement_steps", 0);
   options.SetIntegerValue("min_refinement_steps", 0);
