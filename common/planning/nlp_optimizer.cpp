@@ -36,7 +36,7 @@ class TrajectoryNlp : public NlpProblem {
         if (p_.maxStep()[j] < 1e19) velocity_.push_back({t, j});
       }
     }
-    goal_rows_ = p_.goal().position ? 3 : 0;
+    goal_rows_ = p_.goal().position ? (p_.goal().orientation ? 12 : 3) : 0;
     collision_offset_ = static_cast<int>(velocity_.size()) + goal_rows_;
     num_constraints_ = collision_offset_ + (N - 1) * num_groups_;
     p_.efficiencyHessian(hess_rows_, hess_cols_, hess_values_);

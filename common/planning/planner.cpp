@@ -87,6 +87,13 @@ std::string Planner::validate(const PlanRequest& r) const {
     return "goal must be " + std::to_string(dof) + " finite joint values";
   }
   if (r.goal.position && !r.goal.position->allFinite()) return "goal position must be finite";
+  if (r.goal.orientation) {
+    if (!r.goal.position) return "a goal orientation needs a goal position";
+    const Eigen::Matrix3d& G = *r.goal.orientation;
+    if (!G.allFinite() || (G.transpose() * G - Eigen::Matrix3d::Identity()).norm() > 1e-6 || G.determinant() < 0.0) {
+      return "goal orientation must be a rotation matrix";
+    }
+  }
   for (int j = 0; j < dof; ++j) {
     const JointLimits& limits = robot.movableJoint(j).limits;
     if (!limits.has_position_limits) continue;
@@ -153,7 +160,8 @@ void Planner::polishGoal(TrajectoryProblem& problem, Eigen::MatrixXd& w) {
   for (int k = 0; k < 20; ++k) {
     problem.goalResidual(w, residual, &jacobian);
     if (residual.norm() < 0.1 * options_.goal_tolerance) return;
-    const Eigen::Matrix3d jjt = jacobian * jacobian.transpose() + 1e-9 * Eigen::Matrix3d::Identity();
+    const Eigen::MatrixXd jjt = jacobian * jacobian.transpose() +
+                                1e-9 * Eigen::MatrixXd::Identity(residual.size(), residual.size());
     const Eigen::VectorXd step = -jacobian.transpose() * jjt.ldlt().solve(residual);
     w.row(w.rows() - 1) += step.transpose();
   }
@@ -178,6 +186,9 @@ PostCheck Planner::postCheck(const Eigen::MatrixXd& w, const PlanRequest& r) {
     TrajectoryKinematics kinematics(robot, task_.frame);
     const FrameSample end = kinematics.at(w.row(w.rows() - 1).transpose(), false);
     if ((end.position - *r.goal.position).norm() > options_.goal_tolerance) return fail("does not reach the goal position");
+    if (r.goal.orientation && (end.rotation - *r.goal.orientation).norm() > options_.goal_tolerance) {
+      return fail("does not reach the goal orientation");
+    }
   }
   for (int t = 0; t < w.rows(); ++t) {
     for (int j = 0; j < dof; ++j) {

@@ -113,8 +113,24 @@ void TrajectoryProblem::goalResidual(const Eigen::MatrixXd& w, Eigen::VectorXd& 
     return;
   }
   const FrameSample sample = goal_kinematics_.at(w.row(num_waypoints_ - 1).transpose(), jacobian != nullptr);
-  residual = sample.position - *goal_.position;
-  if (jacobian) *jacobian = sample.jacobian.topRows<3>();
+  const int rows = goal_.orientation ? 12 : 3;
+  residual.resize(rows);
+  residual.head<3>() = sample.position - *goal_.position;
+  if (jacobian) {
+    jacobian->resize(rows, dof_);
+    jacobian->topRows<3>() = sample.jacobian.topRows<3>();
+  }
+  if (!goal_.orientation) return;
+  const Eigen::Matrix3d& R = sample.rotation;
+  for (int k = 0; k < 3; ++k) {
+    residual.segment<3>(3 + 3 * k) = R.col(k) - goal_.orientation->col(k);
+    // dr_k = ω × r_k = −[r_k]× ω.
+    if (jacobian) {
+      Eigen::Matrix3d cross;
+      cross << 0, -R(2, k), R(1, k), R(2, k), 0, -R(0, k), -R(1, k), R(0, k), 0;
+      jacobian->middleRows<3>(3 + 3 * k) = -cross * sample.jacobian.bottomRows<3>();
+    }
+  }
 }
 
 void TrajectoryProblem::freezeSubsteps(const Eigen::MatrixXd& w, double factor, int minimum) {

@@ -18,11 +18,13 @@
 namespace phri {
 
 /// Where the trajectory must end: a joint configuration, or the feature frame's origin at a
-/// world position.
+/// world position, optionally with the frame's orientation too.
 struct PlanningGoal {
   std::optional<Eigen::VectorXd> joints;
   std::optional<Eigen::Vector3d> position;
+  std::optional<Eigen::Matrix3d> orientation;  ///< world from feature frame; needs `position`
 };
+
 
 /// One linearised collision constraint: the worst checked sub-step of one pair in one segment.
 struct CollisionTerm {
@@ -67,7 +69,9 @@ class TrajectoryProblem {
   /// Φ per weighted feature and the efficiency value, for reports.
   Eigen::VectorXd featureValues(const Eigen::MatrixXd& waypoints);
 
-  /// Goal residual (size 0 for a joint goal, 3 for a position goal) and ∂/∂w_{N−1} (3×dof).
+  /// Goal residual and ∂/∂w_{N−1} (rows × dof): none for a joint goal, p − p_goal (3) for a
+  /// position goal, then vec(R − G) (9) with an orientation. The 9 entries are redundant but,
+  /// unlike ½Σ r_k × g_k, they vanish only at R = G, not at half-turns.
   void goalResidual(const Eigen::MatrixXd& waypoints, Eigen::VectorXd& residual, Eigen::MatrixXd* jacobian);
 
   /// Collision terms of every pair within check distance, the worst sub-step per segment.

@@ -176,6 +176,28 @@ TEST(Planner, MeetsAnEndEffectorGoalPositionTo1e6) {
   EXPECT_LT((result.trajectory.waypoints.row(0).transpose() - kStart).norm(), 1e-12);
 }
 
+TEST(Planner, MeetsAnEndEffectorPoseGoalTo1e6) {
+  // A pose link 7 reaches within a quarter turn of its start orientation: position and
+  // orientation at the start with joints 1, 5 and 6 turned by 0.5 rad.
+  const Task task = loadTask(test::defaultTask());
+  TrajectoryKinematics kinematics(*task.robot, task.frame);
+  const FrameSample target = kinematics.at(kStart + vec({0.5, 0, 0, 0, 0.5, 0.5, 0}), false);
+  Planner planner(task);
+  PlanRequest request = planner.defaultRequest();
+  request.goal.joints.reset();
+  request.goal.position = target.position;
+  request.goal.orientation = target.rotation;
+  request.duration = 10.0, request.spacing = 1.0;
+  const PlanResult result = planner.plan(request);
+  ASSERT_TRUE(result.usable) << statusName(result.status) << ": " << result.message;
+  const FrameSample end = kinematics.at(result.trajectory.waypoints.bottomRows<1>().transpose(), false);
+  EXPECT_LT((end.position - target.position).norm(), 1e-6);
+  EXPECT_LT((end.rotation - target.rotation).norm(), 1e-6);
+  // A rotation that is not one is bad input.
+  request.goal.orientation = 2.0 * target.rotation;
+  EXPECT_EQ(planner.plan(request).status, PlanStatus::kBadInput);
+}
+
 TEST(Planner, StraightLineSeedThroughTheTableBecomesCollisionFree) {
   test::TempDir dir;
   const Task task = loadTask(writeTask(dir, kLowA, "goal: " + list(kLowB)));
