@@ -43,8 +43,8 @@ struct Contact {
   Eigen::VectorXd gradient;   ///< ∂distance/∂q, size dof
 };
 
-/// A pair of collision shapes the checker measures: a robot link shape against a scene object,
-/// or two shapes on non-adjacent links (`object` = -1, `other_link` ≥ 0).
+/// A pair of shapes the checker measures: a robot capsule against a scene object, or two
+/// capsules on non-adjacent links (`object` = -1, `other_shape` ≥ 0).
 struct CollisionPair {
   int shape = -1;        ///< robot capsule (index into shapes())
   int object = -1;       ///< collision object (index into objects()), or -1 for a self pair
@@ -84,7 +84,9 @@ class CollisionChecker {
   const std::vector<SceneObject>& objects() const { return objects_; }
   /// "j2s7s300_link_7 / table" for pair `index`.
   std::string describe(int index) const;
-  /// An upper bound on how far any robot point moves per radian of any one joint, m/rad.
+  /// An upper bound on how far any robot point moves per radian of any one revolute joint,
+  /// m/rad. (A prismatic joint moves points 1 m per m; the bound holds for it only when
+  /// reach() ≥ 1.)
   double reach() const { return reach_; }
 
   /// Every pair closer than its check distance at q, with gradients when `with_gradients`.

@@ -147,13 +147,6 @@ IpoptSolver::IpoptSolver(IpoptSettings settings) : settings_(std::move(settings)
     options.SetIntegerValue("acceptable_iter", 10);
   }
   if (settings_.limited_memory_hessian) options.SetStringValue("hessian_approximation", "limited-memory");
-  if (settings_.warm_start) {
-    options.SetStringValue("warm_start_init_point", "yes");
-    options.SetNumericValue("warm_start_bound_push", 1e-6);
-    options.SetNumericValue("warm_start_bound_frac", 1e-6);
-    options.SetNumericValue("warm_start_slack_bound_push", 1e-6);
-    options.SetNumericValue("warm_start_slack_bound_frac", 1e-6);
-  }
   impl_->app->Initialize();
 }
 

@@ -42,8 +42,7 @@ struct IpoptSettings {
   double constraint_tolerance = 1e-8;
   int max_iterations = 200;
   bool limited_memory_hessian = false;  ///< quasi-Newton Hessian instead of hessianValues()
-  double mu_init = 0.1;                 ///< barrier start; small for warm starts
-  bool warm_start = false;              ///< start from the given x (pushed into the bounds less)
+  double mu_init = 0.1;                 ///< barrier parameter at the start
   /// > 0: also stop ("acceptable") once, for 10 iterations in a row, the iterate is feasible
   /// and the objective changes by less than this fraction — for nonsmooth rows whose dual
   /// infeasibility cannot vanish.
