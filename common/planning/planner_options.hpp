@@ -25,7 +25,9 @@ struct PlannerOptions {
   double check_distance = 0.08;   ///< pairs farther apart are not linearised, m (TrajOpt's d_check)
   double self_check_distance = 0.025;  ///< the same for robot–robot pairs, m
   double substep_length = 0.03;   ///< no robot point moves farther between checked sub-steps, m
-  double postcheck_length = 0.005;  ///< sub-step length of the independent post-check, m
+  /// Longest sub-step of the independent post-check, m of motion bound; shorter steps follow
+  /// from the clearance left (conservative advancement), which alone makes the check exact.
+  double postcheck_length = 0.03;
   bool self_collision = true;
 
   // Objective: Σ θ_i Φ_i + efficiency_weight · Σ‖w_{t+1} − w_t‖² when the task lists no
