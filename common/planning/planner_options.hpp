@@ -25,7 +25,9 @@ struct PlannerOptions {
   double check_distance = 0.08;   ///< pairs farther apart are not linearised, m (TrajOpt's d_check)
   double self_check_distance = 0.025;  ///< the same for robot–robot pairs, m
   double substep_length = 0.03;   ///< no robot point moves farther between checked sub-steps, m
-  double postcheck_length = 0.005;  ///< sub-step length of the independent post-check, m
+  /// Longest sub-step of the independent post-check, m of motion bound; shorter steps follow
+  /// from the clearance left (conservative advancement), which alone makes the check exact.
+  double postcheck_length = 0.03;
   bool self_collision = true;
 
   // Objective: Σ θ_i Φ_i + efficiency_weight · Σ‖w_{t+1} − w_t‖² when the task lists no
@@ -52,6 +54,12 @@ struct PlannerOptions {
   // Full-NLP mode.
   int nlp_max_iterations = 300;
   bool nlp_limited_memory = false;  ///< L-BFGS instead of the constant Gauss–Newton Hessian
+  /// Ipopt has no trust region: rows of distant pairs must carry gradients, or a full step
+  /// lands inside an obstacle it could not see (measured: 0.08 m stalled in restoration).
+  double nlp_check_distance = 0.3;
+  /// Stop once feasible and the objective changes by less than this over 10 iterations: the
+  /// min-over-sub-steps rows are nonsmooth and Ipopt's dual infeasibility stalls near 0.1.
+  double nlp_acceptable_change = 1e-2;
 
   // Goal.
   double goal_tolerance = 1e-6;    ///< end-effector goal position, m (joint goals are exact)

@@ -1,5 +1,6 @@
 #include "planning/trajectory_problem.hpp"
 
+#include <cmath>
 #include <map>
 
 namespace phri {
@@ -112,8 +113,32 @@ void TrajectoryProblem::goalResidual(const Eigen::MatrixXd& w, Eigen::VectorXd& 
     return;
   }
   const FrameSample sample = goal_kinematics_.at(w.row(num_waypoints_ - 1).transpose(), jacobian != nullptr);
-  residual = sample.position - *goal_.position;
-  if (jacobian) *jacobian = sample.jacobian.topRows<3>();
+  const int rows = goal_.orientation ? 12 : 3;
+  residual.resize(rows);
+  residual.head<3>() = sample.position - *goal_.position;
+  if (jacobian) {
+    jacobian->resize(rows, dof_);
+    jacobian->topRows<3>() = sample.jacobian.topRows<3>();
+  }
+  if (!goal_.orientation) return;
+  const Eigen::Matrix3d& R = sample.rotation;
+  for (int k = 0; k < 3; ++k) {
+    residual.segment<3>(3 + 3 * k) = R.col(k) - goal_.orientation->col(k);
+    // dr_k = ω × r_k = −[r_k]× ω.
+    if (jacobian) {
+      Eigen::Matrix3d cross;
+      cross << 0, -R(2, k), R(1, k), R(2, k), 0, -R(0, k), -R(1, k), R(0, k), 0;
+      jacobian->middleRows<3>(3 + 3 * k) = -cross * sample.jacobian.bottomRows<3>();
+    }
+  }
+}
+
+void TrajectoryProblem::freezeSubsteps(const Eigen::MatrixXd& w, double factor, int minimum) {
+  frozen_substeps_.assign(num_waypoints_ - 1, minimum);
+  for (int t = 0; t + 1 < num_waypoints_; ++t) {
+    const int needed = checker_.substeps(w.row(t).transpose(), w.row(t + 1).transpose(), options_.substep_length);
+    frozen_substeps_[t] = std::max(minimum, static_cast<int>(std::ceil(factor * needed)));
+  }
 }
 
 double TrajectoryProblem::margin(int pair) const {
@@ -128,7 +153,7 @@ void TrajectoryProblem::collisionTerms(const Eigen::MatrixXd& w, std::vector<Col
   for (int t = 0; t + 1 < num_waypoints_; ++t) {
     worst.clear();
     const Eigen::VectorXd q0 = w.row(t).transpose(), q1 = w.row(t + 1).transpose();
-    const int substeps = checker_.substeps(q0, q1, options_.substep_length);
+    const int substeps = frozen_substeps_.empty() ? checker_.substeps(q0, q1, options_.substep_length) : frozen_substeps_[t];
     for (int k = 1; k <= substeps; ++k) {
       const double s = static_cast<double>(k) / substeps;
       q = (1.0 - s) * q0 + s * q1;

@@ -18,11 +18,13 @@
 namespace phri {
 
 /// Where the trajectory must end: a joint configuration, or the feature frame's origin at a
-/// world position.
+/// world position, optionally with the frame's orientation too.
 struct PlanningGoal {
   std::optional<Eigen::VectorXd> joints;
   std::optional<Eigen::Vector3d> position;
+  std::optional<Eigen::Matrix3d> orientation;  ///< world from feature frame; needs `position`
 };
+
 
 /// One linearised collision constraint: the worst checked sub-step of one pair in one segment.
 struct CollisionTerm {
@@ -67,11 +69,17 @@ class TrajectoryProblem {
   /// Φ per weighted feature and the efficiency value, for reports.
   Eigen::VectorXd featureValues(const Eigen::MatrixXd& waypoints);
 
-  /// Goal residual (size 0 for a joint goal, 3 for a position goal) and ∂/∂w_{N−1} (3×dof).
+  /// Goal residual and ∂/∂w_{N−1} (rows × dof): none for a joint goal, p − p_goal (3) for a
+  /// position goal, then vec(R − G) (9) with an orientation. The 9 entries are redundant but,
+  /// unlike ½Σ r_k × g_k, they vanish only at R = G, not at half-turns.
   void goalResidual(const Eigen::MatrixXd& waypoints, Eigen::VectorXd& residual, Eigen::MatrixXd* jacobian);
 
   /// Collision terms of every pair within check distance, the worst sub-step per segment.
   void collisionTerms(const Eigen::MatrixXd& waypoints, std::vector<CollisionTerm>& terms, bool with_gradients);
+  /// Fixes the sub-step count of every segment (at `factor` × what `waypoints` need, at least
+  /// `minimum`) so the collision terms are continuous in x; an empty call unfreezes them.
+  void freezeSubsteps(const Eigen::MatrixXd& waypoints, double factor, int minimum);
+  void unfreezeSubsteps() { frozen_substeps_.clear(); }
   /// The margin (without buffer) of a pair.
   double margin(int pair) const;
 
@@ -91,6 +99,7 @@ class TrajectoryProblem {
   Eigen::VectorXd max_step_;
   std::vector<Eigen::MatrixXd> gradients_;
   std::vector<Contact> contacts_;
+  std::vector<int> frozen_substeps_;
 };
 
 }  // namespace phri
