@@ -98,14 +98,16 @@ PlannerNode::Result PlannerNode::planFrom(const ArmStatus& status, bool warm) {
     prefix.waypoints.resize(static_cast<Eigen::Index>(rows.size()), old.dof());
     for (size_t r = 0; r < rows.size(); ++r) prefix.waypoints.row(static_cast<Eigen::Index>(r)) = rows[r].transpose();
     // The planner derives its spacing from the seed's first step, which a joined plan (partial
-    // first step) does not have: seed it with the tracked plan resampled at the task's spacing.
+    // first step) does not have: seed it with the tracked plan resampled at the task's spacing
+    // on a grid that ends at the plan's end (the goal time), as every kept waypoint does.
     const double end = old.times[old.numWaypoints() - 1];
-    const int samples = static_cast<int>(std::floor(end / task_.waypoint_spacing + 1e-9)) + 1;
+    const double h = task_.waypoint_spacing;
+    const int steps = static_cast<int>(std::floor(end / h + 1e-9));
     Trajectory uniform;
     uniform.joint_names = old.joint_names;
-    uniform.times = Eigen::VectorXd::LinSpaced(samples, 0.0, task_.waypoint_spacing * (samples - 1));
-    uniform.waypoints.resize(samples, old.dof());
-    for (int k = 0; k < samples; ++k) uniform.waypoints.row(k) = old.positionAt(uniform.times[k]).transpose();
+    uniform.times = Eigen::VectorXd::LinSpaced(steps + 1, end - steps * h, end);
+    uniform.waypoints.resize(steps + 1, old.dof());
+    for (int k = 0; k <= steps; ++k) uniform.waypoints.row(k) = old.positionAt(uniform.times[k]).transpose();
     plan = planner_.replan(uniform, t0, old.waypoints.row(k0).transpose(), theta_);
     if (plan.usable) {
       // prefix, then the new plan from t0 (its first waypoint is the old plan's waypoint k0)
