@@ -89,7 +89,8 @@ PlannerNode::Result PlannerNode::planFrom(const ArmStatus& status, bool warm) {
     }
     std::vector<Eigen::VectorXd> rows{old.positionAt(now)};
     std::vector<double> times{0.0};
-    for (int k = old.firstWaypointAfter(now); k < k0; ++k) {
+    // Skip a waypoint at "now" itself (within rounding): it would make a zero-length segment.
+    for (int k = old.firstWaypointAfter(now + 1e-6); k < k0; ++k) {
       rows.push_back(old.waypoints.row(k).transpose());
       times.push_back(old.times[k] - now);
     }
