@@ -64,3 +64,6 @@ add_dependencies(log_compare inference_probe)
 add_test(NAME integration.replay
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/replay.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(integration.replay PROPERTIES TIMEOUT 120)
+add_test(NAME integration.multi_host
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/multi_host.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(integration.multi_host PROPERTIES TIMEOUT 90)

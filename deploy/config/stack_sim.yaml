@@ -8,3 +8,4 @@ services:
   - {exec: phri-human-sim, config: human_sim.yaml}      # the person (sim only)
   - {exec: phri-beta-estimator, config: beta_estimator.yaml}
   - {exec: phri-theta-learner, config: theta_learner.yaml}
+  - {exec: phri-planner, config: planner.yaml}

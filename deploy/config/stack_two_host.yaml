@@ -9,3 +9,4 @@ services:
   - {exec: phri-human-sim, config: human_sim.yaml, host: robot}
   - {exec: phri-beta-estimator, config: beta_estimator.yaml, host: brain}
   - {exec: phri-theta-learner, config: theta_learner.yaml, host: brain}
+  - {exec: phri-planner, config: planner.yaml, host: brain}

@@ -58,7 +58,7 @@ TEST(Supervisor, StopsLongRunningServicesCleanlyAndKillsOnesThatIgnoreSigterm) {
 
 TEST(StackFile, ShippedStacksLoadAndBadOnesAreNamed) {
   const Stack sim = loadStack(test::sourcePath("deploy/config/stack_sim.yaml"));
-  EXPECT_EQ(sim.services.size(), 5u);
+  EXPECT_EQ(sim.services.size(), 6u);
   EXPECT_EQ(sim.lcm_url, "udpm://239.255.76.67:7667?ttl=0");
   const Stack two = loadStack(test::sourcePath("deploy/config/stack_two_host.yaml"));
   EXPECT_EQ(two.services.front().host, "robot");

@@ -1,0 +1,51 @@
+#!/bin/bash
+# Two hosts: network namespaces "robot" (arm simulator, torque monitor, simulated person) and
+# "brain" (β-estimator, θ-learner, planner) joined by a veth pair, LCM multicast with ttl=1,
+# each half started by phri-launch --host from one stack file. The loop must close across the
+# link: the brain plans and learns from the robot's pushes, the robot tracks the brain's plans.
+# Needs root (ip netns); the namespaces and their addresses exist only for this test.
+# Usage: multi_host.sh BUILD SOURCE
+set -euo pipefail
+build=$1 source=$2
+if [[ $(id -u) != 0 ]]; then echo "skipped: needs root for ip netns"; exit 0; fi
+id=$$
+robot=phri-robot-$id brain=phri-brain-$id
+work=$(mktemp -d)
+cleanup() {
+  kill $(jobs -p) 2>/dev/null || true
+  wait 2>/dev/null || true
+  ip netns del "$robot" 2>/dev/null || true
+  ip netns del "$brain" 2>/dev/null || true
+  rm -rf "$work"
+}
+trap cleanup EXIT
+ip netns add "$robot"
+ip netns add "$brain"
+ip link add "vr$id" type veth peer name "vb$id"
+ip link set "vr$id" netns "$robot"
+ip link set "vb$id" netns "$brain"
+for ns in "$robot:vr$id:1" "$brain:vb$id:2"; do
+  IFS=: read -r name dev host <<<"$ns"
+  ip -n "$name" link set lo up
+  ip -n "$name" link set "$dev" up
+  ip -n "$name" addr add "10.231.$((id % 250)).$host/24" dev "$dev"
+  ip -n "$name" route add 224.0.0.0/4 dev "$dev"
+done
+cfg=$source/deploy/config
+sed "s|^state_file:.*|state_file: $work/theta.json|; s|^inference: .*|inference: $cfg/inference.yaml|" \
+  "$cfg/theta_learner.yaml" > "$work/theta_learner.yaml"
+sed "s|config: theta_learner.yaml|config: $work/theta_learner.yaml|; s|config: \([a-z_]*\.yaml\)|config: $cfg/\1|; s|7667?ttl=1|7787?ttl=1|" \
+  "$cfg/stack_two_host.yaml" > "$work/stack.yaml"
+sed -i "s|config: $cfg/$work|config: $work|" "$work/stack.yaml"
+launch=$build/tools/launch/phri-launch
+ip netns exec "$brain" timeout 45 "$launch" --stack "$work/stack.yaml" --host brain --run-for 26 >/dev/null 2>"$work/brain.log" &
+ip netns exec "$robot" timeout 45 "$launch" --stack "$work/stack.yaml" --host robot --run-for 25 >/dev/null 2>"$work/robot.log" &
+wait
+fail() { echo "FAIL: $*"; echo "--- robot"; cat "$work/robot.log"; echo "--- brain"; cat "$work/brain.log"; exit 1; }
+grep -q "phri-arm-sim\] info tracking plan" "$work/robot.log" || fail "the robot never tracked a plan from the brain"
+grep -q "phri-torque-monitor\] info interaction 1 start" "$work/robot.log" || fail "no push detected on the robot"
+grep -q "phri-beta-estimator\] info interaction 1 " "$work/brain.log" || fail "the brain never estimated a push"
+grep -q "phri-theta-learner\] info interaction 1: θ̂" "$work/brain.log" || fail "the brain never learned"
+grep -q "phri-arm-sim\|phri-torque-monitor\|phri-human-sim" <(grep "started" "$work/brain.log") && fail "robot services ran on the brain"
+grep -o "phri-theta-learner\] info interaction [0-9]*: θ̂ .*" "$work/brain.log"
+echo "multi-host: ok"
