@@ -40,6 +40,7 @@ sed "s|^known:.*|known: [$known]|; s|^task: .*|task: $PWD/deploy/tasks/default.y
   "$cfg/beta_estimator.yaml" > "$work/estimator.yaml"
 sed "s|^known:.*|known: [$known]|; s|^method:.*|method: $method|; s|^state_file:.*|state_file: $work/theta.json|; s|^inference: .*|inference: $cfg/inference.yaml|" \
   "$cfg/theta_learner.yaml" > "$work/learner.yaml"
+sed "s|^state_file:.*|state_file: $work/planner.json|; s|^task: .*|task: $PWD/deploy/tasks/default.yaml|" "$cfg/planner.yaml" > "$work/planner.yaml"
 cat > "$work/stack.yaml" <<YAML
 lcm_url: $url
 services:
@@ -48,7 +49,7 @@ services:
   - {exec: phri-human-sim, config: $work/human.yaml}
   - {exec: phri-beta-estimator, config: $work/estimator.yaml}
   - {exec: phri-theta-learner, config: $work/learner.yaml}
-  - {exec: phri-planner, config: $cfg/planner.yaml}
+  - {exec: phri-planner, config: $work/planner.yaml}
 YAML
 echo "task $task ($preset; the robot knows [$known]), $method learning, $seconds s, log $log"
 timeout $((seconds + 20)) lcm-logger -f -q --lcm-url="$url" "$log" &

@@ -67,3 +67,8 @@ set_tests_properties(integration.replay PROPERTIES TIMEOUT 120)
 add_test(NAME integration.multi_host
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/multi_host.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(integration.multi_host PROPERTIES TIMEOUT 90)
+add_executable(arm_log_check integration/arm_log_check.cpp)
+target_link_libraries(arm_log_check PRIVATE phri::common)
+add_test(NAME integration.restart
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/restart.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(integration.restart PROPERTIES TIMEOUT 120)

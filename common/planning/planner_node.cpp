@@ -1,18 +1,41 @@
 #include "planning/planner_node.hpp"
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "io/trajectory_file.hpp"
 
 #include "util/error.hpp"
 
 namespace phri {
 
 PlannerNode::PlannerNode(const Task& task, PlannerOptions options, Eigen::VectorXd theta, double start_delay,
-                         double replan_lookahead)
+                         double replan_lookahead, std::string state_path)
     : task_(task),
       planner_(task, options),
       theta_(std::move(theta)),
       start_delay_(start_delay),
-      replan_lookahead_(replan_lookahead) {
+      replan_lookahead_(replan_lookahead),
+      state_path_(std::move(state_path)) {
+  if (!state_path_.empty() && std::filesystem::exists(state_path_)) {
+    std::ifstream file(state_path_);
+    try {
+      const nlohmann::json json = nlohmann::json::parse(file);
+      TimedPlan plan;
+      plan.plan_id = json.at("plan_id").get<int64_t>();
+      plan.start_utime = json.at("start_utime").get<int64_t>();
+      plan.trajectory = trajectoryFromJson(json.at("trajectory"), state_path_);
+      const auto weights = json.at("theta").get<std::vector<double>>();
+      if (weights.size() != static_cast<size_t>(theta_.size())) throw InputError(state_path_, "θ of another task");
+      saved_theta_ = Eigen::Map<const Eigen::VectorXd>(weights.data(), theta_.size());
+      saved_theta_seq_ = json.at("theta_seq").get<int64_t>();
+      saved_ = plan;
+    } catch (const nlohmann::json::exception& e) {
+      throw InputError(state_path_, std::string("malformed planner state (") + e.what() + ")");
+    }
+  }
   if (theta_.size() != static_cast<Eigen::Index>(task.features.size())) {
     throw InputError("planner θ", "has " + std::to_string(theta_.size()) + " weights for " +
                                       std::to_string(task.features.size()) + " task features");
@@ -36,6 +59,15 @@ PlannerNode::Result PlannerNode::onStatus(const ArmStatus& status) {
   }
   status_ = status;
   if (first_utime_ < 0) first_utime_ = status.utime;
+  if (saved_) {
+    // Restarted: if the arm still tracks our last plan, carry on with it.
+    if (status.plan_id == saved_->plan_id) {
+      current_ = saved_;
+      theta_ = saved_theta_;
+      theta_seq_ = saved_theta_seq_;
+    }
+    saved_.reset();
+  }
   if (!current_ && 1e-6 * static_cast<double>(status.utime - first_utime_) < start_delay_) return result;
   if (!current_ || theta_pending_) {
     theta_pending_ = false;
@@ -140,6 +172,14 @@ PlannerNode::Result PlannerNode::planFrom(const ArmStatus& status, bool warm) {
   timed.trajectory = plan.trajectory;
   current_ = timed;
   result.plan = timed;
+  if (!state_path_.empty()) {
+    const nlohmann::json json = {{"plan_id", timed.plan_id},
+                                 {"start_utime", timed.start_utime},
+                                 {"theta_seq", theta_seq_},
+                                 {"theta", std::vector<double>(theta_.data(), theta_.data() + theta_.size())},
+                                 {"trajectory", trajectoryToJson(timed.trajectory)}};
+    writeFileAtomically(state_path_, json.dump() + "\n");
+  }
   return result;
 }
 

@@ -23,8 +23,11 @@ class PlannerNode {
   /// plan for at least `replan_lookahead` s (to its next waypoint after that) and optimises
   /// from there: the arm never has to jump to where a slow replan started, and the plan it
   /// receives starts exactly where it is being driven.
+  /// With a `state_path`, every published plan (with the θ̂ it was made for) is saved there
+  /// atomically; a restarted node whose arm still tracks that plan adopts it instead of
+  /// planning cold from a moving arm.
   PlannerNode(const Task& task, PlannerOptions options, Eigen::VectorXd theta, double start_delay = 0.0,
-              double replan_lookahead = 1.0);
+              double replan_lookahead = 1.0, std::string state_path = "");
 
   struct Result {
     std::optional<TimedPlan> plan;       ///< to publish
@@ -56,6 +59,10 @@ class PlannerNode {
   bool theta_pending_ = false;  // θ̂ changed before there was a state to plan from
   double start_delay_;
   double replan_lookahead_;
+  std::string state_path_;
+  std::optional<TimedPlan> saved_;   // from the state file, until the arm confirms or denies it
+  Eigen::VectorXd saved_theta_;
+  int64_t saved_theta_seq_ = -1;
   int64_t first_utime_ = -1;
 };
 

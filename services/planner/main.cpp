@@ -22,6 +22,7 @@ struct PlannerServiceConfig {
   std::string prefix;
   double start_delay = 1.0;
   double replan_lookahead = 1.0;
+  std::string state_file;
 };
 
 PlannerServiceConfig loadConfig(const std::string& path) {
@@ -30,6 +31,7 @@ PlannerServiceConfig loadConfig(const std::string& path) {
   PlannerServiceConfig config{loadTask(task_path), loadPlannerOptions(task_path), {}, readString(root, "channel_prefix", "")};
   config.start_delay = readDouble(root, "start_delay", config.start_delay);
   config.replan_lookahead = readDouble(root, "replan_lookahead", config.replan_lookahead);
+  config.state_file = readString(root, "state_file", "");
   config.theta = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(config.task.features.size()));
   if (root.has("initial_theta")) {
     const YamlContext initial = root.child("initial_theta");
@@ -43,7 +45,7 @@ PlannerServiceConfig loadConfig(const std::string& path) {
 class PlannerService {
  public:
   PlannerService(const PlannerServiceConfig& config, lcm::LCM& lcm)
-      : config_(config), lcm_(lcm), node_(config.task, config.options, config.theta, config.start_delay, config.replan_lookahead) {
+      : config_(config), lcm_(lcm), node_(config.task, config.options, config.theta, config.start_delay, config.replan_lookahead, config.state_file) {
     lcm.subscribe(channel("ARM_STATUS"), &PlannerService::onStatus, this)->setQueueCapacity(200);
     lcm.subscribe(channel("THETA"), &PlannerService::onTheta, this)->setQueueCapacity(100);
   }

@@ -34,7 +34,8 @@ done
 cfg=$source/deploy/config
 sed "s|^state_file:.*|state_file: $work/theta.json|; s|^inference: .*|inference: $cfg/inference.yaml|" \
   "$cfg/theta_learner.yaml" > "$work/theta_learner.yaml"
-sed "s|config: theta_learner.yaml|config: $work/theta_learner.yaml|; s|config: \([a-z_]*\.yaml\)|config: $cfg/\1|; s|7667?ttl=1|7787?ttl=1|" \
+sed "s|^state_file:.*|state_file: $work/planner.json|; s|^task: .*|task: $source/deploy/tasks/default.yaml|" "$cfg/planner.yaml" > "$work/planner.yaml"
+sed "s|config: theta_learner.yaml|config: $work/theta_learner.yaml|; s|config: planner.yaml|config: $work/planner.yaml|; s|config: \([a-z_]*\.yaml\)|config: $cfg/\1|; s|7667?ttl=1|7787?ttl=1|" \
   "$cfg/stack_two_host.yaml" > "$work/stack.yaml"
 sed -i "s|config: $cfg/$work|config: $work|" "$work/stack.yaml"
 launch=$build/tools/launch/phri-launch

@@ -1,0 +1,48 @@
+#!/bin/bash
+# Kill -9 every service in turn while the paper's task runs under phri-launch: each is
+# restarted, θ̂ survives the learner's death, the arm never leaves its joint limits, and the
+# task still finishes. In a private network namespace it creates. Usage: restart.sh BUILD SOURCE
+set -euo pipefail
+build=$1 source=$2
+if [[ "${PHRI_IN_NETNS:-}" != 1 ]]; then
+  exec env PHRI_IN_NETNS=1 unshare -rn "$0" "$@"
+fi
+ip link set lo up
+ip route add 224.0.0.0/4 dev lo
+work=$(mktemp -d)
+trap 'kill $(jobs -p) 2>/dev/null || true; wait 2>/dev/null || true; rm -rf "$work"' EXIT
+cfg=$source/deploy/config
+url="udpm://239.255.76.67:7788?ttl=0"
+sed "s|^state_file:.*|state_file: $work/theta.json|; s|^inference: .*|inference: $cfg/inference.yaml|" \
+  "$cfg/theta_learner.yaml" > "$work/theta_learner.yaml"
+sed "s|^state_file:.*|state_file: $work/planner.json|; s|^task: .*|task: $source/deploy/tasks/default.yaml|" "$cfg/planner.yaml" > "$work/planner.yaml"
+sed "s|config: theta_learner.yaml|config: $work/theta_learner.yaml|; s|config: planner.yaml|config: $work/planner.yaml|; s|config: \([a-z_]*\.yaml\)|config: $cfg/\1|; s|^lcm_url:.*|lcm_url: $url|; s|initial_backoff: 0.5|initial_backoff: 0.2|" \
+  "$cfg/stack_sim.yaml" > "$work/stack.yaml"
+sed -i "s|config: $cfg/$work|config: $work|" "$work/stack.yaml"
+timeout 60 lcm-logger -f -q --lcm-url="$url" "$work/run.lcmlog" >/dev/null 2>&1 &
+timeout 60 "$build/tools/launch/phri-launch" --stack "$work/stack.yaml" --run-for 32 >/dev/null 2>"$work/all.log" &
+launcher=$!
+pid_of() { grep -o "started $1 (pid [0-9]*" "$work/all.log" | tail -1 | grep -o "[0-9]*$"; }
+sleep 4
+for service in phri-torque-monitor phri-human-sim phri-beta-estimator phri-theta-learner phri-planner; do
+  pid=$(pid_of "$service")
+  [[ -n "$pid" ]] || { echo "FAIL: $service never started"; cat "$work/all.log"; exit 1; }
+  kill -9 "$pid"
+  sleep 3
+done
+wait "$launcher" || true
+sleep 0.5
+fail() { echo "FAIL: $*"; cat "$work/all.log"; exit 1; }
+for service in phri-torque-monitor phri-human-sim phri-beta-estimator phri-theta-learner phri-planner; do
+  [[ $(grep -c "started $service " "$work/all.log") -ge 2 ]] || fail "$service was not restarted"
+done
+grep -q "phri-arm-sim\] info plan [0-9]* done" "$work/all.log" || fail "the task did not finish"
+before=$(grep -o "phri-theta-learner\] info interaction [0-9]*: θ̂ .* → \[[^]]*\]" "$work/all.log" | head -n 1 || true)
+resumed=$(grep -o "phri-theta-learner\] info resumed θ̂ .*" "$work/all.log" | head -n 1 || true)
+if [[ -n "$before" ]]; then
+  [[ -n "$resumed" ]] || fail "the learner had learned but did not resume θ̂ after its restart"
+fi
+echo "learned: ${before:-nothing before the learner died}"
+echo "${resumed:-}"
+"$build/tests/arm_log_check" "$work/run.lcmlog" "$source/deploy/robots/j2s7s300.urdf" || fail "the arm left its joint limits"
+echo "restart: ok"
