@@ -52,10 +52,10 @@ target_link_libraries(inference_probe PRIVATE phri::common)
 add_dependencies(inference_probe phri-beta-estimator phri-theta-learner)
 add_test(NAME integration.inference_services
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/inference_services.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
-set_tests_properties(integration.inference_services PROPERTIES TIMEOUT 120)
+set_tests_properties(integration.inference_services PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
 add_test(NAME integration.launcher
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/launcher.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
-set_tests_properties(integration.launcher PROPERTIES TIMEOUT 60)
+set_tests_properties(integration.launcher PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60)
 
 # Record with lcm-logger, replay with lcm-logplayer, compare (own network namespace).
 add_executable(log_compare integration/log_compare.cpp)
@@ -63,7 +63,7 @@ target_link_libraries(log_compare PRIVATE phri::common)
 add_dependencies(log_compare inference_probe)
 add_test(NAME integration.replay
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/replay.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
-set_tests_properties(integration.replay PROPERTIES TIMEOUT 120)
+set_tests_properties(integration.replay PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
 add_test(NAME integration.multi_host
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/multi_host.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(integration.multi_host PROPERTIES TIMEOUT 90)
@@ -71,4 +71,4 @@ add_executable(arm_log_check integration/arm_log_check.cpp)
 target_link_libraries(arm_log_check PRIVATE phri::common)
 add_test(NAME integration.restart
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/restart.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
-set_tests_properties(integration.restart PROPERTIES TIMEOUT 120)
+set_tests_properties(integration.restart PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)

@@ -5,11 +5,8 @@
 # network namespace it creates, with its own LCM port. Usage: inference_services.sh BUILD SOURCE
 set -euo pipefail
 build=$1 source=$2
-if [[ "${PHRI_IN_NETNS:-}" != 1 ]]; then
-  exec env PHRI_IN_NETNS=1 unshare -rn "$0" "$@"
-fi
-ip link set lo up
-ip route add 224.0.0.0/4 dev lo
+source "$(dirname "$0")/netns.sh"
+enter_private_netns "$0" "$@"
 url='udpm://239.255.76.67:7783?ttl=0'
 work=$(mktemp -d)
 # SIGTERM: `timeout` passes it on to the service it runs.

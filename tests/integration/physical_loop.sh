@@ -5,14 +5,8 @@
 # machine), with its own LCM port. Usage: physical_loop.sh BUILD_DIR SOURCE_DIR
 set -euo pipefail
 build=$1 source=$2
-if [[ "${PHRI_IN_NETNS:-}" != 1 ]]; then
-  # Without user namespaces there is no safe network to test on: skip (ctest code 77), never
-  # fall back to the real interfaces.
-  unshare -rn true 2>/dev/null || { echo "unshare -rn unavailable: skipped"; exit 77; }
-  exec env PHRI_IN_NETNS=1 unshare -rn "$0" "$@"
-fi
-ip link set lo up
-ip route add 224.0.0.0/4 dev lo
+source "$(dirname "$0")/netns.sh"
+enter_private_netns "$0" "$@"
 url='udpm://239.255.76.67:7781?ttl=0'
 logs=$(mktemp -d)
 trap 'kill $(jobs -p) 2>/dev/null || true; rm -rf "$logs"' EXIT

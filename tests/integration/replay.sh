@@ -6,11 +6,8 @@
 # (Debian lcm-logger 1.3.1 rejects the short option -l: use --lcm-url=.)
 set -euo pipefail
 build=$1 source=$2
-if [[ "${PHRI_IN_NETNS:-}" != 1 ]]; then
-  exec env PHRI_IN_NETNS=1 unshare -rn "$0" "$@"
-fi
-ip link set lo up
-ip route add 224.0.0.0/4 dev lo
+source "$(dirname "$0")/netns.sh"
+enter_private_netns "$0" "$@"
 work=$(mktemp -d)
 trap 'kill $(jobs -p) 2>/dev/null || true; wait 2>/dev/null || true; rm -rf "$work"' EXIT
 cfg=$source/deploy/config

@@ -4,11 +4,8 @@
 # task still finishes. In a private network namespace it creates. Usage: restart.sh BUILD SOURCE
 set -euo pipefail
 build=$1 source=$2
-if [[ "${PHRI_IN_NETNS:-}" != 1 ]]; then
-  exec env PHRI_IN_NETNS=1 unshare -rn "$0" "$@"
-fi
-ip link set lo up
-ip route add 224.0.0.0/4 dev lo
+source "$(dirname "$0")/netns.sh"
+enter_private_netns "$0" "$@"
 work=$(mktemp -d)
 trap 'kill $(jobs -p) 2>/dev/null || true; wait 2>/dev/null || true; rm -rf "$work"' EXIT
 cfg=$source/deploy/config

@@ -1,6 +1,8 @@
 #pragma once
 // Helpers shared by phri's tests: paths to shipped files, seeded random configurations,
 // running the phri CLI, temporary files.
+#include <gtest/gtest.h>
+
 #include <Eigen/Core>
 #include <cstdio>
 #include <filesystem>
@@ -73,6 +75,16 @@ inline CommandResult runCli(const std::string& arguments) {
   result.out = slurp(out);
   result.err = slurp(err);
   return result;
+}
+
+/// A CLI run that failed on bad input: exit code 2, nothing on stdout, exactly one line on
+/// stderr containing `fragment`.
+inline void expectOneLineError(const CommandResult& result, const std::string& fragment) {
+  EXPECT_EQ(result.exit_code, 2) << result.err;
+  EXPECT_TRUE(result.out.empty()) << result.out;
+  ASSERT_FALSE(result.err.empty());
+  EXPECT_EQ(result.err.find('\n'), result.err.size() - 1) << "not one line: " << result.err;
+  EXPECT_NE(result.err.find(fragment), std::string::npos) << result.err;
 }
 
 }  // namespace phri::test

@@ -13,14 +13,6 @@ namespace {
 
 const char* kStart = "1.8186,2.6459,0.0663,1.7767,3.9130,3.7856,5.4245";
 
-void expectOneLineError(const test::CommandResult& result, const std::string& fragment) {
-  EXPECT_EQ(result.exit_code, 2) << result.err;
-  EXPECT_TRUE(result.out.empty()) << result.out;
-  ASSERT_FALSE(result.err.empty());
-  EXPECT_EQ(result.err.find('\n'), result.err.size() - 1) << "not one line: " << result.err;
-  EXPECT_NE(result.err.find(fragment), std::string::npos) << result.err;
-}
-
 TEST(Cli, FkPrintsEveryLinkPoseAsTheLibraryComputesIt) {
   const auto result = test::runCli("fk --robot " + test::jacoUrdf() + " --q " + kStart);
   ASSERT_EQ(result.exit_code, 0) << result.err;
@@ -62,22 +54,22 @@ TEST(Cli, FeaturesOfAStraightLine) {
 TEST(Cli, BadInputGivesOneLineAndExitCode2) {
   test::TempDir dir;
   const std::string robot = test::jacoUrdf();
-  expectOneLineError(test::runCli("fk --robot /nonexistent.urdf --q 1"), "/nonexistent.urdf: cannot open URDF file");
-  expectOneLineError(test::runCli("fk --robot " + dir.file("bad.urdf", "<robot name='x'><link") + " --q 1"),
+  test::expectOneLineError(test::runCli("fk --robot /nonexistent.urdf --q 1"), "/nonexistent.urdf: cannot open URDF file");
+  test::expectOneLineError(test::runCli("fk --robot " + dir.file("bad.urdf", "<robot name='x'><link") + " --q 1"),
                      "malformed URDF");
-  expectOneLineError(test::runCli("fk --robot " + robot + " --q 1,2,3"), "--q: has 3 joint values");
-  expectOneLineError(test::runCli("fk --robot " + robot + " --q 1,2,nan,4,5,6,7"), "--q: 'nan' is not finite");
-  expectOneLineError(test::runCli("fk --robot " + robot + " --q 1,2,x,4,5,6,7"), "--q: 'x' is not a number");
-  expectOneLineError(test::runCli("fk --robot " + robot + " --q " + kStart + " --link elbow"), "no link 'elbow'");
-  expectOneLineError(test::runCli("fk --q 1"), "--robot is required");
-  expectOneLineError(test::runCli("features --task " + test::defaultTask() + " --trajectory " +
+  test::expectOneLineError(test::runCli("fk --robot " + robot + " --q 1,2,3"), "--q: has 3 joint values");
+  test::expectOneLineError(test::runCli("fk --robot " + robot + " --q 1,2,nan,4,5,6,7"), "--q: 'nan' is not finite");
+  test::expectOneLineError(test::runCli("fk --robot " + robot + " --q 1,2,x,4,5,6,7"), "--q: 'x' is not a number");
+  test::expectOneLineError(test::runCli("fk --robot " + robot + " --q " + kStart + " --link elbow"), "no link 'elbow'");
+  test::expectOneLineError(test::runCli("fk --q 1"), "--robot is required");
+  test::expectOneLineError(test::runCli("features --task " + test::defaultTask() + " --trajectory " +
                                   dir.file("t.json", "{\"times\": [0, 1], \"waypoints\": [[1,2,3],[1,2,3]]}")),
                      "waypoints have 3 joints");
-  expectOneLineError(test::runCli("features --task " + test::defaultTask() + " --trajectory " + dir.file("u.json", "{oops")),
+  test::expectOneLineError(test::runCli("features --task " + test::defaultTask() + " --trajectory " + dir.file("u.json", "{oops")),
                      "malformed JSON");
-  expectOneLineError(test::runCli("features --task " + dir.file("task.yaml", "robot: [") + " --trajectory x.json"),
+  test::expectOneLineError(test::runCli("features --task " + dir.file("task.yaml", "robot: [") + " --trajectory x.json"),
                      "malformed YAML");
-  expectOneLineError(test::runCli("frobnicate"), "command line");
+  test::expectOneLineError(test::runCli("frobnicate"), "command line");
 }
 
 }  // namespace

@@ -13,13 +13,6 @@
 namespace phri {
 namespace {
 
-void expectOneLineError(const test::CommandResult& result, const std::string& fragment) {
-  EXPECT_EQ(result.exit_code, 2) << result.err;
-  ASSERT_FALSE(result.err.empty());
-  EXPECT_EQ(result.err.find('\n'), result.err.size() - 1) << "not one line: " << result.err;
-  EXPECT_NE(result.err.find(fragment), std::string::npos) << result.err;
-}
-
 struct InferFixture {
   test::TempDir dir;
   std::string trajectory = dir.path("line.json");
@@ -57,12 +50,12 @@ TEST(InferCli, ReportsEveryKnownFeatureAndBothUpdates) {
 
 TEST(InferCli, BadInputGivesOneLineAndExitCode2) {
   InferFixture fx;
-  expectOneLineError(fx.run("--push-time 4 --push 1,2,3"), "--push: has 3 torques");
-  expectOneLineError(fx.run("--push-time 4 --push 1,2,3,4,5,6,nan"), "--push: 'nan' is not finite");
-  expectOneLineError(fx.run("--push-time 4 --push 1,2,3,4,5,6,7 --known table,elbow"), "feature 'elbow'");
-  expectOneLineError(fx.run("--push-time 4 --push 1,2,3,4,5,6,7 --known table --theta 1,2"), "--theta: has 2 weights");
-  expectOneLineError(fx.run("--push-time -3 --push 1,2,3,4,5,6,7"), "push time");
-  expectOneLineError(fx.run("--push-time 4 --push 1,2,3,4,5,6,7 --config /nonexistent.yaml"), "/nonexistent.yaml: no such file");
+  test::expectOneLineError(fx.run("--push-time 4 --push 1,2,3"), "--push: has 3 torques");
+  test::expectOneLineError(fx.run("--push-time 4 --push 1,2,3,4,5,6,nan"), "--push: 'nan' is not finite");
+  test::expectOneLineError(fx.run("--push-time 4 --push 1,2,3,4,5,6,7 --known table,elbow"), "feature 'elbow'");
+  test::expectOneLineError(fx.run("--push-time 4 --push 1,2,3,4,5,6,7 --known table --theta 1,2"), "--theta: has 2 weights");
+  test::expectOneLineError(fx.run("--push-time -3 --push 1,2,3,4,5,6,7"), "push time");
+  test::expectOneLineError(fx.run("--push-time 4 --push 1,2,3,4,5,6,7 --config /nonexistent.yaml"), "/nonexistent.yaml: no such file");
 }
 
 TEST(FitRelevanceCli, FitsEachFeatureAndWritesAModelTheEstimatorReads) {
@@ -94,15 +87,15 @@ TEST(FitRelevanceCli, BadRowsAreNamedByLine) {
   const auto fit = [&](const std::string& csv) {
     return test::runCli("fit-relevance --samples " + dir.file("bad.csv", csv));
   };
-  expectOneLineError(fit("feature,relevant,beta\ntable,1,0.5\ntable,2,0.3\n"), "bad.csv:3: relevant must be 0 or 1");
-  expectOneLineError(fit("feature,relevant,beta\ntable,1,abc\n"), "bad.csv:2: beta: 'abc' is not a number");
-  expectOneLineError(fit("feature,relevant,beta\ntable,1,nan\n"), "bad.csv:2: beta: 'nan' is not finite");
-  expectOneLineError(fit("feature,relevant,beta\ntable,1,-0.5\n"), "bad.csv:2: beta must be positive");
-  expectOneLineError(fit("feature,relevant,beta\ntable,1\n"), "bad.csv:2: has 2 columns");
-  expectOneLineError(fit("feat,rel,b\n"), "bad.csv:1: header must name");
-  expectOneLineError(fit("feature,relevant,beta\ntable,1,0.5\ntable,1,0.6\ntable,0,0.1\n"),
+  test::expectOneLineError(fit("feature,relevant,beta\ntable,1,0.5\ntable,2,0.3\n"), "bad.csv:3: relevant must be 0 or 1");
+  test::expectOneLineError(fit("feature,relevant,beta\ntable,1,abc\n"), "bad.csv:2: beta: 'abc' is not a number");
+  test::expectOneLineError(fit("feature,relevant,beta\ntable,1,nan\n"), "bad.csv:2: beta: 'nan' is not finite");
+  test::expectOneLineError(fit("feature,relevant,beta\ntable,1,-0.5\n"), "bad.csv:2: beta must be positive");
+  test::expectOneLineError(fit("feature,relevant,beta\ntable,1\n"), "bad.csv:2: has 2 columns");
+  test::expectOneLineError(fit("feat,rel,b\n"), "bad.csv:1: header must name");
+  test::expectOneLineError(fit("feature,relevant,beta\ntable,1,0.5\ntable,1,0.6\ntable,0,0.1\n"),
                      "feature 'table' needs at least 2 samples with relevant = 0");
-  expectOneLineError(test::runCli("fit-relevance --samples /nonexistent.csv"), "/nonexistent.csv: cannot open");
+  test::expectOneLineError(test::runCli("fit-relevance --samples /nonexistent.csv"), "/nonexistent.csv: cannot open");
 }
 
 }  // namespace

@@ -349,26 +349,18 @@ TEST(PlanCli, WritesTheTrajectoryAndAJsonReport) {
   EXPECT_LE(nlohmann::json::parse(again.out)["ipopt_iterations"].get<int>(), report["ipopt_iterations"].get<int>());
 }
 
-void expectOneLineError(const test::CommandResult& result, const std::string& fragment) {
-  EXPECT_EQ(result.exit_code, 2) << result.err;
-  EXPECT_TRUE(result.out.empty()) << result.out;
-  ASSERT_FALSE(result.err.empty());
-  EXPECT_EQ(result.err.find('\n'), result.err.size() - 1) << "not one line: " << result.err;
-  EXPECT_NE(result.err.find(fragment), std::string::npos) << result.err;
-}
-
 TEST(PlanCli, BadInputIsOneLineAndExitCode2) {
   test::TempDir dir;
-  expectOneLineError(test::runCli("plan --task " + test::defaultTask() + " --theta 1,2"), "--theta");
-  expectOneLineError(test::runCli("plan --task " + test::defaultTask() + " --theta 1,x,0,0,0,0"), "--theta");
-  expectOneLineError(test::runCli("plan --task " + test::defaultTask() + " --init " + dir.path("missing.json")), "missing.json");
-  expectOneLineError(test::runCli("plan --task " + test::defaultTask() + " --mode fast"), "--mode");
+  test::expectOneLineError(test::runCli("plan --task " + test::defaultTask() + " --theta 1,2"), "--theta");
+  test::expectOneLineError(test::runCli("plan --task " + test::defaultTask() + " --theta 1,x,0,0,0,0"), "--theta");
+  test::expectOneLineError(test::runCli("plan --task " + test::defaultTask() + " --init " + dir.path("missing.json")), "missing.json");
+  test::expectOneLineError(test::runCli("plan --task " + test::defaultTask() + " --mode fast"), "--mode");
   const std::string bad_option = writeTask(dir, kStart, "goal: " + list(kGoal), "", "  trust_shrink: 2\n");
-  expectOneLineError(test::runCli("plan --task " + bad_option), "trust_shrink");
+  test::expectOneLineError(test::runCli("plan --task " + bad_option), "trust_shrink");
   const std::string unknown = writeTask(dir, kStart, "goal: " + list(kGoal), "", "  margn: 0.1\n");
-  expectOneLineError(test::runCli("plan --task " + unknown), "margn");
+  test::expectOneLineError(test::runCli("plan --task " + unknown), "margn");
   const std::string below = writeTask(dir, vec({1.8186, 0.1, 0.0663, 1.7767, 3.9130, 3.7856, 5.4245}), "goal: " + list(kGoal));
-  expectOneLineError(test::runCli("plan --task " + below), "limits");
+  test::expectOneLineError(test::runCli("plan --task " + below), "limits");
 }
 
 TEST(PlanCli, StartInCollisionExitsNonZeroWithItsStatus) {
