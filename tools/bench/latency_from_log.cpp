@@ -3,7 +3,7 @@
 // estimate) to the TRAJECTORY planned for the θ̂ it produced, with the share of each stage
 // (monitor → estimator → learner → planner). All times are the logger's receive times, one
 // clock: the sample is found in the log by its utime.
-//   phri_latency_from_log RUN.lcmlog      (e.g. a log of deploy/run-system.sh)
+//   phri_latency_from_log RUN.lcmlog...   (logs of deploy/run-system.sh; pushes pooled)
 #include <lcm/lcm-cpp.hpp>
 
 #include <algorithm>
@@ -28,13 +28,16 @@ double percentile(std::vector<double> v, double q) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 2) {
-    std::fprintf(stderr, "usage: %s RUN.lcmlog\n", argv[0]);
+  if (argc < 2) {
+    std::fprintf(stderr, "usage: %s RUN.lcmlog...\n", argv[0]);
     return 2;
   }
-  lcm::LogFile log(argv[1], "r");
+  std::vector<double> total, monitor, estimator, learner, planner;
+  size_t ended = 0;
+  for (int arg = 1; arg < argc; ++arg) {
+  lcm::LogFile log(argv[arg], "r");
   if (!log.good()) {
-    std::fprintf(stderr, "%s: cannot read LCM log\n", argv[1]);
+    std::fprintf(stderr, "%s: cannot read LCM log\n", argv[arg]);
     return 2;
   }
   struct Push {
@@ -72,7 +75,7 @@ int main(int argc, char** argv) {
       }
     }
   }
-  std::vector<double> total, monitor, estimator, learner, planner;
+  ended += pushes.size();
   for (const auto& [seq, p] : pushes) {
     const auto sample = status_seen.find(p.end_utime);
     if (sample == status_seen.end() || p.estimate_seen < 0 || p.theta_seen < 0 || p.plan_seen < 0) continue;
@@ -82,7 +85,8 @@ int main(int argc, char** argv) {
     learner.push_back(1e-3 * (p.theta_seen - p.estimate_seen));
     planner.push_back(1e-3 * (p.plan_seen - p.theta_seen));
   }
-  std::printf("%zu pushes with a new plan (of %zu ended pushes)\n", total.size(), pushes.size());
+  }
+  std::printf("%zu pushes with a new plan (of %zu ended pushes, %d logs)\n", total.size(), ended, argc - 1);
   if (total.empty()) return 1;
   std::printf("%-32s %10s %10s\n", "stage", "p50 ms", "p99 ms");
   const auto row = [](const char* name, const std::vector<double>& v) {
