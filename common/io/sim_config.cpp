@@ -77,6 +77,11 @@ ArmSimServiceConfig loadArmSimConfigUnchecked(const std::string& path) {
   arm.control.damping = nonNegative(control, "damping", n);
   arm.control.gravity_compensation = readBool(control, "gravity_compensation", true);
   arm.control.damping_feedforward = readBool(control, "damping_feedforward", true);
+  arm.control.acceleration_feedforward_window =
+      readDouble(control, "acceleration_feedforward_window", arm.control.acceleration_feedforward_window);
+  if (arm.control.acceleration_feedforward_window < 0.0) {
+    throw InputError(path + ": control: acceleration_feedforward_window", "must be >= 0");
+  }
   arm.stable_pd = readBool(control, "stable_pd", true);
 
   const YamlContext safety = section(root, "safety");

@@ -145,10 +145,15 @@ Eigen::VectorXd ArmController::update(int64_t now, const Eigen::VectorXd& q, con
     }
   }
   Eigen::VectorXd dq_desired = Eigen::VectorXd::Zero(n);
+  Eigen::VectorXd ddq_desired = Eigen::VectorXd::Zero(n);
   if (mode_ == ArmMode::kTracking) {
     const double t = plan_.timeAt(now);
     q_desired_ = plan_.trajectory.positionAt(t);
     dq_desired = plan_.trajectory.velocityAt(t);
+    const double w = config_.acceleration_feedforward_window;
+    if (w > 0.0) {
+      ddq_desired = (plan_.trajectory.velocityAt(t + 0.5 * w) - plan_.trajectory.velocityAt(t - 0.5 * w)) / w;
+    }
   } else {
     q_desired_ = q_hold_;
   }
@@ -166,6 +171,7 @@ Eigen::VectorXd ArmController::update(int64_t now, const Eigen::VectorXd& q, con
       damping[j] += brake;
     }
   }
+  if (ddq_desired.squaredNorm() > 0.0) p += dynamics_.massMatrix(q) * ddq_desired;
   Eigen::VectorXd tau = p;
   if (dt > 0.0) {
     // Stable PD (Tan et al. 2011): the damper acts on the velocity after the step. With gravity

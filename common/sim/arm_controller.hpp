@@ -22,6 +22,10 @@ struct ArmControllerConfig {
   bool gravity_compensation = true;
   /// Feed forward the URDF's joint damping at the planned velocity (the arm's own loss).
   bool damping_feedforward = true;
+  /// Feed forward M(q)·q̈_d, with q̈_d the plan's velocity change over this window centred on
+  /// now, s (0: off). A piecewise-linear plan steps its velocity at every waypoint; without it
+  /// the compliant impedance law lags each step by about Δv/ω (0.04 rad on a planned plan).
+  double acceleration_feedforward_window = 0.05;
   double max_start_deviation = 0.1;  ///< rad: plan position at "now" vs measured, per joint
   double max_start_delay = 5.0;      ///< s a plan may start in the future
   double limit_margin = 0.0;         ///< rad a plan must stay inside the position limits

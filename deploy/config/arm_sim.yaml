@@ -23,6 +23,7 @@ control:              # joint impedance + gravity compensation (RNEA)
   damping: [8, 8, 8, 8, 0.6, 0.6, 0.6]            # N·m·s/rad
   gravity_compensation: true
   damping_feedforward: true
+  acceleration_feedforward_window: 0.05  # s: M(q)·q̈ of the plan, averaged over this window (0: off)
   stable_pd: true     # implicit damper (Tan et al. 2011): stable near aligned-axis poses at 1 kHz
 
 safety:

@@ -205,11 +205,10 @@ TEST_F(SimulatedArmTest, JointLimitsHoldAgainstTheMotor) {
 namespace phri {
 namespace {
 
-// The figure on real planner output: the plan for a strong table preference (θ_table = 1)
-// bends the hand down toward the table and runs joints at their velocity limits, with velocity
-// steps at waypoints that the compliant impedance law (no inertial feed-forward) lags. The
-// issue's 0.02 rad holds for the straight and the synthetic curved plan, not yet for this one
-// (measured 0.038 rad): the bound here guards against regressions until that is fixed.
+// The figure on real planner output: the plan for a strong table preference
+// (θ_table = 1) bends the hand down toward the table and runs joints at their velocity limits,
+// stepping velocity at waypoints. Without the acceleration feed-forward the compliant impedance
+// law lagged each step (0.038 rad measured); with it, 0.016 rad.
 TEST_F(SimulatedArmTest, TracksAPlannedTrajectory) {
   Planner planner(task_, loadPlannerOptions(test::defaultTask()));
   PlanRequest request = planner.defaultRequest();
@@ -219,7 +218,7 @@ TEST_F(SimulatedArmTest, TracksAPlannedTrajectory) {
   SimulatedArm arm(robot(), config_, kStart);
   const double worst = worstTrackingError(arm, plan.trajectory, kStart);
   std::printf("[ measured ] worst tracking error over the planned 20 s trajectory (θ_table = 1): %.4f rad\n", worst);
-  EXPECT_LT(worst, 0.05);
+  EXPECT_LT(worst, 0.02);
 }
 
 }  // namespace
