@@ -5,7 +5,7 @@
 
 #include "io/lcm_arm.hpp"
 #include "io/lcm_inference.hpp"
-#include "io/yaml_read.hpp"
+#include "io/planner_service_config.hpp"
 #include "planning/planner_node.hpp"
 #include "service_support.hpp"
 #include "util/error.hpp"
@@ -14,33 +14,6 @@ namespace phri {
 namespace {
 
 constexpr const char* kName = "phri-planner";
-
-struct PlannerServiceConfig {
-  Task task;
-  PlannerOptions options;
-  Eigen::VectorXd theta;
-  std::string prefix;
-  double start_delay = 1.0;
-  double replan_lookahead = 1.0;
-  std::string state_file;
-};
-
-PlannerServiceConfig loadConfig(const std::string& path) {
-  const YamlContext root = loadYamlFile(path);
-  const std::string task_path = resolvePath(readString(root, "task"), path);
-  PlannerServiceConfig config{loadTask(task_path), loadPlannerOptions(task_path), {}, readString(root, "channel_prefix", "")};
-  config.start_delay = readDouble(root, "start_delay", config.start_delay);
-  config.replan_lookahead = readDouble(root, "replan_lookahead", config.replan_lookahead);
-  config.state_file = readString(root, "state_file", "");
-  config.theta = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(config.task.features.size()));
-  if (root.has("initial_theta")) {
-    const YamlContext initial = root.child("initial_theta");
-    for (size_t f = 0; f < config.task.features.size(); ++f) {
-      config.theta[f] = readDouble(initial, config.task.features[f]->name(), 0.0);
-    }
-  }
-  return config;
-}
 
 class PlannerService {
  public:
@@ -62,7 +35,7 @@ class PlannerService {
   }
 
  private:
-  std::string channel(const std::string& base) const { return config_.prefix + base; }
+  std::string channel(const std::string& base) const { return config_.channels(base); }
 
   void publishHeartbeat(int8_t state) {
     const auto hb = lcmio::makeHeartbeat(last_utime_ ? last_utime_ : service::wallUtime(), kName, state,
@@ -120,7 +93,7 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   phri::service::setUp(phri::kName);
   try {
-    const phri::PlannerServiceConfig config = phri::loadConfig(config_path);
+    const phri::PlannerServiceConfig config = phri::loadPlannerServiceConfig(config_path);
     lcm::LCM lcm(lcm_url);
     if (!lcm.good()) {
       spdlog::error("{}: cannot open LCM", lcm_url.empty() ? "default LCM URL" : lcm_url);
