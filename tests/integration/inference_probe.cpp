@@ -48,6 +48,39 @@ bool spin(lcm::LCM& bus, double seconds, const std::function<bool()>& done) {
   return false;
 }
 
+/// Publishes the task's straight line as TRAJECTORY `plan_id`, anchored at `start_utime`.
+phri::trajectory_t publishPlan(lcm::LCM& bus, const phri::Task& task, int64_t plan_id, int64_t start_utime) {
+  phri::TimedPlan plan;
+  plan.plan_id = plan_id;
+  plan.start_utime = start_utime;
+  plan.trajectory = task.straightLine();
+  const phri::trajectory_t msg = phri::lcmio::toLcm(plan, start_utime);
+  bus.publish("TRAJECTORY", &msg);
+  return msg;
+}
+
+/// One push as the torque monitor reports it: start, peak and end samples 10 ms apart from
+/// `utime`, the peak carrying `peak`, start and end `edge` × `peak`. Returns the end event.
+phri::InteractionEvent publishPush(lcm::LCM& bus, int64_t plan_id, int64_t plan_start_utime, int64_t seq, int64_t utime,
+                                   const Eigen::VectorXd& peak, double edge) {
+  phri::InteractionEvent e;
+  e.plan_id = plan_id;
+  e.seq = seq;
+  e.q = Eigen::VectorXd::Zero(peak.size());
+  const phri::InteractionEvent::Phase phases[] = {phri::InteractionEvent::Phase::kStart,
+                                                  phri::InteractionEvent::Phase::kOngoing,
+                                                  phri::InteractionEvent::Phase::kEnd};
+  for (int k = 0; k < 3; ++k) {
+    e.utime = utime + 10'000 * k;
+    e.trajectory_time = 1e-6 * static_cast<double>(e.utime - plan_start_utime);
+    e.phase = phases[k];
+    e.u_h = (k == 1 ? 1.0 : edge) * peak;
+    const phri::interaction_t msg = phri::lcmio::toLcm(e);
+    bus.publish("INTERACTION", &msg);
+  }
+  return e;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -68,30 +101,13 @@ int main(int argc, char** argv) {
     return 1;
   }
   if (mode == "pushes") {
-    phri::TimedPlan plan;
-    plan.plan_id = 21;
-    plan.start_utime = 2'000'000;
-    plan.trajectory = task.straightLine();
-    const phri::trajectory_t plan_msg = phri::lcmio::toLcm(plan, plan.start_utime);
-    bus.publish("TRAJECTORY", &plan_msg);
+    publishPlan(bus, task, 21, 2'000'000);
     spin(bus, 0.3, [] { return false; });
     const int pushes = 6;
     for (int p = 0; p < pushes; ++p) {
-      phri::InteractionEvent e;
-      e.plan_id = 21;
-      e.seq = p + 1;
-      e.q = Eigen::VectorXd::Zero(7);
       Eigen::VectorXd u(7);
       for (int j = 0; j < 7; ++j) u[j] = std::sin(1.7 * (p + 1) * (j + 1)) * (j < 4 ? 5.0 : 1.0);
-      for (int k = 0; k < 3; ++k) {
-        e.utime = 3'000'000 + 2'000'000 * p + 10'000 * k;
-        e.trajectory_time = 1e-6 * (e.utime - plan.start_utime);
-        e.phase = k == 0 ? phri::InteractionEvent::Phase::kStart
-                         : (k == 2 ? phri::InteractionEvent::Phase::kEnd : phri::InteractionEvent::Phase::kOngoing);
-        e.u_h = (k == 1 ? 1.0 : 0.4) * u;
-        const phri::interaction_t msg = phri::lcmio::toLcm(e);
-        bus.publish("INTERACTION", &msg);
-      }
+      publishPush(bus, 21, 2'000'000, p + 1, 3'000'000 + 2'000'000 * p, u, 0.4);
       spin(bus, 0.05, [] { return false; });
     }
     if (!spin(bus, 5, [&] { return heard.estimates >= pushes; })) {
@@ -107,27 +123,10 @@ int main(int argc, char** argv) {
     return 0;
   }
 
-  phri::TimedPlan plan;
-  plan.plan_id = 11;
-  plan.start_utime = 1'000'000;
-  plan.trajectory = task.straightLine();
-  const phri::trajectory_t plan_msg = phri::lcmio::toLcm(plan, plan.start_utime);
-  bus.publish("TRAJECTORY", &plan_msg);
+  const phri::trajectory_t plan_msg = publishPlan(bus, task, 11, 1'000'000);
   spin(bus, 0.3, [] { return false; });
-  phri::InteractionEvent push;
-  push.plan_id = 11;
-  push.seq = 1;
-  push.q = Eigen::VectorXd::Zero(7);
   const Eigen::VectorXd down = (Eigen::VectorXd(7) << 0.5, 6.0, -0.3, 5.0, -0.2, 1.0, -0.1).finished();
-  for (int k = 0; k < 3; ++k) {
-    push.utime = 5'100'000 + 10'000 * k;
-    push.trajectory_time = 4.1 + 0.01 * k;
-    push.phase = k == 0 ? phri::InteractionEvent::Phase::kStart
-                        : (k == 2 ? phri::InteractionEvent::Phase::kEnd : phri::InteractionEvent::Phase::kOngoing);
-    push.u_h = (k == 1 ? 1.0 : 0.5) * down;
-    const phri::interaction_t msg = phri::lcmio::toLcm(push);
-    bus.publish("INTERACTION", &msg);
-  }
+  const phri::InteractionEvent push = publishPush(bus, 11, 1'000'000, 1, 5'100'000, down, 0.5);
   if (!spin(bus, 5, [&] { return heard.theta_seq >= 1; })) {
     std::fprintf(stderr, "inference_probe: no THETA change after the push (%d estimates)\n", heard.estimates);
     return 1;
