@@ -34,17 +34,20 @@ ip route add 224.0.0.0/4 dev lo
 work=$(mktemp -d)
 trap 'kill $(jobs -p) 2>/dev/null || true; wait 2>/dev/null || true; rm -rf "$work"' EXIT
 cfg=$PWD/deploy/config
+task_file=$PWD/deploy/tasks/study.yaml   # the posture of the authors' user study
 url="udpm://239.255.76.67:7667?ttl=0"
-sed "s|^preset:.*|preset: $preset|; s|^task: .*|task: $PWD/deploy/tasks/default.yaml|" "$cfg/human_sim.yaml" > "$work/human.yaml"
-sed "s|^known:.*|known: [$known]|; s|^task: .*|task: $PWD/deploy/tasks/default.yaml|; s|^inference: .*|inference: $cfg/inference.yaml|" \
+sed "s|^preset:.*|preset: $preset|; s|^task: .*|task: $task_file|" "$cfg/human_sim.yaml" > "$work/human.yaml"
+sed "s|^known:.*|known: [$known]|; s|^task: .*|task: $task_file|; s|^inference: .*|inference: $cfg/inference.yaml|" \
   "$cfg/beta_estimator.yaml" > "$work/estimator.yaml"
 sed "s|^known:.*|known: [$known]|; s|^method:.*|method: $method|; s|^state_file:.*|state_file: $work/theta.json|; s|^inference: .*|inference: $cfg/inference.yaml|" \
   "$cfg/theta_learner.yaml" > "$work/learner.yaml"
-sed "s|^state_file:.*|state_file: $work/planner.json|; s|^task: .*|task: $PWD/deploy/tasks/default.yaml|" "$cfg/planner.yaml" > "$work/planner.yaml"
+sed "s|^state_file:.*|state_file: $work/planner.json|; s|^task: .*|task: $task_file|" "$cfg/planner.yaml" > "$work/planner.yaml"
+start=$(sed -n 's/^start: *//p' "$task_file")
+sed "s|^initial_q:.*|initial_q: $start|; s|^robot: .*|robot: $PWD/deploy/robots/j2s7s300.urdf|" "$cfg/arm_sim.yaml" > "$work/arm.yaml"
 cat > "$work/stack.yaml" <<YAML
 lcm_url: $url
 services:
-  - {exec: phri-arm-sim, config: $cfg/arm_sim.yaml}
+  - {exec: phri-arm-sim, config: $work/arm.yaml}
   - {exec: phri-torque-monitor, config: $cfg/torque_monitor.yaml}
   - {exec: phri-human-sim, config: $work/human.yaml}
   - {exec: phri-beta-estimator, config: $work/estimator.yaml}

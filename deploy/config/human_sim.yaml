@@ -6,8 +6,8 @@ task: ../tasks/default.yaml   # features (and the scene they refer to) the perso
 # the learner's config: robot_knows is logged so runs can be matched.
 preset: table_relevant
 presets:
-  table_relevant:   {theta_star: {table: 1.0}, acceptable_cost: 0.5, robot_knows: [efficiency, table]}
-  table_irrelevant: {theta_star: {table: 1.0}, acceptable_cost: 0.5, robot_knows: [efficiency, cup]}
+  table_relevant:   {theta_star: {table: 1.0}, acceptable_cost: 0.3, robot_knows: [efficiency, table]}
+  table_irrelevant: {theta_star: {table: 1.0}, acceptable_cost: 0.3, robot_knows: [efficiency, cup]}
   cup_relevant:     {theta_star: {cup: 1.0}, acceptable_cost: 0.1, robot_knows: [efficiency, cup]}
   cup_irrelevant:   {theta_star: {cup: 1.0}, acceptable_cost: 0.1, robot_knows: [efficiency, table]}
 # theta_star: {human: 1.0}   # top-level keys override the preset (e.g. a feature the robot lacks)
