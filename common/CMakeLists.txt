@@ -3,6 +3,9 @@
 file(GLOB_RECURSE PHRI_COMMON_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
 file(GLOB_RECURSE PHRI_COMMON_HEADERS CONFIGURE_DEPENDS RELATIVE "${CMAKE_CURRENT_SOURCE_DIR}"
      "${CMAKE_CURRENT_SOURCE_DIR}/*.hpp")
+# libhsl.so (Ipopt's MA27 backend) is a shared library of its own.
+list(FILTER PHRI_COMMON_SOURCES EXCLUDE REGEX "/planning/sparse_ldlt_hsl/")
+add_subdirectory(planning/sparse_ldlt_hsl)
 
 add_library(phri_common ${PHRI_COMMON_SOURCES})
 add_library(phri::common ALIAS phri_common)
@@ -20,6 +23,7 @@ target_link_libraries(phri_common
     urdfdom::urdfdom_model
     fcl
     PkgConfig::IPOPT
+    phri_hsl
     PkgConfig::BULLET
     spdlog::spdlog
     fmt::fmt)

@@ -7,6 +7,9 @@
 #include <cmath>
 #include <map>
 
+#include "planning/sparse_ldlt_hsl/hsl_ma27.h"
+#include "util/error.hpp"
+
 namespace phri {
 namespace {
 
@@ -126,7 +129,19 @@ IpoptSolver::IpoptSolver(IpoptSettings settings) : settings_(std::move(settings)
   options.SetNumericValue("constr_viol_tol", settings_.constraint_tolerance);
   options.SetIntegerValue("max_iter", settings_.max_iterations);
   options.SetNumericValue("mu_init", settings_.mu_init);
+  if (settings_.linear_solver != "mumps" && settings_.linear_solver != "ma27") {
+    throw InputError("linear_solver", "unknown linear solver '" + settings_.linear_solver + "' (mumps, ma27)");
+  }
   options.SetStringValue("linear_solver", settings_.linear_solver);
+  if (settings_.linear_solver == "ma27") {
+    // Ipopt's loader dlopens libhsl.so for MA27; phri's own (sparse_ldlt_hsl/) is linked in and
+    // already loaded. Naming it here keeps the linker from dropping that dependency.
+    backend_ = phri_hsl_backend();
+    options.SetStringValue("linear_system_scaling", "none");  // no MC19 in this libhsl.so
+    // The analysis reports exactly what the factorisation needs: no 5× reserve.
+    options.SetNumericValue("ma27_liw_init_factor", 1.0);
+    options.SetNumericValue("ma27_la_init_factor", 1.0);
+  }
   // MUMPS's per-call work dominates small banded systems (DESIGN section 4): cut it.
   if (settings_.linear_solver == "mumps") {
     options.SetIntegerValue("mumps_scaling", 0);

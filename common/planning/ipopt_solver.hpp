@@ -48,6 +48,8 @@ struct IpoptSettings {
   /// infeasibility cannot vanish.
   double acceptable_objective_change = 0.0;
   int print_level = 0;
+  /// "mumps" (Debian's MUMPS 5.5) or "ma27": Ipopt's MA27 interface on phri's libhsl.so, a
+  /// sparse LDLᵀ without MUMPS's per-call set-up (common/planning/sparse_ldlt_hsl/).
   std::string linear_solver = "mumps";
 };
 
@@ -69,6 +71,8 @@ class IpoptSolver {
   IpoptSolver& operator=(const IpoptSolver&) = delete;
 
   const IpoptSettings& settings() const { return settings_; }
+  /// The linear solver's library as Ipopt sees it (MUMPS, or phri's MA27 backend by name).
+  const std::string& backend() const { return backend_; }
   /// Solves from x0 (clipped into the bounds by Ipopt). Never throws for solver failures.
   IpoptOutcome solve(NlpProblem& problem, const Eigen::VectorXd& x0);
   /// Ipopt iterations over every solve() so far.
@@ -77,6 +81,7 @@ class IpoptSolver {
  private:
   struct Impl;
   IpoptSettings settings_;
+  std::string backend_ = "MUMPS";
   std::unique_ptr<Impl> impl_;
   long total_iterations_ = 0;
 };

@@ -26,6 +26,7 @@ IpoptSettings qpSettings(const PlannerOptions& o) {
   s.tolerance = o.qp_tolerance;
   s.constraint_tolerance = 1e-8;
   s.max_iterations = 100;
+  s.linear_solver = o.linear_solver;
   return s;
 }
 
@@ -36,6 +37,7 @@ IpoptSettings nlpSettings(const PlannerOptions& o) {
   s.max_iterations = o.nlp_max_iterations;
   s.limited_memory_hessian = o.nlp_limited_memory;
   s.acceptable_objective_change = o.nlp_acceptable_change;
+  s.linear_solver = o.linear_solver;
   return s;
 }
 

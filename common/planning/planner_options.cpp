@@ -24,7 +24,7 @@ PlannerOptions loadPlannerOptions(const std::string& task_path) {
   static const std::set<std::string> known = {
       "mode", "margin", "self_margin", "margin_buffer", "check_distance", "self_check_distance", "substep_length", "postcheck_length",
       "self_collision", "efficiency_weight", "trust_box", "min_trust_box", "trust_shrink", "trust_expand",
-      "improve_ratio_threshold", "min_approx_improve", "min_approx_improve_frac", "qp_tolerance", "initial_penalty",
+      "improve_ratio_threshold", "min_approx_improve", "min_approx_improve_frac", "qp_tolerance", "linear_solver", "initial_penalty",
       "penalty_scale", "max_penalty_increases", "max_sqp_iterations", "constraint_tolerance",
       "nlp_max_iterations", "nlp_limited_memory", "nlp_check_distance", "nlp_acceptable_change", "goal_tolerance", "num_inits", "seed", "init_perturbation"};
   for (const auto& entry : p.node) {
@@ -57,6 +57,10 @@ PlannerOptions loadPlannerOptions(const std::string& task_path) {
   nonnegative("min_approx_improve", o.min_approx_improve);
   nonnegative("min_approx_improve_frac", o.min_approx_improve_frac);
   positive("qp_tolerance", o.qp_tolerance);
+  o.linear_solver = readString(p, "linear_solver", o.linear_solver);
+  if (o.linear_solver != "ma27" && o.linear_solver != "mumps") {
+    throw InputError(p.where + ": linear_solver", "unknown linear solver '" + o.linear_solver + "' (ma27, mumps)");
+  }
   positive("initial_penalty", o.initial_penalty);
   positive("penalty_scale", o.penalty_scale);
   o.max_penalty_increases = readInt(p, "max_penalty_increases", o.max_penalty_increases);

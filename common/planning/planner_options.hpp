@@ -45,6 +45,9 @@ struct PlannerOptions {
   /// Ipopt's tolerance on each QP: the ratio test absorbs inexact steps, and the last digits
   /// cost interior-point iterations (1e-4 took the cold median from 1.6 s to 0.7 s).
   double qp_tolerance = 1e-4;
+  /// Ipopt's linear solver for QPs and NLPs: "ma27" (phri's libhsl.so, a sparse LDLᵀ without
+  /// MUMPS's per-call set-up) or "mumps".
+  std::string linear_solver = "ma27";
   double initial_penalty = 10.0;   ///< μ, ℓ1 penalty on constraint violation
   double penalty_scale = 10.0;
   int max_penalty_increases = 5;

@@ -4,6 +4,7 @@
 // docs/benchmarks.md ("## Planner").
 //
 //   phri_bench_planner [--seed 1] [--problems 30] [--mode sqp|nlp] [--scaling] [--inits 3]
+//                      [--linear-solvers ma27,mumps]   (each runs the whole set, side by side)
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
@@ -103,36 +104,10 @@ struct Run {
   long cold_ipopt = 0, warm_ipopt = 0;
 };
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  unsigned seed = 1;
-  int problems = 30, inits = 3;
-  std::string mode = "sqp";
-  bool scaling = false;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    const auto next = [&]() -> std::string { return i + 1 < argc ? argv[++i] : ""; };
-    if (arg == "--seed") seed = static_cast<unsigned>(std::stoul(next()));
-    else if (arg == "--problems") problems = std::stoi(next());
-    else if (arg == "--mode") mode = next();
-    else if (arg == "--inits") inits = std::stoi(next());
-    else if (arg == "--scaling") scaling = true;
-    else {
-      std::cerr << "usage: phri_bench_planner [--seed N] [--problems N] [--mode sqp|nlp] [--inits N] [--scaling]\n";
-      return 2;
-    }
-  }
-  const phri::Task base = phri::loadTask(std::string(PHRI_SOURCE_DIR) + "/deploy/tasks/default.yaml");
-  phri::PlannerOptions options;
-  options.mode = phri::parseMode(mode, "--mode");
-  options.num_inits = inits;
-  std::mt19937 rng(seed);
-  std::vector<Problem> set;
-  for (int k = 0; k < problems; ++k) set.push_back(makeProblem(base, rng));
-  const int table = base.featureSet().find("table");
-
+/// Cold plan and warm replan of every problem of the set with these options.
+Run runSet(const std::vector<Problem>& set, const phri::PlannerOptions& options, int table) {
   Run run;
+  const int problems = static_cast<int>(set.size());
   for (int k = 0; k < problems; ++k) {
     phri::Planner planner(set[k].task, options);
     PlanRequest request = planner.defaultRequest();
@@ -175,22 +150,74 @@ int main(int argc, char** argv) {
     std::printf("problem %2d warm: %-16s %8.1f ms  %5ld ipopt it\n", k, phri::statusName(warm.status).c_str(),
                 warm.time_ms, warm.ipopt_iterations);
   }
+  return run;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  unsigned seed = 1;
+  int problems = 30, inits = 3;
+  std::string mode = "sqp";
+  bool scaling = false;
+  std::vector<std::string> solvers = {phri::PlannerOptions().linear_solver};
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    const auto next = [&]() -> std::string { return i + 1 < argc ? argv[++i] : ""; };
+    if (arg == "--seed") seed = static_cast<unsigned>(std::stoul(next()));
+    else if (arg == "--problems") problems = std::stoi(next());
+    else if (arg == "--mode") mode = next();
+    else if (arg == "--inits") inits = std::stoi(next());
+    else if (arg == "--scaling") scaling = true;
+    else if (arg == "--linear-solvers") {
+      solvers.clear();
+      std::stringstream list(next());
+      for (std::string name; std::getline(list, name, ',');) solvers.push_back(name);
+    }
+    else {
+      std::cerr << "usage: phri_bench_planner [--seed N] [--problems N] [--mode sqp|nlp] [--inits N] [--scaling] [--linear-solvers ma27,mumps]\n";
+      return 2;
+    }
+  }
+  const phri::Task base = phri::loadTask(std::string(PHRI_SOURCE_DIR) + "/deploy/tasks/default.yaml");
+  phri::PlannerOptions options;
+  options.mode = phri::parseMode(mode, "--mode");
+  options.num_inits = inits;
+  std::mt19937 rng(seed);
+  std::vector<Problem> set;
+  for (int k = 0; k < problems; ++k) set.push_back(makeProblem(base, rng));
+  const int table = base.featureSet().find("table");
+
+  std::vector<Run> runs;
+  for (const std::string& solver : solvers) {
+    options.linear_solver = solver;
+    std::printf("linear solver %s\n", solver.c_str());
+    runs.push_back(runSet(set, options, table));
+  }
   std::printf("\nmode %s, seed %u, %d problems (%d with the straight line in collision), %d inits\n", mode.c_str(),
-              seed, problems, run.straight_in_collision, inits);
-  std::printf("| | success | median ms | p95 ms | median CPU ms | p95 CPU ms | mean Ipopt iterations |\n"
-              "|---|---|---|---|---|---|---|\n");
-  std::printf("| cold plan | %d/%d (%.0f%%) | %.1f | %.1f | %.1f | %.1f | %.0f |\n", run.cold_ok, problems,
-              100.0 * run.cold_ok / problems, percentile(run.cold_ms, 0.5), percentile(run.cold_ms, 0.95),
-              percentile(run.cold_cpu, 0.5), percentile(run.cold_cpu, 0.95), double(run.cold_ipopt) / problems);
-  if (run.warm_tried) {
-    std::printf("| warm replan | %d/%d (%.0f%%) | %.1f | %.1f | %.1f | %.1f | %.0f |\n", run.warm_ok, run.warm_tried,
-                100.0 * run.warm_ok / run.warm_tried, percentile(run.warm_ms, 0.5), percentile(run.warm_ms, 0.95),
-                percentile(run.warm_cpu, 0.5), percentile(run.warm_cpu, 0.95), double(run.warm_ipopt) / run.warm_tried);
+              seed, problems, runs.front().straight_in_collision, inits);
+  std::printf("| linear solver | | success | median ms | p95 ms | median CPU ms | p95 CPU ms | mean Ipopt iterations |\n"
+              "|---|---|---|---|---|---|---|---|\n");
+  for (size_t s = 0; s < solvers.size(); ++s) {
+    const Run& run = runs[s];
+    const char* name = solvers[s].c_str();
+    std::printf("| %s | cold plan | %d/%d (%.0f%%) | %.1f | %.1f | %.1f | %.1f | %.0f |\n", name, run.cold_ok, problems,
+                100.0 * run.cold_ok / problems, percentile(run.cold_ms, 0.5), percentile(run.cold_ms, 0.95),
+                percentile(run.cold_cpu, 0.5), percentile(run.cold_cpu, 0.95), double(run.cold_ipopt) / problems);
+    if (run.warm_tried) {
+      std::printf("| %s | warm replan | %d/%d (%.0f%%) | %.1f | %.1f | %.1f | %.1f | %.0f |\n", name, run.warm_ok,
+                  run.warm_tried, 100.0 * run.warm_ok / run.warm_tried, percentile(run.warm_ms, 0.5),
+                  percentile(run.warm_ms, 0.95), percentile(run.warm_cpu, 0.5), percentile(run.warm_cpu, 0.95),
+                  double(run.warm_ipopt) / run.warm_tried);
+    }
   }
 
   if (scaling) {
-    std::printf("\n| waypoints N | median ms | median CPU ms | success | mean Ipopt iterations |\n|---|---|---|---|---|\n");
+    std::printf("\n| linear solver | waypoints N | median ms | median CPU ms | success | mean Ipopt iterations |\n"
+                "|---|---|---|---|---|---|\n");
     const int count = std::min(problems, 10);
+    for (const std::string& solver : solvers) {
+    options.linear_solver = solver;
     for (int N : {10, 20, 41, 80}) {
       std::vector<double> ms, cpu_ms;
       int ok = 0;
@@ -207,8 +234,9 @@ int main(int argc, char** argv) {
         ok += result.usable;
         ipopt += result.ipopt_iterations;
       }
-      std::printf("| %d | %.1f | %.1f | %d/%d | %.0f |\n", N, percentile(ms, 0.5), percentile(cpu_ms, 0.5), ok, count,
-                  double(ipopt) / count);
+      std::printf("| %s | %d | %.1f | %.1f | %d/%d | %.0f |\n", solver.c_str(), N, percentile(ms, 0.5),
+                  percentile(cpu_ms, 0.5), ok, count, double(ipopt) / count);
+    }
     }
   }
   return 0;

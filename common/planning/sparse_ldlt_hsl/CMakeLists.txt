@@ -1,0 +1,13 @@
+# libhsl.so: MA27's interface on phri's sparse LDLᵀ, for Ipopt's run-time HSL loader
+# (`linear_solver ma27`). SONAME libhsl.so is the name the loader dlopens; phri_common links
+# it, so the dlopen finds it already loaded, from the build tree or an install alike.
+add_library(phri_hsl SHARED ma27_interface.cpp sparse_ldlt.cpp)
+add_library(phri::hsl ALIAS phri_hsl)
+set_target_properties(phri_hsl PROPERTIES
+  OUTPUT_NAME hsl
+  EXPORT_NAME hsl
+  CXX_VISIBILITY_PRESET hidden
+  VISIBILITY_INLINES_HIDDEN ON)
+target_compile_options(phri_hsl PRIVATE -Wall -Wextra)
+target_link_libraries(phri_hsl PRIVATE Eigen3::Eigen)
+install(TARGETS phri_hsl EXPORT phriTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

@@ -1,0 +1,190 @@
+#include "sparse_ldlt.hpp"
+
+#include <Eigen/OrderingMethods>
+#include <Eigen/SparseCore>
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace phri::sparse_ldlt {
+namespace {
+
+constexpr int kMagic = 0x4c444c27;  // "LDL'": marks an iw array that holds a factor
+constexpr int kHeader = 4;
+/// Pivots smaller than this fraction of what was summed into them are rounding noise.
+constexpr double kCancellation = 1e-13;
+
+/// The upper triangle of P·A·Pᵀ by columns (entry (i, j) lands in column max, row min) from
+/// 1-based triplets; `next` is n ints of workspace. Values are scattered too when `ax` is given.
+void permutedUpper(int n, int nz, const int* irn, const int* icn, const int* pinv, int* cp, int* ci, int* next,
+                   const double* ax, double* cx) {
+  std::fill(cp, cp + n + 1, 0);
+  for (int e = 0; e < nz; ++e) {
+    if (inRange(n, irn[e], icn[e])) ++cp[std::max(pinv[irn[e] - 1], pinv[icn[e] - 1]) + 1];
+  }
+  for (int k = 0; k < n; ++k) cp[k + 1] += cp[k];
+  std::copy(cp, cp + n, next);
+  for (int e = 0; e < nz; ++e) {
+    if (!inRange(n, irn[e], icn[e])) continue;
+    const int i = pinv[irn[e] - 1], j = pinv[icn[e] - 1];
+    const int p = next[std::max(i, j)]++;
+    ci[p] = std::min(i, j);
+    if (ax) cx[p] = ax[e];
+  }
+}
+
+/// pinv[order[k] − 1] = k; false unless `order` is a permutation of 1..n.
+bool invert(int n, const int* order, int* pinv) {
+  std::fill(pinv, pinv + n, -1);
+  for (int k = 0; k < n; ++k) {
+    const int i = order[k] - 1;
+    if (i < 0 || i >= n || pinv[i] >= 0) return false;
+    pinv[i] = k;
+  }
+  return true;
+}
+
+}  // namespace
+
+Sizes factorSizes(int n, int nz, std::int64_t nnz_l) {
+  Sizes s;
+  s.integers = kHeader + n + (n + 1) + nnz_l + (n + 1) + nz + 5 * std::int64_t{n};
+  s.reals = nz + nnz_l + n + nz + n;
+  return s;
+}
+
+std::int64_t analyse(int n, int nz, const int* irn, const int* icn, bool given_order, int* order, int* parent,
+                     int* counts) {
+  if (!given_order) {
+    std::vector<Eigen::Triplet<double, int>> entries;
+    entries.reserve(nz);
+    for (int e = 0; e < nz; ++e) {
+      if (inRange(n, irn[e], icn[e])) entries.emplace_back(irn[e] - 1, icn[e] - 1, 1.0);
+    }
+    Eigen::SparseMatrix<double, Eigen::ColMajor, int> pattern(n, n);
+    pattern.setFromTriplets(entries.begin(), entries.end());
+    Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> perm;
+    Eigen::AMDOrdering<int>()(pattern, perm);  // on A + Aᵀ; indices()[k] = node eliminated k-th
+    for (int k = 0; k < n; ++k) order[k] = perm.indices()[k] + 1;
+  }
+  std::vector<int> pinv(n), cp(n + 1), ci(nz), flag(n);
+  if (!invert(n, order, pinv.data())) return -1;
+  permutedUpper(n, nz, irn, icn, pinv.data(), cp.data(), ci.data(), flag.data(), nullptr, nullptr);
+  // Davis's ldl_symbolic: row k of L is the union of tree paths from the entries of column k.
+  std::int64_t nnz_l = 0;
+  for (int k = 0; k < n; ++k) {
+    parent[k] = -1;
+    flag[k] = k;
+    counts[k] = 0;
+    for (int p = cp[k]; p < cp[k + 1]; ++p) {
+      for (int i = ci[p]; i < k && flag[i] != k; i = parent[i]) {
+        if (parent[i] == -1) parent[i] = k;
+        ++counts[i];
+        flag[i] = k;
+      }
+    }
+  }
+  for (int k = 0; k < n; ++k) nnz_l += counts[k];
+  return nnz_l;
+}
+
+FactorResult factorise(int n, int nz, const int* irn, const int* icn, const int* order, const int* parent,
+                       const int* counts, std::int64_t nnz_l, double zero_pivot, double* reals, int* ints) {
+  const int nl = static_cast<int>(nnz_l);
+  int* stored_order = ints + kHeader;
+  int* lp = stored_order + n;
+  int* li = lp + n + 1;
+  int* cp = li + nl;
+  int* ci = cp + n + 1;
+  int* pinv = ci + nz;
+  int* next = pinv + n;
+  int* flag = next + n;
+  int* lnz = flag + n;
+  int* pattern = lnz + n;
+  double* lx = reals + nz;
+  double* d = lx + nl;
+  double* cx = d + n;
+  double* y = cx + nz;
+
+  ints[0] = 0;  // no factor until this one is complete
+  ints[1] = n, ints[2] = nz, ints[3] = nl;
+  FactorResult result;
+  if (!invert(n, order, pinv)) {
+    result.bad_order = true;
+    return result;
+  }
+  for (int k = 0; k < n; ++k) stored_order[k] = order[k] - 1;
+  permutedUpper(n, nz, irn, icn, pinv, cp, ci, next, reals, cx);
+  lp[0] = 0;
+  for (int k = 0; k < n; ++k) lp[k + 1] = lp[k] + counts[k];
+
+  // Davis's ldl_numeric: row k of L by a sparse triangular solve with the rows above it.
+  for (int k = 0; k < n; ++k) {
+    y[k] = 0.0;
+    int top = n;
+    flag[k] = k;
+    lnz[k] = 0;
+    for (int p = cp[k]; p < cp[k + 1]; ++p) {
+      int i = ci[p];
+      y[i] += cx[p];
+      int len = 0;
+      for (; flag[i] != k; i = parent[i]) {
+        pattern[len++] = i;
+        flag[i] = k;
+      }
+      while (len > 0) pattern[--top] = pattern[--len];
+    }
+    double pivot = y[k];
+    double scale = std::abs(pivot);
+    y[k] = 0.0;
+    for (; top < n; ++top) {
+      const int i = pattern[top];
+      const double yi = y[i];
+      y[i] = 0.0;
+      const int end = lp[i] + lnz[i];
+      for (int p = lp[i]; p < end; ++p) y[li[p]] -= lx[p] * yi;
+      const double l_ki = yi / d[i];
+      pivot -= l_ki * yi;
+      scale += std::abs(l_ki * yi);
+      li[end] = k;
+      lx[end] = l_ki;
+      ++lnz[i];
+    }
+    if (!(std::abs(pivot) > std::max(zero_pivot, kCancellation * scale))) {  // also NaN
+      result.singular = true;
+      result.pivot = k;
+      return result;
+    }
+    d[k] = pivot;
+    if (pivot < 0.0) ++result.negative;
+  }
+  ints[0] = kMagic;
+  return result;
+}
+
+bool holdsFactor(const int* ints, int n) { return ints[0] == kMagic && ints[1] == n; }
+
+void solve(const double* reals, const int* ints, double* work, double* rhs) {
+  const int n = ints[1], nz = ints[2], nl = ints[3];
+  const int* order = ints + kHeader;
+  const int* lp = order + n;
+  const int* li = lp + n + 1;
+  const double* lx = reals + nz;
+  const double* d = lx + nl;
+  for (int k = 0; k < n; ++k) work[k] = rhs[order[k]];
+  for (int j = 0; j < n; ++j) {  // L y = P b
+    const double yj = work[j];
+    if (yj != 0.0) {
+      for (int p = lp[j]; p < lp[j + 1]; ++p) work[li[p]] -= lx[p] * yj;
+    }
+  }
+  for (int j = 0; j < n; ++j) work[j] /= d[j];
+  for (int j = n - 1; j >= 0; --j) {  // Lᵀ z = D⁻¹ y
+    double s = work[j];
+    for (int p = lp[j]; p < lp[j + 1]; ++p) s -= lx[p] * work[li[p]];
+    work[j] = s;
+  }
+  for (int k = 0; k < n; ++k) rhs[order[k]] = work[k];
+}
+
+}  // namespace phri::sparse_ldlt
