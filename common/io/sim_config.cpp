@@ -130,7 +130,7 @@ TorqueMonitorServiceConfig loadTorqueMonitorConfigUnchecked(const std::string& p
   return out;
 }
 
-HumanSimServiceConfig loadHumanSimConfigUnchecked(const std::string& path) {
+HumanSimServiceConfig loadHumanSimConfigUnchecked(const std::string& path, const std::string& preset) {
   const YamlContext root = loadYamlFile(path);
   HumanSimServiceConfig out;
   out.source = path;
@@ -154,7 +154,7 @@ HumanSimServiceConfig loadHumanSimConfigUnchecked(const std::string& path) {
       for (size_t i = 0; i < list.node.size(); ++i) out.robot_knows.push_back(list.node[i].as<std::string>());
     }
   };
-  out.preset = readString(root, "preset", "");
+  out.preset = preset.empty() ? readString(root, "preset", "") : preset;
   if (!out.preset.empty()) {
     const YamlContext presets = section(root, "presets");
     if (!presets.has(out.preset)) throw InputError(path + ": preset", "no preset '" + out.preset + "' under presets");
@@ -200,6 +200,8 @@ ArmSimServiceConfig loadArmSimConfig(const std::string& path) { return guarded(p
 TorqueMonitorServiceConfig loadTorqueMonitorConfig(const std::string& path) {
   return guarded(path, loadTorqueMonitorConfigUnchecked);
 }
-HumanSimServiceConfig loadHumanSimConfig(const std::string& path) { return guarded(path, loadHumanSimConfigUnchecked); }
+HumanSimServiceConfig loadHumanSimConfig(const std::string& path, const std::string& preset) {
+  return guarded(path, [&](const std::string& p) { return loadHumanSimConfigUnchecked(p, preset); });
+}
 
 }  // namespace phri

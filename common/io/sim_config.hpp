@@ -53,6 +53,8 @@ struct HumanSimServiceConfig {
 
 ArmSimServiceConfig loadArmSimConfig(const std::string& path);
 TorqueMonitorServiceConfig loadTorqueMonitorConfig(const std::string& path);
-HumanSimServiceConfig loadHumanSimConfig(const std::string& path);
+/// `preset`, when not empty, replaces the file's `preset:` (an experiment runs every task's
+/// person from one file).
+HumanSimServiceConfig loadHumanSimConfig(const std::string& path, const std::string& preset = "");
 
 }  // namespace phri

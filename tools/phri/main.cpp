@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   phri::cli::addFitRelevanceCommand(app);
   phri::cli::addScoreRecordedCommand(app);
   phri::cli::addPlanCommand(app);
+  phri::cli::addExperimentCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

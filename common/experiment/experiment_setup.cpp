@@ -1,0 +1,59 @@
+#include "experiment/experiment_setup.hpp"
+
+#include <filesystem>
+
+#include "planning/planner_options.hpp"
+#include "util/error.hpp"
+
+namespace phri {
+
+HumanSimServiceConfig ExperimentSetup::preset(const std::string& name) const {
+  return loadHumanSimConfig(human_config_path, name);
+}
+
+int ExperimentSetup::featureIndex(const std::string& name, const std::string& where) const {
+  for (size_t i = 0; i < task.features.size(); ++i) {
+    if (task.features[i]->name() == name) return static_cast<int>(i);
+  }
+  throw InputError(where, "task " + task_path + " has no feature '" + name + "'");
+}
+
+ExperimentSetup loadExperimentSetup(const std::string& config_dir, const std::string& task_path,
+                                    const std::string& relevance_path) {
+  const auto file = [&](const std::string& name) {
+    const std::string path = (std::filesystem::path(config_dir) / name).string();
+    if (!std::filesystem::exists(path)) throw InputError(path, "not found (expected in the config directory)");
+    return path;
+  };
+  ExperimentSetup s;
+  s.task_path = task_path;
+  s.task = loadTask(task_path);
+  const ArmSimServiceConfig arm = loadArmSimConfig(file("arm_sim.yaml"));
+  if (arm.robot->dof() != s.task.robot->dof()) throw InputError(task_path, "robot differs from arm_sim.yaml's");
+  s.arm = arm.arm;
+  s.arm.initial_q = s.task.start;  // the services' demo does the same (run-system.sh)
+  s.monitor = loadTorqueMonitorConfig(file("torque_monitor.yaml")).monitor;
+  s.human_config_path = file("human_sim.yaml");
+  s.human = loadHumanSimConfig(s.human_config_path).human;
+  const BetaEstimatorServiceConfig estimator = loadBetaEstimatorServiceConfig(file("beta_estimator.yaml"));
+  s.deformation_mu = estimator.task.deformation_mu;
+  s.remembered_plans = estimator.remembered_plans;
+  s.inference = estimator.inference;
+  if (!relevance_path.empty()) s.inference.relevance = RelevanceModel::load(relevance_path);
+  const ThetaLearnerServiceConfig learner = loadThetaLearnerServiceConfig(file("theta_learner.yaml"));
+  for (size_t i = 0; i < learner.known.size(); ++i) s.learner_initial_theta[learner.known[i]] = learner.initial_theta[i];
+  const PlannerServiceConfig planner = loadPlannerServiceConfig(file("planner.yaml"));
+  s.planner = loadPlannerOptions(task_path);
+  s.planner_theta = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(s.task.features.size()));
+  // planner.yaml's weights are by feature name; carry them over to this task's order.
+  for (size_t i = 0; i < planner.task.features.size(); ++i) {
+    for (size_t j = 0; j < s.task.features.size(); ++j) {
+      if (s.task.features[j]->name() == planner.task.features[i]->name()) s.planner_theta[j] = planner.theta[i];
+    }
+  }
+  s.start_delay = planner.start_delay;
+  s.replan_lookahead = planner.replan_lookahead;
+  return s;
+}
+
+}  // namespace phri

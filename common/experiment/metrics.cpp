@@ -1,0 +1,28 @@
+#include "experiment/metrics.hpp"
+
+#include "util/error.hpp"
+
+namespace phri {
+
+double thetaPathLength(const std::vector<ThetaState>& path) {
+  double length = 0.0;
+  for (size_t k = 1; k < path.size(); ++k) length += (path[k].theta - path[k - 1].theta).norm();
+  return length;
+}
+
+StudyRegret studyRegret(const Eigen::VectorXd& theta_star, const Eigen::VectorXd& phi_ideal, const Eigen::VectorXd& phi_actual,
+              const std::vector<bool>& counted) {
+  if (phi_ideal.size() != theta_star.size() || phi_actual.size() != theta_star.size() ||
+      static_cast<Eigen::Index>(counted.size()) != theta_star.size()) {
+    throw InputError("regret", "θ*, Φ(ξ_θ*), Φ(ξ_actual) and the counted mask must have one entry per task feature");
+  }
+  StudyRegret r;
+  r.feature_gap = (phi_ideal - phi_actual).cwiseAbs();
+  for (Eigen::Index i = 0; i < theta_star.size(); ++i) {
+    if (counted[static_cast<size_t>(i)]) r.features += r.feature_gap[i];
+  }
+  r.cost = theta_star.dot(phi_actual) - theta_star.dot(phi_ideal);
+  return r;
+}
+
+}  // namespace phri

@@ -1,0 +1,126 @@
+#include "experiment/offline_experiment.hpp"
+
+#include <map>
+#include <random>
+
+#include "experiment/closed_loop.hpp"
+#include "util/error.hpp"
+
+namespace phri {
+namespace {
+
+std::string join(const std::vector<std::string>& names) {
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "" : "+") + n;
+  return out;
+}
+
+}  // namespace
+
+OfflineResult runOfflineExperiment(const ExperimentSetup& setup, const OfflineOptions& options,
+                                   const std::function<void(int, int)>& progress) {
+  if (options.participants < 1 || options.trials < 1) throw InputError("offline experiment", "needs at least one participant and trial");
+  for (const auto& f : options.features) setup.featureIndex(f, "offline experiment");
+  // Every non-empty subset of the corrected features, as recorded_scoring scores real pushes.
+  std::vector<std::vector<std::string>> spaces;
+  for (unsigned mask = 1; mask < (1u << options.features.size()); ++mask) {
+    std::vector<std::string> space;
+    for (size_t i = 0; i < options.features.size(); ++i) {
+      if (mask & (1u << i)) space.push_back(options.features[i]);
+    }
+    spaces.push_back(space);
+  }
+  OfflineResult result;
+  result.participants = makeParticipants(options.participants, options.seed, options.ranges);
+  const int total = options.participants * static_cast<int>(options.features.size()) * options.trials;
+  int done = 0;
+  for (const Participant& person : result.participants) {
+    for (size_t f = 0; f < options.features.size(); ++f) {
+      const std::string& corrected = options.features[f];
+      for (int trial = 1; trial <= options.trials; ++trial) {
+        const uint64_t trial_seed = mixSeed(person.seed, f, static_cast<uint64_t>(trial));
+        std::mt19937_64 rng(trial_seed);
+        const double end = corrected == "human" ? options.human_window_end : options.window_end;
+        ClosedLoopConfig loop;
+        loop.estimators = spaces;
+        loop.learn = false;
+        // Asked to correct this feature once: they push at the first moment they choose to look
+        // (acceptable cost 0: any table height, tilt or closeness is worth correcting).
+        SimulatedHumanConfig human = setup.human;
+        human.theta_star = {{corrected, 1.0}};
+        human.acceptable_cost = 0.0;
+        human.max_pushes_per_plan = 1;
+        loop.human = person.apply(human, trial_seed);
+        loop.human_from = std::uniform_real_distribution<double>(options.window_start, end)(rng);
+        loop.sensor_seed = rng();
+        loop.stop_after_estimates = 1;
+        loop.max_sim_time = setup.start_delay + setup.task.duration + 3.0;
+        ClosedLoop system(setup, loop);
+        const LoopRecord record = system.run();
+
+        OfflineTrial t;
+        t.participant = person.id;
+        t.trial = trial;
+        t.corrected = corrected;
+        t.judge_from = loop.human_from;
+        t.wall_time = record.wall_time;
+        if (!record.human_pushes.empty()) t.peak_force = record.human_pushes.front().force.norm();
+        if (!record.pushes.empty()) {
+          const LoopPush& push = record.pushes.front();
+          t.detected = true;
+          t.push_time = push.reports.front().trajectory_time;
+          t.push_duration = push.duration;
+          t.u_h_norm2 = push.reports.front().estimate.u_h_norm2;
+          for (size_t s = 0; s < spaces.size(); ++s) {
+            for (const FeatureEstimate& e : push.reports[s].estimate.features) {
+              OfflineSample sample;
+              sample.participant = person.id;
+              sample.trial = trial;
+              sample.corrected = corrected;
+              sample.known = join(spaces[s]);
+              sample.known_count = static_cast<int>(spaces[s].size());
+              sample.feature = e.name;
+              sample.relevant = e.name == corrected;
+              sample.delta_phi = e.delta_phi;
+              sample.u_h_norm2 = push.reports[s].estimate.u_h_norm2;
+              sample.u_star_norm2 = e.u_star_norm2;
+              sample.beta = e.beta;
+              sample.status = toString(e.status());
+              result.samples.push_back(sample);
+            }
+          }
+        }
+        result.trials.push_back(t);
+        if (progress) progress(++done, total);
+      }
+    }
+  }
+
+  // P(β̂ | r) per feature and relevance, from the converged samples (β̂ = 0 means no estimate).
+  std::map<std::string, std::vector<double>> by_class[2];
+  for (const auto& s : result.samples) {
+    if (s.status == toString(CorrectionStatus::kConverged) && s.beta > 0.0) by_class[s.relevant][s.feature].push_back(s.beta);
+  }
+  result.model.variant = setup.inference.estimator.variant;
+  result.model.prior_relevant = 0.5;
+  result.model.monotone_in_beta = setup.inference.relevance.monotone_in_beta;
+  for (const auto& feature : options.features) {
+    FeatureRelevance relevance;
+    for (int r = 1; r >= 0; --r) {
+      const auto& values = by_class[r][feature];
+      if (values.size() < 2) {
+        throw InputError("offline experiment", "fewer than two " + std::string(r ? "relevant" : "irrelevant") +
+                                                   " samples of '" + feature + "' to fit: run more participants or trials");
+      }
+      const ChiSquaredFit fit = fitChiSquared(values);
+      (r ? relevance.relevant : relevance.irrelevant) = fit.distribution;
+      result.fits.push_back({feature, r == 1, fit});
+    }
+    result.model.features[feature] = relevance;
+  }
+  const std::string fallback = result.model.features.count("table") ? "table" : options.features.front();
+  result.model.fallback = result.model.features.at(fallback);
+  return result;
+}
+
+}  // namespace phri

@@ -1,0 +1,126 @@
+#include "experiment/online_experiment.hpp"
+
+#include <map>
+
+#include "experiment/closed_loop.hpp"
+#include "experiment/metrics.hpp"
+#include "planning/planner.hpp"
+#include "util/error.hpp"
+
+namespace phri {
+namespace {
+
+/// Φ(ξ_θ*): the planner with the person's true weights over the task's features.
+Eigen::VectorXd idealFeatures(const ExperimentSetup& setup, const Eigen::VectorXd& theta_star) {
+  Planner planner(setup.task, setup.planner);
+  PlanRequest request = planner.defaultRequest();
+  request.theta = theta_star;
+  const PlanResult result = planner.plan(request);
+  if (!result.usable) throw InputError("online experiment", "no usable plan for θ* (" + result.message + ")");
+  return result.features;
+}
+
+}  // namespace
+
+const std::vector<StudyTask>& studyTasks() {
+  static const std::vector<StudyTask> tasks = {
+      {1, "table", "table_relevant", true},
+      {2, "cup", "table_irrelevant", false},
+      {3, "cup", "cup_relevant", true},
+      {4, "table", "cup_irrelevant", false},
+  };
+  return tasks;
+}
+
+OnlineResult runOnlineExperiment(const ExperimentSetup& setup, const OnlineOptions& options,
+                                 const std::function<void(int, int)>& progress) {
+  if (options.participants < 1 || options.trials < 1 || options.tasks.empty()) {
+    throw InputError("online experiment", "needs at least one participant, trial and task");
+  }
+  std::vector<StudyTask> tasks;
+  for (int number : options.tasks) {
+    if (number < 1 || number > 4) throw InputError("--tasks", "task " + std::to_string(number) + " is not one of 1, 2, 3, 4");
+    tasks.push_back(studyTasks()[static_cast<size_t>(number - 1)]);
+  }
+  const int table = setup.featureIndex("table", "online experiment"), cup = setup.featureIndex("cup", "online experiment");
+  std::vector<bool> counted(setup.task.features.size(), false);
+  counted[static_cast<size_t>(table)] = counted[static_cast<size_t>(cup)] = true;
+
+  std::map<std::string, HumanSimServiceConfig> people;
+  std::map<std::string, std::pair<Eigen::VectorXd, Eigen::VectorXd>> ideal;  // preset → (θ*, Φ(ξ_θ*))
+  for (const auto& task : tasks) {
+    if (people.count(task.preset)) continue;
+    people.emplace(task.preset, setup.preset(task.preset));
+    Eigen::VectorXd theta_star = setup.planner_theta;  // efficiency as the planner weighs it
+    for (const auto& [name, weight] : people.at(task.preset).human.theta_star) {
+      theta_star[setup.featureIndex(name, setup.human_config_path + ": " + task.preset)] = weight;
+    }
+    ideal[task.preset] = {theta_star, idealFeatures(setup, theta_star)};
+  }
+
+  OnlineResult result;
+  result.participants = makeParticipants(options.participants, options.seed, options.ranges);
+  const LearningMethod methods[] = {LearningMethod::kFixed, LearningMethod::kAdaptive};
+  const int total = options.participants * static_cast<int>(tasks.size()) * 2 * options.trials;
+  int done = 0;
+  for (const Participant& person : result.participants) {
+    for (const auto& task : tasks) {
+      for (LearningMethod method : methods) {
+        for (int trial = 1; trial <= options.trials; ++trial) {
+          const uint64_t trial_seed = mixSeed(person.seed, 100 + static_cast<uint64_t>(task.number), static_cast<uint64_t>(trial));
+          ClosedLoopConfig loop;
+          loop.estimators = {{task.known}};
+          loop.learn = true;
+          loop.method = method;
+          loop.human = person.apply(people.at(task.preset).human, trial_seed);
+          loop.sensor_seed = mixSeed(trial_seed, 1);
+          loop.max_sim_time = setup.start_delay + setup.task.duration + 20.0;
+          ClosedLoop system(setup, loop);
+          const LoopRecord record = system.run();
+
+          FeatureSet features = setup.task.featureSet();
+          const Eigen::VectorXd phi = features.evaluate(record.executed.waypoints);
+          const auto& [theta_star, phi_ideal] = ideal.at(task.preset);
+          const StudyRegret r = studyRegret(theta_star, phi_ideal, phi, counted);
+          OnlineRun run;
+          run.participant = person.id;
+          run.task = task.number;
+          run.relevant = task.relevant;
+          run.method = toString(method);
+          run.trial = trial;
+          run.interactions = static_cast<int>(record.pushes.size());
+          double p_sum = 0.0;
+          for (const auto& push : record.pushes) {
+            run.interaction_time += push.duration;
+            for (const auto& f : push.reports.front().estimate.features) p_sum += f.p_relevant;
+          }
+          run.mean_p_relevant = record.pushes.empty() ? 0.0 : p_sum / static_cast<double>(record.pushes.size());
+          run.path_length = thetaPathLength(record.thetas);
+          run.theta_final = record.thetas.back().theta[0];
+          run.regret_features = r.features;
+          run.regret_cost = r.cost;
+          run.phi_table = phi[table];
+          run.phi_cup = phi[cup];
+          run.ideal_phi_table = phi_ideal[table];
+          run.ideal_phi_cup = phi_ideal[cup];
+          run.reached_goal = record.reached_goal;
+          run.plans = record.plans;
+          run.plan_refusals = record.plan_refusals;
+          run.replan_failures = record.replan_failures;
+          run.sim_time = record.sim_time;
+          run.wall_time = record.wall_time;
+          run.planning_time = record.planning_time;
+          result.runs.push_back(run);
+          for (size_t k = 0; k < record.thetas.size(); ++k) {
+            result.theta_path.push_back({person.id, task.number, trial, run.method, static_cast<int>(k),
+                                         1e-6 * static_cast<double>(record.thetas[k].utime), record.thetas[k].theta[0]});
+          }
+          if (progress) progress(++done, total);
+        }
+      }
+    }
+  }
+  return result;
+}
+
+}  // namespace phri

@@ -1,0 +1,84 @@
+#pragma once
+/// @file
+/// The online user study of Bobu et al. (2018), "Online Learning User Study", with simulated
+/// people: 2 × 2 within subjects, learning method {fixed (eq:corl_update), adaptive
+/// (eq:theta_update)} × relevance {relevant, irrelevant}, over the paper's four tasks.
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "experiment/experiment_setup.hpp"
+#include "experiment/participant.hpp"
+
+namespace phri {
+
+/// One of the paper's tasks: what the robot knows and which of human_sim.yaml's people
+/// corrects it.
+struct StudyTask {
+  int number = 1;
+  std::string known;    ///< the robot's one learnable feature
+  std::string preset;   ///< human_sim.yaml preset: θ* and acceptable cost of the person
+  bool relevant = true; ///< the person corrects the feature the robot knows
+};
+
+/// Tasks 1–4: 1 knows table, corrects table; 2 knows cup, corrects table; 3 knows cup,
+/// corrects cup; 4 knows table, corrects cup.
+const std::vector<StudyTask>& studyTasks();
+
+struct OnlineOptions {
+  int participants = 12;
+  int trials = 2;        ///< the paper's two recorded rounds per task and method
+  uint64_t seed = 1;
+  std::vector<int> tasks = {1, 2, 3, 4};
+  ParticipantRanges ranges;
+};
+
+/// One run: a participant, a task, a method, a trial, from the task's initial θ̂ to the goal.
+struct OnlineRun {
+  int participant = 0;
+  int task = 0;
+  bool relevant = true;
+  std::string method;
+  int trial = 0;
+  int interactions = 0;          ///< pushes estimated
+  double interaction_time = 0.0; ///< s the person spent pushing (monitor start to end)
+  double path_length = 0.0;      ///< θ̂ path length through weight space
+  double theta_final = 0.0;      ///< the learned weight of the known feature
+  double regret_features = 0.0;  ///< Σ_i |Φ_i(ξ_θ*) − Φ_i(ξ_actual)| over table and cup
+  double regret_cost = 0.0;      ///< θ*ᵀΦ(ξ_actual) − θ*ᵀΦ(ξ_θ*)
+  double phi_table = 0.0, phi_cup = 0.0;            ///< Φ(ξ_actual)
+  double ideal_phi_table = 0.0, ideal_phi_cup = 0.0;///< Φ(ξ_θ*)
+  double mean_p_relevant = 0.0;  ///< mean P(r = 1 | β̂) of the run's pushes (0 without pushes)
+  bool reached_goal = false;
+  int plans = 0, plan_refusals = 0, replan_failures = 0;
+  double sim_time = 0.0;
+  double wall_time = 0.0;        ///< not in the CSV: it differs between identical runs
+  double planning_time = 0.0;    ///< wall s in the planner; likewise
+};
+
+/// One θ̂ step of a run (the path through weight space).
+struct OnlineThetaStep {
+  int participant = 0, task = 0, trial = 0;
+  std::string method;
+  int step = 0;
+  double time = 0.0;   ///< sim s
+  double theta = 0.0;  ///< the known feature's weight
+};
+
+struct OnlineResult {
+  std::vector<Participant> participants;
+  std::vector<OnlineRun> runs;
+  std::vector<OnlineThetaStep> theta_path;
+};
+
+/// Runs participants × tasks × methods × trials, each a ClosedLoop from the task's initial θ̂
+/// (theta_learner.yaml's) to the goal. ξ_θ* is planned once per θ* with the person's weights on
+/// the true features (efficiency 1 as in planner.yaml). The person's noise seed is shared by the
+/// two methods of one participant, task and trial (a paired comparison).
+/// `progress(done, total)` after every run. Throws InputError for an unknown task number or
+/// when ξ_θ* cannot be planned.
+OnlineResult runOnlineExperiment(const ExperimentSetup& setup, const OnlineOptions& options,
+                                 const std::function<void(int, int)>& progress = {});
+
+}  // namespace phri

@@ -1,0 +1,102 @@
+// phri experiment online: the paper's 2 × 2 within-subjects study with simulated people;
+// runs.csv, theta_path.csv, participants.csv, summary.json, plots and report.md.
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "experiment/online_experiment.hpp"
+#include "experiment_support.hpp"
+#include "util/data_paths.hpp"
+#include "util/error.hpp"
+
+namespace phri::cli {
+namespace {
+
+void writeCsvs(const OnlineResult& r, const std::string& dir) {
+  std::ofstream people(dir + "/participants.csv");
+  people.precision(17);
+  people << "participant,skill,magnitude_noise,force,grip_offset_x,grip_offset_y,grip_offset_z,tolerance\n";
+  for (const auto& p : r.participants) {
+    people << p.id << "," << p.skill << "," << p.magnitude_noise << "," << p.force << "," << p.grip_offset.x() << ","
+           << p.grip_offset.y() << "," << p.grip_offset.z() << "," << p.tolerance << "\n";
+  }
+  std::ofstream runs(dir + "/runs.csv");
+  runs.precision(17);
+  runs << "participant,task,relevant,method,trial,interactions,interaction_time,path_length,theta_final,regret_features,"
+          "regret_cost,phi_table,phi_cup,ideal_phi_table,ideal_phi_cup,mean_p_relevant,reached_goal,plans,plan_refusals,"
+          "replan_failures,sim_time\n";
+  for (const auto& x : r.runs) {
+    runs << x.participant << "," << x.task << "," << x.relevant << "," << x.method << "," << x.trial << "," << x.interactions
+         << "," << x.interaction_time << "," << x.path_length << "," << x.theta_final << "," << x.regret_features << ","
+         << x.regret_cost << "," << x.phi_table << "," << x.phi_cup << "," << x.ideal_phi_table << "," << x.ideal_phi_cup
+         << "," << x.mean_p_relevant << "," << x.reached_goal << "," << x.plans << "," << x.plan_refusals << ","
+         << x.replan_failures << "," << x.sim_time << "\n";
+  }
+  std::ofstream path(dir + "/theta_path.csv");
+  path.precision(17);
+  path << "participant,task,method,trial,step,time,theta\n";
+  for (const auto& s : r.theta_path) {
+    path << s.participant << "," << s.task << "," << s.method << "," << s.trial << "," << s.step << "," << s.time << ","
+         << s.theta << "\n";
+  }
+}
+
+}  // namespace
+
+void addOnlineExperiment(CLI::App& experiment) {
+  auto* cmd = experiment.add_subcommand("online", "the 2 x 2 online study (method fixed|adaptive x relevance) over the "
+                                                  "paper's four tasks, with simulated people");
+  auto o = std::make_shared<ExperimentOptions>();
+  addExperimentOptions(*cmd, *o, 2);
+  auto tasks = std::make_shared<std::string>("1,2,3,4");
+  cmd->add_option("--relevance", o->relevance, "relevance model YAML (default: deploy/config/relevance_sim.yaml, "
+                                               "fitted by `phri experiment offline`)")->check(CLI::ExistingFile);
+  cmd->add_option("--tasks", *tasks, "the paper's tasks to run, e.g. 1,2 (default 1,2,3,4)");
+  cmd->callback([o, tasks] {
+    const auto wall_start = std::chrono::steady_clock::now();
+    OnlineOptions options;
+    options.participants = o->participants;
+    options.trials = o->trials;
+    options.seed = o->seed;
+    options.tasks.clear();
+    for (double t : parseNumberList(*tasks, "--tasks")) {
+      if (t != static_cast<int>(t)) throw InputError("--tasks", "task numbers are integers 1 to 4");
+      options.tasks.push_back(static_cast<int>(t));
+    }
+    const std::string relevance = o->relevance.empty() ? dataPath("config/relevance_sim.yaml") : o->relevance;
+    const ExperimentSetup setup = loadExperimentSetup(experimentConfigDir(*o), experimentTask(*o), relevance);
+    std::filesystem::create_directories(o->out);
+    ProgressBar bar("online: runs", options.participants * static_cast<int>(options.tasks.size()) * 2 * options.trials);
+    const OnlineResult result = runOnlineExperiment(setup, options, [&](int done, int) { bar.update(done); });
+    bar.finish();
+    writeCsvs(result, o->out);
+    double planning = 0.0, loops = 0.0;
+    for (const auto& r : result.runs) {
+      planning += r.planning_time;
+      loops += r.wall_time;
+    }
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    const nlohmann::json summary = {
+        {"experiment", "online"},
+        {"participants", o->participants},
+        {"trials", o->trials},
+        {"seed", o->seed},
+        {"tasks", options.tasks},
+        {"task", setup.task_path},
+        {"relevance", relevance},
+        {"variant", toString(setup.inference.estimator.variant)},
+        {"runs", result.runs.size()},
+        {"wall_time_s", wall},
+        {"loop_wall_time_s", loops},
+        {"planning_wall_time_s", planning},
+    };
+    std::ofstream(o->out + "/summary.json") << summary.dump(2) << "\n";
+    runExperimentReport("online", o->out);
+    std::cout << summary.dump(2) << "\n";
+  });
+}
+
+}  // namespace phri::cli

@@ -1,0 +1,59 @@
+#include "experiment_support.hpp"
+
+#include <cstdio>
+#include <iostream>
+#include <stdexcept>
+
+#include "report_writer.hpp"
+#include "util/data_paths.hpp"
+
+namespace phri::cli {
+namespace {
+
+std::string clock(double seconds) {
+  const int s = static_cast<int>(seconds + 0.5);
+  char text[32];
+  std::snprintf(text, sizeof text, "%02d:%02d", s / 60, s % 60);
+  return text;
+}
+
+}  // namespace
+
+void addExperimentOptions(CLI::App& cmd, ExperimentOptions& o, int default_trials) {
+  o.trials = default_trials;
+  cmd.add_option("--participants", o.participants, "simulated participants (default 12)")->check(CLI::Range(1, 1000));
+  cmd.add_option("--trials", o.trials, "trials per participant and condition")->check(CLI::Range(1, 100));
+  cmd.add_option("--seed", o.seed, "seed of every random number (same seed, same numbers)");
+  cmd.add_option("--out", o.out, "output directory")->required();
+  cmd.add_option("--task", o.task, "task YAML (default: deploy/tasks/study.yaml, the posture of the authors' study)")
+      ->check(CLI::ExistingFile);
+  cmd.add_option("--config", o.config_dir, "directory of the services' configs (default: deploy/config)")
+      ->check(CLI::ExistingDirectory);
+}
+
+std::string experimentTask(const ExperimentOptions& o) { return o.task.empty() ? dataPath("tasks/study.yaml") : o.task; }
+std::string experimentConfigDir(const ExperimentOptions& o) { return o.config_dir.empty() ? dataPath("config") : o.config_dir; }
+
+ProgressBar::ProgressBar(std::string what, int total)
+    : what_(std::move(what)), total_(total), start_(std::chrono::steady_clock::now()) {
+  update(0);
+}
+
+void ProgressBar::update(int done) {
+  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  const int width = 30;
+  const int filled = total_ > 0 ? width * done / total_ : width;
+  const std::string eta = done > 0 ? clock(elapsed / done * (total_ - done)) : "--:--";
+  std::cerr << "\r" << what_ << " [" << std::string(filled, '#') << std::string(width - filled, '.') << "] " << done << "/"
+            << total_ << "  elapsed " << clock(elapsed) << "  ETA " << eta << std::flush;
+}
+
+void ProgressBar::finish() { std::cerr << "\n"; }
+
+void runExperimentReport(const std::string& kind, const std::string& dir) {
+  if (!runReportScript("experiment_report.py", kind + " '" + dir + "'")) {
+    throw std::runtime_error("experiment_report.py could not write " + dir + "/report.md");
+  }
+}
+
+}  // namespace phri::cli

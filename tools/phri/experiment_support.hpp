@@ -1,0 +1,48 @@
+#pragma once
+// Shared by the `phri experiment` sub-commands: options, the progress bar, CSV helpers.
+#include <chrono>
+#include <cstdint>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+namespace phri::cli {
+
+/// Options common to both experiments.
+struct ExperimentOptions {
+  int participants = 12;
+  int trials = 3;
+  uint64_t seed = 1;
+  std::string out, task, config_dir, relevance;
+};
+
+/// Adds --participants, --trials, --seed, --out, --task and --config to `cmd`.
+void addExperimentOptions(CLI::App& cmd, ExperimentOptions& o, int default_trials);
+/// The task and config paths, defaulting to the shipped study task and deploy/config.
+std::string experimentTask(const ExperimentOptions& o);
+std::string experimentConfigDir(const ExperimentOptions& o);
+
+/// A one-line progress bar with elapsed time and ETA on stderr, redrawn in place.
+class ProgressBar {
+ public:
+  ProgressBar(std::string what, int total);
+  void update(int done);
+  void finish();
+
+ private:
+  std::string what_;
+  int total_;
+  std::chrono::steady_clock::time_point start_;
+};
+
+/// Runs tools/report/experiment_report.py for DIR (offline|online); throws std::runtime_error
+/// when it fails, since report.md is one of the experiment's outputs.
+void runExperimentReport(const std::string& kind, const std::string& dir);
+
+}  // namespace phri::cli
+
+namespace phri::cli {
+/// `phri experiment offline` and `phri experiment online`, added under `experiment`.
+void addOfflineExperiment(CLI::App& experiment);
+void addOnlineExperiment(CLI::App& experiment);
+}  // namespace phri::cli

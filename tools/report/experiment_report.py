@@ -1,0 +1,345 @@
+#!/usr/bin/env python3
+"""Statistics, plots and report.md for `phri experiment offline|online` (Bobu et al., CoRL 2018).
+
+Usage: experiment_report.py offline DIR | online DIR | selftest
+  offline: reads DIR/samples.csv, trials.csv, summary.json; writes offline_histograms.png,
+           offline_means.png and report.md (Figures 3 and 4 of the paper, the repeated-measures
+           test of relevance on β̂, ROC AUC, ΔΦ of irrelevant corrections).
+  online:  reads DIR/runs.csv, summary.json; writes online_regret.png, online_path.png and
+           report.md (Figure 5, the method × relevance repeated-measures ANOVA, post-hoc tests,
+           a verdict per hypothesis H1 and H2).
+  selftest: checks the ANOVA and Holm code on hand-computed examples (exit 1 on a mismatch).
+"""
+import csv
+import json
+import math
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+from scipy import stats  # noqa: E402
+
+COLORS = {"irrelevant": "tab:blue", "relevant": "tab:orange", "fixed": "tab:gray", "adaptive": "tab:orange"}
+
+
+# ---------------------------------------------------------------- statistics
+
+
+def rm_anova_1way(y):
+    """Within-subject one-way ANOVA. y: subjects × levels. Returns (F, df1, df2, p)."""
+    y = np.asarray(y, float)
+    n, k = y.shape
+    grand = y.mean()
+    ss_a = n * ((y.mean(axis=0) - grand) ** 2).sum()
+    ss_s = k * ((y.mean(axis=1) - grand) ** 2).sum()
+    ss_err = ((y - grand) ** 2).sum() - ss_a - ss_s
+    df1, df2 = k - 1, (k - 1) * (n - 1)
+    f = (ss_a / df1) / (ss_err / df2) if ss_err > 0 else math.inf
+    return f, df1, df2, float(stats.f.sf(f, df1, df2))
+
+
+def rm_anova_2way(y):
+    """Two-factor within-subject ANOVA by sums of squares. y: subjects × a × b.
+    Returns {effect: (F, df1, df2, p)} for 'A', 'B' and 'AxB', each tested against its own
+    effect × subject error term."""
+    y = np.asarray(y, float)
+    n, a, b = y.shape
+    g = y.mean()
+    m_s = y.mean(axis=(1, 2))
+    m_a = y.mean(axis=(0, 2))
+    m_b = y.mean(axis=(0, 1))
+    m_ab = y.mean(axis=0)
+    m_sa = y.mean(axis=2)
+    m_sb = y.mean(axis=1)
+    ss_a = n * b * ((m_a - g) ** 2).sum()
+    ss_b = n * a * ((m_b - g) ** 2).sum()
+    ss_ab = n * ((m_ab - m_a[:, None] - m_b[None, :] + g) ** 2).sum()
+    ss_as = b * ((m_sa - m_s[:, None] - m_a[None, :] + g) ** 2).sum()
+    ss_bs = a * ((m_sb - m_s[:, None] - m_b[None, :] + g) ** 2).sum()
+    resid = y - m_sa[:, :, None] - m_sb[:, None, :] - m_ab[None] + m_s[:, None, None] + m_a[None, :, None] + m_b[None, None, :] - g
+    ss_abs = (resid ** 2).sum()
+    out = {}
+    for name, ss, df, ss_e, df_e in [("A", ss_a, a - 1, ss_as, (a - 1) * (n - 1)),
+                                     ("B", ss_b, b - 1, ss_bs, (b - 1) * (n - 1)),
+                                     ("AxB", ss_ab, (a - 1) * (b - 1), ss_abs, (a - 1) * (b - 1) * (n - 1))]:
+        f = (ss / df) / (ss_e / df_e) if ss_e > 0 else math.inf
+        out[name] = (f, df, df_e, float(stats.f.sf(f, df, df_e)))
+    return out
+
+
+def holm(pvalues):
+    """Holm–Bonferroni adjusted p-values, in the input order."""
+    order = np.argsort(pvalues)
+    m = len(pvalues)
+    adjusted = np.empty(m)
+    running = 0.0
+    for rank, i in enumerate(order):
+        running = max(running, min(1.0, (m - rank) * pvalues[i]))
+        adjusted[i] = running
+    return adjusted
+
+
+def ci95(values):
+    """Half-width of the 95 % t confidence interval of the mean."""
+    values = np.asarray(values, float)
+    if len(values) < 2:
+        return 0.0
+    return float(stats.t.ppf(0.975, len(values) - 1) * values.std(ddof=1) / math.sqrt(len(values)))
+
+
+def fmt_p(p):
+    return f"{p:.2g}" if p >= 1e-4 else f"{p:.1e}"
+
+
+def selftest():
+    ok = True
+
+    def check(name, got, want, tol=1e-4):
+        nonlocal ok
+        good = abs(got - want) <= tol * max(1.0, abs(want))
+        ok &= good
+        print(f"{name}: {got:.6g} (expected {want:.6g}) {'ok' if good else 'MISMATCH'}")
+
+    # One factor, 3 subjects: levels (1,2,3) and (2,4,6). SS_A = 6, SS_S = 9, SS_err = 1 → F(1,2) = 12.
+    f, df1, df2, _ = rm_anova_1way([[1, 2], [2, 4], [3, 6]])
+    check("one-way F", f, 12.0)
+    check("one-way df2", df2, 2)
+    # Two factors, 3 subjects, cells (a0b0, a0b1, a1b0, a1b1); by hand, each effect's F is
+    # n·d̄²/s² of its per-subject contrast d: A [3, 4, 1.5] → 15.2105; B [2, 2, 2.5] → 169;
+    # A×B [2, 4, −1] → 1.31579.
+    y = np.array([[[1, 2], [3, 6]], [[2, 2], [4, 8]], [[3, 6], [5, 7]]], float)
+    r = rm_anova_2way(y)
+    check("two-way F(A)", r["A"][0], 15.2105)
+    check("two-way F(B)", r["B"][0], 169.0)
+    check("two-way F(AxB)", r["AxB"][0], 1.31579)
+    check("two-way df", r["AxB"][2], 2)
+    adj = holm([0.01, 0.04, 0.03])
+    check("holm 1", adj[0], 0.03)
+    check("holm 2", adj[1], 0.06)
+    check("holm 3", adj[2], 0.06)
+    return 0 if ok else 1
+
+
+# ---------------------------------------------------------------- offline
+
+
+def offline(out):
+    summary = json.load(open(f"{out}/summary.json"))
+    rows = [r for r in csv.DictReader(open(f"{out}/samples.csv")) if r["status"] == "converged"]
+    trials = list(csv.DictReader(open(f"{out}/trials.csv")))
+    features = summary["features"]
+    fits = {(f["feature"], f["relevant"]): f for f in summary["fits"]}
+    label = {"1": "relevant", "0": "irrelevant"}
+
+    fig, axes = plt.subplots(1, len(features), figsize=(4.3 * len(features), 3.8), squeeze=False)
+    for ax, feature in zip(axes[0], features):
+        values = {r: np.array([float(x["beta"]) for x in rows if x["feature"] == feature and x["relevant"] == r]) for r in "01"}
+        everything = np.concatenate([values["0"], values["1"]])
+        top = np.percentile(everything, 95) if len(everything) else 1.0
+        bins = np.linspace(0, max(top, 1e-6), 30)
+        grid = np.linspace(top / 400, top, 400)
+        for r in "01":
+            ax.hist(np.clip(values[r], 0, top), bins, density=True, alpha=0.5, color=COLORS[label[r]],
+                    label=f"{label[r]} (n={len(values[r])})")
+            fit = fits.get((feature, r == "1"))
+            if fit:
+                ax.plot(grid, stats.chi2.pdf(grid, fit["df"], scale=fit["scale"]), color=COLORS[label[r]], lw=2,
+                        label=f"χ²(df {fit['df']:.2f}, scale {fit['scale']:.3g})")
+        ax.set_title(f"P(β̂ | r): {feature}")
+        ax.set_xlabel(f"β̂ ({summary['variant']} variant), clipped at the 95th percentile")
+        ax.set_ylim(0, None)
+        ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(f"{out}/offline_histograms.png", dpi=110)
+
+    # Figure 4: mean β̂ and mean |ΔΦ| per condition, per feature.
+    fig, axes = plt.subplots(1, 2, figsize=(10, 3.8))
+    width = 0.38
+    for ax, key, title in [(axes[0], "beta", "mean β̂"), (axes[1], "delta_phi", "mean |ΔΦ|")]:
+        for j, r in enumerate("01"):
+            means, errors = [], []
+            for feature in features:
+                v = [abs(float(x[key])) for x in rows if x["feature"] == feature and x["relevant"] == r]
+                means.append(np.mean(v) if v else 0.0)
+                errors.append(ci95(v))
+            ax.bar(np.arange(len(features)) + (j - 0.5) * width, means, width, yerr=errors, capsize=3,
+                   color=COLORS[label[r]], label=label[r])
+        ax.set_xticks(np.arange(len(features)))
+        ax.set_xticklabels(features)
+        ax.set_title(f"{title} (95 % CI)")
+        ax.legend()
+    fig.tight_layout()
+    fig.savefig(f"{out}/offline_means.png", dpi=110)
+
+    # Repeated measures: per participant, the mean β̂ of their relevant and irrelevant samples.
+    participants = sorted({int(x["participant"]) for x in rows})
+    cells = []
+    for p in participants:
+        cell = []
+        for r in "10":
+            v = [float(x["beta"]) for x in rows if int(x["participant"]) == p and x["relevant"] == r]
+            cell.append(np.mean(v) if v else np.nan)
+        cells.append(cell)
+    cells = np.array([c for c in cells if not np.isnan(c).any()])
+    rm = rm_anova_1way(cells) if len(cells) >= 2 else (math.nan, 1, 0, math.nan)
+    beta_r = np.array([float(x["beta"]) for x in rows if x["relevant"] == "1"])
+    beta_i = np.array([float(x["beta"]) for x in rows if x["relevant"] == "0"])
+    pooled = stats.f_oneway(beta_r, beta_i) if len(beta_r) > 1 and len(beta_i) > 1 else None
+    log_rm = rm_anova_1way(np.log(np.maximum(cells, 1e-12))) if len(cells) >= 2 else (math.nan, 1, 0, math.nan)
+
+    md = [f"# Offline β̂ experiment (simulated people)\n",
+          f"{summary['participants']} simulated participants × {len(features)} corrected features × "
+          f"{summary['trials']} trials on `{summary['task']}`, seed {summary['seed']}: "
+          f"{summary['trials_detected']} of {summary['trials_run']} corrections detected by the torque monitor, "
+          f"{summary['samples']} (push, hypothesis space, known feature) samples, {len(rows)} with a converged u*_H. "
+          f"β̂ variant: `{summary['variant']}`. Wall time {summary['wall_time_s']:.1f} s.\n",
+          "Files: `samples.csv` (every sample), `trials.csv` (every correction), `participants.csv`, "
+          "`relevance.yaml` (the fitted P(β̂ | r)), `summary.json`.\n",
+          "## β̂ by relevance (paper: Figure 3 and Figure 4a)\n",
+          "![histograms](offline_histograms.png)\n", "![means](offline_means.png)\n",
+          "| feature | mean β̂ relevant (n) | mean β̂ irrelevant (n) | median relevant | median irrelevant | mean \\|ΔΦ\\| relevant | mean \\|ΔΦ\\| irrelevant |",
+          "|---|---|---|---|---|---|---|"]
+    for feature in features + ["all"]:
+        sel = lambda r: [x for x in rows if x["relevant"] == r and (feature == "all" or x["feature"] == feature)]  # noqa: E731
+        b = {r: [float(x["beta"]) for x in sel(r)] for r in "01"}
+        d = {r: [abs(float(x["delta_phi"])) for x in sel(r)] for r in "01"}
+        md.append(f"| {feature} | {np.mean(b['1']):.3f} ({len(b['1'])}) | {np.mean(b['0']):.3f} ({len(b['0'])}) | "
+                  f"{np.median(b['1']):.3f} | {np.median(b['0']):.3f} | {np.mean(d['1']):.4f} | {np.mean(d['0']):.4f} |")
+    md += ["", "## Repeated-measures test of relevance on β̂ (paper: F(1,521) = 9.9, p = 0.0017)\n",
+           f"- Within-subject ANOVA on each participant's mean β̂ of relevant and of irrelevant samples: "
+           f"**F({rm[1]},{rm[2]}) = {rm[0]:.2f}, p = {fmt_p(rm[3])}** ({len(cells)} participants).",
+           f"- The same on log β̂ means (β̂ is heavy-tailed): F({log_rm[1]},{log_rm[2]}) = {log_rm[0]:.2f}, p = {fmt_p(log_rm[3])}."]
+    if pooled is not None:
+        md.append(f"- Every sample as its own observation (one-way ANOVA, the degrees of freedom the paper's F(1,521) "
+                  f"suggests): F(1,{len(beta_r) + len(beta_i) - 2}) = {pooled.statistic:.2f}, p = {fmt_p(pooled.pvalue)}.")
+    md += ["", "## P(β̂ | r): χ² fits (maximum likelihood, loc 0)\n",
+           "| feature | r | df | scale | samples | KS statistic |", "|---|---|---|---|---|---|"]
+    for f in summary["fits"]:
+        md.append(f"| {f['feature']} | {int(f['relevant'])} | {f['df']:.4g} | {f['scale']:.4g} | {f['samples']} | {f['ks']:.3f} |")
+    md += ["", "## Relevance detection: ROC AUC\n",
+           "P(r = 1 | β̂) from the fits above, evaluated on the same samples (in sample, optimistic).\n",
+           "| feature | AUC of β̂ | AUC of P(r=1\\|β̂) | samples |", "|---|---|---|---|"]
+    for feature, a in summary["auc"].items():
+        fmt_auc = lambda v: "–" if v is None else f"{v:.3f}"  # noqa: E731
+        md.append(f"| {feature} | {fmt_auc(a['beta'])} | {fmt_auc(a['p_relevant'])} | {a['samples']} |")
+    d_irr = [abs(float(x["delta_phi"])) for x in rows if x["relevant"] == "0"]
+    d_rel = [abs(float(x["delta_phi"])) for x in rows if x["relevant"] == "1"]
+    share = np.mean([v > 0.1 * np.median(d_rel) for v in d_irr]) if d_irr and d_rel else math.nan
+    md += ["", "## ΔΦ of irrelevant corrections (paper: Figure 4b, H2)\n",
+           f"Mean |ΔΦ| of irrelevant samples {np.mean(d_irr):.4f} against {np.mean(d_rel):.4f} for relevant ones "
+           f"(ratio {np.mean(d_irr) / np.mean(d_rel):.2f}); {share * 100:.0f} % of irrelevant samples change their feature by more "
+           f"than a tenth of the median relevant change. A learner that trusts every push (eq:corl_update) would move θ̂ by "
+           f"α·ΔΦ on each of them.", ""]
+    detected = {}
+    for t in trials:
+        detected.setdefault(t["corrected"], []).append(t["detected"] == "1")
+    md.append("Corrections detected per feature: " + ", ".join(f"{k} {sum(v)}/{len(v)}" for k, v in detected.items()) + ".\n")
+    open(f"{out}/report.md", "w").write("\n".join(md))
+
+
+# ---------------------------------------------------------------- online
+
+
+def online(out):
+    summary = json.load(open(f"{out}/summary.json"))
+    runs = list(csv.DictReader(open(f"{out}/runs.csv")))
+    tasks = sorted({int(r["task"]) for r in runs})
+    methods = ["fixed", "adaptive"]
+    participants = sorted({int(r["participant"]) for r in runs})
+
+    def values(metric, task, method):
+        """Per participant: the mean over trials of `metric` in one task and method."""
+        out_values = []
+        for p in participants:
+            v = [float(r[metric]) for r in runs if int(r["participant"]) == p and int(r["task"]) == task and r["method"] == method]
+            if v:
+                out_values.append(np.mean(v))
+        return np.array(out_values)
+
+    plots = {"regret_features": ("online_regret.png", "regret |Φ(ξ_θ*) − Φ(ξ_actual)| (table + cup)"),
+             "path_length": ("online_path.png", "θ̂ path length through weight space")}
+    for metric, (name, title) in plots.items():
+        fig, ax = plt.subplots(figsize=(1.8 * len(tasks) + 2, 3.8))
+        width = 0.38
+        for j, method in enumerate(methods):
+            means = [values(metric, t, method).mean() for t in tasks]
+            errors = [ci95(values(metric, t, method)) for t in tasks]
+            ax.bar(np.arange(len(tasks)) + (j - 0.5) * width, means, width, yerr=errors, capsize=3, color=COLORS[method], label=method)
+        ax.set_xticks(np.arange(len(tasks)))
+        ax.set_xticklabels([f"task {t}\n({'relevant' if t in (1, 3) else 'irrelevant'})" for t in tasks])
+        ax.set_title(f"{title}, mean over participants (95 % CI)", fontsize=9)
+        ax.legend()
+        fig.tight_layout()
+        fig.savefig(f"{out}/{name}", dpi=110)
+
+    md = [f"# Online study analogue (simulated people)\n",
+          f"{len(participants)} simulated participants × tasks {tasks} × methods {{fixed (eq:corl_update), adaptive "
+          f"(eq:theta_update)}} × {summary['trials']} trials = {len(runs)} runs on `{summary['task']}`, seed {summary['seed']}; "
+          f"relevance model `{summary['relevance']}` ({summary['variant']} β̂). Wall time {summary['wall_time_s']:.1f} s, "
+          f"of which {summary['planning_wall_time_s']:.1f} s in the planner.\n",
+          "Files: `runs.csv` (every run), `theta_path.csv` (every θ̂ step), `participants.csv`, `summary.json`.\n",
+          "![regret](online_regret.png)\n", "![path](online_path.png)\n",
+          "## Per task and method (means over runs)\n",
+          "| task | method | regret (features) | regret (cost θ*ᵀΔΦ) | θ̂ path length | final θ̂ | interactions | interaction time s | mean P(r=1\\|β̂) | reached goal |",
+          "|---|---|---|---|---|---|---|---|---|---|"]
+    for t in tasks:
+        for m in methods:
+            sel = [r for r in runs if int(r["task"]) == t and r["method"] == m]
+            mean = lambda k: np.mean([float(r[k]) for r in sel])  # noqa: E731
+            md.append(f"| {t} | {m} | {mean('regret_features'):.3f} | {mean('regret_cost'):.3f} | {mean('path_length'):.3f} | "
+                      f"{mean('theta_final'):+.3f} | {mean('interactions'):.2f} | {mean('interaction_time'):.2f} | "
+                      f"{mean('mean_p_relevant'):.3f} | {sum(r['reached_goal'] == '1' for r in sel)}/{len(sel)} |")
+
+    verdicts = []
+    have_both = any(t in (1, 3) for t in tasks) and any(t in (2, 4) for t in tasks)
+    for metric, title in [("regret_features", "regret in feature space"), ("regret_cost", "cost regret θ*ᵀΦ"),
+                          ("path_length", "θ̂ path length")]:
+        md += ["", f"## {title}: repeated-measures ANOVA, method × relevance\n"]
+        if not have_both or len(participants) < 2:
+            md.append("Needs relevant and irrelevant tasks and at least two participants.")
+            continue
+        # Cell = a participant's mean over the trials and the two tasks of one relevance level.
+        y = np.zeros((len(participants), 2, 2))
+        for i, p in enumerate(participants):
+            for a, m in enumerate(methods):
+                for b, rel in enumerate(["1", "0"]):
+                    y[i, a, b] = np.mean([float(r[metric]) for r in runs
+                                          if int(r["participant"]) == p and r["method"] == m and r["relevant"] == rel])
+        res = rm_anova_2way(y)
+        for key, name in [("A", "method"), ("B", "relevance"), ("AxB", "method × relevance")]:
+            f, d1, d2, p = res[key]
+            md.append(f"- {name}: F({d1},{d2}) = {f:.2f}, p = {fmt_p(p)}")
+        tests = [stats.ttest_rel(y[:, 0, b], y[:, 1, b]) for b in range(2)]
+        adjusted = holm([t.pvalue for t in tests])
+        md.append("\nPost hoc, paired t-tests fixed vs adaptive within each relevance level, Holm-corrected:\n")
+        for b, rel in enumerate(["relevant", "irrelevant"]):
+            md.append(f"- {rel}: fixed {y[:, 0, b].mean():.3f}, adaptive {y[:, 1, b].mean():.3f}; "
+                      f"t({len(participants) - 1}) = {tests[b].statistic:.2f}, p_Holm = {fmt_p(adjusted[b])}")
+        if metric == "regret_features":
+            rel_f, rel_a = y[:, 0, 0].mean(), y[:, 1, 0].mean()
+            irr_f, irr_a = y[:, 0, 1].mean(), y[:, 1, 1].mean()
+            # H1 (non-inferiority) is judged one-sided: is adaptive's regret significantly higher?
+            worse = stats.ttest_rel(y[:, 1, 0], y[:, 0, 0], alternative="greater").pvalue
+            h1 = worse >= 0.05
+            verdicts.append(f"- **H1** (relevant corrections: detecting irrelevance is not inferior): "
+                            f"{'supported' if h1 else 'not supported'} — adaptive {rel_a:.3f} vs fixed {rel_f:.3f} mean regret, "
+                            f"one-sided paired test of adaptive > fixed p = {fmt_p(worse)}.")
+            h2 = irr_a < irr_f and adjusted[1] < 0.05
+            verdicts.append(f"- **H2** (irrelevant corrections: detecting irrelevance reduces unintended learning): "
+                            f"{'supported' if h2 else 'not supported'} — adaptive {irr_a:.3f} vs fixed {irr_f:.3f} mean regret, "
+                            f"p_Holm = {fmt_p(adjusted[1])}.")
+    if verdicts:
+        md += ["", "## Hypotheses of the paper's online study (judged on regret in feature space)\n"] + verdicts
+    md.append("")
+    open(f"{out}/report.md", "w").write("\n".join(md))
+
+
+if __name__ == "__main__":
+    if len(sys.argv) == 2 and sys.argv[1] == "selftest":
+        sys.exit(selftest())
+    if len(sys.argv) != 3 or sys.argv[1] not in ("offline", "online"):
+        sys.exit(__doc__)
+    (offline if sys.argv[1] == "offline" else online)(sys.argv[2])
