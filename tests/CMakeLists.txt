@@ -20,11 +20,16 @@ phri_add_test(test_sim_io unit/test_sim_io.cpp)
 phri_add_test(test_simulated_human unit/test_simulated_human.cpp unit/test_physical_loop_memq.cpp)
 phri_add_test(test_sim unit/test_simulated_arm.cpp unit/test_arm_controller.cpp)
 phri_add_test(test_cli unit/test_cli.cpp)
-phri_add_test(test_planner unit/test_planner.cpp unit/test_planner_node.cpp)
+phri_add_test(test_planner unit/test_planner.cpp unit/test_planner_node.cpp unit/test_sparse_ldlt_hsl.cpp
+              unit/test_capsule_distance.cpp)
 add_dependencies(test_planner phri)
 add_dependencies(test_cli phri)
 phri_add_test(test_launch unit/test_launch.cpp)
+phri_add_test(test_evaluation unit/test_evaluation.cpp)
+add_dependencies(test_evaluation phri)
 phri_add_test(test_inference unit/test_inference.cpp unit/test_inference_cli.cpp unit/test_recorded.cpp unit/test_inference_nodes.cpp)
+phri_add_test(test_experiment unit/test_experiment.cpp)
+add_dependencies(test_experiment phri)
 
 # `cmake --install` + find_package(phri) from another project.
 add_test(NAME package.find_package_and_link
@@ -67,6 +72,9 @@ set_tests_properties(integration.replay PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 1
 add_test(NAME integration.multi_host
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/multi_host.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(integration.multi_host PROPERTIES TIMEOUT 90)
+add_test(NAME integration.end_to_end
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/end_to_end.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(integration.end_to_end PROPERTIES TIMEOUT 400)
 add_executable(arm_log_check integration/arm_log_check.cpp)
 target_link_libraries(arm_log_check PRIVATE phri::common)
 add_test(NAME integration.restart

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "planning/capsule_distance.hpp"
 #include "util/error.hpp"
 
 namespace phri {
@@ -197,7 +198,18 @@ double CollisionChecker::measure(const CollisionPair& pair, Eigen::Vector3d& poi
                                      : perpendicular(world_b_[s] - world_a_[s]);
     return centre_distance - shapes_[s].radius - shapes_[t].radius;
   }
-  // FCL capsules lie along their local z, centred at the origin.
+  const SceneObject& object = objects_[pair.object];
+  if (object.shape == SceneObject::Shape::kBox || object.shape == SceneObject::Shape::kSphere) {
+    const ShapeDistance d =
+        object.shape == SceneObject::Shape::kBox
+            ? capsuleBoxDistance(world_a_[s], world_b_[s], shapes_[s].radius, object.pose, object.half_extents)
+            : capsuleSphereDistance(world_a_[s], world_b_[s], shapes_[s].radius, object.pose.translation(), object.radius);
+    point_a = d.on_capsule;
+    point_b = d.on_object;
+    normal = d.normal;
+    return d.distance;
+  }
+  // Cylinders: FCL, whose capsules lie along their local z, centred at the origin.
   fcl::CollisionObjectd& capsule = *impl_->capsules[s];
   const Eigen::Vector3d axis = world_b_[s] - world_a_[s];
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
@@ -254,9 +266,11 @@ double CollisionChecker::contacts(const Eigen::VectorXd& q, std::vector<Contact>
   return closest;
 }
 
-Clearance CollisionChecker::clearance(const Eigen::VectorXd& q) {
+Clearance CollisionChecker::clearance(const Eigen::VectorXd& q, double scene_cap, double self_cap) {
   place(q);
   Clearance result;
+  result.scene = scene_cap;
+  result.self = self_cap;
   Eigen::Vector3d point_a, point_b, normal;
   for (int p = 0; p < static_cast<int>(pairs_.size()); ++p) {
     const CollisionPair& pair = pairs_[p];

@@ -7,8 +7,9 @@
 ///
 /// Robot shapes are capsules (a URDF cylinder becomes the capsule of the same axis and radius,
 /// a sphere a capsule of length zero): the JACO's links are cylinders with spheres of the same
-/// radius at the joints, so the capsule is the link's own shape. Robot–scene distances come
-/// from FCL (libccd GJK/EPA). Robot–robot distances are the closed form of two capsules
+/// radius at the joints, so the capsule is the link's own shape. Robot–scene distances to boxes
+/// and spheres are closed forms (capsule_distance.hpp), to cylinders from FCL (libccd
+/// GJK/EPA), which cost ~10× more per pair. Robot–robot distances are the closed form of two capsules
 /// (segment–segment distance minus radii): FCL's EPA took up to 300 ms for one penetrating
 /// sphere–cylinder pair and its independent GJK solver aborts on penetration (measured, FCL 0.7).
 
@@ -92,8 +93,11 @@ class CollisionChecker {
   /// Every pair closer than its check distance at q, with gradients when `with_gradients`.
   /// Returns the smallest signed distance over all pairs (check_distance when none is closer).
   double contacts(const Eigen::VectorXd& q, std::vector<Contact>& out, bool with_gradients);
-  /// The smallest signed distances at q over every pair, without culling.
-  Clearance clearance(const Eigen::VectorXd& q);
+  /// The smallest signed distances at q over every pair. With caps, a kind whose distance is
+  /// at least its cap reports the cap (pairs whose bounding boxes are that far apart are not
+  /// measured): callers that only act on small distances skip the far pairs.
+  Clearance clearance(const Eigen::VectorXd& q, double scene_cap = std::numeric_limits<double>::infinity(),
+                      double self_cap = std::numeric_limits<double>::infinity());
 
   /// Sub-steps for the segment q0 → q1 so that no capsule end moves more than `step` m
   /// between checks (measured at the segment's ends).

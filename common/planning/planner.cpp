@@ -206,14 +206,18 @@ PostCheck Planner::postCheck(const Eigen::MatrixXd& w, const PlanRequest& r) {
   // Conservative advancement: between checks no point moves more than reach·‖Δq‖₁·Δs (twice
   // that relative to another link), so a step of (clearance − margin) / that rate cannot skip
   // a violation; it is never longer than postcheck_length of motion either.
-  check.scene_clearance = check.self_clearance = std::numeric_limits<double>::infinity();
+  // Clearance beyond margin + postcheck_length cannot lengthen a step: far pairs go unmeasured.
+  const double scene_cap = options_.margin + options_.postcheck_length;
+  const double self_cap = options_.self_margin + options_.postcheck_length;
+  check.scene_clearance = scene_cap;
+  check.self_clearance = self_cap;
   for (int t = 0; t + 1 < w.rows(); ++t) {
     const Eigen::VectorXd q0 = w.row(t).transpose(), q1 = w.row(t + 1).transpose();
     const double rate = 2.0 * checker_->reach() * (q1 - q0).lpNorm<1>();  // m per unit s
     double s = t == 0 ? 0.0 : 1e-12;  // waypoint t was the end of segment t − 1
     while (true) {
       const Eigen::VectorXd q = (1.0 - s) * q0 + s * q1;
-      const Clearance c = checker_->clearance(q);
+      const Clearance c = checker_->clearance(q, scene_cap, self_cap);
       ++check.configurations;
       check.scene_clearance = std::min(check.scene_clearance, c.scene);
       check.self_clearance = std::min(check.self_clearance, c.self);

@@ -38,8 +38,10 @@ struct PlanRequest {
 struct PostCheck {
   bool passed = false;
   std::string problem;            ///< why it failed, empty when passed
-  double scene_clearance = 0.0;   ///< smallest robot–scene signed distance found, m
-  double self_clearance = 0.0;    ///< smallest robot–robot signed distance found, m
+  /// Smallest robot–scene and robot–robot signed distances found, m; exact below margin +
+  /// postcheck_length, that bound otherwise (farther pairs cannot change the check's steps).
+  double scene_clearance = 0.0;
+  double self_clearance = 0.0;
   int configurations = 0;         ///< configurations checked
 };
 

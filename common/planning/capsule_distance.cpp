@@ -1,0 +1,117 @@
+#include "planning/capsule_distance.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+namespace phri {
+namespace {
+
+/// Any unit vector perpendicular to `v`.
+Eigen::Vector3d anyPerpendicular(const Eigen::Vector3d& v) {
+  const Eigen::Vector3d axis = std::abs(v.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+  const Eigen::Vector3d p = v.cross(axis);
+  return p.norm() > 1e-12 ? Eigen::Vector3d(p.normalized()) : Eigen::Vector3d::UnitZ();
+}
+
+/// min over t ∈ [0, 1] of the squared distance from a + t·d to the box [−h, h]; returns it and t.
+double segmentToBoxSquared(const Eigen::Vector3d& a, const Eigen::Vector3d& d, const Eigen::Vector3d& h, double& t_best) {
+  std::array<double, 8> breaks{};
+  int count = 0;
+  breaks[count++] = 0.0;
+  for (int k = 0; k < 3; ++k) {
+    if (d[k] == 0.0) continue;
+    for (const double plane : {-h[k], h[k]}) {
+      const double t = (plane - a[k]) / d[k];
+      if (t > 0.0 && t < 1.0) breaks[count++] = t;
+    }
+  }
+  breaks[count++] = 1.0;
+  std::sort(breaks.begin(), breaks.begin() + count);
+  double best = std::numeric_limits<double>::infinity();
+  t_best = 0.0;
+  for (int piece = 0; piece + 1 < count; ++piece) {
+    const double t0 = breaks[piece], t1 = breaks[piece + 1];
+    const double mid = 0.5 * (t0 + t1);
+    // On this piece each coordinate's excess over the box is affine: α + β·t, or zero.
+    double aa = 0.0, ab = 0.0, bb = 0.0;
+    for (int k = 0; k < 3; ++k) {
+      const double x = a[k] + mid * d[k];
+      if (x > h[k] || x < -h[k]) {
+        const double alpha = a[k] - (x > h[k] ? h[k] : -h[k]);
+        aa += alpha * alpha, ab += alpha * d[k], bb += d[k] * d[k];
+      }
+    }
+    const double t = bb > 0.0 ? std::clamp(-ab / bb, t0, t1) : t0;
+    const double value = std::max(0.0, aa + 2.0 * ab * t + bb * t * t);
+    if (value < best) best = value, t_best = t;
+  }
+  return best;
+}
+
+}  // namespace
+
+ShapeDistance capsuleBoxDistance(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, double radius,
+                                 const Eigen::Isometry3d& pose, const Eigen::Vector3d& half) {
+  const Eigen::Matrix3d& R = pose.linear();
+  const Eigen::Vector3d a = R.transpose() * (p0 - pose.translation());
+  const Eigen::Vector3d d = R.transpose() * (p1 - p0);
+  ShapeDistance out;
+  double t = 0.0;
+  const double squared = segmentToBoxSquared(a, d, half, t);
+  constexpr double kTouch = 1e-20;  // (1e-10 m)²: the axis touches or enters the box
+  if (squared > kTouch) {
+    const Eigen::Vector3d p = a + t * d;
+    const Eigen::Vector3d q = p.cwiseMax(-half).cwiseMin(half);
+    const double axis_distance = std::sqrt(squared);
+    const Eigen::Vector3d n = (p - q) / axis_distance;
+    out.distance = axis_distance - radius;
+    out.normal = R * n;
+    out.on_capsule = pose * Eigen::Vector3d(p - radius * n);
+    out.on_object = pose * q;
+    return out;
+  }
+  // The axis meets the box: the smallest translation that separates it, over the zonotope's
+  // facet normals (any other direction has a larger support, so extra candidates are harmless).
+  std::array<Eigen::Vector3d, 6> directions;
+  int count = 0;
+  for (int k = 0; k < 3; ++k) directions[count++] = Eigen::Vector3d::Unit(k);
+  for (int k = 0; k < 3; ++k) {
+    const Eigen::Vector3d c = Eigen::Vector3d::Unit(k).cross(d);
+    if (c.norm() > 1e-9 * std::max(1.0, d.norm())) directions[count++] = c.normalized();
+  }
+  double depth = std::numeric_limits<double>::infinity();
+  Eigen::Vector3d n_best = Eigen::Vector3d::UnitZ();
+  for (int i = 0; i < count; ++i) {
+    for (const double sign : {1.0, -1.0}) {
+      const Eigen::Vector3d n = sign * directions[i];
+      const double support = half.dot(n.cwiseAbs()) - std::min(n.dot(a), n.dot(a + d));
+      if (support < depth) depth = support, n_best = n;
+    }
+  }
+  const double s0 = n_best.dot(a), s1 = n_best.dot(a + d);
+  const Eigen::Vector3d deepest = std::abs(s0 - s1) < 1e-12 ? Eigen::Vector3d(a + 0.5 * d) : (s0 < s1 ? a : Eigen::Vector3d(a + d));
+  out.distance = -std::max(0.0, depth) - radius;
+  out.normal = R * n_best;
+  out.on_capsule = pose * Eigen::Vector3d(deepest - radius * n_best);
+  out.on_object = pose * Eigen::Vector3d(deepest + std::max(0.0, depth) * n_best);
+  return out;
+}
+
+ShapeDistance capsuleSphereDistance(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, double radius,
+                                    const Eigen::Vector3d& centre, double sphere_radius) {
+  const Eigen::Vector3d d = p1 - p0;
+  const double length2 = d.squaredNorm();
+  const double t = length2 > 1e-14 ? std::clamp((centre - p0).dot(d) / length2, 0.0, 1.0) : 0.0;
+  const Eigen::Vector3d p = p0 + t * d;
+  const Eigen::Vector3d gap = p - centre;
+  const double centre_distance = gap.norm();
+  ShapeDistance out;
+  out.normal = centre_distance > 1e-12 ? Eigen::Vector3d(gap / centre_distance) : anyPerpendicular(d);
+  out.distance = centre_distance - radius - sphere_radius;
+  out.on_capsule = p - radius * out.normal;
+  out.on_object = centre + sphere_radius * out.normal;
+  return out;
+}
+
+}  // namespace phri

@@ -1,0 +1,36 @@
+#pragma once
+/// @file
+/// Closed-form signed distances of a capsule to a box and to a sphere, for the planner's
+/// robot–scene pairs: exact, and ~10× cheaper than FCL's GJK/EPA (libccd) that took 60 % of a
+/// plan's time (perf, 2026-12-14).
+///
+/// Capsule–box, separated: the squared distance from the capsule's axis p(t) to the box is
+/// convex and piecewise quadratic in t, with pieces bounded where p(t) crosses a face plane;
+/// each piece is minimised in closed form (cf. Ericson, "Real-Time Collision Detection", 2005,
+/// 5.1.3 and 5.9). Penetrating: the depth is the distance from the origin to the boundary of
+/// the Minkowski difference box ⊖ segment, a zonotope whose facet normals are the box's axes
+/// and the cross products of the axes with the segment (van den Bergen, "Collision Detection
+/// in Interactive 3D Environments", 2003, ch. 4): the smallest support over those directions.
+
+#include <Eigen/Geometry>
+
+namespace phri {
+
+/// Signed distance (negative in penetration), a witness point on each body and the unit normal
+/// along which the capsule moves away from the object (∂distance/∂(capsule translation)).
+struct ShapeDistance {
+  double distance = 0.0;
+  Eigen::Vector3d on_capsule = Eigen::Vector3d::Zero();
+  Eigen::Vector3d on_object = Eigen::Vector3d::Zero();
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
+};
+
+/// Capsule with axis p0–p1 and radius r against the box `pose` · [−half, half], world frame.
+ShapeDistance capsuleBoxDistance(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, double radius,
+                                 const Eigen::Isometry3d& pose, const Eigen::Vector3d& half);
+
+/// Capsule with axis p0–p1 and radius r against a sphere.
+ShapeDistance capsuleSphereDistance(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, double radius,
+                                    const Eigen::Vector3d& centre, double sphere_radius);
+
+}  // namespace phri

@@ -1,0 +1,116 @@
+// Tests of the closed-form capsule distances (common/planning/capsule_distance) against FCL's
+// GJK/EPA, which the planner used before, and of their normals against finite differences.
+#include <gtest/gtest.h>
+
+#include <fcl/fcl.h>
+
+#include <random>
+
+#include "planning/capsule_distance.hpp"
+
+namespace phri {
+namespace {
+
+/// FCL's signed distance of the capsule p0–p1 (radius r) to a box.
+double fclCapsuleBox(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, double r, const Eigen::Isometry3d& pose,
+                     const Eigen::Vector3d& half) {
+  const Eigen::Vector3d axis = p1 - p0;
+  Eigen::Isometry3d capsule_pose = Eigen::Isometry3d::Identity();
+  capsule_pose.translation() = 0.5 * (p0 + p1);
+  capsule_pose.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis).toRotationMatrix();
+  fcl::CollisionObjectd capsule(std::make_shared<fcl::Capsuled>(r, axis.norm()), fcl::Transform3d(capsule_pose.matrix()));
+  fcl::CollisionObjectd box(std::make_shared<fcl::Boxd>(2.0 * half), fcl::Transform3d(pose.matrix()));
+  fcl::DistanceRequestd request(true, true);
+  fcl::DistanceResultd result;
+  fcl::distance(&capsule, &box, request, result);
+  return result.min_distance;
+}
+
+/// Reference by brute force: the exact point–box distance at 20001 points of the axis.
+double sampledCapsuleBox(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, double r, const Eigen::Isometry3d& pose,
+                         const Eigen::Vector3d& half) {
+  double best = 1e9;
+  for (int k = 0; k <= 20000; ++k) {
+    const Eigen::Vector3d local = pose.inverse() * Eigen::Vector3d(p0 + (p1 - p0) * (k / 20000.0));
+    best = std::min(best, (local - local.cwiseMax(-half).cwiseMin(half)).norm());
+  }
+  return best - r;
+}
+
+struct Case {
+  Eigen::Vector3d p0, p1, half;
+  double radius;
+  Eigen::Isometry3d pose;
+};
+
+Case randomCase(std::mt19937& rng, double spread) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Case c;
+  c.half = Eigen::Vector3d(0.05 + 0.2 * std::abs(u(rng)), 0.05 + 0.2 * std::abs(u(rng)), 0.02 + 0.1 * std::abs(u(rng)));
+  c.pose = Eigen::Isometry3d::Identity();
+  c.pose.linear() = Eigen::Quaterniond(Eigen::Vector4d(u(rng), u(rng), u(rng), u(rng)).normalized()).toRotationMatrix();
+  c.pose.translation() = Eigen::Vector3d(u(rng), u(rng), u(rng)) * 0.1;
+  c.p0 = Eigen::Vector3d(u(rng), u(rng), u(rng)) * spread;
+  c.p1 = c.p0 + Eigen::Vector3d(u(rng), u(rng), u(rng)) * 0.15;
+  c.radius = 0.02 + 0.04 * std::abs(u(rng));
+  return c;
+}
+
+TEST(CapsuleDistance, SeparatedCapsuleBoxIsExactAndMatchesFcl) {
+  std::mt19937 rng(3);
+  int separated = 0;
+  for (int k = 0; k < 400; ++k) {
+    const Case c = randomCase(rng, 0.5);
+    const ShapeDistance d = capsuleBoxDistance(c.p0, c.p1, c.radius, c.pose, c.half);
+    if (d.distance <= 1e-3) continue;
+    ++separated;
+    // Exact: never above the sampled minimum, and below it only by the sampling step's effect.
+    const double sampled = sampledCapsuleBox(c.p0, c.p1, c.radius, c.pose, c.half);
+    EXPECT_LE(d.distance, sampled + 1e-12) << "case " << k;
+    EXPECT_GT(d.distance, sampled - 1e-7) << "case " << k;
+    // FCL's GJK stops within its tolerance, above the true distance.
+    EXPECT_NEAR(d.distance, fclCapsuleBox(c.p0, c.p1, c.radius, c.pose, c.half), 5e-5) << "case " << k;
+    EXPECT_NEAR((d.on_capsule - d.on_object).norm(), d.distance, 1e-9);
+  }
+  EXPECT_GT(separated, 200);
+}
+
+TEST(CapsuleDistance, PenetratingCapsuleBoxDepthMatchesFclEpa) {
+  std::mt19937 rng(5);
+  int penetrating = 0;
+  for (int k = 0; k < 400; ++k) {
+    const Case c = randomCase(rng, 0.15);
+    const ShapeDistance d = capsuleBoxDistance(c.p0, c.p1, c.radius, c.pose, c.half);
+    if (d.distance >= -1e-3) continue;
+    ++penetrating;
+    EXPECT_NEAR(d.distance, fclCapsuleBox(c.p0, c.p1, c.radius, c.pose, c.half), 2e-3) << "case " << k;
+  }
+  EXPECT_GT(penetrating, 100);
+}
+
+TEST(CapsuleDistance, NormalIsTheGradientOfTheDistanceUnderTranslation) {
+  std::mt19937 rng(9);
+  for (int k = 0; k < 200; ++k) {
+    const Case c = randomCase(rng, 0.3);
+    const ShapeDistance d = capsuleBoxDistance(c.p0, c.p1, c.radius, c.pose, c.half);
+    constexpr double h = 1e-6;
+    Eigen::Vector3d numeric;
+    for (int i = 0; i < 3; ++i) {
+      const Eigen::Vector3d e = Eigen::Vector3d::Unit(i) * h;
+      numeric[i] = (capsuleBoxDistance(c.p0 + e, c.p1 + e, c.radius, c.pose, c.half).distance -
+                    capsuleBoxDistance(c.p0 - e, c.p1 - e, c.radius, c.pose, c.half).distance) / (2 * h);
+    }
+    EXPECT_LT((numeric - d.normal).norm(), 1e-4) << "case " << k << " distance " << d.distance;
+  }
+}
+
+TEST(CapsuleDistance, CapsuleSphereIsTheSegmentDistanceMinusBothRadii) {
+  const ShapeDistance d = capsuleSphereDistance(Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 0, 0), 0.1,
+                                                Eigen::Vector3d(0.5, 0.5, 0), 0.2);
+  EXPECT_NEAR(d.distance, 0.2, 1e-12);
+  EXPECT_NEAR((d.normal - Eigen::Vector3d(0, -1, 0)).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((d.on_object - Eigen::Vector3d(0.5, 0.3, 0)).norm(), 0.0, 1e-12);
+}
+
+}  // namespace
+}  // namespace phri
