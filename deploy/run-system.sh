@@ -3,12 +3,15 @@
 # person, β-estimator, θ-learner, planner — under phri-launch, for one of the paper's tasks, in
 # a private network namespace of its own (nothing leaves this machine), for a bounded time,
 # and prints each interaction as the estimator and learner log it. Records an LCM log.
-#   deploy/run-system.sh [--task 1|2|3|4] [--method adaptive|fixed] [--seconds 30] [--log FILE]
+#   deploy/run-system.sh [--task 1|2|3|4] [--method adaptive|fixed] [--seconds 60] [--log FILE]
 # Tasks (Bobu et al. 2018): 1 knows table, person corrects table; 2 knows cup, corrects table;
-# 3 knows cup, corrects cup; 4 knows table, corrects cup. Expects a build in build/.
+# 3 knows cup, corrects cup; 4 knows table, corrects cup. Expects a build in build/ (or $PHRI_BUILD).
+# Ends when the arm is at the goal and still (exit 0), or after --seconds (exit 1), then prints
+# a summary: θ̂ path, interactions, regret against the person's θ* (phri run-report).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-task=1 method=adaptive seconds=30 log=""
+bin=${PHRI_BUILD:-$PWD/build}
+task=1 method=adaptive seconds=60 log=""
 while [[ $# -gt 0 ]]; do
   case $1 in
     --task) task=$2; shift 2 ;;
@@ -54,13 +57,21 @@ services:
   - {exec: phri-theta-learner, config: $work/learner.yaml}
   - {exec: phri-planner, config: $work/planner.yaml}
 YAML
-echo "task $task ($preset; the robot knows [$known]), $method learning, $seconds s, log $log"
-timeout $((seconds + 20)) lcm-logger -f -q --lcm-url="$url" "$log" &
-timeout $((seconds + 15)) build/tools/launch/phri-launch --stack "$work/stack.yaml" --run-for "$seconds" 2>"$work/all.log" &
+echo "task $task ($preset; the robot knows [$known]), $method learning, at most $seconds s, log $log"
+lcm-logger -f -q --lcm-url="$url" "$log" &
+logger=$!
+timeout $((seconds + 15)) $bin/tools/launch/phri-launch --stack "$work/stack.yaml" --run-for "$seconds" 2>"$work/all.log" &
 launcher=$!
 # One line per interaction and θ̂ change, as the services log them.
 tail -F -n +1 "$work/all.log" 2>/dev/null | grep --line-buffered -E "phri-(beta-estimator|theta-learner)\] info (interaction|initial)|phri-human-sim\] info push|watchdog|rejected" &
+# The task ends when the arm is at the goal and still; --seconds bounds the run either way.
+arrived=0
+$bin/tools/phri/phri wait-arrival --task "$task_file" --lcm-url "$url" --timeout "$seconds" >/dev/null && arrived=1
+kill -INT "$launcher" 2>/dev/null || true
 wait "$launcher" || true
-sleep 0.5
-echo "θ̂ path: $(grep -o 'θ̂ \[[^]]*\] → \[[^]]*\]' "$work/all.log" | sed 's/θ̂ //' | tr '\n' ' ')"
-echo "interactions: $(grep -c 'phri-beta-estimator\] info interaction' "$work/all.log" || true)"
+sleep 0.3
+kill -INT "$logger" 2>/dev/null || true
+wait "$logger" || true
+echo "--- summary ($([[ $arrived == 1 ]] && echo "task finished" || echo "stopped after $seconds s"))"
+$bin/tools/phri/phri run-report --log "$log" --task "$task_file" --person "$work/human.yaml" --text
+[[ $arrived == 1 ]]

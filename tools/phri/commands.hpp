@@ -17,6 +17,8 @@ void addFitRelevanceCommand(CLI::App& app);
 void addScoreRecordedCommand(CLI::App& app);
 void addPlanCommand(CLI::App& app);
 void addExperimentCommand(CLI::App& app);
+void addWaitArrivalCommand(CLI::App& app);
+void addRunReportCommand(CLI::App& app);
 
 /// "1,2.5,-3" → vector; throws InputError naming `option` for an empty list, a non-number or
 /// a non-finite value.

@@ -15,6 +15,8 @@ int main(int argc, char** argv) {
   phri::cli::addScoreRecordedCommand(app);
   phri::cli::addPlanCommand(app);
   phri::cli::addExperimentCommand(app);
+  phri::cli::addWaitArrivalCommand(app);
+  phri::cli::addRunReportCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -1,0 +1,39 @@
+#!/bin/bash
+# The paper's point, end to end, with all six services as processes (deploy/run-system.sh, each
+# run in its own network namespace): on task 1 (the robot knows table height, the person
+# corrects it) both methods learn θ_table upward; on task 2 (the robot knows only cup
+# orientation, the person corrects table height) the adaptive method changes θ_cup far less
+# than the fixed one. Every run must end at the goal. Usage: end_to_end.sh BUILD SOURCE
+set -euo pipefail
+build=$1 source=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+task_file=$source/deploy/tasks/study.yaml
+declare -A final length
+for run in "1 adaptive table" "1 fixed table" "2 adaptive table" "2 fixed table"; do
+  read -r task method corrected <<<"$run"
+  name=task$task-$method
+  if ! PHRI_BUILD=$build timeout 120 "$source/deploy/run-system.sh" --task "$task" --method "$method" --seconds 60 \
+      --log "$work/$name.lcmlog" >"$work/$name.out" 2>&1; then
+    echo "FAIL: $name did not finish the task"; cat "$work/$name.out"; exit 1
+  fi
+  "$build/tools/phri/phri" run-report --log "$work/$name.lcmlog" --task "$task_file" --theta-star "$corrected=1" \
+    >"$work/$name.json"
+  read -r final[$name] length[$name] < <(python3 -c '
+import json, sys
+r = json.load(open(sys.argv[1]))
+print(r["theta_path"][-1][0], r["theta_path_length"])' "$work/$name.json")
+  echo "$name: θ̂ final ${final[$name]}, path length ${length[$name]}, $(grep -c "interaction [0-9]*:" "$work/$name.out") interactions"
+done
+python3 - "${final[task1-adaptive]}" "${final[task1-fixed]}" "${final[task2-adaptive]}" "${final[task2-fixed]}" <<'PY'
+import sys
+t1a, t1f, t2a, t2f = map(float, sys.argv[1:])
+problems = []
+if not t1a > 0.05: problems.append(f"task 1 adaptive did not learn θ_table upward ({t1a})")
+if not t1f > 0.05: problems.append(f"task 1 fixed did not learn θ_table upward ({t1f})")
+if not abs(t2f) > 0.05: problems.append(f"task 2 fixed learned nothing about θ_cup ({t2f}): the test shows nothing")
+if not abs(t2a) < 0.5 * abs(t2f): problems.append(f"task 2: adaptive changed θ_cup by {t2a}, not far less than fixed {t2f}")
+print("task 2: adaptive/fixed |Δθ_cup| = %.2f" % (abs(t2a) / abs(t2f) if t2f else float("nan")))
+if problems:
+    print("FAIL: " + "; ".join(problems)); sys.exit(1)
+PY
