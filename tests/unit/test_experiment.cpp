@@ -1,0 +1,182 @@
+// `phri experiment offline|online` at tiny sizes: the outputs exist, agree with each other and
+// are reproducible; the metrics and the report script's statistics on hand-checked examples.
+// These check the machinery, not the scientific result.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "experiment/metrics.hpp"
+#include "experiment/participant.hpp"
+#include "inference/relevance_model.hpp"
+#include "test_support.hpp"
+#include "util/error.hpp"
+
+namespace phri {
+namespace {
+
+std::string slurp(const std::string& path) {
+  std::ifstream f(path);
+  return std::string(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>());
+}
+
+/// Rows of a CSV as maps from header to cell.
+std::vector<std::map<std::string, std::string>> readCsv(const std::string& path) {
+  std::ifstream f(path);
+  std::string line;
+  std::vector<std::string> header;
+  std::vector<std::map<std::string, std::string>> rows;
+  while (std::getline(f, line)) {
+    std::vector<std::string> cells;
+    std::stringstream s(line);
+    for (std::string cell; std::getline(s, cell, ',');) cells.push_back(cell);
+    if (header.empty()) {
+      header = cells;
+      continue;
+    }
+    EXPECT_EQ(cells.size(), header.size()) << path << ": " << line;
+    std::map<std::string, std::string> row;
+    for (size_t i = 0; i < header.size() && i < cells.size(); ++i) row[header[i]] = cells[i];
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+TEST(ExperimentMetrics, ThetaPathLengthSumsTheSteps) {
+  std::vector<ThetaState> path(3);
+  path[0].theta = Eigen::Vector2d(0, 0);
+  path[1].theta = Eigen::Vector2d(3, 4);
+  path[2].theta = Eigen::Vector2d(3, 0);
+  EXPECT_DOUBLE_EQ(thetaPathLength(path), 9.0);
+  EXPECT_DOUBLE_EQ(thetaPathLength({path[0]}), 0.0);
+}
+
+TEST(ExperimentMetrics, RegretCountsOnlyTheMarkedFeaturesAndTheCostUsesThetaStar) {
+  const Eigen::Vector3d theta_star(1, 1, 0), ideal(2, 5, 1), actual(3, 3, 10);
+  const StudyRegret r = studyRegret(theta_star, ideal, actual, {false, true, true});
+  EXPECT_DOUBLE_EQ(r.features, 2.0 + 9.0);
+  EXPECT_DOUBLE_EQ(r.cost, (3 + 3) - (2 + 5));
+  EXPECT_THROW(studyRegret(theta_star, ideal, actual, {true}), InputError);
+}
+
+TEST(ExperimentParticipants, SameSeedSamePeopleWithinTheRanges) {
+  const auto a = makeParticipants(5, 9), b = makeParticipants(5, 9), c = makeParticipants(5, 10);
+  ASSERT_EQ(a.size(), 5u);
+  const ParticipantRanges r;
+  for (size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].seed, b[i].seed);
+    EXPECT_EQ(a[i].skill, b[i].skill);
+    EXPECT_GE(a[i].skill, r.skill_min);
+    EXPECT_LE(a[i].skill, r.skill_max);
+    EXPECT_LE(a[i].grip_offset.norm(), r.grip_offset_max + 1e-12);
+  }
+  EXPECT_NE(a[0].seed, c[0].seed);
+  EXPECT_NE(mixSeed(1, 2, 3), mixSeed(1, 3, 2));
+}
+
+TEST(ExperimentReport, AnovaAndHolmMatchHandComputedExamples) {
+  const std::string command = std::string("/usr/bin/python3 ") + test::sourcePath("tools/report/experiment_report.py") +
+                              " selftest > /dev/null";
+  EXPECT_EQ(std::system(command.c_str()), 0) << "run it by hand to see which value differs";
+}
+
+TEST(ExperimentCli, OfflineWritesConsistentReproducibleOutputs) {
+  test::TempDir dir;
+  const std::string args = "experiment offline --participants 2 --trials 1 --seed 3 --out ";
+  const auto first = test::runCli(args + dir.path("a"));
+  ASSERT_EQ(first.exit_code, 0) << first.err;
+  EXPECT_NE(first.err.find("ETA"), std::string::npos) << "progress bar on stderr";
+  for (const char* file : {"samples.csv", "trials.csv", "participants.csv", "relevance.yaml", "summary.json", "report.md",
+                           "offline_histograms.png", "offline_means.png"}) {
+    EXPECT_TRUE(std::filesystem::exists(dir.path("a") + "/" + file)) << file;
+  }
+  const auto trials = readCsv(dir.path("a/trials.csv"));
+  ASSERT_EQ(trials.size(), 2u * 3u * 1u);  // participants × features × trials
+  int detected = 0;
+  for (const auto& t : trials) detected += t.at("detected") == "1";
+  // Every detected push is scored for every (hypothesis space ⊆ {table, human, cup}, known
+  // feature) pair: 3 features × 4 subsets each = 12 samples.
+  const auto samples = readCsv(dir.path("a/samples.csv"));
+  EXPECT_EQ(samples.size(), static_cast<size_t>(12 * detected));
+  for (const auto& s : samples) EXPECT_EQ(s.at("relevant") == "1", s.at("feature") == s.at("corrected"));
+  const auto summary = nlohmann::json::parse(slurp(dir.path("a/summary.json")));
+  EXPECT_EQ(summary["samples"].get<size_t>(), samples.size());
+  EXPECT_EQ(summary["trials_detected"].get<int>(), detected);
+  const RelevanceModel model = RelevanceModel::load(dir.path("a/relevance.yaml"));
+  EXPECT_EQ(model.variant, BetaVariant::kAuthors);
+  EXPECT_EQ(model.features.size(), 3u);
+  EXPECT_NE(slurp(dir.path("a/report.md")).find("F(1,1)"), std::string::npos);  // 2 participants
+
+  const auto again = test::runCli(args + dir.path("b"));
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  for (const char* file : {"samples.csv", "trials.csv", "participants.csv", "relevance.yaml"}) {
+    EXPECT_EQ(slurp(dir.path("a") + "/" + file), slurp(dir.path("b") + "/" + file)) << file;
+  }
+  const auto other = test::runCli("experiment offline --participants 2 --trials 1 --seed 4 --out " + dir.path("c"));
+  ASSERT_EQ(other.exit_code, 0) << other.err;
+  EXPECT_NE(slurp(dir.path("a/samples.csv")), slurp(dir.path("c/samples.csv")));
+}
+
+TEST(ExperimentCli, OnlineWritesConsistentReproducibleOutputs) {
+  test::TempDir dir;
+  const std::string args = "experiment online --participants 2 --trials 1 --tasks 1,2 --seed 5 --out ";
+  const auto first = test::runCli(args + dir.path("a"));
+  ASSERT_EQ(first.exit_code, 0) << first.err;
+  for (const char* file : {"runs.csv", "theta_path.csv", "participants.csv", "summary.json", "report.md", "online_regret.png",
+                           "online_path.png"}) {
+    EXPECT_TRUE(std::filesystem::exists(dir.path("a") + "/" + file)) << file;
+  }
+  const auto runs = readCsv(dir.path("a/runs.csv"));
+  ASSERT_EQ(runs.size(), 2u * 2u * 2u * 1u);  // participants × tasks × methods × trials
+  std::map<std::string, int> cells;
+  for (const auto& r : runs) ++cells[r.at("participant") + "/" + r.at("task") + "/" + r.at("method")];
+  EXPECT_EQ(cells.size(), runs.size());
+  // The θ̂ path of each run: starts at the initial θ̂ (0), its length is the run's path_length.
+  const auto steps = readCsv(dir.path("a/theta_path.csv"));
+  for (const auto& r : runs) {
+    std::vector<double> theta;
+    for (const auto& s : steps) {
+      if (s.at("participant") == r.at("participant") && s.at("task") == r.at("task") && s.at("method") == r.at("method")) {
+        theta.push_back(std::stod(s.at("theta")));
+      }
+    }
+    ASSERT_FALSE(theta.empty());
+    EXPECT_EQ(theta.front(), 0.0);
+    double length = 0.0;
+    for (size_t k = 1; k < theta.size(); ++k) length += std::abs(theta[k] - theta[k - 1]);
+    EXPECT_NEAR(length, std::stod(r.at("path_length")), 1e-9);
+    EXPECT_NEAR(theta.back(), std::stod(r.at("theta_final")), 1e-12);
+    EXPECT_LE(static_cast<int>(theta.size()) - 1, std::stoi(r.at("interactions")));
+    EXPECT_EQ(r.at("relevant"), r.at("task") == "1" ? "1" : "0");
+    EXPECT_EQ(r.at("reached_goal"), "1");
+    EXPECT_GE(std::stod(r.at("regret_features")), 0.0);
+  }
+  const std::string report = slurp(dir.path("a/report.md"));
+  EXPECT_NE(report.find("**H1**"), std::string::npos);
+  EXPECT_NE(report.find("**H2**"), std::string::npos);
+
+  const auto again = test::runCli(args + dir.path("b"));
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  for (const char* file : {"runs.csv", "theta_path.csv"}) {
+    EXPECT_EQ(slurp(dir.path("a") + "/" + file), slurp(dir.path("b") + "/" + file)) << file;
+  }
+}
+
+TEST(ExperimentCli, BadOptionsGiveOneLineErrors) {
+  test::TempDir dir;
+  test::expectOneLineError(test::runCli("experiment offline --participants 0 --out " + dir.path("x")), "--participants");
+  test::expectOneLineError(test::runCli("experiment offline --trials 1"), "--out");
+  test::expectOneLineError(test::runCli("experiment online --tasks 1,5 --out " + dir.path("x")), "--tasks");
+  test::expectOneLineError(test::runCli("experiment online --tasks 1.5 --out " + dir.path("x")), "--tasks");
+  test::expectOneLineError(test::runCli("experiment online --relevance " + dir.path("none.yaml") + " --out " + dir.path("x")),
+                           "--relevance");
+  test::expectOneLineError(test::runCli("experiment online --config " + dir.path("") + " --out " + dir.path("x")),
+                           "arm_sim.yaml");
+  test::expectOneLineError(test::runCli("experiment sideways --out " + dir.path("x")), "subcommand");
+}
+
+}  // namespace
+}  // namespace phri
