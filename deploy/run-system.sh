@@ -3,7 +3,7 @@
 # person, β-estimator, θ-learner, planner — under phri-launch, for one of the paper's tasks, in
 # a private network namespace of its own (nothing leaves this machine), for a bounded time,
 # and prints each interaction as the estimator and learner log it. Records an LCM log.
-#   deploy/run-system.sh [--task 1|2|3|4] [--method adaptive|fixed] [--seconds 60] [--log FILE]
+#   deploy/run-system.sh [--task 1|2|3|4] [--method adaptive|fixed] [--seconds 60] [--speed 1] [--log FILE]
 # Tasks (Bobu et al. 2018): 1 knows table, person corrects table; 2 knows cup, corrects table;
 # 3 knows cup, corrects cup; 4 knows table, corrects cup. Expects a build in build/ (or $PHRI_BUILD).
 # Ends when the arm is at the goal and still (exit 0), or after --seconds (exit 1), then prints
@@ -11,13 +11,14 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bin=${PHRI_BUILD:-$PWD/build}
-task=1 method=adaptive seconds=60 log=""
+task=1 method=adaptive seconds=60 log="" speed=1
 while [[ $# -gt 0 ]]; do
   case $1 in
     --task) task=$2; shift 2 ;;
     --method) method=$2; shift 2 ;;
     --seconds) seconds=$2; shift 2 ;;
     --log) log=$2; shift 2 ;;
+    --speed) speed=$2; shift 2 ;;
     *) echo "run-system.sh: unknown option $1" >&2; exit 2 ;;
   esac
 done
@@ -29,8 +30,10 @@ case $task in
   *) echo "run-system.sh: --task must be 1, 2, 3 or 4" >&2; exit 2 ;;
 esac
 [[ $method == adaptive || $method == fixed ]] || { echo "run-system.sh: --method must be adaptive or fixed" >&2; exit 2; }
+[[ $speed =~ ^[0-9]+([.][0-9]+)?$ ]] && awk "BEGIN{exit !($speed >= 0.1 && $speed <= 8)}" ||
+  { echo "run-system.sh: --speed must be a number from 0.1 to 8, got '$speed'" >&2; exit 2; }
 if [[ "${PHRI_IN_NETNS:-}" != 1 ]]; then
-  exec env PHRI_IN_NETNS=1 unshare -rn "$0" --task "$task" --method "$method" --seconds "$seconds" --log "${log:-$PWD/phri-task$task-$method.lcmlog}"
+  exec env PHRI_IN_NETNS=1 unshare -rn "$0" --task "$task" --method "$method" --seconds "$seconds" --speed "$speed" --log "${log:-$PWD/phri-task$task-$method.lcmlog}"
 fi
 ip link set lo up
 ip route add 224.0.0.0/4 dev lo
@@ -44,9 +47,15 @@ sed "s|^known:.*|known: [$known]|; s|^task: .*|task: $task_file|; s|^inference: 
   "$cfg/beta_estimator.yaml" > "$work/estimator.yaml"
 sed "s|^known:.*|known: [$known]|; s|^method:.*|method: $method|; s|^state_file:.*|state_file: $work/theta.json|; s|^inference: .*|inference: $cfg/inference.yaml|" \
   "$cfg/theta_learner.yaml" > "$work/learner.yaml"
-sed "s|^state_file:.*|state_file: $work/planner.json|; s|^task: .*|task: $task_file|" "$cfg/planner.yaml" > "$work/planner.yaml"
+sed "s|^state_file:.*|state_file: $work/planner.json|; s|^task: .*|task: $task_file|; s|^replan_lookahead: *[0-9.]*|replan_lookahead: $(scaled 1)|" \
+  "$cfg/planner.yaml" > "$work/planner.yaml"
 start=$(sed -n 's/^start: *//p' "$task_file")
-sed "s|^initial_q:.*|initial_q: $start|; s|^robot: .*|robot: $PWD/deploy/robots/j2s7s300.urdf|" "$cfg/arm_sim.yaml" > "$work/arm.yaml"
+# Faster than real time: the arm's clock runs at --speed × the wall clock; the intervals that
+# must cover wall-clock work (the planner's heartbeat for the watchdog, a replan's compute time
+# for the lookahead) grow with it in simulated time.
+scaled() { awk "BEGIN{print $1 * $speed}"; }
+sed "s|^initial_q:.*|initial_q: $start|; s|^robot: .*|robot: $PWD/deploy/robots/j2s7s300.urdf|; s|^time_scale:.*|time_scale: $speed|;
+     s|^\( *watchdog_timeout:\) *[0-9.]*|\1 $(scaled 3)|" "$cfg/arm_sim.yaml" > "$work/arm.yaml"
 cat > "$work/stack.yaml" <<YAML
 lcm_url: $url
 services:
@@ -57,7 +66,7 @@ services:
   - {exec: phri-theta-learner, config: $work/learner.yaml}
   - {exec: phri-planner, config: $work/planner.yaml}
 YAML
-echo "task $task ($preset; the robot knows [$known]), $method learning, at most $seconds s, log $log"
+echo "task $task ($preset; the robot knows [$known]), $method learning, at most $seconds s, ${speed}× real time, log $log"
 lcm-logger -f -q --lcm-url="$url" "$log" &
 logger=$!
 timeout $((seconds + 15)) $bin/tools/launch/phri-launch --stack "$work/stack.yaml" --run-for "$seconds" 2>"$work/all.log" &

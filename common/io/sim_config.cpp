@@ -57,6 +57,7 @@ ArmSimServiceConfig loadArmSimConfigUnchecked(const std::string& path) {
     throw InputError(path + ": clock", "expected realtime or lockstep, got '" + clock + "'");
   }
   out.run_for = nonNegative(root, "run_for", 0.0);
+  out.time_scale = positive(root, "time_scale", 1.0);
   arm.physics_rate = positive(root, "physics_rate", 1000.0);
   arm.status_rate = positive(root, "status_rate", 100.0);
   if (arm.status_rate > arm.physics_rate) throw InputError(path + ": status_rate", "must not exceed physics_rate");

@@ -28,6 +28,9 @@ struct ArmSimServiceConfig {
   SimulatedArmConfig arm;
   enum class Clock { kRealtime, kLockstep };
   Clock clock = Clock::kRealtime;
+  /// Real-time clock only: simulated seconds per wall-clock second (> 1 runs faster than real
+  /// time; every other service follows message utime, so the whole graph speeds up).
+  double time_scale = 1.0;
   /// Sim seconds to run before exiting; 0 runs until a signal.
   double run_for = 0.0;
   /// Service name whose HEARTBEAT keeps the driver's watchdog fed (besides TRAJECTORY).

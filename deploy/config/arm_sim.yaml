@@ -6,6 +6,7 @@ initial_q: [1.8186, 2.6459, 0.0663, 1.7767, 3.9130, 3.7856, 5.4245]  # the task'
 # realtime: paced to the wall clock, utime = wall clock. lockstep: as fast as the CPU allows,
 # utime = simulated time from 0 (start the other services on the same bus; they follow utime).
 clock: realtime
+time_scale: 1.0       # realtime clock: sim s per wall s (2 = twice as fast; scale watchdog_timeout with it)
 run_for: 0            # sim s before exiting; 0 = until SIGINT/SIGTERM
 physics_rate: 1000    # Hz, fixed step
 status_rate: 100      # Hz, ARM_STATUS (the JACO's rate)

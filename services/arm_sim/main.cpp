@@ -4,6 +4,7 @@
 #include <lcm/lcm-cpp.hpp>
 
 #include <chrono>
+#include <cmath>
 
 #include "io/lcm_arm.hpp"
 #include "io/sim_config.hpp"
@@ -34,11 +35,13 @@ class ArmSimService {
 
   int run() {
     const bool realtime = config_.clock == ArmSimServiceConfig::Clock::kRealtime;
-    RealtimePacer pacer(std::chrono::microseconds(arm_.stepPeriodUs()));
+    RealtimePacer pacer(std::chrono::nanoseconds(
+        static_cast<int64_t>(std::llround(1e3 * static_cast<double>(arm_.stepPeriodUs()) / config_.time_scale))));
     service::Every heartbeat(std::chrono::milliseconds(1000));
     const int64_t start = arm_.utime();
     const auto wall_start = std::chrono::steady_clock::now();
     int64_t steps = 0;
+    if (realtime && config_.time_scale != 1.0) spdlog::info("simulated time runs at {:g}× the wall clock", config_.time_scale);
     spdlog::info("{} clock, {:.0f} Hz physics, {:.0f} Hz status on {}", realtime ? "real-time" : "lockstep",
                  config_.arm.physics_rate, config_.arm.status_rate, config_.channels("ARM_STATUS"));
     while (!service::stopRequested()) {
@@ -121,9 +124,10 @@ int main(int argc, char** argv) {
   app.add_option("--config", config_path, "YAML config (deploy/config/arm_sim.yaml)")->required();
   app.add_option("--lcm-url", lcm_url, "LCM URL, e.g. udpm://239.255.76.67:7667?ttl=0 (default: LCM's)");
   std::string clock;
-  double run_for = -1.0;
+  double run_for = -1.0, time_scale = 0.0;
   app.add_option("--clock", clock, "override the config's clock")->check(CLI::IsMember({"realtime", "lockstep"}));
   app.add_option("--run-for", run_for, "override the config's run_for, sim s (0: until a signal)")->check(CLI::NonNegativeNumber);
+  app.add_option("--time-scale", time_scale, "override the config's time_scale (real-time clock)")->check(CLI::PositiveNumber);
   CLI11_PARSE(app, argc, argv);
   phri::service::setUp(phri::kName);
   try {
@@ -132,6 +136,7 @@ int main(int argc, char** argv) {
       config.clock = clock == "lockstep" ? phri::ArmSimServiceConfig::Clock::kLockstep : phri::ArmSimServiceConfig::Clock::kRealtime;
     }
     if (run_for >= 0.0) config.run_for = run_for;
+    if (time_scale > 0.0) config.time_scale = time_scale;
     lcm::LCM lcm(lcm_url);
     if (!lcm.good()) {
       spdlog::error("{}: cannot open LCM", lcm_url.empty() ? "default LCM URL" : lcm_url);

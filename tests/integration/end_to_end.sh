@@ -3,7 +3,8 @@
 # run in its own network namespace): on task 1 (the robot knows table height, the person
 # corrects it) both methods learn θ_table upward; on task 2 (the robot knows only cup
 # orientation, the person corrects table height) the adaptive method changes θ_cup far less
-# than the fixed one. Every run must end at the goal. Usage: end_to_end.sh BUILD SOURCE
+# than the fixed one. Every run must end at the goal. Runs at twice real time (--speed 2).
+# Usage: end_to_end.sh BUILD SOURCE
 set -euo pipefail
 build=$1 source=$2
 work=$(mktemp -d)
@@ -13,7 +14,7 @@ declare -A final length
 for run in "1 adaptive table" "1 fixed table" "2 adaptive table" "2 fixed table"; do
   read -r task method corrected <<<"$run"
   name=task$task-$method
-  if ! PHRI_BUILD=$build timeout 120 "$source/deploy/run-system.sh" --task "$task" --method "$method" --seconds 60 \
+  if ! PHRI_BUILD=$build timeout 120 "$source/deploy/run-system.sh" --task "$task" --method "$method" --seconds 60 --speed 2 \
       --log "$work/$name.lcmlog" >"$work/$name.out" 2>&1; then
     echo "FAIL: $name did not finish the task"; cat "$work/$name.out"; exit 1
   fi
