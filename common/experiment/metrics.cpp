@@ -4,10 +4,10 @@
 
 namespace phri {
 
-double thetaPathLength(const std::vector<ThetaState>& path) {
-  double length = 0.0;
-  for (size_t k = 1; k < path.size(); ++k) length += (path[k].theta - path[k - 1].theta).norm();
-  return length;
+std::vector<Eigen::VectorXd> thetaVectors(const std::vector<ThetaState>& path) {
+  std::vector<Eigen::VectorXd> out;
+  for (const auto& state : path) out.push_back(state.theta);
+  return out;
 }
 
 StudyRegret studyRegret(const Eigen::VectorXd& theta_star, const Eigen::VectorXd& phi_ideal, const Eigen::VectorXd& phi_actual,

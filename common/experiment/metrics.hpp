@@ -9,9 +9,14 @@
 
 namespace phri {
 
-/// Length of the θ̂ path through weight space: Σ_k ‖θ̂_{k+1} − θ̂_k‖₂ over successive states.
-double thetaPathLength(const std::vector<ThetaState>& path);
+/// The θ̂ vectors of a learner's successive states (for evaluation/run_summary's
+/// thetaPathLength, the one definition of the θ̂ path length).
+std::vector<Eigen::VectorXd> thetaVectors(const std::vector<ThetaState>& path);
 
+/// Unlike evaluation/run_summary's regret (the features the person cares about, θ* ≠ 0), this
+/// also counts the features the robot could learn: in the paper's tasks 2 and 4 the unintended
+/// learning shows in the feature the person did not correct (θ*_i = 0), which the paper's
+/// |Φ(ξ_θ*) − Φ(ξ_actual)| over the study's objective space includes.
 struct StudyRegret {
   /// |Φ_i(ξ_θ*) − Φ_i(ξ_actual)| per task feature.
   Eigen::VectorXd feature_gap;

@@ -3,6 +3,7 @@
 #include <map>
 
 #include "experiment/closed_loop.hpp"
+#include "evaluation/run_summary.hpp"
 #include "experiment/metrics.hpp"
 #include "planning/planner.hpp"
 #include "util/error.hpp"
@@ -95,9 +96,10 @@ OnlineResult runOnlineExperiment(const ExperimentSetup& setup, const OnlineOptio
             for (const auto& f : push.reports.front().estimate.features) p_sum += f.p_relevant;
           }
           run.mean_p_relevant = record.pushes.empty() ? 0.0 : p_sum / static_cast<double>(record.pushes.size());
-          run.path_length = thetaPathLength(record.thetas);
+          run.path_length = thetaPathLength(thetaVectors(record.thetas));
           run.theta_final = record.thetas.back().theta[0];
           run.regret_features = r.features;
+          run.regret_corrected = regret(people.at(task.preset).human.theta_star, features.names(), phi, phi_ideal).feature_total;
           run.regret_cost = r.cost;
           run.phi_table = phi[table];
           run.phi_cup = phi[cup];

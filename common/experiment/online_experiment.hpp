@@ -46,6 +46,7 @@ struct OnlineRun {
   double path_length = 0.0;      ///< θ̂ path length through weight space
   double theta_final = 0.0;      ///< the learned weight of the known feature
   double regret_features = 0.0;  ///< Σ_i |Φ_i(ξ_θ*) − Φ_i(ξ_actual)| over table and cup
+  double regret_corrected = 0.0; ///< the same over the corrected feature only (θ* ≠ 0), as `phri run-report`
   double regret_cost = 0.0;      ///< θ*ᵀΦ(ξ_actual) − θ*ᵀΦ(ξ_θ*)
   double phi_table = 0.0, phi_cup = 0.0;            ///< Φ(ξ_actual)
   double ideal_phi_table = 0.0, ideal_phi_cup = 0.0;///< Φ(ξ_θ*)

@@ -45,15 +45,6 @@ std::vector<std::map<std::string, std::string>> readCsv(const std::string& path)
   return rows;
 }
 
-TEST(ExperimentMetrics, ThetaPathLengthSumsTheSteps) {
-  std::vector<ThetaState> path(3);
-  path[0].theta = Eigen::Vector2d(0, 0);
-  path[1].theta = Eigen::Vector2d(3, 4);
-  path[2].theta = Eigen::Vector2d(3, 0);
-  EXPECT_DOUBLE_EQ(thetaPathLength(path), 9.0);
-  EXPECT_DOUBLE_EQ(thetaPathLength({path[0]}), 0.0);
-}
-
 TEST(ExperimentMetrics, RegretCountsOnlyTheMarkedFeaturesAndTheCostUsesThetaStar) {
   const Eigen::Vector3d theta_star(1, 1, 0), ideal(2, 5, 1), actual(3, 3, 10);
   const StudyRegret r = studyRegret(theta_star, ideal, actual, {false, true, true});

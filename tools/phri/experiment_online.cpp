@@ -26,12 +26,12 @@ void writeCsvs(const OnlineResult& r, const std::string& dir) {
   std::ofstream runs(dir + "/runs.csv");
   runs.precision(17);
   runs << "participant,task,relevant,method,trial,interactions,interaction_time,path_length,theta_final,regret_features,"
-          "regret_cost,phi_table,phi_cup,ideal_phi_table,ideal_phi_cup,mean_p_relevant,reached_goal,plans,plan_refusals,"
+          "regret_corrected,regret_cost,phi_table,phi_cup,ideal_phi_table,ideal_phi_cup,mean_p_relevant,reached_goal,plans,plan_refusals,"
           "replan_failures,sim_time\n";
   for (const auto& x : r.runs) {
     runs << x.participant << "," << x.task << "," << x.relevant << "," << x.method << "," << x.trial << "," << x.interactions
          << "," << x.interaction_time << "," << x.path_length << "," << x.theta_final << "," << x.regret_features << ","
-         << x.regret_cost << "," << x.phi_table << "," << x.phi_cup << "," << x.ideal_phi_table << "," << x.ideal_phi_cup
+         << x.regret_corrected << "," << x.regret_cost << "," << x.phi_table << "," << x.phi_cup << "," << x.ideal_phi_table << "," << x.ideal_phi_cup
          << "," << x.mean_p_relevant << "," << x.reached_goal << "," << x.plans << "," << x.plan_refusals << ","
          << x.replan_failures << "," << x.sim_time << "\n";
   }

@@ -134,23 +134,28 @@ def offline(out):
     fits = {(f["feature"], f["relevant"]): f for f in summary["fits"]}
     label = {"1": "relevant", "0": "irrelevant"}
 
+    # Figure 3: β̂ spans decades, so the histograms are of log10 β̂, with each χ² density carried
+    # over to that axis (p(log10 β̂) = p(β̂) · β̂ · ln 10).
     fig, axes = plt.subplots(1, len(features), figsize=(4.3 * len(features), 3.8), squeeze=False)
     for ax, feature in zip(axes[0], features):
         values = {r: np.array([float(x["beta"]) for x in rows if x["feature"] == feature and x["relevant"] == r]) for r in "01"}
         everything = np.concatenate([values["0"], values["1"]])
-        top = np.percentile(everything, 95) if len(everything) else 1.0
-        bins = np.linspace(0, max(top, 1e-6), 30)
-        grid = np.linspace(top / 400, top, 400)
+        everything = everything[everything > 0]
+        lo, hi = (np.log10(np.percentile(everything, [0.5, 99.5])) if len(everything) else (-3.0, 1.0))
+        bins = np.linspace(lo, hi, 35)
+        grid = np.linspace(lo, hi, 400)
         for r in "01":
-            ax.hist(np.clip(values[r], 0, top), bins, density=True, alpha=0.5, color=COLORS[label[r]],
-                    label=f"{label[r]} (n={len(values[r])})")
+            v = values[r][values[r] > 0]
+            ax.hist(np.clip(np.log10(v), lo, hi), bins, density=True, alpha=0.5, color=COLORS[label[r]],
+                    label=f"{label[r]} (n={len(v)})")
             fit = fits.get((feature, r == "1"))
             if fit:
-                ax.plot(grid, stats.chi2.pdf(grid, fit["df"], scale=fit["scale"]), color=COLORS[label[r]], lw=2,
-                        label=f"χ²(df {fit['df']:.2f}, scale {fit['scale']:.3g})")
+                beta = 10.0 ** grid
+                ax.plot(grid, stats.chi2.pdf(beta, fit["df"], scale=fit["scale"]) * beta * math.log(10), color=COLORS[label[r]],
+                        lw=2, label=f"χ²(df {fit['df']:.2f}, scale {fit['scale']:.3g})")
         ax.set_title(f"P(β̂ | r): {feature}")
-        ax.set_xlabel(f"β̂ ({summary['variant']} variant), clipped at the 95th percentile")
-        ax.set_ylim(0, None)
+        ax.set_xlabel(f"log10 β̂ ({summary['variant']} variant)")
+        ax.set_ylabel("density")
         ax.legend(fontsize=7)
     fig.tight_layout()
     fig.savefig(f"{out}/offline_histograms.png", dpi=110)
@@ -283,19 +288,20 @@ def online(out):
           "Files: `runs.csv` (every run), `theta_path.csv` (every θ̂ step), `participants.csv`, `summary.json`.\n",
           "![regret](online_regret.png)\n", "![path](online_path.png)\n",
           "## Per task and method (means over runs)\n",
-          "| task | method | regret (features) | regret (cost θ*ᵀΔΦ) | θ̂ path length | final θ̂ | interactions | interaction time s | mean P(r=1\\|β̂) | reached goal |",
-          "|---|---|---|---|---|---|---|---|---|---|"]
+          "| task | method | regret (table + cup) | regret (corrected feature) | regret (cost θ*ᵀΔΦ) | θ̂ path length | final θ̂ | interactions | interaction time s | mean P(r=1\\|β̂) | reached goal |",
+          "|---|---|---|---|---|---|---|---|---|---|---|"]
     for t in tasks:
         for m in methods:
             sel = [r for r in runs if int(r["task"]) == t and r["method"] == m]
             mean = lambda k: np.mean([float(r[k]) for r in sel])  # noqa: E731
-            md.append(f"| {t} | {m} | {mean('regret_features'):.3f} | {mean('regret_cost'):.3f} | {mean('path_length'):.3f} | "
+            md.append(f"| {t} | {m} | {mean('regret_features'):.3f} | {mean('regret_corrected'):.3f} | {mean('regret_cost'):.3f} | {mean('path_length'):.3f} | "
                       f"{mean('theta_final'):+.3f} | {mean('interactions'):.2f} | {mean('interaction_time'):.2f} | "
                       f"{mean('mean_p_relevant'):.3f} | {sum(r['reached_goal'] == '1' for r in sel)}/{len(sel)} |")
 
     verdicts = []
     have_both = any(t in (1, 3) for t in tasks) and any(t in (2, 4) for t in tasks)
-    for metric, title in [("regret_features", "regret in feature space"), ("regret_cost", "cost regret θ*ᵀΦ"),
+    for metric, title in [("regret_features", "regret in feature space"),
+                          ("regret_corrected", "regret in the corrected feature only"), ("regret_cost", "cost regret θ*ᵀΦ"),
                           ("path_length", "θ̂ path length")]:
         md += ["", f"## {title}: repeated-measures ANOVA, method × relevance\n"]
         if not have_both or len(participants) < 2:
