@@ -276,7 +276,7 @@ def online(out):
         ax.set_xticks(np.arange(len(tasks)))
         ax.set_xticklabels([f"task {t}\n({'relevant' if t in (1, 3) else 'irrelevant'})" for t in tasks])
         ax.set_title(f"{title}, mean over participants (95 % CI)", fontsize=9)
-        ax.legend()
+        ax.legend(loc="upper left")
         fig.tight_layout()
         fig.savefig(f"{out}/{name}", dpi=110)
 
