@@ -129,6 +129,8 @@ IpoptSolver::IpoptSolver(IpoptSettings settings) : settings_(std::move(settings)
   options.SetNumericValue("constr_viol_tol", settings_.constraint_tolerance);
   options.SetIntegerValue("max_iter", settings_.max_iterations);
   options.SetNumericValue("mu_init", settings_.mu_init);
+  options.SetNumericValue("bound_push", settings_.bound_push);
+  options.SetNumericValue("bound_frac", settings_.bound_push);
   if (settings_.linear_solver != "mumps" && settings_.linear_solver != "ma27") {
     throw InputError("linear_solver", "unknown linear solver '" + settings_.linear_solver + "' (mumps, ma27)");
   }
@@ -162,6 +164,9 @@ IpoptSolver::IpoptSolver(IpoptSettings settings) : settings_(std::move(settings)
     options.SetIntegerValue("acceptable_iter", 10);
   }
   if (settings_.limited_memory_hessian) options.SetStringValue("hessian_approximation", "limited-memory");
+  // Ipopt's least-squares estimate of the constraint multipliers costs one more factorisation
+  // per solve (7 % of a plan); QPs start their multipliers at zero instead.
+  if (!settings_.least_squares_multipliers) options.SetNumericValue("constr_mult_init_max", 0.0);
   impl_->app->Initialize();
 }
 

@@ -43,6 +43,10 @@ struct IpoptSettings {
   int max_iterations = 200;
   bool limited_memory_hessian = false;  ///< quasi-Newton Hessian instead of hessianValues()
   double mu_init = 0.1;                 ///< barrier parameter at the start
+  /// How far Ipopt pushes the start inside the bounds (its bound_push and bound_frac): small
+  /// for QPs whose start Δ = 0, slacks 0 sits on or near the optimum's active set.
+  double bound_push = 1e-2;
+  bool least_squares_multipliers = true;  ///< Ipopt's initial y by least squares, else y = 0
   /// > 0: also stop ("acceptable") once, for 10 iterations in a row, the iterate is feasible
   /// and the objective changes by less than this fraction — for nonsmooth rows whose dual
   /// infeasibility cannot vanish.

@@ -29,8 +29,9 @@ struct OptimizerOutcome {
 /// efficiency term exact, features and constraints linearised), each convex model minimised
 /// within a box trust region by Ipopt as a QP; steps accepted on the ratio of actual to
 /// predicted merit improvement, the trust region shrunk or expanded, and μ raised until the
-/// constraints hold.
-OptimizerOutcome optimizeSqp(TrajectoryProblem& problem, const Eigen::MatrixXd& seed, IpoptSolver& qp_solver);
+/// constraints hold. The trust region starts at `trust_box` (≤ 0: the options' trust_box).
+OptimizerOutcome optimizeSqp(TrajectoryProblem& problem, const Eigen::MatrixXd& seed, IpoptSolver& qp_solver,
+                             double trust_box = 0.0);
 
 /// The same problem as one NLP for Ipopt: collision rows min over a segment's sub-steps and a
 /// link's pairs (clipped at the check distance), the constant efficiency Hessian as a

@@ -26,6 +26,9 @@ IpoptSettings qpSettings(const PlannerOptions& o) {
   s.tolerance = o.qp_tolerance;
   s.constraint_tolerance = 1e-8;
   s.max_iterations = 100;
+  s.mu_init = o.qp_mu_init;
+  s.bound_push = o.qp_bound_push;
+  s.least_squares_multipliers = false;
   s.linear_solver = o.linear_solver;
   return s;
 }
@@ -203,9 +206,10 @@ PostCheck Planner::postCheck(const Eigen::MatrixXd& w, const PlanRequest& r) {
       }
     }
   }
-  // Conservative advancement: between checks no point moves more than reach·‖Δq‖₁·Δs (twice
-  // that relative to another link), so a step of (clearance − margin) / that rate cannot skip
-  // a violation; it is never longer than postcheck_length of motion either.
+  // Conservative advancement: between checks no point moves more than reach·‖Δq‖₁·Δs, and no
+  // point relative to another link more than twice that (scene objects stand still), so a
+  // step of (clearance − margin) / that rate cannot skip a violation; it is never longer than
+  // postcheck_length of motion either.
   // Clearance beyond margin + postcheck_length cannot lengthen a step: far pairs go unmeasured.
   const double scene_cap = options_.margin + options_.postcheck_length;
   const double self_cap = options_.self_margin + options_.postcheck_length;
@@ -213,7 +217,7 @@ PostCheck Planner::postCheck(const Eigen::MatrixXd& w, const PlanRequest& r) {
   check.self_clearance = self_cap;
   for (int t = 0; t + 1 < w.rows(); ++t) {
     const Eigen::VectorXd q0 = w.row(t).transpose(), q1 = w.row(t + 1).transpose();
-    const double rate = 2.0 * checker_->reach() * (q1 - q0).lpNorm<1>();  // m per unit s
+    const double rate = checker_->reach() * (q1 - q0).lpNorm<1>();  // m per unit s
     double s = t == 0 ? 0.0 : 1e-12;  // waypoint t was the end of segment t − 1
     while (true) {
       const Eigen::VectorXd q = (1.0 - s) * q0 + s * q1;
@@ -227,12 +231,13 @@ PostCheck Planner::postCheck(const Eigen::MatrixXd& w, const PlanRequest& r) {
                     " closer than the margin");
       }
       if (s >= 1.0 || rate <= 0.0) break;
-      const double slack = std::min(c.scene - options_.margin, c.self - options_.self_margin);
-      const double step = std::clamp(slack, 1e-4, options_.postcheck_length) / rate;
-      if (slack < 1e-4) {
+      const double scene_slack = c.scene - options_.margin, self_slack = c.self - options_.self_margin;
+      if (std::min(scene_slack, self_slack) < 1e-4) {
         // Too close to certify by advancement: sample at 0.1 mm, the resolution of the check.
-        s = std::min(1.0, s + 1e-4 / rate);
+        s = std::min(1.0, s + 1e-4 / (2.0 * rate));
       } else {
+        const double step = std::min(std::min(scene_slack, options_.postcheck_length) / rate,
+                                     std::min(self_slack, options_.postcheck_length) / (2.0 * rate));
         s = std::min(1.0, s + step);
       }
     }
@@ -300,7 +305,9 @@ PlanResult Planner::plan(const PlanRequest& request) {
   bool have = false;
   for (const Eigen::MatrixXd& seed : seeds(request, N)) {
     ++result.inits_tried;
-    OptimizerOutcome outcome = options_.mode == PlannerMode::kSqp ? optimizeSqp(problem, seed, *qp_solver_)
+    // A caller's seed (a replan) is usually near a local optimum: start with a smaller box.
+    const double trust = request.init && result.inits_tried == 1 ? options_.warm_trust_box : options_.trust_box;
+    OptimizerOutcome outcome = options_.mode == PlannerMode::kSqp ? optimizeSqp(problem, seed, *qp_solver_, trust)
                                                                   : optimizeNlp(problem, seed, *nlp_solver_);
     polishGoal(problem, outcome.waypoints);
     result.iterations += outcome.iterations;

@@ -36,6 +36,11 @@ struct PlannerOptions {
 
   // TrajOpt's SQP (Algorithm 1): trust region and ℓ1 penalty.
   double trust_box = 0.1;          ///< initial trust region half-width, rad
+  /// The same from a caller's seed (a warm replan): its plan is near a local optimum, and a
+  /// 0.1 rad box on every joint moved links into pairs the QP could not see (first QP rejected
+  /// in most replans, then ~6 QPs to grow back from 0.01 rad).
+  /// 0.05: 49 instead of 55 Ipopt iterations per warm replan (12 benchmark problems).
+  double warm_trust_box = 0.05;
   double min_trust_box = 1e-4;     ///< below this the step is too small to improve: stop
   double trust_shrink = 0.1;
   double trust_expand = 1.5;
@@ -48,6 +53,11 @@ struct PlannerOptions {
   /// Ipopt's linear solver for QPs and NLPs: "ma27" (phri's libhsl.so, a sparse LDLᵀ without
   /// MUMPS's per-call set-up) or "mumps".
   std::string linear_solver = "ma27";
+  /// Ipopt's start for each QP: barrier parameter and push into the bounds. The QPs start at
+  /// Δ = 0 with the hinge slacks at 0, near the optimum's active set: with 1e-3 / 1e-4 they
+  /// take ~6.6 interior-point iterations instead of ~10 (0.1 / 1e-2, Ipopt's defaults).
+  double qp_mu_init = 1e-3;
+  double qp_bound_push = 1e-4;
   double initial_penalty = 10.0;   ///< μ, ℓ1 penalty on constraint violation
   double penalty_scale = 10.0;
   int max_penalty_increases = 5;

@@ -103,7 +103,8 @@ double maxViolation(TrajectoryProblem& problem, const Eigen::MatrixXd& w) {
   return worst;
 }
 
-OptimizerOutcome optimizeSqp(TrajectoryProblem& problem, const Eigen::MatrixXd& seed, IpoptSolver& qp_solver) {
+OptimizerOutcome optimizeSqp(TrajectoryProblem& problem, const Eigen::MatrixXd& seed, IpoptSolver& qp_solver,
+                             double trust_box) {
   const PlannerOptions& o = problem.options();
   const int n = problem.numVariables();
   OptimizerOutcome outcome;
@@ -121,7 +122,7 @@ OptimizerOutcome optimizeSqp(TrajectoryProblem& problem, const Eigen::MatrixXd& 
   SparseQp qp;
   Iterate trial;
   double penalty = o.initial_penalty;
-  double trust = o.trust_box;
+  double trust = trust_box > 0.0 ? trust_box : o.trust_box;
   bool iteration_limit = false;
   for (int level = 0; level <= o.max_penalty_increases; ++level) {
     iteration_limit = true;

@@ -101,7 +101,7 @@ double cpuMs() {
 struct Run {
   std::vector<double> cold_ms, warm_ms, cold_cpu, warm_cpu;
   int cold_ok = 0, warm_ok = 0, warm_tried = 0, straight_in_collision = 0;
-  long cold_ipopt = 0, warm_ipopt = 0;
+  long cold_ipopt = 0, warm_ipopt = 0, cold_qps = 0, warm_qps = 0;
 };
 
 /// Cold plan and warm replan of every problem of the set with these options.
@@ -132,10 +132,11 @@ Run runSet(const std::vector<Problem>& set, const phri::PlannerOptions& options,
     run.cold_cpu.push_back(cpuMs() - cpu);
     run.cold_ms.push_back(cold.time_ms);
     run.cold_ipopt += cold.ipopt_iterations;
+    run.cold_qps += cold.subproblems;
     run.cold_ok += cold.usable;
-    std::printf("problem %2d cold: %-16s %8.1f ms  %5ld ipopt it  %d inits  clearance %.3f\n", k,
-                phri::statusName(cold.status).c_str(), cold.time_ms, cold.ipopt_iterations, cold.inits_tried,
-                cold.min_clearance);
+    std::printf("problem %2d cold: %-16s %8.1f ms  %5ld ipopt it  %3d QPs  %d inits  clearance %.3f\n", k,
+                phri::statusName(cold.status).c_str(), cold.time_ms, cold.ipopt_iterations, cold.subproblems,
+                cold.inits_tried, cold.min_clearance);
     if (!cold.usable) continue;
     // One correction at t = 5 s raises θ_table by 0.1; replan from the arm's state then.
     Eigen::VectorXd theta = request.theta;
@@ -146,9 +147,10 @@ Run runSet(const std::vector<Problem>& set, const phri::PlannerOptions& options,
     ++run.warm_tried;
     run.warm_ms.push_back(warm.time_ms);
     run.warm_ipopt += warm.ipopt_iterations;
+    run.warm_qps += warm.subproblems;
     run.warm_ok += warm.usable;
-    std::printf("problem %2d warm: %-16s %8.1f ms  %5ld ipopt it\n", k, phri::statusName(warm.status).c_str(),
-                warm.time_ms, warm.ipopt_iterations);
+    std::printf("problem %2d warm: %-16s %8.1f ms  %5ld ipopt it  %3d QPs\n", k, phri::statusName(warm.status).c_str(),
+                warm.time_ms, warm.ipopt_iterations, warm.subproblems);
   }
   return run;
 }
@@ -196,19 +198,20 @@ int main(int argc, char** argv) {
   }
   std::printf("\nmode %s, seed %u, %d problems (%d with the straight line in collision), %d inits\n", mode.c_str(),
               seed, problems, runs.front().straight_in_collision, inits);
-  std::printf("| linear solver | | success | median ms | p95 ms | median CPU ms | p95 CPU ms | mean Ipopt iterations |\n"
-              "|---|---|---|---|---|---|---|---|\n");
+  std::printf("| linear solver | | success | median ms | p95 ms | median CPU ms | p95 CPU ms | mean Ipopt iterations | mean QPs |\n"
+              "|---|---|---|---|---|---|---|---|---|\n");
   for (size_t s = 0; s < solvers.size(); ++s) {
     const Run& run = runs[s];
     const char* name = solvers[s].c_str();
-    std::printf("| %s | cold plan | %d/%d (%.0f%%) | %.1f | %.1f | %.1f | %.1f | %.0f |\n", name, run.cold_ok, problems,
-                100.0 * run.cold_ok / problems, percentile(run.cold_ms, 0.5), percentile(run.cold_ms, 0.95),
-                percentile(run.cold_cpu, 0.5), percentile(run.cold_cpu, 0.95), double(run.cold_ipopt) / problems);
+    std::printf("| %s | cold plan | %d/%d (%.0f%%) | %.1f | %.1f | %.1f | %.1f | %.0f | %.1f |\n", name, run.cold_ok,
+                problems, 100.0 * run.cold_ok / problems, percentile(run.cold_ms, 0.5), percentile(run.cold_ms, 0.95),
+                percentile(run.cold_cpu, 0.5), percentile(run.cold_cpu, 0.95), double(run.cold_ipopt) / problems,
+                double(run.cold_qps) / problems);
     if (run.warm_tried) {
-      std::printf("| %s | warm replan | %d/%d (%.0f%%) | %.1f | %.1f | %.1f | %.1f | %.0f |\n", name, run.warm_ok,
-                  run.warm_tried, 100.0 * run.warm_ok / run.warm_tried, percentile(run.warm_ms, 0.5),
+      std::printf("| %s | warm replan | %d/%d (%.0f%%) | %.1f | %.1f | %.1f | %.1f | %.0f | %.1f |\n", name,
+                  run.warm_ok, run.warm_tried, 100.0 * run.warm_ok / run.warm_tried, percentile(run.warm_ms, 0.5),
                   percentile(run.warm_ms, 0.95), percentile(run.warm_cpu, 0.5), percentile(run.warm_cpu, 0.95),
-                  double(run.warm_ipopt) / run.warm_tried);
+                  double(run.warm_ipopt) / run.warm_tried, double(run.warm_qps) / run.warm_tried);
     }
   }
 
