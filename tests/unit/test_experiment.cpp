@@ -101,12 +101,13 @@ TEST(ExperimentCli, OfflineWritesConsistentReproducibleOutputs) {
   EXPECT_EQ(model.features.size(), 3u);
   EXPECT_NE(slurp(dir.path("a/report.md")).find("F(1,1)"), std::string::npos);  // 2 participants
 
-  const auto again = test::runCli(args + dir.path("b"));
+  const auto again = test::runCli(args + dir.path("b") + " --no-report");
   ASSERT_EQ(again.exit_code, 0) << again.err;
   for (const char* file : {"samples.csv", "trials.csv", "participants.csv", "relevance.yaml"}) {
     EXPECT_EQ(slurp(dir.path("a") + "/" + file), slurp(dir.path("b") + "/" + file)) << file;
   }
-  const auto other = test::runCli("experiment offline --participants 2 --trials 1 --seed 4 --out " + dir.path("c"));
+  const auto other = test::runCli("experiment offline --participants 2 --trials 1 --seed 4 --no-report --out " + dir.path("c"));
+  EXPECT_FALSE(std::filesystem::exists(dir.path("c/report.md")));
   ASSERT_EQ(other.exit_code, 0) << other.err;
   EXPECT_NE(slurp(dir.path("a/samples.csv")), slurp(dir.path("c/samples.csv")));
 }
@@ -149,7 +150,7 @@ TEST(ExperimentCli, OnlineWritesConsistentReproducibleOutputs) {
   EXPECT_NE(report.find("**H1**"), std::string::npos);
   EXPECT_NE(report.find("**H2**"), std::string::npos);
 
-  const auto again = test::runCli(args + dir.path("b"));
+  const auto again = test::runCli(args + dir.path("b") + " --no-report");
   ASSERT_EQ(again.exit_code, 0) << again.err;
   for (const char* file : {"runs.csv", "theta_path.csv"}) {
     EXPECT_EQ(slurp(dir.path("a") + "/" + file), slurp(dir.path("b") + "/" + file)) << file;

@@ -113,7 +113,7 @@ void addOfflineExperiment(CLI::App& experiment) {
         {"wall_time_s", wall},
     };
     std::ofstream(o->out + "/summary.json") << summary.dump(2) << "\n";
-    runExperimentReport("offline", o->out);
+    if (!o->no_report) runExperimentReport("offline", o->out);
     std::cout << summary.dump(2) << "\n";
   });
 }

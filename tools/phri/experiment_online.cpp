@@ -94,7 +94,7 @@ void addOnlineExperiment(CLI::App& experiment) {
         {"planning_wall_time_s", planning},
     };
     std::ofstream(o->out + "/summary.json") << summary.dump(2) << "\n";
-    runExperimentReport("online", o->out);
+    if (!o->no_report) runExperimentReport("online", o->out);
     std::cout << summary.dump(2) << "\n";
   });
 }

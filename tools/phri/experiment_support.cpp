@@ -29,6 +29,7 @@ void addExperimentOptions(CLI::App& cmd, ExperimentOptions& o, int default_trial
       ->check(CLI::ExistingFile);
   cmd.add_option("--config", o.config_dir, "directory of the services' configs (default: deploy/config)")
       ->check(CLI::ExistingDirectory);
+  cmd.add_flag("--no-report", o.no_report, "write the CSVs and summary.json only: no plots, no report.md");
 }
 
 std::string experimentTask(const ExperimentOptions& o) { return o.task.empty() ? dataPath("tasks/study.yaml") : o.task; }

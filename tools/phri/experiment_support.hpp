@@ -14,6 +14,7 @@ struct ExperimentOptions {
   int trials = 3;
   uint64_t seed = 1;
   std::string out, task, config_dir, relevance;
+  bool no_report = false;  ///< CSVs and summary.json only (no plots, no report.md)
 };
 
 /// Adds --participants, --trials, --seed, --out, --task and --config to `cmd`.
