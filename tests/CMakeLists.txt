@@ -30,8 +30,6 @@ add_dependencies(test_evaluation phri)
 phri_add_test(test_inference unit/test_inference.cpp unit/test_inference_cli.cpp unit/test_recorded.cpp unit/test_inference_nodes.cpp)
 phri_add_test(test_experiment unit/test_experiment.cpp)
 add_dependencies(test_experiment phri)
-phri_add_test(test_experiment unit/test_experiment.cpp)
-add_dependencies(test_experiment phri)
 
 # `cmake --install` + find_package(phri) from another project.
 add_test(NAME package.find_package_and_link
