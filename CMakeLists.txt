@@ -18,6 +18,8 @@ option(PHRI_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(PHRI_BUILD_BENCHMARKS "Build the Google Benchmark tools" ON)
 
 include(GNUInstallDirs)
+# Installed programs find phri's libhsl.so (Ipopt's MA27 backend) beside them, wherever installed.
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 include(cmake/PhriDependencies.cmake)
 include(cmake/PhriLcmTypes.cmake)
 
