@@ -13,7 +13,7 @@ endfunction()
 
 phri_add_test(test_robot unit/test_robot_model.cpp unit/test_forward_kinematics.cpp)
 phri_add_test(test_features unit/test_features.cpp)
-phri_add_test(test_trajectory unit/test_trajectory.cpp unit/test_task_file.cpp)
+phri_add_test(test_trajectory unit/test_trajectory.cpp unit/test_task_file.cpp unit/test_utime_gate.cpp)
 phri_add_test(test_dynamics unit/test_dynamics.cpp)
 phri_add_test(test_torque_monitor unit/test_torque_monitor.cpp)
 phri_add_test(test_sim_io unit/test_sim_io.cpp)
@@ -72,6 +72,11 @@ set_tests_properties(integration.replay PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 1
 add_test(NAME integration.multi_host
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/multi_host.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(integration.multi_host PROPERTIES TIMEOUT 90)
+add_executable(bad_publisher integration/bad_publisher.cpp)
+target_link_libraries(bad_publisher PRIVATE phri::common)
+add_test(NAME integration.bad_messages
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/bad_messages.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(integration.bad_messages PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
 add_test(NAME integration.end_to_end
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/end_to_end.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(integration.end_to_end PROPERTIES TIMEOUT 400)

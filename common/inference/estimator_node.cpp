@@ -1,5 +1,7 @@
 #include "inference/estimator_node.hpp"
 
+#include <cmath>
+
 #include "util/error.hpp"
 
 namespace phri {
@@ -22,6 +24,10 @@ std::optional<std::string> BetaEstimatorNode::onPlan(const TimedPlan& plan) {
   return std::nullopt;
 }
 
+namespace {
+constexpr double kMaxClockOffset = 0.1;  // s: a few status periods
+}  // namespace
+
 const TimedPlan* BetaEstimatorNode::findPlan(int64_t plan_id) const {
   for (const auto& plan : plans_) {
     if (plan.plan_id == plan_id) return &plan;
@@ -37,7 +43,9 @@ BetaEstimatorNode::Result BetaEstimatorNode::onInteraction(const InteractionEven
                      std::to_string(last_utime_) + ")";
     return result;
   }
-  if (event.seq <= last_seq_) {
+  // A restarted monitor counts from 1 again, so a seq seen before is a new push when it starts.
+  const bool in_progress = peak_ && peak_->seq == event.seq;
+  if (event.seq == last_seq_ && event.phase != InteractionEvent::Phase::kStart && !in_progress) {
     result.dropped = what + ": already estimated";
     return result;
   }
@@ -48,6 +56,14 @@ BetaEstimatorNode::Result BetaEstimatorNode::onInteraction(const InteractionEven
   const TimedPlan* plan = findPlan(event.plan_id);
   if (!plan) {
     result.dropped = what + ": unknown plan_id " + std::to_string(event.plan_id);
+    return result;
+  }
+  // The monitor stamps an event with the sample's utime and its time on the plan, so the two
+  // must agree: that catches a stale or future utime on a channel too sporadic to order.
+  const double offset = 1e-6 * static_cast<double>(event.utime - plan->start_utime) - event.trajectory_time;
+  if (std::abs(offset) > kMaxClockOffset) {
+    result.dropped = what + ": utime " + std::to_string(event.utime) + " is " + std::to_string(offset) +
+                     " s off its time on plan " + std::to_string(event.plan_id) + " (start + trajectory_time)";
     return result;
   }
   if (event.u_h.size() != plan->trajectory.dof()) {

@@ -1,5 +1,6 @@
 #include "inference/learner_node.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -65,15 +66,31 @@ bool ThetaLearnerNode::adopt(const ThetaState& heard) {
   return true;
 }
 
+namespace {
+std::string join(const std::vector<std::string>& names) {
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+}  // namespace
+
 ThetaLearnerNode::Result ThetaLearnerNode::onEstimate(const BetaReport& report) {
   Result result;
-  if (report.interaction_seq <= state_.interaction_seq) {
-    result.dropped = "estimate of interaction " + std::to_string(report.interaction_seq) + ": already applied (last " +
-                     std::to_string(state_.interaction_seq) + ")";
+  const std::string what = "estimate of interaction " + std::to_string(report.interaction_seq);
+  // Pushes are identified by time, not seq: a restarted monitor counts from 1 again.
+  if (state_.interaction_seq >= 0 && report.utime <= state_.utime) {
+    result.dropped = what + ": already applied or older than θ̂ (utime " + std::to_string(report.utime) +
+                     " <= " + std::to_string(state_.utime) + ")";
     return result;
   }
-  if (report.utime < state_.utime) {
-    result.dropped = "estimate of interaction " + std::to_string(report.interaction_seq) + ": utime older than θ̂'s";
+  // The estimator reports every feature the robot knows; anything else is not ours to learn from.
+  std::vector<std::string> named;
+  for (const FeatureEstimate& f : report.estimate.features) named.push_back(f.name);
+  std::vector<std::string> known = state_.features;
+  std::sort(named.begin(), named.end());
+  std::sort(known.begin(), known.end());
+  if (named != known) {
+    result.dropped = what + ": names features [" + join(named) + "], the learner's are [" + join(known) + "]";
     return result;
   }
   result.update = learner_.update(report.estimate);

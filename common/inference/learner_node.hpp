@@ -37,7 +37,8 @@ class ThetaLearnerNode {
     std::optional<std::string> dropped;  ///< why the estimate was ignored; state untouched
     ThetaUpdate update;                  ///< per-feature detail when applied
   };
-  /// One β-estimate: applied once per interaction seq, in utime order.
+  /// One β-estimate: applied once, in utime order (a push is known by its utime: a restarted
+  /// monitor counts seqs from 1 again); dropped unless it names exactly the learner's features.
   Result onEstimate(const BetaReport& report);
 
   /// A THETA heard on the bus (e.g. from this learner before a restart that lost its file):

@@ -49,12 +49,12 @@ bool PlannerNode::finished() const {
 
 PlannerNode::Result PlannerNode::onStatus(const ArmStatus& status) {
   Result result;
-  if (status_ && status.utime <= status_->utime) {
-    result.dropped = "ARM_STATUS utime " + std::to_string(status.utime) + " is not after the last one";
-    return result;
-  }
   if (status.q.size() != task_.robot->dof() || !status.q.allFinite()) {
     result.dropped = "ARM_STATUS has a bad configuration";
+    return result;
+  }
+  if (auto reason = clock_.admit(status.utime)) {
+    result.dropped = "ARM_STATUS " + *reason;
     return result;
   }
   status_ = status;
@@ -73,7 +73,22 @@ PlannerNode::Result PlannerNode::onStatus(const ArmStatus& status) {
     theta_pending_ = false;
     return planFrom(status, current_.has_value());
   }
+  if (status.mode == ArmMode::kEstop) estopped_ = true;
+  if (status.mode == ArmMode::kHolding && !estopped_ && !atGoal(status.q) &&
+      (last_recovery_utime_ < 0 || status.utime - last_recovery_utime_ >= kRecoveryPeriodUs)) {
+    // The arm refused a plan or its watchdog fired and holds where it is: plan the rest of the
+    // task from there. At most once a second, and never after an ESTOP: resuming after one is
+    // the operator's decision (a new θ̂ or a restarted planner).
+    last_recovery_utime_ = status.utime;
+    Result recovery = planFrom(status, false);
+    if (recovery.plan) recovery.note = "the arm was holding: replanned from where it is";
+    return recovery;
+  }
   return result;
+}
+
+bool PlannerNode::atGoal(const Eigen::VectorXd& q) const {
+  return task_.goal_joints && (q - *task_.goal_joints).cwiseAbs().maxCoeff() <= 0.02;
 }
 
 PlannerNode::Result PlannerNode::onTheta(const ThetaState& theta) {

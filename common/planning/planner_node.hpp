@@ -33,10 +33,13 @@ class PlannerNode {
     std::optional<TimedPlan> plan;       ///< to publish
     std::optional<PlanResult> result;    ///< the planner's report when it planned
     std::optional<std::string> dropped;  ///< why the input was ignored
+    std::optional<std::string> note;     ///< why it planned, when not for a θ̂ or the first status
   };
 
   /// ARM_STATUS. Plans the task on the first status (plan ids are the status utimes, so they
-  /// keep increasing across planner restarts).
+  /// keep increasing across planner restarts). When the arm reports HOLDING away from the goal
+  /// (it refused a plan, or its watchdog fired), plans the rest of the task from where it
+  /// holds, at most once a second — but not after it has seen an ESTOP.
   Result onStatus(const ArmStatus& status);
   /// THETA. On a θ̂ newer than the last one used, replans from the latest status.
   Result onTheta(const ThetaState& theta);
@@ -49,12 +52,15 @@ class PlannerNode {
 
  private:
   Result planFrom(const ArmStatus& status, bool warm);
+  bool atGoal(const Eigen::VectorXd& q) const;
+  static constexpr int64_t kRecoveryPeriodUs = 1'000'000;
 
   const Task& task_;
   Planner planner_;
   Eigen::VectorXd theta_;
   int64_t theta_seq_ = -1;
   std::optional<ArmStatus> status_;
+  UtimeGate clock_;  // ARM_STATUS order: stale and far-future samples are dropped
   std::optional<TimedPlan> current_;
   bool theta_pending_ = false;  // θ̂ changed before there was a state to plan from
   double start_delay_;
@@ -64,6 +70,8 @@ class PlannerNode {
   Eigen::VectorXd saved_theta_;
   int64_t saved_theta_seq_ = -1;
   int64_t first_utime_ = -1;
+  bool estopped_ = false;
+  int64_t last_recovery_utime_ = -1;
 };
 
 }  // namespace phri

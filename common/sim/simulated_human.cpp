@@ -74,11 +74,16 @@ Eigen::Matrix<double, 6, 1> SimulatedHuman::bestDirection(const Eigen::VectorXd&
 
 std::optional<TimedWrench> SimulatedHuman::observe(const ArmStatus& s) {
   const int n = features_.model().dof();
-  // Broken or stale samples (a replayed or reordered status) are not seen at all.
-  if (s.q.size() != n || !s.q.allFinite() || !std::isfinite(s.trajectory_time)) return std::nullopt;
-  if (seen_any_ && s.utime <= last_utime_) return std::nullopt;
-  seen_any_ = true;
-  last_utime_ = s.utime;
+  // Broken, stale or far-future samples (a replayed or reordered status) are not seen at all.
+  ignored_.reset();
+  if (s.q.size() != n || !s.q.allFinite() || !std::isfinite(s.trajectory_time)) {
+    ignored_ = "status " + std::to_string(s.seq) + ": wrong size or not finite";
+    return std::nullopt;
+  }
+  if (auto reason = clock_.admit(s.utime)) {
+    ignored_ = "status " + std::to_string(s.seq) + ": " + *reason;
+    return std::nullopt;
+  }
   if (pushing_) {
     const Push& push = pushes_.back();
     const double t = 1e-6 * static_cast<double>(s.utime - push.start_utime);

@@ -14,6 +14,7 @@
 #include "features/feature.hpp"
 #include "features/feature_set.hpp"
 #include "sim/arm_types.hpp"
+#include "util/utime_gate.hpp"
 
 namespace phri {
 
@@ -59,7 +60,7 @@ class SimulatedHuman {
   /// The plan the robot published (what the person expects the arm to do).
   void setPlan(const TimedPlan& plan) { plan_ = plan; }
   /// Watches one ARM_STATUS sample; returns the wrench to apply now while pushing. Samples of the
-  /// wrong size, non-finite, or not newer than the last one are ignored.
+  /// wrong size, non-finite, stale or far in the future (UtimeGate) are ignored.
   std::optional<TimedWrench> observe(const ArmStatus& status);
 
   struct Push {
@@ -69,6 +70,8 @@ class SimulatedHuman {
     Eigen::Vector3d torque = Eigen::Vector3d::Zero();  ///< peak, world, N·m
     double cost = 0.0;                                 ///< the displeasing c that caused it
   };
+  /// Why the last observe() ignored its sample, if it did.
+  const std::optional<std::string>& ignored() const { return ignored_; }
   const std::vector<Push>& pushes() const { return pushes_; }
   bool pushing() const { return pushing_; }
 
@@ -93,8 +96,8 @@ class SimulatedHuman {
   bool pushing_ = false;
   int64_t seq_ = 0;
   int64_t calm_until_ = 0;
-  bool seen_any_ = false;
-  int64_t last_utime_ = 0;
+  UtimeGate clock_;
+  std::optional<std::string> ignored_;
   std::map<int64_t, int> pushes_per_plan_;
 };
 

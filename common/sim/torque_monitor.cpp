@@ -34,9 +34,6 @@ std::optional<std::string> TorqueMonitor::check(const ArmStatus& s) const {
   if (auto r = bad(s.q, "q")) return r;
   if (auto r = bad(s.dq, "dq")) return r;
   if (auto r = bad(s.tau_external, "tau_external")) return r;
-  if (have_sample_ && s.utime <= last_utime_) {
-    return fmt::format("status {}: utime {} is not after the previous {}", s.seq, s.utime, last_utime_);
-  }
   if (s.mode == ArmMode::kTracking && !std::isfinite(s.trajectory_time)) {
     return fmt::format("status {}: trajectory_time is not finite", s.seq);
   }
@@ -61,8 +58,10 @@ TorqueMonitor::Result TorqueMonitor::process(const ArmStatus& s) {
     result.dropped = reason;
     return result;
   }
-  have_sample_ = true;
-  last_utime_ = s.utime;
+  if (auto reason = clock_.admit(s.utime)) {
+    result.dropped = fmt::format("status {}: {}", s.seq, *reason);
+    return result;
+  }
   if (!bias_ready_) {
     if (s.dq.cwiseAbs().maxCoeff() < config_.still_velocity) {
       bias_sum_ += s.tau_external;

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "sim/arm_types.hpp"
+#include "util/utime_gate.hpp"
 
 namespace phri {
 
@@ -68,8 +69,7 @@ class TorqueMonitor {
   Eigen::VectorXd bias_, bias_sum_;
   int bias_count_ = 0;
   bool bias_ready_ = false;
-  int64_t last_utime_ = 0;
-  bool have_sample_ = false;
+  UtimeGate clock_;
   bool active_ = false;
   int above_ = 0, below_ = 0;
   int64_t seq_ = 0;

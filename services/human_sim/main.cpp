@@ -60,14 +60,14 @@ class HumanSimService {
       if (dropped_++ < 10 || dropped_ % 1000 == 0) spdlog::warn("dropped ({} so far): {}", dropped_, e.what());
       return;
     }
-    if (last_utime_ && status.utime <= last_utime_) {  // SimulatedHuman ignores it too; say why
-      if (dropped_++ < 10 || dropped_ % 1000 == 0) spdlog::warn("{}: dropped stale utime {}", channel, status.utime);
+    const size_t before = human_.pushes().size();
+    const auto wrench = human_.observe(status);
+    if (human_.ignored()) {
+      if (dropped_++ < 10 || dropped_ % 1000 == 0) spdlog::warn("{}: dropped: {}", channel, *human_.ignored());
       return;
     }
     last_utime_ = status.utime;
     last_seq_ = status.seq;
-    const size_t before = human_.pushes().size();
-    const auto wrench = human_.observe(status);
     if (human_.pushes().size() > before) {
       const auto& p = human_.pushes().back();
       spdlog::info("push on plan {} at t = {:.2f} s (cost {:.3f}): force [{:.1f}, {:.1f}, {:.1f}] N, torque [{:.2f}, {:.2f}, {:.2f}] N·m",

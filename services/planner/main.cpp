@@ -45,6 +45,7 @@ class PlannerService {
 
   void handle(const PlannerNode::Result& result) {
     if (result.dropped) spdlog::warn("{}", *result.dropped);
+    if (result.note) spdlog::info("{}", *result.note);
     if (!result.plan) return;
     phri::trajectory_t msg = lcmio::toLcm(*result.plan, last_utime_);
     msg.theta_seq = node_.lastThetaSeq();

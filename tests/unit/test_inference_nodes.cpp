@@ -84,6 +84,47 @@ TEST(BetaEstimatorNode, BadEventsAreDroppedWithAReasonAndChangeNothing) {
   EXPECT_TRUE(n.estimator.onPlan(old));  // not newer than plan 3
 }
 
+TEST(BetaEstimatorNode, FollowsARestartedMonitorAndDropsEventsOffTheirPlansClock) {
+  Nodes n;
+  ASSERT_FALSE(n.estimator.onPlan(n.plan()));
+  using P = InteractionEvent::Phase;
+  n.estimator.onInteraction(event(1, 5'000'000, P::kStart, 1.0));
+  ASSERT_TRUE(n.estimator.onInteraction(event(1, 5'010'000, P::kEnd, 0.1)).report);
+  // The monitor restarted and counts from 1 again: a later push with the same seq is new.
+  n.estimator.onInteraction(event(1, 8'000'000, P::kStart, 1.0));
+  const auto again = n.estimator.onInteraction(event(1, 8'010'000, P::kEnd, 0.1));
+  ASSERT_TRUE(again.report) << again.dropped.value_or("");
+  EXPECT_EQ(again.report->utime, 8'000'000);
+  // An hour ahead of where its own trajectory_time puts it on the plan.
+  InteractionEvent future = event(2, 9'000'000, P::kStart, 1.0);
+  future.utime += 3'600'000'000;
+  const auto dropped = n.estimator.onInteraction(future);
+  ASSERT_TRUE(dropped.dropped);
+  EXPECT_NE(dropped.dropped->find("off its time on plan 3"), std::string::npos) << *dropped.dropped;
+  n.estimator.onInteraction(event(2, 9'000'000, P::kStart, 1.0));  // the clock was not moved
+  EXPECT_TRUE(n.estimator.onInteraction(event(2, 9'010'000, P::kEnd, 0.1)).report);
+}
+
+TEST(ThetaLearnerNode, DropsEstimatesThatDoNotNameExactlyItsFeatures) {
+  Nodes n;
+  ASSERT_FALSE(n.estimator.onPlan(n.plan()));
+  using P = InteractionEvent::Phase;
+  n.estimator.onInteraction(event(1, 5'000'000, P::kStart, 1.0));
+  const BetaReport report = n.estimator.onInteraction(event(1, 5'010'000, P::kEnd, 0.1)).report.value();
+  ThetaLearnerNode learner(ThetaLearner({"table", "cup"}, Eigen::VectorXd::Zero(2), n.config.learner), "");
+  BetaReport partial = report;
+  partial.estimate.features.pop_back();
+  const auto dropped = learner.onEstimate(partial);
+  ASSERT_TRUE(dropped.dropped);
+  EXPECT_NE(dropped.dropped->find("the learner's are [cup, table]"), std::string::npos) << *dropped.dropped;
+  BetaReport foreign = report;
+  foreign.estimate.features[1].name = "no_such_feature";
+  foreign.interaction_seq = 1'000'000;
+  EXPECT_TRUE(learner.onEstimate(foreign).dropped);
+  EXPECT_EQ(learner.state().interaction_seq, -1);  // nothing consumed: the genuine one still applies
+  EXPECT_TRUE(learner.onEstimate(report).changed);
+}
+
 TEST(ThetaLearnerNode, AppliesEachEstimateOncePersistsAndResumes) {
   Nodes n;
   ASSERT_FALSE(n.estimator.onPlan(n.plan()));
