@@ -1,4 +1,4 @@
-# P(β̂ | r) per feature: maximum-likelihood χ²(df, loc = 0, scale) fits, the authors β̂ variant (inference.yaml).
+# P(β̂ | r) per feature: maximum-likelihood χ²(df, loc = 0, scale) fits, β̂ variant `authors` (inference.yaml's beta.variant).
 # Source: simulated people, made with
 #   phri experiment offline --participants 12 --trials 3 --seed 1 --out DIR
 # on the task study.yaml (docs/results.md, "Offline β̂ experiment"). Features not in the

@@ -84,8 +84,8 @@ void addOfflineExperiment(CLI::App& experiment) {
     writeCsvs(result, o->out);
     const std::string variant = toString(setup.inference.estimator.variant);
     result.model.save(o->out + "/relevance.yaml",
-                      "P(β̂ | r) per feature: maximum-likelihood χ²(df, loc = 0, scale) fits, the " + variant +
-                          " β̂ variant (inference.yaml).\nSource: simulated people, made with\n  phri experiment offline --participants " +
+                      "P(β̂ | r) per feature: maximum-likelihood χ²(df, loc = 0, scale) fits, β̂ variant `" + variant +
+                          "` (inference.yaml's beta.variant).\nSource: simulated people, made with\n  phri experiment offline --participants " +
                           std::to_string(o->participants) + " --trials " + std::to_string(o->trials) + " --seed " +
                           std::to_string(o->seed) + " --out DIR\non the task " + std::filesystem::path(setup.task_path).filename().string() +
                           " (docs/results.md, \"Offline β̂ experiment\"). Features not in the\nexperiment use the table's fits (default).");
