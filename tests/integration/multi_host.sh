@@ -2,7 +2,8 @@
 # Two hosts: network namespaces "robot" (arm simulator, torque monitor, simulated person) and
 # "brain" (β-estimator, θ-learner, planner) joined by a veth pair, LCM multicast with ttl=1,
 # each half started by phri-launch --host from one stack file. The loop must close across the
-# link: the brain plans and learns from the robot's pushes, the robot tracks the brain's plans.
+# link: the brain plans and learns from the robot's pushes, the robot tracks the brain's plans,
+# the task finishes, and θ_table is learned upward as on one host (the paper's task 1).
 # Needs root (ip netns); the namespaces and their addresses exist only for this test.
 # Usage: multi_host.sh BUILD SOURCE
 set -euo pipefail
@@ -48,5 +49,9 @@ grep -q "phri-torque-monitor\] info interaction 1 start" "$work/robot.log" || fa
 grep -q "phri-beta-estimator\] info interaction 1 " "$work/brain.log" || fail "the brain never estimated a push"
 grep -q "phri-theta-learner\] info interaction 1: θ̂" "$work/brain.log" || fail "the brain never learned"
 grep -q "phri-arm-sim\|phri-torque-monitor\|phri-human-sim" <(grep "started" "$work/brain.log") && fail "robot services ran on the brain"
+grep -q "phri-arm-sim\] info plan [0-9]* done" "$work/robot.log" || fail "the task did not finish on the robot"
 grep -o "phri-theta-learner\] info interaction [0-9]*: θ̂ .*" "$work/brain.log"
-echo "multi-host: ok"
+# The same outcome as on one host (task 1, integration.end_to_end): θ_table learned upward.
+final=$(grep -o "phri-theta-learner\] info interaction [0-9]*: θ̂ .* → \[[^]]*\]" "$work/brain.log" | tail -1 | grep -o "→ \[[^]]*\]" | tr -d '→[] ')
+awk "BEGIN{exit !($final > 0.05)}" || fail "θ_table ended at $final, not learned upward"
+echo "multi-host: ok, θ_table → $final"
