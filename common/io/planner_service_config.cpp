@@ -8,7 +8,10 @@ namespace phri {
 PlannerServiceConfig loadPlannerServiceConfig(const std::string& path) {
   const YamlContext root = loadYamlFile(path);
   const std::string task_path = resolvePath(readString(root, "task"), path);
-  PlannerServiceConfig config{path, loadTask(task_path), loadPlannerOptions(task_path)};
+  PlannerServiceConfig config;
+  config.source = path;
+  config.task = loadTask(task_path);
+  config.options = loadPlannerOptions(task_path);
   config.start_delay = readDouble(root, "start_delay", config.start_delay);
   config.replan_lookahead = readDouble(root, "replan_lookahead", config.replan_lookahead);
   if (config.start_delay < 0.0 || config.replan_lookahead < 0.0) {

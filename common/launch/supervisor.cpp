@@ -18,7 +18,11 @@ double restartDelay(const RestartPolicy& policy, int restarts) {
 
 Supervisor::Supervisor(std::vector<ServiceSpec> services, RestartPolicy policy, Log log)
     : policy_(policy), log_(std::move(log)) {
-  for (auto& spec : services) children_.push_back(Child{std::move(spec)});
+  for (auto& spec : services) {
+    Child child;
+    child.spec = std::move(spec);
+    children_.push_back(std::move(child));
+  }
 }
 
 Supervisor::~Supervisor() { stopAll(); }

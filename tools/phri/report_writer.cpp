@@ -13,7 +13,7 @@ namespace phri::cli {
 namespace {
 
 std::string scriptPath(const std::string& name) {
-  for (const std::string dir : {std::string(PHRI_SOURCE_DIR) + "/tools/report", std::string(PHRI_INSTALLED_REPORT_DIR)}) {
+  for (const std::string& dir : {std::string(PHRI_SOURCE_DIR) + "/tools/report", std::string(PHRI_INSTALLED_REPORT_DIR)}) {
     if (std::filesystem::exists(dir + "/" + name)) return dir + "/" + name;
   }
   return "";
