@@ -1,5 +1,8 @@
 #include "experiment/offline_experiment.hpp"
 
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
 #include <map>
 #include <random>
 
@@ -7,16 +10,6 @@
 #include "util/error.hpp"
 
 namespace phri {
-namespace {
-
-std::string join(const std::vector<std::string>& names) {
-  std::string out;
-  for (const auto& n : names) out += (out.empty() ? "" : "+") + n;
-  return out;
-}
-
-}  // namespace
-
 OfflineResult runOfflineExperiment(const ExperimentSetup& setup, const OfflineOptions& options,
                                    const std::function<void(int, int)>& progress) {
   if (options.participants < 1 || options.trials < 1) throw InputError("offline experiment", "needs at least one participant and trial");
@@ -77,7 +70,7 @@ OfflineResult runOfflineExperiment(const ExperimentSetup& setup, const OfflineOp
               sample.participant = person.id;
               sample.trial = trial;
               sample.corrected = corrected;
-              sample.known = join(spaces[s]);
+              sample.known = fmt::format("{}", fmt::join(spaces[s], "+"));
               sample.known_count = static_cast<int>(spaces[s].size());
               sample.feature = e.name;
               sample.relevant = e.name == corrected;

@@ -1,5 +1,8 @@
 #include "inference/learner_node.hpp"
 
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -66,14 +69,6 @@ bool ThetaLearnerNode::adopt(const ThetaState& heard) {
   return true;
 }
 
-namespace {
-std::string join(const std::vector<std::string>& names) {
-  std::string out;
-  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
-  return out;
-}
-}  // namespace
-
 ThetaLearnerNode::Result ThetaLearnerNode::onEstimate(const BetaReport& report) {
   Result result;
   const std::string what = "estimate of interaction " + std::to_string(report.interaction_seq);
@@ -90,7 +85,8 @@ ThetaLearnerNode::Result ThetaLearnerNode::onEstimate(const BetaReport& report) 
   std::sort(named.begin(), named.end());
   std::sort(known.begin(), known.end());
   if (named != known) {
-    result.dropped = what + ": names features [" + join(named) + "], the learner's are [" + join(known) + "]";
+    result.dropped = fmt::format("{}: names features [{}], the learner's are [{}]", what, fmt::join(named, ", "),
+                                 fmt::join(known, ", "));
     return result;
   }
   result.update = learner_.update(report.estimate);

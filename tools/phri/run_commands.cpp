@@ -3,6 +3,7 @@
 #include <lcm/lcm-cpp.hpp>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <chrono>
 #include <cstdlib>
@@ -44,9 +45,7 @@ std::map<std::string, double> parseWeights(const std::string& text, const std::s
 }
 
 std::string vectorText(const Eigen::VectorXd& v) {
-  std::string out = "[";
-  for (int i = 0; i < v.size(); ++i) out += (i ? ", " : "") + fmt::format("{:.4f}", v[i]);
-  return out + "]";
+  return fmt::format("[{:.4f}]", fmt::join(v.data(), v.data() + v.size(), ", "));
 }
 
 /// Feeds ARM_STATUS to an ArrivalDetector; counts samples that fail validation.
@@ -156,17 +155,15 @@ void addRunReportCommand(CLI::App& app) {
       std::cout << out.dump(2) << std::endl;
       return;
     }
-    std::string theta_line;
-    for (const auto& theta : summary.theta_path) theta_line += (theta_line.empty() ? "" : " → ") + vectorText(theta);
-    std::string star;
-    for (const auto& [name, weight] : theta_star) star += (star.empty() ? "" : ", ") + fmt::format("{} {:g}", name, weight);
-    std::string features_line;
-    for (const auto& name : summary.learned_features) features_line += (features_line.empty() ? "" : ", ") + name;
-    std::cout << fmt::format("θ̂ [{}]: {}\n", features_line, theta_line)
+    std::vector<std::string> steps, wishes;
+    for (const auto& theta : summary.theta_path) steps.push_back(vectorText(theta));
+    for (const auto& [name, weight] : theta_star) wishes.push_back(fmt::format("{} {:g}", name, weight));
+    std::cout << fmt::format("θ̂ [{}]: {}\n", fmt::join(summary.learned_features, ", "), fmt::join(steps, " → "))
               << fmt::format("θ̂ path length {:.4f}; {} interactions; {} after {:.1f} s\n", summary.theta_path_length,
                              summary.interactions, summary.arrival_utime ? "arrived at the goal" : "NOT at the goal",
                              summary.duration)
-              << fmt::format("regret against θ* ({}): feature {:.4f}, cost {:.4f}\n", star, r.feature_total, r.cost);
+              << fmt::format("regret against θ* ({}): feature {:.4f}, cost {:.4f}\n", fmt::join(wishes, ", "), r.feature_total,
+                             r.cost);
   });
 }
 
