@@ -15,13 +15,7 @@ namespace phri::cli {
 namespace {
 
 void writeCsvs(const OfflineResult& r, const std::string& dir) {
-  std::ofstream people(dir + "/participants.csv");
-  people.precision(17);
-  people << "participant,skill,magnitude_noise,force,grip_offset_x,grip_offset_y,grip_offset_z,tolerance\n";
-  for (const auto& p : r.participants) {
-    people << p.id << "," << p.skill << "," << p.magnitude_noise << "," << p.force << "," << p.grip_offset.x() << ","
-           << p.grip_offset.y() << "," << p.grip_offset.z() << "," << p.tolerance << "\n";
-  }
+  writeParticipantsCsv(r.participants, dir);
   std::ofstream trials(dir + "/trials.csv");
   trials.precision(17);
   trials << "participant,trial,corrected,judge_from,detected,push_time,push_duration,u_h_norm2,peak_force\n";

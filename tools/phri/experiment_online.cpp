@@ -16,13 +16,7 @@ namespace phri::cli {
 namespace {
 
 void writeCsvs(const OnlineResult& r, const std::string& dir) {
-  std::ofstream people(dir + "/participants.csv");
-  people.precision(17);
-  people << "participant,skill,magnitude_noise,force,grip_offset_x,grip_offset_y,grip_offset_z,tolerance\n";
-  for (const auto& p : r.participants) {
-    people << p.id << "," << p.skill << "," << p.magnitude_noise << "," << p.force << "," << p.grip_offset.x() << ","
-           << p.grip_offset.y() << "," << p.grip_offset.z() << "," << p.tolerance << "\n";
-  }
+  writeParticipantsCsv(r.participants, dir);
   std::ofstream runs(dir + "/runs.csv");
   runs.precision(17);
   runs << "participant,task,relevant,method,trial,interactions,interaction_time,path_length,theta_final,regret_features,"

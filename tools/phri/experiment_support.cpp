@@ -1,6 +1,7 @@
 #include "experiment_support.hpp"
 
 #include <cstdio>
+#include <fstream>
 #include <iostream>
 #include <stdexcept>
 
@@ -50,6 +51,16 @@ void ProgressBar::update(int done) {
 }
 
 void ProgressBar::finish() { std::cerr << "\n"; }
+
+void writeParticipantsCsv(const std::vector<Participant>& participants, const std::string& dir) {
+  std::ofstream people(dir + "/participants.csv");
+  people.precision(17);
+  people << "participant,skill,magnitude_noise,force,grip_offset_x,grip_offset_y,grip_offset_z,tolerance\n";
+  for (const auto& p : participants) {
+    people << p.id << "," << p.skill << "," << p.magnitude_noise << "," << p.force << "," << p.grip_offset.x() << ","
+           << p.grip_offset.y() << "," << p.grip_offset.z() << "," << p.tolerance << "\n";
+  }
+}
 
 void runExperimentReport(const std::string& kind, const std::string& dir) {
   if (!runReportScript("experiment_report.py", kind + " '" + dir + "'")) {

@@ -3,8 +3,11 @@
 #include <chrono>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
+
+#include "experiment/participant.hpp"
 
 namespace phri::cli {
 
@@ -35,6 +38,9 @@ class ProgressBar {
   int total_;
   std::chrono::steady_clock::time_point start_;
 };
+
+/// DIR/participants.csv: one row per simulated participant and their traits.
+void writeParticipantsCsv(const std::vector<Participant>& participants, const std::string& dir);
 
 /// Runs tools/report/experiment_report.py for DIR (offline|online); throws std::runtime_error
 /// when it fails, since report.md is one of the experiment's outputs.
