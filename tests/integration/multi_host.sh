@@ -32,13 +32,8 @@ for ns in "$robot:vr$id:1" "$brain:vb$id:2"; do
   ip -n "$name" addr add "10.231.$((id % 250)).$host/24" dev "$dev"
   ip -n "$name" route add 224.0.0.0/4 dev "$dev"
 done
-cfg=$source/deploy/config
-sed "s|^state_file:.*|state_file: $work/theta.json|; s|^inference: .*|inference: $cfg/inference.yaml|" \
-  "$cfg/theta_learner.yaml" > "$work/theta_learner.yaml"
-sed "s|^state_file:.*|state_file: $work/planner.json|; s|^task: .*|task: $source/deploy/tasks/default.yaml|" "$cfg/planner.yaml" > "$work/planner.yaml"
-sed "s|config: theta_learner.yaml|config: $work/theta_learner.yaml|; s|config: planner.yaml|config: $work/planner.yaml|; s|config: \([a-z_]*\.yaml\)|config: $cfg/\1|; s|7667?ttl=1|7787?ttl=1|" \
-  "$cfg/stack_two_host.yaml" > "$work/stack.yaml"
-sed -i "s|config: $cfg/$work|config: $work|" "$work/stack.yaml"
+source "$(dirname "$0")/stack.sh"
+write_stack "$work" "$source" stack_two_host.yaml "udpm://239.255.76.67:7787?ttl=1"
 launch=$build/tools/launch/phri-launch
 ip netns exec "$brain" timeout 45 "$launch" --stack "$work/stack.yaml" --host brain --run-for 26 >/dev/null 2>"$work/brain.log" &
 ip netns exec "$robot" timeout 45 "$launch" --stack "$work/stack.yaml" --host robot --run-for 25 >/dev/null 2>"$work/robot.log" &

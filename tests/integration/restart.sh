@@ -5,17 +5,13 @@
 set -euo pipefail
 build=$1 source=$2
 source "$(dirname "$0")/netns.sh"
+source "$(dirname "$0")/stack.sh"
 enter_private_netns "$0" "$@"
 work=$(mktemp -d)
 trap 'kill $(jobs -p) 2>/dev/null || true; wait 2>/dev/null || true; rm -rf "$work"' EXIT
-cfg=$source/deploy/config
 url="udpm://239.255.76.67:7788?ttl=0"
-sed "s|^state_file:.*|state_file: $work/theta.json|; s|^inference: .*|inference: $cfg/inference.yaml|" \
-  "$cfg/theta_learner.yaml" > "$work/theta_learner.yaml"
-sed "s|^state_file:.*|state_file: $work/planner.json|; s|^task: .*|task: $source/deploy/tasks/default.yaml|" "$cfg/planner.yaml" > "$work/planner.yaml"
-sed "s|config: theta_learner.yaml|config: $work/theta_learner.yaml|; s|config: planner.yaml|config: $work/planner.yaml|; s|config: \([a-z_]*\.yaml\)|config: $cfg/\1|; s|^lcm_url:.*|lcm_url: $url|; s|initial_backoff: 0.5|initial_backoff: 0.2|" \
-  "$cfg/stack_sim.yaml" > "$work/stack.yaml"
-sed -i "s|config: $cfg/$work|config: $work|" "$work/stack.yaml"
+write_stack "$work" "$source" stack_sim.yaml "$url"
+sed -i "s|initial_backoff: 0.5|initial_backoff: 0.2|" "$work/stack.yaml"
 timeout 60 lcm-logger -f -q --lcm-url="$url" "$work/run.lcmlog" >/dev/null 2>&1 &
 timeout 60 "$build/tools/launch/phri-launch" --stack "$work/stack.yaml" --run-for 32 >/dev/null 2>"$work/all.log" &
 launcher=$!
