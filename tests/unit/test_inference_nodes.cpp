@@ -41,6 +41,13 @@ InteractionEvent event(int64_t seq, int64_t utime, InteractionEvent::Phase phase
   return e;
 }
 
+/// The estimate of one push on n.plan(): its start at 5 s, its end 10 ms later.
+BetaReport onePush(Nodes& n) {
+  if (auto refused = n.estimator.onPlan(n.plan())) throw std::runtime_error("plan refused: " + *refused);
+  n.estimator.onInteraction(event(1, 5'000'000, InteractionEvent::Phase::kStart, 1.0));
+  return n.estimator.onInteraction(event(1, 5'010'000, InteractionEvent::Phase::kEnd, 0.1)).report.value();
+}
+
 TEST(BetaEstimatorNode, OnePushGivesOneEstimateFromItsPeakSample) {
   Nodes n;
   ASSERT_FALSE(n.estimator.onPlan(n.plan()));
@@ -107,10 +114,7 @@ TEST(BetaEstimatorNode, FollowsARestartedMonitorAndDropsEventsOffTheirPlansClock
 
 TEST(ThetaLearnerNode, DropsEstimatesThatDoNotNameExactlyItsFeatures) {
   Nodes n;
-  ASSERT_FALSE(n.estimator.onPlan(n.plan()));
-  using P = InteractionEvent::Phase;
-  n.estimator.onInteraction(event(1, 5'000'000, P::kStart, 1.0));
-  const BetaReport report = n.estimator.onInteraction(event(1, 5'010'000, P::kEnd, 0.1)).report.value();
+  const BetaReport report = onePush(n);
   ThetaLearnerNode learner(ThetaLearner({"table", "cup"}, Eigen::VectorXd::Zero(2), n.config.learner), "");
   BetaReport partial = report;
   partial.estimate.features.pop_back();
@@ -127,10 +131,7 @@ TEST(ThetaLearnerNode, DropsEstimatesThatDoNotNameExactlyItsFeatures) {
 
 TEST(ThetaLearnerNode, AppliesEachEstimateOncePersistsAndResumes) {
   Nodes n;
-  ASSERT_FALSE(n.estimator.onPlan(n.plan()));
-  using P = InteractionEvent::Phase;
-  n.estimator.onInteraction(event(1, 5'000'000, P::kStart, 1.0));
-  const BetaReport report = n.estimator.onInteraction(event(1, 5'010'000, P::kEnd, 0.1)).report.value();
+  const BetaReport report = onePush(n);
   test::TempDir dir;
   const std::string state = dir.path("theta.json");
   ThetaLearnerNode learner(ThetaLearner({"table", "cup"}, Eigen::VectorXd::Zero(2), n.config.learner), state);
