@@ -5,6 +5,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "evaluation/arrival_detector.hpp"
 #include "io/trajectory_file.hpp"
 
 #include "util/error.hpp"
@@ -88,7 +89,8 @@ PlannerNode::Result PlannerNode::onStatus(const ArmStatus& status) {
 }
 
 bool PlannerNode::atGoal(const Eigen::VectorXd& q) const {
-  return task_.goal_joints && (q - *task_.goal_joints).cwiseAbs().maxCoeff() <= 0.02;
+  // The same tolerance as the task's end (ArrivalDetector).
+  return task_.goal_joints && (q - *task_.goal_joints).cwiseAbs().maxCoeff() <= ArrivalCriteria{}.position_tolerance;
 }
 
 PlannerNode::Result PlannerNode::onTheta(const ThetaState& theta) {
