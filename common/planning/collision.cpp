@@ -148,12 +148,26 @@ CollisionChecker::CollisionChecker(const RobotModel& robot, const Scene& scene, 
     }
   }
 
-  // Reach: no point lies farther from any joint than the chain of joint offsets plus the
-  // farthest capsule surface from its link frame; a point moves at most that far per radian.
-  for (const Joint& joint : robot.joints()) reach_ += joint.origin.translation().norm();
-  double farthest = 0.0;
-  for (const Capsule& capsule : shapes_) farthest = std::max({farthest, capsule.a.norm() + capsule.radius, capsule.b.norm() + capsule.radius});
-  reach_ += farthest;
+  // Motion radii: a point of a capsule on link l lies at most (its distance from l's frame)
+  // + (the joint offsets between l and joint j) from joint j's axis, whatever the
+  // configuration, so it moves at most that far per radian of j. A prismatic joint moves it
+  // 1 m per m and moves it farther from the axes above by up to its travel.
+  for (const Capsule& capsule : shapes_) {
+    Eigen::VectorXd radii = Eigen::VectorXd::Zero(robot.dof());
+    double radius = std::max(capsule.a.norm(), capsule.b.norm()) + capsule.radius;
+    for (int link = capsule.link; robot.link(link).parent_joint >= 0;) {
+      const Joint& joint = robot.joint(robot.link(link).parent_joint);
+      if (joint.type == JointType::kPrismatic) {
+        radii[joint.q_index] = 1.0;
+        radius += std::max(std::abs(joint.limits.lower), std::abs(joint.limits.upper));
+      } else if (joint.q_index >= 0) {
+        radii[joint.q_index] = radius;
+      }
+      radius += joint.origin.translation().norm();
+      link = joint.parent_link;
+    }
+    motion_radii_.push_back(radii);
+  }
   world_a_.resize(shapes_.size());
   world_b_.resize(shapes_.size());
 }
@@ -284,6 +298,43 @@ Clearance CollisionChecker::clearance(const Eigen::VectorXd& q, double scene_cap
     }
   }
   return result;
+}
+
+CollisionChecker::MotionCheck CollisionChecker::checkMotion(const Eigen::VectorXd& q0, const Eigen::VectorXd& q1,
+                                                            double from, const MotionCheckOptions& o) {
+  const Eigen::VectorXd dq = (q1 - q0).cwiseAbs();
+  std::vector<double> shape_rate(shapes_.size());
+  for (size_t c = 0; c < shapes_.size(); ++c) shape_rate[c] = motion_radii_[c].dot(dq);
+  MotionCheck check;
+  check.scene = o.scene_margin + o.max_motion;
+  check.self = o.self_margin + o.max_motion;
+  Eigen::Vector3d point_a, point_b, normal;
+  for (double s = from;;) {
+    place((1.0 - s) * q0 + s * q1);
+    ++check.configurations;
+    double step = 1.0 - s;  // in s
+    for (int p = 0; p < static_cast<int>(pairs_.size()); ++p) {
+      const CollisionPair& pair = pairs_[p];
+      const double margin = pair.self() ? o.self_margin : o.scene_margin;
+      const double rate = shape_rate[pair.shape] + (pair.self() ? shape_rate[pair.other_shape] : 0.0);
+      // Beyond margin + max_motion the box bound is as good as the distance.
+      double distance = lowerBound(pair);
+      if (distance < margin + o.max_motion) {
+        distance = measure(pair, point_a, point_b, normal);
+        double& closest = pair.self() ? check.self : check.scene;
+        closest = std::min(closest, distance);
+        if (distance < margin) {
+          check.clear = false;
+          check.s = s;
+          check.pair = p;
+          return check;
+        }
+      }
+      if (rate > 0.0) step = std::min(step, std::clamp(distance - margin, o.resolution, o.max_motion) / rate);
+    }
+    if (s >= 1.0) return check;
+    s = std::min(1.0, s + step);
+  }
 }
 
 int CollisionChecker::substeps(const Eigen::VectorXd& q0, const Eigen::VectorXd& q1, double step) {

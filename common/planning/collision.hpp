@@ -85,10 +85,9 @@ class CollisionChecker {
   const std::vector<SceneObject>& objects() const { return objects_; }
   /// "j2s7s300_link_7 / table" for pair `index`.
   std::string describe(int index) const;
-  /// An upper bound on how far any robot point moves per radian of any one revolute joint,
-  /// m/rad. (A prismatic joint moves points 1 m per m; the bound holds for it only when
-  /// reach() ≥ 1.)
-  double reach() const { return reach_; }
+  /// Upper bounds on how far any point of capsule `shape` moves per unit of each joint
+  /// (m/rad, or m/m for a prismatic joint), size dof; zero for joints that do not move it.
+  const Eigen::VectorXd& motionRadii(int shape) const { return motion_radii_.at(shape); }
 
   /// Every pair closer than its check distance at q, with gradients when `with_gradients`.
   /// Returns the smallest signed distance over all pairs (check_distance when none is closer).
@@ -98,6 +97,31 @@ class CollisionChecker {
   /// measured): callers that only act on small distances skip the far pairs.
   Clearance clearance(const Eigen::VectorXd& q, double scene_cap = std::numeric_limits<double>::infinity(),
                       double self_cap = std::numeric_limits<double>::infinity());
+
+  /// Checks the straight joint-space motion q(s) = (1 − s) q0 + s q1 for s from `from` to 1 by
+  /// conservative advancement (Mirtich, "Impulse-based dynamic simulation of rigid body
+  /// systems", PhD thesis, UC Berkeley 1996, ch. 3): no point of capsule c moves faster than
+  /// v_c = Σ_j motionRadii(c)_j |q1_j − q0_j| per unit s, so a pair's distance changes at most
+  /// at its rate (v_c against the static scene, v_c + v_d between two capsules), and the next
+  /// configuration is as far as every pair's distance above its margin allows. Exact up to
+  /// `resolution` metres of motion; stops at the first configuration inside a margin.
+  struct MotionCheck {
+    bool clear = true;
+    double s = 1.0;       ///< where a margin is violated, when not clear
+    int pair = -1;        ///< the pair that violates it
+    double scene = 0.0;   ///< smallest robot–scene distance measured (capped), m
+    double self = 0.0;    ///< smallest robot–robot distance measured (capped), m
+    int configurations = 0;
+  };
+  struct MotionCheckOptions {
+    double scene_margin = 0.02, self_margin = 0.01;  ///< m
+    /// No pair moves more than this bound of motion between two configurations, m; pairs
+    /// farther than their margin plus this are bounded from their boxes, not measured.
+    double max_motion = 0.03;
+    double resolution = 1e-4;  ///< m of motion: a smaller violation may be stepped over
+  };
+  MotionCheck checkMotion(const Eigen::VectorXd& q0, const Eigen::VectorXd& q1, double from,
+                          const MotionCheckOptions& options);
 
   /// Sub-steps for the segment q0 → q1 so that no capsule end moves more than `step` m
   /// between checks (measured at the segment's ends).
@@ -121,7 +145,7 @@ class CollisionChecker {
   std::vector<Capsule> shapes_;
   std::vector<SceneObject> objects_;
   std::vector<CollisionPair> pairs_;
-  double reach_ = 0.0;
+  std::vector<Eigen::VectorXd> motion_radii_;  // per shape
   std::vector<Eigen::Vector3d> world_a_, world_b_;  // placed capsule axes
   Jacobian jacobian_a_, jacobian_b_;
 };

@@ -206,40 +206,24 @@ PostCheck Planner::postCheck(const Eigen::MatrixXd& w, const PlanRequest& r) {
       }
     }
   }
-  // Conservative advancement: between checks no point moves more than reach·‖Δq‖₁·Δs, and no
-  // point relative to another link more than twice that (scene objects stand still), so a
-  // step of (clearance − margin) / that rate cannot skip a violation; it is never longer than
-  // postcheck_length of motion either.
-  // Clearance beyond margin + postcheck_length cannot lengthen a step: far pairs go unmeasured.
-  const double scene_cap = options_.margin + options_.postcheck_length;
-  const double self_cap = options_.self_margin + options_.postcheck_length;
-  check.scene_clearance = scene_cap;
-  check.self_clearance = self_cap;
+  // Conservative advancement along each segment (CollisionChecker::checkMotion); clearance
+  // beyond margin + postcheck_length cannot lengthen a step, so far pairs go unmeasured.
+  CollisionChecker::MotionCheckOptions motion;
+  motion.scene_margin = options_.margin;
+  motion.self_margin = options_.self_margin;
+  motion.max_motion = options_.postcheck_length;
+  check.scene_clearance = options_.margin + options_.postcheck_length;
+  check.self_clearance = options_.self_margin + options_.postcheck_length;
   for (int t = 0; t + 1 < w.rows(); ++t) {
-    const Eigen::VectorXd q0 = w.row(t).transpose(), q1 = w.row(t + 1).transpose();
-    const double rate = checker_->reach() * (q1 - q0).lpNorm<1>();  // m per unit s
-    double s = t == 0 ? 0.0 : 1e-12;  // waypoint t was the end of segment t − 1
-    while (true) {
-      const Eigen::VectorXd q = (1.0 - s) * q0 + s * q1;
-      const Clearance c = checker_->clearance(q, scene_cap, self_cap);
-      ++check.configurations;
-      check.scene_clearance = std::min(check.scene_clearance, c.scene);
-      check.self_clearance = std::min(check.self_clearance, c.self);
-      if (c.scene < options_.margin || c.self < options_.self_margin) {
-        const int pair = c.scene < options_.margin ? c.scene_pair : c.self_pair;
-        return fail("segment " + std::to_string(t) + " at s=" + std::to_string(s) + ": " + checker_->describe(pair) +
-                    " closer than the margin");
-      }
-      if (s >= 1.0 || rate <= 0.0) break;
-      const double scene_slack = c.scene - options_.margin, self_slack = c.self - options_.self_margin;
-      if (std::min(scene_slack, self_slack) < 1e-4) {
-        // Too close to certify by advancement: sample at 0.1 mm, the resolution of the check.
-        s = std::min(1.0, s + 1e-4 / (2.0 * rate));
-      } else {
-        const double step = std::min(std::min(scene_slack, options_.postcheck_length) / rate,
-                                     std::min(self_slack, options_.postcheck_length) / (2.0 * rate));
-        s = std::min(1.0, s + step);
-      }
+    // Waypoint t was checked as the end of segment t − 1.
+    const CollisionChecker::MotionCheck c =
+        checker_->checkMotion(w.row(t).transpose(), w.row(t + 1).transpose(), t == 0 ? 0.0 : 1e-12, motion);
+    check.configurations += c.configurations;
+    check.scene_clearance = std::min(check.scene_clearance, c.scene);
+    check.self_clearance = std::min(check.self_clearance, c.self);
+    if (!c.clear) {
+      return fail("segment " + std::to_string(t) + " at s=" + std::to_string(c.s) + ": " + checker_->describe(c.pair) +
+                  " closer than the margin");
     }
   }
   check.passed = true;
