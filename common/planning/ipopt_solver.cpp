@@ -3,7 +3,12 @@
 #include <coin/IpIpoptApplication.hpp>
 #include <coin/IpSolveStatistics.hpp>
 #include <coin/IpTNLP.hpp>
+#include <coin/IpUtils.hpp>
 
+#include <sys/resource.h>
+#include <time.h>
+
+#include <atomic>
 #include <cmath>
 #include <map>
 
@@ -189,6 +194,40 @@ IpoptOutcome IpoptSolver::solve(NlpProblem& problem, const Eigen::VectorXd& x0) 
   outcome.objective = adapter->objective_;
   return outcome;
 }
+
+// ---- Ipopt's task timing ----
+
+namespace {
+std::atomic<bool> timing_statistics{false};
+}  // namespace
+
+void setIpoptTimingStatistics(bool on) { timing_statistics = on; }
+bool ipoptTimingStatistics() { return timing_statistics; }
+
+}  // namespace phri
+
+// Ipopt 3.11's own definitions (IpUtils.cpp) call getrusage; these take their place for every
+// caller in the process, Ipopt included (it calls them through its PLT).
+namespace Ipopt {
+Number CpuTime() {
+  if (phri::timing_statistics) {
+    rusage usage;
+    getrusage(RUSAGE_SELF, &usage);
+    return usage.ru_utime.tv_sec + 1e-6 * usage.ru_utime.tv_usec;
+  }
+  timespec now;
+  clock_gettime(CLOCK_MONOTONIC, &now);
+  return now.tv_sec + 1e-9 * now.tv_nsec;
+}
+Number SysTime() {
+  if (!phri::timing_statistics) return 0.0;
+  rusage usage;
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_stime.tv_sec + 1e-6 * usage.ru_stime.tv_usec;
+}
+}  // namespace Ipopt
+
+namespace phri {
 
 // ---- SparseQp ----
 

@@ -4,7 +4,9 @@
 // docs/benchmarks.md ("## Planner").
 //
 //   phri_bench_planner [--seed 1] [--problems 30] [--mode sqp|nlp] [--scaling] [--inits 3]
-//                      [--linear-solvers ma27,mumps]   (each runs the whole set, side by side)
+//                      [--linear-solvers ma27,mumps] [--ipopt-timing off,on]
+// Every combination of the listed linear solvers and Ipopt timings is a variant; the variants
+// take turns on each problem, side by side in one run.
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
@@ -100,59 +102,66 @@ double cpuMs() {
 
 struct Run {
   std::vector<double> cold_ms, warm_ms, cold_cpu, warm_cpu;
-  int cold_ok = 0, warm_ok = 0, warm_tried = 0, straight_in_collision = 0;
+  int cold_ok = 0, warm_ok = 0, warm_tried = 0;
   long cold_ipopt = 0, warm_ipopt = 0, cold_qps = 0, warm_qps = 0;
 };
 
-/// Cold plan and warm replan of every problem of the set with these options.
-Run runSet(const std::vector<Problem>& set, const phri::PlannerOptions& options, int table) {
-  Run run;
-  const int problems = static_cast<int>(set.size());
-  for (int k = 0; k < problems; ++k) {
-    phri::Planner planner(set[k].task, options);
-    PlanRequest request = planner.defaultRequest();
-    request.theta[table] = 0.1;
-    {
-      phri::CollisionChecker checker(*set[k].task.robot, set[k].task.scene);
-      const phri::Trajectory line = set[k].task.straightLine();
-      for (int t = 0; t + 1 < line.numWaypoints(); ++t) {
-        bool hit = false;
-        for (int s = 0; s <= 10 && !hit; ++s) {
-          hit = checker.clearance(line.waypoints.row(t).transpose() * (1 - s / 10.0) +
-                                  line.waypoints.row(t + 1).transpose() * (s / 10.0)).scene < options.margin;
-        }
-        if (hit) {
-          ++run.straight_in_collision;
-          break;
-        }
-      }
+/// One configuration of the planner to compare: a linear solver and Ipopt's task timing.
+struct Variant {
+  std::string linear_solver;
+  bool ipopt_timing = false;
+  std::string name() const { return linear_solver + ", Ipopt timing " + (ipopt_timing ? "on" : "off"); }
+};
+
+bool straightLineCollides(const Problem& problem, double margin) {
+  phri::CollisionChecker checker(*problem.task.robot, problem.task.scene);
+  const phri::Trajectory line = problem.task.straightLine();
+  for (int t = 0; t + 1 < line.numWaypoints(); ++t) {
+    for (int s = 0; s <= 10; ++s) {
+      const Eigen::VectorXd q = line.waypoints.row(t).transpose() * (1 - s / 10.0) +
+                                line.waypoints.row(t + 1).transpose() * (s / 10.0);
+      if (checker.clearance(q).scene < margin) return true;
     }
-    double cpu = cpuMs();
-    const PlanResult cold = planner.plan(request);
-    run.cold_cpu.push_back(cpuMs() - cpu);
-    run.cold_ms.push_back(cold.time_ms);
-    run.cold_ipopt += cold.ipopt_iterations;
-    run.cold_qps += cold.subproblems;
-    run.cold_ok += cold.usable;
-    std::printf("problem %2d cold: %-16s %8.1f ms  %5ld ipopt it  %3d QPs  %d inits  clearance %.3f\n", k,
-                phri::statusName(cold.status).c_str(), cold.time_ms, cold.ipopt_iterations, cold.subproblems,
-                cold.inits_tried, cold.min_clearance);
-    if (!cold.usable) continue;
-    // One correction at t = 5 s raises θ_table by 0.1; replan from the arm's state then.
-    Eigen::VectorXd theta = request.theta;
-    theta[table] += 0.1;
-    cpu = cpuMs();
-    const PlanResult warm = planner.replan(cold.trajectory, 5.0, cold.trajectory.positionAt(5.0), theta);
-    run.warm_cpu.push_back(cpuMs() - cpu);
-    ++run.warm_tried;
-    run.warm_ms.push_back(warm.time_ms);
-    run.warm_ipopt += warm.ipopt_iterations;
-    run.warm_qps += warm.subproblems;
-    run.warm_ok += warm.usable;
-    std::printf("problem %2d warm: %-16s %8.1f ms  %5ld ipopt it  %3d QPs\n", k, phri::statusName(warm.status).c_str(),
-                warm.time_ms, warm.ipopt_iterations, warm.subproblems);
   }
-  return run;
+  return false;
+}
+
+/// Cold plan and warm replan of problem k with these options, added to `run`.
+void runProblem(const Problem& problem, int k, const phri::PlannerOptions& options, int table, Run& run) {
+  phri::Planner planner(problem.task, options);
+  PlanRequest request = planner.defaultRequest();
+  request.theta[table] = 0.1;
+  double cpu = cpuMs();
+  const PlanResult cold = planner.plan(request);
+  run.cold_cpu.push_back(cpuMs() - cpu);
+  run.cold_ms.push_back(cold.time_ms);
+  run.cold_ipopt += cold.ipopt_iterations;
+  run.cold_qps += cold.subproblems;
+  run.cold_ok += cold.usable;
+  std::printf("problem %2d cold: %-16s %8.1f ms  %5ld ipopt it  %3d QPs  %d inits  clearance %.3f\n", k,
+              phri::statusName(cold.status).c_str(), cold.time_ms, cold.ipopt_iterations, cold.subproblems,
+              cold.inits_tried, cold.min_clearance);
+  if (!cold.usable) return;
+  // One correction at t = 5 s raises θ_table by 0.1; replan from the arm's state then.
+  Eigen::VectorXd theta = request.theta;
+  theta[table] += 0.1;
+  cpu = cpuMs();
+  const PlanResult warm = planner.replan(cold.trajectory, 5.0, cold.trajectory.positionAt(5.0), theta);
+  run.warm_cpu.push_back(cpuMs() - cpu);
+  ++run.warm_tried;
+  run.warm_ms.push_back(warm.time_ms);
+  run.warm_ipopt += warm.ipopt_iterations;
+  run.warm_qps += warm.subproblems;
+  run.warm_ok += warm.usable;
+  std::printf("problem %2d warm: %-16s %8.1f ms  %5ld ipopt it  %3d QPs\n", k, phri::statusName(warm.status).c_str(),
+              warm.time_ms, warm.ipopt_iterations, warm.subproblems);
+}
+
+std::vector<std::string> splitList(const std::string& text) {
+  std::vector<std::string> items;
+  std::stringstream list(text);
+  for (std::string item; std::getline(list, item, ',');) items.push_back(item);
+  return items;
 }
 
 }  // namespace
@@ -163,6 +172,7 @@ int main(int argc, char** argv) {
   std::string mode = "sqp";
   bool scaling = false;
   std::vector<std::string> solvers = {phri::PlannerOptions().linear_solver};
+  std::vector<bool> timings = {false};
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     const auto next = [&]() -> std::string { return i + 1 < argc ? argv[++i] : ""; };
@@ -171,15 +181,20 @@ int main(int argc, char** argv) {
     else if (arg == "--mode") mode = next();
     else if (arg == "--inits") inits = std::stoi(next());
     else if (arg == "--scaling") scaling = true;
-    else if (arg == "--linear-solvers") {
-      solvers.clear();
-      std::stringstream list(next());
-      for (std::string name; std::getline(list, name, ',');) solvers.push_back(name);
+    else if (arg == "--linear-solvers") solvers = splitList(next());
+    else if (arg == "--ipopt-timing") {
+      timings.clear();
+      for (const std::string& item : splitList(next())) timings.push_back(item == "on");
     }
     else {
-      std::cerr << "usage: phri_bench_planner [--seed N] [--problems N] [--mode sqp|nlp] [--inits N] [--scaling] [--linear-solvers ma27,mumps]\n";
+      std::cerr << "usage: phri_bench_planner [--seed N] [--problems N] [--mode sqp|nlp] [--inits N] [--scaling]"
+                   " [--linear-solvers ma27,mumps] [--ipopt-timing off,on]\n";
       return 2;
     }
+  }
+  std::vector<Variant> variants;
+  for (const std::string& solver : solvers) {
+    for (bool timing : timings) variants.push_back({solver, timing});
   }
   const phri::Task base = phri::loadTask(std::string(PHRI_SOURCE_DIR) + "/deploy/tasks/default.yaml");
   phri::PlannerOptions options;
@@ -190,29 +205,45 @@ int main(int argc, char** argv) {
   for (int k = 0; k < problems; ++k) set.push_back(makeProblem(base, rng));
   const int table = base.featureSet().find("table");
 
-  std::vector<Run> runs;
-  for (const std::string& solver : solvers) {
-    options.linear_solver = solver;
-    std::printf("linear solver %s\n", solver.c_str());
-    runs.push_back(runSet(set, options, table));
+  // Variants take turns on each problem, so a slow spell of this shared machine hits all alike.
+  std::vector<Run> runs(variants.size());
+  int straight_in_collision = 0;
+  for (int k = 0; k < problems; ++k) {
+    straight_in_collision += straightLineCollides(set[k], options.margin);
+    for (size_t v = 0; v < variants.size(); ++v) {
+      options.linear_solver = variants[v].linear_solver;
+      phri::setIpoptTimingStatistics(variants[v].ipopt_timing);
+      std::printf("[%s] ", variants[v].name().c_str());
+      runProblem(set[k], k, options, table, runs[v]);
+    }
   }
+  phri::setIpoptTimingStatistics(false);
   std::printf("\nmode %s, seed %u, %d problems (%d with the straight line in collision), %d inits\n", mode.c_str(),
-              seed, problems, runs.front().straight_in_collision, inits);
-  std::printf("| linear solver | | success | median ms | p95 ms | median CPU ms | p95 CPU ms | mean Ipopt iterations | mean QPs |\n"
+              seed, problems, straight_in_collision, inits);
+  std::printf("| variant | | success | median ms | p95 ms | median CPU ms | p95 CPU ms | mean Ipopt iterations | mean QPs |\n"
               "|---|---|---|---|---|---|---|---|---|\n");
-  for (size_t s = 0; s < solvers.size(); ++s) {
-    const Run& run = runs[s];
-    const char* name = solvers[s].c_str();
-    std::printf("| %s | cold plan | %d/%d (%.0f%%) | %.1f | %.1f | %.1f | %.1f | %.0f | %.1f |\n", name, run.cold_ok,
-                problems, 100.0 * run.cold_ok / problems, percentile(run.cold_ms, 0.5), percentile(run.cold_ms, 0.95),
-                percentile(run.cold_cpu, 0.5), percentile(run.cold_cpu, 0.95), double(run.cold_ipopt) / problems,
-                double(run.cold_qps) / problems);
+  for (size_t v = 0; v < variants.size(); ++v) {
+    const Run& run = runs[v];
+    const std::string name = variants[v].name();
+    std::printf("| %s | cold plan | %d/%d (%.0f%%) | %.1f | %.1f | %.1f | %.1f | %.0f | %.1f |\n", name.c_str(),
+                run.cold_ok, problems, 100.0 * run.cold_ok / problems, percentile(run.cold_ms, 0.5),
+                percentile(run.cold_ms, 0.95), percentile(run.cold_cpu, 0.5), percentile(run.cold_cpu, 0.95),
+                double(run.cold_ipopt) / problems, double(run.cold_qps) / problems);
     if (run.warm_tried) {
-      std::printf("| %s | warm replan | %d/%d (%.0f%%) | %.1f | %.1f | %.1f | %.1f | %.0f | %.1f |\n", name,
+      std::printf("| %s | warm replan | %d/%d (%.0f%%) | %.1f | %.1f | %.1f | %.1f | %.0f | %.1f |\n", name.c_str(),
                   run.warm_ok, run.warm_tried, 100.0 * run.warm_ok / run.warm_tried, percentile(run.warm_ms, 0.5),
                   percentile(run.warm_ms, 0.95), percentile(run.warm_cpu, 0.5), percentile(run.warm_cpu, 0.95),
                   double(run.warm_ipopt) / run.warm_tried, double(run.warm_qps) / run.warm_tried);
     }
+  }
+  if (variants.size() > 1) {
+    std::printf("\nratio of median CPU ms to the first variant's (cold / warm):");
+    for (size_t v = 1; v < variants.size(); ++v) {
+      std::printf(" %s %.2f / %.2f;", variants[v].name().c_str(),
+                  percentile(runs[v].cold_cpu, 0.5) / percentile(runs[0].cold_cpu, 0.5),
+                  percentile(runs[v].warm_cpu, 0.5) / percentile(runs[0].warm_cpu, 0.5));
+    }
+    std::printf("\n");
   }
 
   if (scaling) {
