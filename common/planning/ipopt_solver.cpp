@@ -239,7 +239,6 @@ void SparseQp::reset(int variables) {
   c = Eigen::VectorXd::Zero(n);
   x_lower = Eigen::VectorXd::Constant(n, -2e19);
   x_upper = Eigen::VectorXd::Constant(n, 2e19);
-  a_lower.resize(0), a_upper.resize(0);
 }
 
 int SparseQp::addRow(const std::vector<std::pair<int, double>>& entries, double lower, double upper) {
@@ -251,8 +250,6 @@ int SparseQp::addRow(const std::vector<std::pair<int, double>>& entries, double 
   }
   row_lower_.push_back(lower);
   row_upper_.push_back(upper);
-  a_lower = Eigen::Map<const Eigen::VectorXd>(row_lower_.data(), row_lower_.size());
-  a_upper = Eigen::Map<const Eigen::VectorXd>(row_upper_.data(), row_upper_.size());
   return row;
 }
 
@@ -266,7 +263,9 @@ double SparseQp::value(const Eigen::VectorXd& x) const {
 }
 
 void SparseQp::bounds(Eigen::VectorXd& xl, Eigen::VectorXd& xu, Eigen::VectorXd& gl, Eigen::VectorXd& gu) const {
-  xl = x_lower, xu = x_upper, gl = a_lower, gu = a_upper;
+  xl = x_lower, xu = x_upper;
+  gl = Eigen::Map<const Eigen::VectorXd>(row_lower_.data(), row_lower_.size());
+  gu = Eigen::Map<const Eigen::VectorXd>(row_upper_.data(), row_upper_.size());
 }
 void SparseQp::jacobianStructure(std::vector<int>& rows, std::vector<int>& columns) const { rows = a_rows, columns = a_cols; }
 void SparseQp::hessianStructure(std::vector<int>& rows, std::vector<int>& columns) const { rows = h_rows, columns = h_cols; }

@@ -109,7 +109,6 @@ struct SparseQp : NlpProblem {
   Eigen::VectorXd x_lower, x_upper;
   std::vector<int> a_rows, a_cols;
   std::vector<double> a_values;
-  Eigen::VectorXd a_lower, a_upper;
 
   /// Clears everything and sizes the problem for n variables, no constraints.
   void reset(int variables);
@@ -118,7 +117,7 @@ struct SparseQp : NlpProblem {
   double value(const Eigen::VectorXd& x) const;
 
   int numVariables() const override { return n; }
-  int numConstraints() const override { return static_cast<int>(a_lower.size()); }
+  int numConstraints() const override { return static_cast<int>(row_lower_.size()); }
   void bounds(Eigen::VectorXd& xl, Eigen::VectorXd& xu, Eigen::VectorXd& gl, Eigen::VectorXd& gu) const override;
   void jacobianStructure(std::vector<int>& rows, std::vector<int>& columns) const override;
   void hessianStructure(std::vector<int>& rows, std::vector<int>& columns) const override;

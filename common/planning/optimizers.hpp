@@ -40,5 +40,7 @@ OptimizerOutcome optimizeNlp(TrajectoryProblem& problem, const Eigen::MatrixXd& 
 
 /// Largest violation of the collision (margin, no buffer), goal and velocity constraints.
 double maxViolation(TrajectoryProblem& problem, const Eigen::MatrixXd& waypoints);
+/// The same with the collision terms of `waypoints` already at hand.
+double maxViolation(TrajectoryProblem& problem, const Eigen::MatrixXd& waypoints, const std::vector<CollisionTerm>& terms);
 
 }  // namespace phri

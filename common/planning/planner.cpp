@@ -156,20 +156,21 @@ std::vector<Eigen::MatrixXd> Planner::seeds(const PlanRequest& r, int N) const {
   return result;
 }
 
-void Planner::polishGoal(TrajectoryProblem& problem, Eigen::MatrixXd& w) {
+bool Planner::polishGoal(TrajectoryProblem& problem, Eigen::MatrixXd& w) {
   // Newton steps on the last waypoint alone (least-norm, damped): the ℓ1 SQP meets the goal to
   // its constraint tolerance; this takes it to goal_tolerance without moving anything else.
-  if (!problem.goal().position) return;
+  if (!problem.goal().position) return false;
   Eigen::VectorXd residual;
   Eigen::MatrixXd jacobian;
   for (int k = 0; k < 20; ++k) {
     problem.goalResidual(w, residual, &jacobian);
-    if (residual.norm() < 0.1 * options_.goal_tolerance) return;
+    if (residual.norm() < 0.1 * options_.goal_tolerance) return k > 0;
     const Eigen::MatrixXd jjt = jacobian * jacobian.transpose() +
                                 1e-9 * Eigen::MatrixXd::Identity(residual.size(), residual.size());
     const Eigen::VectorXd step = -jacobian.transpose() * jjt.ldlt().solve(residual);
     w.row(w.rows() - 1) += step.transpose();
   }
+  return true;
 }
 
 PostCheck Planner::postCheck(const Eigen::MatrixXd& w, const PlanRequest& r) {
@@ -293,7 +294,7 @@ PlanResult Planner::plan(const PlanRequest& request) {
     const double trust = request.init && result.inits_tried == 1 ? options_.warm_trust_box : options_.trust_box;
     OptimizerOutcome outcome = options_.mode == PlannerMode::kSqp ? optimizeSqp(problem, seed, *qp_solver_, trust)
                                                                   : optimizeNlp(problem, seed, *nlp_solver_);
-    polishGoal(problem, outcome.waypoints);
+    if (polishGoal(problem, outcome.waypoints)) outcome.max_violation = maxViolation(problem, outcome.waypoints);
     result.iterations += outcome.iterations;
     result.subproblems += outcome.subproblems;
     result.ipopt_iterations += outcome.ipopt_iterations;
@@ -304,7 +305,7 @@ PlanResult Planner::plan(const PlanRequest& request) {
       result.check = check;
       result.trajectory.waypoints = outcome.waypoints;
       result.cost = problem.cost(outcome.waypoints, nullptr);
-      result.max_violation = maxViolation(problem, outcome.waypoints);
+      result.max_violation = outcome.max_violation;
       result.status = outcome.status == OptimizerStatus::kConverged      ? PlanStatus::kConverged
                       : outcome.status == OptimizerStatus::kIterationLimit ? PlanStatus::kIterationLimit
                                                                            : PlanStatus::kInfeasible;

@@ -89,7 +89,8 @@ class Planner {
  private:
   std::string validate(const PlanRequest& request) const;
   std::vector<Eigen::MatrixXd> seeds(const PlanRequest& request, int num_waypoints) const;
-  void polishGoal(TrajectoryProblem& problem, Eigen::MatrixXd& waypoints);
+  /// Moves the last waypoint onto a position goal; true when it moved.
+  bool polishGoal(TrajectoryProblem& problem, Eigen::MatrixXd& waypoints);
 
   Task task_;
   PlannerOptions options_;

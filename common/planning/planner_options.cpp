@@ -24,7 +24,7 @@ PlannerOptions loadPlannerOptions(const std::string& task_path) {
   static const std::set<std::string> known = {
       "mode", "margin", "self_margin", "margin_buffer", "check_distance", "self_check_distance", "substep_length", "postcheck_length",
       "self_collision", "efficiency_weight", "trust_box", "warm_trust_box", "min_trust_box", "trust_shrink", "trust_expand",
-      "improve_ratio_threshold", "min_approx_improve", "min_approx_improve_frac", "qp_tolerance", "linear_solver", "qp_mu_init", "qp_bound_push", "initial_penalty",
+      "improve_ratio_threshold", "min_approx_improve", "min_approx_improve_frac", "qp_tolerance", "linear_solver", "qp_mu_init", "qp_bound_push", "qp_presolve", "initial_penalty",
       "penalty_scale", "max_penalty_increases", "max_sqp_iterations", "constraint_tolerance",
       "nlp_max_iterations", "nlp_limited_memory", "nlp_check_distance", "nlp_acceptable_change", "goal_tolerance", "num_inits", "seed", "init_perturbation"};
   for (const auto& entry : p.node) {
@@ -60,6 +60,7 @@ PlannerOptions loadPlannerOptions(const std::string& task_path) {
   positive("qp_tolerance", o.qp_tolerance);
   positive("qp_mu_init", o.qp_mu_init);
   positive("qp_bound_push", o.qp_bound_push);
+  o.qp_presolve = readBool(p, "qp_presolve", o.qp_presolve);
   if (o.qp_bound_push >= 0.5) throw InputError(p.where + ": qp_bound_push", "must be below 0.5");
   o.linear_solver = readString(p, "linear_solver", o.linear_solver);
   if (o.linear_solver != "ma27" && o.linear_solver != "mumps") {

@@ -57,6 +57,11 @@ struct PlannerOptions {
   /// Δ = 0 with the hinge slacks at 0, near the optimum's active set: with 1e-3 / 1e-4 they
   /// take ~6.6 interior-point iterations instead of ~10 (0.1 / 1e-2, Ipopt's defaults).
   double qp_mu_init = 1e-3;
+  /// Leave out the QP rows no step in the trust box can make active (exact). Besides the work
+  /// saved, the interior point's duality gap at its tolerance grows with the number of rows:
+  /// without them each QP's model value comes out up to ~5e-3 higher, the size of the
+  /// improvements the SQP decides on.
+  bool qp_presolve = true;
   double qp_bound_push = 1e-4;
   double initial_penalty = 10.0;   ///< μ, ℓ1 penalty on constraint violation
   double penalty_scale = 10.0;

@@ -4,8 +4,8 @@
 // docs/benchmarks.md ("## Planner").
 //
 //   phri_bench_planner [--seed 1] [--problems 30] [--mode sqp|nlp] [--scaling] [--inits 3]
-//                      [--linear-solvers ma27,mumps] [--ipopt-timing off,on]
-// Every combination of the listed linear solvers and Ipopt timings is a variant; the variants
+//                      [--linear-solvers ma27,mumps] [--ipopt-timing off,on] [--qp-presolve on,off]
+// Every combination of the listed linear solvers, Ipopt timings and presolves is a variant; the variants
 // take turns on each problem, side by side in one run.
 #include <algorithm>
 #include <cstdio>
@@ -110,7 +110,10 @@ struct Run {
 struct Variant {
   std::string linear_solver;
   bool ipopt_timing = false;
-  std::string name() const { return linear_solver + ", Ipopt timing " + (ipopt_timing ? "on" : "off"); }
+  bool qp_presolve = true;
+  std::string name() const {
+    return linear_solver + ", Ipopt timing " + (ipopt_timing ? "on" : "off") + ", presolve " + (qp_presolve ? "on" : "off");
+  }
 };
 
 bool straightLineCollides(const Problem& problem, double margin) {
@@ -138,9 +141,9 @@ void runProblem(const Problem& problem, int k, const phri::PlannerOptions& optio
   run.cold_ipopt += cold.ipopt_iterations;
   run.cold_qps += cold.subproblems;
   run.cold_ok += cold.usable;
-  std::printf("problem %2d cold: %-16s %8.1f ms  %5ld ipopt it  %3d QPs  %d inits  clearance %.3f\n", k,
+  std::printf("problem %2d cold: %-16s %8.1f ms  %5ld ipopt it  %3d QPs  %d inits  clearance %.3f  cost %.5f\n", k,
               phri::statusName(cold.status).c_str(), cold.time_ms, cold.ipopt_iterations, cold.subproblems,
-              cold.inits_tried, cold.min_clearance);
+              cold.inits_tried, cold.min_clearance, cold.cost);
   if (!cold.usable) return;
   // One correction at t = 5 s raises θ_table by 0.1; replan from the arm's state then.
   Eigen::VectorXd theta = request.theta;
@@ -153,8 +156,8 @@ void runProblem(const Problem& problem, int k, const phri::PlannerOptions& optio
   run.warm_ipopt += warm.ipopt_iterations;
   run.warm_qps += warm.subproblems;
   run.warm_ok += warm.usable;
-  std::printf("problem %2d warm: %-16s %8.1f ms  %5ld ipopt it  %3d QPs\n", k, phri::statusName(warm.status).c_str(),
-              warm.time_ms, warm.ipopt_iterations, warm.subproblems);
+  std::printf("problem %2d warm: %-16s %8.1f ms  %5ld ipopt it  %3d QPs  cost %.5f\n", k,
+              phri::statusName(warm.status).c_str(), warm.time_ms, warm.ipopt_iterations, warm.subproblems, warm.cost);
 }
 
 std::vector<std::string> splitList(const std::string& text) {
@@ -162,6 +165,12 @@ std::vector<std::string> splitList(const std::string& text) {
   std::stringstream list(text);
   for (std::string item; std::getline(list, item, ',');) items.push_back(item);
   return items;
+}
+
+std::vector<bool> onOffList(const std::string& text) {
+  std::vector<bool> values;
+  for (const std::string& item : splitList(text)) values.push_back(item == "on");
+  return values;
 }
 
 }  // namespace
@@ -172,7 +181,7 @@ int main(int argc, char** argv) {
   std::string mode = "sqp";
   bool scaling = false;
   std::vector<std::string> solvers = {phri::PlannerOptions().linear_solver};
-  std::vector<bool> timings = {false};
+  std::vector<bool> timings = {false}, presolves = {true};
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     const auto next = [&]() -> std::string { return i + 1 < argc ? argv[++i] : ""; };
@@ -182,19 +191,19 @@ int main(int argc, char** argv) {
     else if (arg == "--inits") inits = std::stoi(next());
     else if (arg == "--scaling") scaling = true;
     else if (arg == "--linear-solvers") solvers = splitList(next());
-    else if (arg == "--ipopt-timing") {
-      timings.clear();
-      for (const std::string& item : splitList(next())) timings.push_back(item == "on");
-    }
+    else if (arg == "--ipopt-timing") timings = onOffList(next());
+    else if (arg == "--qp-presolve") presolves = onOffList(next());
     else {
       std::cerr << "usage: phri_bench_planner [--seed N] [--problems N] [--mode sqp|nlp] [--inits N] [--scaling]"
-                   " [--linear-solvers ma27,mumps] [--ipopt-timing off,on]\n";
+                   " [--linear-solvers ma27,mumps] [--ipopt-timing off,on] [--qp-presolve on,off]\n";
       return 2;
     }
   }
   std::vector<Variant> variants;
   for (const std::string& solver : solvers) {
-    for (bool timing : timings) variants.push_back({solver, timing});
+    for (bool timing : timings) {
+      for (bool presolve : presolves) variants.push_back({solver, timing, presolve});
+    }
   }
   const phri::Task base = phri::loadTask(std::string(PHRI_SOURCE_DIR) + "/deploy/tasks/default.yaml");
   phri::PlannerOptions options;
@@ -212,6 +221,7 @@ int main(int argc, char** argv) {
     straight_in_collision += straightLineCollides(set[k], options.margin);
     for (size_t v = 0; v < variants.size(); ++v) {
       options.linear_solver = variants[v].linear_solver;
+      options.qp_presolve = variants[v].qp_presolve;
       phri::setIpoptTimingStatistics(variants[v].ipopt_timing);
       std::printf("[%s] ", variants[v].name().c_str());
       runProblem(set[k], k, options, table, runs[v]);
