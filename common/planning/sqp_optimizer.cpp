@@ -181,11 +181,12 @@ OptimizerOutcome optimizeSqp(TrajectoryProblem& problem, const Eigen::MatrixXd& 
           converged = true;
           break;
         }
+        // With gradients at once: they cost little next to the distances, and an accepted
+        // trial (about half of them) needs them for the next model.
         trial.x = current.x + solved.x.head(n);
-        evaluate(problem, trial, false);
+        evaluate(problem, trial, true);
         const double actual = merit - (trial.cost + penalty * trial.violation);
         if (actual / predicted > o.improve_ratio_threshold) {
-          evaluate(problem, trial, true);
           std::swap(current, trial);
           trust = std::min(trust * o.trust_expand, 10.0 * o.trust_box);
           accepted = true;
