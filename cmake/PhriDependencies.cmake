@@ -23,6 +23,9 @@ phri_require_pkgconfig(LCM lcm "liblcm-dev and libglib2.0-dev")
 phri_require_pkgconfig(IPOPT ipopt coinor-libipopt-dev)
 # One Bullet precision for every target: double.
 phri_require_pkgconfig(BULLET bullet-float64 libbullet-dev)
+# gperftools' tcmalloc as the process allocator: Ipopt 3.11 allocates and frees thousands of
+# small objects per QP (observer lists, cached vectors); measured, a warm replan takes ×0.85.
+phri_require_pkgconfig(TCMALLOC libtcmalloc_minimal libgoogle-perftools-dev)
 
 phri_require_package(Eigen3 libeigen3-dev 3.3 NO_MODULE)
 phri_require_package(fcl libfcl-dev)

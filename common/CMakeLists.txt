@@ -26,7 +26,8 @@ target_link_libraries(phri_common
     phri_hsl
     PkgConfig::BULLET
     spdlog::spdlog
-    fmt::fmt)
+    fmt::fmt
+    PkgConfig::TCMALLOC)
 
 install(TARGETS phri_common EXPORT phriTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -10,6 +10,8 @@ packages=(
   liblcm-dev liblcm-bin liblcm-java libglib2.0-dev
   # math, optimisation, collision, robot description, physics
   libeigen3-dev coinor-libipopt-dev libfcl-dev liburdfdom-dev libbullet-dev
+  # allocator (tcmalloc): Ipopt's many small allocations per QP
+  libgoogle-perftools-dev
   # config, interchange, command lines, logging
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libspdlog-dev libfmt-dev
   # tests and benchmarks
