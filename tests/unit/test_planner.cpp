@@ -12,6 +12,7 @@
 #include "planning/collision.hpp"
 #include "planning/ipopt_solver.hpp"
 #include "planning/planner.hpp"
+#include "planning/sqp_model.hpp"
 #include "robot/forward_kinematics.hpp"
 #include "test_support.hpp"
 
@@ -225,6 +226,44 @@ TEST(Collision, MotionCheckFindsEveryViolationDenseSamplingFinds) {
   EXPECT_EQ(lines, 4);
   EXPECT_GE(caught, 6);
   EXPECT_GE(passed, 3);
+}
+
+// ---- the SQP's convex model ----
+
+TEST(SqpModel, PresolveLeavesTheQpSolutionUnchanged) {
+  // The straight line through the table: violated and far collision terms, velocity rows.
+  test::TempDir dir;
+  const Task task = loadTask(writeTask(dir, kLowA, "goal: " + list(kLowB)));
+  CollisionChecker checker(*task.robot, task.scene, {0.08, 0.025, true});
+  PlannerOptions with, without;
+  without.qp_presolve = false;
+  PlanningGoal goal;
+  goal.joints = kLowB;
+  const auto problemWith = [&](const PlannerOptions& options) {
+    return TrajectoryProblem(*task.robot, task.featureSet().subset({"table"}), Eigen::VectorXd::Constant(1, 0.5), 1.0,
+                             checker, task.frame, options, kLowA, goal, 11, 1.0);
+  };
+  TrajectoryProblem presolved = problemWith(with), full = problemWith(without);
+  SqpIterate at;
+  at.x = full.variables(task.straightLine().waypoints);
+  evaluateIterate(full, at, true);
+  ASSERT_GT(at.violation, 0.05);
+  IpoptSettings tight;
+  tight.tolerance = tight.constraint_tolerance = 1e-10;
+  tight.linear_solver = "ma27";
+  IpoptSolver solver(tight);
+  for (const double trust : {0.02, 0.1, 0.3}) {
+    SparseQp small, large;
+    buildConvexModel(presolved, at, 10.0, trust, small);
+    buildConvexModel(full, at, 10.0, trust, large);
+    EXPECT_LT(small.numConstraints(), large.numConstraints()) << "trust " << trust;
+    const IpoptOutcome a = solver.solve(small, Eigen::VectorXd::Zero(small.n));
+    const IpoptOutcome b = solver.solve(large, Eigen::VectorXd::Zero(large.n));
+    ASSERT_TRUE(a.solved && b.solved) << a.status << " / " << b.status;
+    const int n = full.numVariables();
+    EXPECT_NEAR(small.value(a.x), large.value(b.x), 1e-7) << "trust " << trust;
+    EXPECT_LT((a.x.head(n) - b.x.head(n)).lpNorm<Eigen::Infinity>(), 1e-5) << "trust " << trust;
+  }
 }
 
 // ---- Ipopt QP ----

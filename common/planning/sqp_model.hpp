@@ -1,0 +1,40 @@
+#pragma once
+/// @file
+/// The convex model of TrajOpt's sequential convex optimisation (Schulman et al., IJRR 2014,
+/// section 3.2) at one iterate: the quadratic efficiency term exact, features and collision
+/// and goal constraints linearised, the constraints as ℓ1 penalties through slacks.
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "planning/ipopt_solver.hpp"
+#include "planning/trajectory_problem.hpp"
+
+namespace phri {
+
+/// Everything the merit needs at one iterate.
+struct SqpIterate {
+  Eigen::MatrixXd w;
+  Eigen::VectorXd x;
+  double cost = 0.0;
+  Eigen::VectorXd gradient;
+  std::vector<CollisionTerm> terms;
+  Eigen::VectorXd goal;
+  Eigen::MatrixXd goal_jacobian;
+  double violation = 0.0;  ///< Σ max(0, collision value) + Σ |goal residual|
+};
+
+/// Fills `it` at it.x: waypoints, cost, collision terms and goal residual (with their
+/// derivatives when `with_gradients`), and the violation.
+void evaluateIterate(TrajectoryProblem& problem, SqpIterate& it, bool with_gradients);
+
+/// The convex model at `at` as a QP in (Δ, t, s⁺, s⁻): Δ the step within the trust box (and
+/// the joint limits), t ≥ 0 the hinge slacks of the collision terms, s± ≥ 0 the split goal
+/// residuals, each slack costing `penalty`. Its objective plus merit(at) is the model merit.
+/// With qp_presolve, rows that no Δ in the trust box can make active are left out (exact: the
+/// QP's solution is the same), as are their slacks: each row costs Ipopt a slack, two
+/// multipliers and fill in its KKT matrix, and within a trust box of a few centimetres most
+/// velocity rows and the far collision terms cannot bind.
+void buildConvexModel(TrajectoryProblem& problem, const SqpIterate& at, double penalty, double trust, SparseQp& qp);
+
+}  // namespace phri
