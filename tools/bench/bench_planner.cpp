@@ -227,7 +227,9 @@ int main(int argc, char** argv) {
       runProblem(set[k], k, options, table, runs[v]);
     }
   }
-  phri::setIpoptTimingStatistics(false);
+  // The scaling below runs with the first variant's settings.
+  options.qp_presolve = variants.front().qp_presolve;
+  phri::setIpoptTimingStatistics(variants.front().ipopt_timing);
   std::printf("\nmode %s, seed %u, %d problems (%d with the straight line in collision), %d inits\n", mode.c_str(),
               seed, problems, straight_in_collision, inits);
   std::printf("| variant | | success | median ms | p95 ms | median CPU ms | p95 CPU ms | mean Ipopt iterations | mean QPs |\n"
