@@ -100,10 +100,30 @@ double cpuMs() {
   return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
 }
 
+/// Plans of one kind (cold or warm) of one variant.
+struct Tally {
+  std::vector<double> ms, cpu_ms;
+  int tried = 0, usable = 0;
+  long ipopt = 0, qps = 0;
+  void add(const PlanResult& result, double cpu) {
+    ms.push_back(result.time_ms);
+    cpu_ms.push_back(cpu);
+    ++tried;
+    usable += result.usable;
+    ipopt += result.ipopt_iterations;
+    qps += result.subproblems;
+  }
+  /// The benchmark's table row for `variant`, `kind` ("cold plan" or "warm replan").
+  void printRow(const std::string& variant, const char* kind) const {
+    if (tried == 0) return;
+    std::printf("| %s | %s | %d/%d (%.0f%%) | %.1f | %.1f | %.1f | %.1f | %.0f | %.1f |\n", variant.c_str(), kind, usable,
+                tried, 100.0 * usable / tried, percentile(ms, 0.5), percentile(ms, 0.95), percentile(cpu_ms, 0.5),
+                percentile(cpu_ms, 0.95), double(ipopt) / tried, double(qps) / tried);
+  }
+};
+
 struct Run {
-  std::vector<double> cold_ms, warm_ms, cold_cpu, warm_cpu;
-  int cold_ok = 0, warm_ok = 0, warm_tried = 0;
-  long cold_ipopt = 0, warm_ipopt = 0, cold_qps = 0, warm_qps = 0;
+  Tally cold, warm;
 };
 
 /// One configuration of the planner to compare: a linear solver and Ipopt's task timing.
@@ -136,11 +156,7 @@ void runProblem(const Problem& problem, int k, const phri::PlannerOptions& optio
   request.theta[table] = 0.1;
   double cpu = cpuMs();
   const PlanResult cold = planner.plan(request);
-  run.cold_cpu.push_back(cpuMs() - cpu);
-  run.cold_ms.push_back(cold.time_ms);
-  run.cold_ipopt += cold.ipopt_iterations;
-  run.cold_qps += cold.subproblems;
-  run.cold_ok += cold.usable;
+  run.cold.add(cold, cpuMs() - cpu);
   std::printf("problem %2d cold: %-16s %8.1f ms  %5ld ipopt it  %3d QPs  %d inits  clearance %.3f  cost %.5f\n", k,
               phri::statusName(cold.status).c_str(), cold.time_ms, cold.ipopt_iterations, cold.subproblems,
               cold.inits_tried, cold.min_clearance, cold.cost);
@@ -150,14 +166,10 @@ void runProblem(const Problem& problem, int k, const phri::PlannerOptions& optio
   theta[table] += 0.1;
   cpu = cpuMs();
   const PlanResult warm = planner.replan(cold.trajectory, 5.0, cold.trajectory.positionAt(5.0), theta);
-  run.warm_cpu.push_back(cpuMs() - cpu);
-  ++run.warm_tried;
-  run.warm_ms.push_back(warm.time_ms);
-  run.warm_ipopt += warm.ipopt_iterations;
-  run.warm_qps += warm.subproblems;
-  run.warm_ok += warm.usable;
-  std::printf("problem %2d warm: %-16s %8.1f ms  %5ld ipopt it  %3d QPs  cost %.5f\n", k,
-              phri::statusName(warm.status).c_str(), warm.time_ms, warm.ipopt_iterations, warm.subproblems, warm.cost);
+  run.warm.add(warm, cpuMs() - cpu);
+  std::printf("problem %2d warm: %-16s %8.1f ms  %5ld ipopt it  %3d QPs  %2d steps  cost %.5f\n", k,
+              phri::statusName(warm.status).c_str(), warm.time_ms, warm.ipopt_iterations, warm.subproblems,
+              warm.iterations, warm.cost);
 }
 
 std::vector<std::string> splitList(const std::string& text) {
@@ -235,25 +247,15 @@ int main(int argc, char** argv) {
   std::printf("| variant | | success | median ms | p95 ms | median CPU ms | p95 CPU ms | mean Ipopt iterations | mean QPs |\n"
               "|---|---|---|---|---|---|---|---|---|\n");
   for (size_t v = 0; v < variants.size(); ++v) {
-    const Run& run = runs[v];
-    const std::string name = variants[v].name();
-    std::printf("| %s | cold plan | %d/%d (%.0f%%) | %.1f | %.1f | %.1f | %.1f | %.0f | %.1f |\n", name.c_str(),
-                run.cold_ok, problems, 100.0 * run.cold_ok / problems, percentile(run.cold_ms, 0.5),
-                percentile(run.cold_ms, 0.95), percentile(run.cold_cpu, 0.5), percentile(run.cold_cpu, 0.95),
-                double(run.cold_ipopt) / problems, double(run.cold_qps) / problems);
-    if (run.warm_tried) {
-      std::printf("| %s | warm replan | %d/%d (%.0f%%) | %.1f | %.1f | %.1f | %.1f | %.0f | %.1f |\n", name.c_str(),
-                  run.warm_ok, run.warm_tried, 100.0 * run.warm_ok / run.warm_tried, percentile(run.warm_ms, 0.5),
-                  percentile(run.warm_ms, 0.95), percentile(run.warm_cpu, 0.5), percentile(run.warm_cpu, 0.95),
-                  double(run.warm_ipopt) / run.warm_tried, double(run.warm_qps) / run.warm_tried);
-    }
+    runs[v].cold.printRow(variants[v].name(), "cold plan");
+    runs[v].warm.printRow(variants[v].name(), "warm replan");
   }
   if (variants.size() > 1) {
     std::printf("\nratio of median CPU ms to the first variant's (cold / warm):");
     for (size_t v = 1; v < variants.size(); ++v) {
       std::printf(" %s %.2f / %.2f;", variants[v].name().c_str(),
-                  percentile(runs[v].cold_cpu, 0.5) / percentile(runs[0].cold_cpu, 0.5),
-                  percentile(runs[v].warm_cpu, 0.5) / percentile(runs[0].warm_cpu, 0.5));
+                  percentile(runs[v].cold.cpu_ms, 0.5) / percentile(runs[0].cold.cpu_ms, 0.5),
+                  percentile(runs[v].warm.cpu_ms, 0.5) / percentile(runs[0].warm.cpu_ms, 0.5));
     }
     std::printf("\n");
   }
