@@ -1,13 +1,19 @@
 #pragma once
 // What every phri service main shares: logging with timestamps and the service's name,
-// SIGINT/SIGTERM to a flag, the wall clock in µs, a 1 Hz heartbeat timer.
+// SIGINT/SIGTERM to a flag, the wall clock in µs, a 1 Hz heartbeat timer, and the start-up
+// (command line, config, LCM) with its exit codes.
+#include <CLI/CLI.hpp>
+#include <lcm/lcm-cpp.hpp>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
 #include <atomic>
 #include <chrono>
 #include <csignal>
+#include <functional>
 #include <string>
+
+#include "util/error.hpp"
 
 namespace phri::service {
 
@@ -49,5 +55,37 @@ class Every {
   std::chrono::milliseconds period_;
   std::chrono::steady_clock::time_point next_;
 };
+
+/// A service's whole main: `--config FILE` (required) and `--lcm-url URL` plus whatever
+/// `add_options` adds, the logger, the config from `load`, then `run(config, lcm)`.
+/// `adjust` applies the added options to the config. Exit codes: run's; 2 for a bad command
+/// line or config (one line naming the input); 1 when LCM cannot be opened.
+template <typename Config>
+int serviceMain(int argc, char** argv, const std::string& name, const std::string& description,
+                const std::string& default_config, const std::function<Config(const std::string&)>& load,
+                const std::function<int(Config&, lcm::LCM&)>& run,
+                const std::function<void(CLI::App&)>& add_options = {},
+                const std::function<void(Config&)>& adjust = {}) {
+  CLI::App app{name + ": " + description};
+  std::string config_path, lcm_url;
+  app.add_option("--config", config_path, "YAML config (" + default_config + ")")->required();
+  app.add_option("--lcm-url", lcm_url, "LCM URL, e.g. udpm://239.255.76.67:7667?ttl=0 (default: LCM's)");
+  if (add_options) add_options(app);
+  CLI11_PARSE(app, argc, argv);
+  setUp(name);
+  try {
+    Config config = load(config_path);
+    if (adjust) adjust(config);
+    lcm::LCM lcm(lcm_url);
+    if (!lcm.good()) {
+      spdlog::error("{}: cannot open LCM", lcm_url.empty() ? "default LCM URL" : lcm_url);
+      return 1;
+    }
+    return run(config, lcm);
+  } catch (const InputError& e) {
+    spdlog::error("{}", e.what());
+    return 2;
+  }
+}
 
 }  // namespace phri::service

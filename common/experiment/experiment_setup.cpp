@@ -12,10 +12,9 @@ HumanSimServiceConfig ExperimentSetup::preset(const std::string& name) const {
 }
 
 int ExperimentSetup::featureIndex(const std::string& name, const std::string& where) const {
-  for (size_t i = 0; i < task.features.size(); ++i) {
-    if (task.features[i]->name() == name) return static_cast<int>(i);
-  }
-  throw InputError(where, "task " + task_path + " has no feature '" + name + "'");
+  const int index = task.findFeature(name);
+  if (index < 0) throw InputError(where, "task " + task_path + " has no feature '" + name + "'");
+  return index;
 }
 
 ExperimentSetup loadExperimentSetup(const std::string& config_dir, const std::string& task_path,
@@ -47,9 +46,8 @@ ExperimentSetup loadExperimentSetup(const std::string& config_dir, const std::st
   s.planner_theta = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(s.task.features.size()));
   // planner.yaml's weights are by feature name; carry them over to this task's order.
   for (size_t i = 0; i < planner.task.features.size(); ++i) {
-    for (size_t j = 0; j < s.task.features.size(); ++j) {
-      if (s.task.features[j]->name() == planner.task.features[i]->name()) s.planner_theta[j] = planner.theta[i];
-    }
+    const int j = s.task.findFeature(planner.task.features[i]->name());
+    if (j >= 0) s.planner_theta[j] = planner.theta[i];
   }
   s.start_delay = planner.start_delay;
   s.replan_lookahead = planner.replan_lookahead;

@@ -107,6 +107,13 @@ Task loadTask(const std::string& path) {
 
 FeatureSet Task::featureSet() const { return FeatureSet(*robot, frame, features); }
 
+int Task::findFeature(const std::string& name) const {
+  for (size_t i = 0; i < features.size(); ++i) {
+    if (features[i]->name() == name) return static_cast<int>(i);
+  }
+  return -1;
+}
+
 Trajectory Task::straightLine() const {
   if (!goal_joints) throw InputError(source, "a straight line needs a joint-space 'goal'");
   return Trajectory::straightLine(start, *goal_joints, duration, waypoint_spacing, robot->movableJointNames());

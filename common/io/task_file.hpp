@@ -31,6 +31,8 @@ struct Task {
 
   /// All the task's features, sharing the task's robot and frame.
   FeatureSet featureSet() const;
+  /// Index of the feature called `name` in `features`, or -1.
+  int findFeature(const std::string& name) const;
   /// The straight joint-space line from start to goal_joints at the task's timing.
   Trajectory straightLine() const;
 };

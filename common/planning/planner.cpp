@@ -71,9 +71,7 @@ PlanRequest Planner::defaultRequest() const {
   request.duration = task_.duration;
   request.spacing = task_.waypoint_spacing;
   request.theta = Eigen::VectorXd::Zero(static_cast<int>(task_.features.size()));
-  for (size_t i = 0; i < task_.features.size(); ++i) {
-    if (task_.features[i]->name() == "efficiency") request.theta[i] = 1.0;
-  }
+  if (const int efficiency = task_.findFeature("efficiency"); efficiency >= 0) request.theta[efficiency] = 1.0;
   return request;
 }
 

@@ -98,10 +98,7 @@ PlannerNode::Result PlannerNode::onTheta(const ThetaState& theta) {
   if (theta.seq <= theta_seq_) return result;  // a republish of what we already use
   Eigen::VectorXd updated = theta_;
   for (size_t i = 0; i < theta.features.size(); ++i) {
-    int index = -1;
-    for (size_t f = 0; f < task_.features.size(); ++f) {
-      if (task_.features[f]->name() == theta.features[i]) index = static_cast<int>(f);
-    }
+    const int index = task_.findFeature(theta.features[i]);
     if (index < 0) {
       result.dropped = "THETA names feature '" + theta.features[i] + "' the task does not have";
       return result;

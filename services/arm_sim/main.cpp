@@ -119,34 +119,28 @@ class ArmSimService {
 }  // namespace phri
 
 int main(int argc, char** argv) {
-  CLI::App app{"phri-arm-sim: Bullet simulation of the arm behind the arm-driver LCM contract"};
-  std::string config_path, lcm_url;
-  app.add_option("--config", config_path, "YAML config (deploy/config/arm_sim.yaml)")->required();
-  app.add_option("--lcm-url", lcm_url, "LCM URL, e.g. udpm://239.255.76.67:7667?ttl=0 (default: LCM's)");
   std::string clock;
   double run_for = -1.0, time_scale = 0.0;
-  app.add_option("--clock", clock, "override the config's clock")->check(CLI::IsMember({"realtime", "lockstep"}));
-  app.add_option("--run-for", run_for, "override the config's run_for, sim s (0: until a signal)")->check(CLI::NonNegativeNumber);
-  app.add_option("--time-scale", time_scale, "override the config's time_scale (real-time clock)")->check(CLI::PositiveNumber);
-  CLI11_PARSE(app, argc, argv);
-  phri::service::setUp(phri::kName);
-  try {
-    phri::ArmSimServiceConfig config = phri::loadArmSimConfig(config_path);
+  const auto add_options = [&](CLI::App& app) {
+    app.add_option("--clock", clock, "override the config's clock")->check(CLI::IsMember({"realtime", "lockstep"}));
+    app.add_option("--run-for", run_for, "override the config's run_for, sim s (0: until a signal)")
+        ->check(CLI::NonNegativeNumber);
+    app.add_option("--time-scale", time_scale, "override the config's time_scale (real-time clock)")
+        ->check(CLI::PositiveNumber);
+  };
+  const auto adjust = [&](phri::ArmSimServiceConfig& config) {
     if (!clock.empty()) {
       config.clock = clock == "lockstep" ? phri::ArmSimServiceConfig::Clock::kLockstep : phri::ArmSimServiceConfig::Clock::kRealtime;
     }
     if (run_for >= 0.0) config.run_for = run_for;
     if (time_scale > 0.0) config.time_scale = time_scale;
-    lcm::LCM lcm(lcm_url);
-    if (!lcm.good()) {
-      spdlog::error("{}: cannot open LCM", lcm_url.empty() ? "default LCM URL" : lcm_url);
-      return 1;
-    }
-    const bool realtime = config.clock == phri::ArmSimServiceConfig::Clock::kRealtime;
-    phri::ArmSimService service(config, lcm, realtime ? phri::service::wallUtime() : 0);
-    return service.run();
-  } catch (const phri::InputError& e) {
-    spdlog::error("{}", e.what());
-    return 2;
-  }
+  };
+  return phri::service::serviceMain<phri::ArmSimServiceConfig>(
+      argc, argv, phri::kName, "Bullet simulation of the arm behind the arm-driver LCM contract",
+      "deploy/config/arm_sim.yaml", phri::loadArmSimConfig,
+      [](phri::ArmSimServiceConfig& config, lcm::LCM& lcm) {
+        const bool realtime = config.clock == phri::ArmSimServiceConfig::Clock::kRealtime;
+        return phri::ArmSimService(config, lcm, realtime ? phri::service::wallUtime() : 0).run();
+      },
+      add_options, adjust);
 }

@@ -1,6 +1,5 @@
 // phri-beta-estimator: TRAJECTORY + INTERACTION → BETA_ESTIMATE. Logic: phri::BetaEstimatorNode;
 // this file wires config and LCM.
-#include <CLI/CLI.hpp>
 #include <lcm/lcm-cpp.hpp>
 
 #include "inference/estimator_node.hpp"
@@ -92,23 +91,8 @@ class BetaEstimatorService {
 }  // namespace phri
 
 int main(int argc, char** argv) {
-  CLI::App app{"phri-beta-estimator: relevance (β̂, P(r | β̂)) of each physical correction"};
-  std::string config_path, lcm_url;
-  app.add_option("--config", config_path, "YAML config (deploy/config/beta_estimator.yaml)")->required();
-  app.add_option("--lcm-url", lcm_url, "LCM URL, e.g. udpm://239.255.76.67:7667?ttl=0 (default: LCM's)");
-  CLI11_PARSE(app, argc, argv);
-  phri::service::setUp(phri::kName);
-  try {
-    const phri::BetaEstimatorServiceConfig config = phri::loadBetaEstimatorServiceConfig(config_path);
-    lcm::LCM lcm(lcm_url);
-    if (!lcm.good()) {
-      spdlog::error("{}: cannot open LCM", lcm_url.empty() ? "default LCM URL" : lcm_url);
-      return 1;
-    }
-    phri::BetaEstimatorService service(config, lcm);
-    return service.run();
-  } catch (const phri::InputError& e) {
-    spdlog::error("{}", e.what());
-    return 2;
-  }
+  return phri::service::serviceMain<phri::BetaEstimatorServiceConfig>(
+      argc, argv, phri::kName, "relevance (β̂, P(r | β̂)) of each physical correction",
+      "deploy/config/beta_estimator.yaml", phri::loadBetaEstimatorServiceConfig,
+      [](phri::BetaEstimatorServiceConfig& config, lcm::LCM& lcm) { return phri::BetaEstimatorService(config, lcm).run(); });
 }

@@ -1,6 +1,5 @@
 // phri-human-sim: a simulated person who watches the arm and pushes it (HUMAN_WRENCH) when its
 // motion is worse than they accept for their hidden θ*. Logic: phri::SimulatedHuman.
-#include <CLI/CLI.hpp>
 #include <lcm/lcm-cpp.hpp>
 
 #include "io/lcm_arm.hpp"
@@ -90,23 +89,8 @@ class HumanSimService {
 }  // namespace phri
 
 int main(int argc, char** argv) {
-  CLI::App app{"phri-human-sim: a simulated person with a hidden objective who pushes the simulated arm"};
-  std::string config_path, lcm_url;
-  app.add_option("--config", config_path, "YAML config (deploy/config/human_sim.yaml)")->required();
-  app.add_option("--lcm-url", lcm_url, "LCM URL, e.g. udpm://239.255.76.67:7667?ttl=0 (default: LCM's)");
-  CLI11_PARSE(app, argc, argv);
-  phri::service::setUp(phri::kName);
-  try {
-    const phri::HumanSimServiceConfig config = phri::loadHumanSimConfig(config_path);
-    lcm::LCM lcm(lcm_url);
-    if (!lcm.good()) {
-      spdlog::error("{}: cannot open LCM", lcm_url.empty() ? "default LCM URL" : lcm_url);
-      return 1;
-    }
-    phri::HumanSimService service(config, lcm);
-    return service.run();
-  } catch (const phri::InputError& e) {
-    spdlog::error("{}", e.what());
-    return 2;
-  }
+  return phri::service::serviceMain<phri::HumanSimServiceConfig>(
+      argc, argv, phri::kName, "a simulated person with a hidden objective who pushes the simulated arm",
+      "deploy/config/human_sim.yaml", [](const std::string& path) { return phri::loadHumanSimConfig(path); },
+      [](phri::HumanSimServiceConfig& config, lcm::LCM& lcm) { return phri::HumanSimService(config, lcm).run(); });
 }

@@ -1,6 +1,5 @@
 // phri-planner: ARM_STATUS + THETA → TRAJECTORY. Logic: phri::PlannerNode; this file wires
 // config and LCM. Its HEARTBEAT also feeds the arm driver's command watchdog.
-#include <CLI/CLI.hpp>
 #include <lcm/lcm-cpp.hpp>
 
 #include "io/lcm_arm.hpp"
@@ -87,23 +86,8 @@ class PlannerService {
 }  // namespace phri
 
 int main(int argc, char** argv) {
-  CLI::App app{"phri-planner: plans and replans the task for the current θ̂"};
-  std::string config_path, lcm_url;
-  app.add_option("--config", config_path, "YAML config (deploy/config/planner.yaml)")->required();
-  app.add_option("--lcm-url", lcm_url, "LCM URL, e.g. udpm://239.255.76.67:7667?ttl=0 (default: LCM's)");
-  CLI11_PARSE(app, argc, argv);
-  phri::service::setUp(phri::kName);
-  try {
-    const phri::PlannerServiceConfig config = phri::loadPlannerServiceConfig(config_path);
-    lcm::LCM lcm(lcm_url);
-    if (!lcm.good()) {
-      spdlog::error("{}: cannot open LCM", lcm_url.empty() ? "default LCM URL" : lcm_url);
-      return 1;
-    }
-    phri::PlannerService service(config, lcm);
-    return service.run();
-  } catch (const phri::InputError& e) {
-    spdlog::error("{}", e.what());
-    return 2;
-  }
+  return phri::service::serviceMain<phri::PlannerServiceConfig>(
+      argc, argv, phri::kName, "plans and replans the task for the current θ̂",
+      "deploy/config/planner.yaml", phri::loadPlannerServiceConfig,
+      [](phri::PlannerServiceConfig& config, lcm::LCM& lcm) { return phri::PlannerService(config, lcm).run(); });
 }

@@ -1,6 +1,5 @@
 // phri-theta-learner: BETA_ESTIMATE → THETA. Logic: phri::ThetaLearnerNode; this file wires
 // config and LCM. θ̂ survives restarts in the state file (and, without one, from the bus).
-#include <CLI/CLI.hpp>
 #include <lcm/lcm-cpp.hpp>
 
 #include "inference/learner_node.hpp"
@@ -89,23 +88,8 @@ class ThetaLearnerService {
 }  // namespace phri
 
 int main(int argc, char** argv) {
-  CLI::App app{"phri-theta-learner: learns θ̂ from β-estimates (fixed or adaptive update)"};
-  std::string config_path, lcm_url;
-  app.add_option("--config", config_path, "YAML config (deploy/config/theta_learner.yaml)")->required();
-  app.add_option("--lcm-url", lcm_url, "LCM URL, e.g. udpm://239.255.76.67:7667?ttl=0 (default: LCM's)");
-  CLI11_PARSE(app, argc, argv);
-  phri::service::setUp(phri::kName);
-  try {
-    const phri::ThetaLearnerServiceConfig config = phri::loadThetaLearnerServiceConfig(config_path);
-    lcm::LCM lcm(lcm_url);
-    if (!lcm.good()) {
-      spdlog::error("{}: cannot open LCM", lcm_url.empty() ? "default LCM URL" : lcm_url);
-      return 1;
-    }
-    phri::ThetaLearnerService service(config, lcm);
-    return service.run();
-  } catch (const phri::InputError& e) {
-    spdlog::error("{}", e.what());
-    return 2;
-  }
+  return phri::service::serviceMain<phri::ThetaLearnerServiceConfig>(
+      argc, argv, phri::kName, "learns θ̂ from β-estimates (fixed or adaptive update)",
+      "deploy/config/theta_learner.yaml", phri::loadThetaLearnerServiceConfig,
+      [](phri::ThetaLearnerServiceConfig& config, lcm::LCM& lcm) { return phri::ThetaLearnerService(config, lcm).run(); });
 }

@@ -1,6 +1,5 @@
 // phri-torque-monitor: ARM_STATUS → INTERACTION. Logic: phri::TorqueMonitor; this file wires
 // config and LCM. Works the same behind the simulator or a hardware driver.
-#include <CLI/CLI.hpp>
 #include <lcm/lcm-cpp.hpp>
 
 #include "io/lcm_arm.hpp"
@@ -81,23 +80,8 @@ class TorqueMonitorService {
 }  // namespace phri
 
 int main(int argc, char** argv) {
-  CLI::App app{"phri-torque-monitor: turns ARM_STATUS joint torques into INTERACTION events"};
-  std::string config_path, lcm_url;
-  app.add_option("--config", config_path, "YAML config (deploy/config/torque_monitor.yaml)")->required();
-  app.add_option("--lcm-url", lcm_url, "LCM URL, e.g. udpm://239.255.76.67:7667?ttl=0 (default: LCM's)");
-  CLI11_PARSE(app, argc, argv);
-  phri::service::setUp(phri::kName);
-  try {
-    const phri::TorqueMonitorServiceConfig config = phri::loadTorqueMonitorConfig(config_path);
-    lcm::LCM lcm(lcm_url);
-    if (!lcm.good()) {
-      spdlog::error("{}: cannot open LCM", lcm_url.empty() ? "default LCM URL" : lcm_url);
-      return 1;
-    }
-    phri::TorqueMonitorService service(config, lcm);
-    return service.run();
-  } catch (const phri::InputError& e) {
-    spdlog::error("{}", e.what());
-    return 2;
-  }
+  return phri::service::serviceMain<phri::TorqueMonitorServiceConfig>(
+      argc, argv, phri::kName, "turns ARM_STATUS joint torques into INTERACTION events",
+      "deploy/config/torque_monitor.yaml", phri::loadTorqueMonitorConfig,
+      [](phri::TorqueMonitorServiceConfig& config, lcm::LCM& lcm) { return phri::TorqueMonitorService(config, lcm).run(); });
 }
