@@ -339,7 +339,7 @@ CollisionChecker::MotionCheck CollisionChecker::checkMotion(const Eigen::VectorX
 
 int CollisionChecker::substeps(const Eigen::VectorXd& q0, const Eigen::VectorXd& q1, double step) {
   // The largest displacement of any capsule end between the two configurations: an estimate of
-  // the motion in between (the post-check bounds it rigorously with reach()).
+  // the motion in between (checkMotion bounds it rigorously with the motion radii).
   place(q0);
   std::vector<Eigen::Vector3d> a = world_a_, b = world_b_;
   place(q1);
