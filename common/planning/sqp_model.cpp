@@ -4,6 +4,19 @@
 #include <cmath>
 
 namespace phri {
+namespace {
+
+/// A collision term's row over the step: its gradient at the sub-step, split between the
+/// segment's two waypoints by the interpolation weights (waypoint 0 does not move).
+void termRow(const TrajectoryProblem& problem, const CollisionTerm& term, std::vector<std::pair<int, double>>& entries) {
+  entries.clear();
+  for (int j = 0; j < problem.dof(); ++j) {
+    if (term.segment >= 1 && term.s != 1.0) entries.push_back({problem.index(term.segment, j), (1.0 - term.s) * term.gradient[j]});
+    entries.push_back({problem.index(term.segment + 1, j), term.s * term.gradient[j]});
+  }
+}
+
+}  // namespace
 
 void evaluateIterate(TrajectoryProblem& problem, SqpIterate& it, bool with_gradients) {
   it.w = problem.waypoints(it.x);
@@ -37,16 +50,11 @@ void buildConvexModel(TrajectoryProblem& problem, const SqpIterate& at, double p
     if (box_lower[i] > box_upper[i]) box_lower[i] = box_upper[i] = std::clamp(0.0, box_lower[i], box_upper[i]);
   }
   // A collision term's largest value over the box: value + Σ max(coefficient · bound).
+  std::vector<std::pair<int, double>> entries;
   const auto largest = [&](const CollisionTerm& term) {
+    termRow(problem, term, entries);
     double value = term.value;
-    for (int j = 0; j < dof; ++j) {
-      const auto reach = [&](int i, double weight) {
-        const double c = weight * term.gradient[j];
-        return std::max(c * box_lower[i], c * box_upper[i]);
-      };
-      if (term.segment >= 1) value += reach(problem.index(term.segment, j), 1.0 - term.s);
-      value += reach(problem.index(term.segment + 1, j), term.s);
-    }
+    for (const auto& [i, c] : entries) value += std::max(c * box_lower[i], c * box_upper[i]);
     return value;
   };
   std::vector<int> kept;
@@ -75,14 +83,9 @@ void buildConvexModel(TrajectoryProblem& problem, const SqpIterate& at, double p
     }
   }
   // value + ∂valueᵀ(Δ interpolated) ≤ t.
-  std::vector<std::pair<int, double>> entries;
   for (int slack = 0; slack < num_terms; ++slack) {
     const CollisionTerm& term = at.terms[kept[slack]];
-    entries.clear();
-    for (int j = 0; j < dof; ++j) {
-      if (term.segment >= 1 && (1.0 - term.s) != 0.0) entries.push_back({problem.index(term.segment, j), (1.0 - term.s) * term.gradient[j]});
-      entries.push_back({problem.index(term.segment + 1, j), term.s * term.gradient[j]});
-    }
+    termRow(problem, term, entries);
     entries.push_back({n + slack, -1.0});
     qp.addRow(entries, -2e19, -term.value);
   }
