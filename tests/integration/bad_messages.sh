@@ -9,8 +9,7 @@ build=$1 source=$2
 source "$(dirname "$0")/netns.sh"
 source "$(dirname "$0")/stack.sh"
 enter_private_netns "$0" "$@"
-work=$(mktemp -d)
-trap 'kill $(jobs -p) 2>/dev/null || true; wait 2>/dev/null || true; rm -rf "$work"' EXIT
+make_workdir
 url="udpm://239.255.76.67:7789?ttl=0"
 write_stack "$work" "$source" stack_sim.yaml "$url"
 fail() { echo "FAIL: $*"; cat "$work/all.log"; exit 1; }

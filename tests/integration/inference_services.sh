@@ -6,14 +6,13 @@
 set -euo pipefail
 build=$1 source=$2
 source "$(dirname "$0")/netns.sh"
+source "$(dirname "$0")/stack.sh"
 enter_private_netns "$0" "$@"
 url='udpm://239.255.76.67:7783?ttl=0'
-work=$(mktemp -d)
-# SIGTERM: `timeout` passes it on to the service it runs.
-trap 'kill $(jobs -p) 2>/dev/null || true; wait 2>/dev/null || true; rm -rf "$work"' EXIT
+# SIGTERM at exit: `timeout` passes it on to the service it runs.
+make_workdir
 cfg=$source/deploy/config
-sed "s|^state_file:.*|state_file: $work/theta.json|; s|^inference: .*|inference: $cfg/inference.yaml|" \
-  "$cfg/theta_learner.yaml" > "$work/theta_learner.yaml"
+write_learner_config "$work" "$source"
 timeout 60 "$build/services/phri-beta-estimator" --config "$cfg/beta_estimator.yaml" --lcm-url "$url" \
   >/dev/null 2>"$work/estimator.log" &
 # Not under `timeout`: this one is killed with SIGKILL below, by its own pid.

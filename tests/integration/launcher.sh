@@ -5,12 +5,11 @@
 set -euo pipefail
 build=$1 source=$2
 source "$(dirname "$0")/netns.sh"
+source "$(dirname "$0")/stack.sh"
 enter_private_netns "$0" "$@"
-work=$(mktemp -d)
-trap 'kill $(jobs -p) 2>/dev/null || true; wait 2>/dev/null || true; rm -rf "$work"' EXIT
+make_workdir
 cfg=$source/deploy/config
-sed "s|^state_file:.*|state_file: $work/theta.json|; s|^inference: .*|inference: $cfg/inference.yaml|" \
-  "$cfg/theta_learner.yaml" > "$work/theta_learner.yaml"
+write_learner_config "$work" "$source"
 cat > "$work/stack.yaml" <<YAML
 lcm_url: udpm://239.255.76.67:7784?ttl=0
 restart: {initial_backoff: 0.2, max_backoff: 1, stable_after: 10, max_restarts: 5, stop_grace: 3}

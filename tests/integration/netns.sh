@@ -11,3 +11,10 @@ enter_private_netns() {
   ip link set lo up
   ip route add 224.0.0.0/4 dev lo
 }
+
+# make_workdir sets $work to a new temporary directory; when the script exits, its background
+# jobs are stopped and the directory removed.
+make_workdir() {
+  work=$(mktemp -d)
+  trap 'kill $(jobs -p) 2>/dev/null || true; wait 2>/dev/null || true; rm -rf "$work"' EXIT
+}

@@ -8,8 +8,7 @@ set -euo pipefail
 build=$1 source=$2
 source "$(dirname "$0")/netns.sh"
 enter_private_netns "$0" "$@"
-work=$(mktemp -d)
-trap 'kill $(jobs -p) 2>/dev/null || true; wait 2>/dev/null || true; rm -rf "$work"' EXIT
+make_workdir
 cfg=$source/deploy/config
 fail() { echo "FAIL: $*"; tail -n 20 "$work"/*.log 2>/dev/null; exit 1; }
 run_services() {  # PORT STATE_FILE TAG

@@ -7,8 +7,7 @@ build=$1 source=$2
 source "$(dirname "$0")/netns.sh"
 source "$(dirname "$0")/stack.sh"
 enter_private_netns "$0" "$@"
-work=$(mktemp -d)
-trap 'kill $(jobs -p) 2>/dev/null || true; wait 2>/dev/null || true; rm -rf "$work"' EXIT
+make_workdir
 url="udpm://239.255.76.67:7788?ttl=0"
 write_stack "$work" "$source" stack_sim.yaml "$url"
 sed -i "s|initial_backoff: 0.5|initial_backoff: 0.2|" "$work/stack.yaml"
