@@ -36,12 +36,21 @@ add_test(NAME package.find_package_and_link
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package_consumer/run.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(package.find_package_and_link PROPERTIES TIMEOUT 300)
 
+# A multi-process test script, integration/NAME.sh BUILD SOURCE, as test integration.NAME.
+# SKIPPABLE: its exit code 77 (no user namespaces to make a private network in) is a skip.
+function(phri_script_test name timeout)
+  add_test(NAME integration.${name}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/${name}.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+  set_tests_properties(integration.${name} PROPERTIES TIMEOUT ${timeout})
+  if("SKIPPABLE" IN_LIST ARGN)
+    set_tests_properties(integration.${name} PROPERTIES SKIP_RETURN_CODE 77)
+  endif()
+endfunction()
+
 # Multi-process: the three physical-loop services in a private network namespace.
 add_executable(loop_commander integration/loop_commander.cpp)
 target_link_libraries(loop_commander PRIVATE phri::common)
-add_test(NAME integration.physical_loop
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/physical_loop.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
-set_tests_properties(integration.physical_loop PROPERTIES TIMEOUT 60 SKIP_RETURN_CODE 77)
+phri_script_test(physical_loop 60 SKIPPABLE)
 add_dependencies(loop_commander phri-arm-sim phri-torque-monitor phri-human-sim)
 
 phri_add_test(test_services_cli unit/test_services_cli.cpp)
@@ -55,33 +64,19 @@ add_dependencies(test_services_cli phri-arm-sim phri-torque-monitor phri-human-s
 add_executable(inference_probe integration/inference_probe.cpp)
 target_link_libraries(inference_probe PRIVATE phri::common)
 add_dependencies(inference_probe phri-beta-estimator phri-theta-learner)
-add_test(NAME integration.inference_services
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/inference_services.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
-set_tests_properties(integration.inference_services PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
-add_test(NAME integration.launcher
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/launcher.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
-set_tests_properties(integration.launcher PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60)
+phri_script_test(inference_services 120 SKIPPABLE)
+phri_script_test(launcher 60 SKIPPABLE)
 
 # Record with lcm-logger, replay with lcm-logplayer, compare (own network namespace).
 add_executable(log_compare integration/log_compare.cpp)
 target_link_libraries(log_compare PRIVATE phri::common)
 add_dependencies(log_compare inference_probe)
-add_test(NAME integration.replay
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/replay.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
-set_tests_properties(integration.replay PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
-add_test(NAME integration.multi_host
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/multi_host.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
-set_tests_properties(integration.multi_host PROPERTIES TIMEOUT 90)
+phri_script_test(replay 120 SKIPPABLE)
+phri_script_test(multi_host 90)
 add_executable(bad_publisher integration/bad_publisher.cpp)
 target_link_libraries(bad_publisher PRIVATE phri::common)
-add_test(NAME integration.bad_messages
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/bad_messages.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
-set_tests_properties(integration.bad_messages PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
-add_test(NAME integration.end_to_end
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/end_to_end.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
-set_tests_properties(integration.end_to_end PROPERTIES TIMEOUT 400)
+phri_script_test(bad_messages 120 SKIPPABLE)
+phri_script_test(end_to_end 400)
 add_executable(arm_log_check integration/arm_log_check.cpp)
 target_link_libraries(arm_log_check PRIVATE phri::common)
-add_test(NAME integration.restart
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/restart.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
-set_tests_properties(integration.restart PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+phri_script_test(restart 120 SKIPPABLE)
