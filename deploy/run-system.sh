@@ -42,7 +42,7 @@ trap 'kill $(jobs -p) 2>/dev/null || true; wait 2>/dev/null || true; rm -rf "$wo
 cfg=$PWD/deploy/config
 task_file=$PWD/deploy/tasks/study.yaml   # the posture of the authors' user study
 url="udpm://239.255.76.67:7667?ttl=0"
-sed "s|^preset:.*|preset: $preset|; s|^task: .*|task: $task_file|" "$cfg/human_sim.yaml" > "$work/human.yaml"
+sed "s|^preset:.*|preset: $preset|; s|^task: .*|task: $task_file|; s|^people: .*|people: $cfg/people.yaml|" "$cfg/human_sim.yaml" > "$work/human.yaml"
 sed "s|^known:.*|known: [$known]|; s|^task: .*|task: $task_file|; s|^inference: .*|inference: $cfg/inference.yaml|" \
   "$cfg/beta_estimator.yaml" > "$work/estimator.yaml"
 sed "s|^known:.*|known: [$known]|; s|^method:.*|method: $method|; s|^state_file:.*|state_file: $work/theta.json|; s|^inference: .*|inference: $cfg/inference.yaml|" \

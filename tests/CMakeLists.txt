@@ -29,6 +29,7 @@ phri_add_test(test_evaluation unit/test_evaluation.cpp)
 add_dependencies(test_evaluation phri)
 phri_add_test(test_inference unit/test_inference.cpp unit/test_inference_cli.cpp unit/test_recorded.cpp unit/test_inference_nodes.cpp)
 phri_add_test(test_experiment unit/test_experiment.cpp)
+phri_add_test(test_people unit/test_people.cpp)
 add_dependencies(test_experiment phri)
 
 # `cmake --install` + find_package(phri) from another project.

@@ -135,6 +135,10 @@ LoopRecord ClosedLoop::run() {
       if (auto wrench = human_->observe(status)) arm_->applyWrench(*wrench);
     }
 
+    if (stop_at < 0 && config_.stop_when_person_stops && human_->stopped() && !human_->pushing() && !monitor_->inPush()) {
+      // settle covers the monitor's release of the last push (end_samples) and its estimate.
+      stop_at = arm_->utime() + std::llround(config_.settle * 1e6);
+    }
     if (stop_at < 0 && planner_->finished()) {
       record.reached_goal = true;
       stop_at = arm_->utime() + std::llround(config_.settle * 1e6);

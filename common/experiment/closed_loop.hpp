@@ -32,6 +32,9 @@ struct ClosedLoopConfig {
   uint64_t sensor_seed = 1;   ///< the arm's torque-sensor noise
   /// Stop once this many pushes have been estimated (0: no limit) and the push has ended.
   int stop_after_estimates = 0;
+  /// Stop once a calibrated person has stopped correcting and their last push has been
+  /// estimated (the offline experiment: nothing more can happen in the trial).
+  bool stop_when_person_stops = false;
   double max_sim_time = 60.0; ///< s, a guard; a normal run ends when the plan's goal time passes
   double settle = 0.5;        ///< s simulated after the goal time (the arm arrives)
 };

@@ -36,6 +36,9 @@ ExperimentSetup loadExperimentSetup(const std::string& config_dir, const std::st
   s.human = loadHumanSimConfig(s.human_config_path).human;
   const BetaEstimatorServiceConfig estimator = loadBetaEstimatorServiceConfig(file("beta_estimator.yaml"));
   s.deformation_mu = estimator.task.deformation_mu;
+  // A calibrated person takes steepest descent through the deformation the estimator uses.
+  s.human.deformation_mu = s.deformation_mu;
+  s.human.deformation_window = s.task.deformation_window;
   s.remembered_plans = estimator.remembered_plans;
   s.inference = estimator.inference;
   if (!relevance_path.empty()) s.inference.relevance = RelevanceModel::load(relevance_path);

@@ -7,6 +7,7 @@
 #include <random>
 
 #include "experiment/closed_loop.hpp"
+#include "inference/beta.hpp"
 #include "util/error.hpp"
 
 namespace phri {
@@ -24,12 +25,16 @@ OfflineResult runOfflineExperiment(const ExperimentSetup& setup, const OfflineOp
     spaces.push_back(space);
   }
   OfflineResult result;
-  result.participants = makeParticipants(options.participants, options.seed, options.ranges);
-  const int total = options.participants * static_cast<int>(options.features.size()) * options.trials;
+  const bool calibrated = setup.human.style == PersonStyle::kCalibrated && setup.human.person;
+  result.participants = makeParticipants(options.participants, options.seed, options.ranges,
+                                         calibrated ? &setup.human.person->population() : nullptr);
+  std::vector<std::string> conditions = options.features;
+  if (calibrated && options.accidents) conditions.push_back("accident");
+  const int total = options.participants * static_cast<int>(conditions.size()) * options.trials;
   int done = 0;
   for (const Participant& person : result.participants) {
-    for (size_t f = 0; f < options.features.size(); ++f) {
-      const std::string& corrected = options.features[f];
+    for (size_t f = 0; f < conditions.size(); ++f) {
+      const std::string& corrected = conditions[f];
       for (int trial = 1; trial <= options.trials; ++trial) {
         const uint64_t trial_seed = mixSeed(person.seed, f, static_cast<uint64_t>(trial));
         std::mt19937_64 rng(trial_seed);
@@ -43,10 +48,19 @@ OfflineResult runOfflineExperiment(const ExperimentSetup& setup, const OfflineOp
         human.theta_star = {{corrected, 1.0}};
         human.acceptable_cost = 0.0;
         human.max_pushes_per_plan = 1;
+        if (corrected == "accident") {
+          human.theta_star.clear();
+          human.accidental = true;
+        }
         loop.human = person.apply(human, trial_seed);
         loop.human_from = std::uniform_real_distribution<double>(options.window_start, end)(rng);
         loop.sensor_seed = rng();
         loop.stop_after_estimates = 1;
+        if (calibrated) {  // they choose when to start, how often to push and when to stop
+          loop.human_from = 0.0;
+          loop.stop_after_estimates = 0;
+          loop.stop_when_person_stops = true;
+        }
         loop.max_sim_time = setup.start_delay + setup.task.duration + 3.0;
         ClosedLoop system(setup, loop);
         const LoopRecord record = system.run();
@@ -58,17 +72,24 @@ OfflineResult runOfflineExperiment(const ExperimentSetup& setup, const OfflineOp
         t.judge_from = loop.human_from;
         t.wall_time = record.wall_time;
         if (!record.human_pushes.empty()) t.peak_force = record.human_pushes.front().force.norm();
-        if (!record.pushes.empty()) {
-          const LoopPush& push = record.pushes.front();
+        t.pushes = static_cast<int>(record.pushes.size());
+        for (size_t k = 0; k < record.pushes.size(); ++k) {
+          const LoopPush& push = record.pushes[k];
+          t.push_times.push_back(push.reports.front().trajectory_time);
+          if (k > 0) continue;
           t.detected = true;
           t.push_time = push.reports.front().trajectory_time;
           t.push_duration = push.duration;
           t.u_h_norm2 = push.reports.front().estimate.u_h_norm2;
+        }
+        for (size_t k = 0; k < record.pushes.size(); ++k) {
+          const LoopPush& push = record.pushes[k];
           for (size_t s = 0; s < spaces.size(); ++s) {
             for (const FeatureEstimate& e : push.reports[s].estimate.features) {
               OfflineSample sample;
               sample.participant = person.id;
               sample.trial = trial;
+              sample.push = static_cast<int>(k);
               sample.corrected = corrected;
               sample.known = fmt::format("{}", fmt::join(spaces[s], "+"));
               sample.known_count = static_cast<int>(spaces[s].size());
@@ -79,6 +100,11 @@ OfflineResult runOfflineExperiment(const ExperimentSetup& setup, const OfflineOp
               sample.u_star_norm2 = e.u_star_norm2;
               sample.beta = e.beta;
               sample.status = toString(e.status());
+              if (e.usable()) {
+                const int dof = setup.task.robot->dof();
+                sample.beta_authors = betaHat(BetaVariant::kAuthors, sample.u_h_norm2, sample.u_star_norm2, sample.known_count);
+                sample.beta_paper = betaHat(BetaVariant::kPaper, sample.u_h_norm2, sample.u_star_norm2, dof);
+              }
               result.samples.push_back(sample);
             }
           }

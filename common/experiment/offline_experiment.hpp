@@ -26,9 +26,12 @@ struct OfflineOptions {
   /// the arm is within the feature's radius of them (its first ~8 s on the study's task).
   double window_start = 1.0, window_end = 12.0, human_window_end = 7.0;
   ParticipantRanges ranges;
+  /// Calibrated people only: also run trials of accidental bumps ("accident"), as the pilot did.
+  bool accidents = true;
 };
 
-/// One trial: one person asked to correct one feature once.
+/// One trial: one person asked to correct one feature. The wrench person pushes once; a
+/// calibrated person pushes until they stop (PersonPopulation::stop_probability) or the task ends.
 struct OfflineTrial {
   int participant = 0;
   int trial = 0;
@@ -40,12 +43,15 @@ struct OfflineTrial {
   double u_h_norm2 = 0.0;
   double peak_force = 0.0;   ///< N, ‖F‖ the person meant
   double wall_time = 0.0;
+  int pushes = 0;            ///< pushes the estimators scored
+  std::vector<double> push_times;  ///< trajectory time of each scored push's peak, s
 };
 
 /// One (push, hypothesis space, known feature) sample.
 struct OfflineSample {
   int participant = 0;
   int trial = 0;
+  int push = 0;              ///< index of the push within its trial
   std::string corrected;
   std::string known;         ///< the hypothesis space, names joined by '+'
   int known_count = 0;       ///< K
@@ -55,6 +61,8 @@ struct OfflineSample {
   double u_h_norm2 = 0.0;
   double u_star_norm2 = 0.0;
   double beta = 0.0;         ///< the configured variant's β̂
+  double beta_authors = 0.0; ///< both variants, for comparison with real pushes
+  double beta_paper = 0.0;
   std::string status;        ///< u*_H solver outcome
 };
 

@@ -52,6 +52,13 @@ OnlineResult runOnlineExperiment(const ExperimentSetup& setup, const OnlineOptio
   for (const auto& task : tasks) {
     if (people.count(task.preset)) continue;
     people.emplace(task.preset, setup.preset(task.preset));
+    // The preset gives the objective; how the person pushes is the experiment's person.
+    SimulatedHumanConfig& person = people.at(task.preset).human;
+    const auto objective = person.theta_star;
+    const double acceptable = person.acceptable_cost;
+    person = setup.human;
+    person.theta_star = objective;
+    person.acceptable_cost = acceptable;
     Eigen::VectorXd theta_star = setup.planner_theta;  // efficiency as the planner weighs it
     for (const auto& [name, weight] : people.at(task.preset).human.theta_star) {
       theta_star[setup.featureIndex(name, setup.human_config_path + ": " + task.preset)] = weight;
@@ -60,7 +67,9 @@ OnlineResult runOnlineExperiment(const ExperimentSetup& setup, const OnlineOptio
   }
 
   OnlineResult result;
-  result.participants = makeParticipants(options.participants, options.seed, options.ranges);
+  result.participants = makeParticipants(
+      options.participants, options.seed, options.ranges,
+      setup.human.style == PersonStyle::kCalibrated && setup.human.person ? &setup.human.person->population() : nullptr);
   const LearningMethod methods[] = {LearningMethod::kFixed, LearningMethod::kAdaptive};
   const int total = options.participants * static_cast<int>(tasks.size()) * 2 * options.trials;
   int done = 0;

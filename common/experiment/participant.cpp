@@ -5,16 +5,21 @@
 namespace phri {
 
 SimulatedHumanConfig Participant::apply(SimulatedHumanConfig base, uint64_t trial_seed) const {
+  base.seed = trial_seed;
+  base.acceptable_cost *= tolerance;
+  if (base.style == PersonStyle::kCalibrated && base.person) {
+    base.person = PersonModel(base.person->population(), traits);
+    return base;
+  }
   base.skill = skill;
   base.magnitude_noise = magnitude_noise;
   base.force = force;
   base.point = base.point + grip_offset;
-  base.acceptable_cost *= tolerance;
-  base.seed = trial_seed;
   return base;
 }
 
-std::vector<Participant> makeParticipants(int count, uint64_t seed, const ParticipantRanges& r) {
+std::vector<Participant> makeParticipants(int count, uint64_t seed, const ParticipantRanges& r,
+                                          const PersonPopulation* population) {
   std::mt19937_64 rng(seed);
   const auto uniform = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
   std::vector<Participant> people;
@@ -29,6 +34,10 @@ std::vector<Participant> makeParticipants(int count, uint64_t seed, const Partic
     p.grip_offset = direction.normalized() * uniform(0.0, r.grip_offset_max);
     p.tolerance = uniform(r.tolerance_min, r.tolerance_max);
     p.seed = rng();
+    if (population) {
+      std::mt19937_64 traits_rng(mixSeed(p.seed, 0x7EA1));
+      p.traits = PersonModel::drawTraits(*population, traits_rng);
+    }
     people.push_back(p);
   }
   return people;

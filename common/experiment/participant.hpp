@@ -30,15 +30,21 @@ struct Participant {
   double force = 15.0;
   Eigen::Vector3d grip_offset = Eigen::Vector3d::Zero();
   double tolerance = 1.0;
+  PersonTraits traits;  ///< a calibrated person's own offsets (PersonStyle::kCalibrated)
   uint64_t seed = 0;  ///< the person's own randomness; trial seeds derive from it
 
   /// `base` (human_sim.yaml's person) with this participant's traits; the acceptable cost is
-  /// scaled by the tolerance, and the push noise is seeded by `trial_seed`.
+  /// scaled by the tolerance, and the push noise is seeded by `trial_seed`. A calibrated base
+  /// keeps its population and takes this participant's PersonTraits; the wrench person's
+  /// skill, noise, force and grip offset apply to the wrench style only.
   SimulatedHumanConfig apply(SimulatedHumanConfig base, uint64_t trial_seed) const;
 };
 
 /// `count` participants drawn with std::mt19937_64 from `seed`: the same seed, the same people.
-std::vector<Participant> makeParticipants(int count, uint64_t seed, const ParticipantRanges& ranges = {});
+/// With a `population`, each also draws PersonTraits from it (after the ranges' draws, so the
+/// wrench traits of a seed are the same with and without one).
+std::vector<Participant> makeParticipants(int count, uint64_t seed, const ParticipantRanges& ranges = {},
+                                          const PersonPopulation* population = nullptr);
 
 /// A well-mixed seed for (seed, a, b, c, d) (SplitMix64 finaliser chained over the values), so
 /// runs seeded from one experiment seed are independent yet reproducible.

@@ -62,6 +62,11 @@ RecordedPush parseRecord(const json& record, int index, int dof, const Trajector
   push.index = index;
   if (record.contains("run") && record["run"].is_string()) push.run = record["run"].get<std::string>();
   if (record.contains("participant") && record["participant"].is_number_integer()) push.participant = record["participant"].get<int>();
+  if (record.contains("index") && record["index"].is_number_integer()) push.run_index = record["index"].get<int>();
+  if (record.contains("t_push")) {
+    push.push_time = number(record["t_push"], "t_push");
+    if (push.push_time < 0.0) throw RecordError{"t_push is negative"};
+  }
   push.plan = matrix(field(record, "plan"), dof, "plan");
   push.deformed = matrix(field(record, "deformed"), dof, "deformed");
   if (push.deformed.rows() != push.plan.rows()) throw RecordError{"plan and deformed have different lengths"};

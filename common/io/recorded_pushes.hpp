@@ -15,6 +15,8 @@ struct RecordedPush {
   int index = 0;                  ///< position in the file's "pushes" list
   std::string run;
   int participant = -1;
+  int run_index = -1;             ///< the push's order within its run ("index"), -1 if absent
+  double push_time = -1.0;        ///< trajectory time of the push ("t_push"), s; -1 if absent
   Eigen::MatrixXd plan;           ///< ξ_R, waypoints × joints, rad
   Eigen::MatrixXd deformed;       ///< ξ_H as the authors logged it
   Eigen::VectorXd u_h;            ///< N·m, bias removed, Kinova sign

@@ -1,5 +1,6 @@
 #include "io/sim_config.hpp"
 
+#include "io/people_file.hpp"
 #include "io/yaml_read.hpp"
 #include "util/error.hpp"
 
@@ -175,6 +176,16 @@ HumanSimServiceConfig loadHumanSimConfigUnchecked(const std::string& path, const
   if (root.has("point")) h.point = readVector(root, "point", 3);
   h.wrench_hold = positive(root, "wrench_hold", h.wrench_hold);
   h.seed = static_cast<uint64_t>(readInt(root, "seed", 1));
+  h.style = parsePersonStyle(readString(root, "person_model", "wrench"), path + ": person_model");
+  h.accidental = readBool(root, "accidental", false);
+  h.deformation_window = out.task.deformation_window;
+  h.deformation_mu = readDouble(root, "deformation_mu", h.deformation_mu);
+  if (h.style == PersonStyle::kCalibrated) {
+    out.people_path = resolvePath(readString(root, "people"), path);
+    const PersonPopulation population = loadPeople(out.people_path);
+    std::mt19937_64 rng(h.seed);  // this process's one person: their traits follow the seed
+    h.person = PersonModel(population, PersonModel::drawTraits(population, rng));
+  }
   try {
     SimulatedHuman check(out.task.featureSet(), h);
   } catch (const InputError& e) {

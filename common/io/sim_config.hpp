@@ -51,6 +51,7 @@ struct HumanSimServiceConfig {
   std::string preset;                     ///< the paper's task it stands for, may be empty
   std::vector<std::string> robot_knows;   ///< for the log: the features the robot is given
   SimulatedHumanConfig human;
+  std::string people_path;                ///< the people file of a calibrated person
   Channels channels;
 };
 

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "inference/windowed_feature.hpp"
 #include "util/error.hpp"
 
 namespace phri {
@@ -13,10 +14,27 @@ constexpr double kStep = 1e-5;  // central differences in position (m) and rotat
 
 }  // namespace
 
+PersonStyle parsePersonStyle(const std::string& text, const std::string& where) {
+  if (text == "wrench") return PersonStyle::kWrench;
+  if (text == "calibrated") return PersonStyle::kCalibrated;
+  throw InputError(where, "person model '" + text + "' is neither 'wrench' nor 'calibrated'");
+}
+
+const char* toString(PersonStyle style) { return style == PersonStyle::kCalibrated ? "calibrated" : "wrench"; }
+
 SimulatedHuman::SimulatedHuman(const FeatureSet& features, SimulatedHumanConfig config)
-    : features_(features), config_(std::move(config)), rng_(config_.seed) {
+    : features_(features), config_(std::move(config)), rng_(config_.seed), fk_(features_.model()) {
   const char* where = "simulated human";
-  if (config_.theta_star.empty()) throw InputError(where, "theta_star names no feature");
+  if (calibrated()) {
+    if (!config_.person) throw InputError(where, "a calibrated person needs a population (people file)");
+    if (config_.person->population().dof != features_.model().dof()) {
+      throw InputError(where, "the people file is for " + std::to_string(config_.person->population().dof) +
+                                  " joints, the robot has " + std::to_string(features_.model().dof()));
+    }
+    if (!std::isfinite(config_.deformation_mu) || config_.deformation_mu == 0.0) throw InputError(where, "deformation_mu must be finite and non-zero");
+    deformation_.emplace(config_.deformation_window, config_.deformation_mu);  // throws for a bad window
+  }
+  if (config_.theta_star.empty() && !(calibrated() && config_.accidental)) throw InputError(where, "theta_star names no feature");
   // The features are shared, immutable objects; the person only evaluates them.
   std::vector<std::string> names;
   for (const auto& [name, weight] : config_.theta_star) names.push_back(name);
@@ -36,9 +54,28 @@ SimulatedHuman::SimulatedHuman(const FeatureSet& features, SimulatedHumanConfig 
                             "cooldown and magnitude_noise >= 0");
   }
   if (features_.model().findLink(config_.link) < 0) throw InputError(where, "no link '" + config_.link + "'");
+  push_duration_ = config_.push_duration;
+  startTask();
+}
+
+void SimulatedHuman::startTask() {
+  stopped_ = false;
+  next_push_utime_ = 0;
+  if (calibrated()) first_push_time_ = config_.person->firstPushTime(rng_);
+}
+
+void SimulatedHuman::setPlan(const TimedPlan& plan) {
+  // A plan to another goal is another task: a calibrated person who stopped starts again.
+  const auto goal = [](const TimedPlan& p) { return p.trajectory.waypoints.bottomRows(1).eval(); };
+  const bool new_task = plan_ && plan_->trajectory.numWaypoints() > 0 && plan.trajectory.numWaypoints() > 0 &&
+                        plan_->trajectory.dof() == plan.trajectory.dof() &&
+                        (goal(*plan_) - goal(plan)).cwiseAbs().maxCoeff() > 1e-6;
+  plan_ = plan;
+  if (new_task && calibrated()) startTask();
 }
 
 double SimulatedHuman::cost(const FrameSample& sample) const {
+  if (terms_.empty()) return 1.0;  // an accidental bumper is never content
   double c = 0.0;
   for (const auto& [feature, weight] : terms_) c += weight * feature->value(sample, nullptr);
   return c;
@@ -87,18 +124,26 @@ std::optional<TimedWrench> SimulatedHuman::observe(const ArmStatus& s) {
   if (pushing_) {
     const Push& push = pushes_.back();
     const double t = 1e-6 * static_cast<double>(s.utime - push.start_utime);
-    if (t < config_.push_duration && t >= 0.0) {
-      const double scale = std::pow(std::sin(M_PI * t / config_.push_duration), 2);
+    if (t < push_duration_ && t >= 0.0) {
+      const double scale = std::pow(std::sin(M_PI * t / push_duration_), 2);
       return wrench(s, scale);
     }
     pushing_ = false;  // let go
-    calm_until_ = s.utime + std::llround(config_.cooldown * 1e6);
+    if (calibrated()) {
+      calm_until_ = next_push_utime_;
+      if (config_.person->stopsAfterPush(rng_)) stopped_ = true;
+    } else {
+      calm_until_ = s.utime + std::llround(config_.cooldown * 1e6);
+    }
     return wrench(s, 0.0);
   }
   // Judged only once the motion has begun (a plan may be anchored a little in the future).
   if (s.mode != ArmMode::kTracking || !plan_ || s.plan_id != plan_->plan_id || s.utime < calm_until_ ||
-      s.trajectory_time < 0.0 ||
-      pushes_per_plan_[s.plan_id] >= config_.max_pushes_per_plan) {
+      s.trajectory_time < 0.0) {
+    return std::nullopt;
+  }
+  if (calibrated() ? (stopped_ || s.trajectory_time < first_push_time_)
+                   : pushes_per_plan_[s.plan_id] >= config_.max_pushes_per_plan) {
     return std::nullopt;
   }
   // What the person sees: the arm now and where the plan takes it next.
@@ -113,7 +158,11 @@ std::optional<TimedWrench> SimulatedHuman::observe(const ArmStatus& s) {
     }
   }
   if (worst <= config_.acceptable_cost) return std::nullopt;
-  startPush(s, worst_q, worst);
+  if (calibrated()) {
+    startCalibratedPush(s, worst);
+  } else {
+    startPush(s, worst_q, worst);
+  }
   if (!pushing_) return std::nullopt;
   return wrench(s, 0.0);
 }
@@ -130,6 +179,59 @@ void SimulatedHuman::startPush(const ArmStatus& s, const Eigen::VectorXd& worst_
   push.plan_id = s.plan_id;
   push.force = magnitude * u.head<3>();
   push.torque = magnitude * config_.lever * u.tail<3>();
+  push.cost = worst_cost;
+  pushes_.push_back(push);
+  ++pushes_per_plan_[s.plan_id];
+  pushing_ = true;
+}
+
+std::optional<Eigen::VectorXd> SimulatedHuman::intendedTorque(double peak_time) {
+  const PersonModel& person = *config_.person;
+  const double sign = config_.deformation_mu > 0.0 ? 1.0 : -1.0;  // displacement x = sign(μ)·u
+  if (config_.accidental) {
+    const Eigen::VectorXd direction = person.accidentDirection(rng_);
+    return sign * direction * person.magnitude("accident", direction, rng_);
+  }
+  const Trajectory& plan = plan_->trajectory;
+  const std::optional<int> start = deformation_->windowStart(plan, peak_time);
+  if (!start) return std::nullopt;  // too near the end for a correction to deform anything
+  const int n = features_.model().dof();
+  Eigen::VectorXd g = Eigen::VectorXd::Zero(n), gi(n);
+  std::string intended;
+  double strongest = -1.0;
+  for (const auto& [feature, weight] : terms_) {
+    WindowedFeature windowed(*feature, features_.kinematics(), plan.waypoints, *start, *deformation_);
+    windowed.value(Eigen::VectorXd::Zero(n), gi);
+    g += weight * gi;
+    if (std::abs(weight) * gi.norm() > strongest) {
+      strongest = std::abs(weight) * gi.norm();
+      intended = feature->name();
+    }
+  }
+  if (!(g.norm() > 1e-12)) return std::nullopt;  // nothing they could push for here
+  const Eigen::VectorXd direction = person.correctionDirection(intended, -sign * g, rng_);
+  return sign * direction * person.magnitude(intended, direction, rng_);
+}
+
+void SimulatedHuman::startCalibratedPush(const ArmStatus& s, double worst_cost) {
+  const double gap = config_.person->gap(rng_);
+  const PersonPopulation& population = config_.person->population();
+  const double duration = std::max(0.1, std::min(population.push_duration, gap - population.release_margin));
+  // The estimator deforms the plan after the push's peak sample: aim at that window.
+  const std::optional<Eigen::VectorXd> u = intendedTorque(s.trajectory_time + 0.5 * duration);
+  if (!u) return;
+  // The hand wrench whose joint torque is closest to u: Jᵀw = u in least squares.
+  fk_.update(s.q);
+  const int link = features_.model().findLink(config_.link);
+  fk_.worldPointJacobian(link, fk_.linkPose(link) * config_.point, jacobian_);
+  const Eigen::Matrix<double, 6, 1> w = jacobian_.transpose().colPivHouseholderQr().solve(*u);
+  push_duration_ = duration;
+  next_push_utime_ = s.utime + std::llround(gap * 1e6);
+  Push push;
+  push.start_utime = s.utime;
+  push.plan_id = s.plan_id;
+  push.force = w.head<3>();
+  push.torque = w.tail<3>();
   push.cost = worst_cost;
   pushes_.push_back(push);
   ++pushes_per_plan_[s.plan_id];

@@ -13,10 +13,27 @@
 
 #include "features/feature.hpp"
 #include "features/feature_set.hpp"
+#include "robot/forward_kinematics.hpp"
 #include "sim/arm_types.hpp"
+#include "sim/person_model.hpp"
+#include "trajectory/deformation.hpp"
 #include "util/utime_gate.hpp"
 
 namespace phri {
+
+/// How the person decides each push.
+enum class PersonStyle {
+  /// The first model (docs/results.md, "the old person"): the steepest-descent wrench at the
+  /// hand corrupted by set noise ranges, a 3 s cooldown and at most `max_pushes_per_plan`.
+  kWrench,
+  /// A person of a population estimated from real pushes (PersonModel; phri calibrate-people):
+  /// efficiency, ignored direction, magnitude, first push, gaps and stopping drawn from it.
+  kCalibrated,
+};
+
+/// "wrench" or "calibrated"; throws InputError naming `where` otherwise.
+PersonStyle parsePersonStyle(const std::string& text, const std::string& where);
+const char* toString(PersonStyle style);
 
 struct SimulatedHumanConfig {
   /// The person's true weights θ* by feature name, over the task's per-configuration features
@@ -42,6 +59,16 @@ struct SimulatedHumanConfig {
   Eigen::Vector3d point = Eigen::Vector3d::Zero();  ///< in that link's frame, m
   double wrench_hold = 0.05;      ///< s each published wrench lasts unless replaced
   uint64_t seed = 1;
+
+  PersonStyle style = PersonStyle::kWrench;
+  /// kCalibrated: the person's population and traits (required then).
+  std::optional<PersonModel> person;
+  /// kCalibrated: an accidental bump rather than a correction (θ* may then be empty).
+  bool accidental = false;
+  /// kCalibrated: the deformation through which the person's steepest descent is taken, with
+  /// the μ of the torque sign this arm reports (the β-estimator's).
+  int deformation_window = 5;
+  double deformation_mu = 0.01;
 };
 
 /// The person of Bobu et al. (2018), Method: a human who has a true objective θ* — possibly over
@@ -51,6 +78,14 @@ struct SimulatedHumanConfig {
 /// hand's position and orientation (the wrench that, for any positive-definite compliance,
 /// moves the arm to lower c first), corrupted by seeded noise that models their skill.
 /// Decisions use the ARM_STATUS utime only, so a seed fixes every push.
+///
+/// With PersonStyle::kCalibrated the push is instead drawn from a PersonModel fitted to real
+/// people: its direction relative to the steepest descent of c through the deformation
+/// (∂Σθ*_iΦ_i(ξ_R + μA⁻¹u)/∂u, the direction of eq:boltzmann's most likely push), its size
+/// ‖u_H‖, the first push's time, the gaps and when the person stops. The joint torque u the
+/// person means is made by the least-squares hand wrench w (Jᵀw = u, minus the one direction a
+/// hand cannot push: the wrench-null space of the 7-DOF arm, < 1 % of a real push's energy in
+/// the median).
 class SimulatedHuman {
  public:
   /// `features` must hold every feature named in θ* (throws InputError otherwise, or when one is
@@ -58,7 +93,7 @@ class SimulatedHuman {
   SimulatedHuman(const FeatureSet& features, SimulatedHumanConfig config);
 
   /// The plan the robot published (what the person expects the arm to do).
-  void setPlan(const TimedPlan& plan) { plan_ = plan; }
+  void setPlan(const TimedPlan& plan);
   /// Watches one ARM_STATUS sample; returns the wrench to apply now while pushing. Samples of the
   /// wrong size, non-finite, stale or far in the future (UtimeGate) are ignored.
   std::optional<TimedWrench> observe(const ArmStatus& status);
@@ -74,6 +109,8 @@ class SimulatedHuman {
   const std::optional<std::string>& ignored() const { return ignored_; }
   const std::vector<Push>& pushes() const { return pushes_; }
   bool pushing() const { return pushing_; }
+  /// kCalibrated: the person has stopped correcting for this task (until a plan to another goal).
+  bool stopped() const { return stopped_; }
 
   /// c(q) = Σ θ*_i φ_i(q).
   double cost(const Eigen::VectorXd& q);
@@ -85,6 +122,12 @@ class SimulatedHuman {
  private:
   double cost(const FrameSample& sample) const;
   void startPush(const ArmStatus& status, const Eigen::VectorXd& worst_q, double worst_cost);
+  void startCalibratedPush(const ArmStatus& status, double worst_cost);
+  /// The joint torque the person means for a push peaking at `peak_time` (trajectory time):
+  /// steepest descent through the deformation there, in u-space.
+  std::optional<Eigen::VectorXd> intendedTorque(double peak_time);
+  bool calibrated() const { return config_.style == PersonStyle::kCalibrated; }
+  void startTask();
   TimedWrench wrench(const ArmStatus& status, double scale);
 
   FeatureSet features_;
@@ -99,6 +142,14 @@ class SimulatedHuman {
   UtimeGate clock_;
   std::optional<std::string> ignored_;
   std::map<int64_t, int> pushes_per_plan_;
+  // kCalibrated
+  ForwardKinematics fk_;
+  std::optional<TrajectoryDeformation> deformation_;
+  Jacobian jacobian_;
+  bool stopped_ = false;
+  double first_push_time_ = 0.0;    // s of trajectory time
+  double push_duration_ = 1.0;      // s, of the current push
+  int64_t next_push_utime_ = 0;
 };
 
 }  // namespace phri

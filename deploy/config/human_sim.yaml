@@ -13,6 +13,14 @@ presets:
 # theta_star: {human: 1.0}   # top-level keys override the preset (e.g. a feature the robot lacks)
 # acceptable_cost: 0.05
 
+# How the person pushes: "calibrated" draws every push from a population fitted to real people
+# (people.yaml, made by `phri calibrate-people` from recorded pushes; docs/results.md,
+# "Calibrated people"); "wrench" is the first model, kept for comparison (the keys from
+# push_duration to max_pushes_per_plan below apply to it only).
+person_model: calibrated
+people: people.yaml
+deformation_mu: 0.01  # the β-estimator's μ (this simulator's torque sign): the person aims through it
+
 lookahead: 2.0        # s of the published plan the person watches ahead
 lookahead_step: 0.25  # s
 push_duration: 1.0    # s, force F·sin²(πt/T)

@@ -85,13 +85,18 @@ TEST(ExperimentCli, OfflineWritesConsistentReproducibleOutputs) {
     EXPECT_TRUE(std::filesystem::exists(dir.path("a") + "/" + file)) << file;
   }
   const auto trials = readCsv(dir.path("a/trials.csv"));
-  ASSERT_EQ(trials.size(), 2u * 3u * 1u);  // participants × features × trials
-  int detected = 0;
-  for (const auto& t : trials) detected += t.at("detected") == "1";
+  // participants × (3 features + accidental bumps) × trials: the shipped people are calibrated.
+  ASSERT_EQ(trials.size(), 2u * 4u * 1u);
+  int detected = 0, pushes = 0;
+  for (const auto& t : trials) {
+    detected += t.at("detected") == "1";
+    pushes += std::stoi(t.at("pushes"));
+  }
+  EXPECT_GT(pushes, detected) << "calibrated people push more than once in some trials";
   // Every detected push is scored for every (hypothesis space ⊆ {table, human, cup}, known
   // feature) pair: 3 features × 4 subsets each = 12 samples.
   const auto samples = readCsv(dir.path("a/samples.csv"));
-  EXPECT_EQ(samples.size(), static_cast<size_t>(12 * detected));
+  EXPECT_EQ(samples.size(), static_cast<size_t>(12 * pushes));
   for (const auto& s : samples) EXPECT_EQ(s.at("relevant") == "1", s.at("feature") == s.at("corrected"));
   const auto summary = nlohmann::json::parse(slurp(dir.path("a/summary.json")));
   EXPECT_EQ(summary["samples"].get<size_t>(), samples.size());
@@ -110,6 +115,14 @@ TEST(ExperimentCli, OfflineWritesConsistentReproducibleOutputs) {
   EXPECT_FALSE(std::filesystem::exists(dir.path("c/report.md")));
   ASSERT_EQ(other.exit_code, 0) << other.err;
   EXPECT_NE(slurp(dir.path("a/samples.csv")), slurp(dir.path("c/samples.csv")));
+
+  // The first person model stays selectable: one push per trial, no accidents.
+  const auto wrench = test::runCli(args + dir.path("w") + " --no-report --person-model wrench");
+  ASSERT_EQ(wrench.exit_code, 0) << wrench.err;
+  const auto wrench_trials = readCsv(dir.path("w/trials.csv"));
+  ASSERT_EQ(wrench_trials.size(), 2u * 3u * 1u);
+  for (const auto& t : wrench_trials) EXPECT_LE(std::stoi(t.at("pushes")), 1);
+  EXPECT_EQ(nlohmann::json::parse(slurp(dir.path("w/summary.json")))["person_model"], "wrench");
 }
 
 TEST(ExperimentCli, OnlineWritesConsistentReproducibleOutputs) {

@@ -15,6 +15,7 @@ void addLineCommand(CLI::App& app);
 void addInferCommand(CLI::App& app);
 void addFitRelevanceCommand(CLI::App& app);
 void addScoreRecordedCommand(CLI::App& app);
+void addCalibratePeopleCommand(CLI::App& app);
 void addPlanCommand(CLI::App& app);
 void addExperimentCommand(CLI::App& app);
 void addWaitArrivalCommand(CLI::App& app);

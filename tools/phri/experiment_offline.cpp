@@ -10,6 +10,7 @@
 #include "experiment/offline_experiment.hpp"
 #include "experiment_support.hpp"
 #include "inference/roc.hpp"
+#include "report_writer.hpp"
 
 namespace phri::cli {
 namespace {
@@ -18,18 +19,19 @@ void writeCsvs(const OfflineResult& r, const std::string& dir) {
   writeParticipantsCsv(r.participants, dir);
   std::ofstream trials(dir + "/trials.csv");
   trials.precision(17);
-  trials << "participant,trial,corrected,judge_from,detected,push_time,push_duration,u_h_norm2,peak_force\n";
+  trials << "participant,trial,corrected,judge_from,detected,push_time,push_duration,u_h_norm2,peak_force,pushes\n";
   for (const auto& t : r.trials) {
     trials << t.participant << "," << t.trial << "," << t.corrected << "," << t.judge_from << "," << t.detected << ","
-           << t.push_time << "," << t.push_duration << "," << t.u_h_norm2 << "," << t.peak_force << "\n";
+           << t.push_time << "," << t.push_duration << "," << t.u_h_norm2 << "," << t.peak_force << "," << t.pushes << "\n";
   }
   std::ofstream samples(dir + "/samples.csv");
   samples.precision(17);
-  samples << "participant,trial,corrected,known,known_count,feature,relevant,delta_phi,u_h_norm2,u_star_norm2,beta,p_relevant,status\n";
+  samples << "participant,trial,push,corrected,known,known_count,feature,relevant,delta_phi,u_h_norm2,u_star_norm2,beta,"
+             "p_relevant,status\n";
   for (const auto& s : r.samples) {
     const bool usable = s.status == toString(CorrectionStatus::kConverged);
     const double p = usable ? r.model.probabilityRelevant(s.feature, s.beta) : 0.0;
-    samples << s.participant << "," << s.trial << "," << s.corrected << "," << s.known << "," << s.known_count << ","
+    samples << s.participant << "," << s.trial << "," << s.push << "," << s.corrected << "," << s.known << "," << s.known_count << ","
             << s.feature << "," << s.relevant << "," << s.delta_phi << "," << s.u_h_norm2 << "," << s.u_star_norm2 << ","
             << s.beta << "," << p << "," << s.status << "\n";
   }
@@ -64,15 +66,23 @@ void addOfflineExperiment(CLI::App& experiment) {
                                                    "orientation once per trial; β̂ for every feature subset; χ² fits");
   auto o = std::make_shared<ExperimentOptions>();
   addExperimentOptions(*cmd, *o, 3);
-  cmd->callback([o] {
+  auto compare = std::make_shared<std::pair<std::string, std::string>>("", "all");
+  cmd->add_option("--compare-with", compare->first, "recorded real pushes JSON: compare the simulated people with them "
+                                                    "(DIR/people: comparison.md, .csv, .png)")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--compare-participants", compare->second, "real participants to compare with: all, even, odd or ids");
+  cmd->callback([o, compare] {
     const auto wall_start = std::chrono::steady_clock::now();
-    const ExperimentSetup setup = loadExperimentSetup(experimentConfigDir(*o), experimentTask(*o), "");
+    ExperimentSetup setup = loadExperimentSetup(experimentConfigDir(*o), experimentTask(*o), "");
+    applyPersonOptions(*o, setup);
     OfflineOptions options;
     options.participants = o->participants;
     options.trials = o->trials;
     options.seed = o->seed;
     std::filesystem::create_directories(o->out);
-    ProgressBar bar("offline: trials", options.participants * static_cast<int>(options.features.size()) * options.trials);
+    const bool calibrated = setup.human.style == PersonStyle::kCalibrated;
+    const int conditions = static_cast<int>(options.features.size()) + (calibrated && options.accidents ? 1 : 0);
+    ProgressBar bar("offline: trials", options.participants * conditions * options.trials);
     const OfflineResult result = runOfflineExperiment(setup, options, [&](int done, int) { bar.update(done); });
     bar.finish();
     writeCsvs(result, o->out);
@@ -99,6 +109,7 @@ void addOfflineExperiment(CLI::App& experiment) {
         {"task", setup.task_path},
         {"variant", variant},
         {"features", options.features},
+        {"person_model", toString(setup.human.style)},
         {"trials_run", result.trials.size()},
         {"trials_detected", detected},
         {"samples", result.samples.size()},
@@ -106,7 +117,15 @@ void addOfflineExperiment(CLI::App& experiment) {
         {"auc", aucs(result)},
         {"wall_time_s", wall},
     };
-    std::ofstream(o->out + "/summary.json") << summary.dump(2) << "\n";
+    nlohmann::json full = summary;
+    if (!compare->first.empty()) {
+      full["people_comparison"] = writePeopleComparison(result, setup, compare->first,
+                                                        participantFilter(compare->second, "--compare-participants"),
+                                                        o->out + "/people", "Simulated vs real people (participants " +
+                                                                                compare->second + ")");
+      if (!o->no_report) runReportScript("people_report.py", "'" + o->out + "/people'");
+    }
+    std::ofstream(o->out + "/summary.json") << full.dump(2) << "\n";
     if (!o->no_report) runExperimentReport("offline", o->out);
     std::cout << summary.dump(2) << "\n";
   });

@@ -61,7 +61,8 @@ void addOnlineExperiment(CLI::App& experiment) {
       options.tasks.push_back(static_cast<int>(t));
     }
     const std::string relevance = o->relevance.empty() ? dataPath("config/relevance_sim.yaml") : o->relevance;
-    const ExperimentSetup setup = loadExperimentSetup(experimentConfigDir(*o), experimentTask(*o), relevance);
+    ExperimentSetup setup = loadExperimentSetup(experimentConfigDir(*o), experimentTask(*o), relevance);
+    applyPersonOptions(*o, setup);
     std::filesystem::create_directories(o->out);
     ProgressBar bar("online: runs", options.participants * static_cast<int>(options.tasks.size()) * 2 * options.trials);
     const OnlineResult result = runOnlineExperiment(setup, options, [&](int done, int) { bar.update(done); });
@@ -78,6 +79,7 @@ void addOnlineExperiment(CLI::App& experiment) {
         {"participants", o->participants},
         {"trials", o->trials},
         {"seed", o->seed},
+        {"person_model", toString(setup.human.style)},
         {"tasks", options.tasks},
         {"task", setup.task_path},
         {"relevance", relevance},

@@ -31,6 +31,11 @@ void addExperimentOptions(CLI::App& cmd, ExperimentOptions& o, int default_trial
   cmd.add_option("--config", o.config_dir, "directory of the services' configs (default: deploy/config)")
       ->check(CLI::ExistingDirectory);
   cmd.add_flag("--no-report", o.no_report, "write the CSVs and summary.json only: no plots, no report.md");
+  cmd.add_option("--person-model", o.person_model, "simulated people: calibrated (fitted to real pushes) or wrench "
+                                                   "(the first model); default: human_sim.yaml's person_model")
+      ->check(CLI::IsMember({"calibrated", "wrench"}));
+  cmd.add_option("--people", o.people, "people file for calibrated people (default: human_sim.yaml's people)")
+      ->check(CLI::ExistingFile);
 }
 
 std::string experimentTask(const ExperimentOptions& o) { return o.task.empty() ? dataPath("tasks/study.yaml") : o.task; }

@@ -6,7 +6,11 @@
 #include <vector>
 
 #include <CLI/CLI.hpp>
+#include <functional>
+#include <nlohmann/json.hpp>
 
+#include "experiment/experiment_setup.hpp"
+#include "experiment/offline_experiment.hpp"
 #include "experiment/participant.hpp"
 
 namespace phri::cli {
@@ -18,6 +22,8 @@ struct ExperimentOptions {
   uint64_t seed = 1;
   std::string out, task, config_dir, relevance;
   bool no_report = false;  ///< CSVs and summary.json only (no plots, no report.md)
+  std::string person_model;  ///< "wrench" or "calibrated"; empty: human_sim.yaml's
+  std::string people;        ///< a people file in place of human_sim.yaml's
 };
 
 /// Adds --participants, --trials, --seed, --out, --task and --config to `cmd`.
@@ -25,6 +31,20 @@ void addExperimentOptions(CLI::App& cmd, ExperimentOptions& o, int default_trial
 /// The task and config paths, defaulting to the shipped study task and deploy/config.
 std::string experimentTask(const ExperimentOptions& o);
 std::string experimentConfigDir(const ExperimentOptions& o);
+
+/// Applies --person-model and --people to the loaded setup's person.
+void applyPersonOptions(const ExperimentOptions& o, ExperimentSetup& setup);
+
+/// Which recorded participants a calibration or comparison uses: "all", "even", "odd" or a
+/// comma-separated list of ids. Throws InputError naming `option` otherwise.
+std::function<bool(int)> participantFilter(const std::string& text, const std::string& option);
+
+/// Compares `result`'s simulated people with the real pushes of `data_path` (the participants
+/// `filter` selects) into `dir` (comparison.csv/.md, distributions.csv, comparison plots);
+/// returns the rows as JSON.
+nlohmann::json writePeopleComparison(const OfflineResult& result, const ExperimentSetup& setup,
+                                     const std::string& data_path, const std::function<bool(int)>& filter,
+                                     const std::string& dir, const std::string& title);
 
 /// A one-line progress bar with elapsed time and ETA on stderr, redrawn in place.
 class ProgressBar {

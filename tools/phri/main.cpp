@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   phri::cli::addInferCommand(app);
   phri::cli::addFitRelevanceCommand(app);
   phri::cli::addScoreRecordedCommand(app);
+  phri::cli::addCalibratePeopleCommand(app);
   phri::cli::addPlanCommand(app);
   phri::cli::addExperimentCommand(app);
   phri::cli::addWaitArrivalCommand(app);

@@ -1,0 +1,138 @@
+#include "experiment/people_comparison.hpp"
+
+#include <algorithm>
+#include <fstream>
+#include <map>
+#include <set>
+#include <tuple>
+
+#include "evaluation/ks_test.hpp"
+#include "util/error.hpp"
+
+namespace phri {
+namespace {
+
+const char* relevanceName(bool relevant) { return relevant ? "relevant" : "irrelevant"; }
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+void addRunValues(std::vector<ComparedValue>& out, const std::string& source, const std::string& feature, bool relevant,
+                  int pushes, const std::vector<double>& gaps) {
+  out.push_back({source, "pushes_per_task", feature, relevanceName(relevant), static_cast<double>(pushes)});
+  out.push_back({source, "pushes_per_task", "all", relevanceName(relevant), static_cast<double>(pushes)});
+  if (relevant) {  // a recording's gaps once (its relevant re-scoring), like its pushes
+    for (double g : gaps) out.push_back({source, "gap", "all", "all", g});
+  }
+}
+
+}  // namespace
+
+std::vector<ComparedValue> realValues(const std::vector<ScoredFeature>& scored, const std::vector<ObservedRun>& runs) {
+  std::vector<ComparedValue> out;
+  std::set<std::tuple<int, double, std::string>> seen;  // (participant, ‖u_H‖², feature): one physical push
+  for (const auto& s : scored) {
+    const bool converged = s.status == CorrectionStatus::kConverged;
+    const std::string relevance = relevanceName(s.relevant);
+    if (seen.emplace(s.participant, s.u_h_norm2, s.feature).second) {
+      out.push_back({"real", "u_h_norm", s.feature, relevance, std::sqrt(s.u_h_norm2)});
+      if (converged && s.u_h_norm2 > 0.0) out.push_back({"real", "rho", s.feature, relevance, s.u_star_norm2 / s.u_h_norm2});
+    }
+    if (converged) {
+      out.push_back({"real", "beta_authors", s.feature, relevance, s.beta_authors});
+      out.push_back({"real", "beta_paper", s.feature, relevance, s.beta_paper});
+    }
+  }
+  for (const auto& run : runs) {
+    // Which one-feature robot a run had is its relevance; the known feature is the corrected
+    // one when relevant (irrelevant runs are pooled by the known feature: unknown here).
+    if (run.relevant) addRunValues(out, "real", run.corrected, true, run.pushes, run.gaps);
+    else addRunValues(out, "real", "any", false, run.pushes, run.gaps);
+  }
+  return out;
+}
+
+std::vector<ComparedValue> simulatedValues(const OfflineResult& result) {
+  std::vector<ComparedValue> out;
+  std::set<std::tuple<int, int, std::string, int, std::string>> seen;
+  for (const auto& s : result.samples) {
+    const bool converged = s.status == toString(CorrectionStatus::kConverged);
+    const std::string relevance = relevanceName(s.relevant);
+    if (seen.emplace(s.participant, s.trial, s.corrected, s.push, s.feature).second) {
+      out.push_back({"simulated", "u_h_norm", s.feature, relevance, std::sqrt(s.u_h_norm2)});
+      if (converged && s.u_h_norm2 > 0.0) out.push_back({"simulated", "rho", s.feature, relevance, s.u_star_norm2 / s.u_h_norm2});
+    }
+    if (converged) {
+      out.push_back({"simulated", "beta_authors", s.feature, relevance, s.beta_authors});
+      out.push_back({"simulated", "beta_paper", s.feature, relevance, s.beta_paper});
+    }
+  }
+  std::set<std::string> features;
+  for (const auto& t : result.trials) {
+    if (t.corrected != "accident") features.insert(t.corrected);
+  }
+  for (const auto& t : result.trials) {
+    if (t.pushes == 0) continue;  // the pilot holds only runs with a push
+    std::vector<double> gaps;
+    for (size_t i = 1; i < t.push_times.size(); ++i) gaps.push_back(t.push_times[i] - t.push_times[i - 1]);
+    if (features.count(t.corrected)) addRunValues(out, "simulated", t.corrected, true, t.pushes, gaps);
+    for (const auto& f : features) {
+      if (f != t.corrected) addRunValues(out, "simulated", "any", false, t.pushes, {});
+    }
+  }
+  return out;
+}
+
+std::vector<ComparisonRow> compareValues(const std::vector<ComparedValue>& values) {
+  std::map<std::tuple<std::string, std::string, std::string>, std::vector<double>> real, sim;
+  for (const auto& v : values) (v.source == "real" ? real : sim)[{v.quantity, v.feature, v.relevance}].push_back(v.value);
+  std::vector<ComparisonRow> rows;
+  for (const auto& [key, r] : real) {
+    const auto it = sim.find(key);
+    if (it == sim.end()) continue;
+    ComparisonRow row;
+    std::tie(row.quantity, row.feature, row.relevance) = key;
+    row.real_samples = static_cast<int>(r.size());
+    row.simulated_samples = static_cast<int>(it->second.size());
+    row.real_median = median(r);
+    row.simulated_median = median(it->second);
+    const KsResult ks = twoSampleKs(r, it->second);
+    row.ks = ks.statistic;
+    row.p_value = ks.p_value;
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+void writeComparison(const std::vector<ComparedValue>& values, const std::vector<ComparisonRow>& rows,
+                     const std::string& dir, const std::string& title) {
+  std::ofstream all(dir + "/distributions.csv");
+  if (!all) throw InputError(dir, "cannot write distributions.csv");
+  all.precision(12);
+  all << "source,quantity,feature,relevance,value\n";
+  for (const auto& v : values) all << v.source << "," << v.quantity << "," << v.feature << "," << v.relevance << "," << v.value << "\n";
+  std::ofstream csv(dir + "/comparison.csv");
+  csv.precision(6);
+  csv << "quantity,feature,relevance,real_samples,simulated_samples,real_median,simulated_median,ks,p_value\n";
+  for (const auto& r : rows) {
+    csv << r.quantity << "," << r.feature << "," << r.relevance << "," << r.real_samples << "," << r.simulated_samples << ","
+        << r.real_median << "," << r.simulated_median << "," << r.ks << "," << r.p_value << "\n";
+  }
+  std::ofstream md(dir + "/comparison.md");
+  md.precision(3);
+  md << "# " << title << "\n\n"
+     << "Two-sample Kolmogorov–Smirnov statistic D per quantity, feature and relevance (D ≤ 0.15: the\n"
+     << "calibration target where the real class has ≥ 30 samples). ρ = ‖u*‖²/‖u_H‖², ‖u_H‖ in N·m.\n\n"
+     << "| quantity | feature | relevance | real n | sim n | real median | sim median | KS D | p |\n"
+     << "|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& r : rows) {
+    md << "| " << r.quantity << " | " << r.feature << " | " << r.relevance << " | " << r.real_samples << " | "
+       << r.simulated_samples << " | " << r.real_median << " | " << r.simulated_median << " | " << r.ks << " | "
+       << r.p_value << " |\n";
+  }
+}
+
+}  // namespace phri
