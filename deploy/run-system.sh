@@ -3,7 +3,8 @@
 # person, β-estimator, θ-learner, planner — under phri-launch, for one of the paper's tasks, in
 # a private network namespace of its own (nothing leaves this machine), for a bounded time,
 # and prints each interaction as the estimator and learner log it. Records an LCM log.
-#   deploy/run-system.sh [--task 1|2|3|4] [--method adaptive|fixed] [--seconds 60] [--speed 1] [--log FILE]
+#   deploy/run-system.sh [--task 1|2|3|4] [--method adaptive|fixed|sequential] [--seconds 60] [--speed 1] [--log FILE]
+# (sequential: the adaptive update with the relevance filter's posterior, relevance_mode: sequential)
 # Tasks (Bobu et al. 2018): 1 knows table, person corrects table; 2 knows cup, corrects table;
 # 3 knows cup, corrects cup; 4 knows table, corrects cup. Expects a build in build/ (or $PHRI_BUILD).
 # Ends when the arm is at the goal and still (exit 0), or after --seconds (exit 1), then prints
@@ -29,7 +30,8 @@ case $task in
   4) known=table preset=cup_irrelevant ;;
   *) echo "run-system.sh: --task must be 1, 2, 3 or 4" >&2; exit 2 ;;
 esac
-[[ $method == adaptive || $method == fixed ]] || { echo "run-system.sh: --method must be adaptive or fixed" >&2; exit 2; }
+[[ $method == adaptive || $method == fixed || $method == sequential ]] ||
+  { echo "run-system.sh: --method must be adaptive, fixed or sequential" >&2; exit 2; }
 [[ $speed =~ ^[0-9]+([.][0-9]+)?$ ]] && awk "BEGIN{exit !($speed >= 0.1 && $speed <= 8)}" ||
   { echo "run-system.sh: --speed must be a number from 0.1 to 8, got '$speed'" >&2; exit 2; }
 if [[ "${PHRI_IN_NETNS:-}" != 1 ]]; then
@@ -45,8 +47,11 @@ url="udpm://239.255.76.67:7667?ttl=0"
 sed "s|^preset:.*|preset: $preset|; s|^task: .*|task: $task_file|" "$cfg/human_sim.yaml" > "$work/human.yaml"
 sed "s|^known:.*|known: [$known]|; s|^task: .*|task: $task_file|; s|^inference: .*|inference: $cfg/inference.yaml|" \
   "$cfg/beta_estimator.yaml" > "$work/estimator.yaml"
-sed "s|^known:.*|known: [$known]|; s|^method:.*|method: $method|; s|^state_file:.*|state_file: $work/theta.json|; s|^inference: .*|inference: $cfg/inference.yaml|" \
+learning=$method mode=per_push
+[[ $method == sequential ]] && learning=adaptive mode=sequential
+sed "s|^known:.*|known: [$known]|; s|^method:.*|method: $learning|; s|^state_file:.*|state_file: $work/theta.json|; s|^inference: .*|inference: $cfg/inference.yaml|" \
   "$cfg/theta_learner.yaml" > "$work/learner.yaml"
+echo "relevance_mode: $mode" >> "$work/learner.yaml"
 sed "s|^state_file:.*|state_file: $work/planner.json|; s|^task: .*|task: $task_file|; s|^replan_lookahead: *[0-9.]*|replan_lookahead: $(scaled 1)|" \
   "$cfg/planner.yaml" > "$work/planner.yaml"
 start=$(sed -n 's/^start: *//p' "$task_file")

@@ -39,6 +39,7 @@ ClosedLoop::ClosedLoop(const ExperimentSetup& setup, ClosedLoopConfig config)
   }
   LearnerConfig learner = setup_.inference.learner;
   learner.method = config_.method;
+  if (config_.relevance_mode) learner.relevance.mode = *config_.relevance_mode;
   const std::vector<std::string>& known = estimators_.front().estimator().featureNames();
   learner_ = std::make_unique<ThetaLearnerNode>(ThetaLearner(known, initialTheta(setup_, known), learner), "");
   // The planner starts from planner.yaml's weights with the learner's initial θ̂ on top (the
@@ -114,14 +115,15 @@ LoopRecord ClosedLoop::run() {
           push.start_time = push_start->trajectory_time;
           push.duration = seconds(event->utime - push_start->utime);
         }
-        record.pushes.push_back(push);
         if (config_.learn) {
           const ThetaLearnerNode::Result learned = learner_->onEstimate(reports.front());
+          push.p_sequential = learned.update.p_sequential;
           if (learned.changed) {
             record.thetas.push_back(*learned.changed);
             handle(planner_->onTheta(*learned.changed), record);
           }
         }
+        record.pushes.push_back(push);
         if (config_.stop_after_estimates > 0 && static_cast<int>(record.pushes.size()) >= config_.stop_after_estimates) {
           stop_at = arm_->utime();
         }

@@ -26,6 +26,8 @@ struct ClosedLoopConfig {
   /// Learn from estimators[0] (θ-learner → planner); false: the robot tracks its first plan.
   bool learn = true;
   LearningMethod method = LearningMethod::kAdaptive;
+  /// Which P(r = 1) drives the adaptive update (inference.yaml's relevance.mode by default).
+  std::optional<RelevanceMode> relevance_mode;
   SimulatedHumanConfig human;
   /// The person judges (and may push) only from this trajectory time of the first plan on, s.
   double human_from = 0.0;
@@ -41,6 +43,9 @@ struct LoopPush {
   std::vector<BetaReport> reports;  ///< per ClosedLoopConfig::estimators entry
   double start_time = 0.0;          ///< trajectory time the monitor's push began, s
   double duration = 0.0;            ///< s from the monitor's start to its end event
+  /// The θ-learner's relevance posterior after this push, per learned feature (NaN: not
+  /// converged, or not learning)
+  Eigen::VectorXd p_sequential;
 };
 
 struct LoopRecord {

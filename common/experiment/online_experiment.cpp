@@ -1,5 +1,6 @@
 #include "experiment/online_experiment.hpp"
 
+#include <cmath>
 #include <map>
 
 #include "experiment/closed_loop.hpp"
@@ -33,11 +34,19 @@ const std::vector<StudyTask>& studyTasks() {
   return tasks;
 }
 
+std::pair<LearningMethod, RelevanceMode> studyMethod(const std::string& name, const std::string& where) {
+  if (name == "fixed") return {LearningMethod::kFixed, RelevanceMode::kPerPush};
+  if (name == "adaptive") return {LearningMethod::kAdaptive, RelevanceMode::kPerPush};
+  if (name == "sequential") return {LearningMethod::kAdaptive, RelevanceMode::kSequential};
+  throw InputError(where, "unknown method '" + name + "' (fixed, adaptive, sequential)");
+}
+
 OnlineResult runOnlineExperiment(const ExperimentSetup& setup, const OnlineOptions& options,
                                  const std::function<void(int, int)>& progress) {
-  if (options.participants < 1 || options.trials < 1 || options.tasks.empty()) {
-    throw InputError("online experiment", "needs at least one participant, trial and task");
+  if (options.participants < 1 || options.trials < 1 || options.tasks.empty() || options.methods.empty()) {
+    throw InputError("online experiment", "needs at least one participant, trial, task and method");
   }
+  for (const auto& name : options.methods) studyMethod(name, "--methods");
   std::vector<StudyTask> tasks;
   for (int number : options.tasks) {
     if (number < 1 || number > 4) throw InputError("--tasks", "task " + std::to_string(number) + " is not one of 1, 2, 3, 4");
@@ -61,18 +70,20 @@ OnlineResult runOnlineExperiment(const ExperimentSetup& setup, const OnlineOptio
 
   OnlineResult result;
   result.participants = makeParticipants(options.participants, options.seed, options.ranges);
-  const LearningMethod methods[] = {LearningMethod::kFixed, LearningMethod::kAdaptive};
-  const int total = options.participants * static_cast<int>(tasks.size()) * 2 * options.trials;
+  const int total = options.participants * static_cast<int>(tasks.size()) * static_cast<int>(options.methods.size()) *
+                    options.trials;
   int done = 0;
   for (const Participant& person : result.participants) {
     for (const auto& task : tasks) {
-      for (LearningMethod method : methods) {
+      for (const std::string& method_name : options.methods) {
+        const auto [method, relevance_mode] = studyMethod(method_name, "--methods");
         for (int trial = 1; trial <= options.trials; ++trial) {
           const uint64_t trial_seed = mixSeed(person.seed, 100 + static_cast<uint64_t>(task.number), static_cast<uint64_t>(trial));
           ClosedLoopConfig loop;
           loop.estimators = {{task.known}};
           loop.learn = true;
           loop.method = method;
+          loop.relevance_mode = relevance_mode;
           loop.human = person.apply(people.at(task.preset).human, trial_seed);
           loop.sensor_seed = mixSeed(trial_seed, 1);
           loop.max_sim_time = setup.start_delay + setup.task.duration + 20.0;
@@ -87,7 +98,7 @@ OnlineResult runOnlineExperiment(const ExperimentSetup& setup, const OnlineOptio
           run.participant = person.id;
           run.task = task.number;
           run.relevant = task.relevant;
-          run.method = toString(method);
+          run.method = method_name;
           run.trial = trial;
           run.interactions = static_cast<int>(record.pushes.size());
           double p_sum = 0.0;
@@ -96,6 +107,18 @@ OnlineResult runOnlineExperiment(const ExperimentSetup& setup, const OnlineOptio
             for (const auto& f : push.reports.front().estimate.features) p_sum += f.p_relevant;
           }
           run.mean_p_relevant = record.pushes.empty() ? 0.0 : p_sum / static_cast<double>(record.pushes.size());
+          double s_all = 0.0, s_later = 0.0;
+          int n_all = 0, n_later = 0;
+          for (const auto& push : record.pushes) {
+            if (push.p_sequential.size() == 0 || std::isnan(push.p_sequential[0])) continue;
+            s_all += push.p_sequential[0];
+            if (n_all++ > 0) {
+              s_later += push.p_sequential[0];
+              ++n_later;
+            }
+          }
+          run.mean_p_sequential = n_all ? s_all / n_all : std::nan("");
+          run.mean_p_sequential_later = n_later ? s_later / n_later : std::nan("");
           run.path_length = thetaPathLength(thetaVectors(record.thetas));
           run.theta_final = record.thetas.back().theta[0];
           run.regret_features = r.features;

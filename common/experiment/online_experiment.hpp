@@ -1,8 +1,9 @@
 #pragma once
 /// @file
 /// The online user study of Bobu et al. (2018), "Online Learning User Study", with simulated
-/// people: 2 × 2 within subjects, learning method {fixed (eq:corl_update), adaptive
-/// (eq:theta_update)} × relevance {relevant, irrelevant}, over the paper's four tasks.
+/// people: within subjects, learning method {fixed (eq:corl_update), adaptive (eq:theta_update
+/// with the per-push P(r | β̂)), sequential (eq:theta_update with the relevance filter's
+/// posterior, RelevanceFilter)} × relevance {relevant, irrelevant}, over the paper's four tasks.
 
 #include <functional>
 #include <string>
@@ -10,6 +11,8 @@
 
 #include "experiment/experiment_setup.hpp"
 #include "experiment/participant.hpp"
+#include "inference/relevance_filter.hpp"
+#include "inference/theta_update.hpp"
 
 namespace phri {
 
@@ -31,6 +34,8 @@ struct OnlineOptions {
   int trials = 2;        ///< the paper's two recorded rounds per task and method
   uint64_t seed = 1;
   std::vector<int> tasks = {1, 2, 3, 4};
+  /// Any of "fixed", "adaptive", "sequential" (see studyMethod()).
+  std::vector<std::string> methods = {"fixed", "adaptive", "sequential"};
   ParticipantRanges ranges;
 };
 
@@ -51,6 +56,9 @@ struct OnlineRun {
   double phi_table = 0.0, phi_cup = 0.0;            ///< Φ(ξ_actual)
   double ideal_phi_table = 0.0, ideal_phi_cup = 0.0;///< Φ(ξ_θ*)
   double mean_p_relevant = 0.0;  ///< mean P(r = 1 | β̂) of the run's pushes (0 without pushes)
+  /// Mean relevance-filter posterior over the run's converged pushes, and over those from the
+  /// second push on (NaN without such pushes). The filter runs for every method.
+  double mean_p_sequential = 0.0, mean_p_sequential_later = 0.0;
   bool reached_goal = false;
   int plans = 0, plan_refusals = 0, replan_failures = 0;
   double sim_time = 0.0;
@@ -72,6 +80,10 @@ struct OnlineResult {
   std::vector<OnlineRun> runs;
   std::vector<OnlineThetaStep> theta_path;
 };
+
+/// A study method's learning method and relevance mode; throws InputError naming `where` for
+/// a name other than fixed, adaptive (per push) and sequential.
+std::pair<LearningMethod, RelevanceMode> studyMethod(const std::string& name, const std::string& where);
 
 /// Runs participants × tasks × methods × trials, each a ClosedLoop from the task's initial θ̂
 /// (theta_learner.yaml's) to the goal. ξ_θ* is planned once per θ* with the person's weights on

@@ -58,6 +58,7 @@ PushEstimate BetaEstimator::estimateAt(const Trajectory& plan, std::optional<int
   PushEstimate estimate;
   estimate.u_h_norm2 = u_h.squaredNorm();
   estimate.window_start = window_start;
+  if (plan.numWaypoints() > 0) estimate.goal = plan.waypoints.row(plan.numWaypoints() - 1).transpose();
   // K of the authors' β̂: the size of the hypothesis space; k of the paper's: the action's.
   const int dimension = options_.variant == BetaVariant::kAuthors ? static_cast<int>(names_.size())
                                                                  : static_cast<int>(u_h.size());
@@ -79,7 +80,10 @@ PushEstimate BetaEstimator::estimateAt(const Trajectory& plan, std::optional<int
     f.u_star_norm2 = f.u_star.squaredNorm();
     if (f.usable()) {
       f.beta = betaHat(options_.variant, estimate.u_h_norm2, f.u_star_norm2, dimension);
-      f.p_relevant = relevance_.probabilityRelevant(f.name, f.beta);
+      // The fits of a robot with this many known features, if the model has them (by_k).
+      const int k = static_cast<int>(names_.size());
+      f.log_likelihood_ratio = relevance_.logLikelihoodRatio(f.name, f.beta, k);
+      f.p_relevant = relevance_.probabilityRelevant(f.name, f.beta, k);
     }
     estimate.features.push_back(f);
   }

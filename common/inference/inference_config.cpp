@@ -22,6 +22,17 @@ InferenceConfig loadInferenceConfig(const std::string& path) {
   config.relevance_model_path = resolvePath(readString(root, "relevance_model"), path);
   config.relevance = RelevanceModel::load(config.relevance_model_path);
 
+  // Optional: which P(r = 1) drives θ̂ and the sequential filter's parameters (RelevanceFilter).
+  if (root.has("relevance")) {
+    const YamlContext relevance = root.child("relevance");
+    if (!relevance.node.IsMap()) throw InputError(relevance.where, "expected a mapping (mode, prior, switch_probability)");
+    RelevanceFilterOptions& r = config.learner.relevance;
+    r.mode = parseRelevanceMode(readString(relevance, "mode", toString(r.mode)), relevance.where + ": mode");
+    r.prior = readDouble(relevance, "prior", r.prior);
+    r.switch_probability = readDouble(relevance, "switch_probability", r.switch_probability);
+    r.validate(relevance.where);
+  }
+
   if (!root.has("learning")) throw InputError(path, "missing key 'learning'");
   const YamlContext learning = root.child("learning");
   config.learner.method = parseLearningMethod(readString(learning, "method", "adaptive"), learning.where + ": method");

@@ -1,7 +1,8 @@
 #pragma once
 /// @file
 /// Inference config (deploy/config/inference.yaml): β̂ variant and u* solver, the relevance
-/// model file, the learning method and per-feature gains.
+/// model file, the relevance mode (per push or sequential, with the filter's prior and switch
+/// probability), the learning method and per-feature gains.
 
 #include <string>
 

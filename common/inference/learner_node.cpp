@@ -4,6 +4,7 @@
 #include <fmt/ranges.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -13,13 +14,44 @@
 
 namespace phri {
 
+namespace {
+
+std::vector<double> toVector(const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
+
+/// NaN ↔ null (JSON has no NaN).
+nlohmann::json nullableArray(const Eigen::VectorXd& v) {
+  nlohmann::json out = nlohmann::json::array();
+  for (double x : toVector(v)) out.push_back(std::isnan(x) ? nlohmann::json() : nlohmann::json(x));
+  return out;
+}
+
+Eigen::VectorXd readProbabilities(const nlohmann::json& json, const char* key, size_t n, const std::string& path) {
+  Eigen::VectorXd out = Eigen::VectorXd::Constant(static_cast<Eigen::Index>(n), std::nan(""));
+  if (!json.contains(key)) return out;
+  const auto& values = json.at(key);
+  if (!values.is_array() || values.size() != n) throw InputError(path, std::string(key) + " and features differ in length");
+  for (size_t i = 0; i < n; ++i) {
+    if (values[i].is_null()) continue;
+    const double p = values[i].get<double>();
+    if (!(p >= 0.0 && p <= 1.0)) throw InputError(path, std::string(key) + " holds a value outside [0, 1]");
+    out[static_cast<Eigen::Index>(i)] = p;
+  }
+  return out;
+}
+
+}  // namespace
+
 void saveThetaState(const ThetaState& state, const std::string& path) {
   const nlohmann::json json = {{"utime", state.utime},
                                {"seq", state.seq},
                                {"interaction_seq", state.interaction_seq},
                                {"features", state.features},
                                {"theta", std::vector<double>(state.theta.data(), state.theta.data() + state.theta.size())},
-                               {"method", toString(state.method)}};
+                               {"method", toString(state.method)},
+                               {"p_relevant", nullableArray(state.p_relevant)},
+                               {"p_sequential", nullableArray(state.p_sequential)},
+                               {"relevance_log_odds", state.relevance_log_odds},
+                               {"task_goal", toVector(state.task_goal)}};
   writeFileAtomically(path, json.dump(1) + "\n");
 }
 
@@ -38,6 +70,19 @@ ThetaState loadThetaState(const std::string& path) {
     state.theta = Eigen::Map<const Eigen::VectorXd>(theta.data(), static_cast<Eigen::Index>(theta.size()));
     if (!state.theta.allFinite()) throw InputError(path, "non-finite θ̂");
     state.method = parseLearningMethod(json.at("method").get<std::string>(), path + ": method");
+    state.p_relevant = readProbabilities(json, "p_relevant", theta.size(), path);
+    state.p_sequential = readProbabilities(json, "p_sequential", theta.size(), path);
+    if (json.contains("relevance_log_odds")) {
+      state.relevance_log_odds = json.at("relevance_log_odds").get<std::map<std::string, double>>();
+      for (const auto& [name, value] : state.relevance_log_odds) {
+        if (!std::isfinite(value)) throw InputError(path, "relevance log-odds of '" + name + "' is not finite");
+      }
+    }
+    if (json.contains("task_goal")) {
+      const auto goal = json.at("task_goal").get<std::vector<double>>();
+      state.task_goal = Eigen::Map<const Eigen::VectorXd>(goal.data(), static_cast<Eigen::Index>(goal.size()));
+      if (!state.task_goal.allFinite()) throw InputError(path, "non-finite task_goal");
+    }
     return state;
   } catch (const nlohmann::json::exception& e) {
     throw InputError(path, std::string("malformed θ̂ state (") + e.what() + ")");
@@ -49,22 +94,50 @@ ThetaLearnerNode::ThetaLearnerNode(ThetaLearner learner, std::string state_path)
   state_.features = learner_.featureNames();
   state_.theta = learner_.theta();
   state_.method = learner_.config().method;
+  state_.relevance_mode = learner_.config().relevance.mode;
+  state_.p_relevant = Eigen::VectorXd::Constant(state_.theta.size(), std::nan(""));
+  syncRelevance();
   if (!state_path_.empty() && std::filesystem::exists(state_path_)) {
     const ThetaState saved = loadThetaState(state_path_);
     if (saved.features != state_.features) {
       throw InputError(state_path_, "holds θ̂ for other features than this learner's");
     }
     learner_.setTheta(saved.theta);
+    learner_.filter().restore(saved.relevance_log_odds, state_path_);
     state_ = saved;
     state_.method = learner_.config().method;
+    state_.relevance_mode = learner_.config().relevance.mode;
+    syncRelevance();
     resumed_ = true;
   }
 }
 
+void ThetaLearnerNode::syncRelevance() {
+  state_.relevance_log_odds = learner_.filter().logOdds();
+  state_.p_sequential.resize(static_cast<Eigen::Index>(state_.features.size()));
+  for (size_t i = 0; i < state_.features.size(); ++i) {
+    state_.p_sequential[static_cast<Eigen::Index>(i)] = learner_.filter().posterior(state_.features[i]);
+  }
+}
+
 bool ThetaLearnerNode::adopt(const ThetaState& heard) {
-  if (heard.features != state_.features || heard.seq <= state_.seq || heard.method != state_.method) return false;
+  if (heard.features != state_.features || heard.seq <= state_.seq || heard.method != state_.method ||
+      heard.relevance_mode != state_.relevance_mode) {
+    return false;
+  }
   learner_.setTheta(heard.theta);
+  std::map<std::string, double> log_odds;
+  for (size_t i = 0; i < heard.features.size(); ++i) {
+    const double p = heard.p_sequential.size() == heard.theta.size() ? heard.p_sequential[static_cast<Eigen::Index>(i)] : 0.5;
+    if (p > 0.0 && p < 1.0) log_odds[heard.features[i]] = logit(p);
+  }
+  learner_.filter().restore(log_odds, "THETA");
+  const Eigen::VectorXd goal = state_.task_goal;
   state_ = heard;
+  state_.task_goal = goal;  // THETA does not carry it
+  state_.relevance_mode = learner_.config().relevance.mode;
+  if (state_.p_relevant.size() != state_.theta.size()) state_.p_relevant = Eigen::VectorXd::Constant(state_.theta.size(), std::nan(""));
+  syncRelevance();
   if (!state_path_.empty()) saveThetaState(state_, state_path_);
   return true;
 }
@@ -89,7 +162,18 @@ ThetaLearnerNode::Result ThetaLearnerNode::onEstimate(const BetaReport& report) 
                                  fmt::join(known, ", "));
     return result;
   }
+  // A push on a plan with another goal starts a new task: the relevance filter restarts.
+  const Eigen::VectorXd& goal = report.estimate.goal;
+  if (goal.size() > 0) {
+    if (state_.task_goal.size() > 0 &&
+        (goal.size() != state_.task_goal.size() || (goal - state_.task_goal).cwiseAbs().maxCoeff() > kGoalTolerance)) {
+      learner_.startTask();
+    }
+    state_.task_goal = goal;
+  }
   result.update = learner_.update(report.estimate);
+  state_.p_relevant = result.update.p_relevant;
+  syncRelevance();
   state_.interaction_seq = report.interaction_seq;
   state_.utime = report.utime;
   if (result.update.changed()) {

@@ -1,8 +1,16 @@
 #pragma once
 /// @file
-/// The θ-learner service's logic, without LCM: owns θ̂, applies each β-estimate once, keeps θ̂
-/// on disk so a restarted learner resumes where it stopped.
+/// The θ-learner service's logic, without LCM: owns θ̂ and the relevance filter, applies each
+/// β-estimate once, keeps both on disk so a restarted learner resumes where it stopped.
+///
+/// Task boundary of the relevance filter: a push on a plan whose goal (last waypoint) differs
+/// from the goal of the previous push's plan (by more than kGoalTolerance rad in any joint)
+/// starts a new task, and the filter restarts from its prior. The planner replans to the same
+/// goal whenever θ̂ changes, so replans stay within the task; a new task file or TASK does not.
+/// The goal travels with every β-estimate, so the rule is the same in the service graph and in
+/// the in-process loop, and survives restarts of any service (the goal is persisted with θ̂).
 
+#include <map>
 #include <optional>
 #include <string>
 
@@ -19,15 +27,26 @@ struct ThetaState {
   std::vector<std::string> features;
   Eigen::VectorXd theta;
   LearningMethod method = LearningMethod::kAdaptive;
+  RelevanceMode relevance_mode = RelevanceMode::kPerPush;  ///< the learner's (not persisted)
+  /// Per feature (features order), of the last push applied: its own P(r = 1 | β̂) (NaN: none
+  /// yet, or its u* did not converge) and the filter's posterior now (the prior before a push).
+  Eigen::VectorXd p_relevant, p_sequential;
+  /// The relevance filter's state (RelevanceFilter::logOdds) and the goal of its task (empty:
+  /// unknown, e.g. an old state file; the next push then continues the filter).
+  std::map<std::string, double> relevance_log_odds;
+  Eigen::VectorXd task_goal;
 };
 
 /// θ̂ on disk: a small JSON file, written atomically (temporary file, then rename).
 void saveThetaState(const ThetaState& state, const std::string& path);
-/// Reads a θ̂ file; throws InputError naming it when it is unreadable or malformed.
+/// Reads a θ̂ file; throws InputError naming it when it is unreadable or malformed. Files
+/// without the relevance filter's keys (older ones) load with the filter at its prior.
 ThetaState loadThetaState(const std::string& path);
 
 class ThetaLearnerNode {
  public:
+  static constexpr double kGoalTolerance = 1e-6;  ///< rad: goals closer than this are one task
+
   /// Starts from `initial` unless `state_path` (may be empty) holds a θ̂ for the same features,
   /// which it resumes. A state file for other features is an InputError naming it.
   ThetaLearnerNode(ThetaLearner learner, std::string state_path);
@@ -42,14 +61,17 @@ class ThetaLearnerNode {
   Result onEstimate(const BetaReport& report);
 
   /// A THETA heard on the bus (e.g. from this learner before a restart that lost its file):
-  /// adopted when it is for the same features and newer (higher seq) than ours. Returns whether
-  /// it was.
+  /// adopted when it is for the same features and newer (higher seq) than ours, with the
+  /// filter's state rebuilt from its posteriors. Returns whether it was.
   bool adopt(const ThetaState& heard);
 
   const ThetaState& state() const { return state_; }
+  const ThetaLearner& learner() const { return learner_; }
   bool resumed() const { return resumed_; }
 
  private:
+  void syncRelevance();  // state_'s filter fields from learner_'s filter
+
   ThetaLearner learner_;
   std::string state_path_;
   ThetaState state_;

@@ -1,6 +1,10 @@
 #include "inference/recorded_scoring.hpp"
 
 #include <map>
+#include <numeric>
+#include <tuple>
+
+#include "inference/relevance_filter.hpp"
 
 namespace phri {
 
@@ -26,6 +30,7 @@ std::vector<ScoredFeature> scoreRecordedPushes(const RecordedPushFile& data, con
       ScoredFeature row;
       row.push = push.index;
       row.participant = push.participant;
+      row.run = push.run;
       row.feature = f.name;
       row.relevant = push.corrected == f.name;
       row.known_count = k;
@@ -42,8 +47,22 @@ std::vector<ScoredFeature> scoreRecordedPushes(const RecordedPushFile& data, con
       const auto w = push.authors_weight.find(f.name);
       row.authors_weight = w == push.authors_weight.end() ? 0.0 : w->second;
       row.p_relevant = f.p_relevant;
+      row.log_likelihood_ratio = f.log_likelihood_ratio;
       rows.push_back(row);
     }
+  }
+  // Sequential relevance: one filter per (participant, run), pushes in index order.
+  std::vector<size_t> order(rows.size());
+  std::iota(order.begin(), order.end(), size_t{0});
+  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) {
+    return std::tie(rows[a].participant, rows[a].run, rows[a].push) < std::tie(rows[b].participant, rows[b].run, rows[b].push);
+  });
+  std::map<std::pair<int, std::string>, RelevanceFilter> filters;
+  for (size_t i : order) {
+    ScoredFeature& row = rows[i];
+    auto it = filters.try_emplace({row.participant, row.run}, config.learner.relevance).first;
+    row.p_relevant_sequential = row.status == CorrectionStatus::kConverged ? it->second.update(row.feature, row.log_likelihood_ratio)
+                                                                           : it->second.posterior(row.feature);
   }
   return rows;
 }

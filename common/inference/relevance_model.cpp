@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "inference/relevance_filter.hpp"
 #include "io/trajectory_file.hpp"
 #include "io/yaml_read.hpp"
 #include "util/error.hpp"
@@ -52,6 +53,34 @@ RelevanceModel RelevanceModel::load(const std::string& path) {
     }
   }
   if (root.has("default")) model.fallback = readFeature(root.child("default"));
+  if (root.has("by_k")) {
+    const YamlContext by_k = root.child("by_k");
+    if (!by_k.node.IsMap()) throw InputError(by_k.where, "expected a mapping of feature names");
+    for (const auto& entry : by_k.node) {
+      const std::string name = entry.first.as<std::string>();
+      const YamlContext sizes = by_k.child(name);
+      if (!sizes.node.IsMap()) throw InputError(sizes.where, "expected a mapping of hypothesis-space sizes K");
+      for (const auto& size : sizes.node) {
+        const std::string key = size.first.as<std::string>();
+        const YamlContext fit = sizes.child(key);
+        int k = 0;
+        try {
+          size_t used = 0;
+          k = std::stoi(key, &used);
+          if (used != key.size()) k = 0;
+        } catch (const std::exception&) {
+          k = 0;
+        }
+        if (k < 1) throw InputError(fit.where, "K must be a positive integer, got '" + key + "'");
+        model.by_k[name][k] = readFeature(fit);
+      }
+    }
+  }
+  if (root.has("fitted_on")) {
+    YAML::Emitter flow;
+    flow << YAML::Flow << root.node["fitted_on"];
+    model.fitted_on = flow.c_str();
+  }
   if (model.features.empty() && !model.fallback) throw InputError(path, "has no 'features' and no 'default'");
   return model;
 }
@@ -75,21 +104,38 @@ void RelevanceModel::save(const std::string& path, const std::string& comment) c
     writeChiSquared(out, "relevant", fallback->relevant);
     writeChiSquared(out, "irrelevant", fallback->irrelevant);
   }
+  if (!by_k.empty()) out << "by_k:\n";
+  for (const auto& [name, sizes] : by_k) {
+    out << "  " << name << ":\n";
+    for (const auto& [k, f] : sizes) {
+      out << "    " << k << ":\n";
+      writeChiSquared(out, "    relevant", f.relevant);
+      writeChiSquared(out, "    irrelevant", f.irrelevant);
+    }
+  }
+  if (!fitted_on.empty()) out << "fitted_on: " << fitted_on << "\n";
   writeFileAtomically(path, out.str());
 }
 
-const FeatureRelevance& RelevanceModel::of(const std::string& feature) const {
+const FeatureRelevance& RelevanceModel::of(const std::string& feature, int k) const {
+  if (k > 0) {
+    const auto sizes = by_k.find(feature);
+    if (sizes != by_k.end()) {
+      const auto fit = sizes->second.find(k);
+      if (fit != sizes->second.end()) return fit->second;
+    }
+  }
   const auto it = features.find(feature);
   if (it != features.end()) return it->second;
   if (fallback) return *fallback;
   throw InputError("relevance model", "has no χ² fits for feature '" + feature + "' and no default");
 }
 
-double RelevanceModel::probabilityRelevant(const std::string& feature, double beta) const {
+double RelevanceModel::logLikelihoodRatio(const std::string& feature, double beta, int k) const {
   if (std::isnan(beta) || beta < 0.0) {
     throw InputError("β̂ of feature '" + feature + "'", "must be a non-negative number");
   }
-  const FeatureRelevance& f = of(feature);
+  const FeatureRelevance& f = of(feature, k);
   double x = std::min(beta, DBL_MAX);
   if (monotone_in_beta) {
     // d/dx of the log-likelihood ratio: a/x + b.
@@ -97,11 +143,12 @@ double RelevanceModel::probabilityRelevant(const std::string& feature, double be
     const double b = 0.5 * (1.0 / f.irrelevant.scale - 1.0 / f.relevant.scale);
     if (a > 0.0 && b < 0.0) x = std::min(x, a / -b);
   }
-  const double log1 = f.relevant.logPdf(x) + std::log(prior_relevant);
-  const double log0 = f.irrelevant.logPdf(x) + std::log(1.0 - prior_relevant);
-  // P1 = 1 / (1 + e^{log0 − log1}), evaluated without overflow.
-  const double d = log0 - log1;
-  return d > 0.0 ? std::exp(-d) / (1.0 + std::exp(-d)) : 1.0 / (1.0 + std::exp(d));
+  // Both log densities are finite (logPdf clamps x/scale to [DBL_MIN, 1e300]), so is their difference.
+  return f.relevant.logPdf(x) - f.irrelevant.logPdf(x);
+}
+
+double RelevanceModel::probabilityRelevant(const std::string& feature, double beta, int k) const {
+  return logistic(logLikelihoodRatio(feature, beta, k) + logit(prior_relevant));
 }
 
 }  // namespace phri

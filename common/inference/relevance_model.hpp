@@ -1,7 +1,13 @@
 #pragma once
 /// @file
 /// P(r | β̂) per feature from χ² likelihoods P(β̂ | r) and a prior P(r) (Bobu et al. 2018,
-/// "Estimating θ": P(r | β̂) ∝ P(β̂ | r) P(r)).
+/// "Estimating θ": P(r | β̂) ∝ P(β̂ | r) P(r)), optionally fitted per hypothesis-space size K.
+///
+/// Why per K: the authors' β̂ = K‖u*‖²/(2|‖u_H‖² − ‖u*‖²|) carries the factor K, so the same
+/// push scores K times higher for a robot that knows K features. Fits pooled over K = 1, 2, 3
+/// put a one-feature robot's relevant pushes in the low tail of the r = 1 fit. A model may hold
+/// fits per (feature, K); a K without its own fit (too few samples when fitted) uses the
+/// feature's pooled fit.
 
 #include <map>
 #include <optional>
@@ -24,6 +30,9 @@ class RelevanceModel {
   ///   prior_relevant: 0.5        # P(r = 1); 0.5 is the paper's uniform prior
   ///   features: {table: {relevant: {df, scale}, irrelevant: {df, scale}}, ...}
   ///   default: {relevant: {...}, irrelevant: {...}}   # optional, for features not listed
+  ///   by_k: {table: {1: {relevant: {...}, irrelevant: {...}}, 2: ...}, ...}  # optional, per K
+  ///   fitted_on: {...}           # optional provenance (samples, counts), kept verbatim
+  /// Files without by_k (older ones) load as pooled fits.
   static RelevanceModel load(const std::string& path);
   /// Writes the same format (atomically); `comment` goes on top as provenance.
   void save(const std::string& path, const std::string& comment) const;
@@ -40,12 +49,21 @@ class RelevanceModel {
   bool monotone_in_beta = true;
   std::map<std::string, FeatureRelevance> features;
   std::optional<FeatureRelevance> fallback;
+  /// Fits per feature and hypothesis-space size K, used instead of the pooled one for that K.
+  std::map<std::string, std::map<int, FeatureRelevance>> by_k;
+  /// What the fits were made from, as a one-line YAML flow mapping ("" when unknown).
+  std::string fitted_on;
 
-  /// The model of `feature` (or the default); throws InputError naming the feature if none.
-  const FeatureRelevance& of(const std::string& feature) const;
-  /// P(r = 1 | β̂) for `feature`, computed in log space: finite and in [0, 1] for every
+  /// The model of `feature` for a robot knowing `k` features: the per-K fit if there is one,
+  /// else the feature's pooled fit, else the default (k <= 0: pooled). Throws InputError naming
+  /// the feature if none.
+  const FeatureRelevance& of(const std::string& feature, int k = 0) const;
+  /// log P(β̂ | r = 1) − log P(β̂ | r = 0) for `feature` (with the monotone hold below): finite
+  /// for every β̂ >= 0 including 0 and +∞. Throws InputError for NaN or negative β̂.
+  double logLikelihoodRatio(const std::string& feature, double beta, int k = 0) const;
+  /// P(r = 1 | β̂) = σ(logLikelihoodRatio + logit(prior_relevant)): in [0, 1] for every
   /// β̂ >= 0 including 0 and +∞. Throws InputError for NaN or negative β̂.
-  double probabilityRelevant(const std::string& feature, double beta) const;
+  double probabilityRelevant(const std::string& feature, double beta, int k = 0) const;
 };
 
 }  // namespace phri

@@ -1,11 +1,13 @@
 #include "inference/theta_learner.hpp"
 
+#include <cmath>
+
 #include "util/error.hpp"
 
 namespace phri {
 
 ThetaLearner::ThetaLearner(std::vector<std::string> features, Eigen::VectorXd theta, LearnerConfig config)
-    : features_(std::move(features)), config_(std::move(config)) {
+    : features_(std::move(features)), config_(std::move(config)), filter_(config_.relevance) {
   for (const auto& name : features_) {
     if (!config_.gains.count(name)) throw InputError("learning gains", "none configured for feature '" + name + "'");
   }
@@ -24,6 +26,8 @@ void ThetaLearner::setTheta(const Eigen::VectorXd& theta) {
 ThetaUpdate ThetaLearner::update(const PushEstimate& estimate) {
   ThetaUpdate result;
   result.before = theta_;
+  const auto n = static_cast<Eigen::Index>(features_.size());
+  result.p_relevant = result.p_sequential = Eigen::VectorXd::Constant(n, std::nan(""));
   for (size_t i = 0; i < features_.size(); ++i) {
     ThetaStep step;
     step.theta = theta_[i];
@@ -31,8 +35,12 @@ ThetaUpdate ThetaLearner::update(const PushEstimate& estimate) {
     for (const FeatureEstimate& f : estimate.features) {
       if (f.name != features_[i] || !f.usable()) continue;
       const LearningGains& gains = config_.gains.at(features_[i]);
+      const double posterior = filter_.update(f.name, f.log_likelihood_ratio);
+      result.p_relevant[static_cast<Eigen::Index>(i)] = f.p_relevant;
+      result.p_sequential[static_cast<Eigen::Index>(i)] = posterior;
+      const double p = config_.relevance.mode == RelevanceMode::kSequential ? posterior : f.p_relevant;
       step = config_.method == LearningMethod::kFixed ? fixedUpdate(theta_[i], f.delta_phi, gains)
-                                                      : adaptiveUpdate(theta_[i], f.delta_phi, f.p_relevant, gains);
+                                                      : adaptiveUpdate(theta_[i], f.delta_phi, p, gains);
     }
     theta_[i] = step.theta;
     result.steps.push_back(step);

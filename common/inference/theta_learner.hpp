@@ -1,6 +1,7 @@
 #pragma once
 /// @file
-/// θ̂ over the robot's learnable features, updated from β-estimates (fixed or adaptive).
+/// θ̂ over the robot's learnable features, updated from β-estimates (fixed or adaptive), and
+/// the sequential relevance of each feature over the task's pushes (RelevanceFilter).
 
 #include <Eigen/Core>
 #include <map>
@@ -8,6 +9,7 @@
 #include <vector>
 
 #include "inference/beta_estimator.hpp"
+#include "inference/relevance_filter.hpp"
 #include "inference/theta_update.hpp"
 
 namespace phri {
@@ -15,12 +17,17 @@ namespace phri {
 struct LearnerConfig {
   LearningMethod method = LearningMethod::kAdaptive;
   std::map<std::string, LearningGains> gains;  ///< per feature name
+  /// Which P(r = 1) drives eq:theta_update (per push or the filter's posterior), and the filter.
+  RelevanceFilterOptions relevance;
 };
 
 struct ThetaUpdate {
   Eigen::VectorXd before;
   Eigen::VectorXd after;
   std::vector<ThetaStep> steps;  ///< per feature, in featureNames() order
+  /// Per feature (featureNames() order): the push's P(r = 1 | β̂_t) and the filter's posterior
+  /// P(r = 1 | β̂_1..β̂_t) after it; NaN for a feature the push did not estimate (not converged).
+  Eigen::VectorXd p_relevant, p_sequential;
   bool changed() const { return before != after; }
 };
 
@@ -30,8 +37,14 @@ class ThetaLearner {
   ThetaLearner(std::vector<std::string> features, Eigen::VectorXd theta, LearnerConfig config);
 
   /// Applies one push's estimate: features the estimate lacks, or whose u* did not converge,
-  /// are left unchanged. Returns what changed.
+  /// are left unchanged (θ̂ and relevance posterior). The relevance filter is updated for every
+  /// converged feature; the adaptive update uses its posterior in mode `sequential`, the push's
+  /// own P otherwise. Returns what changed.
   ThetaUpdate update(const PushEstimate& estimate);
+  /// A new task: the relevance filter back to its prior (θ̂ is kept).
+  void startTask() { filter_.reset(); }
+  const RelevanceFilter& filter() const { return filter_; }
+  RelevanceFilter& filter() { return filter_; }
 
   const std::vector<std::string>& featureNames() const { return features_; }
   const Eigen::VectorXd& theta() const { return theta_; }
@@ -42,6 +55,7 @@ class ThetaLearner {
   std::vector<std::string> features_;
   Eigen::VectorXd theta_;
   LearnerConfig config_;
+  RelevanceFilter filter_;
 };
 
 }  // namespace phri

@@ -47,6 +47,9 @@ ThetaLearnerServiceConfig loadThetaLearnerServiceConfig(const std::string& path)
   config.source = path;
   config.inference = loadInferenceConfig(resolvePath(readString(root, "inference"), path));
   if (root.has("method")) config.inference.learner.method = parseLearningMethod(readString(root, "method"), path + ": method");
+  if (root.has("relevance_mode")) {
+    config.inference.learner.relevance.mode = parseRelevanceMode(readString(root, "relevance_mode"), path + ": relevance_mode");
+  }
   config.known = readNames(root, "known");
   config.initial_theta = root.has("initial_theta") ? readVector(root, "initial_theta", static_cast<int>(config.known.size()))
                                                    : Eigen::VectorXd::Zero(static_cast<Eigen::Index>(config.known.size()));

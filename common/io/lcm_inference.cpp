@@ -46,9 +46,12 @@ phri::beta_estimate_t toLcm(const BetaReport& report) {
     out.u_star_norm2 = f.u_star_norm2;
     out.beta = f.beta;
     out.p_relevant = f.p_relevant;
+    out.log_likelihood_ratio = f.log_likelihood_ratio;
     out.status = toLcmStatus(f.status());
     msg.features.push_back(out);
   }
+  msg.num_joints = static_cast<int32_t>(report.estimate.goal.size());
+  msg.goal.assign(report.estimate.goal.data(), report.estimate.goal.data() + report.estimate.goal.size());
   return msg;
 }
 
@@ -64,7 +67,8 @@ BetaReport fromLcm(const phri::beta_estimate_t& msg, const std::string& channel)
   report.estimate.u_h_norm2 = msg.u_h_norm2;
   for (const auto& in : msg.features) {
     if (in.name.empty()) throw InputError(channel, "a feature estimate has no name");
-    if (!std::isfinite(in.delta_phi) || !std::isfinite(in.beta) || !std::isfinite(in.u_star_norm2) || in.beta < 0) {
+    if (!std::isfinite(in.delta_phi) || !std::isfinite(in.beta) || !std::isfinite(in.u_star_norm2) || in.beta < 0 ||
+        !std::isfinite(in.log_likelihood_ratio)) {
       throw InputError(channel, "feature '" + in.name + "' has a non-finite or negative value");
     }
     if (!(in.p_relevant >= 0.0 && in.p_relevant <= 1.0)) {
@@ -76,9 +80,15 @@ BetaReport fromLcm(const phri::beta_estimate_t& msg, const std::string& channel)
     f.u_star_norm2 = in.u_star_norm2;
     f.beta = in.beta;
     f.p_relevant = in.p_relevant;
+    f.log_likelihood_ratio = in.log_likelihood_ratio;
     f.correction.status = fromLcmStatus(in.status, channel);
     report.estimate.features.push_back(f);
   }
+  if (msg.num_joints < 0 || static_cast<size_t>(msg.num_joints) != msg.goal.size()) {
+    throw InputError(channel, "num_joints does not match the goal sent");
+  }
+  report.estimate.goal = Eigen::Map<const Eigen::VectorXd>(msg.goal.data(), static_cast<Eigen::Index>(msg.goal.size()));
+  if (!report.estimate.goal.allFinite()) throw InputError(channel, "goal is not finite");
   return report;
 }
 
@@ -91,13 +101,29 @@ phri::theta_t toLcm(const ThetaState& state) {
   msg.feature_names = state.features;
   msg.theta.assign(state.theta.data(), state.theta.data() + state.theta.size());
   msg.method = toString(state.method);
+  msg.relevance_mode = toString(state.relevance_mode);
+  const auto n = static_cast<Eigen::Index>(state.features.size());
+  const auto or_nan = [n](const Eigen::VectorXd& v) {
+    return v.size() == n ? std::vector<double>(v.data(), v.data() + n) : std::vector<double>(static_cast<size_t>(n), std::nan(""));
+  };
+  msg.p_relevant = or_nan(state.p_relevant);
+  msg.p_sequential = or_nan(state.p_sequential);
   return msg;
 }
 
 ThetaState fromLcm(const phri::theta_t& msg, const std::string& channel) {
   if (msg.num_features < 0 || static_cast<size_t>(msg.num_features) != msg.feature_names.size() ||
-      msg.feature_names.size() != msg.theta.size()) {
-    throw InputError(channel, "num_features does not match the names and weights sent");
+      msg.feature_names.size() != msg.theta.size() || msg.p_relevant.size() != msg.theta.size() ||
+      msg.p_sequential.size() != msg.theta.size()) {
+    throw InputError(channel, "num_features does not match the names, weights and relevance sent");
+  }
+  for (size_t i = 0; i < msg.theta.size(); ++i) {
+    if (!std::isnan(msg.p_relevant[i]) && !(msg.p_relevant[i] >= 0.0 && msg.p_relevant[i] <= 1.0)) {
+      throw InputError(channel, "p_relevant of '" + msg.feature_names[i] + "' is outside [0, 1]");
+    }
+    if (!std::isnan(msg.p_sequential[i]) && !(msg.p_sequential[i] > 0.0 && msg.p_sequential[i] < 1.0)) {
+      throw InputError(channel, "p_sequential of '" + msg.feature_names[i] + "' is not strictly inside (0, 1)");
+    }
   }
   ThetaState state;
   state.utime = msg.utime;
@@ -107,6 +133,9 @@ ThetaState fromLcm(const phri::theta_t& msg, const std::string& channel) {
   state.theta = Eigen::Map<const Eigen::VectorXd>(msg.theta.data(), static_cast<Eigen::Index>(msg.theta.size()));
   if (!state.theta.allFinite()) throw InputError(channel, "θ̂ is not finite");
   state.method = parseLearningMethod(msg.method, channel + ": method");
+  state.relevance_mode = parseRelevanceMode(msg.relevance_mode, channel + ": relevance_mode");
+  state.p_relevant = Eigen::Map<const Eigen::VectorXd>(msg.p_relevant.data(), static_cast<Eigen::Index>(msg.p_relevant.size()));
+  state.p_sequential = Eigen::Map<const Eigen::VectorXd>(msg.p_sequential.data(), static_cast<Eigen::Index>(msg.p_sequential.size()));
   return state;
 }
 

@@ -9,6 +9,15 @@ beta:
 # χ² fits of P(β̂ | r) per feature, made with the same β̂ variant as above.
 relevance_model: relevance.yaml
 
+# Which P(r = 1) drives the adaptive update (docs/relevance.md). per_push: the paper's
+# P(r = 1 | β̂_t) of the push alone. sequential: a two-state HMM over the task's pushes,
+# P(r = 1 | β̂_1..β̂_t), starting at `prior` and switching between pushes with
+# `switch_probability`. The θ-learner runs the filter in both modes (THETA shows both numbers).
+relevance:
+  mode: per_push
+  prior: 0.5
+  switch_probability: 0.05
+
 learning:
   method: adaptive     # adaptive (eq:theta_update) or fixed (eq:corl_update)
   # α: step size; cap: |θ| <= cap; λ: width of the r = 0 Gaussian on ΔΦ. The authors' values for

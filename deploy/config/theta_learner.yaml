@@ -2,6 +2,7 @@
 channel_prefix: ""
 inference: inference.yaml          # learning gains; `method` below overrides its method
 method: adaptive                   # adaptive (eq:theta_update) or fixed (eq:corl_update)
+# relevance_mode: sequential       # optional: overrides inference.yaml's relevance.mode
 known: [table]                     # learned features, in THETA's order
 initial_theta: [0.0]
 state_file: phri-theta-state.json  # θ̂ persisted here (relative to the working directory)

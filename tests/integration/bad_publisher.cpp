@@ -205,6 +205,9 @@ int main(int argc, char** argv) {
   t.feature_names = plan.feature_names;
   t.theta.assign(plan.feature_names.size(), kNan);
   t.method = "adaptive";
+  t.relevance_mode = "per_push";
+  t.p_relevant.assign(plan.feature_names.size(), kNan);
+  t.p_sequential.assign(plan.feature_names.size(), 0.5);
   out.send("THETA", t);
   t.feature_names.assign(plan.feature_names.size(), "no_such_feature");
   t.theta.assign(plan.feature_names.size(), 0.5);

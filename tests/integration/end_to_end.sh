@@ -3,7 +3,9 @@
 # run in its own network namespace): on task 1 (the robot knows table height, the person
 # corrects it) both methods learn θ_table upward; on task 2 (the robot knows only cup
 # orientation, the person corrects table height) the adaptive method changes θ_cup far less
-# than the fixed one. Every run must end at the goal. Runs at twice real time (--speed 2).
+# than the fixed one. The sequential method (the adaptive update with the relevance filter's
+# posterior) must learn θ_table on task 1 within 10 % of fixed, and move θ_cup on task 2 at most
+# 0.3 × as far as fixed. Every run must end at the goal. Runs at twice real time (--speed 2).
 # Usage: end_to_end.sh BUILD SOURCE
 set -euo pipefail
 build=$1 source=$2
@@ -11,7 +13,7 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 task_file=$source/deploy/tasks/study.yaml
 declare -A final length
-for run in "1 adaptive table" "1 fixed table" "2 adaptive table" "2 fixed table"; do
+for run in "1 adaptive table" "1 fixed table" "1 sequential table" "2 adaptive table" "2 fixed table" "2 sequential table"; do
   read -r task method corrected <<<"$run"
   name=task$task-$method
   if ! PHRI_BUILD=$build timeout 120 "$source/deploy/run-system.sh" --task "$task" --method "$method" --seconds 60 --speed 2 \
@@ -26,15 +28,20 @@ r = json.load(open(sys.argv[1]))
 print(r["theta_path"][-1][0], r["theta_path_length"])' "$work/$name.json")
   echo "$name: θ̂ final ${final[$name]}, path length ${length[$name]}, $(grep -c "interaction [0-9]*:" "$work/$name.out") interactions"
 done
-python3 - "${final[task1-adaptive]}" "${final[task1-fixed]}" "${final[task2-adaptive]}" "${final[task2-fixed]}" <<'PY'
+python3 - "${final[task1-adaptive]}" "${final[task1-fixed]}" "${final[task2-adaptive]}" "${final[task2-fixed]}" \
+  "${final[task1-sequential]}" "${final[task2-sequential]}" <<'PY'
 import sys
-t1a, t1f, t2a, t2f = map(float, sys.argv[1:])
+t1a, t1f, t2a, t2f, t1s, t2s = map(float, sys.argv[1:])
 problems = []
 if not t1a > 0.05: problems.append(f"task 1 adaptive did not learn θ_table upward ({t1a})")
 if not t1f > 0.05: problems.append(f"task 1 fixed did not learn θ_table upward ({t1f})")
 if not abs(t2f) > 0.05: problems.append(f"task 2 fixed learned nothing about θ_cup ({t2f}): the test shows nothing")
 if not abs(t2a) < 0.5 * abs(t2f): problems.append(f"task 2: adaptive changed θ_cup by {t2a}, not far less than fixed {t2f}")
+if not abs(t1s - t1f) <= 0.1 * abs(t1f): problems.append(f"task 1: sequential learned θ_table {t1s}, not within 10 % of fixed {t1f}")
+if not abs(t2s) <= 0.3 * abs(t2f): problems.append(f"task 2: sequential changed θ_cup by {t2s}, more than 0.3 × fixed {t2f}")
 print("task 2: adaptive/fixed |Δθ_cup| = %.2f" % (abs(t2a) / abs(t2f) if t2f else float("nan")))
+print("task 1: sequential/fixed θ_table = %.3f; task 2: sequential/fixed |Δθ_cup| = %.3f" %
+      (t1s / t1f if t1f else float("nan"), abs(t2s) / abs(t2f) if t2f else float("nan")))
 if problems:
     print("FAIL: " + "; ".join(problems)); sys.exit(1)
 PY

@@ -163,6 +163,7 @@ int main(int argc, char** argv) {
   bad_estimate.interaction_seq = 1000;
   bad_estimate.u_h_norm2 = nan;
   bad_estimate.num_features = 0;
+  bad_estimate.num_joints = 0;
   bus.publish("BETA_ESTIMATE", &bad_estimate);
   phri::theta_t bad_theta;
   bad_theta.num_features = 1;
@@ -170,6 +171,9 @@ int main(int argc, char** argv) {
   bad_theta.feature_names = {"table"};
   bad_theta.theta = {nan};
   bad_theta.method = "adaptive";
+  bad_theta.relevance_mode = "per_push";
+  bad_theta.p_relevant = {nan};
+  bad_theta.p_sequential = {0.5};
   bus.publish("THETA", &bad_theta);
 
   heard.alive.clear();

@@ -34,7 +34,10 @@ bool read(const char* path, Outputs& out) {
   return true;
 }
 
-bool near(double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(1.0, std::abs(a)); }
+bool near(double a, double b) {
+  if (std::isnan(a) || std::isnan(b)) return std::isnan(a) && std::isnan(b);  // "none" on both sides
+  return std::abs(a - b) <= 1e-9 * std::max(1.0, std::abs(a));
+}
 
 }  // namespace
 
@@ -60,7 +63,7 @@ int main(int argc, char** argv) {
       const auto &p = x.features[f], &q = y.features[f];
       if (p.name != q.name || p.status != q.status) return 1;
       for (const auto& [u, v] : {std::pair{p.delta_phi, q.delta_phi}, {p.beta, q.beta}, {p.p_relevant, q.p_relevant},
-                                 {p.u_star_norm2, q.u_star_norm2}}) {
+                                 {p.u_star_norm2, q.u_star_norm2}, {p.log_likelihood_ratio, q.log_likelihood_ratio}}) {
         if (!near(u, v)) return 1;
         worst = std::max(worst, std::abs(u - v));
       }
@@ -68,10 +71,18 @@ int main(int argc, char** argv) {
   }
   for (const auto& [seq, x] : a.thetas) {
     const auto it = b.thetas.find(seq);
-    if (it == b.thetas.end() || it->second.theta.size() != x.theta.size() || it->second.interaction_seq != x.interaction_seq) return 1;
+    if (it == b.thetas.end() || it->second.theta.size() != x.theta.size() || it->second.interaction_seq != x.interaction_seq ||
+        it->second.relevance_mode != x.relevance_mode) {
+      return 1;
+    }
+    const auto& y = it->second;
     for (size_t i = 0; i < x.theta.size(); ++i) {
-      if (!near(x.theta[i], it->second.theta[i])) return 1;
-      worst = std::max(worst, std::abs(x.theta[i] - it->second.theta[i]));
+      // θ̂ and both relevance numbers of the push behind it (per push, sequential posterior)
+      for (const auto& [u, v] : {std::pair{x.theta[i], y.theta[i]}, {x.p_relevant[i], y.p_relevant[i]},
+                                 {x.p_sequential[i], y.p_sequential[i]}}) {
+        if (!near(u, v)) return 1;
+        if (!std::isnan(u)) worst = std::max(worst, std::abs(u - v));
+      }
     }
   }
   std::printf("identical to %.3g\n", worst);

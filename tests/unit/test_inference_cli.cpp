@@ -100,3 +100,39 @@ TEST(FitRelevanceCli, BadRowsAreNamedByLine) {
 
 }  // namespace
 }  // namespace phri
+
+namespace phri {
+namespace {
+
+TEST(FitRelevanceCli, AKColumnGivesFitsPerHypothesisSpaceSizeAndBadKIsNamed) {
+  test::TempDir dir;
+  std::mt19937 rng(4);
+  std::chi_squared_distribution<double> relevant(3.0), irrelevant(1.5);
+  std::ostringstream csv;
+  csv << "feature,relevant,beta,k\n";
+  for (int i = 0; i < 200; ++i) {
+    csv << "table,1," << 0.4 * relevant(rng) << ",1\n" << "table,0," << 0.15 * irrelevant(rng) << ",1\n";
+    csv << "table,1," << 0.8 * relevant(rng) << ",2\n" << "table,0," << 0.3 * irrelevant(rng) << ",2\n";
+  }
+  csv << "table,1,0.5,3\n";  // one K = 3 sample: that K falls back to the pooled fit
+  const std::string model_path = dir.path("model.yaml");
+  const auto result = test::runCli("fit-relevance --samples " + dir.file("s.csv", csv.str()) + " --out " + model_path);
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  const auto json = nlohmann::json::parse(result.out);
+  // The ML fit's mean df·scale is the sample mean: K = 2's relevant β̂ are twice K = 1's.
+  const auto mean = [&](const char* k) {
+    const auto& f = json["fits"]["table"]["k"][k]["relevant"];
+    return f["df"].get<double>() * f["scale"].get<double>();
+  };
+  EXPECT_NEAR(mean("2") / mean("1"), 2.0, 0.3);
+  EXPECT_EQ(json["fits"]["table"]["k_pooled"], nlohmann::json::array({3}));
+  const RelevanceModel model = RelevanceModel::load(model_path);
+  EXPECT_EQ(model.by_k.at("table").size(), 2u);
+  EXPECT_NE(model.fitted_on.find("s.csv"), std::string::npos);
+
+  const std::string bad = dir.file("bad.csv", "feature,relevant,beta,k\ntable,1,0.5,0\n");
+  test::expectOneLineError(test::runCli("fit-relevance --samples " + bad), "bad.csv:2: k must be a positive integer");
+}
+
+}  // namespace
+}  // namespace phri

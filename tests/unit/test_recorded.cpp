@@ -74,7 +74,7 @@ TEST(ScoreRecorded, SyntheticFileScoresGoodRecordsAndNamesBadOnes) {
   std::ifstream csv(out + "/scores.csv");
   std::string header, line;
   std::getline(csv, header);
-  EXPECT_EQ(header, "push,feature,relevant,delta_phi,authors_delta_phi,u_star_norm2,beta_authors,beta_paper,authors_beta,p_relevant");
+  EXPECT_EQ(header, "push,feature,relevant,delta_phi,authors_delta_phi,u_star_norm2,beta_authors,beta_paper,authors_beta,p_relevant,p_relevant_sequential");
   std::vector<std::string> lines;
   while (std::getline(csv, line)) lines.push_back(line);
   ASSERT_EQ(lines.size(), 3u);  // push 0: table, cup; push 3: human

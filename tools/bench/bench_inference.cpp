@@ -1,9 +1,11 @@
 // One full inference for one push: ΔΦ, u*_H and β̂ for the five learnable features,
-// P(r | β̂), and both θ̂ updates — with the projection-SQP ("newton") and Ipopt u* solvers.
+// P(r | β̂), and both θ̂ updates — with the projection-SQP ("newton") and Ipopt u* solvers —
+// and what the sequential relevance filter adds per push (BM_RelevanceFilterPerPush).
 //   build/tools/bench/phri_bench_inference --benchmark_repetitions=10 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
 #include "inference/inference_config.hpp"
+#include "inference/relevance_filter.hpp"
 #include "inference/theta_learner.hpp"
 #include "io/task_file.hpp"
 
@@ -38,6 +40,29 @@ void BM_InferOnePush(benchmark::State& state, const std::string& solver) {
 }
 BENCHMARK_CAPTURE(BM_InferOnePush, newton, std::string("newton"))->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_InferOnePush, ipopt, std::string("ipopt"))->Unit(benchmark::kMicrosecond);
+
+/// The filter's work for one push of a five-feature robot: per feature, the log-likelihood
+/// ratio of its β̂ (relevance model) and one predict/update step. A task of 8 pushes per
+/// iteration, with β̂ cycling over small, typical and large values; reported per push.
+void BM_RelevanceFilterPerPush(benchmark::State& state) {
+  const phri::InferenceConfig config = phri::loadInferenceConfig(PHRI_SOURCE_DIR "/deploy/config/inference.yaml");
+  const char* features[] = {"table", "cup", "laptop", "human", "origin"};
+  const double betas[] = {0.02, 0.4, 1.3, 7.0, 60.0, 0.15, 2.5, 0.9};
+  constexpr int kPushes = 8;
+  for (auto _ : state) {
+    phri::RelevanceFilter filter(config.learner.relevance);
+    for (int t = 0; t < kPushes; ++t) {
+      for (int i = 0; i < 5; ++i) {
+        const double llr = config.relevance.logLikelihoodRatio(features[i], betas[(t + i) % kPushes], 5);
+        benchmark::DoNotOptimize(filter.update(features[i], llr));
+      }
+    }
+  }
+  state.SetItemsProcessed(state.iterations() * kPushes);
+  state.counters["us_per_push"] = benchmark::Counter(static_cast<double>(state.iterations() * kPushes),
+                                                     benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_RelevanceFilterPerPush)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

@@ -21,13 +21,13 @@ void writeCsvs(const OnlineResult& r, const std::string& dir) {
   runs.precision(17);
   runs << "participant,task,relevant,method,trial,interactions,interaction_time,path_length,theta_final,regret_features,"
           "regret_corrected,regret_cost,phi_table,phi_cup,ideal_phi_table,ideal_phi_cup,mean_p_relevant,reached_goal,plans,plan_refusals,"
-          "replan_failures,sim_time\n";
+          "replan_failures,sim_time,mean_p_sequential,mean_p_sequential_later\n";
   for (const auto& x : r.runs) {
     runs << x.participant << "," << x.task << "," << x.relevant << "," << x.method << "," << x.trial << "," << x.interactions
          << "," << x.interaction_time << "," << x.path_length << "," << x.theta_final << "," << x.regret_features << ","
          << x.regret_corrected << "," << x.regret_cost << "," << x.phi_table << "," << x.phi_cup << "," << x.ideal_phi_table << "," << x.ideal_phi_cup
          << "," << x.mean_p_relevant << "," << x.reached_goal << "," << x.plans << "," << x.plan_refusals << ","
-         << x.replan_failures << "," << x.sim_time << "\n";
+         << x.replan_failures << "," << x.sim_time << "," << x.mean_p_sequential << "," << x.mean_p_sequential_later << "\n";
   }
   std::ofstream path(dir + "/theta_path.csv");
   path.precision(17);
@@ -41,15 +41,18 @@ void writeCsvs(const OnlineResult& r, const std::string& dir) {
 }  // namespace
 
 void addOnlineExperiment(CLI::App& experiment) {
-  auto* cmd = experiment.add_subcommand("online", "the 2 x 2 online study (method fixed|adaptive x relevance) over the "
-                                                  "paper's four tasks, with simulated people");
+  auto* cmd = experiment.add_subcommand("online", "the online study (method fixed|adaptive|sequential x relevance) "
+                                                  "over the paper's four tasks, with simulated people");
   auto o = std::make_shared<ExperimentOptions>();
   addExperimentOptions(*cmd, *o, 2);
   auto tasks = std::make_shared<std::string>("1,2,3,4");
+  auto methods = std::make_shared<std::string>("fixed,adaptive,sequential");
   cmd->add_option("--relevance", o->relevance, "relevance model YAML (default: deploy/config/relevance_sim.yaml, "
                                                "fitted by `phri experiment offline`)")->check(CLI::ExistingFile);
   cmd->add_option("--tasks", *tasks, "the paper's tasks to run, e.g. 1,2 (default 1,2,3,4)");
-  cmd->callback([o, tasks] {
+  cmd->add_option("--methods", *methods, "learning methods to compare: fixed (eq:corl_update), adaptive (eq:theta_update, "
+                                         "per-push relevance), sequential (the relevance filter) (default all three)");
+  cmd->callback([o, tasks, methods] {
     const auto wall_start = std::chrono::steady_clock::now();
     OnlineOptions options;
     options.participants = o->participants;
@@ -60,10 +63,13 @@ void addOnlineExperiment(CLI::App& experiment) {
       if (t != static_cast<int>(t)) throw InputError("--tasks", "task numbers are integers 1 to 4");
       options.tasks.push_back(static_cast<int>(t));
     }
+    options.methods = parseNameList(*methods);
+    for (const auto& m : options.methods) studyMethod(m, "--methods");
     const std::string relevance = o->relevance.empty() ? dataPath("config/relevance_sim.yaml") : o->relevance;
     const ExperimentSetup setup = loadExperimentSetup(experimentConfigDir(*o), experimentTask(*o), relevance);
     std::filesystem::create_directories(o->out);
-    ProgressBar bar("online: runs", options.participants * static_cast<int>(options.tasks.size()) * 2 * options.trials);
+    ProgressBar bar("online: runs", options.participants * static_cast<int>(options.tasks.size()) *
+                                        static_cast<int>(options.methods.size()) * options.trials);
     const OnlineResult result = runOnlineExperiment(setup, options, [&](int done, int) { bar.update(done); });
     bar.finish();
     writeCsvs(result, o->out);
@@ -79,6 +85,9 @@ void addOnlineExperiment(CLI::App& experiment) {
         {"trials", o->trials},
         {"seed", o->seed},
         {"tasks", options.tasks},
+        {"methods", options.methods},
+        {"switch_probability", setup.inference.learner.relevance.switch_probability},
+        {"relevance_prior", setup.inference.learner.relevance.prior},
         {"task", setup.task_path},
         {"relevance", relevance},
         {"variant", toString(setup.inference.estimator.variant)},

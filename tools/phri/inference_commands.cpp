@@ -7,6 +7,7 @@
 
 #include "commands.hpp"
 #include "inference/inference_config.hpp"
+#include "inference/relevance_fit.hpp"
 #include "io/task_file.hpp"
 #include "io/trajectory_file.hpp"
 #include "util/error.hpp"
@@ -95,15 +96,21 @@ void addInferCommand(CLI::App& app) {
 }
 
 void addFitRelevanceCommand(CLI::App& app) {
-  auto* cmd = app.add_subcommand("fit-relevance", "maximum-likelihood χ² fits of P(β̂ | r) per feature from labelled samples");
+  auto* cmd = app.add_subcommand("fit-relevance", "maximum-likelihood χ² fits of P(β̂ | r) per feature (and per hypothesis-space "
+                                                  "size K) from labelled samples");
   auto samples_path = std::make_shared<std::string>();
   auto out_path = std::make_shared<std::string>();
   auto variant_text = std::make_shared<std::string>("authors");
   auto default_feature = std::make_shared<std::string>();
-  cmd->add_option("--samples", *samples_path, "CSV with columns feature,relevant,beta")->required();
+  auto min_per_k = std::make_shared<int>(20);
+  cmd->add_option("--samples", *samples_path,
+                  "CSV with columns feature,relevant,beta and optionally k (or known_count: the hypothesis-space size K) "
+                  "and status (rows not 'converged' are skipped)")->required();
   cmd->add_option("--out", *out_path, "relevance model YAML to write");
   cmd->add_option("--variant", *variant_text, "the β̂ variant the samples were computed with (authors, paper)");
   cmd->add_option("--default", *default_feature, "also write this feature's fits as the default for features without their own");
+  cmd->add_option("--min-samples-per-k", *min_per_k,
+                  "samples of each r a (feature, K) needs for fits of its own; fewer: that K uses the feature's pooled fit (default 20)");
   cmd->callback([=] {
     const BetaVariant variant = parseBetaVariant(*variant_text, "--variant");
     std::ifstream file(*samples_path);
@@ -111,18 +118,20 @@ void addFitRelevanceCommand(CLI::App& app) {
     std::string line;
     if (!std::getline(file, line)) throw InputError(*samples_path, "is empty (expected a header feature,relevant,beta)");
     const std::vector<std::string> header = parseNameList(line);
-    int col_feature = -1, col_relevant = -1, col_beta = -1;
+    int col_feature = -1, col_relevant = -1, col_beta = -1, col_k = -1, col_status = -1;
     for (size_t i = 0; i < header.size(); ++i) {
       std::string h = header[i];
       h.erase(h.find_last_not_of(" \r\t") + 1);
       if (h == "feature") col_feature = static_cast<int>(i);
       if (h == "relevant") col_relevant = static_cast<int>(i);
       if (h == "beta") col_beta = static_cast<int>(i);
+      if (h == "k" || (h == "known_count" && col_k < 0)) col_k = static_cast<int>(i);
+      if (h == "status") col_status = static_cast<int>(i);
     }
     if (col_feature < 0 || col_relevant < 0 || col_beta < 0) {
       throw InputError(*samples_path + ":1", "header must name the columns feature, relevant and beta");
     }
-    std::map<std::string, std::vector<double>> groups[2];
+    std::vector<RelevanceSample> samples;
     for (int number = 2; std::getline(file, line); ++number) {
       if (line.find_first_not_of(" \r\t") == std::string::npos) continue;
       const std::string where = *samples_path + ":" + std::to_string(number);
@@ -136,46 +145,38 @@ void addFitRelevanceCommand(CLI::App& app) {
       if (cells.size() != header.size()) {
         throw InputError(where, "has " + std::to_string(cells.size()) + " columns, the header " + std::to_string(header.size()));
       }
+      if (col_status >= 0 && cells[col_status] != "converged") continue;
+      RelevanceSample sample;
       const std::string& relevant = cells[col_relevant];
       if (relevant != "0" && relevant != "1") throw InputError(where, "relevant must be 0 or 1, got '" + relevant + "'");
-      const double beta = parseNumberList(cells[col_beta], where + ": beta")[0];
-      if (!(beta > 0.0)) throw InputError(where, "beta must be positive for a χ² fit, got " + cells[col_beta]);
-      if (cells[col_feature].empty()) throw InputError(where, "empty feature name");
-      groups[relevant == "1"][cells[col_feature]].push_back(beta);
-    }
-    RelevanceModel model;
-    model.variant = variant;
-    nlohmann::json report = nlohmann::json::object();
-    std::map<std::string, bool> names;
-    for (int r = 0; r < 2; ++r) for (const auto& [name, _] : groups[r]) names[name] = true;
-    if (names.empty()) throw InputError(*samples_path, "has no samples");
-    for (const auto& [name, _] : names) {
-      FeatureRelevance fits;
-      for (int r = 0; r < 2; ++r) {
-        const auto it = groups[r].find(name);
-        if (it == groups[r].end() || it->second.size() < 2) {
-          throw InputError(*samples_path, "feature '" + name + "' needs at least 2 samples with relevant = " + std::to_string(r));
-        }
-        const ChiSquaredFit fit = fitChiSquared(it->second);
-        (r ? fits.relevant : fits.irrelevant) = fit.distribution;
-        report[name][r ? "relevant" : "irrelevant"] = {{"df", fit.distribution.df},
-                                                       {"scale", fit.distribution.scale},
-                                                       {"log_likelihood", fit.log_likelihood},
-                                                       {"ks_statistic", fit.ks_statistic},
-                                                       {"samples", fit.samples}};
+      sample.relevant = relevant == "1";
+      sample.beta = parseNumberList(cells[col_beta], where + ": beta")[0];
+      if (!(sample.beta > 0.0)) throw InputError(where, "beta must be positive for a χ² fit, got " + cells[col_beta]);
+      sample.feature = cells[col_feature];
+      if (sample.feature.empty()) throw InputError(where, "empty feature name");
+      if (col_k >= 0) {
+        const double k = parseNumberList(cells[col_k], where + ": k")[0];
+        if (!(k >= 1.0) || k != static_cast<int>(k)) throw InputError(where, "k must be a positive integer, got " + cells[col_k]);
+        sample.k = static_cast<int>(k);
       }
-      model.features[name] = fits;
+      samples.push_back(sample);
     }
+    RelevanceFitOptions options;
+    options.variant = variant;
+    options.min_samples_per_k = *min_per_k;
+    options.source = *samples_path;
+    if (options.min_samples_per_k < 2) throw InputError("--min-samples-per-k", "must be at least 2");
+    RelevanceFitResult fit = fitRelevance(samples, options);
     if (!default_feature->empty()) {
-      const auto it = model.features.find(*default_feature);
-      if (it == model.features.end()) throw InputError("--default", "no samples of feature '" + *default_feature + "'");
-      model.fallback = it->second;
+      const auto it = fit.model.features.find(*default_feature);
+      if (it == fit.model.features.end()) throw InputError("--default", "no samples of feature '" + *default_feature + "'");
+      fit.model.fallback = it->second;
     }
     if (!out_path->empty()) {
-      model.save(*out_path, "P(β̂ | r): maximum-likelihood χ² fits (loc 0) by `phri fit-relevance`\nfrom " +
-                                *samples_path + ", β̂ variant " + toString(variant) + ".");
+      fit.model.save(*out_path, "P(β̂ | r): maximum-likelihood χ² fits (loc 0) by `phri fit-relevance`\nfrom " +
+                                    *samples_path + ", β̂ variant " + toString(variant) + "; by_k: fits per hypothesis-space size K.");
     }
-    std::cout << nlohmann::json{{"variant", toString(variant)}, {"fits", report}}.dump(2) << "\n";
+    std::cout << nlohmann::json{{"variant", toString(variant)}, {"fits", fit.report}}.dump(2) << "\n";
   });
 }
 

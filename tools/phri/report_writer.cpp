@@ -76,8 +76,18 @@ void writeScoreReport(const std::string& dir, const nlohmann::json& s) {
     md << "\n";
   }
   md << "\nIn-sample fits are fitted and evaluated on the same rows (optimistic); the raw β̂ rows rank by β̂ itself.\n\n";
+  if (s.contains("sequential")) {
+    const auto& q = s["sequential"];
+    md << "## Per-push vs sequential relevance\n\n"
+       << "The sequential score is the relevance filter's posterior at each push given the earlier pushes of the same "
+       << "participant and run (prior " << q["prior"] << ", switch probability " << q["switch_probability"] << "). "
+       << q["runs"] << " runs hold " << q["min_pushes_per_run"] << "–" << q["max_pushes_per_run"]
+       << " pushes (median " << q["median_pushes_per_run"] << "): the first push of every run is scored as per push "
+       << "(with the filter's prior), so the difference between the two rows of the table comes from later pushes only.\n\n";
+  }
   if (plots) {
     md << "## Plots\n\n"
+       << "![per-push vs sequential ROC](roc_sequential.png)\n\n"
        << "![β̂ distributions](beta_histograms.png)\n\n"
        << "![ours vs theirs](beta_scatter.png)\n\n"
        << "![ROC](roc.png)\n";

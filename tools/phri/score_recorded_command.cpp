@@ -60,10 +60,10 @@ double posterior(const RelevanceModel& model, const ScoredFeature& row, BetaVari
 void writeSamples(const std::vector<ScoredFeature>& rows, BetaVariant variant, const std::string& path) {
   std::ofstream out(path);
   out.precision(17);
-  out << "feature,relevant,beta\n";
+  out << "feature,relevant,beta,k\n";
   for (const auto& row : rows) {
     const double beta = variant == BetaVariant::kAuthors ? row.beta_authors : row.beta_paper;
-    if (beta > 0.0) out << row.feature << "," << row.relevant << "," << beta << "\n";
+    if (beta > 0.0) out << row.feature << "," << row.relevant << "," << beta << "," << row.known_count << "\n";
   }
 }
 
@@ -95,10 +95,11 @@ void addScoreRecordedCommand(CLI::App& app) {
     {
       std::ofstream csv(o->out + "/scores.csv");
       csv.precision(17);
-      csv << "push,feature,relevant,delta_phi,authors_delta_phi,u_star_norm2,beta_authors,beta_paper,authors_beta,p_relevant\n";
+      csv << "push,feature,relevant,delta_phi,authors_delta_phi,u_star_norm2,beta_authors,beta_paper,authors_beta,p_relevant,p_relevant_sequential\n";
       for (const auto& r : rows) {
         csv << r.push << "," << r.feature << "," << r.relevant << "," << r.delta_phi << "," << r.authors_delta_phi << ","
-            << r.u_star_norm2 << "," << r.beta_authors << "," << r.beta_paper << "," << r.authors_beta << "," << r.p_relevant << "\n";
+            << r.u_star_norm2 << "," << r.beta_authors << "," << r.beta_paper << "," << r.authors_beta << "," << r.p_relevant << ","
+            << r.p_relevant_sequential << "\n";
       }
     }
     writeSamples(rows, BetaVariant::kAuthors, o->out + "/samples_authors.csv");
@@ -129,6 +130,7 @@ void addScoreRecordedCommand(CLI::App& app) {
         {"beta_paper (ours)", [](const ScoredFeature& r) { return r.beta_paper; }},
         {"authors_beta (theirs, logged)", [](const ScoredFeature& r) { return r.authors_beta; }},
         {"posterior P(r=1), configured model", [](const ScoredFeature& r) { return r.p_relevant; }},
+        {"sequential P(r=1 | run so far), configured model", [](const ScoredFeature& r) { return r.p_relevant_sequential; }},
         {"posterior P(r=1), beta_authors, in-sample fit", [&](const ScoredFeature& r) { return posterior(fit_authors, r, BetaVariant::kAuthors); }},
         {"posterior P(r=1), beta_paper, in-sample fit", [&](const ScoredFeature& r) { return posterior(fit_paper, r, BetaVariant::kPaper); }},
     };
@@ -155,6 +157,12 @@ void addScoreRecordedCommand(CLI::App& app) {
       }
     }
     roc.close();
+    // How much history the filter had: pushes per (participant, run).
+    std::map<std::pair<int, std::string>, std::set<int>> run_pushes;
+    for (const auto& r : rows) run_pushes[{r.participant, r.run}].insert(r.push);
+    std::vector<double> per_run;
+    for (const auto& [_, pushes] : run_pushes) per_run.push_back(static_cast<double>(pushes.size()));
+    const RelevanceFilterOptions& filter = config.learner.relevance;
     nlohmann::json summary = {
         {"data", o->data},
         {"pushes_read", data.pushes.size() + data.rejected.size()},
@@ -170,6 +178,12 @@ void addScoreRecordedCommand(CLI::App& app) {
                             {"q90_ratio", quantile(ratio, 0.9)},
                             {"share_theirs_smaller", ratio.empty() ? 0.0 : double(theirs_smaller) / ratio.size()}}},
         {"auc", auc},
+        {"sequential", {{"runs", per_run.size()},
+                        {"median_pushes_per_run", median(per_run)},
+                        {"min_pushes_per_run", per_run.empty() ? 0.0 : *std::min_element(per_run.begin(), per_run.end())},
+                        {"max_pushes_per_run", per_run.empty() ? 0.0 : *std::max_element(per_run.begin(), per_run.end())},
+                        {"prior", filter.prior},
+                        {"switch_probability", filter.switch_probability}}},
     };
     std::ofstream(o->out + "/summary.json") << summary.dump(2) << "\n";
     writeScoreReport(o->out, summary);

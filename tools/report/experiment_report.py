@@ -22,7 +22,20 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from scipy import stats  # noqa: E402
 
-COLORS = {"irrelevant": "tab:blue", "relevant": "tab:orange", "fixed": "tab:gray", "adaptive": "tab:orange"}
+COLORS = {"irrelevant": "tab:blue", "relevant": "tab:orange", "fixed": "tab:gray", "adaptive": "tab:orange",
+          "sequential": "tab:green"}
+METHOD_ORDER = ["fixed", "adaptive", "sequential"]
+METHOD_TEXT = {"fixed": "fixed (eq:corl_update)", "adaptive": "adaptive (eq:theta_update, per-push P(r|β̂))",
+               "sequential": "sequential (eq:theta_update, relevance-filter posterior)"}
+NONINFERIORITY_MARGIN = 0.05  # H1: a method's relevant-task regret may exceed fixed's by at most 5 % of fixed's
+
+
+def noninferiority(method, fixed, margin):
+    """One-sided paired test of H0: mean(method − fixed) >= margin. Returns (t, p); a small p
+    means the method is non-inferior to fixed within the margin."""
+    d = np.asarray(method, float) - np.asarray(fixed, float) - margin
+    r = stats.ttest_1samp(d, 0.0, alternative="less")
+    return float(r.statistic), float(r.pvalue)
 
 
 # ---------------------------------------------------------------- statistics
@@ -116,6 +129,9 @@ def selftest():
     check("two-way F(B)", r["B"][0], 169.0)
     check("two-way F(AxB)", r["AxB"][0], 1.31579)
     check("two-way df", r["AxB"][2], 2)
+    # Non-inferiority: differences [0.1, 0.2, 0.3] − margin 1 → mean −0.8, sd 0.1, t = −0.8/(0.1/√3) = −13.8564.
+    t_ni, _ = noninferiority([1.1, 2.2, 3.3], [1.0, 2.0, 3.0], 1.0)
+    check("non-inferiority t", t_ni, -13.8564)
     adj = holm([0.01, 0.04, 0.03])
     check("holm 1", adj[0], 0.03)
     check("holm 2", adj[1], 0.06)
@@ -252,7 +268,8 @@ def online(out):
     summary = json.load(open(f"{out}/summary.json"))
     runs = list(csv.DictReader(open(f"{out}/runs.csv")))
     tasks = sorted({int(r["task"]) for r in runs})
-    methods = ["fixed", "adaptive"]
+    present = {r["method"] for r in runs}
+    methods = [m for m in METHOD_ORDER if m in present] + sorted(present - set(METHOD_ORDER))
     participants = sorted({int(r["participant"]) for r in runs})
 
     def values(metric, task, method):
@@ -268,11 +285,12 @@ def online(out):
              "path_length": ("online_path.png", "θ̂ path length through weight space")}
     for metric, (name, title) in plots.items():
         fig, ax = plt.subplots(figsize=(1.8 * len(tasks) + 2, 3.8))
-        width = 0.38
+        width = 0.8 / len(methods)
         for j, method in enumerate(methods):
             means = [values(metric, t, method).mean() for t in tasks]
             errors = [ci95(values(metric, t, method)) for t in tasks]
-            ax.bar(np.arange(len(tasks)) + (j - 0.5) * width, means, width, yerr=errors, capsize=3, color=COLORS[method], label=method)
+            ax.bar(np.arange(len(tasks)) + (j - (len(methods) - 1) / 2) * width, means, width, yerr=errors, capsize=3,
+                   color=COLORS.get(method, "tab:purple"), label=method)
         ax.set_xticks(np.arange(len(tasks)))
         ax.set_xticklabels([f"task {t}\n({'relevant' if t in (1, 3) else 'irrelevant'})" for t in tasks])
         ax.set_title(f"{title}, mean over participants (95 % CI)", fontsize=9)
@@ -281,22 +299,27 @@ def online(out):
         fig.savefig(f"{out}/{name}", dpi=110)
 
     md = [f"# Online study analogue (simulated people)\n",
-          f"{len(participants)} simulated participants × tasks {tasks} × methods {{fixed (eq:corl_update), adaptive "
-          f"(eq:theta_update)}} × {summary['trials']} trials = {len(runs)} runs on `{summary['task']}`, seed {summary['seed']}; "
+          f"{len(participants)} simulated participants × tasks {tasks} × methods {{{', '.join(METHOD_TEXT.get(m, m) for m in methods)}}} "
+          f"× {summary['trials']} trials = {len(runs)} runs on `{summary['task']}`, seed {summary['seed']}; "
           f"relevance model `{summary['relevance']}` ({summary['variant']} β̂). Wall time {summary['wall_time_s']:.1f} s, "
-          f"of which {summary['planning_wall_time_s']:.1f} s in the planner.\n",
+          f"of which {summary['planning_wall_time_s']:.1f} s in the planner. Relevance filter: prior "
+          f"{summary.get('relevance_prior', 'n/a')}, switch probability {summary.get('switch_probability', 'n/a')} "
+          f"(it runs for every method; only `sequential` learns from it).\n",
           "Files: `runs.csv` (every run), `theta_path.csv` (every θ̂ step), `participants.csv`, `summary.json`.\n",
           "![regret](online_regret.png)\n", "![path](online_path.png)\n",
           "## Per task and method (means over runs)\n",
-          "| task | method | regret (table + cup) | regret (corrected feature) | regret (cost θ*ᵀΔΦ) | θ̂ path length | final θ̂ | interactions | interaction time s | mean P(r=1\\|β̂) | reached goal |",
-          "|---|---|---|---|---|---|---|---|---|---|---|"]
+          "| task | method | regret (table + cup) | regret (corrected feature) | regret (cost θ*ᵀΔΦ) | θ̂ path length | final θ̂ | interactions | interaction time s | mean P(r=1\\|β̂) | mean posterior | posterior from push 2 | reached goal |",
+          "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for t in tasks:
         for m in methods:
             sel = [r for r in runs if int(r["task"]) == t and r["method"] == m]
             mean = lambda k: np.mean([float(r[k]) for r in sel])  # noqa: E731
+            nanmean = lambda k: (np.nanmean(v) if np.isfinite(v := np.array([float(r.get(k) or "nan") for r in sel])).any()  # noqa: E731
+                                 else math.nan)
             md.append(f"| {t} | {m} | {mean('regret_features'):.3f} | {mean('regret_corrected'):.3f} | {mean('regret_cost'):.3f} | {mean('path_length'):.3f} | "
                       f"{mean('theta_final'):+.3f} | {mean('interactions'):.2f} | {mean('interaction_time'):.2f} | "
-                      f"{mean('mean_p_relevant'):.3f} | {sum(r['reached_goal'] == '1' for r in sel)}/{len(sel)} |")
+                      f"{mean('mean_p_relevant'):.3f} | {nanmean('mean_p_sequential'):.3f} | {nanmean('mean_p_sequential_later'):.3f} | "
+                      f"{sum(r['reached_goal'] == '1' for r in sel)}/{len(sel)} |")
 
     verdicts = []
     have_both = any(t in (1, 3) for t in tasks) and any(t in (2, 4) for t in tasks)
@@ -308,35 +331,52 @@ def online(out):
             md.append("Needs relevant and irrelevant tasks and at least two participants.")
             continue
         # Cell = a participant's mean over the trials and the two tasks of one relevance level.
-        y = np.zeros((len(participants), 2, 2))
+        y = np.zeros((len(participants), len(methods), 2))
         for i, p in enumerate(participants):
             for a, m in enumerate(methods):
                 for b, rel in enumerate(["1", "0"]):
                     y[i, a, b] = np.mean([float(r[metric]) for r in runs
                                           if int(r["participant"]) == p and r["method"] == m and r["relevant"] == rel])
+        if len(methods) < 2:
+            md.append("Needs at least two methods.")
+            continue
         res = rm_anova_2way(y)
         for key, name in [("A", "method"), ("B", "relevance"), ("AxB", "method × relevance")]:
             f, d1, d2, p = res[key]
             md.append(f"- {name}: F({d1},{d2}) = {f:.2f}, p = {fmt_p(p)}")
-        tests = [stats.ttest_rel(y[:, 0, b], y[:, 1, b]) for b in range(2)]
+        pairs = [(a, c) for a in range(len(methods)) for c in range(a + 1, len(methods))]
+        cells = [(a, c, b) for b in range(2) for a, c in pairs]
+        tests = [stats.ttest_rel(y[:, a, b], y[:, c, b]) for a, c, b in cells]
         adjusted = holm([t.pvalue for t in tests])
-        md.append("\nPost hoc, paired t-tests fixed vs adaptive within each relevance level, Holm-corrected:\n")
-        for b, rel in enumerate(["relevant", "irrelevant"]):
-            md.append(f"- {rel}: fixed {y[:, 0, b].mean():.3f}, adaptive {y[:, 1, b].mean():.3f}; "
-                      f"t({len(participants) - 1}) = {tests[b].statistic:.2f}, p_Holm = {fmt_p(adjusted[b])}")
-        if metric == "regret_features":
-            rel_f, rel_a = y[:, 0, 0].mean(), y[:, 1, 0].mean()
-            irr_f, irr_a = y[:, 0, 1].mean(), y[:, 1, 1].mean()
-            # H1 (non-inferiority) is judged one-sided: is adaptive's regret significantly higher?
-            worse = stats.ttest_rel(y[:, 1, 0], y[:, 0, 0], alternative="greater").pvalue
-            h1 = worse >= 0.05
-            verdicts.append(f"- **H1** (relevant corrections: detecting irrelevance is not inferior): "
-                            f"{'supported' if h1 else 'not supported'} — adaptive {rel_a:.3f} vs fixed {rel_f:.3f} mean regret, "
-                            f"one-sided paired test of adaptive > fixed p = {fmt_p(worse)}.")
-            h2 = irr_a < irr_f and adjusted[1] < 0.05
-            verdicts.append(f"- **H2** (irrelevant corrections: detecting irrelevance reduces unintended learning): "
-                            f"{'supported' if h2 else 'not supported'} — adaptive {irr_a:.3f} vs fixed {irr_f:.3f} mean regret, "
-                            f"p_Holm = {fmt_p(adjusted[1])}.")
+        p_holm = {}
+        md.append(f"\nPost hoc, paired t-tests of every pair of methods within each relevance level, Holm-corrected "
+                  f"over all {len(cells)}:\n")
+        for (a, c, b), t, adj in zip(cells, tests, adjusted):
+            rel = ["relevant", "irrelevant"][b]
+            p_holm[(methods[a], methods[c], b)] = adj
+            md.append(f"- {rel}, {methods[a]} vs {methods[c]}: {y[:, a, b].mean():.3f} vs {y[:, c, b].mean():.3f}; "
+                      f"t({len(participants) - 1}) = {t.statistic:.2f}, p_Holm = {fmt_p(adj)}")
+        if metric == "regret_features" and "fixed" in methods:
+            f_i = methods.index("fixed")
+            rel_f, irr_f = y[:, f_i, 0].mean(), y[:, f_i, 1].mean()
+            margin = NONINFERIORITY_MARGIN * rel_f
+            for m in methods:
+                if m == "fixed":
+                    continue
+                j = methods.index(m)
+                rel_m, irr_m = y[:, j, 0].mean(), y[:, j, 1].mean()
+                # H1 as non-inferiority: one-sided paired test that m's relevant regret is below fixed's + margin.
+                t_ni, p_ni = noninferiority(y[:, j, 0], y[:, f_i, 0], margin)
+                h1 = p_ni < 0.05
+                verdicts.append(f"- **H1, {m}** (relevant corrections: not inferior to fixed, margin 5 % of fixed's regret = "
+                                f"{margin:.3f}): {'supported' if h1 else 'not supported'} — {m} {rel_m:.3f} vs fixed {rel_f:.3f} "
+                                f"mean regret ({rel_m / rel_f:.3f}×); one-sided paired test of {m} − fixed < margin: "
+                                f"t({len(participants) - 1}) = {t_ni:.2f}, p = {fmt_p(p_ni)}.")
+                adj = p_holm[("fixed", m, 1)] if ("fixed", m, 1) in p_holm else p_holm[(m, "fixed", 1)]
+                h2 = irr_m < irr_f and adj < 0.05
+                verdicts.append(f"- **H2, {m}** (irrelevant corrections: less unintended learning than fixed): "
+                                f"{'supported' if h2 else 'not supported'} — {m} {irr_m:.3f} vs fixed {irr_f:.3f} mean regret "
+                                f"({irr_m / irr_f:.3f}×), p_Holm = {fmt_p(adj)}.")
     if verdicts:
         md += ["", "## Hypotheses of the paper's online study (judged on regret in feature space)\n"] + verdicts
     md.append("")

@@ -68,6 +68,24 @@ def main(out):
     fig.tight_layout()
     fig.savefig(f"{out}/roc.png", dpi=110)
 
+    # Per-push vs sequential P(r = 1), both from the configured relevance model.
+    fig, axes = plt.subplots(1, len(panels), figsize=(4 * len(panels), 4), squeeze=False)
+    for ax, feature in zip(axes[0], panels):
+        for score, style, label in [("posterior P(r=1), configured model", "-", "per push P(r=1|β̂_t)"),
+                                    ("sequential P(r=1 | run so far), configured model", "--", "sequential P(r=1|β̂_1..β̂_t)")]:
+            points = curves.get((score, feature))
+            if not points:
+                continue
+            x, y = zip(*points)
+            ax.plot(x, y, style, label=f"{label}, AUC {np.trapz(y, x):.2f}")
+        ax.plot([0, 1], [0, 1], color="grey", lw=0.5)
+        ax.set_title(feature)
+        ax.set_xlabel("false positive rate")
+        ax.set_ylabel("true positive rate")
+        ax.legend(fontsize=7, loc="lower right")
+    fig.tight_layout()
+    fig.savefig(f"{out}/roc_sequential.png", dpi=110)
+
 
 if __name__ == "__main__":
     main(sys.argv[1])

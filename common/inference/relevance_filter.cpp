@@ -1,0 +1,74 @@
+#include "inference/relevance_filter.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "util/error.hpp"
+
+namespace phri {
+
+RelevanceMode parseRelevanceMode(const std::string& text, const std::string& where) {
+  if (text == "per_push") return RelevanceMode::kPerPush;
+  if (text == "sequential") return RelevanceMode::kSequential;
+  throw InputError(where, "unknown relevance mode '" + text + "' (per_push, sequential)");
+}
+
+const char* toString(RelevanceMode mode) { return mode == RelevanceMode::kPerPush ? "per_push" : "sequential"; }
+
+void RelevanceFilterOptions::validate(const std::string& where) const {
+  if (!(prior > 0.0 && prior < 1.0)) {
+    throw InputError(where + ": prior", "must be strictly between 0 and 1, got " + std::to_string(prior));
+  }
+  if (!(switch_probability >= 0.0 && switch_probability <= 0.5)) {
+    throw InputError(where + ": switch_probability", "must be in [0, 0.5], got " + std::to_string(switch_probability));
+  }
+}
+
+double logistic(double log_odds) {
+  if (log_odds >= 0.0) return 1.0 / (1.0 + std::exp(-log_odds));
+  const double e = std::exp(log_odds);
+  return e / (1.0 + e);
+}
+
+double logit(double p) { return std::log(p) - std::log1p(-p); }
+
+RelevanceFilter::RelevanceFilter(RelevanceFilterOptions options) : options_(options) {
+  options_.validate("relevance filter");
+  prior_log_odds_ = std::clamp(logit(options_.prior), -kMaxLogOdds, kMaxLogOdds);
+}
+
+void RelevanceFilter::reset() { log_odds_.clear(); }
+
+double RelevanceFilter::update(const std::string& feature, double log_likelihood_ratio) {
+  if (std::isnan(log_likelihood_ratio)) {
+    throw InputError("log-likelihood ratio of feature '" + feature + "'", "is NaN");
+  }
+  double predicted = prior_log_odds_;
+  const auto it = log_odds_.find(feature);
+  if (it != log_odds_.end()) {
+    // P(r_t = 1) = (1 − s) P + s (1 − P); in odds, with x = e^{−L} (|L| <= 30, no overflow):
+    // (1 − s + s x) / ((1 − s) x + s).
+    const double s = options_.switch_probability;
+    const double x = std::exp(-it->second);
+    predicted = s == 0.0 ? it->second : std::log((1.0 - s) + s * x) - std::log((1.0 - s) * x + s);
+  }
+  const double llr = std::clamp(log_likelihood_ratio, -2.0 * kMaxLogOdds, 2.0 * kMaxLogOdds);
+  const double updated = std::clamp(predicted + llr, -kMaxLogOdds, kMaxLogOdds);
+  log_odds_[feature] = updated;
+  return logistic(updated);
+}
+
+double RelevanceFilter::posterior(const std::string& feature) const {
+  const auto it = log_odds_.find(feature);
+  return logistic(it == log_odds_.end() ? prior_log_odds_ : it->second);
+}
+
+void RelevanceFilter::restore(const std::map<std::string, double>& log_odds, const std::string& where) {
+  for (const auto& [feature, value] : log_odds) {
+    if (!std::isfinite(value)) throw InputError(where, "relevance log-odds of feature '" + feature + "' is not finite");
+  }
+  log_odds_.clear();
+  for (const auto& [feature, value] : log_odds) log_odds_[feature] = std::clamp(value, -kMaxLogOdds, kMaxLogOdds);
+}
+
+}  // namespace phri

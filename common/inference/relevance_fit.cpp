@@ -1,0 +1,69 @@
+#include "inference/relevance_fit.hpp"
+
+#include <array>
+#include <map>
+
+#include "util/error.hpp"
+
+namespace phri {
+namespace {
+
+nlohmann::json fitJson(const ChiSquaredFit& fit) {
+  return {{"df", fit.distribution.df},
+          {"scale", fit.distribution.scale},
+          {"log_likelihood", fit.log_likelihood},
+          {"ks_statistic", fit.ks_statistic},
+          {"samples", fit.samples}};
+}
+
+}  // namespace
+
+RelevanceFitResult fitRelevance(const std::vector<RelevanceSample>& samples, const RelevanceFitOptions& options) {
+  if (options.min_samples_per_k < 2) throw InputError("min_samples_per_k", "must be at least 2");
+  // [feature][k][r] → β̂; k = 0 collects every sample (the pooled fit).
+  std::map<std::string, std::map<int, std::array<std::vector<double>, 2>>> groups;
+  for (const auto& s : samples) {
+    if (!(s.beta > 0.0)) throw InputError(options.source, "a β̂ sample of '" + s.feature + "' is not positive");
+    if (s.k < 0) throw InputError(options.source, "a sample of '" + s.feature + "' has a negative K");
+    groups[s.feature][0][s.relevant].push_back(s.beta);
+    if (s.k > 0) groups[s.feature][s.k][s.relevant].push_back(s.beta);
+  }
+  if (groups.empty()) throw InputError(options.source, "has no samples");
+  RelevanceFitResult result;
+  result.model.variant = options.variant;
+  nlohmann::json counts = nlohmann::json::object();
+  for (const auto& [feature, by_k] : groups) {
+    for (const auto& [k, classes] : by_k) {
+      counts[feature][k == 0 ? "all" : std::to_string(k)] = {classes[0].size(), classes[1].size()};
+      const bool pooled = k == 0;
+      const size_t needed = pooled ? 2 : static_cast<size_t>(options.min_samples_per_k);
+      if (classes[0].size() < needed || classes[1].size() < needed) {
+        if (pooled) {
+          throw InputError(options.source, "feature '" + feature + "' needs at least 2 samples with relevant = " +
+                                               std::string(classes[0].size() < 2 ? "0" : "1"));
+        }
+        result.report[feature]["k_pooled"].push_back(k);
+        continue;
+      }
+      const ChiSquaredFit relevant = fitChiSquared(classes[1]), irrelevant = fitChiSquared(classes[0]);
+      const FeatureRelevance fits{relevant.distribution, irrelevant.distribution};
+      nlohmann::json& entry = pooled ? result.report[feature] : result.report[feature]["k"][std::to_string(k)];
+      entry["relevant"] = fitJson(relevant);
+      entry["irrelevant"] = fitJson(irrelevant);
+      if (pooled) {
+        result.model.features[feature] = fits;
+      } else {
+        result.model.by_k[feature][k] = fits;
+      }
+    }
+  }
+  // One line of YAML flow (JSON is YAML): what the fits were made from.
+  result.model.fitted_on = nlohmann::json{{"samples", options.source},
+                                          {"variant", toString(options.variant)},
+                                          {"min_samples_per_k", options.min_samples_per_k},
+                                          {"counts_irrelevant_relevant", counts}}
+                               .dump();
+  return result;
+}
+
+}  // namespace phri
