@@ -2,7 +2,7 @@
 # The README's main job: builds phri (installing its Debian packages first), then runs the
 # paper's correction task in simulation with every service as its own process, in a private
 # network namespace (deploy/run-system.sh). Options go to run-system.sh:
-#   bash deploy/demo.sh [--task 1|2|3|4] [--method adaptive|fixed] [--seconds 60] [--speed 1] [--log FILE]
+#   bash deploy/demo.sh [--task 1|2|3|4] [--method adaptive|fixed|sequential] [--seconds 60] [--speed 1] [--log FILE]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash deploy/install-deps.sh >/dev/null
