@@ -141,7 +141,8 @@ double RelevanceModel::logLikelihoodRatio(const std::string& feature, double bet
     // d/dx of the log-likelihood ratio: a/x + b.
     const double a = 0.5 * (f.relevant.df - f.irrelevant.df);
     const double b = 0.5 * (1.0 / f.irrelevant.scale - 1.0 / f.relevant.scale);
-    if (a > 0.0 && b < 0.0) x = std::min(x, a / -b);
+    if (a > 0.0 && b < 0.0) x = std::min(x, a / -b);  // falls beyond its peak: hold the peak
+    if (a < 0.0 && b > 0.0) x = std::max(x, -a / b);  // rises towards β̂ = 0: hold the trough
   }
   // Both log densities are finite (logPdf clamps x/scale to [DBL_MIN, 1e300]), so is their difference.
   return f.relevant.logPdf(x) - f.irrelevant.logPdf(x);

@@ -45,7 +45,9 @@ class RelevanceModel {
   /// β̂* = a/|b| and then falls, so a near-perfectly efficient push would count as irrelevant.
   /// That contradicts the model's premise (efficient pushes are relevant, Bobu et al. §3) and
   /// comes from a few large irrelevant samples; on the authors' real pilot pushes every fitted
-  /// feature has this shape.
+  /// feature has this shape. The mirror case (a < 0 < b: the relevant fit has the smaller df,
+  /// so the ratio rises again towards β̂ = 0, as in the pilot's cup fit for K = 2) is held at
+  /// its trough β̂* = −a/b: an inefficient push is never evidence of relevance either.
   bool monotone_in_beta = true;
   std::map<std::string, FeatureRelevance> features;
   std::optional<FeatureRelevance> fallback;

@@ -122,7 +122,7 @@ TEST(ExperimentCli, OnlineWritesConsistentReproducibleOutputs) {
     EXPECT_TRUE(std::filesystem::exists(dir.path("a") + "/" + file)) << file;
   }
   const auto runs = readCsv(dir.path("a/runs.csv"));
-  ASSERT_EQ(runs.size(), 2u * 2u * 2u * 1u);  // participants × tasks × methods × trials
+  ASSERT_EQ(runs.size(), 2u * 2u * 3u * 1u);  // participants × tasks × methods (fixed, adaptive, sequential) × trials
   std::map<std::string, int> cells;
   for (const auto& r : runs) ++cells[r.at("participant") + "/" + r.at("task") + "/" + r.at("method")];
   EXPECT_EQ(cells.size(), runs.size());
@@ -147,8 +147,10 @@ TEST(ExperimentCli, OnlineWritesConsistentReproducibleOutputs) {
     EXPECT_GE(std::stod(r.at("regret_features")), 0.0);
   }
   const std::string report = slurp(dir.path("a/report.md"));
-  EXPECT_NE(report.find("**H1**"), std::string::npos);
-  EXPECT_NE(report.find("**H2**"), std::string::npos);
+  for (const char* verdict : {"**H1, adaptive**", "**H2, adaptive**", "**H1, sequential**", "**H2, sequential**",
+                              "margin 5 % of fixed's regret", "relevant, adaptive vs sequential"}) {
+    EXPECT_NE(report.find(verdict), std::string::npos) << verdict;
+  }
 
   const auto again = test::runCli(args + dir.path("b") + " --no-report");
   ASSERT_EQ(again.exit_code, 0) << again.err;

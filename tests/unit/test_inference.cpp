@@ -210,11 +210,13 @@ TEST(BetaEstimator, PushOnAnUnknownFeatureGivesLowBetaForEveryKnownOne) {
 TEST(RelevanceModel, PosteriorNeverFallsAsBetaGrows) {
   Fixture fx;
   for (const std::string name : {"table", "cup", "human"}) {
-    double previous = 0.0;
-    for (double beta = 1e-6; beta < 1e7; beta *= 1.5) {
-      const double p = fx.config.relevance.probabilityRelevant(name, beta);
-      EXPECT_GE(p, previous - 1e-12) << name << " at β̂ = " << beta;
-      previous = p;
+    for (int k : {0, 1, 2, 3}) {  // the pooled fits and those per hypothesis-space size K
+      double previous = 0.0;
+      for (double beta = 1e-6; beta < 1e7; beta *= 1.5) {
+        const double p = fx.config.relevance.probabilityRelevant(name, beta, k);
+        EXPECT_GE(p, previous - 1e-12) << name << " K " << k << " at β̂ = " << beta;
+        previous = p;
+      }
     }
   }
   RelevanceModel raw = fx.config.relevance;
