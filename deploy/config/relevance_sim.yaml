@@ -1,7 +1,7 @@
 # P(β̂ | r) per feature: maximum-likelihood χ²(df, loc = 0, scale) fits, β̂ variant `authors` (inference.yaml's beta.variant).
-# Source: simulated people (today's, before the person calibration: refit after it), made with
-#   phri experiment offline --participants 12 --trials 3 --seed 1 --out offline14
-#   phri fit-relevance --samples offline14/samples.csv --default table --out deploy/config/relevance_sim.yaml
+# Source: the calibrated simulated people (human_sim.yaml person_model: calibrated, people.yaml), made with
+#   phri experiment offline --participants 12 --trials 3 --seed 1 --out offline
+#   phri fit-relevance --samples offline/samples.csv --default table --out deploy/config/relevance_sim.yaml
 # on the task study.yaml (docs/results.md, "Offline β̂ experiment"). `features`: pooled over the
 # hypothesis-space sizes K; `by_k`: per K where both classes have at least 20 samples (the K
 # column is samples.csv's known_count; fitted_on has the counts). Features not in the
@@ -11,46 +11,46 @@ prior_relevant: 0.5
 monotone_in_beta: true
 features:
   cup:
-    relevant: {df: 0.70278971517630262, scale: 4.6443826654536036}
-    irrelevant: {df: 0.94954029110585159, scale: 0.14383935174932413}
+    relevant: {df: 1.0145429021670065, scale: 2.1703950505211509}
+    irrelevant: {df: 0.83190999943117527, scale: 0.10480256744591361}
   human:
-    relevant: {df: 1.4163517040898053, scale: 4.831586404110241}
-    irrelevant: {df: 0.7041961210030474, scale: 0.61258080145629934}
+    relevant: {df: 0.80012461250550615, scale: 14.408050783972129}
+    irrelevant: {df: 0.76912967916284292, scale: 1.6746432197257468}
   table:
-    relevant: {df: 1.3153834582104567, scale: 12.821555136406394}
-    irrelevant: {df: 0.78138805515958787, scale: 1.0069190914316719}
+    relevant: {df: 0.86127127161113659, scale: 9.5207527114240076}
+    irrelevant: {df: 0.64648838223290395, scale: 1.5765569656002483}
 default:
-    relevant: {df: 1.3153834582104567, scale: 12.821555136406394}
-    irrelevant: {df: 0.78138805515958787, scale: 1.0069190914316719}
+    relevant: {df: 0.86127127161113659, scale: 9.5207527114240076}
+    irrelevant: {df: 0.64648838223290395, scale: 1.5765569656002483}
 by_k:
   cup:
     1:
-        relevant: {df: 0.72634652809786437, scale: 2.2468782078243223}
-        irrelevant: {df: 0.995634180983475, scale: 0.068590081849950593}
+        relevant: {df: 1.0680475409488199, scale: 1.0308337452134781}
+        irrelevant: {df: 0.86618411986441557, scale: 0.050327812427433491}
     2:
-        relevant: {df: 0.72634654007848531, scale: 4.4937563415270105}
-        irrelevant: {df: 0.99563418099577217, scale: 0.13718016369820688}
+        relevant: {df: 1.0680475221373713, scale: 2.0616675267389661}
+        irrelevant: {df: 0.86618412967792979, scale: 0.10065562371447966}
     3:
-        relevant: {df: 0.72634652514497555, scale: 6.7406346508763368}
-        irrelevant: {df: 0.99563419119592089, scale: 0.20577024343921965}
+        relevant: {df: 1.068047526456273, scale: 3.0925012776031915}
+        irrelevant: {df: 0.86618413539654371, scale: 0.15098343457491528}
   human:
     1:
-        relevant: {df: 1.530616733101873, scale: 2.235447153073562}
-        irrelevant: {df: 0.72785742169453305, scale: 0.29633346540739458}
+        relevant: {df: 0.83154616047296026, scale: 6.9318076364686778}
+        irrelevant: {df: 0.79790577927705908, scale: 0.80712399618592912}
     2:
-        relevant: {df: 1.5306167122143446, scale: 4.4708943671590875}
-        irrelevant: {df: 0.72785741665945014, scale: 0.59266693491466782}
+        relevant: {df: 0.83154619514092254, scale: 13.863614694949872}
+        irrelevant: {df: 0.79790578406091583, scale: 1.6142479826936085}
     3:
-        relevant: {df: 1.5306167297776883, scale: 6.7063414737854821}
-        irrelevant: {df: 0.72785741665945014, scale: 0.88900040237200151}
+        relevant: {df: 0.83154618129718949, scale: 20.795422388630804}
+        irrelevant: {df: 0.79790578406091583, scale: 2.4213719740404134}
   table:
     1:
-        relevant: {df: 1.4118547626034355, scale: 5.9727324586358446}
-        irrelevant: {df: 0.81119448142333395, scale: 0.48496049256667306}
+        relevant: {df: 0.89830780181776115, scale: 4.5641097505055628}
+        irrelevant: {df: 0.66607754270660158, scale: 0.76509542571222555}
     2:
-        relevant: {df: 1.4118548225464755, scale: 11.94546441010376}
-        irrelevant: {df: 0.81119446126843586, scale: 0.96992100923195557}
+        relevant: {df: 0.89830777004648632, scale: 9.1282198238572541}
+        irrelevant: {df: 0.66607753679327708, scale: 1.5301908650092275}
     3:
-        relevant: {df: 1.4118548306860321, scale: 17.918196511854536}
-        irrelevant: {df: 0.8111944612492088, scale: 1.4548815138824174}
-fitted_on: {"counts_irrelevant_relevant":{"cup":{"1":[71,36],"2":[142,72],"3":[71,36],"all":[284,144]},"human":{"1":[71,35],"2":[142,70],"3":[71,35],"all":[284,140]},"table":{"1":[71,36],"2":[142,72],"3":[71,36],"all":[284,144]}},"min_samples_per_k":20,"samples":"offline14/samples.csv","variant":"authors"}
+        relevant: {df: 0.89830779922451531, scale: 13.692329291043881}
+        irrelevant: {df: 0.66607754812359499, scale: 2.2952862584698548}
+fitted_on: {"counts_irrelevant_relevant":{"cup":{"1":[237,71],"2":[474,142],"3":[237,71],"all":[948,284]},"human":{"1":[226,80],"2":[452,160],"3":[226,80],"all":[904,320]},"table":{"1":[217,91],"2":[434,182],"3":[217,91],"all":[868,364]}},"min_samples_per_k":20,"samples":"offline/samples.csv","variant":"authors"}
