@@ -16,4 +16,8 @@ struct KsResult {
 /// (Press et al., Numerical Recipes, 14.3), as scipy's ks_2samp 'asymp' mode up to the correction.
 KsResult twoSampleKs(std::vector<double> a, std::vector<double> b);
 
+/// The same with weights on `b` (non-negative, not all zero; the ECDF of b is weighted), m in
+/// the p-value replaced by the effective sample size (Σw)²/Σw² (Kish).
+KsResult twoSampleKs(std::vector<double> a, const std::vector<double>& b, const std::vector<double>& weights);
+
 }  // namespace phri

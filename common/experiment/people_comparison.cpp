@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <fstream>
 #include <map>
+#include <numeric>
 #include <set>
 #include <tuple>
 
@@ -13,6 +14,19 @@ namespace phri {
 namespace {
 
 const char* relevanceName(bool relevant) { return relevant ? "relevant" : "irrelevant"; }
+
+double weightedMedian(const std::vector<double>& v, const std::vector<double>& w) {
+  std::vector<size_t> order(v.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return v[a] < v[b]; });
+  const double half = 0.5 * std::accumulate(w.begin(), w.end(), 0.0);
+  double sum = 0.0;
+  for (size_t i : order) {
+    sum += w[i];
+    if (sum >= half) return v[i];
+  }
+  return v[order.back()];
+}
 
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
@@ -38,12 +52,14 @@ std::vector<ComparedValue> realValues(const std::vector<ScoredFeature>& scored, 
     const bool converged = s.status == CorrectionStatus::kConverged;
     const std::string relevance = relevanceName(s.relevant);
     if (seen.emplace(s.participant, s.u_h_norm2, s.feature).second) {
-      out.push_back({"real", "u_h_norm", s.feature, relevance, std::sqrt(s.u_h_norm2)});
-      if (converged && s.u_h_norm2 > 0.0) out.push_back({"real", "rho", s.feature, relevance, s.u_star_norm2 / s.u_h_norm2});
+      out.push_back({"real", "u_h_norm", s.feature, relevance, std::sqrt(s.u_h_norm2), s.corrected});
+      if (converged && s.u_h_norm2 > 0.0) {
+        out.push_back({"real", "rho", s.feature, relevance, s.u_star_norm2 / s.u_h_norm2, s.corrected});
+      }
     }
     if (converged) {
-      out.push_back({"real", "beta_authors", s.feature, relevance, s.beta_authors});
-      out.push_back({"real", "beta_paper", s.feature, relevance, s.beta_paper});
+      out.push_back({"real", "beta_authors", s.feature, relevance, s.beta_authors, s.corrected});
+      out.push_back({"real", "beta_paper", s.feature, relevance, s.beta_paper, s.corrected});
     }
   }
   for (const auto& run : runs) {
@@ -62,12 +78,14 @@ std::vector<ComparedValue> simulatedValues(const OfflineResult& result) {
     const bool converged = s.status == toString(CorrectionStatus::kConverged);
     const std::string relevance = relevanceName(s.relevant);
     if (seen.emplace(s.participant, s.trial, s.corrected, s.push, s.feature).second) {
-      out.push_back({"simulated", "u_h_norm", s.feature, relevance, std::sqrt(s.u_h_norm2)});
-      if (converged && s.u_h_norm2 > 0.0) out.push_back({"simulated", "rho", s.feature, relevance, s.u_star_norm2 / s.u_h_norm2});
+      out.push_back({"simulated", "u_h_norm", s.feature, relevance, std::sqrt(s.u_h_norm2), s.corrected});
+      if (converged && s.u_h_norm2 > 0.0) {
+        out.push_back({"simulated", "rho", s.feature, relevance, s.u_star_norm2 / s.u_h_norm2, s.corrected});
+      }
     }
     if (converged) {
-      out.push_back({"simulated", "beta_authors", s.feature, relevance, s.beta_authors});
-      out.push_back({"simulated", "beta_paper", s.feature, relevance, s.beta_paper});
+      out.push_back({"simulated", "beta_authors", s.feature, relevance, s.beta_authors, s.corrected});
+      out.push_back({"simulated", "beta_paper", s.feature, relevance, s.beta_paper, s.corrected});
     }
   }
   std::set<std::string> features;
@@ -87,21 +105,35 @@ std::vector<ComparedValue> simulatedValues(const OfflineResult& result) {
 }
 
 std::vector<ComparisonRow> compareValues(const std::vector<ComparedValue>& values) {
-  std::map<std::tuple<std::string, std::string, std::string>, std::vector<double>> real, sim;
-  for (const auto& v : values) (v.source == "real" ? real : sim)[{v.quantity, v.feature, v.relevance}].push_back(v.value);
+  using Key = std::tuple<std::string, std::string, std::string>;
+  std::map<Key, std::vector<const ComparedValue*>> real, sim;
+  for (const auto& v : values) (v.source == "real" ? real : sim)[{v.quantity, v.feature, v.relevance}].push_back(&v);
   std::vector<ComparisonRow> rows;
   for (const auto& [key, r] : real) {
     const auto it = sim.find(key);
     if (it == sim.end()) continue;
+    // Weights that give the simulated values the real class's mix of conditions.
+    std::map<std::string, double> real_share, sim_count;
+    for (const auto* v : r) real_share[v->condition] += 1.0 / r.size();
+    for (const auto* v : it->second) sim_count[v->condition] += 1.0;
+    std::vector<double> real_values, sim_values, weights;
+    for (const auto* v : r) real_values.push_back(v->value);
+    for (const auto* v : it->second) {
+      sim_values.push_back(v->value);
+      const auto share = real_share.find(v->condition);
+      weights.push_back(share == real_share.end() ? 0.0 : share->second / sim_count[v->condition]);
+    }
     ComparisonRow row;
     std::tie(row.quantity, row.feature, row.relevance) = key;
     row.real_samples = static_cast<int>(r.size());
-    row.simulated_samples = static_cast<int>(it->second.size());
-    row.real_median = median(r);
-    row.simulated_median = median(it->second);
-    const KsResult ks = twoSampleKs(r, it->second);
+    row.simulated_samples = static_cast<int>(sim_values.size());
+    row.real_median = median(real_values);
+    const bool weighted = std::accumulate(weights.begin(), weights.end(), 0.0) > 0.0;
+    row.simulated_median = weighted ? weightedMedian(sim_values, weights) : median(sim_values);
+    const KsResult ks = weighted ? twoSampleKs(real_values, sim_values, weights) : twoSampleKs(real_values, sim_values);
     row.ks = ks.statistic;
     row.p_value = ks.p_value;
+    row.ks_unweighted = twoSampleKs(real_values, sim_values).statistic;
     rows.push_back(row);
   }
   return rows;
@@ -116,22 +148,24 @@ void writeComparison(const std::vector<ComparedValue>& values, const std::vector
   for (const auto& v : values) all << v.source << "," << v.quantity << "," << v.feature << "," << v.relevance << "," << v.value << "\n";
   std::ofstream csv(dir + "/comparison.csv");
   csv.precision(6);
-  csv << "quantity,feature,relevance,real_samples,simulated_samples,real_median,simulated_median,ks,p_value\n";
+  csv << "quantity,feature,relevance,real_samples,simulated_samples,real_median,simulated_median,ks,p_value,ks_unweighted\n";
   for (const auto& r : rows) {
     csv << r.quantity << "," << r.feature << "," << r.relevance << "," << r.real_samples << "," << r.simulated_samples << ","
-        << r.real_median << "," << r.simulated_median << "," << r.ks << "," << r.p_value << "\n";
+        << r.real_median << "," << r.simulated_median << "," << r.ks << "," << r.p_value << "," << r.ks_unweighted << "\n";
   }
   std::ofstream md(dir + "/comparison.md");
   md.precision(3);
   md << "# " << title << "\n\n"
      << "Two-sample Kolmogorov–Smirnov statistic D per quantity, feature and relevance (D ≤ 0.15: the\n"
-     << "calibration target where the real class has ≥ 30 samples). ρ = ‖u*‖²/‖u_H‖², ‖u_H‖ in N·m.\n\n"
-     << "| quantity | feature | relevance | real n | sim n | real median | sim median | KS D | p |\n"
-     << "|---|---|---|---|---|---|---|---|---|\n";
+     << "calibration target where the real class has ≥ 30 samples). ρ = ‖u*‖²/‖u_H‖², ‖u_H‖ in N·m.\n"
+     << "Simulated values are weighted to the real class's mix of what people were correcting\n"
+     << "(the experiment runs each condition equally often); D unweighted beside it.\n\n"
+     << "| quantity | feature | relevance | real n | sim n | real median | sim median | KS D | p | D unweighted |\n"
+     << "|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& r : rows) {
     md << "| " << r.quantity << " | " << r.feature << " | " << r.relevance << " | " << r.real_samples << " | "
        << r.simulated_samples << " | " << r.real_median << " | " << r.simulated_median << " | " << r.ks << " | "
-       << r.p_value << " |\n";
+       << r.p_value << " | " << r.ks_unweighted << " |\n";
   }
 }
 

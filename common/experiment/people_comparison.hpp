@@ -20,13 +20,18 @@ struct ComparedValue {
   std::string feature;    ///< the known feature; "all" for gap
   std::string relevance;  ///< "relevant", "irrelevant" or "all"
   double value = 0.0;
+  std::string condition = "";  ///< what the pushing person was correcting (per-push quantities)
 };
 
 struct ComparisonRow {
   std::string quantity, feature, relevance;
   int real_samples = 0, simulated_samples = 0;
-  double real_median = 0.0, simulated_median = 0.0;
+  double real_median = 0.0, simulated_median = 0.0;  ///< the simulated one composition-matched
+  /// KS with the simulated values weighted so that the mix of what people were correcting
+  /// (table, cup, human, accident) is the real class's: the experiment runs every condition
+  /// equally often, the recordings do not. p from the effective sample size (Σw)²/Σw².
   double ks = 0.0, p_value = 1.0;
+  double ks_unweighted = 0.0;  ///< the same without weights
 };
 
 /// The values of real pushes: `scored` (phri score-recorded's rows) and `runs` (one-feature runs,

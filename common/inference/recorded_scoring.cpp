@@ -33,6 +33,7 @@ std::vector<ScoredFeature> scoreRecordedPushes(const RecordedPushFile& data, con
       row.run = push.run;
       row.feature = f.name;
       row.relevant = push.corrected == f.name;
+      row.corrected = push.corrected;
       row.known_count = k;
       row.delta_phi = f.delta_phi;
       row.authors_delta_phi = push.authors_delta_phi.at(f.name);

@@ -16,6 +16,7 @@ struct ScoredFeature {
   int push = 0;                  ///< the record's index in the file
   int participant = -1;
   std::string run;               ///< the record's run (with participant, the filter's task)
+  std::string corrected;         ///< what the person was correcting (a feature or "accident")
   std::string feature;
   bool relevant = false;         ///< the person was correcting this feature
   int known_count = 0;           ///< K, the size of the hypothesis space

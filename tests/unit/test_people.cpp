@@ -67,6 +67,12 @@ TEST(KsTest, MatchesAHandComputationAndItsLimits) {
   for (double& x : c) x += 1.0;
   EXPECT_GT(twoSampleKs(a, b).p_value, 0.01);
   EXPECT_LT(twoSampleKs(a, c).p_value, 1e-10);
+  // Weights: a sample that is half 0s and half 1s, weighted to all 1s, matches {1}.
+  EXPECT_NEAR(twoSampleKs({1.0}, {0.0, 1.0}, {0.0, 1.0}).statistic, 0.0, 1e-12);
+  EXPECT_NEAR(twoSampleKs({1.0}, {0.0, 1.0}).statistic, 0.5, 1e-12);
+  EXPECT_NEAR(twoSampleKs(a, b, std::vector<double>(b.size(), 3.0)).p_value, twoSampleKs(a, b).p_value, 1e-12);
+  EXPECT_THROW(twoSampleKs({1.0}, {1.0}, {0.0}), InputError);
+  EXPECT_THROW(twoSampleKs({1.0}, {1.0}, {-1.0}), InputError);
   EXPECT_THROW(twoSampleKs({}, {1.0}), InputError);
   EXPECT_THROW(twoSampleKs({std::nan("")}, {1.0}), InputError);
 }
