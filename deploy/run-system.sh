@@ -44,6 +44,8 @@ trap 'kill $(jobs -p) 2>/dev/null || true; wait 2>/dev/null || true; rm -rf "$wo
 cfg=$PWD/deploy/config
 task_file=$PWD/deploy/tasks/study.yaml   # the posture of the authors' user study
 url="udpm://239.255.76.67:7667?ttl=0"
+# A duration in the arm clock's seconds for a wall-clock duration (the graph runs --speed × real time).
+scaled() { awk "BEGIN{print $1 * $speed}"; }
 sed "s|^preset:.*|preset: $preset|; s|^task: .*|task: $task_file|; s|^people: .*|people: $cfg/people.yaml|" "$cfg/human_sim.yaml" > "$work/human.yaml"
 sed "s|^known:.*|known: [$known]|; s|^task: .*|task: $task_file|; s|^inference: .*|inference: $cfg/inference.yaml|" \
   "$cfg/beta_estimator.yaml" > "$work/estimator.yaml"
@@ -58,7 +60,6 @@ start=$(sed -n 's/^start: *//p' "$task_file")
 # Faster than real time: the arm's clock runs at --speed × the wall clock; the intervals that
 # must cover wall-clock work (the planner's heartbeat for the watchdog, a replan's compute time
 # for the lookahead) grow with it in simulated time.
-scaled() { awk "BEGIN{print $1 * $speed}"; }
 sed "s|^initial_q:.*|initial_q: $start|; s|^robot: .*|robot: $PWD/deploy/robots/j2s7s300.urdf|; s|^time_scale:.*|time_scale: $speed|;
      s|^\( *watchdog_timeout:\) *[0-9.]*|\1 $(scaled 3)|" "$cfg/arm_sim.yaml" > "$work/arm.yaml"
 cat > "$work/stack.yaml" <<YAML

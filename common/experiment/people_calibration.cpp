@@ -72,6 +72,20 @@ RandomEffect fitEffect(const std::vector<const ObservedPush*>& pushes, const std
   const RandomEffectFit fit = fitOneWayRandomEffects(centred, groups);
   effect.between_person_sd = fit.between_sd;
   effect.within_person_sd = fit.within_sd;
+  // Each feature with its own mean also gets its own within-person spread.
+  for (const auto& [feature, mean] : effect.mean) {
+    std::vector<double> own;
+    std::vector<int> own_groups;
+    for (size_t i = 0; i < pushes.size(); ++i) {
+      if (pushes[i]->corrected == feature) {
+        own.push_back(centred[i]);
+        own_groups.push_back(groups[i]);
+      }
+    }
+    if (feature != "default" && static_cast<int>(own.size()) >= min_pushes) {
+      effect.within_person_sd_by_feature[feature] = fitOneWayRandomEffects(own, own_groups).within_sd;
+    }
+  }
   return effect;
 }
 
@@ -117,6 +131,7 @@ void fitTruncatedMagnitude(const std::vector<const ObservedPush*>& pushes, Rando
   }
   effect.between_person_sd = std::sqrt(between_share) * s;
   effect.within_person_sd = std::sqrt(1.0 - between_share) * s;
+  effect.within_person_sd_by_feature.clear();  // one spread: the truncated fit estimates one
 }
 
 }  // namespace

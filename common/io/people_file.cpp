@@ -16,6 +16,11 @@ RandomEffect readEffect(const YamlContext& c) {
   for (const auto& kv : means.node) e.mean[kv.first.as<std::string>()] = readDouble(means, kv.first.as<std::string>());
   e.between_person_sd = readDouble(c, "between_person_sd");
   e.within_person_sd = readDouble(c, "within_person_sd");
+  if (c.has("within_person_sd_by_feature")) {
+    const YamlContext by = c.child("within_person_sd_by_feature");
+    if (!by.node.IsMap()) throw InputError(by.where, "expected {feature: sd, ...}");
+    for (const auto& kv : by.node) e.within_person_sd_by_feature[kv.first.as<std::string>()] = readDouble(by, kv.first.as<std::string>());
+  }
   return e;
 }
 
@@ -55,6 +60,15 @@ void writeEffect(std::ostream& out, const char* key, const RandomEffect& e, cons
     first = false;
   }
   out << "}\n  between_person_sd: " << e.between_person_sd << "\n  within_person_sd: " << e.within_person_sd << "\n";
+  if (!e.within_person_sd_by_feature.empty()) {
+    out << "  within_person_sd_by_feature: {";
+    bool first_sd = true;
+    for (const auto& [feature, sd] : e.within_person_sd_by_feature) {
+      out << (first_sd ? "" : ", ") << feature << ": " << sd;
+      first_sd = false;
+    }
+    out << "}\n";
+  }
 }
 
 void writeResidual(std::ostream& out, const std::string& indent, const ResidualDirection& r) {

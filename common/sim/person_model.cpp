@@ -33,6 +33,11 @@ double RandomEffect::meanFor(const std::string& feature) const {
   return it != mean.end() ? it->second : mean.at("default");
 }
 
+double RandomEffect::withinSdFor(const std::string& feature) const {
+  const auto it = within_person_sd_by_feature.find(feature);
+  return it != within_person_sd_by_feature.end() ? it->second : within_person_sd;
+}
+
 double LogNormal::median() const { return shift + std::exp(log_mean); }
 
 const ResidualDirection& PersonPopulation::residualFor(const std::string& feature) const {
@@ -47,6 +52,9 @@ void PersonPopulation::validate(const std::string& where) const {
     if (!effect->mean.count("default")) throw InputError(where + ": " + name, "needs a 'default' mean");
     for (const auto& [feature, value] : effect->mean) {
       if (!std::isfinite(value)) throw InputError(where + ": " + name + ".mean." + feature, "is not finite");
+    }
+    for (const auto& [feature, sd] : effect->within_person_sd_by_feature) {
+      if (!(sd >= 0.0) || !std::isfinite(sd)) throw InputError(where + ": " + name + ".within_person_sd_by_feature." + feature, "must be finite and >= 0");
     }
     if (!(effect->between_person_sd >= 0.0) || !(effect->within_person_sd >= 0.0) ||
         !std::isfinite(effect->between_person_sd) || !std::isfinite(effect->within_person_sd)) {
@@ -107,7 +115,7 @@ Eigen::VectorXd PersonModel::correctionDirection(const std::string& feature, con
   }
   const Eigen::VectorXd d = descent.normalized();
   const double rho = logistic(population_.efficiency.meanFor(feature) + traits_.efficiency_offset +
-                              population_.efficiency.within_person_sd * normal(rng));
+                              population_.efficiency.withinSdFor(feature) * normal(rng));
   const double kappa = std::sqrt(rho);
   const std::string name = population_.residual.count(feature) ? feature : "default";
   // The ignored part: drawn until it has a component off d (a draw exactly along d has

@@ -23,8 +23,11 @@ namespace phri {
 struct RandomEffect {
   std::map<std::string, double> mean;  ///< by intended feature ("accident" too); "default" for the rest
   double between_person_sd = 0.0;      ///< sd of the person offset
-  double within_person_sd = 0.0;       ///< sd of one push around its person's value
+  double within_person_sd = 0.0;       ///< sd of one push around its person's value (pooled)
+  /// Per intended feature where it has its own (people correct some features more evenly).
+  std::map<std::string, double> within_person_sd_by_feature;
   double meanFor(const std::string& feature) const;
+  double withinSdFor(const std::string& feature) const;
 };
 
 /// The direction of the part of a push its feature ignores: e = unit(P⊥ z), z ~ N(mean, covariance)

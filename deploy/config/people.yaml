@@ -1,13 +1,14 @@
 # Simulated people's population, fitted to real recorded pushes by
 #   phri calibrate-people --data pushes.json --fit-participants all --task study.yaml --out people.yaml
-# at commit 4770447-dirty from 554 records (223 distinct pushes, 12 people, 142 one-feature runs). Estimators: common/experiment/people_calibration.hpp;
+# at commit d2b971a-dirty from 554 records (223 distinct pushes, 12 people, 142 one-feature runs). Estimators: common/experiment/people_calibration.hpp;
 # meaning of every number: common/sim/person_model.hpp and docs/results.md ("Calibrated people").
 dof: 7
-source: "pushes.json, participants all, 223 distinct pushes of 12 people, commit 4770447-dirty"
+source: "pushes.json, participants all, 223 distinct pushes of 12 people, commit d2b971a-dirty"
 efficiency:   # logit(rho), rho = cos^2(push, steepest descent of the intended feature)
   mean: {cup: 0.2720334488, default: 0.28767327, human: 0.04356052887, table: 0.5028123359}
   between_person_sd: 0.2108843559
   within_person_sd: 1.70765839
+  within_person_sd_by_feature: {cup: 1.571263341, human: 1.157984972, table: 1.625176489}
 magnitude:   # ln |u| (N m) meant, before truncation at detection
   mean: {accident: 2.195747779, cup: 1.273778159, default: 2.116687017, human: 1.847092787, table: 1.404827172}
   between_person_sd: 0.1768345431

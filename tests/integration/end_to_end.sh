@@ -3,7 +3,8 @@
 # run in its own network namespace): on task 1 (the robot knows table height, the person
 # corrects it) both methods learn θ_table upward; on task 2 (the robot knows only cup
 # orientation, the person corrects table height) the adaptive method changes θ_cup far less
-# than the fixed one. The sequential method (the adaptive update with the relevance filter's
+# than the fixed one — by the length of the θ̂ path (the paper's second measure), since a fixed
+# learner can go one way and back and end near where it began. The sequential method (the adaptive update with the relevance filter's
 # posterior) must learn θ_table upward on task 1 and change θ_cup on task 2 far less than fixed;
 # the sequential-relevance issue's stricter targets (within 10 % of fixed on task 1, at most
 # 0.3 × fixed on task 2) are printed, not yet asserted (docs/results.md says where they stand).
@@ -30,20 +31,20 @@ r = json.load(open(sys.argv[1]))
 print(r["theta_path"][-1][0], r["theta_path_length"])' "$work/$name.json")
   echo "$name: θ̂ final ${final[$name]}, path length ${length[$name]}, $(grep -c "interaction [0-9]*:" "$work/$name.out") interactions"
 done
-python3 - "${final[task1-adaptive]}" "${final[task1-fixed]}" "${final[task2-adaptive]}" "${final[task2-fixed]}" \
-  "${final[task1-sequential]}" "${final[task2-sequential]}" <<'PY'
+python3 - "${final[task1-adaptive]}" "${final[task1-fixed]}" "${length[task2-adaptive]}" "${length[task2-fixed]}" \
+  "${final[task1-sequential]}" "${length[task2-sequential]}" <<'PY'
 import sys
-t1a, t1f, t2a, t2f, t1s, t2s = map(float, sys.argv[1:])
+t1a, t1f, t2a, t2f, t1s, t2s = map(float, sys.argv[1:])  # task 2: θ̂ path lengths
 problems = []
 if not t1a > 0.05: problems.append(f"task 1 adaptive did not learn θ_table upward ({t1a})")
 if not t1f > 0.05: problems.append(f"task 1 fixed did not learn θ_table upward ({t1f})")
-if not abs(t2f) > 0.05: problems.append(f"task 2 fixed learned nothing about θ_cup ({t2f}): the test shows nothing")
-if not abs(t2a) < 0.5 * abs(t2f): problems.append(f"task 2: adaptive changed θ_cup by {t2a}, not far less than fixed {t2f}")
+if not t2f > 0.05: problems.append(f"task 2 fixed learned nothing about θ_cup (path {t2f}): the test shows nothing")
+if not t2a < 0.5 * t2f: problems.append(f"task 2: adaptive's θ_cup path {t2a} is not far shorter than fixed's {t2f}")
 if not t1s > 0.05: problems.append(f"task 1 sequential did not learn θ_table upward ({t1s})")
-if not abs(t2s) < 0.5 * abs(t2f): problems.append(f"task 2: sequential changed θ_cup by {t2s}, not far less than fixed {t2f}")
-print("task 2: adaptive/fixed |Δθ_cup| = %.2f" % (abs(t2a) / abs(t2f) if t2f else float("nan")))
-print("task 1: sequential/fixed θ_table = %.3f; task 2: sequential/fixed |Δθ_cup| = %.3f" %
-      (t1s / t1f if t1f else float("nan"), abs(t2s) / abs(t2f) if t2f else float("nan")))
+if not t2s < 0.5 * t2f: problems.append(f"task 2: sequential's θ_cup path {t2s} is not far shorter than fixed's {t2f}")
+print("task 2: adaptive/fixed θ_cup path = %.2f" % (t2a / t2f if t2f else float("nan")))
+print("task 1: sequential/fixed θ_table = %.3f; task 2: sequential/fixed θ_cup path = %.3f" %
+      (t1s / t1f if t1f else float("nan"), t2s / t2f if t2f else float("nan")))
 if problems:
     print("FAIL: " + "; ".join(problems)); sys.exit(1)
 PY

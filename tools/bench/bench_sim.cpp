@@ -4,8 +4,10 @@
 #include <benchmark/benchmark.h>
 
 #include "dynamics/rnea.hpp"
+#include "io/people_file.hpp"
 #include "io/task_file.hpp"
 #include "sim/simulated_arm.hpp"
+#include "sim/simulated_human.hpp"
 
 namespace {
 
@@ -69,6 +71,42 @@ void BM_SimulatedArmStep(benchmark::State& state) {
 }
 // Wall time: lockstep speed is what a wall clock sees.
 BENCHMARK(BM_SimulatedArmStep)->UseRealTime();
+
+// The simulated person watching one 20 s task at 100 Hz (every ARM_STATUS of a run, the
+// pushes included): argument 0 the wrench person, 1 the calibrated person (people.yaml). The
+// time is per task; "per_status" is the mean cost of one observe().
+void BM_PersonWatchesTask(benchmark::State& state) {
+  phri::FeatureSet features = task().featureSet();
+  phri::SimulatedHumanConfig config;
+  config.theta_star = {{"table", 1.0}};
+  config.acceptable_cost = 0.0;
+  if (state.range(0) == 1) {
+    config.style = phri::PersonStyle::kCalibrated;
+    config.person = phri::PersonModel(phri::loadPeople(std::string(PHRI_SOURCE_DIR) + "/deploy/config/people.yaml"), {});
+  }
+  const phri::Trajectory plan = task().straightLine();
+  int pushes = 0;
+  for (auto _ : state) {
+    phri::SimulatedHuman human(features, config);
+    human.setPlan(phri::TimedPlan{1, 0, plan});
+    for (int i = 0; i < 2000; ++i) {
+      phri::ArmStatus s;
+      s.utime = 10'000 * i;
+      s.seq = i;
+      s.trajectory_time = 0.01 * i;
+      s.q = plan.positionAt(s.trajectory_time);
+      s.dq = Eigen::VectorXd::Zero(7);
+      s.tau_external = Eigen::VectorXd::Zero(7);
+      s.mode = phri::ArmMode::kTracking;
+      s.plan_id = 1;
+      benchmark::DoNotOptimize(human.observe(s));
+    }
+    pushes += static_cast<int>(human.pushes().size());
+  }
+  state.counters["per_status"] = benchmark::Counter(2000.0 * state.iterations(), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["pushes"] = benchmark::Counter(pushes, benchmark::Counter::kAvgIterations);
+}
+BENCHMARK(BM_PersonWatchesTask)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
