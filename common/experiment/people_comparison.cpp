@@ -1,6 +1,7 @@
 #include "experiment/people_comparison.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <map>
 #include <numeric>
@@ -43,6 +44,21 @@ void addRunValues(std::vector<ComparedValue>& out, const std::string& source, co
   }
 }
 
+// One (push, space, known feature) row: ρ and ‖u_H‖ once per physical push (`first`), β̂ per
+// row; ρ and β̂ only from a converged u*.
+void addPushValues(std::vector<ComparedValue>& out, const std::string& source, const std::string& feature,
+                   const std::string& relevance, const std::string& condition, bool first, bool converged, double u_h_norm2,
+                   double u_star_norm2, double beta_authors, double beta_paper) {
+  if (first) {
+    out.push_back({source, "u_h_norm", feature, relevance, std::sqrt(u_h_norm2), condition});
+    if (converged && u_h_norm2 > 0.0) out.push_back({source, "rho", feature, relevance, u_star_norm2 / u_h_norm2, condition});
+  }
+  if (converged) {
+    out.push_back({source, "beta_authors", feature, relevance, beta_authors, condition});
+    out.push_back({source, "beta_paper", feature, relevance, beta_paper, condition});
+  }
+}
+
 }  // namespace
 
 std::vector<ComparedValue> realValues(const std::vector<ScoredFeature>& scored, const std::vector<ObservedRun>& runs) {
@@ -51,16 +67,8 @@ std::vector<ComparedValue> realValues(const std::vector<ScoredFeature>& scored, 
   for (const auto& s : scored) {
     const bool converged = s.status == CorrectionStatus::kConverged;
     const std::string relevance = relevanceName(s.relevant);
-    if (seen.emplace(s.participant, s.u_h_norm2, s.feature).second) {
-      out.push_back({"real", "u_h_norm", s.feature, relevance, std::sqrt(s.u_h_norm2), s.corrected});
-      if (converged && s.u_h_norm2 > 0.0) {
-        out.push_back({"real", "rho", s.feature, relevance, s.u_star_norm2 / s.u_h_norm2, s.corrected});
-      }
-    }
-    if (converged) {
-      out.push_back({"real", "beta_authors", s.feature, relevance, s.beta_authors, s.corrected});
-      out.push_back({"real", "beta_paper", s.feature, relevance, s.beta_paper, s.corrected});
-    }
+    addPushValues(out, "real", s.feature, relevance, s.corrected, seen.emplace(s.participant, s.u_h_norm2, s.feature).second,
+                  converged, s.u_h_norm2, s.u_star_norm2, s.beta_authors, s.beta_paper);
   }
   for (const auto& run : runs) {
     // Which one-feature robot a run had is its relevance; the known feature is the corrected
@@ -77,16 +85,9 @@ std::vector<ComparedValue> simulatedValues(const OfflineResult& result) {
   for (const auto& s : result.samples) {
     const bool converged = s.status == toString(CorrectionStatus::kConverged);
     const std::string relevance = relevanceName(s.relevant);
-    if (seen.emplace(s.participant, s.trial, s.corrected, s.push, s.feature).second) {
-      out.push_back({"simulated", "u_h_norm", s.feature, relevance, std::sqrt(s.u_h_norm2), s.corrected});
-      if (converged && s.u_h_norm2 > 0.0) {
-        out.push_back({"simulated", "rho", s.feature, relevance, s.u_star_norm2 / s.u_h_norm2, s.corrected});
-      }
-    }
-    if (converged) {
-      out.push_back({"simulated", "beta_authors", s.feature, relevance, s.beta_authors, s.corrected});
-      out.push_back({"simulated", "beta_paper", s.feature, relevance, s.beta_paper, s.corrected});
-    }
+    addPushValues(out, "simulated", s.feature, relevance, s.corrected,
+                  seen.emplace(s.participant, s.trial, s.corrected, s.push, s.feature).second, converged, s.u_h_norm2,
+                  s.u_star_norm2, s.beta_authors, s.beta_paper);
   }
   std::set<std::string> features;
   for (const auto& t : result.trials) {

@@ -48,43 +48,33 @@ def main(out):
     for r in csv.DictReader(open(f"{out}/roc.csv")):
         curves.setdefault((r["score"], r["feature"]), []).append((float(r["fpr"]), float(r["tpr"])))
     panels = features + ["all"]
-    fig, axes = plt.subplots(1, len(panels), figsize=(4 * len(panels), 4), squeeze=False)
-    for ax, feature in zip(axes[0], panels):
-        for score, style in [("posterior P(r=1), beta_authors, in-sample fit", "-"),
-                             ("posterior P(r=1), beta_paper, in-sample fit", "--"),
-                             ("authors_beta (theirs, logged)", ":")]:
-            points = curves.get((score, feature))
-            if not points:
-                continue
-            x, y = zip(*points)
-            auc = np.trapz(y, x)
-            label = score.replace("posterior P(r=1), ", "P(r=1|β̂): ").replace(", in-sample fit", "")
-            ax.plot(x, y, style, label=f"{label}, AUC {auc:.2f}")
-        ax.plot([0, 1], [0, 1], color="grey", lw=0.5)
-        ax.set_title(feature)
-        ax.set_xlabel("false positive rate")
-        ax.set_ylabel("true positive rate")
-        ax.legend(fontsize=7, loc="lower right")
-    fig.tight_layout()
-    fig.savefig(f"{out}/roc.png", dpi=110)
-
+    rename = lambda score: score.replace("posterior P(r=1), ", "P(r=1|β̂): ").replace(", in-sample fit", "")
+    roc_panels(curves, panels, [("posterior P(r=1), beta_authors, in-sample fit", "-", None),
+                                ("posterior P(r=1), beta_paper, in-sample fit", "--", None),
+                                ("authors_beta (theirs, logged)", ":", None)], rename, f"{out}/roc.png")
     # Per-push vs sequential P(r = 1), both from the configured relevance model.
+    roc_panels(curves, panels, [("posterior P(r=1), configured model", "-", "per push P(r=1|β̂_t)"),
+                                ("sequential P(r=1 | run so far), configured model", "--", "sequential P(r=1|β̂_1..β̂_t)")],
+               rename, f"{out}/roc_sequential.png")
+
+
+def roc_panels(curves, panels, scores, rename, path):
+    """One ROC panel per feature; `scores` are (score name in roc.csv, line style, label or None)."""
     fig, axes = plt.subplots(1, len(panels), figsize=(4 * len(panels), 4), squeeze=False)
     for ax, feature in zip(axes[0], panels):
-        for score, style, label in [("posterior P(r=1), configured model", "-", "per push P(r=1|β̂_t)"),
-                                    ("sequential P(r=1 | run so far), configured model", "--", "sequential P(r=1|β̂_1..β̂_t)")]:
+        for score, style, label in scores:
             points = curves.get((score, feature))
             if not points:
                 continue
             x, y = zip(*points)
-            ax.plot(x, y, style, label=f"{label}, AUC {np.trapz(y, x):.2f}")
+            ax.plot(x, y, style, label=f"{label or rename(score)}, AUC {np.trapz(y, x):.2f}")
         ax.plot([0, 1], [0, 1], color="grey", lw=0.5)
         ax.set_title(feature)
         ax.set_xlabel("false positive rate")
         ax.set_ylabel("true positive rate")
         ax.legend(fontsize=7, loc="lower right")
     fig.tight_layout()
-    fig.savefig(f"{out}/roc_sequential.png", dpi=110)
+    fig.savefig(path, dpi=110)
 
 
 if __name__ == "__main__":
