@@ -27,6 +27,10 @@ include(cmake/PhriLcmTypes.cmake)
 set(PHRI_DATA_INSTALL_DIR "${CMAKE_INSTALL_DATADIR}/phri")
 
 add_subdirectory(common)
+# Command-line parsing with phri's exit codes, for phri's own executables (not installed).
+add_library(phri_command_line INTERFACE)
+target_include_directories(phri_command_line INTERFACE "${PROJECT_SOURCE_DIR}/tools/command_line")
+target_link_libraries(phri_command_line INTERFACE CLI11::CLI11)
 add_subdirectory(services)
 add_subdirectory(tools)
 

@@ -13,6 +13,7 @@
 #include <functional>
 #include <string>
 
+#include "command_line.hpp"
 #include "util/error.hpp"
 
 namespace phri::service {
@@ -71,7 +72,7 @@ int serviceMain(int argc, char** argv, const std::string& name, const std::strin
   app.add_option("--config", config_path, "YAML config (" + default_config + ")")->required();
   app.add_option("--lcm-url", lcm_url, "LCM URL, e.g. udpm://239.255.76.67:7667?ttl=0 (default: LCM's)");
   if (add_options) add_options(app);
-  CLI11_PARSE(app, argc, argv);
+  if (const auto exit_code = cli::parseCommandLine(app, argc, argv, name)) return *exit_code;
   setUp(name);
   try {
     Config config = load(config_path);

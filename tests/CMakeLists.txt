@@ -59,8 +59,13 @@ phri_add_test(test_services_cli unit/test_services_cli.cpp)
 target_compile_definitions(test_services_cli PRIVATE
   PHRI_ARM_SIM="$<TARGET_FILE:phri-arm-sim>"
   PHRI_TORQUE_MONITOR="$<TARGET_FILE:phri-torque-monitor>"
-  PHRI_HUMAN_SIM="$<TARGET_FILE:phri-human-sim>")
-add_dependencies(test_services_cli phri-arm-sim phri-torque-monitor phri-human-sim)
+  PHRI_HUMAN_SIM="$<TARGET_FILE:phri-human-sim>"
+  PHRI_BETA_ESTIMATOR="$<TARGET_FILE:phri-beta-estimator>"
+  PHRI_THETA_LEARNER="$<TARGET_FILE:phri-theta-learner>"
+  PHRI_PLANNER="$<TARGET_FILE:phri-planner>"
+  PHRI_LAUNCH="$<TARGET_FILE:phri-launch>")
+add_dependencies(test_services_cli phri-arm-sim phri-torque-monitor phri-human-sim phri-beta-estimator
+                 phri-theta-learner phri-planner phri-launch)
 
 # The β-estimator and θ-learner services as processes (own network namespace).
 add_executable(inference_probe integration/inference_probe.cpp)

@@ -1,6 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
+#include <utility>
+#include <vector>
 
 #include "test_support.hpp"
 
@@ -42,9 +45,19 @@ TEST(ServicesCli, BadConfigsGiveOneLineNamingFileAndKey) {
   }
 }
 
+// A bad command line is bad input like any other: exit 2 and one line naming the program and
+// the option; --help exits 0. Every service and the launcher.
 TEST(ServicesCli, ConfigIsRequired) {
-  for (const std::string binary : {PHRI_ARM_SIM, PHRI_TORQUE_MONITOR, PHRI_HUMAN_SIM}) {
-    EXPECT_NE(runService(binary, "").exit_code, 0) << binary;
+  for (const auto& [binary, required] : std::vector<std::pair<std::string, std::string>>{
+           {PHRI_ARM_SIM, "--config"}, {PHRI_TORQUE_MONITOR, "--config"}, {PHRI_HUMAN_SIM, "--config"},
+           {PHRI_BETA_ESTIMATOR, "--config"}, {PHRI_THETA_LEARNER, "--config"}, {PHRI_PLANNER, "--config"},
+           {PHRI_LAUNCH, "--stack"}}) {
+    const ServiceRun missing = runService(binary, "");
+    EXPECT_EQ(missing.exit_code, 2) << binary << ": " << missing.err;
+    EXPECT_NE(missing.err.find(required), std::string::npos) << missing.err;
+    EXPECT_EQ(std::count(missing.err.begin(), missing.err.end(), '\n'), 1) << missing.err;
+    const ServiceRun unknown = runService(binary, "--no-such-option 1");
+    EXPECT_EQ(unknown.exit_code, 2) << binary << ": " << unknown.err;
     EXPECT_EQ(runService(binary, "--help").exit_code, 0) << binary;
   }
 }

@@ -1,6 +1,8 @@
 // phri-launch: starts the services a stack file names for this host, restarts crashed ones
 // with backoff, forwards SIGINT/SIGTERM and stops them all cleanly; or writes systemd units.
 #include <CLI/CLI.hpp>
+
+#include "command_line.hpp"
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
@@ -63,7 +65,7 @@ int main(int argc, char** argv) {
   app.add_option("--bin-dir", bin_dir, "directory of the service executables");
   app.add_option("--run-for", run_for, "stop everything after this many seconds (0: until a signal)");
   app.add_option("--systemd", systemd_dir, "write systemd units into this directory instead of running");
-  CLI11_PARSE(app, argc, argv);
+  if (const auto exit_code = phri::cli::parseCommandLine(app, argc, argv, "phri-launch")) return *exit_code;
   spdlog::set_default_logger(spdlog::stderr_color_mt("phri-launch"));
   spdlog::set_pattern("%Y-%m-%dT%H:%M:%S.%e [%n] %^%l%$ %v");
   try {
