@@ -42,5 +42,7 @@ endif()
 install(DIRECTORY deploy/ DESTINATION "${PHRI_DATA_INSTALL_DIR}"
         PATTERN "install-deps.sh" EXCLUDE)
 install(PROGRAMS deploy/install-deps.sh DESTINATION "${PHRI_DATA_INSTALL_DIR}")
+# BSD 3-Clause (LICENSE), beside the data and with the CMake package's files.
+install(FILES LICENSE DESTINATION "${PHRI_DATA_INSTALL_DIR}")
 
 include(cmake/PhriPackage.cmake)
