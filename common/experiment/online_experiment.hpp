@@ -1,8 +1,8 @@
 #pragma once
 /// @file
 /// The online user study of Bobu et al. (2018), "Online Learning User Study", with simulated
-/// people: within subjects, learning method {fixed (eq:corl_update), adaptive (eq:theta_update
-/// with the per-push P(r | β̂)), sequential (eq:theta_update with the relevance filter's
+/// people: within subjects, learning method {fixed (eq. 14), adaptive (eq. 13
+/// with the per-push P(r | β̂)), sequential (eq. 13 with the relevance filter's
 /// posterior, RelevanceFilter)} × relevance {relevant, irrelevant}, over the paper's four tasks.
 
 #include <functional>

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// The features of Bobu et al. (CoRL 2018) and the authors' code (DESIGN section 5).
+/// The features of Bobu et al. (CoRL 2018) and the authors' code (docs/reference.md).
 /// Positions are in the world frame, m; "EE" is the feature frame.
 
 #include <Eigen/Core>

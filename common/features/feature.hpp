@@ -43,7 +43,7 @@ class Feature {
 
 /// A feature that is a function φ(q) of one configuration, through the feature frame, summed
 /// along the trajectory. With `subdivisions` S, Φ = Σ over segments t = 0..N−2 and
-/// k = 1..S of φ(w_t + (k/S)(w_{t+1} − w_t)); S = 1 sums waypoints 1..N−1 (DESIGN section 5).
+/// k = 1..S of φ(w_t + (k/S)(w_{t+1} − w_t)); S = 1 sums waypoints 1..N−1 (docs/reference.md).
 class ConfigurationFeature : public Feature {
  public:
   ConfigurationFeature(std::string name, int subdivisions);

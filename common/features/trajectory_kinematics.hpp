@@ -12,7 +12,7 @@
 namespace phri {
 
 /// Where features look at the robot: a link and a fixed offset from its frame
-/// (DESIGN section 5: the link-7 origin of the JACO).
+/// (docs/reference.md: the link-7 origin of the JACO).
 struct FeatureFrame {
   int link = -1;
   Eigen::Isometry3d offset = Eigen::Isometry3d::Identity();

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// The rationality estimate β̂ of a push for one feature (Bobu et al. 2018, eq:beta_map).
+/// The rationality estimate β̂ of a push for one feature (Bobu et al. 2018, eq. 8).
 
 #include <string>
 
@@ -10,9 +10,9 @@ enum class BetaVariant {
   /// The authors' code: β̂ = K‖u*‖² / (2|‖u_H‖² − ‖u*‖²|), K the number of features the robot
   /// knows (efficiency not counted). A ratio of push efforts, so it does not fall with how
   /// hard the person pushes. The default: on the authors' 554 real pilot pushes it separates
-  /// relevant from irrelevant table corrections with ROC AUC 0.84 against 0.64 (DESIGN §5).
+  /// relevant from irrelevant table corrections with ROC AUC 0.84 against 0.64 (docs/reference.md).
   kAuthors,
-  /// The paper's eq:beta_map: β̂ = k / (2(‖u_H‖² − ‖u*‖²)), k the action dimension.
+  /// The paper's eq. 8: β̂ = k / (2(‖u_H‖² − ‖u*‖²)), k the action dimension.
   kPaper,
 };
 

@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// The β-estimator's work for one push (Bobu et al. 2018, "Approximate Inference"): deform the
-/// plan by the push, and per known feature compute ΔΦ_i, u*_H (opt:optimal_uH), β̂_i and
+/// plan by the push, and per known feature compute ΔΦ_i, u*_H (eq. 5), β̂_i and
 /// P(r = 1 | β̂_i).
 
 #include <memory>

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// The optimal correction u*_H of Bobu et al. 2018 (opt:optimal_uH): the smallest push that
+/// The optimal correction u*_H of Bobu et al. 2018 (eq. 5): the smallest push that
 /// produces the same value of one feature as the person's push did,
 ///   minimise ‖u‖²  subject to  Φ_i(ξ_R + μA⁻¹U) = Φ_i(ξ_H).
 
@@ -38,7 +38,7 @@ struct CorrectionTolerances {
   int max_iterations = 50;
 };
 
-/// Solves opt:optimal_uH for one feature. `delta_phi` is Φ_i(ξ_H) − Φ_i(ξ_R) and `u_h` the
+/// Solves eq. 5 for one feature. `delta_phi` is Φ_i(ξ_H) − Φ_i(ξ_R) and `u_h` the
 /// person's push (a feasible point).
 class OptimalCorrectionSolver {
  public:

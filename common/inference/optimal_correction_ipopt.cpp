@@ -1,4 +1,4 @@
-// IpoptCorrectionSolver: opt:optimal_uH through Ipopt's TNLP interface.
+// IpoptCorrectionSolver: eq. 5 through Ipopt's TNLP interface.
 #include <coin/IpIpoptApplication.hpp>
 #include <coin/IpSolveStatistics.hpp>
 #include <coin/IpTNLP.hpp>

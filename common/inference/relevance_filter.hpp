@@ -4,13 +4,13 @@
 /// feature i, by forward filtering a two-state hidden Markov model.
 ///
 /// Bobu et al. (2018) judge every push alone: the P(r | β̂) ∝ P(β̂ | r) P(r) of "Estimating θ"
-/// with the uniform P(r) feeds eq:theta_update as P1 = P(r = 1 | β̂_t). People who correct a
+/// with the uniform P(r) feeds eq. 13 as P1 = P(r = 1 | β̂_t). People who correct a
 /// feature keep correcting it for the rest of the task, so here r is a hidden state that
 ///  - starts a task at P(r = 1) = `prior`,
 ///  - between consecutive pushes switches (r → 1 − r) with probability `switch_probability`,
 ///  - emits each push's β̂ with the relevance model's likelihoods P(β̂ | r).
 /// The posterior after push t, P(r = 1 | β̂_1..β̂_t), replaces the per-push P(r = 1 | β̂_t) in
-/// eq:theta_update when the learner's relevance mode is `sequential`. With switch_probability
+/// eq. 13 when the learner's relevance mode is `sequential`. With switch_probability
 /// 0.5 the past carries no information and the posterior equals the per-push P (for prior
 /// 0.5); with 0 it is the prior odds times the product of the pushes' likelihood ratios.
 ///

@@ -17,7 +17,7 @@ namespace phri {
 struct LearnerConfig {
   LearningMethod method = LearningMethod::kAdaptive;
   std::map<std::string, LearningGains> gains;  ///< per feature name
-  /// Which P(r = 1) drives eq:theta_update (per push or the filter's posterior), and the filter.
+  /// Which P(r = 1) drives eq. 13 (per push or the filter's posterior), and the filter.
   RelevanceFilterOptions relevance;
 };
 

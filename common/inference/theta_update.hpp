@@ -1,8 +1,8 @@
 #pragma once
 /// @file
 /// Objective-weight updates from one correction, per learned feature i:
-///  - fixed (eq:corl_update, Bajcsy et al. 2017):   θ'_i = θ_i − α_i ΔΦ_i
-///  - adaptive (eq:theta_update, Bobu et al. 2018):  θ'_i = θ_i − α_i w_i(θ'_i) ΔΦ_i with
+///  - fixed (Bajcsy et al. 2017; eq. 14):   θ'_i = θ_i − α_i ΔΦ_i
+///  - adaptive (Bobu et al. 2018, eq. 13): θ'_i = θ_i − α_i w_i(θ'_i) ΔΦ_i with
 ///      w_i(x) = P1 e^{−x ΔΦ_i} / (P1 e^{−x ΔΦ_i} + P0 (λ_i/π)^{1/2} e^{−λ_i ΔΦ_i²}),
 ///    P1 = P(r=1 | β̂_i) = 1 − P0, i.e. the MAP of the paper's posterior with k = 1 per feature.
 /// Both then clip θ'_i to [−cap_i, cap_i]. Efficiency is never learned.
@@ -29,10 +29,10 @@ struct ThetaStep {
   bool converged = true;   ///< false: θ is unchanged and the failure must be reported
 };
 
-/// eq:corl_update for one feature.
+/// eq. 14 for one feature.
 ThetaStep fixedUpdate(double theta, double delta_phi, const LearningGains& gains);
 
-/// eq:theta_update for one feature: solves f(x) = x − θ + α w(x) ΔΦ = 0 by Newton's method
+/// eq. 13 for one feature: solves f(x) = x − θ + α w(x) ΔΦ = 0 by Newton's method
 /// with the exact derivative f'(x) = 1 − α ΔΦ² w(1 − w), safeguarded by bisection inside the
 /// bracket [θ − αΔΦ, θ] (f changes sign there), to |f| <= 1e-12·max(1, |θ|).
 ThetaStep adaptiveUpdate(double theta, double delta_phi, double p_relevant, const LearningGains& gains);

@@ -149,7 +149,7 @@ IpoptSolver::IpoptSolver(IpoptSettings settings) : settings_(std::move(settings)
     options.SetNumericValue("ma27_liw_init_factor", 1.0);
     options.SetNumericValue("ma27_la_init_factor", 1.0);
   }
-  // MUMPS's per-call work dominates small banded systems (DESIGN section 4): cut it.
+  // MUMPS's per-call work dominates small banded systems (docs/reference.md, library facts): cut it.
   if (settings_.linear_solver == "mumps") {
     options.SetIntegerValue("mumps_scaling", 0);
     options.SetIntegerValue("mumps_permuting_scaling", 0);

@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// Parameters of the trajectory planner, with defaults from TrajOpt (Schulman et al., IJRR 2014,
-/// Algorithm 1 and section 6) as collected in DESIGN section 5. A task file may override any of
+/// Algorithm 1 and section 6) as collected in docs/reference.md. A task file may override any of
 /// them in a `planner:` section with the same names.
 
 #include <string>

@@ -33,7 +33,7 @@ struct BulletArmOptions {
 /// every joint offset re-expressed in those frames here.
 ///
 /// Bullet 3.24 does not apply btMultibodyLink's damping or friction and clears joint torques
-/// after each step (shared/DESIGN.md section 4), so step() adds them as joint torques every
+/// after each step (docs/reference.md, library facts), so step() adds them as joint torques every
 /// time; position limits are btMultiBodyJointLimitConstraint. Bullet's own velocity damping of
 /// links (0.04 by default) is switched off: only the URDF's joint damping acts.
 class BulletArm {

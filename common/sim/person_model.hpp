@@ -6,7 +6,7 @@
 /// A push is described in "displacement space": x = sign(μ)·u_H, the direction the push moves
 /// the deformed waypoints (ξ_H − ξ_R = μ·H·u_H), so the same numbers hold for any torque sign.
 /// Relative to the steepest-descent direction d of the person's intended feature through the
-/// deformation (the direction Bobu et al. 2018, eq:boltzmann, would make most likely), a push is
+/// deformation (the direction Bobu et al. 2018, eq. 1, would make most likely), a push is
 ///   x̂ = κ·d + √(1 − κ²)·e,   e ⊥ d, ‖e‖ = 1,
 /// with efficiency ρ = κ² (for a linear feature exactly ‖u*_H‖² / ‖u_H‖², the quantity the
 /// authors' β̂ is built from) and e the part of the push the feature ignores.

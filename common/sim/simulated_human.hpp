@@ -81,7 +81,7 @@ struct SimulatedHumanConfig {
 ///
 /// With PersonStyle::kCalibrated the push is instead drawn from a PersonModel fitted to real
 /// people: its direction relative to the steepest descent of c through the deformation
-/// (∂Σθ*_iΦ_i(ξ_R + μA⁻¹u)/∂u, the direction of eq:boltzmann's most likely push), its size
+/// (∂Σθ*_iΦ_i(ξ_R + μA⁻¹u)/∂u, the direction of eq. 1's most likely push), its size
 /// ‖u_H‖, the first push's time, the gaps and when the person stops. The joint torque u the
 /// person means is made by the least-squares hand wrench w (Jᵀw = u, minus the one direction a
 /// hand cannot push: the wrench-null space of the 7-DOF arm, < 1 % of a real push's energy in

@@ -12,7 +12,7 @@
 namespace phri {
 
 struct TorqueMonitorConfig {
-  /// |u_i| above threshold_i on any joint is a push, N·m (DESIGN section 5: the authors' values).
+  /// |u_i| above threshold_i on any joint is a push, N·m (docs/reference.md: the authors' values).
   Eigen::VectorXd thresholds = (Eigen::VectorXd(7) << 4.0, 5.0, 3.0, 4.0, 1.5, 1.5, 1.5).finished();
   /// Sensor bias to remove, N·m; empty: measured as the mean of the first `bias_samples`
   /// samples taken while the arm is still.

@@ -7,7 +7,7 @@ commander: phri-planner          # whose HEARTBEAT feeds the watchdog
 kinova:
   connection: usb                # Kinova SDK (JACO2 API) over USB
   control: torque                # the SDK's torque mode, with its gravity compensation off
-# Conventions the driver converts to (DESIGN section 5):
+# Conventions the driver converts to (docs/reference.md):
 angle_offset: [0, 0, 3.141592653589793, 0, 0, 0, 0]   # q = Kinova angle (rad) + offset
 external_torque_sign: -1         # Kinova's sign is opposite (the authors' data needs mu < 0); + must mean "pushed toward +q"
 # Same control and safety settings as deploy/config/arm_sim.yaml, so behaviour matches:

@@ -1,7 +1,7 @@
 # phri-human-sim: a simulated person with a hidden objective θ* who pushes the simulated arm.
 task: ../tasks/default.yaml   # features (and the scene they refer to) the person judges with
 
-# The paper's four tasks (Bobu et al. 2018, section 6 of shared/DESIGN.md). The person always
+# The paper's four tasks (Bobu et al. 2018, docs/reference.md; docs/results.md). The person always
 # corrects one feature; whether that is relevant depends on what the robot knows, which is
 # the learner's config: robot_knows is logged so runs can be matched.
 preset: table_relevant

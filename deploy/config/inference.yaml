@@ -1,4 +1,4 @@
-# β-estimator and θ-learner parameters (DESIGN.md section 5). Paths are relative to this file.
+# β-estimator and θ-learner parameters (docs/reference.md). Paths are relative to this file.
 beta:
   variant: authors     # authors: K‖u*‖²/(2|‖u_H‖²−‖u*‖²|); paper: k/(2(‖u_H‖²−‖u*‖²)) (eq:beta_map)
   solver: newton       # u*_H solver: newton (projection SQP) or ipopt

@@ -1,6 +1,6 @@
 <?xml version="1.0"?>
 <!-- Kinova JACO2 7-DOF spherical wrist (j2s7s300), written for phri from the published joint
-     origins, limits and masses (shared/DESIGN.md section 5). Primitive collision shapes: one
+     origins, limits and masses (docs/reference.md). Primitive collision shapes: one
      cylinder along each link segment plus a sphere at each joint (a capsule). Inertias are those
      of a solid cylinder of the link's mass along its segment. q = Kinova's angle in rad, except
      joint 3 shifted by pi; all joints at pi is the upright "candle" pose. -->

@@ -1,4 +1,4 @@
-# The authors' lab scene (DESIGN.md section 5), world frame = robot base frame, metres.
+# The authors' lab scene (docs/reference.md), world frame = robot base frame, metres.
 # Objects with collision: true are obstacles for the planner; the others are points of interest
 # that features refer to by name.
 objects:

@@ -1,5 +1,5 @@
 # The paper's task: carry a cup from the authors' start ("pick_basic") to their goal
-# ("place_lower") over the table (DESIGN.md section 5). Paths are relative to this file.
+# ("place_lower") over the table (docs/reference.md). Paths are relative to this file.
 robot: ../robots/j2s7s300.urdf
 scene: ../scenes/table.yaml
 

@@ -8,8 +8,8 @@
 namespace phri {
 namespace {
 
-// An independent derivation of the JACO's link-7 pose: the published joint origins of DESIGN
-// section 5 composed with hand-written elementary rotations (no urdfdom, no Eigen AngleAxis).
+// An independent derivation of the JACO's link-7 pose: the published joint origins of
+// docs/reference.md composed with hand-written elementary rotations (no urdfdom, no Eigen AngleAxis).
 Eigen::Matrix3d rotX(double a) { Eigen::Matrix3d r; r << 1, 0, 0, 0, cos(a), -sin(a), 0, sin(a), cos(a); return r; }
 Eigen::Matrix3d rotY(double a) { Eigen::Matrix3d r; r << cos(a), 0, sin(a), 0, 1, 0, -sin(a), 0, cos(a); return r; }
 Eigen::Matrix3d rotZ(double a) { Eigen::Matrix3d r; r << cos(a), -sin(a), 0, sin(a), cos(a), 0, 0, 0, 1; return r; }
@@ -43,7 +43,7 @@ TEST(ForwardKinematics, JacoLink7MatchesAnIndependentDerivation) {
 }
 
 TEST(ForwardKinematics, JacoReproducesTheAuthorsStartAndGoalPoses) {
-  // DESIGN section 5: the authors' start and goal put link 7 at these published points.
+  // docs/reference.md: the authors' start and goal put link 7 at these published points.
   const RobotModel robot = RobotModel::fromUrdfFile(test::jacoUrdf());
   ForwardKinematics fk(robot);
   const int link7 = robot.linkIndex("j2s7s300_link_7");

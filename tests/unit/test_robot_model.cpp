@@ -13,7 +13,7 @@ TEST(RobotModel, LoadsTheJacoChainWithItsLimits) {
   ASSERT_EQ(robot.dof(), 7);
   const auto names = robot.movableJointNames();
   for (int i = 0; i < 7; ++i) EXPECT_EQ(names[i], "j2s7s300_joint_" + std::to_string(i + 1));
-  // Kinova's limits in this URDF's convention (DESIGN section 5); odd joints continuous.
+  // Kinova's limits in this URDF's convention (docs/reference.md); odd joints continuous.
   EXPECT_EQ(robot.movableJoint(0).type, JointType::kContinuous);
   EXPECT_EQ(robot.movableJoint(1).type, JointType::kRevolute);
   EXPECT_DOUBLE_EQ(robot.movableJoint(1).limits.lower, 0.820);

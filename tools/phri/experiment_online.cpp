@@ -50,7 +50,7 @@ void addOnlineExperiment(CLI::App& experiment) {
   cmd->add_option("--relevance", o->relevance, "relevance model YAML (default: deploy/config/relevance_sim.yaml, "
                                                "fitted by `phri experiment offline`)")->check(CLI::ExistingFile);
   cmd->add_option("--tasks", *tasks, "the paper's tasks to run, e.g. 1,2 (default 1,2,3,4)");
-  cmd->add_option("--methods", *methods, "learning methods to compare: fixed (eq:corl_update), adaptive (eq:theta_update, "
+  cmd->add_option("--methods", *methods, "learning methods to compare: fixed (eq. 14), adaptive (eq. 13, "
                                          "per-push relevance), sequential (the relevance filter) (default all three)");
   cmd->callback([o, tasks, methods] {
     const auto wall_start = std::chrono::steady_clock::now();

@@ -25,8 +25,8 @@ from scipy import stats  # noqa: E402
 COLORS = {"irrelevant": "tab:blue", "relevant": "tab:orange", "fixed": "tab:gray", "adaptive": "tab:orange",
           "sequential": "tab:green"}
 METHOD_ORDER = ["fixed", "adaptive", "sequential"]
-METHOD_TEXT = {"fixed": "fixed (eq:corl_update)", "adaptive": "adaptive (eq:theta_update, per-push P(r|β̂))",
-               "sequential": "sequential (eq:theta_update, relevance-filter posterior)"}
+METHOD_TEXT = {"fixed": "fixed (eq. 14)", "adaptive": "adaptive (eq. 13, per-push P(r|β̂))",
+               "sequential": "sequential (eq. 13, relevance-filter posterior)"}
 NONINFERIORITY_MARGIN = 0.05  # H1: a method's relevant-task regret may exceed fixed's by at most 5 % of fixed's
 
 
@@ -252,7 +252,7 @@ def offline(out):
     md += ["", "## ΔΦ of irrelevant corrections (paper: Figure 4b, H2)\n",
            f"Mean |ΔΦ| of irrelevant samples {np.mean(d_irr):.4f} against {np.mean(d_rel):.4f} for relevant ones "
            f"(ratio {np.mean(d_irr) / np.mean(d_rel):.2f}); {share * 100:.0f} % of irrelevant samples change their feature by more "
-           f"than a tenth of the median relevant change. A learner that trusts every push (eq:corl_update) would move θ̂ by "
+           f"than a tenth of the median relevant change. A learner that trusts every push (eq. 14) would move θ̂ by "
            f"α·ΔΦ on each of them.", ""]
     detected = {}
     for t in trials:
