@@ -27,6 +27,11 @@ include(cmake/PhriLcmTypes.cmake)
 set(PHRI_DATA_INSTALL_DIR "${CMAKE_INSTALL_DATADIR}/phri")
 
 add_subdirectory(common)
+# What only phri's own executables get, never a program that links phri::common: tcmalloc as
+# the allocator and the replacement of Ipopt's task timing (tools/runtime/ipopt_timing.cpp).
+add_library(phri_runtime OBJECT tools/runtime/ipopt_timing.cpp)
+target_link_libraries(phri_runtime PUBLIC phri::common PkgConfig::TCMALLOC)
+target_compile_options(phri_runtime PRIVATE -Wall -Wextra)
 # Command-line parsing with phri's exit codes, for phri's own executables (not installed).
 add_library(phri_command_line INTERFACE)
 target_include_directories(phri_command_line INTERFACE "${PROJECT_SOURCE_DIR}/tools/command_line")

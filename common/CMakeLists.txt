@@ -26,8 +26,7 @@ target_link_libraries(phri_common
     phri_hsl
     PkgConfig::BULLET
     spdlog::spdlog
-    fmt::fmt
-    PkgConfig::TCMALLOC)
+    fmt::fmt)
 
 install(TARGETS phri_common EXPORT phriTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -1,7 +1,7 @@
 # The services: each main.cpp only wires config and LCM to a class of phri::common.
 function(phri_add_service name source)
   add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE phri::common phri_command_line)
+  target_link_libraries(${name} PRIVATE phri::common phri_runtime phri_command_line)
   target_include_directories(${name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
   target_compile_options(${name} PRIVATE -Wall -Wextra)
   install(TARGETS ${name} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -3,7 +3,7 @@ include(GoogleTest)
 # Unit tests: one executable per module directory of common/.
 function(phri_add_test name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE phri::common GTest::gtest GTest::gtest_main GTest::gmock)
+  target_link_libraries(${name} PRIVATE phri::common phri_runtime GTest::gtest GTest::gtest_main GTest::gmock)
   target_include_directories(${name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/support")
   target_compile_definitions(${name} PRIVATE
     PHRI_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -5,9 +5,6 @@
 #include <coin/IpTNLP.hpp>
 #include <coin/IpUtils.hpp>
 
-#include <sys/resource.h>
-#include <time.h>
-
 #include <atomic>
 #include <cmath>
 #include <map>
@@ -206,26 +203,6 @@ bool ipoptTimingStatistics() { return timing_statistics; }
 
 }  // namespace phri
 
-// Ipopt 3.11's own definitions (IpUtils.cpp) call getrusage; these take their place for every
-// caller in the process, Ipopt included (it calls them through its PLT).
-namespace Ipopt {
-namespace {
-rusage processUsage() {
-  rusage usage;
-  getrusage(RUSAGE_SELF, &usage);
-  return usage;
-}
-Number seconds(const timeval& t) { return t.tv_sec + 1e-6 * t.tv_usec; }
-}  // namespace
-
-Number CpuTime() {
-  if (phri::timing_statistics) return seconds(processUsage().ru_utime);
-  timespec now;
-  clock_gettime(CLOCK_MONOTONIC, &now);
-  return now.tv_sec + 1e-9 * now.tv_nsec;
-}
-Number SysTime() { return phri::timing_statistics ? seconds(processUsage().ru_stime) : 0.0; }
-}  // namespace Ipopt
 
 namespace phri {
 

@@ -39,10 +39,12 @@ class NlpProblem {
 /// Whether Ipopt measures the CPU and system time of its tasks (process-wide; default off).
 /// Ipopt 3.11 times every task of every iteration with getrusage, two system calls at its start
 /// and two at its end, and has no option to stop (3.14's `timing_statistics no`): measured,
-/// plans take ×1.5–1.7 the time with it on (docs/benchmarks.md). phri therefore defines
-/// Ipopt::CpuTime and Ipopt::SysTime itself, which the dynamic linker binds Ipopt's own calls
+/// plans take ×1.5–1.7 the time with it on (docs/benchmarks.md). phri's own executables
+/// therefore define Ipopt::CpuTime and Ipopt::SysTime (tools/runtime/ipopt_timing.cpp, linked
+/// into each of them, not into phri::common), which the dynamic linker binds Ipopt's own calls
 /// to: off, CpuTime reads the monotonic clock (so Ipopt's max_cpu_time limits wall time) and
-/// SysTime is 0; on, both are Ipopt's getrusage.
+/// SysTime is 0; on, both are Ipopt's getrusage. In a program that links phri::common alone
+/// Ipopt keeps its own timing and this switch has no effect.
 void setIpoptTimingStatistics(bool on);
 bool ipoptTimingStatistics();
 

@@ -11,3 +11,8 @@ cmake --build "$work/build" >/dev/null
 output=$("$work/build/consumer")
 echo "$output"
 [[ "$output" =~ ^dof\ 7\ z\ 0\.92 ]]
+# A user's program gets neither phri's allocator nor its replacement of Ipopt's timing.
+if ldd "$work/build/consumer" | grep -q tcmalloc; then echo "FAIL: the consumer links tcmalloc"; exit 1; fi
+sleeping=$(sed -n 's/^ipopt_cpu_time_while_sleeping //p' <<<"$output")
+python3 -c "import sys; sys.exit(0 if float(sys.argv[1]) < 0.1 else 1)" "$sleeping" ||
+  { echo "FAIL: Ipopt::CpuTime moved $sleeping s while sleeping: phri's timing override reached a user's program"; exit 1; }
