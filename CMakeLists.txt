@@ -18,8 +18,11 @@ option(PHRI_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(PHRI_BUILD_BENCHMARKS "Build the Google Benchmark tools" ON)
 
 include(GNUInstallDirs)
-# Installed programs find phri's libhsl.so (Ipopt's MA27 backend) beside them, wherever installed.
-set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+# phri's libhsl.so (Ipopt's MA27 backend) installs into a directory of its own, lib/phri, so it
+# never becomes the ma27 of other Ipopt programs on the system; installed programs find it there
+# by RPATH, wherever installed.
+set(PHRI_PRIVATE_LIB_DIR "${CMAKE_INSTALL_LIBDIR}/phri")
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${PHRI_PRIVATE_LIB_DIR}")
 include(cmake/PhriDependencies.cmake)
 include(cmake/PhriLcmTypes.cmake)
 

@@ -6,6 +6,11 @@ build=$1 source=$2
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cmake --install "$build" --prefix "$work/prefix" >/dev/null
+# phri's libhsl.so (its MA27 for Ipopt) stays out of the system library directory.
+if compgen -G "$work/prefix/lib*/libhsl.so*" >/dev/null; then echo "FAIL: libhsl.so installed into the library directory"; exit 1; fi
+compgen -G "$work/prefix/lib*/phri/libhsl.so" >/dev/null || { echo "FAIL: no lib/phri/libhsl.so"; exit 1; }
+# Installed programs find it by RPATH.
+"$work/prefix/bin/phri" --help >/dev/null || { echo "FAIL: the installed phri does not start"; exit 1; }
 cmake -S "$source/tests/package_consumer" -B "$work/build" -DCMAKE_PREFIX_PATH="$work/prefix" >/dev/null
 cmake --build "$work/build" >/dev/null
 output=$("$work/build/consumer")

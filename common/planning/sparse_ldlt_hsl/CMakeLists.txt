@@ -10,4 +10,6 @@ set_target_properties(phri_hsl PROPERTIES
   VISIBILITY_INLINES_HIDDEN ON)
 target_compile_options(phri_hsl PRIVATE -Wall -Wextra)
 target_link_libraries(phri_hsl PRIVATE Eigen3::Eigen)
-install(TARGETS phri_hsl EXPORT phriTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+# Not the system library directory (where Ipopt's loader would take it for every program's
+# HSL): phri's own lib/phri. A program linking phri::common gets its full path from the package.
+install(TARGETS phri_hsl EXPORT phriTargets LIBRARY DESTINATION ${PHRI_PRIVATE_LIB_DIR})
