@@ -28,11 +28,7 @@ BetaEstimator::BetaEstimator(const FeatureSet& known, TrajectoryDeformation defo
 }
 
 PushEstimate BetaEstimator::estimate(const Trajectory& plan, double push_time, const Eigen::VectorXd& u_h) {
-  if (u_h.size() != plan.dof()) {
-    throw InputError("push u_H", "has " + std::to_string(u_h.size()) + " joint torques; the trajectory has " +
-                                     std::to_string(plan.dof()) + " joints");
-  }
-  if (!u_h.allFinite()) throw InputError("push u_H", "contains a non-finite torque");
+  // u_H itself is checked once, in estimateAt, for every way in.
   if (!std::isfinite(push_time) || push_time < plan.times[0]) {
     throw InputError("push time", "must be finite and not before the trajectory's start");
   }
