@@ -2,7 +2,7 @@
 file(GLOB PHRI_CLI_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
 add_executable(phri ${PHRI_CLI_SOURCES})
 target_compile_options(phri PRIVATE -Wall -Wextra)
-target_link_libraries(phri PRIVATE phri::common phri_runtime CLI11::CLI11)
+target_link_libraries(phri PRIVATE phri::common phri_runtime phri_command_line)
 target_compile_definitions(phri PRIVATE
   PHRI_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   PHRI_INSTALLED_REPORT_DIR="${CMAKE_INSTALL_PREFIX}/${PHRI_DATA_INSTALL_DIR}/report")

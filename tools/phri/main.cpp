@@ -1,6 +1,7 @@
 // phri — command-line access to phri's kinematics, features and inference.
 #include <iostream>
 
+#include "command_line.hpp"
 #include "commands.hpp"
 #include "util/error.hpp"
 
@@ -19,14 +20,8 @@ int main(int argc, char** argv) {
   phri::cli::addWaitArrivalCommand(app);
   phri::cli::addRunReportCommand(app);
   try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForAllHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    std::cerr << "phri: command line: " << e.what() << " (see phri --help)\n";
-    return 2;
+    // The sub-commands run inside the parse: their bad input arrives here as InputError.
+    if (const auto exit_code = phri::cli::parseCommandLine(app, argc, argv, "phri")) return *exit_code;
   } catch (const phri::InputError& e) {
     std::cerr << "phri: " << e.what() << "\n";
     return 2;
