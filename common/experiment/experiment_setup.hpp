@@ -38,6 +38,11 @@ struct ExperimentSetup {
 
   /// The person of one of human_sim.yaml's presets (θ*, acceptable cost, what the robot knows).
   HumanSimServiceConfig preset(const std::string& name) const;
+  /// The population of a calibrated person (participants draw their traits from it), or null
+  /// for the wrench person.
+  const PersonPopulation* calibratedPopulation() const {
+    return human.style == PersonStyle::kCalibrated && human.person ? &human.person->population() : nullptr;
+  }
   /// Index of a task feature; throws InputError naming `where` when absent.
   int featureIndex(const std::string& name, const std::string& where) const;
 };

@@ -11,6 +11,13 @@
 #include "util/error.hpp"
 
 namespace phri {
+
+std::vector<std::string> offlineConditions(const OfflineOptions& options, bool calibrated) {
+  std::vector<std::string> conditions = options.features;
+  if (calibrated && options.accidents) conditions.push_back("accident");
+  return conditions;
+}
+
 OfflineResult runOfflineExperiment(const ExperimentSetup& setup, const OfflineOptions& options,
                                    const std::function<void(int, int)>& progress) {
   if (options.participants < 1 || options.trials < 1) throw InputError("offline experiment", "needs at least one participant and trial");
@@ -25,11 +32,10 @@ OfflineResult runOfflineExperiment(const ExperimentSetup& setup, const OfflineOp
     spaces.push_back(space);
   }
   OfflineResult result;
-  const bool calibrated = setup.human.style == PersonStyle::kCalibrated && setup.human.person;
-  result.participants = makeParticipants(options.participants, options.seed, options.ranges,
-                                         calibrated ? &setup.human.person->population() : nullptr);
-  std::vector<std::string> conditions = options.features;
-  if (calibrated && options.accidents) conditions.push_back("accident");
+  const bool calibrated = setup.calibratedPopulation() != nullptr;
+  result.participants = makeParticipants(options.participants, options.seed, options.ranges, setup.calibratedPopulation());
+  const std::vector<std::string> conditions = offlineConditions(options, calibrated);
+  const int dof = setup.task.robot->dof();
   const int total = options.participants * static_cast<int>(conditions.size()) * options.trials;
   int done = 0;
   for (const Participant& person : result.participants) {
@@ -73,14 +79,13 @@ OfflineResult runOfflineExperiment(const ExperimentSetup& setup, const OfflineOp
         t.wall_time = record.wall_time;
         if (!record.human_pushes.empty()) t.peak_force = record.human_pushes.front().force.norm();
         t.pushes = static_cast<int>(record.pushes.size());
-        for (size_t k = 0; k < record.pushes.size(); ++k) {
-          const LoopPush& push = record.pushes[k];
-          t.push_times.push_back(push.reports.front().trajectory_time);
-          if (k > 0) continue;
+        for (const LoopPush& push : record.pushes) t.push_times.push_back(push.reports.front().trajectory_time);
+        if (!record.pushes.empty()) {
+          const LoopPush& first = record.pushes.front();
           t.detected = true;
-          t.push_time = push.reports.front().trajectory_time;
-          t.push_duration = push.duration;
-          t.u_h_norm2 = push.reports.front().estimate.u_h_norm2;
+          t.push_time = first.reports.front().trajectory_time;
+          t.push_duration = first.duration;
+          t.u_h_norm2 = first.reports.front().estimate.u_h_norm2;
         }
         for (size_t k = 0; k < record.pushes.size(); ++k) {
           const LoopPush& push = record.pushes[k];
@@ -101,7 +106,6 @@ OfflineResult runOfflineExperiment(const ExperimentSetup& setup, const OfflineOp
               sample.beta = e.beta;
               sample.status = toString(e.status());
               if (e.usable()) {
-                const int dof = setup.task.robot->dof();
                 sample.beta_authors = betaHat(BetaVariant::kAuthors, sample.u_h_norm2, sample.u_star_norm2, sample.known_count);
                 sample.beta_paper = betaHat(BetaVariant::kPaper, sample.u_h_norm2, sample.u_star_norm2, dof);
               }

@@ -79,6 +79,10 @@ struct OfflineResult {
   std::vector<Fit> fits;
 };
 
+/// What the people of a trial do: correct each of `options.features`, and — calibrated people only,
+/// when `options.accidents` — bump the arm by accident ("accident").
+std::vector<std::string> offlineConditions(const OfflineOptions& options, bool calibrated);
+
 /// Runs every participant × corrected feature × trial in a ClosedLoop without learning and fits
 /// the relevance model per feature (χ², loc 0, maximum likelihood) on the converged samples
 /// with β̂ > 0. Features the experiment does not cover use the table's fits as the model's

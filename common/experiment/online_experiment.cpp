@@ -76,9 +76,7 @@ OnlineResult runOnlineExperiment(const ExperimentSetup& setup, const OnlineOptio
   }
 
   OnlineResult result;
-  result.participants = makeParticipants(
-      options.participants, options.seed, options.ranges,
-      setup.human.style == PersonStyle::kCalibrated && setup.human.person ? &setup.human.person->population() : nullptr);
+  result.participants = makeParticipants(options.participants, options.seed, options.ranges, setup.calibratedPopulation());
   const int total = options.participants * static_cast<int>(tasks.size()) * static_cast<int>(options.methods.size()) *
                     options.trials;
   int done = 0;

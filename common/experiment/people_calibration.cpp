@@ -8,16 +8,14 @@
 #include "inference/windowed_feature.hpp"
 #include "trajectory/deformation.hpp"
 #include "util/error.hpp"
+#include "util/log_odds.hpp"
 
 namespace phri {
 namespace {
 
 constexpr double kRhoFloor = 1e-4;  // logit(ρ) of a push exactly along or across its feature
 
-double logit(double p) {
-  p = std::clamp(p, kRhoFloor, 1.0 - kRhoFloor);
-  return std::log(p / (1.0 - p));
-}
+double efficiencyLogit(double rho) { return logit(std::clamp(rho, kRhoFloor, 1.0 - kRhoFloor)); }
 
 ResidualDirection meanAndCovariance(const std::vector<Eigen::VectorXd>& vectors, int dof) {
   ResidualDirection r;
@@ -165,6 +163,32 @@ RandomEffectFit fitOneWayRandomEffects(const std::vector<double>& values, const 
   return fit;
 }
 
+std::vector<ObservedRun> observeRuns(const RecordedPushFile& data, const std::function<bool(int)>& include) {
+  std::map<std::pair<int, std::string>, std::vector<const RecordedPush*>> one_feature_runs;
+  for (const RecordedPush& record : data.pushes) {
+    if (include && !include(record.participant)) continue;
+    if (record.known.size() == 1 && record.run_index >= 0) one_feature_runs[{record.participant, record.run}].push_back(&record);
+  }
+  std::vector<ObservedRun> runs;
+  for (auto& [id, records] : one_feature_runs) {
+    std::sort(records.begin(), records.end(), [](const auto* a, const auto* b) { return a->run_index < b->run_index; });
+    ObservedRun run;
+    run.participant = id.first;
+    run.run = id.second;
+    run.corrected = records.front()->corrected;
+    run.relevant = records.front()->known.front() == run.corrected;
+    run.pushes = static_cast<int>(records.size());
+    run.first_push_time = records.front()->push_time;
+    for (size_t i = 1; i < records.size(); ++i) {
+      if (records[i]->push_time >= 0.0 && records[i - 1]->push_time >= 0.0) {
+        run.gaps.push_back(records[i]->push_time - records[i - 1]->push_time);
+      }
+    }
+    runs.push_back(run);
+  }
+  return runs;
+}
+
 CalibrationData observePushes(const RecordedPushFile& data, const Task& task, const std::function<bool(int)>& include,
                               const Eigen::VectorXd& thresholds) {
   CalibrationData out;
@@ -174,12 +198,10 @@ CalibrationData observePushes(const RecordedPushFile& data, const Task& task, co
   const int dof = task.robot->dof();
   // The same physical push appears once per hypothesis space it was re-scored for.
   std::map<std::pair<int, std::vector<double>>, bool> seen;
-  std::map<std::pair<int, std::string>, std::vector<const RecordedPush*>> one_feature_runs;
   std::vector<int> people;
   for (const RecordedPush& record : data.pushes) {
     if (include && !include(record.participant)) continue;
     ++out.records;
-    if (record.known.size() == 1 && record.run_index >= 0) one_feature_runs[{record.participant, record.run}].push_back(&record);
     const std::vector<double> key(record.u_h.data(), record.u_h.data() + record.u_h.size());
     if (!seen.emplace(std::make_pair(record.participant, key), true).second) continue;
     const double norm = record.u_h.norm();
@@ -226,22 +248,7 @@ CalibrationData observePushes(const RecordedPushFile& data, const Task& task, co
     if (std::find(people.begin(), people.end(), push.participant) == people.end()) people.push_back(push.participant);
   }
   out.participants = static_cast<int>(people.size());
-  for (auto& [id, records] : one_feature_runs) {
-    std::sort(records.begin(), records.end(), [](const auto* a, const auto* b) { return a->run_index < b->run_index; });
-    ObservedRun run;
-    run.participant = id.first;
-    run.run = id.second;
-    run.corrected = records.front()->corrected;
-    run.relevant = records.front()->known.front() == run.corrected;
-    run.pushes = static_cast<int>(records.size());
-    run.first_push_time = records.front()->push_time;
-    for (size_t i = 1; i < records.size(); ++i) {
-      if (records[i]->push_time >= 0.0 && records[i - 1]->push_time >= 0.0) {
-        run.gaps.push_back(records[i]->push_time - records[i - 1]->push_time);
-      }
-    }
-    out.runs.push_back(run);
-  }
+  out.runs = observeRuns(data, include);
   return out;
 }
 
@@ -256,7 +263,7 @@ PersonPopulation fitPopulation(const CalibrationData& data, const CalibrationOpt
   const int dof = static_cast<int>(corrections.front()->direction.size());
   PersonPopulation p;
   p.dof = dof;
-  p.efficiency = fitEffect(corrections, [](const ObservedPush& o) { return logit(o.rho); }, options.min_feature_pushes);
+  p.efficiency = fitEffect(corrections, [](const ObservedPush& o) { return efficiencyLogit(o.rho); }, options.min_feature_pushes);
   std::vector<const ObservedPush*> all(corrections);
   all.insert(all.end(), accidents.begin(), accidents.end());
   p.magnitude = fitEffect(all, [](const ObservedPush& o) { return std::log(o.magnitude); }, options.min_feature_pushes);

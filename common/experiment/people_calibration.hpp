@@ -46,6 +46,10 @@ struct CalibrationData {
   std::vector<std::string> skipped;  ///< one line per record left out, and why
 };
 
+/// The one-feature runs of `data` with a recorded push order (`index`), of the people
+/// `include` selects: push counts, first push times and gaps.
+std::vector<ObservedRun> observeRuns(const RecordedPushFile& data, const std::function<bool(int)>& include = {});
+
 /// Measures every distinct push of `data` against `task` (its features and deformation, whose μ
 /// must be the recordings' torque sign). `include(participant)` selects people (a split).
 /// `thresholds` (N·m per joint, may be empty) are those the recordings were detected with.

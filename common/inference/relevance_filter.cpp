@@ -24,14 +24,6 @@ void RelevanceFilterOptions::validate(const std::string& where) const {
   }
 }
 
-double logistic(double log_odds) {
-  if (log_odds >= 0.0) return 1.0 / (1.0 + std::exp(-log_odds));
-  const double e = std::exp(log_odds);
-  return e / (1.0 + e);
-}
-
-double logit(double p) { return std::log(p) - std::log1p(-p); }
-
 RelevanceFilter::RelevanceFilter(RelevanceFilterOptions options) : options_(options) {
   options_.validate("relevance filter");
   prior_log_odds_ = std::clamp(logit(options_.prior), -kMaxLogOdds, kMaxLogOdds);

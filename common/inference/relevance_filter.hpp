@@ -19,6 +19,7 @@
 
 #include <map>
 #include <string>
+#include "util/log_odds.hpp"
 
 namespace phri {
 
@@ -68,10 +69,5 @@ class RelevanceFilter {
   double prior_log_odds_;
   std::map<std::string, double> log_odds_;
 };
-
-/// The logistic function 1/(1 + e^{−x}) without overflow; the per-push P and the filter share it.
-double logistic(double log_odds);
-/// log(p/(1 − p)) for p in (0, 1).
-double logit(double p);
 
 }  // namespace phri

@@ -5,13 +5,12 @@
 #include <limits>
 
 #include "util/error.hpp"
+#include "util/log_odds.hpp"
 
 namespace phri {
 namespace {
 
 double normal(std::mt19937_64& rng) { return std::normal_distribution<double>(0.0, 1.0)(rng); }
-
-double logistic(double z) { return 1.0 / (1.0 + std::exp(-z)); }
 
 void checkResidual(const ResidualDirection& r, int dof, const std::string& where) {
   if (r.mean.size() != dof || r.covariance.rows() != dof || r.covariance.cols() != dof) {
@@ -40,9 +39,11 @@ double RandomEffect::withinSdFor(const std::string& feature) const {
 
 double LogNormal::median() const { return shift + std::exp(log_mean); }
 
-const ResidualDirection& PersonPopulation::residualFor(const std::string& feature) const {
-  const auto it = residual.find(feature);
-  return it != residual.end() ? it->second : residual.at("default");
+double LogNormal::draw(std::mt19937_64& rng) const { return shift + std::exp(log_mean + log_sd * normal(rng)); }
+
+const std::string& PersonPopulation::residualKey(const std::string& feature) const {
+  static const std::string fallback = "default";
+  return residual.count(feature) ? residual.find(feature)->first : fallback;
 }
 
 void PersonPopulation::validate(const std::string& where) const {
@@ -117,7 +118,7 @@ Eigen::VectorXd PersonModel::correctionDirection(const std::string& feature, con
   const double rho = logistic(population_.efficiency.meanFor(feature) + traits_.efficiency_offset +
                               population_.efficiency.withinSdFor(feature) * normal(rng));
   const double kappa = std::sqrt(rho);
-  const std::string name = population_.residual.count(feature) ? feature : "default";
+  const std::string& name = population_.residualKey(feature);
   // The ignored part: drawn until it has a component off d (a draw exactly along d has
   // probability zero for a non-degenerate covariance; the bound keeps the loop finite anyway).
   Eigen::VectorXd e = Eigen::VectorXd::Zero(d.size());
@@ -151,19 +152,15 @@ double PersonModel::magnitude(const std::string& feature, const Eigen::VectorXd&
   // Rejection from the person's distribution above the detectable size; a direction that
   // needs an implausibly hard push (beyond 1000 draws) is pushed just hard enough.
   for (int attempt = 0; attempt < 1000; ++attempt) {
-    const double m = std::exp(mean + population_.magnitude.within_person_sd * normal(rng));
+    const double m = std::exp(mean + population_.magnitude.withinSdFor(feature) * normal(rng));
     if (m > floor) return m;
   }
   return std::isfinite(floor) ? 1.01 * floor : std::exp(mean);
 }
 
-double PersonModel::firstPushTime(std::mt19937_64& rng) const {
-  return population_.first_push.shift + std::exp(population_.first_push.log_mean + population_.first_push.log_sd * normal(rng));
-}
+double PersonModel::firstPushTime(std::mt19937_64& rng) const { return population_.first_push.draw(rng); }
 
-double PersonModel::gap(std::mt19937_64& rng) const {
-  return population_.gap.shift + std::exp(population_.gap.log_mean + population_.gap.log_sd * normal(rng));
-}
+double PersonModel::gap(std::mt19937_64& rng) const { return population_.gap.draw(rng); }
 
 bool PersonModel::stopsAfterPush(std::mt19937_64& rng) const {
   return std::uniform_real_distribution<double>(0.0, 1.0)(rng) < population_.stop_probability;

@@ -44,6 +44,7 @@ struct LogNormal {
   double log_sd = 0.0;    ///< sd of ln(value − shift)
   double shift = 0.0;     ///< the smallest possible value
   double median() const;
+  double draw(std::mt19937_64& rng) const;
 };
 
 /// A population of people, as phri calibrate-people writes it (deploy/config/people.yaml).
@@ -74,7 +75,9 @@ struct PersonPopulation {
   double release_margin = 0.2;  ///< s between one push's end and the next's start, at least
   std::string source;           ///< what it was fitted on (data, pushes, people, commit)
 
-  const ResidualDirection& residualFor(const std::string& feature) const;
+  /// The key of `feature`'s residual direction: its own, or "default".
+  const std::string& residualKey(const std::string& feature) const;
+  const ResidualDirection& residualFor(const std::string& feature) const { return residual.at(residualKey(feature)); }
   /// Throws InputError naming `where` when a size, covariance or probability is invalid.
   void validate(const std::string& where) const;
 };

@@ -80,8 +80,7 @@ void addOfflineExperiment(CLI::App& experiment) {
     options.trials = o->trials;
     options.seed = o->seed;
     std::filesystem::create_directories(o->out);
-    const bool calibrated = setup.human.style == PersonStyle::kCalibrated;
-    const int conditions = static_cast<int>(options.features.size()) + (calibrated && options.accidents ? 1 : 0);
+    const int conditions = static_cast<int>(offlineConditions(options, setup.calibratedPopulation() != nullptr).size());
     ProgressBar bar("offline: trials", options.participants * conditions * options.trials);
     const OfflineResult result = runOfflineExperiment(setup, options, [&](int done, int) { bar.update(done); });
     bar.finish();

@@ -93,8 +93,7 @@ nlohmann::json writePeopleComparison(const OfflineResult& result, const Experime
   }
   if (data.pushes.empty()) throw InputError(data_path, "no recorded pushes of the selected participants");
   const std::vector<ScoredFeature> scored = scoreRecordedPushes(data, task, setup.inference);
-  const CalibrationData observed = observePushes(data, task);
-  std::vector<ComparedValue> values = realValues(scored, observed.runs);
+  std::vector<ComparedValue> values = realValues(scored, observeRuns(data));
   const std::vector<ComparedValue> simulated = simulatedValues(result);
   values.insert(values.end(), simulated.begin(), simulated.end());
   const std::vector<ComparisonRow> rows = compareValues(values);
@@ -166,7 +165,8 @@ void addCalibratePeopleCommand(CLI::App& app) {
       options.participants = o->participants;
       options.trials = o->trials;
       options.seed = o->seed;
-      ProgressBar bar("calibrate-people: offline trials", options.participants * 4 * options.trials);
+      const int conditions = static_cast<int>(offlineConditions(options, true).size());
+      ProgressBar bar("calibrate-people: offline trials", options.participants * conditions * options.trials);
       const OfflineResult result = runOfflineExperiment(setup, options, [&](int done, int) { bar.update(done); });
       bar.finish();
       summary["in_sample"] = writePeopleComparison(result, setup, o->data, fit_filter, o->report + "/fitted",
