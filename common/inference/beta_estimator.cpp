@@ -54,7 +54,7 @@ PushEstimate BetaEstimator::estimateAt(const Trajectory& plan, std::optional<int
   PushEstimate estimate;
   estimate.u_h_norm2 = u_h.squaredNorm();
   estimate.window_start = window_start;
-  if (plan.numWaypoints() > 0) estimate.goal = plan.waypoints.row(plan.numWaypoints() - 1).transpose();
+  estimate.goal = plan.goal();
   // K of the authors' β̂: the size of the hypothesis space; k of the paper's: the action's.
   const int dimension = options_.variant == BetaVariant::kAuthors ? static_cast<int>(names_.size())
                                                                  : static_cast<int>(u_h.size());

@@ -165,8 +165,7 @@ ThetaLearnerNode::Result ThetaLearnerNode::onEstimate(const BetaReport& report) 
   // A push on a plan with another goal starts a new task: the relevance filter restarts.
   const Eigen::VectorXd& goal = report.estimate.goal;
   if (goal.size() > 0) {
-    if (state_.task_goal.size() > 0 &&
-        (goal.size() != state_.task_goal.size() || (goal - state_.task_goal).cwiseAbs().maxCoeff() > kGoalTolerance)) {
+    if (state_.task_goal.size() > 0 && !sameGoal(goal, state_.task_goal)) {
       learner_.startTask();
     }
     state_.task_goal = goal;

@@ -4,7 +4,7 @@
 /// β-estimate once, keeps both on disk so a restarted learner resumes where it stopped.
 ///
 /// Task boundary of the relevance filter: a push on a plan whose goal (last waypoint) differs
-/// from the goal of the previous push's plan (by more than kGoalTolerance rad in any joint)
+/// from the goal of the previous push's plan (sameGoal, trajectory.hpp: more than 1e-6 rad in any joint)
 /// starts a new task, and the filter restarts from its prior. The planner replans to the same
 /// goal whenever θ̂ changes, so replans stay within the task; a new task file or TASK does not.
 /// The goal travels with every β-estimate, so the rule is the same in the service graph and in
@@ -45,8 +45,6 @@ ThetaState loadThetaState(const std::string& path);
 
 class ThetaLearnerNode {
  public:
-  static constexpr double kGoalTolerance = 1e-6;  ///< rad: goals closer than this are one task
-
   /// Starts from `initial` unless `state_path` (may be empty) holds a θ̂ for the same features,
   /// which it resumes. A state file for other features is an InputError naming it.
   ThetaLearnerNode(ThetaLearner learner, std::string state_path);

@@ -54,7 +54,6 @@ SimulatedHuman::SimulatedHuman(const FeatureSet& features, SimulatedHumanConfig 
                             "cooldown and magnitude_noise >= 0");
   }
   if (features_.model().findLink(config_.link) < 0) throw InputError(where, "no link '" + config_.link + "'");
-  push_duration_ = config_.push_duration;
   startTask();
 }
 
@@ -66,10 +65,9 @@ void SimulatedHuman::startTask() {
 
 void SimulatedHuman::setPlan(const TimedPlan& plan) {
   // A plan to another goal is another task: a calibrated person who stopped starts again.
-  const auto goal = [](const TimedPlan& p) { return p.trajectory.waypoints.bottomRows(1).eval(); };
   const bool new_task = plan_ && plan_->trajectory.numWaypoints() > 0 && plan.trajectory.numWaypoints() > 0 &&
                         plan_->trajectory.dof() == plan.trajectory.dof() &&
-                        (goal(*plan_) - goal(plan)).cwiseAbs().maxCoeff() > 1e-6;
+                        !sameGoal(plan_->trajectory.goal(), plan.trajectory.goal());
   plan_ = plan;
   if (new_task && calibrated()) startTask();
 }
@@ -124,8 +122,8 @@ std::optional<TimedWrench> SimulatedHuman::observe(const ArmStatus& s) {
   if (pushing_) {
     const Push& push = pushes_.back();
     const double t = 1e-6 * static_cast<double>(s.utime - push.start_utime);
-    if (t < push_duration_ && t >= 0.0) {
-      const double scale = std::pow(std::sin(M_PI * t / push_duration_), 2);
+    if (t < push.duration && t >= 0.0) {
+      const double scale = std::pow(std::sin(M_PI * t / push.duration), 2);
       return wrench(s, scale);
     }
     pushing_ = false;  // let go
@@ -174,12 +172,18 @@ void SimulatedHuman::startPush(const ArmStatus& s, const Eigen::VectorXd& worst_
   for (int k = 0; k < 6; ++k) u[k] += (1.0 - config_.skill) * normal(rng_);
   u.normalize();
   const double magnitude = config_.force * std::max(0.0, 1.0 + config_.magnitude_noise * normal(rng_));
+  beginPush(s, magnitude * u.head<3>(), magnitude * config_.lever * u.tail<3>(), worst_cost, config_.push_duration);
+}
+
+void SimulatedHuman::beginPush(const ArmStatus& s, const Eigen::Vector3d& force, const Eigen::Vector3d& torque, double cost,
+                               double duration) {
   Push push;
   push.start_utime = s.utime;
   push.plan_id = s.plan_id;
-  push.force = magnitude * u.head<3>();
-  push.torque = magnitude * config_.lever * u.tail<3>();
-  push.cost = worst_cost;
+  push.force = force;
+  push.torque = torque;
+  push.cost = cost;
+  push.duration = duration;
   pushes_.push_back(push);
   ++pushes_per_plan_[s.plan_id];
   pushing_ = true;
@@ -225,17 +229,8 @@ void SimulatedHuman::startCalibratedPush(const ArmStatus& s, double worst_cost) 
   const int link = features_.model().findLink(config_.link);
   fk_.worldPointJacobian(link, fk_.linkPose(link) * config_.point, jacobian_);
   const Eigen::Matrix<double, 6, 1> w = jacobian_.transpose().colPivHouseholderQr().solve(*u);
-  push_duration_ = duration;
   next_push_utime_ = s.utime + std::llround(gap * 1e6);
-  Push push;
-  push.start_utime = s.utime;
-  push.plan_id = s.plan_id;
-  push.force = w.head<3>();
-  push.torque = w.tail<3>();
-  push.cost = worst_cost;
-  pushes_.push_back(push);
-  ++pushes_per_plan_[s.plan_id];
-  pushing_ = true;
+  beginPush(s, w.head<3>(), w.tail<3>(), worst_cost, duration);
 }
 
 TimedWrench SimulatedHuman::wrench(const ArmStatus& s, double scale) {

@@ -104,6 +104,7 @@ class SimulatedHuman {
     Eigen::Vector3d force = Eigen::Vector3d::Zero();   ///< peak, world, N
     Eigen::Vector3d torque = Eigen::Vector3d::Zero();  ///< peak, world, N·m
     double cost = 0.0;                                 ///< the displeasing c that caused it
+    double duration = 1.0;                             ///< s of the force profile
   };
   /// Why the last observe() ignored its sample, if it did.
   const std::optional<std::string>& ignored() const { return ignored_; }
@@ -123,6 +124,9 @@ class SimulatedHuman {
   double cost(const FrameSample& sample) const;
   void startPush(const ArmStatus& status, const Eigen::VectorXd& worst_q, double worst_cost);
   void startCalibratedPush(const ArmStatus& status, double worst_cost);
+  /// Records a push that starts now with this peak wrench and profile length.
+  void beginPush(const ArmStatus& status, const Eigen::Vector3d& force, const Eigen::Vector3d& torque, double cost,
+                 double duration);
   /// The joint torque the person means for a push peaking at `peak_time` (trajectory time):
   /// steepest descent through the deformation there, in u-space.
   std::optional<Eigen::VectorXd> intendedTorque(double peak_time);
@@ -148,7 +152,6 @@ class SimulatedHuman {
   Jacobian jacobian_;
   bool stopped_ = false;
   double first_push_time_ = 0.0;    // s of trajectory time
-  double push_duration_ = 1.0;      // s, of the current push
   int64_t next_push_utime_ = 0;
 };
 

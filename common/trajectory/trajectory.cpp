@@ -68,4 +68,12 @@ Trajectory Trajectory::straightLine(const Eigen::VectorXd& start, const Eigen::V
   return trajectory;
 }
 
+Eigen::VectorXd Trajectory::goal() const {
+  return numWaypoints() > 0 ? Eigen::VectorXd(waypoints.row(numWaypoints() - 1).transpose()) : Eigen::VectorXd();
+}
+
+bool sameGoal(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+  return a.size() == b.size() && (a.size() == 0 || (a - b).cwiseAbs().maxCoeff() <= kSameGoalTolerance);
+}
+
 }  // namespace phri

@@ -26,6 +26,8 @@ struct Trajectory {
   Eigen::VectorXd velocityAt(double t) const;
   /// Index of the first waypoint whose time is strictly after t (numWaypoints() if none).
   int firstWaypointAfter(double t) const;
+  /// The last waypoint (empty for a trajectory without waypoints).
+  Eigen::VectorXd goal() const;
 
   /// Straight line in joint space from `start` to `goal` over `duration` s, one waypoint every
   /// `spacing` s (the last one at `duration`).
@@ -33,5 +35,12 @@ struct Trajectory {
                                  double duration, double spacing,
                                  std::vector<std::string> joint_names = {});
 };
+
+/// rad: goals that differ by no more than this in every joint are one task's (replans keep the
+/// goal; another task moves it). The simulated person and the relevance filter share the rule.
+constexpr double kSameGoalTolerance = 1e-6;
+
+/// Two goals of one task: same size and within kSameGoalTolerance in every joint.
+bool sameGoal(const Eigen::VectorXd& a, const Eigen::VectorXd& b);
 
 }  // namespace phri
