@@ -27,17 +27,7 @@ RandomEffect readEffect(const YamlContext& c) {
 ResidualDirection readResidual(const YamlContext& c, int dof) {
   ResidualDirection r;
   r.mean = readVector(c, "mean", dof);
-  const YamlContext rows = c.child("covariance");
-  if (!rows.node.IsSequence() || static_cast<int>(rows.node.size()) != dof) {
-    throw InputError(rows.where, "expected " + std::to_string(dof) + " rows of " + std::to_string(dof) + " numbers");
-  }
-  r.covariance.resize(dof, dof);
-  for (int i = 0; i < dof; ++i) {
-    const YamlContext row{rows.node[i], rows.where + "[" + std::to_string(i) + "]"};
-    YAML::Node wrapper;
-    wrapper["row"] = row.node;
-    r.covariance.row(i) = readVector({wrapper, row.where}, "row", dof).transpose();
-  }
+  r.covariance = readMatrix(c, "covariance", dof, dof);
   r.samples = readInt(c, "samples", 0);
   return r;
 }

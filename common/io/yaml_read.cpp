@@ -67,9 +67,9 @@ bool readBool(const YamlContext& parent, const std::string& key, bool fallback) 
   return convert<bool>(parent.node[key], parent.where + ": " + key, "true or false");
 }
 
-Eigen::VectorXd readVector(const YamlContext& parent, const std::string& key, int expected_size) {
-  const YAML::Node list = required(parent, key);
-  const std::string where = parent.where + ": " + key;
+namespace {
+
+Eigen::VectorXd vectorFrom(const YAML::Node& list, const std::string& where, int expected_size) {
   if (!list.IsSequence()) throw InputError(where, "expected a list of numbers");
   if (expected_size >= 0 && static_cast<int>(list.size()) != expected_size) {
     throw InputError(where, "expected " + std::to_string(expected_size) + " numbers, got " +
@@ -78,6 +78,23 @@ Eigen::VectorXd readVector(const YamlContext& parent, const std::string& key, in
   Eigen::VectorXd values(list.size());
   for (size_t i = 0; i < list.size(); ++i) values[i] = finiteDouble(list[i], where + "[" + std::to_string(i) + "]");
   return values;
+}
+
+}  // namespace
+
+Eigen::VectorXd readVector(const YamlContext& parent, const std::string& key, int expected_size) {
+  return vectorFrom(required(parent, key), parent.where + ": " + key, expected_size);
+}
+
+Eigen::MatrixXd readMatrix(const YamlContext& parent, const std::string& key, int rows, int cols) {
+  const YAML::Node list = required(parent, key);
+  const std::string where = parent.where + ": " + key;
+  if (!list.IsSequence() || static_cast<int>(list.size()) != rows) {
+    throw InputError(where, "expected " + std::to_string(rows) + " rows of " + std::to_string(cols) + " numbers");
+  }
+  Eigen::MatrixXd m(rows, cols);
+  for (int r = 0; r < rows; ++r) m.row(r) = vectorFrom(list[r], where + "[" + std::to_string(r) + "]", cols).transpose();
+  return m;
 }
 
 Eigen::Matrix3d rpyToRotation(const Eigen::Vector3d& rpy) {

@@ -30,6 +30,8 @@ std::string readString(const YamlContext& parent, const std::string& key, const 
 bool readBool(const YamlContext& parent, const std::string& key, bool fallback);
 /// A list of finite numbers; with `expected_size` >= 0 its length must match.
 Eigen::VectorXd readVector(const YamlContext& parent, const std::string& key, int expected_size = -1);
+/// A list of `rows` lists of `cols` finite numbers each.
+Eigen::MatrixXd readMatrix(const YamlContext& parent, const std::string& key, int rows, int cols);
 /// {xyz: [..], rpy: [..]} (both optional, default zero) as a pose.
 Eigen::Isometry3d readPose(const YamlContext& parent, const std::string& key);
 /// Roll-pitch-yaw (fixed axes x, y, z, as URDF) to a rotation.
