@@ -1,9 +1,9 @@
 # Simulated people's population, fitted to real recorded pushes by
 #   phri calibrate-people --data pushes.json --fit-participants all --task study.yaml --out people.yaml
-# at commit d1f4c92 from 554 records (223 distinct pushes, 12 people, 142 one-feature runs). Estimators: common/experiment/people_calibration.hpp;
+# at commit ec21715 from 554 records (223 distinct pushes, 12 people, 142 one-feature runs). Estimators: common/experiment/people_calibration.hpp;
 # meaning of every number: common/sim/person_model.hpp and docs/results.md ("Calibrated people").
 dof: 7
-source: "pushes.json, participants all, 223 distinct pushes of 12 people, commit d1f4c92"
+source: "pushes.json, participants all, 223 distinct pushes of 12 people, commit ec21715"
 efficiency:   # logit(rho), rho = cos^2(push, steepest descent of the intended feature)
   mean: {cup: 0.2720334488, default: 0.28767327, human: 0.04356052887, table: 0.5028123359}
   between_person_sd: 0.2108843559
