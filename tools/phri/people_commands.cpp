@@ -16,6 +16,7 @@
 #include "report_writer.hpp"
 #include "util/data_paths.hpp"
 #include "util/error.hpp"
+#include "util/log_odds.hpp"
 
 namespace phri::cli {
 namespace {
@@ -34,7 +35,7 @@ std::string sourceCommit() {
 
 nlohmann::json populationSummary(const PersonPopulation& p, const CalibrationData& data) {
   nlohmann::json efficiency = nlohmann::json::object(), magnitude = nlohmann::json::object();
-  for (const auto& [f, m] : p.efficiency.mean) efficiency[f] = 1.0 / (1.0 + std::exp(-m));
+  for (const auto& [f, m] : p.efficiency.mean) efficiency[f] = logistic(m);  // the median of a logit-normal
   for (const auto& [f, m] : p.magnitude.mean) magnitude[f] = std::exp(m);
   return {{"pushes", data.pushes.size()},
           {"records", data.records},
