@@ -13,8 +13,8 @@
 #include <functional>
 #include <string>
 
+#include <phri/util/error.hpp>
 #include "command_line.hpp"
-#include "util/error.hpp"
 
 namespace phri::service {
 

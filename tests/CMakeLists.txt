@@ -23,6 +23,7 @@ phri_add_test(test_cli unit/test_cli.cpp)
 phri_add_test(test_planner unit/test_planner.cpp unit/test_planner_node.cpp unit/test_sparse_ldlt_hsl.cpp
               unit/test_capsule_distance.cpp)
 add_dependencies(test_planner phri)
+target_link_libraries(test_planner PRIVATE phri_hsl)  # hsl_ma27.h: the MA27 interface tested directly
 add_dependencies(test_cli phri)
 phri_add_test(test_launch unit/test_launch.cpp)
 phri_add_test(test_evaluation unit/test_evaluation.cpp)
@@ -87,3 +88,19 @@ phri_script_test(end_to_end 600)
 add_executable(arm_log_check integration/arm_log_check.cpp)
 target_link_libraries(arm_log_check PRIVATE phri::common)
 phri_script_test(restart 120 SKIPPABLE)
+
+# Layering: a source compiled with exactly one library's include path (its own floor and those
+# below). An include of a floor above is out of reach, so it fails to build (common/CMakeLists.txt).
+function(phri_layering_test name target source expect)
+  set(flags "${CMAKE_CURRENT_BINARY_DIR}/layering_${name}.flags")
+  file(GENERATE OUTPUT "${flags}" CONTENT
+       "-I$<JOIN:$<TARGET_PROPERTY:${target},INCLUDE_DIRECTORIES>,\n-I>\n")
+  add_test(NAME layering.${name}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_include.sh ${CMAKE_CXX_COMPILER} "${flags}"
+                   ${CMAKE_CURRENT_SOURCE_DIR}/layering/${source} ${expect} ${ARGN})
+endfunction()
+phri_layering_test(features_may_include_lower_floors phri_features features_includes_robot.cpp allowed)
+phri_layering_test(features_cannot_include_an_adapter phri_features features_includes_adapter.cpp refused
+                   phri/config/sim_config.hpp)
+phri_layering_test(messages_cannot_include_inference phri_messages messages_includes_inference.cpp refused
+                   phri/inference/theta_learner.hpp)

@@ -1,4 +1,4 @@
-#include "dynamics/rnea.hpp"
+#include <phri/dynamics/rnea.hpp>
 
 namespace phri {
 

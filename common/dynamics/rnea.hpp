@@ -5,8 +5,8 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "robot/forward_kinematics.hpp"
-#include "robot/robot_model.hpp"
+#include <phri/robot/forward_kinematics.hpp>
+#include <phri/robot/robot_model.hpp>
 
 namespace phri {
 

@@ -1,9 +1,9 @@
-#include "evaluation/arrival_detector.hpp"
+#include <phri/evaluation/arrival_detector.hpp>
 
 #include <cmath>
 #include <string>
 
-#include "util/error.hpp"
+#include <phri/util/error.hpp>
 
 namespace phri {
 

@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <optional>
 
-#include "sim/arm_types.hpp"
+#include <phri/messages/arm.hpp>
 
 namespace phri {
 

@@ -1,10 +1,10 @@
-#include "evaluation/ks_test.hpp"
+#include <phri/evaluation/ks_test.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <numeric>
 
-#include "util/error.hpp"
+#include <phri/util/error.hpp>
 
 namespace phri {
 namespace {

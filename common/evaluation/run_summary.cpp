@@ -1,10 +1,10 @@
-#include "evaluation/run_summary.hpp"
+#include <phri/evaluation/run_summary.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <set>
 
-#include "util/error.hpp"
+#include <phri/util/error.hpp>
 
 namespace phri {
 

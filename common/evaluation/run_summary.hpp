@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "evaluation/arrival_detector.hpp"
-#include "features/feature_set.hpp"
-#include "io/run_log.hpp"
+#include <phri/evaluation/arrival_detector.hpp>
+#include <phri/features/feature_set.hpp>
+#include <phri/messages/run_log.hpp>
 
 namespace phri {
 

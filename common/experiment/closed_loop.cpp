@@ -1,9 +1,9 @@
-#include "experiment/closed_loop.hpp"
+#include <phri/experiment/closed_loop.hpp>
 
 #include <chrono>
 #include <cmath>
 
-#include "util/error.hpp"
+#include <phri/util/error.hpp>
 
 namespace phri {
 namespace {

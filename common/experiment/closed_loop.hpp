@@ -9,13 +9,13 @@
 #include <string>
 #include <vector>
 
-#include "experiment/experiment_setup.hpp"
-#include "inference/estimator_node.hpp"
-#include "inference/learner_node.hpp"
-#include "planning/planner_node.hpp"
-#include "sim/simulated_arm.hpp"
-#include "sim/simulated_human.hpp"
-#include "sim/torque_monitor.hpp"
+#include <phri/driver/torque_monitor.hpp>
+#include <phri/experiment/experiment_setup.hpp>
+#include <phri/inference/estimator_node.hpp>
+#include <phri/inference/learner_node.hpp>
+#include <phri/planning/planner_node.hpp>
+#include <phri/sim/simulated_arm.hpp>
+#include <phri/sim/simulated_human.hpp>
 
 namespace phri {
 

@@ -1,9 +1,10 @@
-#include "experiment/experiment_setup.hpp"
+#include <phri/config/planner_options_file.hpp>
+#include <phri/experiment/experiment_setup.hpp>
 
 #include <filesystem>
 
-#include "planning/planner_options.hpp"
-#include "util/error.hpp"
+#include <phri/planning/planner_options.hpp>
+#include <phri/util/error.hpp>
 
 namespace phri {
 

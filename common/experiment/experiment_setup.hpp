@@ -7,11 +7,11 @@
 #include <string>
 #include <vector>
 
-#include "inference/inference_config.hpp"
-#include "io/inference_service_config.hpp"
-#include "io/planner_service_config.hpp"
-#include "io/sim_config.hpp"
-#include "io/task_file.hpp"
+#include <phri/config/inference_config.hpp>
+#include <phri/config/inference_service_config.hpp>
+#include <phri/config/planner_service_config.hpp>
+#include <phri/config/sim_config.hpp>
+#include <phri/task/task_file.hpp>
 
 namespace phri {
 

@@ -1,6 +1,6 @@
-#include "experiment/metrics.hpp"
+#include <phri/experiment/metrics.hpp>
 
-#include "util/error.hpp"
+#include <phri/util/error.hpp>
 
 namespace phri {
 

@@ -5,7 +5,7 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "inference/learner_node.hpp"
+#include <phri/inference/learner_node.hpp>
 
 namespace phri {
 

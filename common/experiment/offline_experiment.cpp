@@ -1,4 +1,4 @@
-#include "experiment/offline_experiment.hpp"
+#include <phri/experiment/offline_experiment.hpp>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -6,9 +6,9 @@
 #include <map>
 #include <random>
 
-#include "experiment/closed_loop.hpp"
-#include "inference/beta.hpp"
-#include "util/error.hpp"
+#include <phri/experiment/closed_loop.hpp>
+#include <phri/inference/beta.hpp>
+#include <phri/util/error.hpp>
 
 namespace phri {
 

@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "experiment/experiment_setup.hpp"
-#include "experiment/participant.hpp"
-#include "inference/relevance_model.hpp"
+#include <phri/experiment/experiment_setup.hpp>
+#include <phri/experiment/participant.hpp>
+#include <phri/inference/relevance_model.hpp>
 
 namespace phri {
 

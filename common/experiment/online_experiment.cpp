@@ -1,13 +1,13 @@
-#include "experiment/online_experiment.hpp"
+#include <phri/experiment/online_experiment.hpp>
 
 #include <cmath>
 #include <map>
 
-#include "experiment/closed_loop.hpp"
-#include "evaluation/run_summary.hpp"
-#include "experiment/metrics.hpp"
-#include "planning/planner.hpp"
-#include "util/error.hpp"
+#include <phri/evaluation/run_summary.hpp>
+#include <phri/experiment/closed_loop.hpp>
+#include <phri/experiment/metrics.hpp>
+#include <phri/planning/planner.hpp>
+#include <phri/util/error.hpp>
 
 namespace phri {
 namespace {

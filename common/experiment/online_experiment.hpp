@@ -9,10 +9,10 @@
 #include <string>
 #include <vector>
 
-#include "experiment/experiment_setup.hpp"
-#include "experiment/participant.hpp"
-#include "inference/relevance_filter.hpp"
-#include "inference/theta_update.hpp"
+#include <phri/experiment/experiment_setup.hpp>
+#include <phri/experiment/participant.hpp>
+#include <phri/inference/relevance_filter.hpp>
+#include <phri/inference/theta_update.hpp>
 
 namespace phri {
 

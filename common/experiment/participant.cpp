@@ -1,4 +1,4 @@
-#include "experiment/participant.hpp"
+#include <phri/experiment/participant.hpp>
 
 #include <random>
 

@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "sim/simulated_human.hpp"
+#include <phri/sim/simulated_human.hpp>
 
 namespace phri {
 

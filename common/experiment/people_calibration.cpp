@@ -1,14 +1,14 @@
-#include "experiment/people_calibration.hpp"
+#include <phri/experiment/people_calibration.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <map>
 #include <numeric>
 
-#include "inference/windowed_feature.hpp"
-#include "trajectory/deformation.hpp"
-#include "util/error.hpp"
-#include "util/log_odds.hpp"
+#include <phri/inference/windowed_feature.hpp>
+#include <phri/trajectory/deformation.hpp>
+#include <phri/util/error.hpp>
+#include <phri/util/log_odds.hpp>
 
 namespace phri {
 namespace {

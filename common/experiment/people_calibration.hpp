@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "io/recorded_pushes.hpp"
-#include "io/task_file.hpp"
-#include "sim/person_model.hpp"
+#include <phri/formats/recorded_pushes.hpp>
+#include <phri/sim/person_model.hpp>
+#include <phri/task/task_file.hpp>
 
 namespace phri {
 

@@ -1,4 +1,4 @@
-#include "experiment/people_comparison.hpp"
+#include <phri/experiment/people_comparison.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -8,8 +8,8 @@
 #include <set>
 #include <tuple>
 
-#include "evaluation/ks_test.hpp"
-#include "util/error.hpp"
+#include <phri/evaluation/ks_test.hpp>
+#include <phri/util/error.hpp>
 
 namespace phri {
 namespace {

@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "experiment/offline_experiment.hpp"
-#include "experiment/people_calibration.hpp"
-#include "inference/recorded_scoring.hpp"
+#include <phri/experiment/offline_experiment.hpp>
+#include <phri/experiment/people_calibration.hpp>
+#include <phri/experiment/recorded_scoring.hpp>
 
 namespace phri {
 

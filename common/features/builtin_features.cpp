@@ -1,4 +1,4 @@
-#include "features/builtin_features.hpp"
+#include <phri/features/builtin_features.hpp>
 
 #include <cmath>
 

@@ -5,7 +5,7 @@
 
 #include <Eigen/Core>
 
-#include "features/feature.hpp"
+#include <phri/features/feature.hpp>
 
 namespace phri {
 

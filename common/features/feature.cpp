@@ -1,4 +1,4 @@
-#include "features/feature.hpp"
+#include <phri/features/feature.hpp>
 
 #include <stdexcept>
 

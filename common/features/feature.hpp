@@ -7,7 +7,7 @@
 #include <Eigen/Core>
 #include <string>
 
-#include "features/trajectory_kinematics.hpp"
+#include <phri/features/trajectory_kinematics.hpp>
 
 namespace phri {
 

@@ -1,10 +1,10 @@
-#include "features/feature_registry.hpp"
+#include <phri/features/feature_registry.hpp>
 
 #include <functional>
 #include <map>
 
-#include "features/builtin_features.hpp"
-#include "util/error.hpp"
+#include <phri/features/builtin_features.hpp>
+#include <phri/util/error.hpp>
 
 namespace phri {
 namespace {

@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "features/feature.hpp"
-#include "io/yaml_read.hpp"
-#include "robot/scene.hpp"
+#include <phri/features/feature.hpp>
+#include <phri/formats/yaml_read.hpp>
+#include <phri/robot/scene.hpp>
 
 namespace phri {
 

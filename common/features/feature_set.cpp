@@ -1,6 +1,6 @@
-#include "features/feature_set.hpp"
+#include <phri/features/feature_set.hpp>
 
-#include "util/error.hpp"
+#include <phri/util/error.hpp>
 
 namespace phri {
 

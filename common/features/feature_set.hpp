@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "features/feature.hpp"
+#include <phri/features/feature.hpp>
 
 namespace phri {
 

@@ -1,4 +1,4 @@
-#include "features/trajectory_kinematics.hpp"
+#include <phri/features/trajectory_kinematics.hpp>
 
 namespace phri {
 

@@ -7,7 +7,7 @@
 #include <map>
 #include <vector>
 
-#include "robot/forward_kinematics.hpp"
+#include <phri/robot/forward_kinematics.hpp>
 
 namespace phri {
 

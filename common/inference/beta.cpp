@@ -1,9 +1,9 @@
-#include "inference/beta.hpp"
+#include <phri/inference/beta.hpp>
 
 #include <algorithm>
 #include <cmath>
 
-#include "util/error.hpp"
+#include <phri/util/error.hpp>
 
 namespace phri {
 

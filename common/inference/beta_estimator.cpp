@@ -1,9 +1,9 @@
-#include "inference/beta_estimator.hpp"
+#include <phri/inference/beta_estimator.hpp>
 
 #include <cmath>
 
-#include "inference/windowed_feature.hpp"
-#include "util/error.hpp"
+#include <phri/inference/windowed_feature.hpp>
+#include <phri/util/error.hpp>
 
 namespace phri {
 std::unique_ptr<OptimalCorrectionSolver> makeCorrectionSolver(const std::string& name, const std::string& where) {

@@ -9,36 +9,13 @@
 #include <string>
 #include <vector>
 
-#include "features/feature_set.hpp"
-#include "inference/beta.hpp"
-#include "inference/optimal_correction.hpp"
-#include "inference/relevance_model.hpp"
-#include "trajectory/deformation.hpp"
+#include <phri/features/feature_set.hpp>
+#include <phri/inference/beta.hpp>
+#include <phri/inference/optimal_correction.hpp>
+#include <phri/inference/relevance_model.hpp>
+#include <phri/trajectory/deformation.hpp>
 
 namespace phri {
-
-struct FeatureEstimate {
-  std::string name;
-  double delta_phi = 0.0;     ///< Φ_i(ξ_H) − Φ_i(ξ_R)
-  Eigen::VectorXd u_star;     ///< u*_H, N·m
-  double u_star_norm2 = 0.0;  ///< ‖u*_H‖², N²·m²
-  double beta = 0.0;          ///< β̂_i; 0 unless status is converged
-  double p_relevant = 0.0;    ///< P(r = 1 | β̂_i); 0 unless status is converged (no learning)
-  /// log P(β̂_i | r = 1) − log P(β̂_i | r = 0), the relevance filter's evidence; 0 unless converged
-  double log_likelihood_ratio = 0.0;
-  CorrectionResult correction;
-  CorrectionStatus status() const { return correction.status; }
-  bool usable() const { return correction.status == CorrectionStatus::kConverged; }
-};
-
-struct PushEstimate {
-  std::optional<int> window_start;  ///< first deformed waypoint; nullopt: too close to the end
-  double u_h_norm2 = 0.0;
-  std::vector<FeatureEstimate> features;
-  /// The deformed plan's last waypoint (its goal, rad): the learner's task key (a push on a
-  /// plan with another goal starts a new task for the relevance filter). Empty when unknown.
-  Eigen::VectorXd goal;
-};
 
 struct BetaEstimatorOptions {
   BetaVariant variant = BetaVariant::kAuthors;

@@ -1,4 +1,4 @@
-#include "inference/chi_squared.hpp"
+#include <phri/inference/chi_squared.hpp>
 
 #include <algorithm>
 #include <cfloat>

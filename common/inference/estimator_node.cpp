@@ -1,8 +1,8 @@
-#include "inference/estimator_node.hpp"
+#include <phri/inference/estimator_node.hpp>
 
 #include <cmath>
 
-#include "util/error.hpp"
+#include <phri/util/error.hpp>
 
 namespace phri {
 

@@ -12,20 +12,12 @@
 #include <optional>
 #include <string>
 
-#include "inference/beta_estimator.hpp"
-#include "sim/arm_types.hpp"
-#include "sim/torque_monitor.hpp"
+#include <phri/inference/beta_estimator.hpp>
+#include <phri/messages/arm.hpp>
+#include <phri/messages/beta_estimate.hpp>
+#include <phri/messages/interaction.hpp>
 
 namespace phri {
-
-/// What the node publishes for one push.
-struct BetaReport {
-  int64_t utime = 0;            ///< utime of the peak sample the estimate is made from
-  int64_t interaction_seq = 0;
-  int64_t plan_id = -1;
-  double trajectory_time = 0.0; ///< of the peak sample
-  PushEstimate estimate;
-};
 
 class BetaEstimatorNode {
  public:

@@ -1,4 +1,4 @@
-#include "inference/learner_node.hpp"
+#include <phri/inference/learner_node.hpp>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -9,8 +9,8 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "io/trajectory_file.hpp"
-#include "util/error.hpp"
+#include <phri/formats/trajectory_file.hpp>
+#include <phri/util/error.hpp>
 
 namespace phri {
 

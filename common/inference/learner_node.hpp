@@ -14,28 +14,11 @@
 #include <optional>
 #include <string>
 
-#include "inference/estimator_node.hpp"
-#include "inference/theta_learner.hpp"
+#include <phri/inference/theta_learner.hpp>
+#include <phri/messages/beta_estimate.hpp>
+#include <phri/messages/theta.hpp>
 
 namespace phri {
-
-/// θ̂ as published and persisted.
-struct ThetaState {
-  int64_t utime = 0;            ///< utime of the estimate that produced it
-  int64_t seq = 0;              ///< increments on every change, across restarts
-  int64_t interaction_seq = -1; ///< the push behind the last change; -1 for the initial θ̂
-  std::vector<std::string> features;
-  Eigen::VectorXd theta;
-  LearningMethod method = LearningMethod::kAdaptive;
-  RelevanceMode relevance_mode = RelevanceMode::kPerPush;  ///< the learner's (not persisted)
-  /// Per feature (features order), of the last push applied: its own P(r = 1 | β̂) (NaN: none
-  /// yet, or its u* did not converge) and the filter's posterior now (the prior before a push).
-  Eigen::VectorXd p_relevant, p_sequential;
-  /// The relevance filter's state (RelevanceFilter::logOdds) and the goal of its task (empty:
-  /// unknown, e.g. an old state file; the next push then continues the filter).
-  std::map<std::string, double> relevance_log_odds;
-  Eigen::VectorXd task_goal;
-};
 
 /// θ̂ on disk: a small JSON file, written atomically (temporary file, then rename).
 void saveThetaState(const ThetaState& state, const std::string& path);

@@ -1,20 +1,9 @@
-#include "inference/optimal_correction.hpp"
+#include <phri/inference/optimal_correction.hpp>
 
 #include <Eigen/LU>
 #include <cmath>
 
 namespace phri {
-
-const char* toString(CorrectionStatus status) {
-  switch (status) {
-    case CorrectionStatus::kConverged: return "converged";
-    case CorrectionStatus::kNoFeatureChange: return "no_feature_change";
-    case CorrectionStatus::kNoPush: return "no_push";
-    case CorrectionStatus::kNotConverged: return "not_converged";
-    case CorrectionStatus::kUnreachable: return "unreachable";
-  }
-  return "unknown";
-}
 
 void measureOptimality(WindowedFeature& feature, double target, CorrectionResult& result) {
   Eigen::VectorXd g;

@@ -8,29 +8,10 @@
 #include <optional>
 #include <string>
 
-#include "inference/windowed_feature.hpp"
+#include <phri/inference/windowed_feature.hpp>
+#include <phri/messages/beta_estimate.hpp>
 
 namespace phri {
-
-enum class CorrectionStatus {
-  kConverged,        ///< constraint and stationarity tolerances met
-  kNoFeatureChange,  ///< ΔΦ_i = 0: u* = 0 trivially; β̂ carries no information
-  kNoPush,           ///< u_H = 0: nothing to explain
-  kNotConverged,     ///< iteration limit hit; u is the last iterate and must not be trusted
-  kUnreachable,      ///< the feature does not respond to the window (zero gradient) off target
-};
-
-/// "converged", "no_feature_change", ... as used in JSON and logs.
-const char* toString(CorrectionStatus status);
-
-struct CorrectionResult {
-  CorrectionStatus status = CorrectionStatus::kNotConverged;
-  Eigen::VectorXd u;                 ///< u*_H, N·m
-  double constraint_residual = 0.0;  ///< |Φ_i(ξ(u)) − Φ_i(ξ_H)|
-  double stationarity = 0.0;         ///< ‖2u + λ∇c‖ at the multiplier that minimises it
-  int iterations = 0;
-  int evaluations = 0;               ///< feature value (+ gradient) evaluations
-};
 
 struct CorrectionTolerances {
   double relative_constraint = 1e-9;  ///< |c| <= this · |ΔΦ_i|

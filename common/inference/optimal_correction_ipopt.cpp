@@ -4,7 +4,7 @@
 #include <coin/IpTNLP.hpp>
 #include <cmath>
 
-#include "inference/optimal_correction.hpp"
+#include <phri/inference/optimal_correction.hpp>
 
 namespace phri {
 namespace {

@@ -1,19 +1,11 @@
-#include "inference/relevance_filter.hpp"
+#include <phri/inference/relevance_filter.hpp>
 
 #include <algorithm>
 #include <cmath>
 
-#include "util/error.hpp"
+#include <phri/util/error.hpp>
 
 namespace phri {
-
-RelevanceMode parseRelevanceMode(const std::string& text, const std::string& where) {
-  if (text == "per_push") return RelevanceMode::kPerPush;
-  if (text == "sequential") return RelevanceMode::kSequential;
-  throw InputError(where, "unknown relevance mode '" + text + "' (per_push, sequential)");
-}
-
-const char* toString(RelevanceMode mode) { return mode == RelevanceMode::kPerPush ? "per_push" : "sequential"; }
 
 void RelevanceFilterOptions::validate(const std::string& where) const {
   if (!(prior > 0.0 && prior < 1.0)) {

@@ -19,17 +19,12 @@
 
 #include <map>
 #include <string>
-#include "util/log_odds.hpp"
+
+#include <phri/messages/theta.hpp>
+#include <phri/util/log_odds.hpp>
 
 namespace phri {
 
-enum class RelevanceMode {
-  kPerPush,     ///< the paper: P(r = 1 | β̂_t) of the push alone
-  kSequential,  ///< the posterior of this filter
-};
-/// "per_push" or "sequential"; throws InputError naming `where` otherwise.
-RelevanceMode parseRelevanceMode(const std::string& text, const std::string& where);
-const char* toString(RelevanceMode mode);
 
 struct RelevanceFilterOptions {
   RelevanceMode mode = RelevanceMode::kPerPush;  ///< which P drives θ̂ (the filter runs either way)

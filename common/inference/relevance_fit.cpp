@@ -1,9 +1,9 @@
-#include "inference/relevance_fit.hpp"
+#include <phri/inference/relevance_fit.hpp>
 
 #include <array>
 #include <map>
 
-#include "util/error.hpp"
+#include <phri/util/error.hpp>
 
 namespace phri {
 namespace {

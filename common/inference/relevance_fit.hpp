@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "inference/relevance_model.hpp"
+#include <phri/inference/relevance_model.hpp>
 
 namespace phri {
 

@@ -1,13 +1,13 @@
-#include "inference/relevance_model.hpp"
+#include <phri/inference/relevance_model.hpp>
 
 #include <cfloat>
 #include <cmath>
 #include <sstream>
 
-#include "inference/relevance_filter.hpp"
-#include "io/trajectory_file.hpp"
-#include "io/yaml_read.hpp"
-#include "util/error.hpp"
+#include <phri/formats/trajectory_file.hpp>
+#include <phri/formats/yaml_read.hpp>
+#include <phri/inference/relevance_filter.hpp>
+#include <phri/util/error.hpp>
 
 namespace phri {
 namespace {

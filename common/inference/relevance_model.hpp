@@ -13,8 +13,8 @@
 #include <optional>
 #include <string>
 
-#include "inference/beta.hpp"
-#include "inference/chi_squared.hpp"
+#include <phri/inference/beta.hpp>
+#include <phri/inference/chi_squared.hpp>
 
 namespace phri {
 

@@ -1,4 +1,4 @@
-#include "inference/roc.hpp"
+#include <phri/inference/roc.hpp>
 
 #include <algorithm>
 #include <cmath>

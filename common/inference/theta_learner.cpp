@@ -1,8 +1,8 @@
-#include "inference/theta_learner.hpp"
+#include <phri/inference/theta_learner.hpp>
 
 #include <cmath>
 
-#include "util/error.hpp"
+#include <phri/util/error.hpp>
 
 namespace phri {
 

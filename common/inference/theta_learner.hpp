@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "inference/beta_estimator.hpp"
-#include "inference/relevance_filter.hpp"
-#include "inference/theta_update.hpp"
+#include <phri/inference/beta_estimator.hpp>
+#include <phri/inference/relevance_filter.hpp>
+#include <phri/inference/theta_update.hpp>
 
 namespace phri {
 

@@ -1,19 +1,11 @@
-#include "inference/theta_update.hpp"
+#include <phri/inference/theta_update.hpp>
 
 #include <algorithm>
 #include <cmath>
 
-#include "util/error.hpp"
+#include <phri/util/error.hpp>
 
 namespace phri {
-
-LearningMethod parseLearningMethod(const std::string& text, const std::string& where) {
-  if (text == "fixed") return LearningMethod::kFixed;
-  if (text == "adaptive") return LearningMethod::kAdaptive;
-  throw InputError(where, "unknown learning method '" + text + "' (fixed, adaptive)");
-}
-
-const char* toString(LearningMethod method) { return method == LearningMethod::kFixed ? "fixed" : "adaptive"; }
 
 namespace {
 double clip(double theta, double cap) { return std::clamp(theta, -cap, cap); }

@@ -9,11 +9,9 @@
 
 #include <string>
 
-namespace phri {
+#include <phri/messages/theta.hpp>
 
-enum class LearningMethod { kFixed, kAdaptive };
-LearningMethod parseLearningMethod(const std::string& text, const std::string& where);
-const char* toString(LearningMethod method);
+namespace phri {
 
 struct LearningGains {
   double alpha = 1.0;       ///< step size α_i (the prior's variance)

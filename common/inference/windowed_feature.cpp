@@ -1,4 +1,4 @@
-#include "inference/windowed_feature.hpp"
+#include <phri/inference/windowed_feature.hpp>
 
 #include <algorithm>
 

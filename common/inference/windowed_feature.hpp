@@ -5,8 +5,8 @@
 
 #include <Eigen/Core>
 
-#include "features/feature.hpp"
-#include "trajectory/deformation.hpp"
+#include <phri/features/feature.hpp>
+#include <phri/trajectory/deformation.hpp>
 
 namespace phri {
 

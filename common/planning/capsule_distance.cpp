@@ -1,4 +1,4 @@
-#include "planning/capsule_distance.hpp"
+#include <phri/planning/capsule_distance.hpp>
 
 #include <algorithm>
 #include <array>

@@ -1,12 +1,12 @@
-#include "planning/collision.hpp"
+#include <phri/planning/collision.hpp>
 
 #include <fcl/fcl.h>
 
 #include <algorithm>
 #include <cmath>
 
-#include "planning/capsule_distance.hpp"
-#include "util/error.hpp"
+#include <phri/planning/capsule_distance.hpp>
+#include <phri/util/error.hpp>
 
 namespace phri {
 namespace {

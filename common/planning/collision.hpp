@@ -19,9 +19,9 @@
 #include <string>
 #include <vector>
 
-#include "robot/forward_kinematics.hpp"
-#include "robot/robot_model.hpp"
-#include "robot/scene.hpp"
+#include <phri/robot/forward_kinematics.hpp>
+#include <phri/robot/robot_model.hpp>
+#include <phri/robot/scene.hpp>
 
 namespace phri {
 

@@ -1,4 +1,4 @@
-#include "planning/ipopt_solver.hpp"
+#include <phri/planning/ipopt_solver.hpp>
 
 #include <coin/IpIpoptApplication.hpp>
 #include <coin/IpSolveStatistics.hpp>
@@ -9,8 +9,8 @@
 #include <cmath>
 #include <map>
 
-#include "planning/sparse_ldlt_hsl/hsl_ma27.h"
-#include "util/error.hpp"
+#include <phri/util/error.hpp>
+#include "hsl_ma27.h"
 
 namespace phri {
 namespace {

@@ -2,7 +2,7 @@
 #include <algorithm>
 #include <map>
 
-#include "planning/optimizers.hpp"
+#include <phri/planning/optimizers.hpp>
 
 namespace phri {
 namespace {

@@ -6,8 +6,8 @@
 #include <Eigen/Core>
 #include <string>
 
-#include "planning/ipopt_solver.hpp"
-#include "planning/trajectory_problem.hpp"
+#include <phri/planning/ipopt_solver.hpp>
+#include <phri/planning/trajectory_problem.hpp>
 
 namespace phri {
 

@@ -1,10 +1,10 @@
-#include "planning/planner.hpp"
+#include <phri/planning/planner.hpp>
 
 #include <chrono>
 #include <cmath>
 #include <random>
 
-#include "util/error.hpp"
+#include <phri/util/error.hpp>
 
 namespace phri {
 

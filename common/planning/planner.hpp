@@ -10,9 +10,9 @@
 #include <optional>
 #include <string>
 
-#include "io/task_file.hpp"
-#include "planning/optimizers.hpp"
-#include "planning/planner_options.hpp"
+#include <phri/planning/optimizers.hpp>
+#include <phri/planning/planner_options.hpp>
+#include <phri/task/task_file.hpp>
 
 namespace phri {
 

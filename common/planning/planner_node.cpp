@@ -1,14 +1,14 @@
-#include "planning/planner_node.hpp"
+#include <phri/planning/planner_node.hpp>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "evaluation/arrival_detector.hpp"
-#include "io/trajectory_file.hpp"
+#include <phri/evaluation/arrival_detector.hpp>
+#include <phri/formats/trajectory_file.hpp>
 
-#include "util/error.hpp"
+#include <phri/util/error.hpp>
 
 namespace phri {
 

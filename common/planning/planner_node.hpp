@@ -8,9 +8,10 @@
 #include <optional>
 #include <string>
 
-#include "inference/learner_node.hpp"
-#include "planning/planner.hpp"
-#include "sim/arm_types.hpp"
+#include <phri/messages/arm.hpp>
+#include <phri/messages/theta.hpp>
+#include <phri/planning/planner.hpp>
+#include <phri/util/utime_gate.hpp>
 
 namespace phri {
 

@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "planning/collision.hpp"
+#include <phri/planning/collision.hpp>
 
 namespace phri {
 
@@ -91,8 +91,5 @@ struct PlannerOptions {
 std::string modeName(PlannerMode mode);
 /// "sqp" | "nlp"; throws InputError naming `input` otherwise.
 PlannerMode parseMode(const std::string& text, const std::string& input);
-
-/// Reads a task file's optional `planner:` section over the defaults. Throws InputError.
-PlannerOptions loadPlannerOptions(const std::string& task_path);
 
 }  // namespace phri

@@ -1,4 +1,4 @@
-#include "planning/sqp_model.hpp"
+#include <phri/planning/sqp_model.hpp>
 
 #include <algorithm>
 #include <cmath>

@@ -2,8 +2,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "planning/optimizers.hpp"
-#include "planning/sqp_model.hpp"
+#include <phri/planning/optimizers.hpp>
+#include <phri/planning/sqp_model.hpp>
 
 namespace phri {
 

@@ -1,4 +1,4 @@
-#include "planning/trajectory_problem.hpp"
+#include <phri/planning/trajectory_problem.hpp>
 
 #include <cmath>
 #include <map>

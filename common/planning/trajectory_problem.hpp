@@ -11,9 +11,9 @@
 #include <optional>
 #include <vector>
 
-#include "features/feature_set.hpp"
-#include "planning/collision.hpp"
-#include "planning/planner_options.hpp"
+#include <phri/features/feature_set.hpp>
+#include <phri/planning/collision.hpp>
+#include <phri/planning/planner_options.hpp>
 
 namespace phri {
 

@@ -1,4 +1,4 @@
-#include "robot/forward_kinematics.hpp"
+#include <phri/robot/forward_kinematics.hpp>
 
 #include <cmath>
 

@@ -6,7 +6,7 @@
 #include <Eigen/Geometry>
 #include <vector>
 
-#include "robot/robot_model.hpp"
+#include <phri/robot/robot_model.hpp>
 
 namespace phri {
 

@@ -1,4 +1,4 @@
-#include "robot/robot_model.hpp"
+#include <phri/robot/robot_model.hpp>
 
 #include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
@@ -11,7 +11,7 @@
 #include <mutex>
 #include <sstream>
 
-#include "util/error.hpp"
+#include <phri/util/error.hpp>
 
 namespace phri {
 namespace {

@@ -1,4 +1,4 @@
-#include "sim/bullet_arm.hpp"
+#include <phri/sim/bullet_arm.hpp>
 
 #include <btBulletDynamicsCommon.h>
 
@@ -11,7 +11,7 @@
 #include <Eigen/Eigenvalues>
 #include <cmath>
 
-#include "util/error.hpp"
+#include <phri/util/error.hpp>
 
 namespace phri {
 namespace {

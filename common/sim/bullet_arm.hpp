@@ -7,7 +7,7 @@
 #include <memory>
 #include <vector>
 
-#include "robot/robot_model.hpp"
+#include <phri/robot/robot_model.hpp>
 
 class btMultiBody;
 class btMultiBodyDynamicsWorld;

@@ -1,11 +1,11 @@
-#include "sim/person_model.hpp"
+#include <phri/sim/person_model.hpp>
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
 #include <limits>
 
-#include "util/error.hpp"
-#include "util/log_odds.hpp"
+#include <phri/util/error.hpp>
+#include <phri/util/log_odds.hpp>
 
 namespace phri {
 namespace {

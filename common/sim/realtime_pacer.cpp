@@ -1,4 +1,4 @@
-#include "sim/realtime_pacer.hpp"
+#include <phri/sim/realtime_pacer.hpp>
 
 #include <sys/prctl.h>
 

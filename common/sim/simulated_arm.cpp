@@ -1,10 +1,10 @@
-#include "sim/simulated_arm.hpp"
+#include <phri/sim/simulated_arm.hpp>
 
 #include <fmt/format.h>
 
 #include <cmath>
 
-#include "util/error.hpp"
+#include <phri/util/error.hpp>
 
 namespace phri {
 namespace {

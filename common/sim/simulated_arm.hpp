@@ -9,9 +9,9 @@
 #include <random>
 #include <string>
 
-#include "robot/forward_kinematics.hpp"
-#include "sim/arm_controller.hpp"
-#include "sim/bullet_arm.hpp"
+#include <phri/driver/arm_controller.hpp>
+#include <phri/robot/forward_kinematics.hpp>
+#include <phri/sim/bullet_arm.hpp>
 
 namespace phri {
 

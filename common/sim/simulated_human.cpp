@@ -1,11 +1,11 @@
-#include "sim/simulated_human.hpp"
+#include <phri/sim/simulated_human.hpp>
 
 #include <fmt/format.h>
 
 #include <cmath>
 
-#include "inference/windowed_feature.hpp"
-#include "util/error.hpp"
+#include <phri/inference/windowed_feature.hpp>
+#include <phri/util/error.hpp>
 
 namespace phri {
 namespace {

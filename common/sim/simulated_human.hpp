@@ -11,13 +11,13 @@
 #include <string>
 #include <vector>
 
-#include "features/feature.hpp"
-#include "features/feature_set.hpp"
-#include "robot/forward_kinematics.hpp"
-#include "sim/arm_types.hpp"
-#include "sim/person_model.hpp"
-#include "trajectory/deformation.hpp"
-#include "util/utime_gate.hpp"
+#include <phri/features/feature.hpp>
+#include <phri/features/feature_set.hpp>
+#include <phri/messages/arm.hpp>
+#include <phri/robot/forward_kinematics.hpp>
+#include <phri/sim/person_model.hpp>
+#include <phri/trajectory/deformation.hpp>
+#include <phri/util/utime_gate.hpp>
 
 namespace phri {
 

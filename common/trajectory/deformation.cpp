@@ -1,9 +1,9 @@
-#include "trajectory/deformation.hpp"
+#include <phri/trajectory/deformation.hpp>
 
 #include <Eigen/Cholesky>
 #include <cmath>
 
-#include "util/error.hpp"
+#include <phri/util/error.hpp>
 
 namespace phri {
 

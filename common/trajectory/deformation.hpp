@@ -6,7 +6,7 @@
 #include <Eigen/Core>
 #include <optional>
 
-#include "trajectory/trajectory.hpp"
+#include <phri/trajectory/trajectory.hpp>
 
 namespace phri {
 

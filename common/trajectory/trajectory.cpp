@@ -1,9 +1,9 @@
-#include "trajectory/trajectory.hpp"
+#include <phri/trajectory/trajectory.hpp>
 
 #include <algorithm>
 #include <cmath>
 
-#include "util/error.hpp"
+#include <phri/util/error.hpp>
 
 namespace phri {
 

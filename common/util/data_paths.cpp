@@ -1,4 +1,4 @@
-#include "util/data_paths.hpp"
+#include <phri/util/data_paths.hpp>
 
 #include <cstdlib>
 #include <filesystem>

@@ -1,4 +1,4 @@
-#include "util/utime_gate.hpp"
+#include <phri/util/utime_gate.hpp>
 
 namespace phri {
 

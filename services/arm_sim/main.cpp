@@ -6,11 +6,11 @@
 #include <chrono>
 #include <cmath>
 
-#include "io/lcm_arm.hpp"
-#include "io/sim_config.hpp"
+#include <phri/bus/lcm_arm.hpp>
+#include <phri/config/sim_config.hpp>
+#include <phri/sim/realtime_pacer.hpp>
+#include <phri/util/error.hpp>
 #include "service_support.hpp"
-#include "sim/realtime_pacer.hpp"
-#include "util/error.hpp"
 
 namespace phri {
 namespace {

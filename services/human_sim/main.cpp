@@ -2,10 +2,10 @@
 // motion is worse than they accept for their hidden θ*. Logic: phri::SimulatedHuman.
 #include <lcm/lcm-cpp.hpp>
 
-#include "io/lcm_arm.hpp"
-#include "io/sim_config.hpp"
+#include <phri/bus/lcm_arm.hpp>
+#include <phri/config/sim_config.hpp>
+#include <phri/util/error.hpp>
 #include "service_support.hpp"
-#include "util/error.hpp"
 
 namespace phri {
 namespace {

@@ -2,12 +2,12 @@
 // config and LCM. Its HEARTBEAT also feeds the arm driver's command watchdog.
 #include <lcm/lcm-cpp.hpp>
 
-#include "io/lcm_arm.hpp"
-#include "io/lcm_inference.hpp"
-#include "io/planner_service_config.hpp"
-#include "planning/planner_node.hpp"
+#include <phri/bus/lcm_arm.hpp>
+#include <phri/bus/lcm_inference.hpp>
+#include <phri/config/planner_service_config.hpp>
+#include <phri/planning/planner_node.hpp>
+#include <phri/util/error.hpp>
 #include "service_support.hpp"
-#include "util/error.hpp"
 
 namespace phri {
 namespace {

@@ -2,12 +2,12 @@
 // config and LCM. θ̂ survives restarts in the state file (and, without one, from the bus).
 #include <lcm/lcm-cpp.hpp>
 
-#include "inference/learner_node.hpp"
-#include "io/inference_service_config.hpp"
-#include "io/lcm_arm.hpp"
-#include "io/lcm_inference.hpp"
+#include <phri/bus/lcm_arm.hpp>
+#include <phri/bus/lcm_inference.hpp>
+#include <phri/config/inference_service_config.hpp>
+#include <phri/inference/learner_node.hpp>
+#include <phri/util/error.hpp>
 #include "service_support.hpp"
-#include "util/error.hpp"
 
 namespace phri {
 namespace {

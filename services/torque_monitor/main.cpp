@@ -2,10 +2,10 @@
 // config and LCM. Works the same behind the simulator or a hardware driver.
 #include <lcm/lcm-cpp.hpp>
 
-#include "io/lcm_arm.hpp"
-#include "io/sim_config.hpp"
+#include <phri/bus/lcm_arm.hpp>
+#include <phri/config/sim_config.hpp>
+#include <phri/util/error.hpp>
 #include "service_support.hpp"
-#include "util/error.hpp"
 
 namespace phri {
 namespace {

@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <phri/arm_status_t.hpp>
 
-#include "robot/robot_model.hpp"
+#include <phri/robot/robot_model.hpp>
 
 int main(int argc, char** argv) {
   if (argc != 3) {

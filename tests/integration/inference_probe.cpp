@@ -17,9 +17,9 @@
 #include <set>
 #include <string>
 
-#include "io/lcm_arm.hpp"
-#include "io/lcm_inference.hpp"
-#include "io/task_file.hpp"
+#include <phri/bus/lcm_arm.hpp>
+#include <phri/bus/lcm_inference.hpp>
+#include <phri/task/task_file.hpp>
 
 namespace {
 

@@ -11,8 +11,8 @@
 #include <map>
 #include <string>
 
-#include "io/lcm_arm.hpp"
-#include "io/task_file.hpp"
+#include <phri/bus/lcm_arm.hpp>
+#include <phri/task/task_file.hpp>
 
 int main(int argc, char** argv) {
   if (argc != 4) {

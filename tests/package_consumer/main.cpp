@@ -7,8 +7,8 @@
 #include <thread>
 #include <phri/arm_status_t.hpp>
 
-#include "io/task_file.hpp"
-#include "robot/forward_kinematics.hpp"
+#include <phri/robot/forward_kinematics.hpp>
+#include <phri/task/task_file.hpp>
 
 int main() {
   const phri::Task task = phri::loadTask(PHRI_DATA_DIR "/tasks/default.yaml");

@@ -12,7 +12,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include "robot/robot_model.hpp"
+#include <phri/robot/robot_model.hpp>
 
 namespace phri::test {
 

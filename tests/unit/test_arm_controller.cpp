@@ -3,8 +3,8 @@
 #include <cmath>
 #include <limits>
 
-#include "io/task_file.hpp"
-#include "sim/simulated_arm.hpp"
+#include <phri/sim/simulated_arm.hpp>
+#include <phri/task/task_file.hpp>
 #include "test_support.hpp"
 
 namespace phri {

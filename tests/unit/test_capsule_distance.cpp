@@ -6,7 +6,7 @@
 
 #include <random>
 
-#include "planning/capsule_distance.hpp"
+#include <phri/planning/capsule_distance.hpp>
 
 namespace phri {
 namespace {

@@ -3,9 +3,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "io/task_file.hpp"
-#include "io/trajectory_file.hpp"
-#include "robot/forward_kinematics.hpp"
+#include <phri/formats/trajectory_file.hpp>
+#include <phri/robot/forward_kinematics.hpp>
+#include <phri/task/task_file.hpp>
 #include "test_support.hpp"
 
 namespace phri {

@@ -4,9 +4,9 @@
 #include <Eigen/Eigenvalues>
 #include <random>
 
-#include "dynamics/rnea.hpp"
-#include "robot/forward_kinematics.hpp"
-#include "sim/bullet_arm.hpp"
+#include <phri/dynamics/rnea.hpp>
+#include <phri/robot/forward_kinematics.hpp>
+#include <phri/sim/bullet_arm.hpp>
 #include "test_support.hpp"
 
 namespace phri {

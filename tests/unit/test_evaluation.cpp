@@ -5,12 +5,12 @@
 
 #include <phri/arm_status_t.hpp>
 
-#include "evaluation/run_summary.hpp"
-#include "io/lcm_arm.hpp"
-#include "io/run_log.hpp"
-#include "io/task_file.hpp"
+#include <phri/bus/lcm_arm.hpp>
+#include <phri/bus/run_log_reader.hpp>
+#include <phri/evaluation/run_summary.hpp>
+#include <phri/task/task_file.hpp>
+#include <phri/util/error.hpp>
 #include "test_support.hpp"
-#include "util/error.hpp"
 
 namespace phri {
 namespace {

@@ -9,11 +9,11 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "experiment/metrics.hpp"
-#include "experiment/participant.hpp"
-#include "inference/relevance_model.hpp"
+#include <phri/experiment/metrics.hpp>
+#include <phri/experiment/participant.hpp>
+#include <phri/inference/relevance_model.hpp>
+#include <phri/util/error.hpp>
 #include "test_support.hpp"
-#include "util/error.hpp"
 
 namespace phri {
 namespace {

@@ -2,11 +2,11 @@
 
 #include <random>
 
-#include "features/builtin_features.hpp"
-#include "io/task_file.hpp"
-#include "robot/forward_kinematics.hpp"
+#include <phri/features/builtin_features.hpp>
+#include <phri/robot/forward_kinematics.hpp>
+#include <phri/task/task_file.hpp>
+#include <phri/util/error.hpp>
 #include "test_support.hpp"
-#include "util/error.hpp"
 
 namespace phri {
 namespace {

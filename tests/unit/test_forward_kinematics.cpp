@@ -2,7 +2,7 @@
 
 #include <random>
 
-#include "robot/forward_kinematics.hpp"
+#include <phri/robot/forward_kinematics.hpp>
 #include "test_support.hpp"
 
 namespace phri {

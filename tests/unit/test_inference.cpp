@@ -2,12 +2,12 @@
 
 #include <random>
 
-#include "inference/beta_estimator.hpp"
-#include "inference/inference_config.hpp"
-#include "inference/theta_learner.hpp"
-#include "io/task_file.hpp"
+#include <phri/config/inference_config.hpp>
+#include <phri/inference/beta_estimator.hpp>
+#include <phri/inference/theta_learner.hpp>
+#include <phri/task/task_file.hpp>
+#include <phri/util/error.hpp>
 #include "test_support.hpp"
-#include "util/error.hpp"
 
 namespace phri {
 namespace {

@@ -5,9 +5,9 @@
 #include <random>
 #include <sstream>
 
-#include "inference/relevance_model.hpp"
-#include "io/task_file.hpp"
-#include "io/trajectory_file.hpp"
+#include <phri/formats/trajectory_file.hpp>
+#include <phri/inference/relevance_model.hpp>
+#include <phri/task/task_file.hpp>
 #include "test_support.hpp"
 
 namespace phri {

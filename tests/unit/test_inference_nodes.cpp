@@ -3,13 +3,14 @@
 
 #include <filesystem>
 
-#include "inference/inference_config.hpp"
-#include "inference/learner_node.hpp"
-#include "io/lcm_arm.hpp"
-#include "io/lcm_inference.hpp"
-#include "io/task_file.hpp"
+#include <phri/bus/lcm_arm.hpp>
+#include <phri/bus/lcm_inference.hpp>
+#include <phri/config/inference_config.hpp>
+#include <phri/inference/estimator_node.hpp>
+#include <phri/inference/learner_node.hpp>
+#include <phri/task/task_file.hpp>
+#include <phri/util/error.hpp>
 #include "test_support.hpp"
-#include "util/error.hpp"
 
 namespace phri {
 namespace {

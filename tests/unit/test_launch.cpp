@@ -4,10 +4,10 @@
 #include <chrono>
 #include <fstream>
 
-#include "io/stack_file.hpp"
-#include "launch/supervisor.hpp"
+#include <phri/config/stack_file.hpp>
+#include <phri/launch/supervisor.hpp>
+#include <phri/util/error.hpp>
 #include "test_support.hpp"
-#include "util/error.hpp"
 
 namespace phri {
 namespace {

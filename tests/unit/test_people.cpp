@@ -10,17 +10,17 @@
 #include <random>
 #include <unistd.h>
 
-#include "evaluation/ks_test.hpp"
-#include "experiment/people_calibration.hpp"
-#include "experiment/people_comparison.hpp"
-#include "inference/windowed_feature.hpp"
-#include "io/people_file.hpp"
-#include "io/task_file.hpp"
-#include "robot/forward_kinematics.hpp"
-#include "sim/simulated_human.hpp"
+#include <phri/config/people_file.hpp>
+#include <phri/evaluation/ks_test.hpp>
+#include <phri/experiment/people_calibration.hpp>
+#include <phri/experiment/people_comparison.hpp>
+#include <phri/inference/windowed_feature.hpp>
+#include <phri/robot/forward_kinematics.hpp>
+#include <phri/sim/simulated_human.hpp>
+#include <phri/task/task_file.hpp>
+#include <phri/trajectory/deformation.hpp>
+#include <phri/util/error.hpp>
 #include "test_support.hpp"
-#include "trajectory/deformation.hpp"
-#include "util/error.hpp"
 
 namespace phri {
 namespace {

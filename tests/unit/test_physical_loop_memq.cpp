@@ -4,11 +4,11 @@
 #include <gtest/gtest.h>
 #include <lcm/lcm-cpp.hpp>
 
-#include "io/lcm_arm.hpp"
-#include "io/task_file.hpp"
-#include "sim/simulated_arm.hpp"
-#include "sim/simulated_human.hpp"
-#include "sim/torque_monitor.hpp"
+#include <phri/bus/lcm_arm.hpp>
+#include <phri/driver/torque_monitor.hpp>
+#include <phri/sim/simulated_arm.hpp>
+#include <phri/sim/simulated_human.hpp>
+#include <phri/task/task_file.hpp>
 #include "test_support.hpp"
 
 namespace phri {

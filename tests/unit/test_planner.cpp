@@ -10,14 +10,15 @@
 #include <thread>
 #include <nlohmann/json.hpp>
 
-#include "features/trajectory_kinematics.hpp"
-#include "io/task_file.hpp"
-#include "io/trajectory_file.hpp"
-#include "planning/collision.hpp"
-#include "planning/ipopt_solver.hpp"
-#include "planning/planner.hpp"
-#include "planning/sqp_model.hpp"
-#include "robot/forward_kinematics.hpp"
+#include <phri/config/planner_options_file.hpp>
+#include <phri/features/trajectory_kinematics.hpp>
+#include <phri/formats/trajectory_file.hpp>
+#include <phri/planning/collision.hpp>
+#include <phri/planning/ipopt_solver.hpp>
+#include <phri/planning/planner.hpp>
+#include <phri/planning/sqp_model.hpp>
+#include <phri/robot/forward_kinematics.hpp>
+#include <phri/task/task_file.hpp>
 #include "test_support.hpp"
 
 namespace phri {

@@ -2,7 +2,8 @@
 // keep the tracked plan's head and its goal time and respect the velocity limits.
 #include <gtest/gtest.h>
 
-#include "planning/planner_node.hpp"
+#include <phri/config/planner_options_file.hpp>
+#include <phri/planning/planner_node.hpp>
 #include "test_support.hpp"
 
 namespace phri {

@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
-#include "inference/recorded_scoring.hpp"
+#include <phri/experiment/recorded_scoring.hpp>
 #include "test_support.hpp"
 
 namespace phri {

@@ -7,13 +7,13 @@
 #include <fstream>
 #include <limits>
 
-#include "inference/inference_config.hpp"
-#include "inference/learner_node.hpp"
-#include "inference/relevance_filter.hpp"
-#include "inference/relevance_fit.hpp"
-#include "io/lcm_inference.hpp"
+#include <phri/bus/lcm_inference.hpp>
+#include <phri/config/inference_config.hpp>
+#include <phri/inference/learner_node.hpp>
+#include <phri/inference/relevance_filter.hpp>
+#include <phri/inference/relevance_fit.hpp>
+#include <phri/util/error.hpp>
 #include "test_support.hpp"
-#include "util/error.hpp"
 
 namespace phri {
 namespace {

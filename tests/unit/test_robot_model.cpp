@@ -1,8 +1,8 @@
 #include <gtest/gtest.h>
 
-#include "robot/robot_model.hpp"
+#include <phri/robot/robot_model.hpp>
+#include <phri/util/error.hpp>
 #include "test_support.hpp"
-#include "util/error.hpp"
 
 namespace phri {
 namespace {

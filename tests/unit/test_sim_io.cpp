@@ -3,11 +3,11 @@
 
 #include <limits>
 
-#include "io/lcm_arm.hpp"
-#include "io/sim_config.hpp"
-#include "io/task_file.hpp"
+#include <phri/bus/lcm_arm.hpp>
+#include <phri/config/sim_config.hpp>
+#include <phri/task/task_file.hpp>
+#include <phri/util/error.hpp>
 #include "test_support.hpp"
-#include "util/error.hpp"
 
 namespace phri {
 namespace {

@@ -5,9 +5,10 @@
 #include <iostream>
 #include <limits>
 
-#include "io/task_file.hpp"
-#include "planning/planner.hpp"
-#include "sim/simulated_arm.hpp"
+#include <phri/config/planner_options_file.hpp>
+#include <phri/planning/planner.hpp>
+#include <phri/sim/simulated_arm.hpp>
+#include <phri/task/task_file.hpp>
 #include "test_support.hpp"
 
 namespace phri {

@@ -3,13 +3,13 @@
 #include <cstdio>
 #include <limits>
 
-#include "io/task_file.hpp"
-#include "robot/forward_kinematics.hpp"
-#include "sim/simulated_arm.hpp"
-#include "sim/simulated_human.hpp"
-#include "sim/torque_monitor.hpp"
+#include <phri/driver/torque_monitor.hpp>
+#include <phri/robot/forward_kinematics.hpp>
+#include <phri/sim/simulated_arm.hpp>
+#include <phri/sim/simulated_human.hpp>
+#include <phri/task/task_file.hpp>
+#include <phri/util/error.hpp>
 #include "test_support.hpp"
-#include "util/error.hpp"
 
 namespace phri {
 namespace {

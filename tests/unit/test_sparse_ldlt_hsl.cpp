@@ -6,12 +6,13 @@
 #include <random>
 #include <vector>
 
-#include "io/task_file.hpp"
-#include "planning/ipopt_solver.hpp"
-#include "planning/planner.hpp"
-#include "planning/sparse_ldlt_hsl/hsl_ma27.h"
+#include <phri/config/planner_options_file.hpp>
+#include <phri/planning/ipopt_solver.hpp>
+#include <phri/planning/planner.hpp>
+#include <phri/task/task_file.hpp>
+#include <phri/util/error.hpp>
+#include "hsl_ma27.h"
 #include "test_support.hpp"
-#include "util/error.hpp"
 
 namespace phri {
 namespace {

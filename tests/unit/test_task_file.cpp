@@ -1,9 +1,9 @@
 #include <gtest/gtest.h>
 
-#include "io/task_file.hpp"
-#include "io/trajectory_file.hpp"
+#include <phri/formats/trajectory_file.hpp>
+#include <phri/task/task_file.hpp>
+#include <phri/util/error.hpp>
 #include "test_support.hpp"
-#include "util/error.hpp"
 
 namespace phri {
 namespace {

@@ -4,8 +4,8 @@
 #include <limits>
 #include <random>
 
-#include "sim/torque_monitor.hpp"
-#include "util/error.hpp"
+#include <phri/driver/torque_monitor.hpp>
+#include <phri/util/error.hpp>
 
 namespace phri {
 namespace {

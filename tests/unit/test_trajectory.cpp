@@ -2,8 +2,8 @@
 
 #include <Eigen/Dense>
 
-#include "trajectory/deformation.hpp"
-#include "util/error.hpp"
+#include <phri/trajectory/deformation.hpp>
+#include <phri/util/error.hpp>
 
 namespace phri {
 namespace {

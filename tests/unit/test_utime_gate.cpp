@@ -1,7 +1,7 @@
 // UtimeGate: message order on a periodic stream, robust to one bad timestamp.
 #include <gtest/gtest.h>
 
-#include "util/utime_gate.hpp"
+#include <phri/util/utime_gate.hpp>
 
 namespace phri {
 namespace {

@@ -4,10 +4,10 @@
 //   build/tools/bench/phri_bench_inference --benchmark_repetitions=10 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
-#include "inference/inference_config.hpp"
-#include "inference/relevance_filter.hpp"
-#include "inference/theta_learner.hpp"
-#include "io/task_file.hpp"
+#include <phri/config/inference_config.hpp>
+#include <phri/inference/relevance_filter.hpp>
+#include <phri/inference/theta_learner.hpp>
+#include <phri/task/task_file.hpp>
 
 namespace {
 

@@ -4,8 +4,8 @@
 
 #include <random>
 
-#include "io/task_file.hpp"
-#include "robot/forward_kinematics.hpp"
+#include <phri/robot/forward_kinematics.hpp>
+#include <phri/task/task_file.hpp>
 
 namespace {
 

@@ -19,9 +19,9 @@
 #include <vector>
 #include <time.h>
 
-#include "features/trajectory_kinematics.hpp"
-#include "io/task_file.hpp"
-#include "planning/planner.hpp"
+#include <phri/features/trajectory_kinematics.hpp>
+#include <phri/planning/planner.hpp>
+#include <phri/task/task_file.hpp>
 
 namespace {
 

@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <iostream>
 
-#include "inference/recorded_scoring.hpp"
+#include <phri/experiment/recorded_scoring.hpp>
 
 namespace {
 

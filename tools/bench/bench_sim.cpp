@@ -3,11 +3,11 @@
 // wall second in lockstep (target >= 20). Figures: docs/benchmarks.md, "Simulator".
 #include <benchmark/benchmark.h>
 
-#include "dynamics/rnea.hpp"
-#include "io/people_file.hpp"
-#include "io/task_file.hpp"
-#include "sim/simulated_arm.hpp"
-#include "sim/simulated_human.hpp"
+#include <phri/config/people_file.hpp>
+#include <phri/dynamics/rnea.hpp>
+#include <phri/sim/simulated_arm.hpp>
+#include <phri/sim/simulated_human.hpp>
+#include <phri/task/task_file.hpp>
 
 namespace {
 

@@ -12,8 +12,8 @@
 #include <fstream>
 #include <iostream>
 
-#include "io/stack_file.hpp"
-#include "util/error.hpp"
+#include <phri/config/stack_file.hpp>
+#include <phri/util/error.hpp>
 
 namespace {
 

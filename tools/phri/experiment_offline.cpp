@@ -7,9 +7,9 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
-#include "experiment/offline_experiment.hpp"
+#include <phri/experiment/offline_experiment.hpp>
+#include <phri/inference/roc.hpp>
 #include "experiment_support.hpp"
-#include "inference/roc.hpp"
 #include "report_writer.hpp"
 
 namespace phri::cli {

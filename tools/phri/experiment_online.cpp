@@ -6,11 +6,11 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include <phri/experiment/online_experiment.hpp>
+#include <phri/util/data_paths.hpp>
+#include <phri/util/error.hpp>
 #include "commands.hpp"
-#include "experiment/online_experiment.hpp"
 #include "experiment_support.hpp"
-#include "util/data_paths.hpp"
-#include "util/error.hpp"
 
 namespace phri::cli {
 namespace {

@@ -5,8 +5,8 @@
 #include <iostream>
 #include <stdexcept>
 
+#include <phri/util/data_paths.hpp>
 #include "report_writer.hpp"
-#include "util/data_paths.hpp"
 
 namespace phri::cli {
 namespace {

@@ -9,9 +9,9 @@
 #include <functional>
 #include <nlohmann/json.hpp>
 
-#include "experiment/experiment_setup.hpp"
-#include "experiment/offline_experiment.hpp"
-#include "experiment/participant.hpp"
+#include <phri/experiment/experiment_setup.hpp>
+#include <phri/experiment/offline_experiment.hpp>
+#include <phri/experiment/participant.hpp>
 
 namespace phri::cli {
 

@@ -5,12 +5,12 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include <phri/config/inference_config.hpp>
+#include <phri/formats/trajectory_file.hpp>
+#include <phri/inference/relevance_fit.hpp>
+#include <phri/task/task_file.hpp>
+#include <phri/util/error.hpp>
 #include "commands.hpp"
-#include "inference/inference_config.hpp"
-#include "inference/relevance_fit.hpp"
-#include "io/task_file.hpp"
-#include "io/trajectory_file.hpp"
-#include "util/error.hpp"
 
 namespace phri::cli {
 namespace {

@@ -2,11 +2,11 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include <phri/formats/trajectory_file.hpp>
+#include <phri/robot/forward_kinematics.hpp>
+#include <phri/task/task_file.hpp>
+#include <phri/util/error.hpp>
 #include "commands.hpp"
-#include "io/task_file.hpp"
-#include "io/trajectory_file.hpp"
-#include "robot/forward_kinematics.hpp"
-#include "util/error.hpp"
 
 namespace phri::cli {
 namespace {

@@ -1,9 +1,9 @@
 // phri — command-line access to phri's kinematics, features and inference.
 #include <iostream>
 
+#include <phri/util/error.hpp>
 #include "command_line.hpp"
 #include "commands.hpp"
-#include "util/error.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"phri: learning from physical corrections under misspecified objective spaces"};

@@ -1,8 +1,8 @@
 #include <cmath>
 #include <sstream>
 
+#include <phri/util/error.hpp>
 #include "commands.hpp"
-#include "util/error.hpp"
 
 namespace phri::cli {
 

@@ -7,16 +7,16 @@
 #include <set>
 #include <sstream>
 
+#include <phri/config/people_file.hpp>
+#include <phri/experiment/people_calibration.hpp>
+#include <phri/experiment/people_comparison.hpp>
+#include <phri/experiment/recorded_scoring.hpp>
+#include <phri/util/data_paths.hpp>
+#include <phri/util/error.hpp>
+#include <phri/util/log_odds.hpp>
 #include "commands.hpp"
-#include "experiment/people_calibration.hpp"
-#include "experiment/people_comparison.hpp"
 #include "experiment_support.hpp"
-#include "inference/recorded_scoring.hpp"
-#include "io/people_file.hpp"
 #include "report_writer.hpp"
-#include "util/data_paths.hpp"
-#include "util/error.hpp"
-#include "util/log_odds.hpp"
 
 namespace phri::cli {
 namespace {

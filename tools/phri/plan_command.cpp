@@ -3,11 +3,12 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include <phri/config/planner_options_file.hpp>
+#include <phri/formats/trajectory_file.hpp>
+#include <phri/planning/planner.hpp>
+#include <phri/task/task_file.hpp>
+#include <phri/util/error.hpp>
 #include "commands.hpp"
-#include "io/task_file.hpp"
-#include "io/trajectory_file.hpp"
-#include "planning/planner.hpp"
-#include "util/error.hpp"
 
 namespace phri::cli {
 

@@ -7,7 +7,7 @@
 #include <iostream>
 #include <sstream>
 
-#include "io/trajectory_file.hpp"
+#include <phri/formats/trajectory_file.hpp>
 
 namespace phri::cli {
 namespace {

@@ -13,14 +13,15 @@
 
 #include <phri/arm_status_t.hpp>
 
+#include <phri/bus/lcm_arm.hpp>
+#include <phri/bus/run_log_reader.hpp>
+#include <phri/config/planner_options_file.hpp>
+#include <phri/config/sim_config.hpp>
+#include <phri/evaluation/run_summary.hpp>
+#include <phri/planning/planner.hpp>
+#include <phri/task/task_file.hpp>
+#include <phri/util/error.hpp>
 #include "commands.hpp"
-#include "evaluation/run_summary.hpp"
-#include "io/lcm_arm.hpp"
-#include "io/run_log.hpp"
-#include "io/sim_config.hpp"
-#include "io/task_file.hpp"
-#include "planning/planner.hpp"
-#include "util/error.hpp"
 
 namespace phri::cli {
 namespace {

@@ -10,13 +10,13 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
+#include <phri/experiment/recorded_scoring.hpp>
+#include <phri/formats/trajectory_file.hpp>
+#include <phri/inference/roc.hpp>
+#include <phri/util/data_paths.hpp>
+#include <phri/util/error.hpp>
 #include "commands.hpp"
-#include "inference/recorded_scoring.hpp"
-#include "inference/roc.hpp"
-#include "io/trajectory_file.hpp"
 #include "report_writer.hpp"
-#include "util/data_paths.hpp"
-#include "util/error.hpp"
 
 namespace phri::cli {
 namespace {

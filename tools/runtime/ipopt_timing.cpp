@@ -9,7 +9,7 @@
 #include <coin/IpTypes.hpp>
 #include <ctime>
 
-#include "planning/ipopt_solver.hpp"
+#include <phri/planning/ipopt_solver.hpp>
 
 namespace Ipopt {
 namespace {

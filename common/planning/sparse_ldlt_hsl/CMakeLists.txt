@@ -10,6 +10,8 @@ set_target_properties(phri_hsl PROPERTIES
   VISIBILITY_INLINES_HIDDEN ON)
 target_compile_options(phri_hsl PRIVATE -Wall -Wextra)
 target_link_libraries(phri_hsl PRIVATE Eigen3::Eigen)
+# hsl_ma27.h, the C interface, for the planner's Ipopt options and the tests (not installed).
+target_include_directories(phri_hsl PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
 # Not the system library directory (where Ipopt's loader would take it for every program's
 # HSL): phri's own lib/phri. A program linking phri::common gets its full path from the package.
 install(TARGETS phri_hsl EXPORT phriTargets LIBRARY DESTINATION ${PHRI_PRIVATE_LIB_DIR})

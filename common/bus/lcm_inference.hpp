@@ -1,0 +1,22 @@
+#pragma once
+/// @file
+/// Conversions between the inference-side LCM messages (BETA_ESTIMATE, THETA) and phri's plain
+/// values, validating every incoming message: a bad one throws InputError("<channel>", "<problem>").
+
+#include <phri/beta_estimate_t.hpp>
+#include <phri/theta_t.hpp>
+
+#include <string>
+
+#include <phri/messages/beta_estimate.hpp>
+#include <phri/messages/theta.hpp>
+
+namespace phri::lcmio {
+
+phri::beta_estimate_t toLcm(const BetaReport& report);
+BetaReport fromLcm(const phri::beta_estimate_t& msg, const std::string& channel);
+
+phri::theta_t toLcm(const ThetaState& state);
+ThetaState fromLcm(const phri::theta_t& msg, const std::string& channel);
+
+}  // namespace phri::lcmio

@@ -1,0 +1,121 @@
+#pragma once
+/// @file
+/// The arm driver's logic, independent of the clock, of LCM and of Bullet: joint impedance
+/// control with gravity compensation, plan acceptance, limits, watchdog and emergency stop.
+
+#include <Eigen/Core>
+#include <functional>
+#include <optional>
+#include <string>
+
+#include <phri/dynamics/rnea.hpp>
+#include <phri/messages/arm.hpp>
+#include <phri/robot/robot_model.hpp>
+
+namespace phri {
+
+struct ArmControllerConfig {
+  /// Joint impedance τ = g(q) + C(q,q̇)q̇ + K(q_d − q) + D(q̇_d − q̇): N·m/rad and N·m·s/rad per
+  /// joint. Empty: defaults_for() of the model.
+  Eigen::VectorXd stiffness, damping;
+  Eigen::Vector3d gravity = Eigen::Vector3d(0.0, 0.0, -9.81);  ///< m/s², for compensation
+  bool gravity_compensation = true;
+  /// Feed forward the URDF's joint damping at the planned velocity (the arm's own loss).
+  bool damping_feedforward = true;
+  /// Feed forward M(q)·q̈_d, with q̈_d the plan's velocity change over this window centred on
+  /// now, s (0: off). A piecewise-linear plan steps its velocity at every waypoint; without it
+  /// the compliant impedance law lags each step by about Δv/ω (0.04 rad on a planned plan).
+  double acceleration_feedforward_window = 0.05;
+  double max_start_deviation = 0.1;  ///< rad: plan position at "now" vs measured, per joint
+  double max_start_delay = 5.0;      ///< s a plan may start in the future
+  double limit_margin = 0.0;         ///< rad a plan must stay inside the position limits
+  double velocity_scale = 1.0;       ///< plan joint speed ≤ scale · URDF velocity limit
+  /// s without a new plan, a refresh of the current plan or a commander heartbeat before a
+  /// tracking arm stops and holds; 0 disables the watchdog.
+  double watchdog_timeout = 3.0;
+  /// Extra damping, as a multiple of `damping`, on speed above the URDF velocity limit.
+  double velocity_brake = 2.0;
+  /// s > 0: compute the impedance as a stable PD for this control period (Tan, Liu & Turk,
+  /// "Stable Proportional-Derivative Controllers", IEEE CG&A 2011), i.e. as if the spring and
+  /// damper acted on the state at the end of the step. Needed in simulation: near the JACO's
+  /// aligned-axis poses (joint 2, 4 or 6 near π) two joints drive one light link, whose tiny
+  /// inertia makes explicit damping of 8 N·m·s/rad diverge at 1 kHz. 0: the plain PD law.
+  double control_period = 0.0;
+};
+
+/// Default impedance gains: stiff enough to track a planned motion within 0.02 rad, soft enough
+/// that a person moves the end effector by centimetres with tens of newtons, as the paper's
+/// impedance-controlled JACO felt; wrist damping stays below what a 1 kHz explicit step of its
+/// small inertia tolerates.
+void defaultGains(const RobotModel& model, Eigen::VectorXd& stiffness, Eigen::VectorXd& damping);
+
+/// The arm driver's state machine and control law (modes as arm_status_t):
+///
+///   idle ──accepted plan──▶ tracking ──plan over──▶ idle (holding the last waypoint)
+///     tracking ──rejected plan | watchdog──▶ holding (where the arm was)
+///     any ──ESTOP engage──▶ estop (latched; hold) ──release──▶ holding
+///
+/// With `control_period` > 0 the spring-damper torque p = K(q_d − q − Δt q̇) + D(q̇_d − q̇) is
+/// applied as p − Δt D q̈⁺ with q̈⁺ = (M + Δt D)⁻¹(p + τ_ext) (M from RNEA): the damper acts on
+/// the next step's velocity, stable whatever the link inertias.
+///
+/// Safety is here, not in the planner: plans that are malformed, non-finite, out of position
+/// or velocity limits, already over, too far in the future or starting away from the measured
+/// state are refused with a one-line reason; commanded torques are clamped to the URDF effort
+/// limits; speed above the velocity limit is braked. Every decision uses the `utime` passed in,
+/// so the same class runs on a simulated or a real clock.
+class ArmController {
+ public:
+  using EventLog = std::function<void(const std::string&)>;
+  /// Throws InputError when gain sizes do not match the model.
+  ArmController(const RobotModel& model, ArmControllerConfig config, EventLog log = {});
+
+  /// Starts idle, holding `q`, at driver time `utime`.
+  void reset(int64_t utime, const Eigen::VectorXd& q);
+
+  /// Offers a plan at driver time `now` with the arm at `q`. Returns the reason when refused.
+  /// A plan with the current plan_id refreshes the watchdog; an older plan_id is dropped without
+  /// changing mode; any other refusal makes the arm hold.
+  std::optional<std::string> offerPlan(const TimedPlan& plan, int64_t now, const Eigen::VectorXd& q);
+  /// A plan that could not even be decoded (bad TRAJECTORY message): the arm holds, as for any
+  /// refused plan, unless an emergency stop is latched.
+  void refuse(const std::string& reason, const Eigen::VectorXd& q);
+  /// The commander showed it is alive (e.g. its HEARTBEAT) at driver time `now`.
+  void commandAlive(int64_t now);
+  /// Engages (latched) or releases the emergency stop.
+  void setEstop(bool engage, int64_t now, const Eigen::VectorXd& q, const std::string& why);
+
+  /// Actuator torque for the measured state at driver time `now`; updates the mode (plan end,
+  /// watchdog). Clamped to the effort limits. `external` (optional, N·m) is the external joint
+  /// torque the stable PD's one-step prediction includes (Tan et al. 2011); a simulator knows
+  /// it exactly, without it a steady push meets a slightly different stiffness.
+  Eigen::VectorXd update(int64_t now, const Eigen::VectorXd& q, const Eigen::VectorXd& dq,
+                         const Eigen::VectorXd& external = Eigen::VectorXd());
+
+  ArmMode mode() const { return mode_; }
+  /// The tracked plan's id, -1 unless tracking.
+  int64_t planId() const { return mode_ == ArmMode::kTracking ? plan_.plan_id : -1; }
+  /// Trajectory time at `now`, -1 unless tracking.
+  double trajectoryTime(int64_t now) const { return mode_ == ArmMode::kTracking ? plan_.timeAt(now) : -1.0; }
+  /// The set point of the last update(), rad.
+  const Eigen::VectorXd& setpoint() const { return q_desired_; }
+  const ArmControllerConfig& config() const { return config_; }
+
+ private:
+  std::optional<std::string> checkPlan(const TimedPlan& plan, int64_t now, const Eigen::VectorXd& q) const;
+  void hold(ArmMode mode, const Eigen::VectorXd& q, const std::string& why);
+  void log(const std::string& message) const { if (log_) log_(message); }
+
+  const RobotModel& model_;
+  ArmControllerConfig config_;
+  EventLog log_;
+  InverseDynamics dynamics_;
+  ArmMode mode_ = ArmMode::kIdle;
+  TimedPlan plan_;
+  int64_t newest_plan_id_ = -1;
+  bool newest_refused_ = false;
+  int64_t last_alive_ = 0;
+  Eigen::VectorXd q_hold_, q_desired_;
+};
+
+}  // namespace phri

@@ -1,0 +1,71 @@
+#include <phri/experiment/recorded_scoring.hpp>
+
+#include <map>
+#include <numeric>
+#include <tuple>
+
+#include <phri/inference/relevance_filter.hpp>
+
+namespace phri {
+
+std::vector<ScoredFeature> scoreRecordedPushes(const RecordedPushFile& data, const Task& task,
+                                               const InferenceConfig& config) {
+  const FeatureSet all = task.featureSet();
+  const TrajectoryDeformation deformation(task.deformation_window, task.deformation_mu);
+  std::map<std::vector<std::string>, BetaEstimator> estimators;  // one per hypothesis space
+  std::vector<ScoredFeature> rows;
+  for (const RecordedPush& push : data.pushes) {
+    auto it = estimators.find(push.known);
+    if (it == estimators.end()) {
+      it = estimators.emplace(push.known, BetaEstimator(all.subset(push.known), deformation, config.relevance,
+                                                        config.estimator)).first;
+    }
+    BetaEstimator& estimator = it->second;
+    Trajectory plan;
+    plan.waypoints = push.plan;
+    plan.times = Eigen::VectorXd::LinSpaced(push.plan.rows(), 0.0, task.waypoint_spacing * (push.plan.rows() - 1));
+    const PushEstimate estimate = estimator.estimateWithWindow(plan, push.window_start, push.u_h);
+    const int k = static_cast<int>(estimate.features.size());
+    for (const FeatureEstimate& f : estimate.features) {
+      ScoredFeature row;
+      row.push = push.index;
+      row.participant = push.participant;
+      row.run = push.run;
+      row.feature = f.name;
+      row.relevant = push.corrected == f.name;
+      row.corrected = push.corrected;
+      row.known_count = k;
+      row.delta_phi = f.delta_phi;
+      row.authors_delta_phi = push.authors_delta_phi.at(f.name);
+      row.u_h_norm2 = estimate.u_h_norm2;
+      row.u_star_norm2 = f.u_star_norm2;
+      row.status = f.status();
+      if (f.usable()) {
+        row.beta_authors = betaHat(BetaVariant::kAuthors, estimate.u_h_norm2, f.u_star_norm2, k);
+        row.beta_paper = betaHat(BetaVariant::kPaper, estimate.u_h_norm2, f.u_star_norm2, static_cast<int>(push.u_h.size()));
+      }
+      row.authors_beta = push.authors_beta.at(f.name);
+      const auto w = push.authors_weight.find(f.name);
+      row.authors_weight = w == push.authors_weight.end() ? 0.0 : w->second;
+      row.p_relevant = f.p_relevant;
+      row.log_likelihood_ratio = f.log_likelihood_ratio;
+      rows.push_back(row);
+    }
+  }
+  // Sequential relevance: one filter per (participant, run), pushes in index order.
+  std::vector<size_t> order(rows.size());
+  std::iota(order.begin(), order.end(), size_t{0});
+  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) {
+    return std::tie(rows[a].participant, rows[a].run, rows[a].push) < std::tie(rows[b].participant, rows[b].run, rows[b].push);
+  });
+  std::map<std::pair<int, std::string>, RelevanceFilter> filters;
+  for (size_t i : order) {
+    ScoredFeature& row = rows[i];
+    auto it = filters.try_emplace({row.participant, row.run}, config.learner.relevance).first;
+    row.p_relevant_sequential = row.status == CorrectionStatus::kConverged ? it->second.update(row.feature, row.log_likelihood_ratio)
+                                                                           : it->second.posterior(row.feature);
+  }
+  return rows;
+}
+
+}  // namespace phri

@@ -1,0 +1,48 @@
+#pragma once
+/// @file
+/// Re-scores recorded human pushes with phri's production β-estimator, one row per push and
+/// known feature, beside the authors' own logged values.
+
+#include <string>
+#include <vector>
+
+#include <phri/config/inference_config.hpp>
+#include <phri/formats/recorded_pushes.hpp>
+#include <phri/task/task_file.hpp>
+
+namespace phri {
+
+struct ScoredFeature {
+  int push = 0;                  ///< the record's index in the file
+  int participant = -1;
+  std::string run;               ///< the record's run (with participant, the filter's task)
+  std::string corrected;         ///< what the person was correcting (a feature or "accident")
+  std::string feature;
+  bool relevant = false;         ///< the person was correcting this feature
+  int known_count = 0;           ///< K, the size of the hypothesis space
+  double delta_phi = 0.0;
+  double authors_delta_phi = 0.0;
+  double u_h_norm2 = 0.0;
+  double u_star_norm2 = 0.0;
+  double beta_authors = 0.0;     ///< ours, authors' formula
+  double beta_paper = 0.0;       ///< ours, eq. 8
+  double authors_beta = 0.0;     ///< theirs, as logged
+  double authors_weight = 0.0;   ///< their solved relevance weight w_i
+  double p_relevant = 0.0;       ///< P(r = 1 | β̂) of the configured variant and model
+  double log_likelihood_ratio = 0.0;  ///< log P(β̂ | r = 1) − log P(β̂ | r = 0); 0 unless converged
+  /// The relevance filter's posterior after this push given the earlier pushes of the same
+  /// participant and run (records in index order; the config's prior and switch probability).
+  /// A push whose u* did not converge leaves it where the earlier pushes put it.
+  double p_relevant_sequential = 0.0;
+  CorrectionStatus status = CorrectionStatus::kNotConverged;
+  /// ‖u*‖² the authors' β̂ implies: β = K x / (2(‖u_H‖² − x)) ⇒ x = 2β‖u_H‖² / (K + 2β).
+  double authorsImpliedUStarNorm2() const { return 2 * authors_beta * u_h_norm2 / (known_count + 2 * authors_beta); }
+};
+
+/// Scores every push of `data` against `task`'s features (the deformation window and μ of the
+/// task; the window start from each record) with `config`'s estimator and relevance model, and
+/// the sequential posterior over each (participant, run) (RelevanceFilter). Rows in file order.
+std::vector<ScoredFeature> scoreRecordedPushes(const RecordedPushFile& data, const Task& task,
+                                               const InferenceConfig& config);
+
+}  // namespace phri

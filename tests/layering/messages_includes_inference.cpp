@@ -1,0 +1,2 @@
+// Not allowed: the bus values sit below every algorithm that produces them.
+#include <phri/inference/theta_learner.hpp>
