@@ -1,8 +1,13 @@
 # The services: each main.cpp only wires config and LCM to a class of phri::common.
+# What the mains share (service_support.hpp): a library, so the tests reach it too.
+add_library(phri_service_support STATIC service_support.cpp)
+target_link_libraries(phri_service_support PUBLIC phri::common phri_command_line)
+target_include_directories(phri_service_support PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_compile_options(phri_service_support PRIVATE -Wall -Wextra)
+
 function(phri_add_service name source)
   add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE phri::common phri_runtime phri_command_line)
-  target_include_directories(${name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+  target_link_libraries(${name} PRIVATE phri_service_support phri_runtime)
   target_compile_options(${name} PRIVATE -Wall -Wextra)
   install(TARGETS ${name} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endfunction()

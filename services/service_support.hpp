@@ -1,7 +1,8 @@
 #pragma once
 // What every phri service main shares: logging with timestamps and the service's name,
-// SIGINT/SIGTERM to a flag, the wall clock in µs, a 1 Hz heartbeat timer, and the start-up
-// (command line, config, LCM) with its exit codes.
+// SIGINT/SIGTERM to a flag, the wall clock in µs, the loop with its 1 Hz HEARTBEAT and its log
+// of dropped messages (ServiceLoop, service_support.cpp), and the start-up (command line,
+// config, LCM) with its exit codes.
 #include <CLI/CLI.hpp>
 #include <lcm/lcm-cpp.hpp>
 #include <spdlog/sinks/stdout_color_sinks.h>
@@ -11,6 +12,7 @@
 #include <chrono>
 #include <csignal>
 #include <functional>
+#include <map>
 #include <string>
 
 #include <phri/util/error.hpp>
@@ -40,6 +42,9 @@ inline void setUp(const std::string& name) {
 inline int64_t wallUtime() {
   return std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::system_clock::now().time_since_epoch()).count();
 }
+
+/// `utime`, or the wall clock before the service has a time of its own (no message yet).
+inline int64_t utimeOrWall(int64_t utime) { return utime ? utime : wallUtime(); }
 
 /// True once per `period` of wall time (liveness is a wall-clock matter even in lockstep).
 class Every {
@@ -88,5 +93,81 @@ int serviceMain(int argc, char** argv, const std::string& name, const std::strin
     return 2;
   }
 }
+
+/// The drop-log policy of every service (docs/services.md), per channel: the first `burst`
+/// drops of an episode are logged in full with the channel's count so far; after that one
+/// summary line per `period` while drops go on, with their number and the last reason. An
+/// episode ends after a `period` without drops, so a new fault after a quiet spell is logged
+/// in full again, while a flood (a broken driver at 100 Hz) costs one line per period.
+class DropLog {
+ public:
+  using Clock = std::chrono::steady_clock;
+  struct Limits {
+    int burst = 20;
+    Clock::duration period = std::chrono::seconds(10);
+  };
+  explicit DropLog(std::function<void(const std::string&)> warn, Limits limits);
+  explicit DropLog(std::function<void(const std::string&)> warn) : DropLog(std::move(warn), Limits{}) {}
+
+  /// One message on `channel` not acted on; `verb` says how ("dropped", "rejected").
+  void record(const std::string& channel, const std::string& verb, const std::string& reason, Clock::time_point now);
+  /// The summaries whose period has passed.
+  void flush(Clock::time_point now);
+  /// Every pending summary (at stop).
+  void flushAll();
+  int64_t total() const { return total_; }
+
+ private:
+  struct Channel {
+    int64_t count = 0;
+    int in_full = 0;  // lines logged in full this episode
+    int64_t held = 0;  // drops since the last line, for the next summary
+    Clock::time_point last_drop, held_since;
+    std::string verb, last_reason;
+  };
+  void summarize(const std::string& name, Channel& c);
+
+  std::function<void(const std::string&)> warn_;
+  Limits limits_;
+  std::map<std::string, Channel> channels_;
+  int64_t total_ = 0;
+};
+
+/// The part of a service's run every service shares: handling LCM until a stop is requested,
+/// HEARTBEAT at 1 Hz (RUNNING, then STOPPING) and the DropLog of what its handlers drop.
+class ServiceLoop {
+ public:
+  /// What a heartbeat reports; `status` is asked at each one.
+  struct Status {
+    int64_t utime = 0;
+    int64_t last_seq = -1;
+    std::string detail;
+  };
+  ServiceLoop(lcm::LCM& lcm, std::string name, std::string heartbeat_channel, std::function<Status()> status);
+
+  /// Handles LCM, waiting up to `timeout` each time, then `between` and the heartbeat, until
+  /// a stop is requested; then finish().
+  void run(std::chrono::milliseconds timeout, const std::function<void()>& between = {});
+  /// For a loop of the service's own (the simulator's physics): the heartbeat and the drop
+  /// summaries when due.
+  void tick();
+  /// The drops' pending summaries and the STOPPING heartbeat.
+  void finish();
+
+  void drop(const std::string& channel, const std::string& reason) { record(channel, "dropped", reason); }
+  /// A message refused after reading it (a plan the arm will not track).
+  void reject(const std::string& channel, const std::string& reason) { record(channel, "rejected", reason); }
+  int64_t dropped() const { return drops_.total(); }
+
+ private:
+  void record(const std::string& channel, const std::string& verb, const std::string& reason);
+  void publishHeartbeat(int8_t state);
+
+  lcm::LCM& lcm_;
+  std::string name_, heartbeat_channel_;
+  std::function<Status()> status_;
+  Every heartbeat_{std::chrono::milliseconds(1000)};
+  DropLog drops_;
+};
 
 }  // namespace phri::service

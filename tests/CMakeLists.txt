@@ -56,7 +56,8 @@ target_link_libraries(loop_commander PRIVATE phri::common)
 phri_script_test(physical_loop 60 SKIPPABLE)
 add_dependencies(loop_commander phri-arm-sim phri-torque-monitor phri-human-sim)
 
-phri_add_test(test_services_cli unit/test_services_cli.cpp)
+phri_add_test(test_services_cli unit/test_services_cli.cpp unit/test_service_support.cpp)
+target_link_libraries(test_services_cli PRIVATE phri_service_support)
 target_compile_definitions(test_services_cli PRIVATE
   PHRI_ARM_SIM="$<TARGET_FILE:phri-arm-sim>"
   PHRI_TORQUE_MONITOR="$<TARGET_FILE:phri-torque-monitor>"

@@ -37,7 +37,6 @@ class ArmSimService {
     const bool realtime = config_.clock == ArmSimServiceConfig::Clock::kRealtime;
     RealtimePacer pacer(std::chrono::nanoseconds(
         static_cast<int64_t>(std::llround(1e3 * static_cast<double>(arm_.stepPeriodUs()) / config_.time_scale))));
-    service::Every heartbeat(std::chrono::milliseconds(1000));
     const int64_t start = arm_.utime();
     const auto wall_start = std::chrono::steady_clock::now();
     int64_t steps = 0;
@@ -58,11 +57,7 @@ class ArmSimService {
         const phri::arm_status_t msg = lcmio::toLcm(arm_.status(), names_);
         lcm_.publish(config_.channels("ARM_STATUS"), &msg);
       }
-      if (heartbeat.due()) {
-        const auto hb = lcmio::makeHeartbeat(arm_.utime(), kName, phri::heartbeat_t::STATE_RUNNING, last_seq_,
-                                             toString(arm_.controller().mode()));
-        lcm_.publish(config_.channels("HEARTBEAT"), &hb);
-      }
+      loop_.tick();
       if (config_.run_for > 0.0 && 1e-6 * static_cast<double>(arm_.utime() - start) >= config_.run_for) break;
       if (realtime) pacer.wait();
     }
@@ -74,8 +69,7 @@ class ArmSimService {
       spdlog::info("step lateness p50 {:.1f} us, p99 {:.1f} us, max {:.1f} us, {} ticks skipped", pacer.percentile(50) / 1e3,
                    pacer.percentile(99) / 1e3, pacer.percentile(100) / 1e3, pacer.skipped());
     }
-    const auto hb = lcmio::makeHeartbeat(arm_.utime(), kName, phri::heartbeat_t::STATE_STOPPING, last_seq_, "");
-    lcm_.publish(config_.channels("HEARTBEAT"), &hb);
+    loop_.finish();
     return 0;
   }
 
@@ -84,20 +78,20 @@ class ArmSimService {
     try {
       const TimedPlan plan = lcmio::fromLcm(*msg, arm_.model().dof(), channel);
       if (auto reason = arm_.offerPlan(plan)) {
-        spdlog::warn("rejected: {}", *reason);
+        loop_.reject(channel, *reason);
       } else {
         last_seq_ = plan.plan_id;
       }
     } catch (const InputError& e) {
-      spdlog::warn("rejected: {}", e.what());
+      loop_.reject(channel, e.what());
       arm_.refusePlan(e.what());
     }
   }
   void onWrench(const lcm::ReceiveBuffer*, const std::string& channel, const phri::human_wrench_t* msg) {
     try {
-      if (auto reason = arm_.applyWrench(lcmio::fromLcm(*msg, channel))) spdlog::warn("{}: dropped: {}", channel, *reason);
+      if (auto reason = arm_.applyWrench(lcmio::fromLcm(*msg, channel))) loop_.drop(channel, *reason);
     } catch (const InputError& e) {
-      spdlog::warn("dropped: {}", e.what());
+      loop_.drop(channel, e.what());
     }
   }
   void onEstop(const lcm::ReceiveBuffer*, const std::string& channel, const phri::estop_t* msg) {
@@ -113,6 +107,9 @@ class ArmSimService {
   SimulatedArm arm_;
   std::vector<std::string> names_;
   int64_t last_seq_ = -1;
+  service::ServiceLoop loop_{lcm_, kName, config_.channels("HEARTBEAT"), [this] {
+    return service::ServiceLoop::Status{arm_.utime(), last_seq_, toString(arm_.controller().mode())};
+  }};
 };
 
 }  // namespace

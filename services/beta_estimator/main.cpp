@@ -29,34 +29,19 @@ class BetaEstimatorService {
   }
 
   int run() {
-    service::Every heartbeat(std::chrono::milliseconds(1000));
     spdlog::info("estimating β̂ for [{}] ({} β̂, {} solver)", fmt::join(node_.estimator().featureNames(), ", "),
                  toString(config_.inference.estimator.variant), config_.inference.estimator.solver);
-    while (!service::stopRequested()) {
-      lcm_.handleTimeout(100);
-      if (heartbeat.due()) publishHeartbeat(phri::heartbeat_t::STATE_RUNNING);
-    }
-    spdlog::info("stopping: {} estimates, {} messages dropped", estimates_, dropped_);
-    publishHeartbeat(phri::heartbeat_t::STATE_STOPPING);
+    loop_.run(std::chrono::milliseconds(100));
+    spdlog::info("stopping: {} estimates, {} messages dropped", estimates_, loop_.dropped());
     return 0;
   }
 
  private:
-  void publishHeartbeat(int8_t state) {
-    const auto hb = lcmio::makeHeartbeat(last_utime_ ? last_utime_ : service::wallUtime(), kName, state,
-                                         node_.lastSeqHandled(), std::to_string(estimates_) + " estimates");
-    lcm_.publish(config_.channels("HEARTBEAT"), &hb);
-  }
-
-  void drop(const std::string& reason) {
-    if (dropped_++ < 20 || dropped_ % 1000 == 0) spdlog::warn("dropped ({} so far): {}", dropped_, reason);
-  }
-
   void onTrajectory(const lcm::ReceiveBuffer*, const std::string& channel, const phri::trajectory_t* msg) {
     try {
-      if (const auto reason = node_.onPlan(lcmio::fromLcm(*msg, dof_, channel))) drop(*reason);
+      if (const auto reason = node_.onPlan(lcmio::fromLcm(*msg, dof_, channel))) loop_.drop(channel, *reason);
     } catch (const InputError& e) {
-      drop(e.what());
+      loop_.drop(channel, e.what());
     }
   }
 
@@ -67,7 +52,7 @@ class BetaEstimatorService {
     } catch (const InputError& e) {
       result.dropped = e.what();
     }
-    if (result.dropped) return drop(*result.dropped);
+    if (result.dropped) return loop_.drop(channel, *result.dropped);
     if (!result.report) return;
     last_utime_ = result.report->utime;
     const phri::beta_estimate_t out = lcmio::toLcm(*result.report);
@@ -84,7 +69,11 @@ class BetaEstimatorService {
   lcm::LCM& lcm_;
   int dof_;
   BetaEstimatorNode node_;
-  int64_t last_utime_ = 0, dropped_ = 0, estimates_ = 0;
+  int64_t last_utime_ = 0, estimates_ = 0;
+  service::ServiceLoop loop_{lcm_, kName, config_.channels("HEARTBEAT"), [this] {
+    return service::ServiceLoop::Status{service::utimeOrWall(last_utime_), node_.lastSeqHandled(),
+                                        std::to_string(estimates_) + " estimates"};
+  }};
 };
 
 }  // namespace

@@ -26,28 +26,17 @@ class HumanSimService {
     spdlog::info("person{}: theta* {{{}}}, accepts cost <= {}; robot knows [{}]; seed {}",
                  config_.preset.empty() ? "" : " (" + config_.preset + ")", theta, config_.human.acceptable_cost,
                  fmt::join(config_.robot_knows, ", "), config_.human.seed);
-    service::Every heartbeat(std::chrono::milliseconds(1000));
-    while (!service::stopRequested()) {
-      lcm_.handleTimeout(100);
-      if (heartbeat.due()) publishHeartbeat(phri::heartbeat_t::STATE_RUNNING);
-    }
+    loop_.run(std::chrono::milliseconds(100));
     spdlog::info("stopping after {} pushes", human_.pushes().size());
-    publishHeartbeat(phri::heartbeat_t::STATE_STOPPING);
     return 0;
   }
 
  private:
-  void publishHeartbeat(int8_t state) {
-    const auto hb = lcmio::makeHeartbeat(last_utime_ ? last_utime_ : service::wallUtime(), kName, state, last_seq_,
-                                         human_.pushing() ? "pushing" : "watching");
-    lcm_.publish(config_.channels("HEARTBEAT"), &hb);
-  }
-
   void onTrajectory(const lcm::ReceiveBuffer*, const std::string& channel, const phri::trajectory_t* msg) {
     try {
       human_.setPlan(lcmio::fromLcm(*msg, dof_, channel));
     } catch (const InputError& e) {
-      spdlog::warn("ignored: {}", e.what());
+      loop_.drop(channel, e.what());
     }
   }
 
@@ -56,15 +45,11 @@ class HumanSimService {
     try {
       status = lcmio::fromLcm(*msg, dof_, channel);
     } catch (const InputError& e) {
-      if (dropped_++ < 10 || dropped_ % 1000 == 0) spdlog::warn("dropped ({} so far): {}", dropped_, e.what());
-      return;
+      return loop_.drop(channel, e.what());
     }
     const size_t before = human_.pushes().size();
     const auto wrench = human_.observe(status);
-    if (human_.ignored()) {
-      if (dropped_++ < 10 || dropped_ % 1000 == 0) spdlog::warn("{}: dropped: {}", channel, *human_.ignored());
-      return;
-    }
+    if (human_.ignored()) return loop_.drop(channel, *human_.ignored());
     last_utime_ = status.utime;
     last_seq_ = status.seq;
     if (human_.pushes().size() > before) {
@@ -82,7 +67,10 @@ class HumanSimService {
   lcm::LCM& lcm_;
   SimulatedHuman human_;
   int dof_;
-  int64_t last_utime_ = 0, last_seq_ = -1, dropped_ = 0;
+  int64_t last_utime_ = 0, last_seq_ = -1;
+  service::ServiceLoop loop_{lcm_, kName, config_.channels("HEARTBEAT"), [this] {
+    return service::ServiceLoop::Status{service::utimeOrWall(last_utime_), last_seq_, human_.pushing() ? "pushing" : "watching"};
+  }};
 };
 
 }  // namespace

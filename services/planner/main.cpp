@@ -23,27 +23,17 @@ class PlannerService {
   }
 
   int run() {
-    service::Every heartbeat(std::chrono::milliseconds(1000));
     spdlog::info("planning {} ({} mode) once the arm reports its state", config_.task.source, modeName(config_.options.mode));
-    while (!service::stopRequested()) {
-      lcm_.handleTimeout(50);
-      if (heartbeat.due()) publishHeartbeat(phri::heartbeat_t::STATE_RUNNING);
-    }
-    publishHeartbeat(phri::heartbeat_t::STATE_STOPPING);
+    loop_.run(std::chrono::milliseconds(50));
     return 0;
   }
 
  private:
   std::string channel(const std::string& base) const { return config_.channels(base); }
 
-  void publishHeartbeat(int8_t state) {
-    const auto hb = lcmio::makeHeartbeat(last_utime_ ? last_utime_ : service::wallUtime(), kName, state,
-                                         node_.lastThetaSeq(), node_.finished() ? "task finished" : "planning");
-    lcm_.publish(channel("HEARTBEAT"), &hb);
-  }
-
-  void handle(const PlannerNode::Result& result) {
-    if (result.dropped) spdlog::warn("{}", *result.dropped);
+  /// What `ch`'s message led to: a plan to publish, a note, or why it was dropped.
+  void handle(const std::string& ch, const PlannerNode::Result& result) {
+    if (result.dropped) loop_.drop(ch, *result.dropped);
     if (result.note) spdlog::info("{}", *result.note);
     if (!result.plan) return;
     phri::trajectory_t msg = lcmio::toLcm(*result.plan, last_utime_);
@@ -62,17 +52,17 @@ class PlannerService {
   void onStatus(const lcm::ReceiveBuffer*, const std::string& ch, const phri::arm_status_t* msg) {
     try {
       last_utime_ = std::max(last_utime_, msg->utime);
-      handle(node_.onStatus(lcmio::fromLcm(*msg, config_.task.robot->dof(), ch)));
+      handle(ch, node_.onStatus(lcmio::fromLcm(*msg, config_.task.robot->dof(), ch)));
     } catch (const InputError& e) {
-      spdlog::warn("dropped: {}", e.what());
+      loop_.drop(ch, e.what());
     }
   }
 
   void onTheta(const lcm::ReceiveBuffer*, const std::string& ch, const phri::theta_t* msg) {
     try {
-      handle(node_.onTheta(lcmio::fromLcm(*msg, ch)));
+      handle(ch, node_.onTheta(lcmio::fromLcm(*msg, ch)));
     } catch (const InputError& e) {
-      spdlog::warn("dropped: {}", e.what());
+      loop_.drop(ch, e.what());
     }
   }
 
@@ -80,6 +70,10 @@ class PlannerService {
   lcm::LCM& lcm_;
   PlannerNode node_;
   int64_t last_utime_ = 0;
+  service::ServiceLoop loop_{lcm_, kName, config_.channels("HEARTBEAT"), [this] {
+    return service::ServiceLoop::Status{service::utimeOrWall(last_utime_), node_.lastThetaSeq(),
+                                        node_.finished() ? "task finished" : "planning"};
+  }};
 };
 
 }  // namespace

@@ -25,17 +25,13 @@ class ThetaLearnerService {
   }
 
   int run() {
-    service::Every heartbeat(std::chrono::milliseconds(1000));
     service::Every republish(std::chrono::milliseconds(static_cast<int64_t>(1000 * config_.republish_period)));
     spdlog::info("{} θ̂ [{}] = [{:.4f}] ({}), seq {}", node_.resumed() ? "resumed" : "initial", fmt::join(config_.known, ", "),
                  fmt::join(node_.state().theta.data(), node_.state().theta.data() + node_.state().theta.size(), ", "),
                  toString(node_.state().method), node_.state().seq);
-    while (!service::stopRequested()) {
-      lcm_.handleTimeout(50);
+    loop_.run(std::chrono::milliseconds(50), [&] {
       if (republish.due()) publishTheta();
-      if (heartbeat.due()) publishHeartbeat(phri::heartbeat_t::STATE_RUNNING);
-    }
-    publishHeartbeat(phri::heartbeat_t::STATE_STOPPING);
+    });
     return 0;
   }
 
@@ -45,16 +41,6 @@ class ThetaLearnerService {
     lcm_.publish(config_.channels("THETA"), &msg);
   }
 
-  void publishHeartbeat(int8_t state) {
-    const auto hb = lcmio::makeHeartbeat(node_.state().utime ? node_.state().utime : service::wallUtime(), kName, state,
-                                         node_.state().interaction_seq, "θ̂ seq " + std::to_string(node_.state().seq));
-    lcm_.publish(config_.channels("HEARTBEAT"), &hb);
-  }
-
-  void drop(const std::string& reason) {
-    if (dropped_++ < 20 || dropped_ % 1000 == 0) spdlog::warn("dropped ({} so far): {}", dropped_, reason);
-  }
-
   void onEstimate(const lcm::ReceiveBuffer*, const std::string& channel, const phri::beta_estimate_t* msg) {
     ThetaLearnerNode::Result result;
     try {
@@ -62,7 +48,7 @@ class ThetaLearnerService {
     } catch (const InputError& e) {
       result.dropped = e.what();
     }
-    if (result.dropped) return drop(*result.dropped);
+    if (result.dropped) return loop_.drop(channel, *result.dropped);
     const auto& u = result.update;
     spdlog::info("interaction {}: θ̂ [{:.4f}] → [{:.4f}]", node_.state().interaction_seq,
                  fmt::join(u.before.data(), u.before.data() + u.before.size(), ", "),
@@ -74,14 +60,17 @@ class ThetaLearnerService {
     try {
       if (node_.adopt(lcmio::fromLcm(*msg, channel))) spdlog::info("adopted θ̂ seq {} from the bus", node_.state().seq);
     } catch (const InputError& e) {
-      drop(e.what());
+      loop_.drop(channel, e.what());
     }
   }
 
   const ThetaLearnerServiceConfig& config_;
   lcm::LCM& lcm_;
   ThetaLearnerNode node_;
-  int64_t dropped_ = 0;
+  service::ServiceLoop loop_{lcm_, kName, config_.channels("HEARTBEAT"), [this] {
+    return service::ServiceLoop::Status{service::utimeOrWall(node_.state().utime), node_.state().interaction_seq,
+                                        "θ̂ seq " + std::to_string(node_.state().seq)};
+  }};
 };
 
 }  // namespace

@@ -20,25 +20,14 @@ class TorqueMonitorService {
   }
 
   int run() {
-    service::Every heartbeat(std::chrono::milliseconds(1000));
     spdlog::info("watching {} ({} joints), bias {}", config_.channels("ARM_STATUS"), config_.dof,
                  monitor_.biasReady() ? "configured" : "measured at start");
-    while (!service::stopRequested()) {
-      lcm_.handleTimeout(100);
-      if (heartbeat.due()) publishHeartbeat(phri::heartbeat_t::STATE_RUNNING);
-    }
-    spdlog::info("stopping: {} interactions, {} samples dropped", interactions_, dropped_);
-    publishHeartbeat(phri::heartbeat_t::STATE_STOPPING);
+    loop_.run(std::chrono::milliseconds(100));
+    spdlog::info("stopping: {} interactions, {} samples dropped", interactions_, loop_.dropped());
     return 0;
   }
 
  private:
-  void publishHeartbeat(int8_t state) {
-    const std::string detail = monitor_.biasReady() ? (monitor_.inPush() ? "push" : "watching") : "measuring bias";
-    const auto hb = lcmio::makeHeartbeat(last_utime_ ? last_utime_ : service::wallUtime(), kName, state, last_seq_, detail);
-    lcm_.publish(config_.channels("HEARTBEAT"), &hb);
-  }
-
   void onStatus(const lcm::ReceiveBuffer*, const std::string& channel, const phri::arm_status_t* msg) {
     TorqueMonitor::Result result;
     try {
@@ -46,11 +35,7 @@ class TorqueMonitorService {
     } catch (const InputError& e) {
       result.dropped = e.what();
     }
-    if (result.dropped) {
-      // At 100 Hz a broken driver would flood the log: the first few, then every 1000th.
-      if (dropped_++ < 10 || dropped_ % 1000 == 0) spdlog::warn("dropped ({} so far): {}", dropped_, *result.dropped);
-      return;
-    }
+    if (result.dropped) return loop_.drop(channel, *result.dropped);
     const bool was_ready = bias_logged_;
     if (!was_ready && monitor_.biasReady()) {
       bias_logged_ = true;
@@ -72,8 +57,12 @@ class TorqueMonitorService {
   const TorqueMonitorServiceConfig& config_;
   lcm::LCM& lcm_;
   TorqueMonitor monitor_;
-  int64_t last_utime_ = 0, last_seq_ = -1, dropped_ = 0, interactions_ = 0;
+  int64_t last_utime_ = 0, last_seq_ = -1, interactions_ = 0;
   bool bias_logged_ = false;
+  service::ServiceLoop loop_{lcm_, kName, config_.channels("HEARTBEAT"), [this] {
+    const char* detail = monitor_.biasReady() ? (monitor_.inPush() ? "push" : "watching") : "measuring bias";
+    return service::ServiceLoop::Status{service::utimeOrWall(last_utime_), last_seq_, detail};
+  }};
 };
 
 }  // namespace

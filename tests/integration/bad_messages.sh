@@ -29,6 +29,8 @@ grep -E "exited|killed by signal" "$work/all.log" | grep -v "exited with status 
 for service in phri-arm-sim phri-torque-monitor phri-human-sim phri-beta-estimator phri-theta-learner phri-planner; do
   grep -qE "\[$service\] warning .*(dropped|rejected|ignored)" "$work/all.log" || fail "$service logged no dropped message"
 done
+# 12 bad messages at most per channel, within the drop log's 20 in full: none only counted.
+grep -E "warning [0-9]+ more (dropped|rejected) on" "$work/all.log" && fail "a bad message was counted, not logged in full"
 grep -q "jump, followed only once confirmed" "$work/all.log" || fail "no service said it dropped the far-future ARM_STATUS"
 grep -q "s off its time on plan" "$work/all.log" || fail "the β-estimator did not drop the INTERACTION an hour off"
 grep "theta-learner\] info interaction" "$work/all.log" | grep -qi "nan" && fail "θ̂ became NaN"
