@@ -91,6 +91,9 @@ int serviceMain(int argc, char** argv, const std::string& name, const std::strin
   } catch (const InputError& e) {
     spdlog::error("{}", e.what());
     return 2;
+  } catch (const std::exception& e) {  // a runtime failure: 1 and a line, not an abort
+    spdlog::error("{}", e.what());
+    return 1;
   }
 }
 

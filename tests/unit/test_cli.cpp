@@ -72,5 +72,23 @@ TEST(Cli, BadInputGivesOneLineAndExitCode2) {
   test::expectOneLineError(test::runCli("frobnicate"), "command line");
 }
 
+// The exit codes every phri executable shares: 2 for bad input (an unknown option, a missing
+// required one, a config file that is not there or not YAML), with one line naming it; 1 for
+// a runtime failure (LCM cannot be opened).
+TEST(Cli, ExitCodes) {
+  test::TempDir dir;
+  const std::string line = dir.path("line.json");
+  writeTrajectoryFile(loadTask(test::defaultTask()).straightLine(), line);
+  const std::string infer = "infer --task " + test::defaultTask() + " --trajectory " + line + " --push-time 4 --push 1,2,3,4,5,6,7";
+  test::expectOneLineError(test::runCli("fk --no-such-option 1 --robot " + test::jacoUrdf() + " --q " + kStart), "--no-such-option");
+  test::expectOneLineError(test::runCli("plan"), "--task is required");
+  test::expectOneLineError(test::runCli(infer + " --config " + dir.path("missing.yaml")), "missing.yaml: no such file");
+  test::expectOneLineError(test::runCli(infer + " --config " + dir.file("malformed.yaml", "relevance: [\n")),
+                           "malformed.yaml: malformed YAML");
+  const auto no_lcm = test::runCli("wait-arrival --task " + test::defaultTask() + " --lcm-url nosuch:// --timeout 1");
+  EXPECT_EQ(no_lcm.exit_code, 1) << no_lcm.err;
+  EXPECT_NE(no_lcm.err.find("phri: nosuch://: cannot open LCM"), std::string::npos) << no_lcm.err;
+}
+
 }  // namespace
 }  // namespace phri

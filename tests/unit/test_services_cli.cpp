@@ -15,16 +15,42 @@ struct ServiceRun {
   std::string err;
 };
 
-ServiceRun runService(const std::string& binary, const std::string& arguments) {
+/// Runs `shell` (a command with its arguments) in a fresh directory, so a service's relative
+/// state files land there; `after_start`, if given, is shell run once the command has logged a
+/// line, with $pid its process; the exit code is the command's.
+ServiceRun runInDir(const std::string& shell, const std::string& after_start = "") {
   test::TempDir dir;
   const std::string err = dir.path("err");
-  const int status = std::system((binary + " " + arguments + " >/dev/null 2>" + err).c_str());
+  // "cd; command", not "cd && command": `&` must put the command itself in the background,
+  // not a subshell, for $pid to be the command's.
+  std::string script = "cd " + dir.path("") + "; " + shell + " >/dev/null 2>" + err;
+  if (!after_start.empty()) {
+    script += " & pid=$!; for i in $(seq 200); do [ -s " + err + " ] && break; sleep 0.05; done; " + after_start +
+              "; wait $pid";
+  }
+  const int status = std::system(script.c_str());
   ServiceRun r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   std::ifstream f(err);
   r.err.assign(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>());
   return r;
 }
+
+ServiceRun runService(const std::string& binary, const std::string& arguments) { return runInDir(binary + " " + arguments); }
+
+void expectOneLine(const ServiceRun& r, int exit_code, const std::string& words, const std::string& context) {
+  EXPECT_EQ(r.exit_code, exit_code) << context << ": " << r.err;
+  EXPECT_NE(r.err.find(words), std::string::npos) << context << ": " << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << context << ": " << r.err;
+}
+
+/// Each service with its shipped config.
+const std::vector<std::pair<std::string, std::string>> kServices = {
+    {PHRI_ARM_SIM, "arm_sim.yaml"},           {PHRI_TORQUE_MONITOR, "torque_monitor.yaml"},
+    {PHRI_HUMAN_SIM, "human_sim.yaml"},       {PHRI_BETA_ESTIMATOR, "beta_estimator.yaml"},
+    {PHRI_THETA_LEARNER, "theta_learner.yaml"}, {PHRI_PLANNER, "planner.yaml"}};
+
+std::string shippedConfig(const std::string& file) { return test::sourcePath("deploy/config/" + file); }
 
 // A bad config stops a service before it touches the network: exit 2 and one line naming the
 // file and key.
@@ -36,13 +62,61 @@ TEST(ServicesCli, BadConfigsGiveOneLineNamingFileAndKey) {
   for (const auto& [binary, config, words] : std::vector<std::tuple<std::string, std::string, std::string>>{
            {PHRI_ARM_SIM, arm, "arm.yaml: initial_q"},
            {PHRI_TORQUE_MONITOR, monitor, "thresholds must be positive"},
-           {PHRI_HUMAN_SIM, human, "feature 'sofa'"},
-           {PHRI_ARM_SIM, dir.path("missing.yaml"), "missing.yaml: no such file"}}) {
+           {PHRI_HUMAN_SIM, human, "feature 'sofa'"}}) {
     const ServiceRun r = runService(binary, "--config " + config + " --lcm-url memq://");
     EXPECT_EQ(r.exit_code, 2) << binary << ": " << r.err;
     EXPECT_NE(r.err.find(words), std::string::npos) << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   }
+}
+
+// A config file that is not there, or not YAML, is bad input for every service and for the
+// launcher's stack file: exit 2 and one line naming the file.
+TEST(ServicesCli, MissingOrMalformedConfigFilesExit2NamingTheFile) {
+  test::TempDir dir;
+  const std::string missing = dir.path("missing.yaml"), malformed = dir.file("malformed.yaml", "robot: [\n");
+  std::vector<std::pair<std::string, std::string>> runs;
+  for (const auto& service : kServices) runs.push_back({service.first, "--lcm-url memq:// --config "});
+  runs.push_back({PHRI_LAUNCH, "--stack "});
+  for (const auto& [binary, option] : runs) {
+    expectOneLine(runService(binary, option + missing), 2, "missing.yaml: no such file", binary);
+    expectOneLine(runService(binary, option + malformed), 2, "malformed.yaml: malformed YAML", binary);
+  }
+}
+
+// 1 for a runtime failure: LCM cannot be opened (LCM itself adds a line of its own).
+TEST(ServicesCli, LcmThatCannotBeOpenedExits1) {
+  for (const auto& [binary, config] : kServices) {
+    const ServiceRun r = runService(binary, "--config " + shippedConfig(config) + " --lcm-url nosuch://");
+    EXPECT_EQ(r.exit_code, 1) << binary << ": " << r.err;
+    EXPECT_NE(r.err.find("nosuch://: cannot open LCM"), std::string::npos) << binary << ": " << r.err;
+  }
+}
+
+// 0 for a normal stop: SIGTERM once running.
+TEST(ServicesCli, SigtermStopsEveryServiceWithExitCode0) {
+  for (const auto& [binary, config] : kServices) {
+    const ServiceRun r = runInDir(binary + " --config " + shippedConfig(config) + " --lcm-url memq://", "kill -TERM $pid");
+    EXPECT_EQ(r.exit_code, 0) << binary << ": " << r.err;
+  }
+}
+
+// The launcher: 0 when it stops its services as asked; 1 when it had to give one up (here
+// one whose config is missing: that service exits 2, and is not restarted beyond max_restarts).
+TEST(ServicesCli, LauncherExits0OnAStopAnd1WhenItGaveAServiceUp) {
+  test::TempDir dir;
+  const auto stack = [&](const std::string& name, const std::string& config) {
+    return dir.file(name, "lcm_url: memq://\nrestart: {initial_backoff: 0.1, max_backoff: 0.1, max_restarts: 0, stop_grace: 5}\n"
+                          "services:\n  - {exec: phri-theta-learner, config: " + config + "}\n");
+  };
+  const ServiceRun stopped = runInDir(std::string(PHRI_LAUNCH) + " --run-for 1 --stack " +
+                                      stack("good.yaml", shippedConfig("theta_learner.yaml")));
+  EXPECT_EQ(stopped.exit_code, 0) << stopped.err;
+  EXPECT_NE(stopped.err.find("stopped phri-theta-learner"), std::string::npos) << stopped.err;
+  const ServiceRun gave_up = runInDir(std::string(PHRI_LAUNCH) + " --run-for 1 --stack " +
+                                      stack("bad.yaml", dir.path("missing.yaml")));
+  EXPECT_EQ(gave_up.exit_code, 1) << gave_up.err;
+  EXPECT_NE(gave_up.err.find("giving up"), std::string::npos) << gave_up.err;
 }
 
 // A bad command line is bad input like any other: exit 2 and one line naming the program and

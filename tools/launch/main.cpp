@@ -90,5 +90,8 @@ int main(int argc, char** argv) {
   } catch (const phri::InputError& e) {
     spdlog::error("{}", e.what());
     return 2;
+  } catch (const std::exception& e) {  // a runtime failure (e.g. a unit file not written): 1, not an abort
+    spdlog::error("{}", e.what());
+    return 1;
   }
 }

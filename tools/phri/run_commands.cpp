@@ -75,12 +75,16 @@ void addWaitArrivalCommand(CLI::App& app) {
   cmd->add_option("--lcm-url", *url, "LCM URL (default: LCM's)");
   cmd->add_option("--channel-prefix", *prefix, "prefix of the run's channels");
   cmd->add_option("--timeout", *timeout, "give up after this many wall-clock seconds")->check(CLI::PositiveNumber);
-  cmd->footer("Prints {\"arrived\": …} on stdout. Exit code 0 on arrival, 1 on timeout, 2 on bad input.");
+  cmd->footer("Prints {\"arrived\": …} on stdout. Exit code 0 on arrival, 1 on timeout or when LCM cannot be opened, 2 on "
+              "bad input.");
   cmd->callback([=] {
     const Task task = loadTask(*task_path);
     ArrivalDetector arrival(taskGoal(task));
     lcm::LCM lcm(*url);
-    if (!lcm.good()) throw InputError(url->empty() ? "default LCM URL" : *url, "cannot open LCM");
+    if (!lcm.good()) {  // the machine's network, not the command line: a runtime failure
+      std::cerr << "phri: " << (url->empty() ? "default LCM URL" : *url) << ": cannot open LCM\n";
+      std::exit(1);
+    }
     const int dof = task.robot->dof();
     const std::string channel = Channels{*prefix}("ARM_STATUS");
     StatusWatcher watcher{arrival, dof};
