@@ -29,7 +29,10 @@ phri_add_test(test_launch unit/test_launch.cpp)
 phri_add_test(test_evaluation unit/test_evaluation.cpp)
 add_dependencies(test_evaluation phri)
 phri_add_test(test_inference unit/test_inference.cpp unit/test_inference_cli.cpp unit/test_recorded.cpp unit/test_inference_nodes.cpp
-              unit/test_relevance_filter.cpp)
+              unit/test_relevance_filter.cpp inference/test_beta.cpp inference/test_beta_estimator.cpp
+              inference/test_chi_squared.cpp inference/test_learner_node.cpp inference/test_relevance_fit.cpp
+              inference/test_relevance_model.cpp inference/test_theta_learner.cpp inference/test_theta_update.cpp
+              bus/test_lcm_inference.cpp config/test_inference_config.cpp)
 phri_add_test(test_experiment unit/test_experiment.cpp)
 phri_add_test(test_people unit/test_people.cpp)
 add_dependencies(test_experiment phri)

@@ -1,6 +1,6 @@
 #pragma once
 // Helpers shared by phri's tests: paths to shipped files, seeded random configurations,
-// running the phri CLI, temporary files.
+// running the phri CLI, temporary files, expected one-line input errors.
 #include <gtest/gtest.h>
 
 #include <Eigen/Core>
@@ -13,6 +13,7 @@
 #include <unistd.h>
 
 #include <phri/robot/robot_model.hpp>
+#include <phri/util/error.hpp>
 
 namespace phri::test {
 
@@ -85,6 +86,20 @@ inline void expectOneLineError(const CommandResult& result, const std::string& f
   ASSERT_FALSE(result.err.empty());
   EXPECT_EQ(result.err.find('\n'), result.err.size() - 1) << "not one line: " << result.err;
   EXPECT_NE(result.err.find(fragment), std::string::npos) << result.err;
+}
+
+// Expects `f` to throw an InputError whose one-line message names `input` and says `words`.
+template <typename F>
+void expectInputError(F&& f, const std::string& input, const std::string& words) {
+  try {
+    f();
+    ADD_FAILURE() << "no error for " << words;
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+    EXPECT_NE(what.find(input), std::string::npos) << what;
+    EXPECT_NE(what.find(words), std::string::npos) << what;
+  }
 }
 
 }  // namespace phri::test

@@ -1,0 +1,97 @@
+// The LCM conversions of β̂ estimates, θ̂ and interactions.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include <phri/bus/lcm_arm.hpp>
+#include <phri/bus/lcm_inference.hpp>
+#include <phri/inference/learner_node.hpp>
+#include <phri/util/error.hpp>
+#include "inference_support.hpp"
+
+namespace phri {
+namespace {
+
+using test::event;
+using test::kGoalA;
+using test::Nodes;
+using test::report;
+using test::sequentialConfig;
+
+TEST(LcmInference, EstimatesAndThetaRoundTripAndBadMessagesAreRefused) {
+  Nodes n;
+  ASSERT_FALSE(n.estimator.onPlan(n.plan()));
+  n.estimator.onInteraction(event(1, 5'000'000, InteractionEvent::Phase::kStart, 1.0));
+  const BetaReport report = n.estimator.onInteraction(event(1, 5'010'000, InteractionEvent::Phase::kEnd, 0.1)).report.value();
+  const BetaReport back = lcmio::fromLcm(lcmio::toLcm(report), "BETA_ESTIMATE");
+  ASSERT_EQ(back.estimate.features.size(), 2u);
+  EXPECT_EQ(back.estimate.features[1].name, "cup");
+  EXPECT_EQ(back.estimate.features[0].beta, report.estimate.features[0].beta);
+  EXPECT_EQ(back.estimate.features[0].status(), CorrectionStatus::kConverged);
+
+  phri::beta_estimate_t bad = lcmio::toLcm(report);
+  bad.num_features = 3;
+  EXPECT_THROW(lcmio::fromLcm(bad, "BETA_ESTIMATE"), InputError);
+  bad = lcmio::toLcm(report);
+  bad.features[0].p_relevant = 1.5;
+  EXPECT_THROW(lcmio::fromLcm(bad, "BETA_ESTIMATE"), InputError);
+  bad = lcmio::toLcm(report);
+  bad.features[1].delta_phi = std::nan("");
+  EXPECT_THROW(lcmio::fromLcm(bad, "BETA_ESTIMATE"), InputError);
+  bad = lcmio::toLcm(report);
+  bad.features[0].status = 42;
+  EXPECT_THROW(lcmio::fromLcm(bad, "BETA_ESTIMATE"), InputError);
+
+  ThetaState state;
+  state.seq = 4;
+  state.features = {"table"};
+  state.theta = Eigen::VectorXd::Constant(1, 0.25);
+  EXPECT_EQ(lcmio::fromLcm(lcmio::toLcm(state), "THETA").theta, state.theta);
+  phri::theta_t theta = lcmio::toLcm(state);
+  theta.theta.push_back(1.0);
+  EXPECT_THROW(lcmio::fromLcm(theta, "THETA"), InputError);
+  theta = lcmio::toLcm(state);
+  theta.method = "clever";
+  EXPECT_THROW(lcmio::fromLcm(theta, "THETA"), InputError);
+
+  phri::interaction_t interaction = lcmio::toLcm(event(1, 5'000'000, InteractionEvent::Phase::kStart, 1.0));
+  EXPECT_EQ(lcmio::fromLcm(interaction, 7, "INTERACTION").u_h, event(1, 0, InteractionEvent::Phase::kStart, 1.0).u_h);
+  interaction.phase = 9;
+  EXPECT_THROW(lcmio::fromLcm(interaction, 7, "INTERACTION"), InputError);
+  interaction = lcmio::toLcm(event(1, 5'000'000, InteractionEvent::Phase::kStart, 1.0));
+  interaction.num_joints = 6;
+  EXPECT_THROW(lcmio::fromLcm(interaction, 7, "INTERACTION"), InputError);
+}
+
+TEST(ThetaLearnerRelevance, ThetaAndEstimatesCarryBothNumbersThroughLcm) {
+  ThetaLearnerNode node(ThetaLearner({"table"}, Eigen::VectorXd::Zero(1), sequentialConfig()), "");
+  const BetaReport r = report(10, 1.2, kGoalA);
+  node.onEstimate(r);
+  const ThetaState back = lcmio::fromLcm(lcmio::toLcm(node.state()), "THETA");
+  EXPECT_EQ(back.p_relevant, node.state().p_relevant);
+  EXPECT_EQ(back.p_sequential, node.state().p_sequential);
+  EXPECT_EQ(back.relevance_mode, RelevanceMode::kSequential);
+  phri::theta_t bad = lcmio::toLcm(node.state());
+  bad.p_sequential[0] = 1.0;
+  EXPECT_THROW(lcmio::fromLcm(bad, "THETA"), InputError);
+  bad = lcmio::toLcm(node.state());
+  bad.p_relevant.push_back(0.5);
+  EXPECT_THROW(lcmio::fromLcm(bad, "THETA"), InputError);
+  bad = lcmio::toLcm(node.state());
+  bad.relevance_mode = "psychic";
+  EXPECT_THROW(lcmio::fromLcm(bad, "THETA"), InputError);
+
+  const BetaReport estimate = lcmio::fromLcm(lcmio::toLcm(r), "BETA_ESTIMATE");
+  EXPECT_EQ(estimate.estimate.goal, kGoalA);
+  EXPECT_EQ(estimate.estimate.features[0].log_likelihood_ratio, 1.2);
+  phri::beta_estimate_t wrong = lcmio::toLcm(r);
+  wrong.features[0].log_likelihood_ratio = std::numeric_limits<double>::infinity();
+  EXPECT_THROW(lcmio::fromLcm(wrong, "BETA_ESTIMATE"), InputError);
+  wrong = lcmio::toLcm(r);
+  wrong.num_joints = 3;
+  EXPECT_THROW(lcmio::fromLcm(wrong, "BETA_ESTIMATE"), InputError);
+}
+
+}  // namespace
+}  // namespace phri

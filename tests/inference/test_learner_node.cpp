@@ -1,0 +1,143 @@
+// The θ-learner service's logic, in process: which estimates it applies, persistence and
+// resuming, θ̂ heard on the bus, and the relevance filter's task boundary.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include <phri/inference/learner_node.hpp>
+#include <phri/util/error.hpp>
+#include "inference_support.hpp"
+
+namespace phri {
+namespace {
+
+using test::byHand;
+using test::kGoalA;
+using test::kGoalB;
+using test::Nodes;
+using test::onePush;
+using test::report;
+using test::sequentialConfig;
+
+TEST(ThetaLearnerNode, DropsEstimatesThatDoNotNameExactlyItsFeatures) {
+  Nodes n;
+  const BetaReport report = onePush(n);
+  ThetaLearnerNode learner(ThetaLearner({"table", "cup"}, Eigen::VectorXd::Zero(2), n.config.learner), "");
+  BetaReport partial = report;
+  partial.estimate.features.pop_back();
+  const auto dropped = learner.onEstimate(partial);
+  ASSERT_TRUE(dropped.dropped);
+  EXPECT_NE(dropped.dropped->find("the learner's are [cup, table]"), std::string::npos) << *dropped.dropped;
+  BetaReport foreign = report;
+  foreign.estimate.features[1].name = "no_such_feature";
+  foreign.interaction_seq = 1'000'000;
+  EXPECT_TRUE(learner.onEstimate(foreign).dropped);
+  EXPECT_EQ(learner.state().interaction_seq, -1);  // nothing consumed: the genuine one still applies
+  EXPECT_TRUE(learner.onEstimate(report).changed);
+}
+
+TEST(ThetaLearnerNode, AppliesEachEstimateOncePersistsAndResumes) {
+  Nodes n;
+  const BetaReport report = onePush(n);
+  test::TempDir dir;
+  const std::string state = dir.path("theta.json");
+  ThetaLearnerNode learner(ThetaLearner({"table", "cup"}, Eigen::VectorXd::Zero(2), n.config.learner), state);
+  EXPECT_FALSE(learner.resumed());
+  const auto applied = learner.onEstimate(report);
+  ASSERT_TRUE(applied.changed);
+  EXPECT_EQ(applied.changed->seq, 1);
+  EXPECT_GT(applied.changed->theta[0], 0.0);  // lowering the cup: θ_table grows
+  EXPECT_TRUE(learner.onEstimate(report).dropped);  // the same interaction again
+
+  ThetaLearnerNode restarted(ThetaLearner({"table", "cup"}, Eigen::VectorXd::Zero(2), n.config.learner), state);
+  EXPECT_TRUE(restarted.resumed());
+  EXPECT_EQ(restarted.state().seq, 1);
+  EXPECT_EQ(restarted.state().theta, applied.changed->theta);
+  EXPECT_TRUE(restarted.onEstimate(report).dropped);  // a restart does not learn twice
+  EXPECT_THROW(ThetaLearnerNode(ThetaLearner({"cup"}, Eigen::VectorXd::Zero(1), n.config.learner), state), InputError);
+  test::TempDir other;
+  const std::string broken = other.file("theta.json", "{\"seq\": 1");
+  EXPECT_THROW(ThetaLearnerNode(ThetaLearner({"table", "cup"}, Eigen::VectorXd::Zero(2), n.config.learner), broken), InputError);
+}
+
+TEST(ThetaLearnerNode, AdoptsANewerThetaFromTheBus) {
+  Nodes n;
+  ThetaLearnerNode learner(ThetaLearner({"table"}, Eigen::VectorXd::Zero(1), n.config.learner), "");
+  ThetaState heard = learner.state();
+  heard.seq = 7;
+  heard.theta[0] = 0.4;
+  EXPECT_TRUE(learner.adopt(heard));
+  EXPECT_DOUBLE_EQ(learner.state().theta[0], 0.4);
+  heard.seq = 5;
+  EXPECT_FALSE(learner.adopt(heard));
+  heard.seq = 9;
+  heard.features = {"cup"};
+  EXPECT_FALSE(learner.adopt(heard));
+}
+
+TEST(ThetaLearnerRelevance, ANonConvergedPushChangesNothing) {
+  ThetaLearnerNode node(ThetaLearner({"table"}, Eigen::VectorXd::Zero(1), sequentialConfig()), "");
+  node.onEstimate(report(10, 1.5, kGoalA));
+  const ThetaState before = node.state();
+  const auto result = node.onEstimate(report(20, -8.0, kGoalA, CorrectionStatus::kNotConverged));
+  EXPECT_FALSE(result.changed);
+  EXPECT_EQ(node.state().theta, before.theta);
+  EXPECT_EQ(node.state().p_sequential, before.p_sequential);
+  EXPECT_EQ(node.state().relevance_log_odds, before.relevance_log_odds);
+  EXPECT_TRUE(std::isnan(node.state().p_relevant[0]));  // this push had no P of its own
+}
+
+TEST(ThetaLearnerRelevance, APushOnAPlanWithAnotherGoalStartsANewTask) {
+  ThetaLearnerNode node(ThetaLearner({"table"}, Eigen::VectorXd::Zero(1), sequentialConfig()), "");
+  node.onEstimate(report(10, 3.0, kGoalA));
+  node.onEstimate(report(20, 3.0, kGoalA));
+  const double continued = byHand(0.5, 0.05, {std::exp(3.0), std::exp(3.0)});
+  EXPECT_NEAR(node.state().p_sequential[0], continued, 1e-12);
+  // A replan to the same goal (within the tolerance) continues the task.
+  node.onEstimate(report(30, -1.0, kGoalA + Eigen::VectorXd::Constant(7, 1e-8)));
+  EXPECT_NEAR(node.state().p_sequential[0], byHand(0.5, 0.05, {std::exp(3.0), std::exp(3.0), std::exp(-1.0)}), 1e-12);
+  // Another goal: the filter restarts from its prior, θ̂ is kept.
+  const double theta = node.state().theta[0];
+  node.onEstimate(report(40, -1.0, kGoalB));
+  EXPECT_NEAR(node.state().p_sequential[0], logistic(-1.0), 1e-15);
+  EXPECT_GT(theta, 0.0);
+  EXPECT_GE(node.state().theta[0], theta);  // ΔΦ < 0 only raises θ̂: it continued from θ̂, not from 0
+  EXPECT_EQ(node.state().task_goal, kGoalB);
+}
+
+TEST(ThetaLearnerRelevance, ARestartedLearnerResumesTheFilterWithTheta) {
+  test::TempDir dir;
+  const std::string path = dir.path("theta.json");
+  ThetaLearnerNode uninterrupted(ThetaLearner({"table"}, Eigen::VectorXd::Zero(1), sequentialConfig()), "");
+  {
+    ThetaLearnerNode first(ThetaLearner({"table"}, Eigen::VectorXd::Zero(1), sequentialConfig()), path);
+    for (int64_t t : {10, 20}) {
+      first.onEstimate(report(t, 0.8, kGoalA));
+      uninterrupted.onEstimate(report(t, 0.8, kGoalA));
+    }
+  }
+  ThetaLearnerNode restarted(ThetaLearner({"table"}, Eigen::VectorXd::Zero(1), sequentialConfig()), path);
+  ASSERT_TRUE(restarted.resumed());
+  EXPECT_EQ(restarted.state().relevance_log_odds, uninterrupted.state().relevance_log_odds);
+  EXPECT_EQ(restarted.state().task_goal, kGoalA);
+  restarted.onEstimate(report(30, 0.8, kGoalA));
+  uninterrupted.onEstimate(report(30, 0.8, kGoalA));
+  EXPECT_EQ(restarted.state().p_sequential, uninterrupted.state().p_sequential);
+  EXPECT_EQ(restarted.state().theta, uninterrupted.state().theta);
+
+  // A state file from before the filter (no relevance keys) still loads, with the filter at its prior.
+  const std::string old = dir.file("old.json", R"({"utime": 5, "seq": 2, "interaction_seq": 3, "features": ["table"],
+                                                   "theta": [0.25], "method": "adaptive"})");
+  ThetaLearnerNode from_old(ThetaLearner({"table"}, Eigen::VectorXd::Zero(1), sequentialConfig()), old);
+  EXPECT_TRUE(from_old.resumed());
+  EXPECT_EQ(from_old.state().theta[0], 0.25);
+  EXPECT_EQ(from_old.state().p_sequential[0], 0.5);
+  from_old.onEstimate(report(30, 0.8, kGoalA));
+  EXPECT_NEAR(from_old.state().p_sequential[0], logistic(0.8), 1e-15);
+  const std::string bad = dir.file("bad.json", R"({"utime": 5, "seq": 2, "interaction_seq": 3, "features": ["table"],
+                                                   "theta": [0.25], "method": "adaptive", "p_sequential": [1.5]})");
+  EXPECT_THROW(ThetaLearnerNode(ThetaLearner({"table"}, Eigen::VectorXd::Zero(1), sequentialConfig()), bad), InputError);
+}
+
+}  // namespace
+}  // namespace phri

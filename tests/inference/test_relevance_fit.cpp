@@ -1,0 +1,59 @@
+// The relevance fits per hypothesis-space size K, with the pooled fit as fallback.
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include <phri/inference/relevance_fit.hpp>
+#include <phri/inference/relevance_model.hpp>
+#include <phri/util/error.hpp>
+#include "test_support.hpp"
+
+namespace phri {
+namespace {
+
+TEST(RelevanceFit, FitsPerKWithAFallbackAndTheFileRecordsItAndRoundTrips) {
+  std::vector<RelevanceSample> samples;
+  // K = 1: relevant β̂ around 3, irrelevant around 0.1; K = 2: twice that; K = 3: too few.
+  for (int i = 0; i < 40; ++i) {
+    const double u = 0.5 + 0.025 * i;
+    samples.push_back({"table", true, 3.0 * u, 1});
+    samples.push_back({"table", false, 0.1 * u, 1});
+    samples.push_back({"table", true, 6.0 * u, 2});
+    samples.push_back({"table", false, 0.2 * u, 2});
+  }
+  for (int i = 0; i < 5; ++i) samples.push_back({"table", i % 2 == 0, 1.0 + i, 3});
+  RelevanceFitOptions o;
+  o.min_samples_per_k = 20;
+  o.source = "samples.csv";
+  const RelevanceFitResult fit = fitRelevance(samples, o);
+  const RelevanceModel& m = fit.model;
+  ASSERT_EQ(m.by_k.at("table").size(), 2u);
+  EXPECT_NEAR(m.by_k.at("table").at(1).relevant.df * m.by_k.at("table").at(1).relevant.scale, 3.0 * 0.9875, 1e-6);  // mean
+  EXPECT_EQ(&m.of("table", 3), &m.of("table"));  // too few samples: the pooled fit
+  EXPECT_NE(&m.of("table", 1), &m.of("table"));
+  // The same β̂ is more telling of relevance for a robot whose relevant β̂ are smaller (K = 1).
+  EXPECT_GT(m.logLikelihoodRatio("table", 0.5, 1), m.logLikelihoodRatio("table", 0.5, 2));
+  EXPECT_NE(m.fitted_on.find("samples.csv"), std::string::npos);
+  EXPECT_EQ(fit.report["table"]["k_pooled"][0], 3);
+
+  test::TempDir dir;
+  m.save(dir.path("model.yaml"), "test");
+  const RelevanceModel back = RelevanceModel::load(dir.path("model.yaml"));
+  EXPECT_EQ(back.by_k.at("table").at(2).irrelevant.df, m.by_k.at("table").at(2).irrelevant.df);
+  EXPECT_NE(back.fitted_on.find("min_samples_per_k"), std::string::npos);
+  EXPECT_EQ(back.probabilityRelevant("table", 2.0, 1), m.probabilityRelevant("table", 2.0, 1));
+  // An old file without by_k (the shipped format before per-K fits) loads as pooled.
+  const std::string old = dir.file("old.yaml", "variant: authors\nfeatures:\n  table:\n    relevant: {df: 2, scale: 1}\n"
+                                               "    irrelevant: {df: 1, scale: 0.1}\n");
+  const RelevanceModel old_model = RelevanceModel::load(old);
+  EXPECT_EQ(old_model.probabilityRelevant("table", 0.5, 1), old_model.probabilityRelevant("table", 0.5));
+  const std::string bad_k = dir.file("bad.yaml", "variant: authors\nfeatures:\n  table:\n    relevant: {df: 2, scale: 1}\n"
+                                                 "    irrelevant: {df: 1, scale: 0.1}\nby_k:\n  table:\n    zero:\n"
+                                                 "      relevant: {df: 2, scale: 1}\n      irrelevant: {df: 1, scale: 0.1}\n");
+  EXPECT_THROW(RelevanceModel::load(bad_k), InputError);
+  samples.push_back({"cup", true, 1.0, 1});
+  EXPECT_THROW(fitRelevance(samples, o), InputError);  // cup has no irrelevant samples
+}
+
+}  // namespace
+}  // namespace phri
