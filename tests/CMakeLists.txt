@@ -21,7 +21,9 @@ phri_add_test(test_simulated_human unit/test_simulated_human.cpp unit/test_physi
 phri_add_test(test_sim unit/test_simulated_arm.cpp unit/test_arm_controller.cpp)
 phri_add_test(test_cli unit/test_cli.cpp)
 phri_add_test(test_planner unit/test_planner.cpp unit/test_planner_node.cpp unit/test_sparse_ldlt_hsl.cpp
-              unit/test_capsule_distance.cpp)
+              unit/test_capsule_distance.cpp planning/test_collision.cpp planning/test_ipopt_solver.cpp
+              planning/test_sqp_model.cpp config/test_planner_options_file.cpp tools/test_ipopt_timing.cpp
+              tools/test_plan_command.cpp)
 add_dependencies(test_planner phri)
 target_link_libraries(test_planner PRIVATE phri_hsl)  # hsl_ma27.h: the MA27 interface tested directly
 add_dependencies(test_cli phri)

@@ -6,11 +6,9 @@
 #include <random>
 #include <vector>
 
-#include <phri/config/planner_options_file.hpp>
 #include <phri/planning/ipopt_solver.hpp>
 #include <phri/planning/planner.hpp>
 #include <phri/task/task_file.hpp>
-#include <phri/util/error.hpp>
 #include "hsl_ma27.h"
 #include "test_support.hpp"
 
@@ -194,27 +192,6 @@ TEST(SparseLdltHsl, IpoptWithMa27SolvesAQpLikeMumps) {
   EXPECT_LT((a.x - b.x).lpNorm<Eigen::Infinity>(), 1e-6);
   EXPECT_NEAR(a.x.sum(), 10.0, 1e-6);
   EXPECT_NEAR(a.x[0] - a.x[1], 0.5, 1e-8);
-}
-
-TEST(SparseLdltHsl, UnknownLinearSolverIsAnInputError) {
-  IpoptSettings settings;
-  settings.linear_solver = "ma57";
-  EXPECT_THROW(IpoptSolver{settings}, InputError);
-}
-
-TEST(SparseLdltHsl, TaskFilesChooseTheLinearSolverAndUnknownOnesAreNamed) {
-  const test::TempDir dir;
-  EXPECT_EQ(loadPlannerOptions(dir.file("a.yaml", "planner: {linear_solver: mumps}\n")).linear_solver, "mumps");
-  EXPECT_EQ(loadPlannerOptions(dir.file("b.yaml", "planner: {mode: sqp}\n")).linear_solver, "ma27");
-  try {
-    loadPlannerOptions(dir.file("c.yaml", "planner: {linear_solver: pardiso}\n"));
-    FAIL() << "no error";
-  } catch (const InputError& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find("linear_solver"), std::string::npos) << what;
-    EXPECT_NE(what.find("pardiso"), std::string::npos) << what;
-    EXPECT_EQ(what.find('\n'), std::string::npos) << what;
-  }
 }
 
 TEST(SparseLdltHsl, PlansThePapersTaskAsWellAsMumps) {

@@ -1,0 +1,180 @@
+// Collision distances and their linearisation, motion radii and the continuous motion check.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include <phri/planning/collision.hpp>
+#include <phri/robot/forward_kinematics.hpp>
+#include <phri/task/task_file.hpp>
+#include "planning_support.hpp"
+
+namespace phri {
+namespace {
+
+using test::kInTable;
+using test::kLowA;
+using test::kLowB;
+using test::kStart;
+
+TEST(Collision, LinearisationMatchesFiniteDifferencesOfTheSignedDistance) {
+  const Task task = loadTask(test::defaultTask());
+  CollisionChecker checker(*task.robot, task.scene, {0.3, true});
+  // A configuration near the table (link 7 just above it) and one inside it.
+  for (const Eigen::VectorXd& q : {kLowA, kInTable}) {
+    std::vector<Contact> contacts;
+    checker.contacts(q, contacts, true);
+    ASSERT_FALSE(contacts.empty());
+    int compared = 0;
+    for (const Contact& contact : contacts) {
+      if (std::abs(contact.distance) < 1e-3) continue;  // the normal is ill-defined at contact
+      Eigen::VectorXd numeric(q.size());
+      for (int j = 0; j < q.size(); ++j) {
+        const double h = 1e-6;
+        Eigen::VectorXd qp = q, qm = q;
+        qp[j] += h, qm[j] -= h;
+        std::vector<Contact> cp, cm;
+        checker.contacts(qp, cp, false);
+        checker.contacts(qm, cm, false);
+        const auto find = [&](const std::vector<Contact>& cs) {
+          for (const Contact& c : cs) {
+            if (c.pair == contact.pair) return c.distance;
+          }
+          return std::nan("");
+        };
+        numeric[j] = (find(cp) - find(cm)) / (2 * h);
+      }
+      // FCL's GJK witness points are accurate to about 1e-4 m, which tilts the normal a little.
+      EXPECT_LT((numeric - contact.gradient).norm(), 1e-3 * std::max(1.0, numeric.norm()))
+          << checker.describe(contact.pair) << " at d=" << contact.distance << "\nnumeric " << numeric.transpose()
+          << "\nanalytic " << contact.gradient.transpose();
+      ++compared;
+    }
+    EXPECT_GT(compared, 0);
+  }
+}
+
+TEST(Collision, SelfDistanceOfTwoCapsulesHasItsClosedForm) {
+  // The JACO's link 5 and link 7: at the candle pose the wrist is straight and the gap between
+  // link 5's capsule (ends at joint 6, radius 0.035) and link 7's sphere at joint 7
+  // (radius 0.04, 0.10375 m further) is 0.10375 − 0.035 − 0.04 along the axis.
+  const Task task = loadTask(test::defaultTask());
+  CollisionChecker checker(*task.robot, task.scene);
+  const Clearance c = checker.clearance(Eigen::VectorXd::Constant(7, M_PI));
+  EXPECT_NEAR(c.self, 0.10375 - 0.035 - 0.04, 1e-9) << checker.describe(c.self_pair);
+}
+
+TEST(Collision, ConfigurationInsideTheTableHasNegativeDistance) {
+  const Task task = loadTask(test::defaultTask());
+  CollisionChecker checker(*task.robot, task.scene);
+  const Clearance c = checker.clearance(kInTable);
+  EXPECT_LT(c.scene, -0.05);
+  EXPECT_NE(checker.describe(c.scene_pair).find("table"), std::string::npos);
+  EXPECT_GT(checker.clearance(kStart).scene, 0.05);
+}
+
+TEST(Collision, MotionRadiiBoundTheSpeedOfEveryCapsulePoint) {
+  const Task task = loadTask(test::defaultTask());
+  CollisionChecker checker(*task.robot, task.scene);
+  ForwardKinematics fk(*task.robot);
+  std::mt19937 rng(3);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  constexpr double kStep = 1e-6;
+  for (int trial = 0; trial < 50; ++trial) {
+    const Eigen::VectorXd q = test::randomConfiguration(*task.robot, rng);
+    Eigen::VectorXd direction(7);
+    for (int j = 0; j < 7; ++j) direction[j] = normal(rng);
+    fk.update(q);
+    std::vector<Eigen::Isometry3d> before(task.robot->numLinks());
+    for (int l = 0; l < task.robot->numLinks(); ++l) before[l] = fk.linkPose(l);
+    fk.update(q + kStep * direction);
+    for (int c = 0; c < static_cast<int>(checker.shapes().size()); ++c) {
+      const CollisionChecker::Capsule& capsule = checker.shapes()[c];
+      const double bound = checker.motionRadii(c).dot(direction.cwiseAbs());
+      // The capsule's surface points farthest out: its axis ends pushed out by the radius.
+      for (const Eigen::Vector3d& end : {capsule.a, capsule.b}) {
+        for (int axis = 0; axis < 3; ++axis) {
+          const Eigen::Vector3d point = end + capsule.radius * Eigen::Vector3d::Unit(axis);
+          const double speed = (fk.linkPose(capsule.link) * point - before[capsule.link] * point).norm() / kStep;
+          EXPECT_LE(speed, bound * (1 + 1e-6) + 1e-9) << "capsule " << c << " trial " << trial;
+        }
+      }
+    }
+  }
+}
+
+TEST(Collision, MotionCheckFindsEveryViolationDenseSamplingFinds) {
+  const Task task = loadTask(test::defaultTask());
+  CollisionChecker checker(*task.robot, task.scene);
+  CollisionChecker::MotionCheckOptions options;
+  // The line through the table is caught, where dense sampling also sees it.
+  const CollisionChecker::MotionCheck through = checker.checkMotion(kLowA, kLowB, 0.0, options);
+  EXPECT_FALSE(through.clear);
+  EXPECT_NE(checker.describe(through.pair).find("table"), std::string::npos);
+  EXPECT_LT(checker.clearance((1 - through.s) * kLowA + through.s * kLowB).scene, options.scene_margin);
+  // Grazing motions: seeded lines between clear ends that cut into the margin, moved
+  // out along the distance gradient until 2000 samples find their deepest point 2 mm or 0.5 mm
+  // inside the margin, or 1 mm outside it. The check must fail the first two and pass the last.
+  const auto along = [](const Eigen::VectorXd& q0, const Eigen::VectorXd& q1, int k, int n) {
+    return Eigen::VectorXd(q0 + (static_cast<double>(k) / n) * (q1 - q0));
+  };
+  // The smallest sampled clearance of a line (scene, or self if that is below its margin).
+  const auto sampled = [&](const Eigen::VectorXd& q0, const Eigen::VectorXd& q1, int n, Eigen::VectorXd* deepest) {
+    double worst = 1e9;
+    for (int k = 0; k <= n; ++k) {
+      const Clearance c = checker.clearance(along(q0, q1, k, n));
+      if (c.self < options.self_margin) return -1.0;
+      if (c.scene < worst) {
+        worst = c.scene;
+        if (deepest) *deepest = along(q0, q1, k, n);
+      }
+    }
+    return worst;
+  };
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> wiggle(-0.25, 0.25);
+  int lines = 0, caught = 0, passed = 0;
+  for (int candidate = 0; candidate < 2000 && lines < 4; ++candidate) {
+    Eigen::VectorXd q0 = kLowA, q1 = kLowB;  // lines near the one through the table
+    for (int j = 0; j < 7; ++j) q0[j] += wiggle(rng), q1[j] += wiggle(rng);
+    if (std::min(checker.clearance(q0).scene, checker.clearance(q1).scene) < options.scene_margin + 0.01) continue;
+    Eigen::VectorXd deepest;
+    const double worst = sampled(q0, q1, 100, &deepest);
+    if (worst < 0.0 || worst > options.scene_margin - 0.003) continue;
+    std::vector<Contact> contacts;
+    checker.contacts(deepest, contacts, true);
+    const auto closest = std::min_element(contacts.begin(), contacts.end(), [&](const Contact& x, const Contact& y) {
+      return (checker.pairs()[x.pair].self() ? 1e9 : x.distance) < (checker.pairs()[y.pair].self() ? 1e9 : y.distance);
+    });
+    if (closest == contacts.end() || closest->gradient.norm() < 1e-3) continue;
+    const Eigen::VectorXd out = closest->gradient / closest->gradient.squaredNorm();  // +1 m per unit, to first order
+    ++lines;
+    for (const double depth : {-0.002, -0.0005, 0.001}) {
+      double lo = 0.0, hi = options.scene_margin - worst + 0.02;
+      for (int k = 0; k < 14; ++k) {
+        const double mid = 0.5 * (lo + hi);
+        const double d = sampled(q0 + mid * out, q1 + mid * out, 2000, nullptr);
+        (d >= 0.0 && d < options.scene_margin + depth ? lo : hi) = mid;
+      }
+      const Eigen::VectorXd a = q0 + hi * out, b = q1 + hi * out;
+      const double d = sampled(a, b, 2000, nullptr);
+      if (d < 0.0 || std::min(checker.clearance(a).scene, checker.clearance(b).scene) < options.scene_margin) continue;
+      const CollisionChecker::MotionCheck check = checker.checkMotion(a, b, 0.0, options);
+      if (d < options.scene_margin - options.resolution) {
+        EXPECT_FALSE(check.clear) << "line " << lines << ": sampled " << d;
+        ++caught;
+      } else if (d > options.scene_margin) {
+        EXPECT_TRUE(check.clear) << "line " << lines << ": sampled " << d;
+        ++passed;
+      }
+    }
+  }
+  EXPECT_EQ(lines, 4);
+  EXPECT_GE(caught, 6);
+  EXPECT_GE(passed, 3);
+}
+
+}  // namespace
+}  // namespace phri

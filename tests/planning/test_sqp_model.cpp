@@ -1,0 +1,57 @@
+// The SQP's convex model of the trajectory problem.
+#include <gtest/gtest.h>
+
+#include <phri/planning/collision.hpp>
+#include <phri/planning/ipopt_solver.hpp>
+#include <phri/planning/planner.hpp>
+#include <phri/planning/sqp_model.hpp>
+#include <phri/planning/trajectory_problem.hpp>
+#include <phri/task/task_file.hpp>
+#include "planning_support.hpp"
+
+namespace phri {
+namespace {
+
+using test::kLowA;
+using test::kLowB;
+using test::list;
+using test::writeTask;
+
+TEST(SqpModel, PresolveLeavesTheQpSolutionUnchanged) {
+  // The straight line through the table: violated and far collision terms, velocity rows.
+  test::TempDir dir;
+  const Task task = loadTask(writeTask(dir, kLowA, "goal: " + list(kLowB)));
+  CollisionChecker checker(*task.robot, task.scene, {0.08, 0.025, true});
+  PlannerOptions with, without;
+  without.qp_presolve = false;
+  PlanningGoal goal;
+  goal.joints = kLowB;
+  const auto problemWith = [&](const PlannerOptions& options) {
+    return TrajectoryProblem(*task.robot, task.featureSet().subset({"table"}), Eigen::VectorXd::Constant(1, 0.5), 1.0,
+                             checker, task.frame, options, kLowA, goal, 11, 1.0);
+  };
+  TrajectoryProblem presolved = problemWith(with), full = problemWith(without);
+  SqpIterate at;
+  at.x = full.variables(task.straightLine().waypoints);
+  evaluateIterate(full, at, true);
+  ASSERT_GT(at.violation, 0.05);
+  IpoptSettings tight;
+  tight.tolerance = tight.constraint_tolerance = 1e-10;
+  tight.linear_solver = "ma27";
+  IpoptSolver solver(tight);
+  for (const double trust : {0.02, 0.1, 0.3}) {
+    SparseQp small, large;
+    buildConvexModel(presolved, at, 10.0, trust, small);
+    buildConvexModel(full, at, 10.0, trust, large);
+    EXPECT_LT(small.numConstraints(), large.numConstraints()) << "trust " << trust;
+    const IpoptOutcome a = solver.solve(small, Eigen::VectorXd::Zero(small.n));
+    const IpoptOutcome b = solver.solve(large, Eigen::VectorXd::Zero(large.n));
+    ASSERT_TRUE(a.solved && b.solved) << a.status << " / " << b.status;
+    const int n = full.numVariables();
+    EXPECT_NEAR(small.value(a.x), large.value(b.x), 1e-7) << "trust " << trust;
+    EXPECT_LT((a.x.head(n) - b.x.head(n)).lpNorm<Eigen::Infinity>(), 1e-5) << "trust " << trust;
+  }
+}
+
+}  // namespace
+}  // namespace phri
