@@ -28,15 +28,18 @@ add_dependencies(test_planner phri)
 target_link_libraries(test_planner PRIVATE phri_hsl)  # hsl_ma27.h: the MA27 interface tested directly
 add_dependencies(test_cli phri)
 phri_add_test(test_launch unit/test_launch.cpp)
-phri_add_test(test_evaluation unit/test_evaluation.cpp)
+phri_add_test(test_evaluation unit/test_evaluation.cpp evaluation/test_arrival_detector.cpp bus/test_run_log_reader.cpp
+              tools/test_run_commands.cpp)
 add_dependencies(test_evaluation phri)
 phri_add_test(test_inference unit/test_inference.cpp unit/test_inference_cli.cpp unit/test_recorded.cpp unit/test_inference_nodes.cpp
               unit/test_relevance_filter.cpp inference/test_beta.cpp inference/test_beta_estimator.cpp
               inference/test_chi_squared.cpp inference/test_learner_node.cpp inference/test_relevance_fit.cpp
               inference/test_relevance_model.cpp inference/test_theta_learner.cpp inference/test_theta_update.cpp
-              bus/test_lcm_inference.cpp config/test_inference_config.cpp)
-phri_add_test(test_experiment unit/test_experiment.cpp)
-phri_add_test(test_people unit/test_people.cpp)
+              bus/test_lcm_inference.cpp config/test_inference_config.cpp experiment/test_recorded_scoring.cpp)
+phri_add_test(test_experiment unit/test_experiment.cpp experiment/test_metrics.cpp experiment/test_participant.cpp
+              tools/test_experiment_report.cpp)
+phri_add_test(test_people unit/test_people.cpp evaluation/test_ks_test.cpp config/test_people_file.cpp
+              experiment/test_people_comparison.cpp tools/test_people_commands.cpp)
 add_dependencies(test_experiment phri)
 
 # `cmake --install` + find_package(phri) from another project.

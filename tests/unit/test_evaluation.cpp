@@ -1,55 +1,19 @@
-// Run evaluation: arrival at the goal, the executed path, θ̂ path length, regret, and reading
-// a recorded run back from an LCM log.
+// Run summaries: the executed path, θ̂ path length, regret.
 #include <gtest/gtest.h>
-#include <lcm/lcm-cpp.hpp>
 
-#include <phri/arm_status_t.hpp>
+#include <algorithm>
+#include <cmath>
 
-#include <phri/bus/lcm_arm.hpp>
-#include <phri/bus/run_log_reader.hpp>
 #include <phri/evaluation/run_summary.hpp>
 #include <phri/task/task_file.hpp>
 #include <phri/util/error.hpp>
+#include "arm_status_support.hpp"
 #include "test_support.hpp"
 
 namespace phri {
 namespace {
 
-ArmStatus sample(int64_t utime, const Eigen::VectorXd& q, double speed = 0.0) {
-  ArmStatus s;
-  s.utime = utime;
-  s.q = q;
-  s.dq = Eigen::VectorXd::Constant(q.size(), speed);
-  s.tau_measured = s.tau_external = Eigen::VectorXd::Zero(q.size());
-  return s;
-}
-
-TEST(ArrivalDetector, ArrivesOnlyAfterHoldingStillAtTheGoal) {
-  const Eigen::VectorXd goal = Eigen::VectorXd::Constant(3, 1.0);
-  ArrivalDetector arrival(goal, {0.02, 0.02, 0.5});
-  EXPECT_FALSE(arrival.observe(sample(0, Eigen::VectorXd::Zero(3))));
-  EXPECT_FALSE(arrival.observe(sample(100'000, goal, 0.5)));       // at the goal but moving
-  EXPECT_FALSE(arrival.observe(sample(200'000, goal)));            // still: the hold starts
-  EXPECT_FALSE(arrival.observe(sample(600'000, goal.array() + 0.05)));  // drifts off: restarts
-  EXPECT_FALSE(arrival.observe(sample(700'000, goal)));
-  EXPECT_FALSE(arrival.observe(sample(1'100'000, goal)));
-  EXPECT_TRUE(arrival.observe(sample(1'200'000, goal)));
-  EXPECT_EQ(arrival.arrivalUtime(), 1'200'000);
-}
-
-TEST(ArrivalDetector, IgnoresMalformedAndOutOfOrderSamples) {
-  const Eigen::VectorXd goal = Eigen::VectorXd::Zero(2);
-  ArrivalDetector arrival(goal, {0.02, 0.02, 0.1});
-  EXPECT_FALSE(arrival.observe(sample(1'000'000, goal)));
-  EXPECT_FALSE(arrival.observe(sample(500'000, goal)));  // older: would complete the hold
-  EXPECT_FALSE(arrival.observe(sample(2'000'000, Eigen::VectorXd::Zero(3))));  // wrong size
-  ArmStatus nan = sample(2'000'000, goal);
-  nan.q[0] = std::nan("");
-  EXPECT_FALSE(arrival.observe(nan));
-  EXPECT_TRUE(arrival.observe(sample(1'100'000, goal)));
-  EXPECT_THROW(ArrivalDetector(Eigen::VectorXd::Constant(2, std::nan(""))), InputError);
-  EXPECT_THROW(ArrivalDetector(goal, {0.0, 0.02, 0.5}), InputError);
-}
+using test::sample;
 
 TEST(RunMetrics, ThetaPathLengthSumsTheSteps) {
   EXPECT_DOUBLE_EQ(thetaPathLength({}), 0.0);
@@ -115,41 +79,6 @@ TEST(RunSummary, ThetaPathSkipsRepublicationsAndPathEndsOnArrival) {
   EXPECT_NEAR(s.phi_executed[features.find("table")], features.evaluate(task.straightLine().waypoints)[features.find("table")],
               0.05 * std::abs(features.evaluate(task.straightLine().waypoints)[features.find("table")]));
   EXPECT_THROW(summariseRun(RunLog{}, features, goal, 20.0, 0.5, "empty.lcmlog"), InputError);
-}
-
-TEST(RunLog, ReadsValidMessagesAndCountsMalformedOnes) {
-  test::TempDir dir;
-  const std::string path = dir.path("run.lcmlog");
-  {
-    lcm::LogFile log(path, "w");
-    const phri::arm_status_t good = lcmio::toLcm(sample(5, Eigen::VectorXd::Zero(7)), std::vector<std::string>(7, "j"));
-    std::vector<uint8_t> bytes(good.getEncodedSize());
-    good.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
-    lcm::LogEvent event{};
-    event.channel = "ARM_STATUS";
-    event.data = bytes.data();
-    event.datalen = static_cast<int32_t>(bytes.size());
-    log.writeEvent(&event);
-    event.datalen = 10;  // truncated
-    log.writeEvent(&event);
-    event.channel = "OTHER";
-    log.writeEvent(&event);
-  }
-  const RunLog run = readRunLog(path, 7);
-  EXPECT_EQ(run.arm.size(), 1u);
-  EXPECT_EQ(run.arm[0].utime, 5);
-  EXPECT_EQ(run.undecodable, 1);
-  EXPECT_EQ(readRunLog(path, 6).undecodable, 2);  // the wrong joint count for this arm
-  EXPECT_THROW(readRunLog(dir.path("missing.lcmlog"), 7), InputError);
-}
-
-TEST(RunReportCli, BadInputGivesOneLineErrors) {
-  const std::string task = test::sourcePath("deploy/tasks/study.yaml");
-  test::expectOneLineError(test::runCli("run-report --log /nonexistent.lcmlog --task " + task + " --theta-star table=1"),
-                           "/nonexistent.lcmlog");
-  test::expectOneLineError(test::runCli("run-report --log /nonexistent.lcmlog --task " + task), "--theta-star");
-  test::expectOneLineError(test::runCli("run-report --log /x --task " + task + " --theta-star table"), "name=weight");
-  test::expectOneLineError(test::runCli("wait-arrival --task /nonexistent.yaml"), "/nonexistent.yaml");
 }
 
 }  // namespace

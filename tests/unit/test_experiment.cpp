@@ -1,6 +1,5 @@
 // `phri experiment offline|online` at tiny sizes: the outputs exist, agree with each other and
-// are reproducible; the metrics and the report script's statistics on hand-checked examples.
-// These check the machinery, not the scientific result.
+// are reproducible. These check the machinery, not the scientific result.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -9,10 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include <phri/experiment/metrics.hpp>
-#include <phri/experiment/participant.hpp>
 #include <phri/inference/relevance_model.hpp>
-#include <phri/util/error.hpp>
 #include "test_support.hpp"
 
 namespace phri {
@@ -43,35 +39,6 @@ std::vector<std::map<std::string, std::string>> readCsv(const std::string& path)
     rows.push_back(row);
   }
   return rows;
-}
-
-TEST(ExperimentMetrics, RegretCountsOnlyTheMarkedFeaturesAndTheCostUsesThetaStar) {
-  const Eigen::Vector3d theta_star(1, 1, 0), ideal(2, 5, 1), actual(3, 3, 10);
-  const StudyRegret r = studyRegret(theta_star, ideal, actual, {false, true, true});
-  EXPECT_DOUBLE_EQ(r.features, 2.0 + 9.0);
-  EXPECT_DOUBLE_EQ(r.cost, (3 + 3) - (2 + 5));
-  EXPECT_THROW(studyRegret(theta_star, ideal, actual, {true}), InputError);
-}
-
-TEST(ExperimentParticipants, SameSeedSamePeopleWithinTheRanges) {
-  const auto a = makeParticipants(5, 9), b = makeParticipants(5, 9), c = makeParticipants(5, 10);
-  ASSERT_EQ(a.size(), 5u);
-  const ParticipantRanges r;
-  for (size_t i = 0; i < a.size(); ++i) {
-    EXPECT_EQ(a[i].seed, b[i].seed);
-    EXPECT_EQ(a[i].skill, b[i].skill);
-    EXPECT_GE(a[i].skill, r.skill_min);
-    EXPECT_LE(a[i].skill, r.skill_max);
-    EXPECT_LE(a[i].grip_offset.norm(), r.grip_offset_max + 1e-12);
-  }
-  EXPECT_NE(a[0].seed, c[0].seed);
-  EXPECT_NE(mixSeed(1, 2, 3), mixSeed(1, 3, 2));
-}
-
-TEST(ExperimentReport, AnovaAndHolmMatchHandComputedExamples) {
-  const std::string command = std::string("/usr/bin/python3 ") + test::sourcePath("tools/report/experiment_report.py") +
-                              " selftest > /dev/null";
-  EXPECT_EQ(std::system(command.c_str()), 0) << "run it by hand to see which value differs";
 }
 
 TEST(ExperimentCli, OfflineWritesConsistentReproducibleOutputs) {

@@ -1,11 +1,14 @@
-// Recorded-push scoring: a synthetic file in the authors' schema made here, and the real
-// pilot data when ../shared is present.
+// Black-box tests of `phri score-recorded` on a synthetic file in the authors' schema.
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
 
-#include <phri/experiment/recorded_scoring.hpp>
+#include <phri/task/task_file.hpp>
+#include <phri/trajectory/deformation.hpp>
 #include "test_support.hpp"
 
 namespace phri {
@@ -93,23 +96,6 @@ TEST(ScoreRecorded, NotAPushFileIsAOneLineError) {
   const auto result = test::runCli("score-recorded --data " + dir.file("x.json", "{\"runs\": []}") + " --out " + dir.path("o"));
   EXPECT_EQ(result.exit_code, 2);
   EXPECT_NE(result.err.find("expected an object with a list 'pushes'"), std::string::npos) << result.err;
-}
-
-TEST(ScoreRecorded, RealPilotPushesReproduceTheAuthorsDeltaPhi) {
-  const std::string path = test::sourcePath("../shared/data/authors-pilot/pushes.json");
-  if (!std::filesystem::exists(path)) GTEST_SKIP() << "skipped: no data (" << path << ")";
-  const Task task = loadTask(test::defaultTask());
-  const InferenceConfig config = loadInferenceConfig(defaultInferenceConfigPath());
-  const RecordedPushFile data = readRecordedPushes(path, 7, task.deformation_window, task.deformation_mu);
-  EXPECT_EQ(data.pushes.size(), 554u);
-  EXPECT_TRUE(data.rejected.empty()) << data.rejected.front();
-  const auto rows = scoreRecordedPushes(data, task, config);
-  ASSERT_GT(rows.size(), 800u);
-  for (const auto& row : rows) {
-    EXPECT_NEAR(row.delta_phi, row.authors_delta_phi, 1e-9) << "push " << row.push << " " << row.feature;
-    // u* converged and feasible on every push that changed the feature.
-    if (row.delta_phi != 0.0) EXPECT_EQ(row.status, CorrectionStatus::kConverged) << "push " << row.push << " " << row.feature;
-  }
 }
 
 }  // namespace

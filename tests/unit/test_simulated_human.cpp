@@ -2,13 +2,18 @@
 
 #include <cstdio>
 #include <limits>
+#include <optional>
+#include <random>
 
 #include <phri/driver/torque_monitor.hpp>
+#include <phri/inference/windowed_feature.hpp>
 #include <phri/robot/forward_kinematics.hpp>
 #include <phri/sim/simulated_arm.hpp>
 #include <phri/sim/simulated_human.hpp>
 #include <phri/task/task_file.hpp>
+#include <phri/trajectory/deformation.hpp>
 #include <phri/util/error.hpp>
+#include "people_support.hpp"
 #include "test_support.hpp"
 
 namespace phri {
@@ -224,6 +229,102 @@ TEST_F(SimulatedHumanTest, APushMovesTheArmAndTheMonitorSeesIt) {
   const double push_time = 1e-6 * static_cast<double>(human.pushes()[0].start_utime - plan.start_utime);
   EXPECT_GT(events.front().trajectory_time, push_time);
   EXPECT_LT(events.front().trajectory_time, push_time + 0.5);
+}
+
+}  // namespace
+}  // namespace phri
+
+namespace phri {
+namespace {
+
+using test::knownPopulation;
+
+// A calibrated person: its pushes drawn from a fitted population.
+class CalibratedPersonTest : public ::testing::Test {
+ protected:
+  CalibratedPersonTest() : task_(loadTask(test::sourcePath("deploy/tasks/study.yaml"))), features_(task_.featureSet()) {}
+  SimulatedHumanConfig config(uint64_t seed) const {
+    SimulatedHumanConfig c;
+    c.theta_star = {{"table", 1.0}};
+    c.acceptable_cost = 0.0;
+    c.style = PersonStyle::kCalibrated;
+    std::mt19937_64 rng(seed);
+    c.person = PersonModel(knownPopulation(), PersonModel::drawTraits(knownPopulation(), rng));
+    c.deformation_window = task_.deformation_window;
+    c.deformation_mu = 0.01;  // the simulator's torque sign
+    c.seed = seed;
+    return c;
+  }
+  Task task_;
+  FeatureSet features_;
+};
+
+TEST_F(CalibratedPersonTest, PushesAsItsPopulationSays) {
+  const Trajectory plan = task_.straightLine();
+  const TrajectoryDeformation deformation(task_.deformation_window, 0.01);
+  ForwardKinematics fk(*task_.robot);
+  int runs_with_pushes = 0, total = 0, descending = 0;
+  for (uint64_t seed = 1; seed <= 20; ++seed) {
+    SimulatedHuman human(features_, config(seed));
+    human.setPlan(TimedPlan{1, 0, plan});
+    double last_start = -1.0;
+    for (int i = 0; i < 2000; ++i) {  // 20 s at 100 Hz, the arm on the plan
+      ArmStatus s;
+      s.utime = 10'000 * i;
+      s.seq = i;
+      s.trajectory_time = 0.01 * i;
+      s.q = plan.positionAt(s.trajectory_time);
+      s.dq = Eigen::VectorXd::Zero(7);
+      s.tau_external = Eigen::VectorXd::Zero(7);
+      s.mode = ArmMode::kTracking;
+      s.plan_id = 1;
+      const size_t before = human.pushes().size();
+      human.observe(s);
+      if (human.pushes().size() == before) continue;
+      const auto& push = human.pushes().back();
+      // Not before the person's first look, never sooner than the gaps' floor after the last.
+      const double t = s.trajectory_time;
+      if (last_start >= 0.0) EXPECT_GE(t - last_start, 0.5 - 0.011);
+      last_start = t;
+      // Its joint torque lowers the table feature through the deformation (positive μ here).
+      fk.update(s.q);
+      const int link = task_.robot->findLink("j2s7s300_end_effector");
+      Jacobian j;
+      fk.worldPointJacobian(link, fk.linkPose(link).translation(), j);
+      Eigen::Matrix<double, 6, 1> w;
+      w << push.force, push.torque;
+      const Eigen::VectorXd u = j.transpose() * w;
+      const std::optional<int> start = deformation.windowStart(plan, t + 0.25);
+      ASSERT_TRUE(start);
+      Eigen::VectorXd g(7);
+      WindowedFeature table(features_.feature(features_.find("table")), features_.kinematics(), plan.waypoints, *start,
+                            deformation);
+      table.value(Eigen::VectorXd::Zero(7), g);
+      ++total;
+      descending += g.dot(u) < 0.0;
+      // Every push is big enough to be felt (some joint above its threshold).
+      EXPECT_GT((u.cwiseAbs().array() / knownPopulation().detection_thresholds.array()).maxCoeff(), 0.9);
+    }
+    runs_with_pushes += !human.pushes().empty();
+    EXPECT_TRUE(human.stopped() || human.pushes().size() > 3) << "seed " << seed;
+  }
+  EXPECT_EQ(runs_with_pushes, 20);
+  // ρ ≈ 0.69 in the median (logit 0.8): nearly every push goes the right way along the feature.
+  EXPECT_GT(descending, 0.9 * total);
+  // Geometric stopping with p = 0.35: about 1/0.35 ≈ 2.9 pushes per run.
+  EXPECT_GT(total, 20 * 1.8);
+  EXPECT_LT(total, 20 * 4.5);
+}
+
+TEST_F(CalibratedPersonTest, NeedsAPopulation) {
+  SimulatedHumanConfig c = config(1);
+  c.person.reset();
+  EXPECT_THROW(SimulatedHuman(features_, c), InputError);
+  c = config(1);
+  c.theta_star.clear();
+  EXPECT_THROW(SimulatedHuman(features_, c), InputError);
+  c.accidental = true;  // a bump needs no objective
+  EXPECT_NO_THROW(SimulatedHuman(features_, c));
 }
 
 }  // namespace

@@ -1,0 +1,45 @@
+// Reading a recorded run back from an LCM log.
+#include <gtest/gtest.h>
+#include <lcm/lcm-cpp.hpp>
+
+#include <phri/arm_status_t.hpp>
+
+#include <phri/bus/lcm_arm.hpp>
+#include <phri/bus/run_log_reader.hpp>
+#include <phri/util/error.hpp>
+#include "arm_status_support.hpp"
+#include "test_support.hpp"
+
+namespace phri {
+namespace {
+
+using test::sample;
+
+TEST(RunLog, ReadsValidMessagesAndCountsMalformedOnes) {
+  test::TempDir dir;
+  const std::string path = dir.path("run.lcmlog");
+  {
+    lcm::LogFile log(path, "w");
+    const phri::arm_status_t good = lcmio::toLcm(sample(5, Eigen::VectorXd::Zero(7)), std::vector<std::string>(7, "j"));
+    std::vector<uint8_t> bytes(good.getEncodedSize());
+    good.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
+    lcm::LogEvent event{};
+    event.channel = "ARM_STATUS";
+    event.data = bytes.data();
+    event.datalen = static_cast<int32_t>(bytes.size());
+    log.writeEvent(&event);
+    event.datalen = 10;  // truncated
+    log.writeEvent(&event);
+    event.channel = "OTHER";
+    log.writeEvent(&event);
+  }
+  const RunLog run = readRunLog(path, 7);
+  EXPECT_EQ(run.arm.size(), 1u);
+  EXPECT_EQ(run.arm[0].utime, 5);
+  EXPECT_EQ(run.undecodable, 1);
+  EXPECT_EQ(readRunLog(path, 6).undecodable, 2);  // the wrong joint count for this arm
+  EXPECT_THROW(readRunLog(dir.path("missing.lcmlog"), 7), InputError);
+}
+
+}  // namespace
+}  // namespace phri
