@@ -12,12 +12,13 @@ function(phri_add_test name)
 endfunction()
 
 phri_add_test(test_robot unit/test_robot_model.cpp unit/test_forward_kinematics.cpp)
-phri_add_test(test_features unit/test_features.cpp)
-phri_add_test(test_trajectory unit/test_trajectory.cpp unit/test_task_file.cpp unit/test_utime_gate.cpp)
-phri_add_test(test_dynamics unit/test_dynamics.cpp)
+phri_add_test(test_features unit/test_features.cpp features/test_feature_set.cpp)
+phri_add_test(test_trajectory unit/test_trajectory.cpp unit/test_task_file.cpp unit/test_utime_gate.cpp
+              trajectory/test_trajectory.cpp formats/test_trajectory_file.cpp)
+phri_add_test(test_dynamics unit/test_dynamics.cpp sim/test_bullet_arm.cpp)
 phri_add_test(test_torque_monitor unit/test_torque_monitor.cpp)
-phri_add_test(test_sim_io unit/test_sim_io.cpp)
-phri_add_test(test_simulated_human unit/test_simulated_human.cpp unit/test_physical_loop_memq.cpp)
+phri_add_test(test_sim_io unit/test_sim_io.cpp config/test_sim_config.cpp)
+phri_add_test(test_simulated_human unit/test_simulated_human.cpp)
 phri_add_test(test_sim unit/test_simulated_arm.cpp unit/test_arm_controller.cpp)
 phri_add_test(test_cli unit/test_cli.cpp)
 phri_add_test(test_planner unit/test_planner.cpp unit/test_planner_node.cpp unit/test_sparse_ldlt_hsl.cpp
@@ -27,7 +28,7 @@ phri_add_test(test_planner unit/test_planner.cpp unit/test_planner_node.cpp unit
 add_dependencies(test_planner phri)
 target_link_libraries(test_planner PRIVATE phri_hsl)  # hsl_ma27.h: the MA27 interface tested directly
 add_dependencies(test_cli phri)
-phri_add_test(test_launch unit/test_launch.cpp)
+phri_add_test(test_launch unit/test_launch.cpp config/test_stack_file.cpp)
 phri_add_test(test_evaluation unit/test_evaluation.cpp evaluation/test_arrival_detector.cpp bus/test_run_log_reader.cpp
               tools/test_run_commands.cpp)
 add_dependencies(test_evaluation phri)
@@ -64,7 +65,7 @@ target_link_libraries(loop_commander PRIVATE phri::common)
 phri_script_test(physical_loop 60 SKIPPABLE)
 add_dependencies(loop_commander phri-arm-sim phri-torque-monitor phri-human-sim)
 
-phri_add_test(test_services_cli unit/test_services_cli.cpp)
+phri_add_test(test_services_cli unit/test_services_cli.cpp services/test_arm_sim.cpp)
 target_compile_definitions(test_services_cli PRIVATE
   PHRI_ARM_SIM="$<TARGET_FILE:phri-arm-sim>"
   PHRI_TORQUE_MONITOR="$<TARGET_FILE:phri-torque-monitor>"

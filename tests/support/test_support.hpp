@@ -1,5 +1,5 @@
 #pragma once
-// Helpers shared by phri's tests: paths to shipped files, seeded random configurations,
+// Helpers shared by phri's tests: paths to shipped files, a pendulum URDF, seeded random configurations,
 // running the phri CLI, temporary files, expected one-line input errors.
 #include <gtest/gtest.h>
 
@@ -21,6 +21,18 @@ inline std::string sourcePath(const std::string& relative) { return std::string(
 inline std::string jacoUrdf() { return sourcePath("deploy/robots/j2s7s300.urdf"); }
 inline std::string planarUrdf() { return sourcePath("tests/fixtures/planar_arm.urdf"); }
 inline std::string defaultTask() { return sourcePath("deploy/tasks/default.yaml"); }
+
+// One revolute joint about y carrying a point-like mass m at distance L along the link's x axis.
+inline const char* kPendulum = R"(<?xml version="1.0"?>
+<robot name="pendulum">
+  <link name="base"/>
+  <link name="bob">
+    <inertial><origin xyz="0.5 0 0"/><mass value="2.0"/><inertia ixx="0.001" ixy="0" ixz="0" iyy="0.003" iyz="0" izz="0.003"/></inertial>
+  </link>
+  <joint name="hinge" type="continuous">
+    <parent link="base"/><child link="bob"/><origin xyz="0 0 1"/><axis xyz="0 1 0"/>
+  </joint>
+</robot>)";
 
 /// Uniform configuration inside the joint limits (continuous joints in [0, 2π)).
 inline Eigen::VectorXd randomConfiguration(const RobotModel& robot, std::mt19937& rng) {

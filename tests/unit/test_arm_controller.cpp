@@ -1,9 +1,10 @@
+// The arm controller: which plans it accepts, the watchdog, the emergency stop, torque limits.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
 
-#include <phri/sim/simulated_arm.hpp>
+#include <phri/driver/arm_controller.hpp>
 #include <phri/task/task_file.hpp>
 #include "test_support.hpp"
 
@@ -156,22 +157,6 @@ TEST_F(ArmControllerTest, BrakesSpeedAboveTheVelocityLimit) {
   const double d = controller_.config().damping[6];
   EXPECT_NEAR(brake_slow - gravity, -d * 0.8, 1e-3);
   EXPECT_LT(brake_fast - gravity, -d * 1.8 - 0.5 * d);
-}
-
-TEST(SimulatedArmEstop, StopsAMovingArmAndHoldsIt) {
-  const Task task = loadTask(test::defaultTask());
-  SimulatedArmConfig config;
-  config.initial_q = task.start;
-  SimulatedArm arm(*task.robot, config, 0);
-  ASSERT_FALSE(arm.offerPlan(TimedPlan{1, 0, task.straightLine()}).has_value());
-  for (int i = 0; i < 2000; ++i) arm.step();
-  arm.setEstop(true, "test");
-  for (int i = 0; i < 300; ++i) arm.step();  // settles
-  const Eigen::VectorXd stopped = arm.physics().q();
-  for (int i = 0; i < 3000; ++i) arm.step();
-  EXPECT_EQ(arm.status().mode, ArmMode::kEstop);
-  EXPECT_LT((arm.physics().q() - stopped).cwiseAbs().maxCoeff(), 1e-3);
-  EXPECT_GT((stopped - task.start).cwiseAbs().maxCoeff(), 0.05);  // it had been moving
 }
 
 }  // namespace

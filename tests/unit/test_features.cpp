@@ -1,3 +1,4 @@
+// The built-in features: values and gradients against finite differences and by-hand sums.
 #include <gtest/gtest.h>
 
 #include <random>
@@ -5,7 +6,6 @@
 #include <phri/features/builtin_features.hpp>
 #include <phri/robot/forward_kinematics.hpp>
 #include <phri/task/task_file.hpp>
-#include <phri/util/error.hpp>
 #include "test_support.hpp"
 
 namespace phri {
@@ -128,14 +128,6 @@ TEST(Features, SegmentEvaluationAddsUpToTheWhole) {
                          features.feature(f).evaluateSegments(features.kinematics(), 17, 40, nullptr);
     EXPECT_NEAR(parts, whole[f], 1e-12) << features.feature(f).name();
   }
-}
-
-TEST(Features, SubsetKeepsOrderAndRejectsUnknownNames) {
-  const Task task = loadTask(test::defaultTask());
-  const FeatureSet all = task.featureSet();
-  const FeatureSet some = all.subset({"human", "table"});
-  EXPECT_EQ(some.names(), (std::vector<std::string>{"human", "table"}));
-  EXPECT_THROW(all.subset({"elbow_height"}), InputError);
 }
 
 }  // namespace

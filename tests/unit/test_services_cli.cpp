@@ -1,3 +1,5 @@
+// What every service's start-up shares (services/service_support.hpp), and phri-launch's: a bad
+// config or command line is one line and exit code 2.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -5,26 +7,14 @@
 #include <utility>
 #include <vector>
 
+#include "service_run.hpp"
 #include "test_support.hpp"
 
 namespace phri {
 namespace {
 
-struct ServiceRun {
-  int exit_code = -1;
-  std::string err;
-};
-
-ServiceRun runService(const std::string& binary, const std::string& arguments) {
-  test::TempDir dir;
-  const std::string err = dir.path("err");
-  const int status = std::system((binary + " " + arguments + " >/dev/null 2>" + err).c_str());
-  ServiceRun r;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream f(err);
-  r.err.assign(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>());
-  return r;
-}
+using test::runService;
+using test::ServiceRun;
 
 // A bad config stops a service before it touches the network: exit 2 and one line naming the
 // file and key.
@@ -60,14 +50,6 @@ TEST(ServicesCli, ConfigIsRequired) {
     EXPECT_EQ(unknown.exit_code, 2) << binary << ": " << unknown.err;
     EXPECT_EQ(runService(binary, "--help").exit_code, 0) << binary;
   }
-}
-
-// Lockstep with run_for: the simulator runs its sim seconds and exits cleanly on memq://.
-TEST(ServicesCli, ArmSimRunsInLockstepAndExits) {
-  const ServiceRun r = runService(PHRI_ARM_SIM, "--config " + test::sourcePath("deploy/config/arm_sim.yaml") +
-                                             " --lcm-url memq:// --clock lockstep --run-for 2");
-  EXPECT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.err.find("2.000 s simulated"), std::string::npos) << r.err;
 }
 
 }  // namespace

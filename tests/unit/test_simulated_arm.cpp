@@ -224,3 +224,25 @@ TEST_F(SimulatedArmTest, TracksAPlannedTrajectory) {
 
 }  // namespace
 }  // namespace phri
+
+namespace phri {
+namespace {
+
+TEST(SimulatedArmEstop, StopsAMovingArmAndHoldsIt) {
+  const Task task = loadTask(test::defaultTask());
+  SimulatedArmConfig config;
+  config.initial_q = task.start;
+  SimulatedArm arm(*task.robot, config, 0);
+  ASSERT_FALSE(arm.offerPlan(TimedPlan{1, 0, task.straightLine()}).has_value());
+  for (int i = 0; i < 2000; ++i) arm.step();
+  arm.setEstop(true, "test");
+  for (int i = 0; i < 300; ++i) arm.step();  // settles
+  const Eigen::VectorXd stopped = arm.physics().q();
+  for (int i = 0; i < 3000; ++i) arm.step();
+  EXPECT_EQ(arm.status().mode, ArmMode::kEstop);
+  EXPECT_LT((arm.physics().q() - stopped).cwiseAbs().maxCoeff(), 1e-3);
+  EXPECT_GT((stopped - task.start).cwiseAbs().maxCoeff(), 0.05);  // it had been moving
+}
+
+}  // namespace
+}  // namespace phri

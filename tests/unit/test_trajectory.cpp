@@ -1,42 +1,16 @@
+// The trajectory deformation of a push.
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
 
 #include <phri/trajectory/deformation.hpp>
 #include <phri/util/error.hpp>
+#include "trajectory_support.hpp"
 
 namespace phri {
 namespace {
 
-Trajectory line7() {
-  Eigen::VectorXd start = Eigen::VectorXd::LinSpaced(7, 1.0, 2.0);
-  Eigen::VectorXd goal = Eigen::VectorXd::LinSpaced(7, 2.0, 4.0);
-  return Trajectory::straightLine(start, goal, 20.0, 0.5);
-}
-
-TEST(Trajectory, StraightLineHas41WaypointsAndInterpolatesLinearly) {
-  const Trajectory t = line7();
-  ASSERT_EQ(t.numWaypoints(), 41);
-  EXPECT_DOUBLE_EQ(t.times[40], 20.0);
-  EXPECT_LT((t.positionAt(5.25) - 0.5 * (t.waypoints.row(10) + t.waypoints.row(11)).transpose()).norm(), 1e-12);
-  EXPECT_LT((t.positionAt(-1.0) - t.waypoints.row(0).transpose()).norm(), 1e-15);
-  EXPECT_LT((t.positionAt(25.0) - t.waypoints.row(40).transpose()).norm(), 1e-15);
-  EXPECT_LT((t.velocityAt(3.1) - (t.waypoints.row(7) - t.waypoints.row(6)).transpose() / 0.5).norm(), 1e-12);
-}
-
-TEST(Trajectory, ValidateNamesTheProblem) {
-  Trajectory t = line7();
-  t.times[3] = t.times[2];
-  EXPECT_THROW(t.validate("traj.json"), InputError);
-  t = line7();
-  t.waypoints(4, 2) = std::nan("");
-  try {
-    t.validate("traj.json");
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_STREQ(e.what(), "traj.json: non-finite waypoint value");
-  }
-}
+using test::line7;
 
 TEST(Deformation, ShapeIsTheFirstColumnOfRInverseWithNormSqrtN) {
   const TrajectoryDeformation deformation(5, -0.01);
