@@ -1,6 +1,8 @@
 include(GoogleTest)
 
-# Unit tests: one executable per module directory of common/.
+# Unit tests mirror the sources: tests/<folder>/test_<unit>.cpp tests common/<folder>/<unit>.cpp
+# (tests/tools/ and tests/services/ the executables of tools/ and services/), and each folder is
+# one executable, test_<folder>. Helpers that several files share are in tests/support/.
 function(phri_add_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE phri::common phri_runtime GTest::gtest GTest::gtest_main GTest::gmock)
@@ -11,37 +13,24 @@ function(phri_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endfunction()
 
-phri_add_test(test_robot unit/test_robot_model.cpp unit/test_forward_kinematics.cpp)
-phri_add_test(test_features unit/test_features.cpp features/test_feature_set.cpp)
-phri_add_test(test_trajectory unit/test_trajectory.cpp unit/test_task_file.cpp unit/test_utime_gate.cpp
-              trajectory/test_trajectory.cpp formats/test_trajectory_file.cpp)
-phri_add_test(test_dynamics unit/test_dynamics.cpp sim/test_bullet_arm.cpp)
-phri_add_test(test_torque_monitor unit/test_torque_monitor.cpp)
-phri_add_test(test_sim_io unit/test_sim_io.cpp config/test_sim_config.cpp)
-phri_add_test(test_simulated_human unit/test_simulated_human.cpp)
-phri_add_test(test_sim unit/test_simulated_arm.cpp unit/test_arm_controller.cpp)
-phri_add_test(test_cli unit/test_cli.cpp)
-phri_add_test(test_planner unit/test_planner.cpp unit/test_planner_node.cpp unit/test_sparse_ldlt_hsl.cpp
-              unit/test_capsule_distance.cpp planning/test_collision.cpp planning/test_ipopt_solver.cpp
-              planning/test_sqp_model.cpp config/test_planner_options_file.cpp tools/test_ipopt_timing.cpp
-              tools/test_plan_command.cpp)
-add_dependencies(test_planner phri)
-target_link_libraries(test_planner PRIVATE phri_hsl)  # hsl_ma27.h: the MA27 interface tested directly
-add_dependencies(test_cli phri)
-phri_add_test(test_launch unit/test_launch.cpp config/test_stack_file.cpp)
-phri_add_test(test_evaluation unit/test_evaluation.cpp evaluation/test_arrival_detector.cpp bus/test_run_log_reader.cpp
-              tools/test_run_commands.cpp)
-add_dependencies(test_evaluation phri)
-phri_add_test(test_inference unit/test_inference.cpp unit/test_inference_cli.cpp unit/test_recorded.cpp unit/test_inference_nodes.cpp
-              unit/test_relevance_filter.cpp inference/test_beta.cpp inference/test_beta_estimator.cpp
-              inference/test_chi_squared.cpp inference/test_learner_node.cpp inference/test_relevance_fit.cpp
-              inference/test_relevance_model.cpp inference/test_theta_learner.cpp inference/test_theta_update.cpp
-              bus/test_lcm_inference.cpp config/test_inference_config.cpp experiment/test_recorded_scoring.cpp)
-phri_add_test(test_experiment unit/test_experiment.cpp experiment/test_metrics.cpp experiment/test_participant.cpp
-              tools/test_experiment_report.cpp)
-phri_add_test(test_people unit/test_people.cpp evaluation/test_ks_test.cpp config/test_people_file.cpp
-              experiment/test_people_comparison.cpp tools/test_people_commands.cpp)
-add_dependencies(test_experiment phri)
+foreach(folder util robot trajectory dynamics formats features task evaluation driver inference planning sim bus
+               config experiment launch tools services)
+  file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${folder}/test_*.cpp")
+  phri_add_test(test_${folder} ${sources})
+endforeach()
+target_link_libraries(test_planning PRIVATE phri_hsl)  # hsl_ma27.h: the MA27 interface tested directly
+add_dependencies(test_tools phri)  # the phri CLI, run by its black-box tests
+# The services and phri-launch, run as processes by tests/services/.
+target_compile_definitions(test_services PRIVATE
+  PHRI_ARM_SIM="$<TARGET_FILE:phri-arm-sim>"
+  PHRI_TORQUE_MONITOR="$<TARGET_FILE:phri-torque-monitor>"
+  PHRI_HUMAN_SIM="$<TARGET_FILE:phri-human-sim>"
+  PHRI_BETA_ESTIMATOR="$<TARGET_FILE:phri-beta-estimator>"
+  PHRI_THETA_LEARNER="$<TARGET_FILE:phri-theta-learner>"
+  PHRI_PLANNER="$<TARGET_FILE:phri-planner>"
+  PHRI_LAUNCH="$<TARGET_FILE:phri-launch>")
+add_dependencies(test_services phri-arm-sim phri-torque-monitor phri-human-sim phri-beta-estimator
+                 phri-theta-learner phri-planner phri-launch)
 
 # `cmake --install` + find_package(phri) from another project.
 add_test(NAME package.find_package_and_link
@@ -64,18 +53,6 @@ add_executable(loop_commander integration/loop_commander.cpp)
 target_link_libraries(loop_commander PRIVATE phri::common)
 phri_script_test(physical_loop 60 SKIPPABLE)
 add_dependencies(loop_commander phri-arm-sim phri-torque-monitor phri-human-sim)
-
-phri_add_test(test_services_cli unit/test_services_cli.cpp services/test_arm_sim.cpp)
-target_compile_definitions(test_services_cli PRIVATE
-  PHRI_ARM_SIM="$<TARGET_FILE:phri-arm-sim>"
-  PHRI_TORQUE_MONITOR="$<TARGET_FILE:phri-torque-monitor>"
-  PHRI_HUMAN_SIM="$<TARGET_FILE:phri-human-sim>"
-  PHRI_BETA_ESTIMATOR="$<TARGET_FILE:phri-beta-estimator>"
-  PHRI_THETA_LEARNER="$<TARGET_FILE:phri-theta-learner>"
-  PHRI_PLANNER="$<TARGET_FILE:phri-planner>"
-  PHRI_LAUNCH="$<TARGET_FILE:phri-launch>")
-add_dependencies(test_services_cli phri-arm-sim phri-torque-monitor phri-human-sim phri-beta-estimator
-                 phri-theta-learner phri-planner phri-launch)
 
 # The β-estimator and θ-learner services as processes (own network namespace).
 add_executable(inference_probe integration/inference_probe.cpp)
