@@ -1,6 +1,6 @@
 #pragma once
-// Helpers shared by phri's tests: paths to shipped files, seeded random configurations,
-// running the phri CLI, temporary files.
+// Helpers shared by phri's tests: paths to shipped files, a pendulum URDF, seeded random configurations,
+// running the phri CLI, temporary files, expected one-line input errors.
 #include <gtest/gtest.h>
 
 #include <Eigen/Core>
@@ -13,6 +13,7 @@
 #include <unistd.h>
 
 #include <phri/robot/robot_model.hpp>
+#include <phri/util/error.hpp>
 
 namespace phri::test {
 
@@ -20,6 +21,18 @@ inline std::string sourcePath(const std::string& relative) { return std::string(
 inline std::string jacoUrdf() { return sourcePath("deploy/robots/j2s7s300.urdf"); }
 inline std::string planarUrdf() { return sourcePath("tests/fixtures/planar_arm.urdf"); }
 inline std::string defaultTask() { return sourcePath("deploy/tasks/default.yaml"); }
+
+// One revolute joint about y carrying a point-like mass m at distance L along the link's x axis.
+inline const char* kPendulum = R"(<?xml version="1.0"?>
+<robot name="pendulum">
+  <link name="base"/>
+  <link name="bob">
+    <inertial><origin xyz="0.5 0 0"/><mass value="2.0"/><inertia ixx="0.001" ixy="0" ixz="0" iyy="0.003" iyz="0" izz="0.003"/></inertial>
+  </link>
+  <joint name="hinge" type="continuous">
+    <parent link="base"/><child link="bob"/><origin xyz="0 0 1"/><axis xyz="0 1 0"/>
+  </joint>
+</robot>)";
 
 /// Uniform configuration inside the joint limits (continuous joints in [0, 2π)).
 inline Eigen::VectorXd randomConfiguration(const RobotModel& robot, std::mt19937& rng) {
@@ -85,6 +98,20 @@ inline void expectOneLineError(const CommandResult& result, const std::string& f
   ASSERT_FALSE(result.err.empty());
   EXPECT_EQ(result.err.find('\n'), result.err.size() - 1) << "not one line: " << result.err;
   EXPECT_NE(result.err.find(fragment), std::string::npos) << result.err;
+}
+
+// Expects `f` to throw an InputError whose one-line message names `input` and says `words`.
+template <typename F>
+void expectInputError(F&& f, const std::string& input, const std::string& words) {
+  try {
+    f();
+    ADD_FAILURE() << "no error for " << words;
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+    EXPECT_NE(what.find(input), std::string::npos) << what;
+    EXPECT_NE(what.find(words), std::string::npos) << what;
+  }
 }
 
 }  // namespace phri::test

@@ -1,0 +1,125 @@
+// The LCM conversions of arm status, plans, wrenches and interactions.
+#include <gtest/gtest.h>
+#include <lcm/lcm-cpp.hpp>
+
+#include <limits>
+
+#include <phri/bus/lcm_arm.hpp>
+#include <phri/task/task_file.hpp>
+#include <phri/util/error.hpp>
+#include "test_support.hpp"
+
+namespace phri {
+namespace {
+
+using test::expectInputError;
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+ArmStatus sampleStatus() {
+  ArmStatus s;
+  s.utime = 123456;
+  s.seq = 7;
+  s.q = Eigen::VectorXd::LinSpaced(7, 1, 2);
+  s.dq = Eigen::VectorXd::LinSpaced(7, -0.1, 0.1);
+  s.tau_measured = Eigen::VectorXd::LinSpaced(7, 3, 4);
+  s.tau_external = Eigen::VectorXd::LinSpaced(7, -1, 1);
+  s.plan_id = 4;
+  s.trajectory_time = 2.5;
+  s.mode = ArmMode::kTracking;
+  return s;
+}
+
+TEST(LcmArm, StatusRoundTripsThroughTheWireFormat) {
+  const ArmStatus s = sampleStatus();
+  const phri::arm_status_t msg = lcmio::toLcm(s, std::vector<std::string>(7, "j"));
+  std::vector<uint8_t> buffer(msg.getEncodedSize());
+  ASSERT_EQ(msg.encode(buffer.data(), 0, static_cast<int>(buffer.size())), static_cast<int>(buffer.size()));
+  phri::arm_status_t decoded;
+  ASSERT_GT(decoded.decode(buffer.data(), 0, static_cast<int>(buffer.size())), 0);
+  const ArmStatus back = lcmio::fromLcm(decoded, 7, "ARM_STATUS");
+  EXPECT_EQ(back.q, s.q);
+  EXPECT_EQ(back.tau_external, s.tau_external);
+  EXPECT_EQ(back.mode, s.mode);
+  EXPECT_EQ(back.plan_id, 4);
+  EXPECT_EQ(back.trajectory_time, 2.5);
+}
+
+TEST(LcmArm, BadStatusMessagesAreRefusedWithOneLine) {
+  phri::arm_status_t msg = lcmio::toLcm(sampleStatus(), {});
+  expectInputError([&] { lcmio::fromLcm(msg, 6, "ARM_STATUS"); }, "ARM_STATUS", "num_joints");
+  phri::arm_status_t nan = msg;
+  nan.tau_external[3] = kNaN;
+  expectInputError([&] { lcmio::fromLcm(nan, 7, "ARM_STATUS"); }, "ARM_STATUS", "tau_external is not finite");
+  phri::arm_status_t short_q = msg;
+  short_q.q.pop_back();
+  expectInputError([&] { lcmio::fromLcm(short_q, 7, "ARM_STATUS"); }, "ARM_STATUS", "q has 6 values");
+  phri::arm_status_t mode = msg;
+  mode.mode = 9;
+  expectInputError([&] { lcmio::fromLcm(mode, 7, "ARM_STATUS"); }, "ARM_STATUS", "mode");
+}
+
+TEST(LcmArm, TrajectoryRoundTripsAndBadOnesAreRefused) {
+  const Task task = loadTask(test::defaultTask());
+  const TimedPlan plan{9, 5'000'000, task.straightLine()};
+  const phri::trajectory_t msg = lcmio::toLcm(plan, 1);
+  const TimedPlan back = lcmio::fromLcm(msg, 7, "TRAJECTORY");
+  EXPECT_EQ(back.plan_id, 9);
+  EXPECT_EQ(back.start_utime, 5'000'000);
+  EXPECT_EQ(back.trajectory.waypoints, plan.trajectory.waypoints);
+  EXPECT_EQ(back.trajectory.joint_names, task.robot->movableJointNames());
+
+  phri::trajectory_t nan = msg;
+  nan.waypoints[10][2] = kNaN;
+  expectInputError([&] { lcmio::fromLcm(nan, 7, "TRAJECTORY"); }, "TRAJECTORY plan 9", "finite");
+  phri::trajectory_t times = msg;
+  times.times[5] = times.times[4];
+  expectInputError([&] { lcmio::fromLcm(times, 7, "TRAJECTORY"); }, "TRAJECTORY plan 9", "increas");
+  phri::trajectory_t ragged = msg;
+  ragged.waypoints[3].pop_back();
+  expectInputError([&] { lcmio::fromLcm(ragged, 7, "TRAJECTORY"); }, "TRAJECTORY plan 9", "waypoint 3");
+  phri::trajectory_t one = msg;
+  one.num_waypoints = 1;
+  expectInputError([&] { lcmio::fromLcm(one, 7, "TRAJECTORY"); }, "TRAJECTORY plan 9", "at least 2");
+  expectInputError([&] { lcmio::fromLcm(msg, 6, "TRAJECTORY"); }, "TRAJECTORY plan 9", "num_joints");
+}
+
+TEST(LcmArm, BadWrenchesAreRefused) {
+  TimedWrench w;
+  w.link = "j2s7s300_end_effector";
+  w.force = Eigen::Vector3d(1, 2, 3);
+  w.duration = 0.05;
+  phri::human_wrench_t msg = lcmio::toLcm(w);
+  EXPECT_EQ(lcmio::fromLcm(msg, "HUMAN_WRENCH").force, w.force);
+  phri::human_wrench_t nan = msg;
+  nan.torque[1] = kNaN;
+  expectInputError([&] { lcmio::fromLcm(nan, "HUMAN_WRENCH"); }, "HUMAN_WRENCH", "torque is not finite");
+  phri::human_wrench_t forever = msg;
+  forever.duration = 1e9;
+  expectInputError([&] { lcmio::fromLcm(forever, "HUMAN_WRENCH"); }, "HUMAN_WRENCH", "duration");
+  phri::human_wrench_t nowhere = msg;
+  nowhere.link = "";
+  expectInputError([&] { lcmio::fromLcm(nowhere, "HUMAN_WRENCH"); }, "HUMAN_WRENCH", "link");
+}
+
+// The services' conversions compose on LCM's in-process memq:// transport: a status published
+// by the arm side arrives whole at a subscriber.
+TEST(LcmArm, StatusTravelsOverMemq) {
+  lcm::LCM bus("memq://");
+  ASSERT_TRUE(bus.good());
+  struct Sink {
+    std::vector<ArmStatus> got;
+    void on(const lcm::ReceiveBuffer*, const std::string& channel, const phri::arm_status_t* msg) {
+      got.push_back(lcmio::fromLcm(*msg, 7, channel));
+    }
+  } sink;
+  bus.subscribe("ARM_STATUS", &Sink::on, &sink);
+  const phri::arm_status_t msg = lcmio::toLcm(sampleStatus(), std::vector<std::string>(7, "j"));
+  bus.publish("ARM_STATUS", &msg);
+  ASSERT_GT(bus.handleTimeout(100), 0);
+  ASSERT_EQ(sink.got.size(), 1u);
+  EXPECT_EQ(sink.got[0].tau_external, sampleStatus().tau_external);
+}
+
+}  // namespace
+}  // namespace phri

@@ -1,0 +1,80 @@
+// The β-estimator service's logic, in process.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include <phri/inference/estimator_node.hpp>
+#include "inference_support.hpp"
+
+namespace phri {
+namespace {
+
+using test::event;
+using test::Nodes;
+
+TEST(BetaEstimatorNode, OnePushGivesOneEstimateFromItsPeakSample) {
+  Nodes n;
+  ASSERT_FALSE(n.estimator.onPlan(n.plan()));
+  using P = InteractionEvent::Phase;
+  EXPECT_FALSE(n.estimator.onInteraction(event(1, 5'000'000, P::kStart, 0.3)).report);
+  EXPECT_FALSE(n.estimator.onInteraction(event(1, 5'010'000, P::kOngoing, 1.0)).report);
+  EXPECT_FALSE(n.estimator.onInteraction(event(1, 5'020'000, P::kOngoing, 0.6)).report);
+  const auto end = n.estimator.onInteraction(event(1, 5'030'000, P::kEnd, 0.1));
+  ASSERT_TRUE(end.report);
+  EXPECT_EQ(end.report->utime, 5'010'000);  // the peak sample
+  EXPECT_EQ(end.report->interaction_seq, 1);
+  ASSERT_EQ(end.report->estimate.features.size(), 2u);
+  const FeatureEstimate& table = end.report->estimate.features[0];
+  EXPECT_EQ(table.name, "table");
+  EXPECT_TRUE(table.usable());
+  EXPECT_LT(table.delta_phi, 0.0);  // the demo push lowers the cup
+  EXPECT_NEAR(end.report->estimate.u_h_norm2, event(1, 0, P::kStart, 1.0).u_h.squaredNorm(), 1e-12);
+}
+
+TEST(BetaEstimatorNode, BadEventsAreDroppedWithAReasonAndChangeNothing) {
+  Nodes n;
+  ASSERT_FALSE(n.estimator.onPlan(n.plan()));
+  using P = InteractionEvent::Phase;
+  EXPECT_TRUE(n.estimator.onInteraction(event(1, 5'000'000, P::kStart, 1.0, 99)).dropped.value().find("unknown plan_id 99") !=
+              std::string::npos);
+  InteractionEvent nan = event(1, 5'000'000, P::kStart, 1.0);
+  nan.u_h[3] = std::nan("");
+  EXPECT_TRUE(n.estimator.onInteraction(nan).dropped);
+  InteractionEvent short_push = event(1, 5'000'000, P::kStart, 1.0);
+  short_push.u_h.conservativeResize(6);
+  EXPECT_TRUE(n.estimator.onInteraction(short_push).dropped);
+  EXPECT_FALSE(n.estimator.onInteraction(event(1, 5'000'000, P::kStart, 1.0)).dropped);
+  EXPECT_TRUE(n.estimator.onInteraction(event(1, 4'000'000, P::kOngoing, 5.0)).dropped.value().find("not after") !=
+              std::string::npos);
+  const auto end = n.estimator.onInteraction(event(1, 5'010'000, P::kEnd, 0.2));
+  ASSERT_TRUE(end.report);
+  EXPECT_EQ(end.report->utime, 5'000'000);  // the stale 5× sample did not become the peak
+  EXPECT_TRUE(n.estimator.onInteraction(event(1, 5'020'000, P::kEnd, 0.2)).dropped);  // already estimated
+  TimedPlan old = n.plan();
+  old.plan_id = 2;
+  EXPECT_TRUE(n.estimator.onPlan(old));  // not newer than plan 3
+}
+
+TEST(BetaEstimatorNode, FollowsARestartedMonitorAndDropsEventsOffTheirPlansClock) {
+  Nodes n;
+  ASSERT_FALSE(n.estimator.onPlan(n.plan()));
+  using P = InteractionEvent::Phase;
+  n.estimator.onInteraction(event(1, 5'000'000, P::kStart, 1.0));
+  ASSERT_TRUE(n.estimator.onInteraction(event(1, 5'010'000, P::kEnd, 0.1)).report);
+  // The monitor restarted and counts from 1 again: a later push with the same seq is new.
+  n.estimator.onInteraction(event(1, 8'000'000, P::kStart, 1.0));
+  const auto again = n.estimator.onInteraction(event(1, 8'010'000, P::kEnd, 0.1));
+  ASSERT_TRUE(again.report) << again.dropped.value_or("");
+  EXPECT_EQ(again.report->utime, 8'000'000);
+  // An hour ahead of where its own trajectory_time puts it on the plan.
+  InteractionEvent future = event(2, 9'000'000, P::kStart, 1.0);
+  future.utime += 3'600'000'000;
+  const auto dropped = n.estimator.onInteraction(future);
+  ASSERT_TRUE(dropped.dropped);
+  EXPECT_NE(dropped.dropped->find("off its time on plan 3"), std::string::npos) << *dropped.dropped;
+  n.estimator.onInteraction(event(2, 9'000'000, P::kStart, 1.0));  // the clock was not moved
+  EXPECT_TRUE(n.estimator.onInteraction(event(2, 9'010'000, P::kEnd, 0.1)).report);
+}
+
+}  // namespace
+}  // namespace phri

@@ -1,0 +1,222 @@
+// The planner's guarantees on the JACO table scene.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <vector>
+
+#include <phri/config/planner_options_file.hpp>
+#include <phri/features/trajectory_kinematics.hpp>
+#include <phri/planning/collision.hpp>
+#include <phri/planning/planner.hpp>
+#include <phri/task/task_file.hpp>
+#include "planning_support.hpp"
+
+namespace phri {
+namespace {
+
+using test::kGoal;
+using test::kInTable;
+using test::kLowA;
+using test::kLowB;
+using test::kStart;
+using test::list;
+using test::vec;
+using test::writeTask;
+
+double minClearanceAlong(CollisionChecker& checker, const Eigen::MatrixXd& w, int substeps) {
+  double worst = 1e9;
+  for (int t = 0; t + 1 < w.rows(); ++t) {
+    for (int k = 0; k <= substeps; ++k) {
+      const double s = static_cast<double>(k) / substeps;
+      const Eigen::VectorXd q = ((1 - s) * w.row(t) + s * w.row(t + 1)).transpose();
+      worst = std::min(worst, checker.clearance(q).scene);
+    }
+  }
+  return worst;
+}
+
+TEST(Planner, MeetsStartAndJointGoalExactlyOnThePapersTask) {
+  const Task task = loadTask(test::defaultTask());
+  Planner planner(task);
+  PlanRequest request = planner.defaultRequest();
+  request.theta[task.featureSet().find("table")] = 0.5;
+  const PlanResult result = planner.plan(request);
+  ASSERT_TRUE(result.usable) << statusName(result.status) << ": " << result.message;
+  EXPECT_EQ(result.status, PlanStatus::kConverged);
+  const Eigen::MatrixXd& w = result.trajectory.waypoints;
+  ASSERT_EQ(w.rows(), 41);
+  EXPECT_LT((w.row(0).transpose() - kStart).lpNorm<Eigen::Infinity>(), 1e-6);
+  EXPECT_LT((w.row(40).transpose() - kGoal).lpNorm<Eigen::Infinity>(), 1e-6);
+  EXPECT_GE(result.min_clearance, planner.options().self_margin);
+  EXPECT_DOUBLE_EQ(result.trajectory.times[40], 20.0);
+}
+
+TEST(Planner, MeetsAnEndEffectorGoalPositionTo1e6) {
+  const Task task = loadTask(test::defaultTask());
+  Planner planner(task);
+  PlanRequest request = planner.defaultRequest();
+  request.goal.joints.reset();
+  request.goal.position = Eigen::Vector3d(-0.465, 0.290, 0.695);  // the authors' goal, link 7 origin
+  request.duration = 10.0, request.spacing = 1.0;
+  const PlanResult result = planner.plan(request);
+  ASSERT_TRUE(result.usable) << statusName(result.status) << ": " << result.message;
+  TrajectoryKinematics kinematics(*task.robot, task.frame);
+  const Eigen::Vector3d end = kinematics.at(result.trajectory.waypoints.bottomRows<1>().transpose(), false).position;
+  EXPECT_LT((end - *request.goal.position).norm(), 1e-6);
+  EXPECT_LT((result.trajectory.waypoints.row(0).transpose() - kStart).norm(), 1e-12);
+}
+
+TEST(Planner, MeetsAnEndEffectorPoseGoalTo1e6) {
+  // A pose link 7 reaches within a quarter turn of its start orientation: position and
+  // orientation at the start with joints 1, 5 and 6 turned by 0.5 rad.
+  const Task task = loadTask(test::defaultTask());
+  TrajectoryKinematics kinematics(*task.robot, task.frame);
+  const FrameSample target = kinematics.at(kStart + vec({0.5, 0, 0, 0, 0.5, 0.5, 0}), false);
+  Planner planner(task);
+  PlanRequest request = planner.defaultRequest();
+  request.goal.joints.reset();
+  request.goal.position = target.position;
+  request.goal.orientation = target.rotation;
+  request.duration = 10.0, request.spacing = 1.0;
+  const PlanResult result = planner.plan(request);
+  ASSERT_TRUE(result.usable) << statusName(result.status) << ": " << result.message;
+  const FrameSample end = kinematics.at(result.trajectory.waypoints.bottomRows<1>().transpose(), false);
+  EXPECT_LT((end.position - target.position).norm(), 1e-6);
+  EXPECT_LT((end.rotation - target.rotation).norm(), 1e-6);
+  // A rotation that is not one is bad input.
+  request.goal.orientation = 2.0 * target.rotation;
+  EXPECT_EQ(planner.plan(request).status, PlanStatus::kBadInput);
+}
+
+TEST(Planner, StraightLineSeedThroughTheTableBecomesCollisionFree) {
+  test::TempDir dir;
+  const Task task = loadTask(writeTask(dir, kLowA, "goal: " + list(kLowB)));
+  Planner planner(task);
+  ASSERT_LT(minClearanceAlong(planner.checker(), task.straightLine().waypoints, 20), -0.05);
+  // The straight line fails the independent post-check…
+  EXPECT_FALSE(planner.postCheck(task.straightLine().waypoints, planner.defaultRequest()).passed);
+  // …and the planner, seeded with it, leaves the table alone.
+  const PlanResult result = planner.plan(planner.defaultRequest());
+  ASSERT_TRUE(result.usable) << statusName(result.status) << ": " << result.message;
+  EXPECT_GE(minClearanceAlong(planner.checker(), result.trajectory.waypoints, 50), planner.options().margin);
+  EXPECT_GE(result.check.scene_clearance, planner.options().margin);
+}
+
+TEST(Planner, GoesAroundAKnownObstacleBetweenStartAndGoal) {
+  // A 20 cm box where the straight line's end effector passes half-way.
+  const Task plain = loadTask(test::defaultTask());
+  TrajectoryKinematics kinematics(*plain.robot, plain.frame);
+  const Eigen::Vector3d middle = kinematics.at(plain.straightLine().waypoints.row(20).transpose(), false).position;
+  test::TempDir dir;
+  const std::string box = "  - name: obstacle\n    shape: box\n    half_extents: [0.1, 0.1, 0.1]\n    pose: {xyz: [" +
+                          std::to_string(middle.x()) + ", " + std::to_string(middle.y()) + ", " +
+                          std::to_string(middle.z()) + "]}\n    collision: true\n";
+  const Task task = loadTask(writeTask(dir, kStart, "goal: " + list(kGoal), box, "", 20.0, 1.0));
+  Planner planner(task);
+  ASSERT_LT(minClearanceAlong(planner.checker(), task.straightLine().waypoints, 10), 0.0);
+  const PlanResult result = planner.plan(planner.defaultRequest());
+  ASSERT_TRUE(result.usable) << statusName(result.status) << ": " << result.message;
+  EXPECT_GE(minClearanceAlong(planner.checker(), result.trajectory.waypoints, 50), planner.options().margin);
+  // Around it: the hand's path keeps out of the box (plus the hand's radius).
+  double closest = 1e9;
+  for (int t = 0; t < result.trajectory.numWaypoints(); ++t) {
+    const Eigen::Vector3d p = kinematics.at(result.trajectory.waypoints.row(t).transpose(), false).position;
+    closest = std::min(closest, ((p - middle).cwiseAbs() - Eigen::Vector3d::Constant(0.1)).cwiseMax(0.0).norm());
+  }
+  EXPECT_GT(closest, 0.04);
+}
+
+TEST(Planner, LargerTableWeightLowersTheEndEffectorHeightProfile) {
+  const Task task = loadTask(test::defaultTask());
+  Planner planner(task);
+  const int table = task.featureSet().find("table");
+  TrajectoryKinematics kinematics(*task.robot, task.frame);
+  std::vector<double> mean_height;
+  for (double theta : {0.0, 0.5}) {
+    PlanRequest request = planner.defaultRequest();
+    request.duration = 10.0, request.spacing = 1.0;
+    request.theta[table] = theta;
+    const PlanResult result = planner.plan(request);
+    ASSERT_TRUE(result.usable) << theta << ": " << result.message;
+    double sum = 0.0;
+    for (int t = 1; t + 1 < result.trajectory.numWaypoints(); ++t) {
+      sum += kinematics.at(result.trajectory.waypoints.row(t).transpose(), false).position.z();
+    }
+    mean_height.push_back(sum / (result.trajectory.numWaypoints() - 2));
+  }
+  EXPECT_LT(mean_height[1], mean_height[0] - 0.05) << mean_height[0] << " → " << mean_height[1];
+}
+
+TEST(Planner, UnreachableGoalPositionIsReportedInfeasibleNotPlanned) {
+  test::TempDir dir;
+  const Task task = loadTask(writeTask(dir, kStart, "goal_position: [3.0, 0.0, 0.5]", "", "  num_inits: 1\n"));
+  Planner planner(task, loadPlannerOptions(task.source));
+  const PlanResult result = planner.plan(planner.defaultRequest());
+  EXPECT_FALSE(result.usable);
+  EXPECT_EQ(result.status, PlanStatus::kInfeasible) << statusName(result.status) << ": " << result.message;
+  EXPECT_GT(result.max_violation, 1.0);
+}
+
+TEST(Planner, StartInCollisionIsReportedWithoutPlanning) {
+  const Task task = loadTask(test::defaultTask());
+  Planner planner(task);
+  PlanRequest request = planner.defaultRequest();
+  request.start = kInTable;
+  const PlanResult result = planner.plan(request);
+  EXPECT_EQ(result.status, PlanStatus::kStartInCollision);
+  EXPECT_FALSE(result.usable);
+  EXPECT_NE(result.message.find("table"), std::string::npos) << result.message;
+  EXPECT_EQ(result.subproblems, 0);
+}
+
+TEST(Planner, BadRequestsAreBadInput) {
+  const Task task = loadTask(test::defaultTask());
+  Planner planner(task);
+  PlanRequest request = planner.defaultRequest();
+  request.theta = Eigen::VectorXd::Ones(2);
+  EXPECT_EQ(planner.plan(request).status, PlanStatus::kBadInput);
+  request = planner.defaultRequest();
+  request.start[1] = 0.1;  // joint 2 below its lower limit 0.820
+  EXPECT_EQ(planner.plan(request).status, PlanStatus::kBadInput);
+  request = planner.defaultRequest();
+  request.theta.setZero();  // no efficiency weight: the subproblems are not strictly convex
+  EXPECT_EQ(planner.plan(request).status, PlanStatus::kBadInput);
+}
+
+TEST(Planner, WarmReplanAfterAThetaChangeStartsFromThePreviousPlan) {
+  const Task task = loadTask(test::defaultTask());
+  Planner planner(task);
+  PlanRequest request = planner.defaultRequest();
+  request.duration = 10.0, request.spacing = 1.0;
+  const int table = task.featureSet().find("table");
+  request.theta[table] = 0.3;
+  const PlanResult cold = planner.plan(request);
+  ASSERT_TRUE(cold.usable) << cold.message;
+  // A correction at t = 3 s nudges θ_table; replan from the state the arm is in.
+  const Eigen::VectorXd q_now = cold.trajectory.positionAt(3.0);
+  Eigen::VectorXd theta = request.theta;
+  theta[table] = 0.35;
+  const PlanResult warm = planner.replan(cold.trajectory, 3.0, q_now, theta);
+  ASSERT_TRUE(warm.usable) << warm.message;
+  EXPECT_EQ(warm.trajectory.numWaypoints(), 8);
+  EXPECT_LT((warm.trajectory.waypoints.row(0).transpose() - q_now).norm(), 1e-12);
+  EXPECT_LT((warm.trajectory.waypoints.bottomRows<1>().transpose() - kGoal).norm(), 1e-6);
+  EXPECT_EQ(warm.inits_tried, 1);
+  EXPECT_LT(warm.ipopt_iterations, cold.ipopt_iterations);
+}
+
+TEST(Planner, FullNlpModePlansTheSameTask) {
+  const Task task = loadTask(test::defaultTask());
+  PlannerOptions options;
+  options.mode = PlannerMode::kNlp;
+  Planner planner(task, options);
+  PlanRequest request = planner.defaultRequest();
+  request.duration = 10.0, request.spacing = 1.0;
+  request.theta[task.featureSet().find("table")] = 0.3;
+  const PlanResult result = planner.plan(request);
+  ASSERT_TRUE(result.usable) << statusName(result.status) << ": " << result.message;
+  EXPECT_EQ(result.subproblems, result.inits_tried);
+}
+
+}  // namespace
+}  // namespace phri

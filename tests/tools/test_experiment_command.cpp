@@ -1,0 +1,156 @@
+// `phri experiment offline|online` at tiny sizes: the outputs exist, agree with each other and
+// are reproducible. These check the machinery, not the scientific result.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include <phri/inference/relevance_model.hpp>
+#include "test_support.hpp"
+
+namespace phri {
+namespace {
+
+std::string slurp(const std::string& path) {
+  std::ifstream f(path);
+  return std::string(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>());
+}
+
+/// Rows of a CSV as maps from header to cell.
+std::vector<std::map<std::string, std::string>> readCsv(const std::string& path) {
+  std::ifstream f(path);
+  std::string line;
+  std::vector<std::string> header;
+  std::vector<std::map<std::string, std::string>> rows;
+  while (std::getline(f, line)) {
+    std::vector<std::string> cells;
+    std::stringstream s(line);
+    for (std::string cell; std::getline(s, cell, ',');) cells.push_back(cell);
+    if (header.empty()) {
+      header = cells;
+      continue;
+    }
+    EXPECT_EQ(cells.size(), header.size()) << path << ": " << line;
+    std::map<std::string, std::string> row;
+    for (size_t i = 0; i < header.size() && i < cells.size(); ++i) row[header[i]] = cells[i];
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+TEST(ExperimentCli, OfflineWritesConsistentReproducibleOutputs) {
+  test::TempDir dir;
+  const std::string args = "experiment offline --participants 2 --trials 1 --seed 3 --out ";
+  const auto first = test::runCli(args + dir.path("a"));
+  ASSERT_EQ(first.exit_code, 0) << first.err;
+  EXPECT_NE(first.err.find("ETA"), std::string::npos) << "progress bar on stderr";
+  for (const char* file : {"samples.csv", "trials.csv", "participants.csv", "relevance.yaml", "summary.json", "report.md",
+                           "offline_histograms.png", "offline_means.png"}) {
+    EXPECT_TRUE(std::filesystem::exists(dir.path("a") + "/" + file)) << file;
+  }
+  const auto trials = readCsv(dir.path("a/trials.csv"));
+  // participants × (3 features + accidental bumps) × trials: the shipped people are calibrated.
+  ASSERT_EQ(trials.size(), 2u * 4u * 1u);
+  int detected = 0, pushes = 0;
+  for (const auto& t : trials) {
+    detected += t.at("detected") == "1";
+    pushes += std::stoi(t.at("pushes"));
+  }
+  EXPECT_GT(pushes, detected) << "calibrated people push more than once in some trials";
+  // Every detected push is scored for every (hypothesis space ⊆ {table, human, cup}, known
+  // feature) pair: 3 features × 4 subsets each = 12 samples.
+  const auto samples = readCsv(dir.path("a/samples.csv"));
+  EXPECT_EQ(samples.size(), static_cast<size_t>(12 * pushes));
+  for (const auto& s : samples) EXPECT_EQ(s.at("relevant") == "1", s.at("feature") == s.at("corrected"));
+  const auto summary = nlohmann::json::parse(slurp(dir.path("a/summary.json")));
+  EXPECT_EQ(summary["samples"].get<size_t>(), samples.size());
+  EXPECT_EQ(summary["trials_detected"].get<int>(), detected);
+  const RelevanceModel model = RelevanceModel::load(dir.path("a/relevance.yaml"));
+  EXPECT_EQ(model.variant, BetaVariant::kAuthors);
+  EXPECT_EQ(model.features.size(), 3u);
+  EXPECT_NE(slurp(dir.path("a/report.md")).find("F(1,1)"), std::string::npos);  // 2 participants
+
+  const auto again = test::runCli(args + dir.path("b") + " --no-report");
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  for (const char* file : {"samples.csv", "trials.csv", "participants.csv", "relevance.yaml"}) {
+    EXPECT_EQ(slurp(dir.path("a") + "/" + file), slurp(dir.path("b") + "/" + file)) << file;
+  }
+  const auto other = test::runCli("experiment offline --participants 2 --trials 1 --seed 4 --no-report --out " + dir.path("c"));
+  EXPECT_FALSE(std::filesystem::exists(dir.path("c/report.md")));
+  ASSERT_EQ(other.exit_code, 0) << other.err;
+  EXPECT_NE(slurp(dir.path("a/samples.csv")), slurp(dir.path("c/samples.csv")));
+
+  // The first person model stays selectable: one push per trial, no accidents.
+  const auto wrench = test::runCli(args + dir.path("w") + " --no-report --person-model wrench");
+  ASSERT_EQ(wrench.exit_code, 0) << wrench.err;
+  const auto wrench_trials = readCsv(dir.path("w/trials.csv"));
+  ASSERT_EQ(wrench_trials.size(), 2u * 3u * 1u);
+  for (const auto& t : wrench_trials) EXPECT_LE(std::stoi(t.at("pushes")), 1);
+  EXPECT_EQ(nlohmann::json::parse(slurp(dir.path("w/summary.json")))["person_model"], "wrench");
+}
+
+TEST(ExperimentCli, OnlineWritesConsistentReproducibleOutputs) {
+  test::TempDir dir;
+  const std::string args = "experiment online --participants 2 --trials 1 --tasks 1,2 --seed 5 --out ";
+  const auto first = test::runCli(args + dir.path("a"));
+  ASSERT_EQ(first.exit_code, 0) << first.err;
+  for (const char* file : {"runs.csv", "theta_path.csv", "participants.csv", "summary.json", "report.md", "online_regret.png",
+                           "online_path.png"}) {
+    EXPECT_TRUE(std::filesystem::exists(dir.path("a") + "/" + file)) << file;
+  }
+  const auto runs = readCsv(dir.path("a/runs.csv"));
+  ASSERT_EQ(runs.size(), 2u * 2u * 3u * 1u);  // participants × tasks × methods (fixed, adaptive, sequential) × trials
+  std::map<std::string, int> cells;
+  for (const auto& r : runs) ++cells[r.at("participant") + "/" + r.at("task") + "/" + r.at("method")];
+  EXPECT_EQ(cells.size(), runs.size());
+  // The θ̂ path of each run: starts at the initial θ̂ (0), its length is the run's path_length.
+  const auto steps = readCsv(dir.path("a/theta_path.csv"));
+  for (const auto& r : runs) {
+    std::vector<double> theta;
+    for (const auto& s : steps) {
+      if (s.at("participant") == r.at("participant") && s.at("task") == r.at("task") && s.at("method") == r.at("method")) {
+        theta.push_back(std::stod(s.at("theta")));
+      }
+    }
+    ASSERT_FALSE(theta.empty());
+    EXPECT_EQ(theta.front(), 0.0);
+    double length = 0.0;
+    for (size_t k = 1; k < theta.size(); ++k) length += std::abs(theta[k] - theta[k - 1]);
+    EXPECT_NEAR(length, std::stod(r.at("path_length")), 1e-9);
+    EXPECT_NEAR(theta.back(), std::stod(r.at("theta_final")), 1e-12);
+    EXPECT_LE(static_cast<int>(theta.size()) - 1, std::stoi(r.at("interactions")));
+    EXPECT_EQ(r.at("relevant"), r.at("task") == "1" ? "1" : "0");
+    EXPECT_EQ(r.at("reached_goal"), "1");
+    EXPECT_GE(std::stod(r.at("regret_features")), 0.0);
+  }
+  const std::string report = slurp(dir.path("a/report.md"));
+  for (const char* verdict : {"**H1, adaptive**", "**H2, adaptive**", "**H1, sequential**", "**H2, sequential**",
+                              "margin 5 % of fixed's regret", "relevant, adaptive vs sequential"}) {
+    EXPECT_NE(report.find(verdict), std::string::npos) << verdict;
+  }
+
+  const auto again = test::runCli(args + dir.path("b") + " --no-report");
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  for (const char* file : {"runs.csv", "theta_path.csv"}) {
+    EXPECT_EQ(slurp(dir.path("a") + "/" + file), slurp(dir.path("b") + "/" + file)) << file;
+  }
+}
+
+TEST(ExperimentCli, BadOptionsGiveOneLineErrors) {
+  test::TempDir dir;
+  test::expectOneLineError(test::runCli("experiment offline --participants 0 --out " + dir.path("x")), "--participants");
+  test::expectOneLineError(test::runCli("experiment offline --trials 1"), "--out");
+  test::expectOneLineError(test::runCli("experiment online --tasks 1,5 --out " + dir.path("x")), "--tasks");
+  test::expectOneLineError(test::runCli("experiment online --tasks 1.5 --out " + dir.path("x")), "--tasks");
+  test::expectOneLineError(test::runCli("experiment online --relevance " + dir.path("none.yaml") + " --out " + dir.path("x")),
+                           "--relevance");
+  test::expectOneLineError(test::runCli("experiment online --config " + dir.path("") + " --out " + dir.path("x")),
+                           "arm_sim.yaml");
+  test::expectOneLineError(test::runCli("experiment sideways --out " + dir.path("x")), "subcommand");
+}
+
+}  // namespace
+}  // namespace phri
