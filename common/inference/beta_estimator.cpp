@@ -28,7 +28,6 @@ BetaEstimator::BetaEstimator(const FeatureSet& known, TrajectoryDeformation defo
 }
 
 PushEstimate BetaEstimator::estimate(const Trajectory& plan, double push_time, const Eigen::VectorXd& u_h) {
-  // u_H itself is checked once, in estimateAt, for every way in.
   if (!std::isfinite(push_time) || push_time < plan.times[0]) {
     throw InputError("push time", "must be finite and not before the trajectory's start");
   }
@@ -46,11 +45,8 @@ PushEstimate BetaEstimator::estimateWithWindow(const Trajectory& plan, int windo
 
 PushEstimate BetaEstimator::estimateAt(const Trajectory& plan, std::optional<int> window_start,
                                        const Eigen::VectorXd& u_h) {
-  if (u_h.size() != plan.dof()) {
-    throw InputError("push u_H", "has " + std::to_string(u_h.size()) + " joint torques; the trajectory has " +
-                                     std::to_string(plan.dof()) + " joints");
-  }
-  if (!u_h.allFinite()) throw InputError("push u_H", "contains a non-finite torque");
+  PHRI_EXPECT(u_h.size() == plan.dof(), "u_H has one torque per joint of the plan");
+  PHRI_EXPECT(u_h.allFinite(), "u_H is finite");
   PushEstimate estimate;
   estimate.u_h_norm2 = u_h.squaredNorm();
   estimate.window_start = window_start;

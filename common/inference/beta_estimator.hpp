@@ -32,7 +32,9 @@ class BetaEstimator {
                 BetaEstimatorOptions options);
 
   /// Estimates one push u_H (size dof) applied at trajectory time `push_time` to `plan`.
-  /// Throws InputError for a push of the wrong size, non-finite values or a negative time.
+  /// Requires u_h of size plan.dof() and finite (the adapters and readers check: bus/lcm_arm, the
+  /// recorded-push reader, the command line). Throws InputError for a push time that is not
+  /// finite or lies before the trajectory's start.
   PushEstimate estimate(const Trajectory& plan, double push_time, const Eigen::VectorXd& u_h);
   /// The same with the deformation window given explicitly (as recorded data gives it):
   /// waypoints window_start .. window_start + n − 1 move. Throws InputError if they do not fit.

@@ -49,10 +49,6 @@ BetaEstimatorNode::Result BetaEstimatorNode::onInteraction(const InteractionEven
     result.dropped = what + ": already estimated";
     return result;
   }
-  if (!event.u_h.allFinite() || !std::isfinite(event.trajectory_time)) {
-    result.dropped = what + ": non-finite torque or time";
-    return result;
-  }
   const TimedPlan* plan = findPlan(event.plan_id);
   if (!plan) {
     result.dropped = what + ": unknown plan_id " + std::to_string(event.plan_id);

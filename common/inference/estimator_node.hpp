@@ -32,7 +32,9 @@ class BetaEstimatorNode {
     std::optional<BetaReport> report;
     std::optional<std::string> dropped;  ///< why the event was ignored; state untouched
   };
-  /// One INTERACTION event.
+  /// One INTERACTION event, as bus/lcm_arm validates it (finite u_h, q and trajectory_time).
+  /// Events that do not fit the node's state (unknown plan, stale, a joint count unlike the
+  /// plan's, a utime off its time on the plan) are dropped with the reason.
   Result onInteraction(const InteractionEvent& event);
 
   const BetaEstimator& estimator() const { return estimator_; }

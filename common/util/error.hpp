@@ -21,4 +21,22 @@ class InputError : public std::runtime_error {
   std::string input_;
 };
 
+/// A precondition broken by the caller: a bug, not bad input. Bad input is turned into an
+/// InputError once, at the edge (the message adapters of bus/, the file readers, the command
+/// lines); inside, a function states what it requires and checks it with PHRI_EXPECT.
+class PreconditionError : public std::logic_error {
+ public:
+  using std::logic_error::logic_error;
+};
+
+[[noreturn]] inline void preconditionFailed(const char* file, int line, const std::string& requirement) {
+  throw PreconditionError(std::string(file) + ":" + std::to_string(line) + ": precondition failed: " + requirement);
+}
+
 }  // namespace phri
+
+/// Checks a stated precondition; throws PreconditionError naming it and the place.
+#define PHRI_EXPECT(condition, requirement) \
+  do {                                       \
+    if (!(condition)) ::phri::preconditionFailed(__FILE__, __LINE__, requirement); \
+  } while (false)

@@ -102,6 +102,26 @@ TEST(LcmArm, BadWrenchesAreRefused) {
   expectInputError([&] { lcmio::fromLcm(nowhere, "HUMAN_WRENCH"); }, "HUMAN_WRENCH", "link");
 }
 
+// INTERACTION is validated here, once: the β-estimator's node takes its events as given.
+TEST(LcmArm, BadInteractionsAreRefusedWithOneLine) {
+  InteractionEvent e;
+  e.utime = 5'000'000;
+  e.seq = 1;
+  e.plan_id = 3;
+  e.trajectory_time = 1.0;
+  e.u_h = Eigen::VectorXd::Constant(7, 2.0);
+  e.q = Eigen::VectorXd::Zero(7);
+  const phri::interaction_t msg = lcmio::toLcm(e);
+  EXPECT_EQ(lcmio::fromLcm(msg, 7, "INTERACTION").u_h, e.u_h);
+  phri::interaction_t nan = msg;
+  nan.u_h[3] = std::nan("");
+  expectInputError([&] { lcmio::fromLcm(nan, 7, "INTERACTION"); }, "INTERACTION", "u_h is not finite");
+  phri::interaction_t no_time = msg;
+  no_time.trajectory_time = std::nan("");
+  expectInputError([&] { lcmio::fromLcm(no_time, 7, "INTERACTION"); }, "INTERACTION", "trajectory_time is not finite");
+  expectInputError([&] { lcmio::fromLcm(msg, 6, "INTERACTION"); }, "INTERACTION", "num_joints is 7, expected 6");
+}
+
 // The services' conversions compose on LCM's in-process memq:// transport: a status published
 // by the arm side arrives whole at a subscriber.
 TEST(LcmArm, StatusTravelsOverMemq) {

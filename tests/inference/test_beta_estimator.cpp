@@ -34,8 +34,9 @@ TEST(OptimalCorrection, DegenerateCasesAreExplicitOutcomes) {
   const PushEstimate late = estimator.estimate(fx.plan, 19.0, push({1, 1, 1, 1, 1, 1, 1}));
   EXPECT_FALSE(late.window_start);
   for (const auto& f : late.features) EXPECT_FALSE(f.usable());
-  EXPECT_THROW(estimator.estimate(fx.plan, 4.0, push({1, 2, 3})), InputError);
-  EXPECT_THROW(estimator.estimate(fx.plan, 4.0, push({1, 2, 3, 4, 5, 6, std::nan("")})), InputError);
+  // u_H was validated where it entered (message, file, command line): here a bad one is a bug.
+  EXPECT_THROW(estimator.estimate(fx.plan, 4.0, push({1, 2, 3})), PreconditionError);
+  EXPECT_THROW(estimator.estimate(fx.plan, 4.0, push({1, 2, 3, 4, 5, 6, std::nan("")})), PreconditionError);
   EXPECT_THROW(estimator.estimateWithWindow(fx.plan, 38, push({1, 1, 1, 1, 1, 1, 1})), InputError);
 }
 

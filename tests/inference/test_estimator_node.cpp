@@ -37,9 +37,6 @@ TEST(BetaEstimatorNode, BadEventsAreDroppedWithAReasonAndChangeNothing) {
   using P = InteractionEvent::Phase;
   EXPECT_TRUE(n.estimator.onInteraction(event(1, 5'000'000, P::kStart, 1.0, 99)).dropped.value().find("unknown plan_id 99") !=
               std::string::npos);
-  InteractionEvent nan = event(1, 5'000'000, P::kStart, 1.0);
-  nan.u_h[3] = std::nan("");
-  EXPECT_TRUE(n.estimator.onInteraction(nan).dropped);
   InteractionEvent short_push = event(1, 5'000'000, P::kStart, 1.0);
   short_push.u_h.conservativeResize(6);
   EXPECT_TRUE(n.estimator.onInteraction(short_push).dropped);
