@@ -17,6 +17,7 @@ phri_add_test(test_trajectory unit/test_trajectory.cpp unit/test_task_file.cpp u
 phri_add_test(test_dynamics unit/test_dynamics.cpp)
 phri_add_test(test_torque_monitor unit/test_torque_monitor.cpp)
 phri_add_test(test_sim_io unit/test_sim_io.cpp)
+phri_add_test(test_config unit/test_config_schema.cpp)
 phri_add_test(test_simulated_human unit/test_simulated_human.cpp unit/test_physical_loop_memq.cpp)
 phri_add_test(test_sim unit/test_simulated_arm.cpp unit/test_arm_controller.cpp)
 phri_add_test(test_cli unit/test_cli.cpp)

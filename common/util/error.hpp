@@ -13,12 +13,15 @@ namespace phri {
 class InputError : public std::runtime_error {
  public:
   InputError(const std::string& input, const std::string& problem)
-      : std::runtime_error(input + ": " + problem), input_(input) {}
+      : std::runtime_error(input + ": " + problem), input_(input), problem_(problem) {}
   /// The input that was wrong (a path, a message channel, an option).
   const std::string& input() const { return input_; }
+  /// What is wrong with it.
+  const std::string& problem() const { return problem_; }
 
  private:
   std::string input_;
+  std::string problem_;
 };
 
 }  // namespace phri
