@@ -12,6 +12,7 @@
 #include <csignal>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include <phri/util/error.hpp>
 #include "command_line.hpp"
@@ -58,12 +59,14 @@ class Every {
 };
 
 /// A service's whole main: `--config FILE` (required) and `--lcm-url URL` plus whatever
-/// `add_options` adds, the logger, the config from `load`, then `run(config, lcm)`.
+/// `add_options` adds, the logger, the config from `load(path, overrides)`, then
+/// `run(config, lcm)`.
 /// `adjust` applies the added options to the config. Exit codes: run's; 2 for a bad command
 /// line or config (one line naming the input); 1 when LCM cannot be opened.
 template <typename Config>
 int serviceMain(int argc, char** argv, const std::string& name, const std::string& description,
-                const std::string& default_config, const std::function<Config(const std::string&)>& load,
+                const std::string& default_config,
+                const std::function<Config(const std::string&, const std::vector<std::string>&)>& load,
                 const std::function<int(Config&, lcm::LCM&)>& run,
                 const std::function<void(CLI::App&)>& add_options = {},
                 const std::function<void(Config&)>& adjust = {}) {
@@ -75,7 +78,7 @@ int serviceMain(int argc, char** argv, const std::string& name, const std::strin
   if (const auto exit_code = cli::parseCommandLine(app, argc, argv, name)) return *exit_code;
   setUp(name);
   try {
-    Config config = load(config_path);
+    Config config = load(config_path, {});
     if (adjust) adjust(config);
     lcm::LCM lcm(lcm_url);
     if (!lcm.good()) {

@@ -1,10 +1,12 @@
 #pragma once
 /// @file
 /// Config files (YAML) of the three physical-loop services: phri-arm-sim, phri-torque-monitor
-/// and phri-human-sim. deploy/config/*.yaml are the documented examples; errors name the file
-/// and key.
+/// and phri-human-sim. deploy/config/*.yaml are the documented examples; each struct's visit()
+/// names the file's keys (formats/config_reader.hpp reads them), errors name the file and key.
 
+#include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -14,6 +16,7 @@
 #include <phri/sim/simulated_arm.hpp>
 #include <phri/sim/simulated_human.hpp>
 #include <phri/task/task_file.hpp>
+#include <phri/util/schema.hpp>
 
 namespace phri {
 
@@ -31,29 +34,113 @@ struct ArmSimServiceConfig {
   /// Service name whose HEARTBEAT keeps the driver's watchdog fed (besides TRAJECTORY).
   std::string commander = "phri-planner";
   Channels channels;
+
+  /// "realtime" | "lockstep"; throws InputError naming `where` otherwise.
+  static Clock parseClock(const std::string& text, const std::string& where);
+  static std::shared_ptr<const RobotModel> loadRobot(const std::string& urdf_path);
+
+  template <class V>
+  void visit(V& v) {
+    using namespace schema;
+    v.file("robot", robot, loadRobot, required());
+    const int n = robot ? robot->dof() : -1;  // every per-joint list has one value per joint
+    v("initial_q", arm.initial_q, required() & size(n));
+    v.parsed("clock", clock, parseClock);
+    v("time_scale", time_scale, positive());
+    v("run_for", run_for, nonNegative());
+    v("physics_rate", arm.physics_rate, positive());
+    v("status_rate", arm.status_rate, positive());
+    v.require(arm.status_rate <= arm.physics_rate, "status_rate", "must not exceed physics_rate");
+    v("channel_prefix", channels.prefix);
+    v("gravity", arm.physics.gravity);  // the controller compensates the same (the loader copies it)
+    v.section("joints", [&](V& s) {
+      s("damping", arm.physics.damping, nonNegative() & size(n));
+      s("friction", arm.physics.friction, nonNegative() & size(n));
+      s("friction_smoothing", arm.physics.friction_smoothing, positive());
+      s("limits", arm.physics.joint_limits);
+    });
+    v.section("control", [&](V& s) {
+      s("stiffness", arm.control.stiffness, nonNegative() & size(n));
+      s("damping", arm.control.damping, nonNegative() & size(n));
+      s("gravity_compensation", arm.control.gravity_compensation);
+      s("damping_feedforward", arm.control.damping_feedforward);
+      s("acceleration_feedforward_window", arm.control.acceleration_feedforward_window, nonNegative());
+      s("stable_pd", arm.stable_pd);
+    });
+    v.section("safety", [&](V& s) {
+      ArmControllerConfig& c = arm.control;
+      s("max_start_deviation", c.max_start_deviation, positive());
+      s("max_start_delay", c.max_start_delay, nonNegative());
+      s("limit_margin", c.limit_margin, nonNegative());
+      s("velocity_scale", c.velocity_scale, positive());
+      s("watchdog_timeout", c.watchdog_timeout, nonNegative());
+      s("velocity_brake", c.velocity_brake, nonNegative());
+      s("commander", commander, nonEmpty());
+    });
+    v.section("sensor", [&](V& s) {
+      s("noise", arm.sensor_noise, nonNegative() & size(n));
+      s("bias", arm.sensor_bias, size(n));
+      s("measured_noise", arm.measured_noise, nonNegative() & size(n));
+      s("seed", arm.seed);
+    });
+  }
 };
 
 struct TorqueMonitorServiceConfig {
   std::string source;
-  int dof = 7;
+  int dof = 7;  ///< the number of thresholds
   TorqueMonitorConfig monitor;
   Channels channels;
+
+  template <class V>
+  void visit(V& v) {
+    v("channel_prefix", channels.prefix);
+    monitor.visit(v);
+  }
+};
+
+/// What the person wants and what the robot is said to know: a preset's, or the file's own
+/// top-level keys over it. Absent keys leave the preset's (or the default) in place.
+struct HumanObjective {
+  std::optional<std::map<std::string, double>> theta_star;
+  std::optional<double> acceptable_cost;
+  std::optional<std::vector<std::string>> robot_knows;
+
+  template <class V>
+  void visit(V& v) {
+    v("theta_star", theta_star);
+    v("acceptable_cost", acceptable_cost);
+    v("robot_knows", robot_knows);
+  }
 };
 
 struct HumanSimServiceConfig {
   std::string source;
   Task task;
   std::string preset;                     ///< the paper's task it stands for, may be empty
+  std::map<std::string, HumanObjective> presets;
+  HumanObjective objective;               ///< the file's top-level theta_star, acceptable_cost, robot_knows
   std::vector<std::string> robot_knows;   ///< for the log: the features the robot is given
   SimulatedHumanConfig human;
   std::string people_path;                ///< the people file of a calibrated person
   Channels channels;
+
+  template <class V>
+  void visit(V& v) {
+    v.file("task", task, loadTask, schema::required());
+    v("channel_prefix", channels.prefix);
+    v("preset", preset);
+    v("presets", presets);
+    objective.visit(v);
+    human.visit(v);
+    v.path("people", people_path);
+  }
 };
 
-ArmSimServiceConfig loadArmSimConfig(const std::string& path);
-TorqueMonitorServiceConfig loadTorqueMonitorConfig(const std::string& path);
-/// `preset`, when not empty, replaces the file's `preset:` (an experiment runs every task's
-/// person from one file).
-HumanSimServiceConfig loadHumanSimConfig(const std::string& path, const std::string& preset = "");
+/// Each loader merges `overrides` ("key=value", ConfigDocument) into the file before reading it.
+ArmSimServiceConfig loadArmSimConfig(const std::string& path, const std::vector<std::string>& overrides = {});
+TorqueMonitorServiceConfig loadTorqueMonitorConfig(const std::string& path, const std::vector<std::string>& overrides = {});
+/// An experiment runs every task's person from one file with "preset=NAME".
+HumanSimServiceConfig loadHumanSimConfig(const std::string& path, const std::vector<std::string>& overrides = {});
 
 }  // namespace phri

@@ -12,13 +12,23 @@
 #include <vector>
 
 #include <phri/launch/supervisor.hpp>
+#include <phri/util/schema.hpp>
 
 namespace phri {
 
 struct StackService {
   std::string exec;    ///< executable name
-  std::string config;  ///< absolute path (resolved relative to the stack file)
+  std::string config;  ///< resolved relative to the stack file
   std::string host;    ///< empty: runs on every host
+
+  template <class V>
+  void visit(V& v) {
+    using namespace schema;
+    v("exec", exec, required());
+    v.require(!exec.empty() && exec.find('/') == std::string::npos, "exec", "must be an executable name, not a path");
+    v.path("config", config, required());
+    v("host", host);
+  }
 };
 
 struct Stack {
@@ -26,9 +36,17 @@ struct Stack {
   std::string lcm_url;
   RestartPolicy restart;
   std::vector<StackService> services;
+
+  template <class V>
+  void visit(V& v) {
+    v("lcm_url", lcm_url);
+    v.section("restart", restart);
+    v("services", services, schema::required());
+  }
 };
 
-/// Loads a stack file; throws InputError naming the file and key.
-Stack loadStack(const std::string& path);
+/// Loads a stack file with `overrides` ("key=value", ConfigDocument) merged in; throws
+/// InputError naming the file and key.
+Stack loadStack(const std::string& path, const std::vector<std::string>& overrides = {});
 
 }  // namespace phri

@@ -8,6 +8,7 @@
 
 #include <phri/messages/arm.hpp>
 #include <phri/messages/interaction.hpp>
+#include <phri/util/schema.hpp>
 #include <phri/util/utime_gate.hpp>
 
 namespace phri {
@@ -25,6 +26,22 @@ struct TorqueMonitorConfig {
   /// release_fraction · threshold_i.
   double release_fraction = 0.6;
   int end_samples = 10;
+
+  /// The keys of deploy/config/torque_monitor.yaml (util/schema.hpp); `bias: measure` is empty.
+  template <class V>
+  void visit(V& v) {
+    using namespace schema;
+    v("thresholds", thresholds, required() & nonEmpty() & positive());
+    v("bias", bias, orWord("measure"));
+    v.require(bias.size() == 0 || bias.size() == thresholds.size(), "bias",
+              "expected " + std::to_string(thresholds.size()) + " numbers (one per threshold), got " +
+                  std::to_string(bias.size()));
+    v("bias_samples", bias_samples, atLeast(1));
+    v("still_velocity", still_velocity, positive());
+    v("start_samples", start_samples, atLeast(1));
+    v("end_samples", end_samples, atLeast(1));
+    v("release_fraction", release_fraction, positive() & atMost(1.0));
+  }
 };
 
 /// Detects pushes in a stream of ARM_STATUS samples (Bobu et al. 2018 and the authors' code: a

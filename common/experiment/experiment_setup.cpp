@@ -9,7 +9,7 @@
 namespace phri {
 
 HumanSimServiceConfig ExperimentSetup::preset(const std::string& name) const {
-  return loadHumanSimConfig(human_config_path, name);
+  return loadHumanSimConfig(human_config_path, {"preset=" + name});
 }
 
 int ExperimentSetup::featureIndex(const std::string& name, const std::string& where) const {

@@ -14,13 +14,31 @@
 #include <phri/inference/optimal_correction.hpp>
 #include <phri/inference/relevance_model.hpp>
 #include <phri/trajectory/deformation.hpp>
+#include <phri/util/schema.hpp>
 
 namespace phri {
+
+/// The named u* solver ("newton" or "ipopt"); throws InputError naming `where` otherwise.
+std::unique_ptr<OptimalCorrectionSolver> makeCorrectionSolver(const std::string& name, const std::string& where);
 
 struct BetaEstimatorOptions {
   BetaVariant variant = BetaVariant::kAuthors;
   std::string solver = "newton";  ///< "newton" (ProjectionSqpSolver) or "ipopt"
   CorrectionTolerances tolerances;
+
+  /// The keys of the inference config's `beta:` section (util/schema.hpp).
+  template <class V>
+  void visit(V& v) {
+    using namespace schema;
+    v.parsed("variant", variant, parseBetaVariant);
+    v.parsed("solver", solver, [](const std::string& name, const std::string& where) {
+      makeCorrectionSolver(name, where);  // the solver's own list of names
+      return name;
+    });
+    v("relative_constraint_tolerance", tolerances.relative_constraint, positive());
+    v("stationarity_tolerance", tolerances.stationarity, positive());
+    v("max_iterations", tolerances.max_iterations, atLeast(1));
+  }
 };
 
 class BetaEstimator {
@@ -53,8 +71,5 @@ class BetaEstimator {
   BetaEstimatorOptions options_;
   std::unique_ptr<OptimalCorrectionSolver> solver_;
 };
-
-/// The named u* solver ("newton" or "ipopt"); throws InputError naming `where` otherwise.
-std::unique_ptr<OptimalCorrectionSolver> makeCorrectionSolver(const std::string& name, const std::string& where);
 
 }  // namespace phri

@@ -7,14 +7,7 @@
 
 namespace phri {
 
-void RelevanceFilterOptions::validate(const std::string& where) const {
-  if (!(prior > 0.0 && prior < 1.0)) {
-    throw InputError(where + ": prior", "must be strictly between 0 and 1, got " + std::to_string(prior));
-  }
-  if (!(switch_probability >= 0.0 && switch_probability <= 0.5)) {
-    throw InputError(where + ": switch_probability", "must be in [0, 0.5], got " + std::to_string(switch_probability));
-  }
-}
+void RelevanceFilterOptions::validate(const std::string& where) const { schema::check(*this, where); }
 
 RelevanceFilter::RelevanceFilter(RelevanceFilterOptions options) : options_(options) {
   options_.validate("relevance filter");

@@ -22,6 +22,7 @@
 
 #include <phri/messages/theta.hpp>
 #include <phri/util/log_odds.hpp>
+#include <phri/util/schema.hpp>
 
 namespace phri {
 
@@ -32,6 +33,16 @@ struct RelevanceFilterOptions {
   double switch_probability = 0.05; ///< P(r_t ≠ r_{t−1}) between consecutive pushes, in [0, 0.5]
   /// Throws InputError naming `where` and the option when out of range.
   void validate(const std::string& where) const;
+
+  /// The keys of the inference config's `relevance:` section (util/schema.hpp), with the
+  /// ranges validate() checks.
+  template <class V>
+  void visit(V& v) {
+    using namespace schema;
+    v.parsed("mode", mode, parseRelevanceMode);
+    v("prior", prior, above(0.0) & below(1.0));
+    v("switch_probability", switch_probability, nonNegative() & atMost(0.5));
+  }
 };
 
 class RelevanceFilter {

@@ -10,6 +10,7 @@
 #include <string>
 
 #include <phri/messages/theta.hpp>
+#include <phri/util/schema.hpp>
 
 namespace phri {
 
@@ -17,6 +18,15 @@ struct LearningGains {
   double alpha = 1.0;       ///< step size α_i (the prior's variance)
   double cap = 1.0;         ///< |θ_i| <= cap
   double lambda = 3.14159;  ///< λ_i of the r = 0 Gaussian on ΔΦ
+
+  /// One feature's entry under the inference config's `learning: gains:` (util/schema.hpp).
+  template <class V>
+  void visit(V& v) {
+    using namespace schema;
+    v("alpha", alpha, required() & positive());
+    v("cap", cap, required() & positive());
+    v("lambda", lambda, required() & positive());
+  }
 };
 
 struct ThetaStep {

@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include <phri/util/schema.hpp>
+
 namespace phri {
 
 struct ServiceSpec {
@@ -24,6 +26,18 @@ struct RestartPolicy {
   double stable_after = 10.0;     ///< s of running that resets the backoff
   int max_restarts = 20;          ///< per service; then it stays down and the supervisor says so
   double stop_grace = 5.0;        ///< s between SIGTERM and SIGKILL when stopping
+
+  /// The keys of a stack file's `restart:` section (util/schema.hpp).
+  template <class V>
+  void visit(V& v) {
+    using namespace schema;
+    v("initial_backoff", initial_backoff, positive());
+    v("max_backoff", max_backoff, positive());
+    v.require(max_backoff >= initial_backoff, "max_backoff", "must be at least initial_backoff");
+    v("stable_after", stable_after, nonNegative());
+    v("max_restarts", max_restarts, nonNegative());
+    v("stop_grace", stop_grace, positive());
+  }
 };
 
 /// The delay before restart number `restarts` (0-based) of a service under `policy`.

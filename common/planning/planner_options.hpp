@@ -2,11 +2,12 @@
 /// @file
 /// Parameters of the trajectory planner, with defaults from TrajOpt (Schulman et al., IJRR 2014,
 /// Algorithm 1 and section 6) as collected in docs/reference.md. A task file may override any of
-/// them in a `planner:` section with the same names.
+/// them in a `planner:` section with the same names (visit()).
 
 #include <string>
 
 #include <phri/planning/collision.hpp>
+#include <phri/util/schema.hpp>
 
 namespace phri {
 
@@ -14,6 +15,10 @@ enum class PlannerMode {
   kSqp,  ///< TrajOpt's ℓ1-penalty SQP, each convex subproblem a QP solved by Ipopt
   kNlp,  ///< the whole problem as one NLP in Ipopt (nonlinear collision and goal rows)
 };
+
+std::string modeName(PlannerMode mode);
+/// "sqp" | "nlp"; throws InputError naming `input` otherwise.
+PlannerMode parseMode(const std::string& text, const std::string& input);
 
 struct PlannerOptions {
   PlannerMode mode = PlannerMode::kSqp;
@@ -86,10 +91,51 @@ struct PlannerOptions {
   int num_inits = 3;               ///< seeds tried in turn until one passes the post-check
   unsigned seed = 1;               ///< for the perturbed seeds
   double init_perturbation = 0.6;  ///< rad, amplitude of a perturbed seed's mid-point
-};
 
-std::string modeName(PlannerMode mode);
-/// "sqp" | "nlp"; throws InputError naming `input` otherwise.
-PlannerMode parseMode(const std::string& text, const std::string& input);
+  /// The keys of a task file's `planner:` section (util/schema.hpp).
+  template <class V>
+  void visit(V& v) {
+    using namespace schema;
+    v.parsed("mode", mode, parseMode);
+    v("margin", margin, nonNegative());
+    v("self_margin", self_margin, nonNegative());
+    v("margin_buffer", margin_buffer, nonNegative());
+    v("check_distance", check_distance, positive());
+    v("self_check_distance", self_check_distance, positive());
+    v("substep_length", substep_length, positive());
+    v("postcheck_length", postcheck_length, positive());
+    v("self_collision", self_collision);
+    v("efficiency_weight", efficiency_weight, nonNegative());
+    v("trust_box", trust_box, positive());
+    v("warm_trust_box", warm_trust_box, positive());
+    v("min_trust_box", min_trust_box, positive());
+    v("trust_shrink", trust_shrink, positive() & below(1.0));
+    v("trust_expand", trust_expand, atLeast(1.0));
+    v("improve_ratio_threshold", improve_ratio_threshold, positive());
+    v("min_approx_improve", min_approx_improve, nonNegative());
+    v("min_approx_improve_frac", min_approx_improve_frac, nonNegative());
+    v("qp_tolerance", qp_tolerance, positive());
+    v("linear_solver", linear_solver, oneOf({"ma27", "mumps"}));
+    v("qp_mu_init", qp_mu_init, positive());
+    v("qp_presolve", qp_presolve);
+    v("qp_bound_push", qp_bound_push, positive() & below(0.5));
+    v("initial_penalty", initial_penalty, positive());
+    v("penalty_scale", penalty_scale, above(1.0));
+    v("max_penalty_increases", max_penalty_increases, nonNegative());
+    v("max_sqp_iterations", max_sqp_iterations, atLeast(1));
+    v("constraint_tolerance", constraint_tolerance, positive());
+    v("nlp_max_iterations", nlp_max_iterations, atLeast(1));
+    v("nlp_limited_memory", nlp_limited_memory);
+    v("nlp_check_distance", nlp_check_distance, positive());
+    v("nlp_acceptable_change", nlp_acceptable_change, nonNegative());
+    v("goal_tolerance", goal_tolerance, positive());
+    v("num_inits", num_inits, atLeast(1));
+    v("seed", seed);
+    v("init_perturbation", init_perturbation, nonNegative());
+    v.require(check_distance > margin + margin_buffer, "check_distance", "must exceed margin plus margin_buffer");
+    v.require(self_check_distance > self_margin + margin_buffer, "self_check_distance",
+              "must exceed self_margin plus margin_buffer");
+  }
+};
 
 }  // namespace phri

@@ -17,6 +17,7 @@
 #include <phri/robot/forward_kinematics.hpp>
 #include <phri/sim/person_model.hpp>
 #include <phri/trajectory/deformation.hpp>
+#include <phri/util/schema.hpp>
 #include <phri/util/utime_gate.hpp>
 
 namespace phri {
@@ -69,6 +70,29 @@ struct SimulatedHumanConfig {
   /// the μ of the torque sign this arm reports (the β-estimator's).
   int deformation_window = 5;
   double deformation_mu = 0.01;
+
+  /// The keys of deploy/config/human_sim.yaml for how the person pushes (util/schema.hpp). The
+  /// objective (theta_star, acceptable_cost) is the service's: a preset's, then the file's.
+  template <class V>
+  void visit(V& v) {
+    using namespace schema;
+    v("lookahead", lookahead, nonNegative());
+    v("lookahead_step", lookahead_step, positive());
+    v("push_duration", push_duration, positive());
+    v("force", force, nonNegative());
+    v("lever", lever, positive());
+    v("skill", skill, nonNegative() & atMost(1.0));
+    v("magnitude_noise", magnitude_noise, nonNegative());
+    v("cooldown", cooldown, nonNegative());
+    v("max_pushes_per_plan", max_pushes_per_plan, nonNegative());
+    v("link", link, nonEmpty());
+    v("point", point);
+    v("wrench_hold", wrench_hold, positive());
+    v("seed", seed);
+    v.parsed("person_model", style, parsePersonStyle);
+    v("accidental", accidental);
+    v("deformation_mu", deformation_mu, nonZero());
+  }
 };
 
 /// The person of Bobu et al. (2018), Method: a human who has a true objective θ* — possibly over

@@ -91,6 +91,6 @@ class HumanSimService {
 int main(int argc, char** argv) {
   return phri::service::serviceMain<phri::HumanSimServiceConfig>(
       argc, argv, phri::kName, "a simulated person with a hidden objective who pushes the simulated arm",
-      "deploy/config/human_sim.yaml", [](const std::string& path) { return phri::loadHumanSimConfig(path); },
+      "deploy/config/human_sim.yaml", phri::loadHumanSimConfig,
       [](phri::HumanSimServiceConfig& config, lcm::LCM& lcm) { return phri::HumanSimService(config, lcm).run(); });
 }

@@ -1,6 +1,8 @@
-// The config schema: --set merged into a document and the one reader's errors.
+// The config schema: --set merged into a document, the one reader's errors, and the loaders
+// read through it.
 #include <gtest/gtest.h>
 
+#include <phri/config/planner_options_file.hpp>
 #include <phri/formats/config_reader.hpp>
 
 #include "test_support.hpp"
@@ -155,6 +157,23 @@ TEST(ConfigReader, ErrorsOfAnOverriddenKeyNameTheOverride) {
   // Not the override's key: the error is the file's own.
   EXPECT_EQ(errorOf([&] { read(dir.file("t.yaml", "count: 0\n"), {"ratio=0.2"}); }),
             dir.path("t.yaml") + ": count: must be at least 1, got 0");
+}
+
+// ------------------------------------------------------------ the loaders
+
+TEST(PlannerOptionsSection, DefaultsCrossKeyRulesAndUnknownKeys) {
+  test::TempDir dir;
+  const PlannerOptions defaults;
+  const PlannerOptions none = loadPlannerOptions(dir.file("a.yaml", "robot: x.urdf\n"));  // no section: defaults
+  EXPECT_EQ(none.check_distance, defaults.check_distance);
+  EXPECT_EQ(none.seed, defaults.seed);
+  EXPECT_EQ(loadPlannerOptions(dir.file("b.yaml", "planner: {mode: nlp, seed: 7}\n")).mode, PlannerMode::kNlp);
+  const std::string c = dir.file("c.yaml", "planner: {margin: 0.1}\n");
+  EXPECT_EQ(errorOf([&] { loadPlannerOptions(c); }), c + ": planner.check_distance: must exceed margin plus margin_buffer");
+  const std::string d = dir.file("d.yaml", "planner: {mode: fast}\n");
+  EXPECT_EQ(errorOf([&] { loadPlannerOptions(d); }), d + ": planner.mode: unknown planner mode 'fast' (sqp, nlp)");
+  const std::string e = dir.file("e.yaml", "planner: {seed: -1}\n");
+  EXPECT_NE(errorOf([&] { loadPlannerOptions(e); }).find(e + ": planner.seed: must be in [0, "), std::string::npos);
 }
 
 }  // namespace

@@ -35,7 +35,7 @@ TEST(ServicesCli, BadConfigsGiveOneLineNamingFileAndKey) {
   const std::string human = dir.file("human.yaml", "task: " + test::defaultTask() + "\ntheta_star: {sofa: 1}\n");
   for (const auto& [binary, config, words] : std::vector<std::tuple<std::string, std::string, std::string>>{
            {PHRI_ARM_SIM, arm, "arm.yaml: initial_q"},
-           {PHRI_TORQUE_MONITOR, monitor, "thresholds must be positive"},
+           {PHRI_TORQUE_MONITOR, monitor, "monitor.yaml: thresholds[1]: must be positive"},
            {PHRI_HUMAN_SIM, human, "feature 'sofa'"},
            {PHRI_ARM_SIM, dir.path("missing.yaml"), "missing.yaml: no such file"}}) {
     const ServiceRun r = runService(binary, "--config " + config + " --lcm-url memq://");

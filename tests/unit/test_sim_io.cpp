@@ -160,9 +160,9 @@ TEST(SimConfig, MalformedConfigsNameTheFileAndKey) {
   expectInputError([&] { loadArmSimConfig(dir.file("a.yaml", "robot: " + urdf + "\n" + q + "clock: sometimes\n")); },
                    "a.yaml: clock", "realtime or lockstep");
   expectInputError([&] { loadArmSimConfig(dir.file("b.yaml", "robot: " + urdf + "\n" + q + "control: {stiffness: [1, 2]}\n")); },
-                   "b.yaml: control: stiffness", "expected 7 numbers");
+                   "b.yaml: control.stiffness", "expected 7 numbers");
   expectInputError([&] { loadArmSimConfig(dir.file("c.yaml", "robot: " + urdf + "\n" + q + "sensor: {noise: [-1, 0, 0, 0, 0, 0, 0]}\n")); },
-                   "c.yaml: sensor: noise", ">= 0");
+                   "c.yaml: sensor.noise[0]", "must not be negative");
   expectInputError([&] { loadArmSimConfig(dir.file("d.yaml", "robot: " + urdf + "\n" + q + "status_rate: 5000\n")); },
                    "d.yaml: status_rate", "physics_rate");
   expectInputError([&] { loadArmSimConfig(dir.file("e.yaml", "robot: " + urdf + "\n")); }, "e.yaml", "initial_q");
