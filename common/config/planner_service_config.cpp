@@ -10,12 +10,12 @@ PlannerServiceConfig loadPlannerServiceConfig(const std::string& path, const std
   PlannerServiceConfig config;
   config.source = path;
   readConfig(doc, config);
-  config.options = loadPlannerOptions(config.task.source);
-  config.theta = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(config.task.features.size()));
+  config.node.planner = loadPlannerOptions(config.task.source);
+  config.node.theta = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(config.task.features.size()));
   for (const auto& [name, weight] : config.initial_theta) {
     const int f = config.task.findFeature(name);
     if (f < 0) throw doc.error("initial_theta." + name, "the task has no such feature");
-    config.theta[f] = weight;
+    config.node.theta[f] = weight;
   }
   return config;
 }

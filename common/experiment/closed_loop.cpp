@@ -44,9 +44,9 @@ ClosedLoop::ClosedLoop(const ExperimentSetup& setup, ClosedLoopConfig config)
   learner_ = std::make_unique<ThetaLearnerNode>(ThetaLearner(known, initialTheta(setup_, known), learner), "");
   // The planner starts from planner.yaml's weights with the learner's initial θ̂ on top (the
   // learner republishes it within a second of starting, before the planner's start delay).
-  Eigen::VectorXd theta = setup_.planner_theta;
-  for (size_t i = 0; i < known.size(); ++i) theta[setup_.featureIndex(known[i], "closed loop")] = learner_->state().theta[i];
-  planner_ = std::make_unique<PlannerNode>(task, setup_.planner, theta, setup_.start_delay, setup_.replan_lookahead, "");
+  PlannerNodeOptions planner = setup_.planner;
+  for (size_t i = 0; i < known.size(); ++i) planner.theta[setup_.featureIndex(known[i], "closed loop")] = learner_->state().theta[i];
+  planner_ = std::make_unique<PlannerNode>(task, planner);
 }
 
 ClosedLoop::~ClosedLoop() = default;

@@ -46,15 +46,15 @@ ExperimentSetup loadExperimentSetup(const std::string& config_dir, const std::st
   const ThetaLearnerServiceConfig learner = loadThetaLearnerServiceConfig(file("theta_learner.yaml"));
   for (size_t i = 0; i < learner.known.size(); ++i) s.learner_initial_theta[learner.known[i]] = learner.initial_theta[i];
   const PlannerServiceConfig planner = loadPlannerServiceConfig(file("planner.yaml"));
-  s.planner = loadPlannerOptions(task_path);
-  s.planner_theta = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(s.task.features.size()));
+  s.planner = planner.node;
+  s.planner.planner = loadPlannerOptions(task_path);
+  s.planner.state_file.clear();
+  s.planner.theta = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(s.task.features.size()));
   // planner.yaml's weights are by feature name; carry them over to this task's order.
   for (size_t i = 0; i < planner.task.features.size(); ++i) {
     const int j = s.task.findFeature(planner.task.features[i]->name());
-    if (j >= 0) s.planner_theta[j] = planner.theta[i];
+    if (j >= 0) s.planner.theta[j] = planner.node.theta[i];
   }
-  s.start_delay = planner.start_delay;
-  s.replan_lookahead = planner.replan_lookahead;
   return s;
 }
 

@@ -31,10 +31,9 @@ struct ExperimentSetup {
   int remembered_plans = 8;               ///< beta_estimator.yaml
   /// theta_learner.yaml's initial θ̂ by feature; a feature it does not name starts at 0.
   std::map<std::string, double> learner_initial_theta;
-  PlannerOptions planner;                 ///< the task's `planner:` section
-  Eigen::VectorXd planner_theta;          ///< planner.yaml initial_theta, one per task feature
-  double start_delay = 1.0;               ///< planner.yaml
-  double replan_lookahead = 1.0;          ///< planner.yaml
+  /// planner.yaml's, with the task's `planner:` section, its initial_theta in this task's order
+  /// and no state file.
+  PlannerNodeOptions planner;
 
   /// The person of one of human_sim.yaml's presets (θ*, acceptable cost, what the robot knows).
   HumanSimServiceConfig preset(const std::string& name) const;

@@ -67,7 +67,7 @@ OfflineResult runOfflineExperiment(const ExperimentSetup& setup, const OfflineOp
           loop.stop_after_estimates = 0;
           loop.stop_when_person_stops = true;
         }
-        loop.max_sim_time = setup.start_delay + setup.task.duration + 3.0;
+        loop.max_sim_time = setup.planner.start_delay + setup.task.duration + 3.0;
         ClosedLoop system(setup, loop);
         const LoopRecord record = system.run();
 

@@ -14,7 +14,7 @@ namespace {
 
 /// Φ(ξ_θ*): the planner with the person's true weights over the task's features.
 Eigen::VectorXd idealFeatures(const ExperimentSetup& setup, const Eigen::VectorXd& theta_star) {
-  Planner planner(setup.task, setup.planner);
+  Planner planner(setup.task, setup.planner.planner);
   PlanRequest request = planner.defaultRequest();
   request.theta = theta_star;
   const PlanResult result = planner.plan(request);
@@ -68,7 +68,7 @@ OnlineResult runOnlineExperiment(const ExperimentSetup& setup, const OnlineOptio
     person = setup.human;
     person.theta_star = objective;
     person.acceptable_cost = acceptable;
-    Eigen::VectorXd theta_star = setup.planner_theta;  // efficiency as the planner weighs it
+    Eigen::VectorXd theta_star = setup.planner.theta;  // efficiency as the planner weighs it
     for (const auto& [name, weight] : people.at(task.preset).human.theta_star) {
       theta_star[setup.featureIndex(name, setup.human_config_path + ": " + task.preset)] = weight;
     }
@@ -93,7 +93,7 @@ OnlineResult runOnlineExperiment(const ExperimentSetup& setup, const OnlineOptio
           loop.relevance_mode = relevance_mode;
           loop.human = person.apply(people.at(task.preset).human, trial_seed);
           loop.sensor_seed = mixSeed(trial_seed, 1);
-          loop.max_sim_time = setup.start_delay + setup.task.duration + 20.0;
+          loop.max_sim_time = setup.planner.start_delay + setup.task.duration + 20.0;
           ClosedLoop system(setup, loop);
           const LoopRecord record = system.run();
 

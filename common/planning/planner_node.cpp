@@ -12,29 +12,24 @@
 
 namespace phri {
 
-PlannerNode::PlannerNode(const Task& task, PlannerOptions options, Eigen::VectorXd theta, double start_delay,
-                         double replan_lookahead, std::string state_path)
-    : task_(task),
-      planner_(task, options),
-      theta_(std::move(theta)),
-      start_delay_(start_delay),
-      replan_lookahead_(replan_lookahead),
-      state_path_(std::move(state_path)) {
-  if (!state_path_.empty() && std::filesystem::exists(state_path_)) {
-    std::ifstream file(state_path_);
+PlannerNode::PlannerNode(const Task& task, PlannerNodeOptions options)
+    : task_(task), planner_(task, options.planner), theta_(std::move(options.theta)), options_(std::move(options)) {
+  const std::string& state_path = options_.state_file;
+  if (!state_path.empty() && std::filesystem::exists(state_path)) {
+    std::ifstream file(state_path);
     try {
       const nlohmann::json json = nlohmann::json::parse(file);
       TimedPlan plan;
       plan.plan_id = json.at("plan_id").get<int64_t>();
       plan.start_utime = json.at("start_utime").get<int64_t>();
-      plan.trajectory = trajectoryFromJson(json.at("trajectory"), state_path_);
+      plan.trajectory = trajectoryFromJson(json.at("trajectory"), state_path);
       const auto weights = json.at("theta").get<std::vector<double>>();
-      if (weights.size() != static_cast<size_t>(theta_.size())) throw InputError(state_path_, "θ of another task");
+      if (weights.size() != static_cast<size_t>(theta_.size())) throw InputError(state_path, "θ of another task");
       saved_theta_ = Eigen::Map<const Eigen::VectorXd>(weights.data(), theta_.size());
       saved_theta_seq_ = json.at("theta_seq").get<int64_t>();
       saved_ = plan;
     } catch (const nlohmann::json::exception& e) {
-      throw InputError(state_path_, std::string("malformed planner state (") + e.what() + ")");
+      throw InputError(state_path, std::string("malformed planner state (") + e.what() + ")");
     }
   }
   if (theta_.size() != static_cast<Eigen::Index>(task.features.size())) {
@@ -69,7 +64,7 @@ PlannerNode::Result PlannerNode::onStatus(const ArmStatus& status) {
     }
     saved_.reset();
   }
-  if (!current_ && 1e-6 * static_cast<double>(status.utime - first_utime_) < start_delay_) return result;
+  if (!current_ && 1e-6 * static_cast<double>(status.utime - first_utime_) < options_.start_delay) return result;
   if (!current_ || theta_pending_) {
     theta_pending_ = false;
     return planFrom(status, current_.has_value());
@@ -127,7 +122,7 @@ PlannerNode::Result PlannerNode::planFrom(const ArmStatus& status, bool warm) {
   if (warm && current_) {
     const Trajectory& old = current_->trajectory;
     const double now = std::max(0.0, current_->timeAt(status.utime));
-    const int k0 = std::min(old.firstWaypointAfter(now + replan_lookahead_), old.numWaypoints() - 1);
+    const int k0 = std::min(old.firstWaypointAfter(now + options_.replan_lookahead), old.numWaypoints() - 1);
     const double t0 = old.times[k0];
     if (t0 - now < 1e-6 || k0 == old.numWaypoints() - 1) {
       result.dropped = "too close to the end of the plan to replan";
@@ -186,13 +181,13 @@ PlannerNode::Result PlannerNode::planFrom(const ArmStatus& status, bool warm) {
   timed.trajectory = plan.trajectory;
   current_ = timed;
   result.plan = timed;
-  if (!state_path_.empty()) {
+  if (const std::string& state_path = options_.state_file; !state_path.empty()) {
     const nlohmann::json json = {{"plan_id", timed.plan_id},
                                  {"start_utime", timed.start_utime},
                                  {"theta_seq", theta_seq_},
                                  {"theta", std::vector<double>(theta_.data(), theta_.data() + theta_.size())},
                                  {"trajectory", trajectoryToJson(timed.trajectory)}};
-    writeFileAtomically(state_path_, json.dump() + "\n");
+    writeFileAtomically(state_path, json.dump() + "\n");
   }
   return result;
 }

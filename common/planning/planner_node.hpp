@@ -11,24 +11,42 @@
 #include <phri/messages/arm.hpp>
 #include <phri/messages/theta.hpp>
 #include <phri/planning/planner.hpp>
+#include <phri/util/schema.hpp>
 #include <phri/util/utime_gate.hpp>
 
 namespace phri {
 
+struct PlannerNodeOptions {
+  PlannerOptions planner;  ///< the task file's `planner:` section
+  /// One weight per task feature (task order); THETA messages overwrite the weights of the
+  /// features they name.
+  Eigen::VectorXd theta;
+  /// s of arm time after the first status before the first plan, so the torque monitor can
+  /// measure its sensor bias while the arm is still.
+  double start_delay = 1.0;
+  /// s of the tracked plan (to its next waypoint after that) a replan keeps and optimises from:
+  /// the arm never has to jump to where a slow replan started, and the plan it receives starts
+  /// exactly where it is being driven.
+  double replan_lookahead = 1.0;
+  /// When set, every published plan (with the θ̂ it was made for) is saved here atomically; a
+  /// restarted node whose arm still tracks that plan adopts it instead of planning cold from a
+  /// moving arm.
+  std::string state_file;
+
+  /// The planner service's keys for these (planner and theta come from the task and its
+  /// `initial_theta:`).
+  template <class V>
+  void visit(V& v) {
+    v("start_delay", start_delay, schema::nonNegative());
+    v("replan_lookahead", replan_lookahead, schema::nonNegative());
+    v("state_file", state_file);
+  }
+};
+
 class PlannerNode {
  public:
-  /// `theta` holds one weight per task feature (task order); THETA messages overwrite the
-  /// weights of the features they name. The task's start is replaced by the arm's state.
-  /// The first plan waits `start_delay` s of arm time after the first status, so the torque
-  /// monitor can measure its sensor bias while the arm is still. A replan keeps the tracked
-  /// plan for at least `replan_lookahead` s (to its next waypoint after that) and optimises
-  /// from there: the arm never has to jump to where a slow replan started, and the plan it
-  /// receives starts exactly where it is being driven.
-  /// With a `state_path`, every published plan (with the θ̂ it was made for) is saved there
-  /// atomically; a restarted node whose arm still tracks that plan adopts it instead of
-  /// planning cold from a moving arm.
-  PlannerNode(const Task& task, PlannerOptions options, Eigen::VectorXd theta, double start_delay = 0.0,
-              double replan_lookahead = 1.0, std::string state_path = "");
+  /// The task's start is replaced by the arm's state.
+  PlannerNode(const Task& task, PlannerNodeOptions options);
 
   struct Result {
     std::optional<TimedPlan> plan;       ///< to publish
@@ -64,9 +82,7 @@ class PlannerNode {
   UtimeGate clock_;  // ARM_STATUS order: stale and far-future samples are dropped
   std::optional<TimedPlan> current_;
   bool theta_pending_ = false;  // θ̂ changed before there was a state to plan from
-  double start_delay_;
-  double replan_lookahead_;
-  std::string state_path_;
+  PlannerNodeOptions options_;
   std::optional<TimedPlan> saved_;   // from the state file, until the arm confirms or denies it
   Eigen::VectorXd saved_theta_;
   int64_t saved_theta_seq_ = -1;

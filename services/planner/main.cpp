@@ -17,14 +17,14 @@ constexpr const char* kName = "phri-planner";
 class PlannerService {
  public:
   PlannerService(const PlannerServiceConfig& config, lcm::LCM& lcm)
-      : config_(config), lcm_(lcm), node_(config.task, config.options, config.theta, config.start_delay, config.replan_lookahead, config.state_file) {
+      : config_(config), lcm_(lcm), node_(config.task, config.node) {
     lcm.subscribe(channel("ARM_STATUS"), &PlannerService::onStatus, this)->setQueueCapacity(200);
     lcm.subscribe(channel("THETA"), &PlannerService::onTheta, this)->setQueueCapacity(100);
   }
 
   int run() {
     service::Every heartbeat(std::chrono::milliseconds(1000));
-    spdlog::info("planning {} ({} mode) once the arm reports its state", config_.task.source, modeName(config_.options.mode));
+    spdlog::info("planning {} ({} mode) once the arm reports its state", config_.task.source, modeName(config_.node.planner.mode));
     while (!service::stopRequested()) {
       lcm_.handleTimeout(50);
       if (heartbeat.due()) publishHeartbeat(phri::heartbeat_t::STATE_RUNNING);

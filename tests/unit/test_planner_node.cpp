@@ -30,9 +30,13 @@ void expectWithinVelocityLimits(const Trajectory& t, const RobotModel& robot) {
 
 TEST(PlannerNode, PlansAfterTheDelayAndReplansWarmOnThetaChanges) {
   const Task task = loadTask(test::defaultTask());
-  Eigen::VectorXd theta = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(task.features.size()));
-  theta[0] = 1.0;  // efficiency
-  PlannerNode node(task, loadPlannerOptions(test::defaultTask()), theta, 1.0, 1.0);
+  PlannerNodeOptions options;
+  options.planner = loadPlannerOptions(test::defaultTask());
+  options.theta = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(task.features.size()));
+  options.theta[0] = 1.0;  // efficiency
+  options.start_delay = 1.0;
+  options.replan_lookahead = 1.0;
+  PlannerNode node(task, options);
   const int64_t t0 = 10'000'000;
   EXPECT_FALSE(node.onStatus(statusAt(t0, task.start)).plan);
   EXPECT_FALSE(node.onStatus(statusAt(t0 + 500'000, task.start)).plan);  // still measuring bias
