@@ -41,7 +41,7 @@ struct ThetaLearnerServiceConfig {
   InferenceConfig inference;        ///< gains and method (`method:` here overrides it)
   std::vector<std::string> known;   ///< the learned features, in THETA's order
   Eigen::VectorXd initial_theta;    ///< `initial_theta:`, one per known feature (default 0)
-  std::string state_file;           ///< `state_file:` θ̂ persisted here (relative to the working directory)
+  std::string state_file;           ///< `state_file:` θ̂ persisted here (relative to the config file)
   double republish_period = 1.0;    ///< s between THETA republishes without a change
   Channels channels;
 
@@ -54,7 +54,7 @@ struct ThetaLearnerServiceConfig {
     v.parsed("relevance_mode", inference.learner.relevance.mode, parseRelevanceMode);
     v("known", known, required() & nonEmpty());
     v("initial_theta", initial_theta, size(static_cast<int>(known.size())));
-    v("state_file", state_file);
+    v.path("state_file", state_file);
     v("republish_period", republish_period, positive());
     v("channel_prefix", channels.prefix);
   }

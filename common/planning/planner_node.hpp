@@ -30,7 +30,7 @@ struct PlannerNodeOptions {
   double replan_lookahead = 1.0;
   /// When set, every published plan (with the θ̂ it was made for) is saved here atomically; a
   /// restarted node whose arm still tracks that plan adopts it instead of planning cold from a
-  /// moving arm.
+  /// moving arm. In a config file, relative to that file.
   std::string state_file;
 
   /// The planner service's keys for these (planner and theta come from the task and its
@@ -39,7 +39,7 @@ struct PlannerNodeOptions {
   void visit(V& v) {
     v("start_delay", start_delay, schema::nonNegative());
     v("replan_lookahead", replan_lookahead, schema::nonNegative());
-    v("state_file", state_file);
+    v.path("state_file", state_file);
   }
 };
 

@@ -5,5 +5,5 @@ method: adaptive                   # adaptive (eq:theta_update) or fixed (eq:cor
 # relevance_mode: sequential       # optional: overrides inference.yaml's relevance.mode
 known: [table]                     # learned features, in THETA's order
 initial_theta: [0.0]
-state_file: phri-theta-state.json  # θ̂ persisted here (relative to the working directory)
+state_file: phri-theta-state.json  # θ̂ persisted here (beside this file)
 republish_period: 1.0              # s between THETA republishes when nothing changed

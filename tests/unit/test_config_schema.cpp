@@ -2,7 +2,12 @@
 // read through it.
 #include <gtest/gtest.h>
 
+#include <phri/config/inference_config.hpp>
+#include <phri/config/inference_service_config.hpp>
 #include <phri/config/planner_options_file.hpp>
+#include <phri/config/planner_service_config.hpp>
+#include <phri/config/sim_config.hpp>
+#include <phri/config/stack_file.hpp>
 #include <phri/formats/config_reader.hpp>
 
 #include "test_support.hpp"
@@ -160,6 +165,53 @@ TEST(ConfigReader, ErrorsOfAnOverriddenKeyNameTheOverride) {
 }
 
 // ------------------------------------------------------------ the loaders
+
+TEST(ShippedConfigs, LoadWithTheirValuesAndPathsRelativeToTheirFile) {
+  const std::string cfg = test::sourcePath("deploy/config/");
+  const ArmSimServiceConfig arm = loadArmSimConfig(cfg + "arm_sim.yaml");
+  EXPECT_EQ(arm.arm.physics_rate, 1000.0);
+  EXPECT_EQ(arm.arm.control.watchdog_timeout, 3.0);
+  EXPECT_EQ(arm.arm.control.acceleration_feedforward_window, 0.05);
+  EXPECT_EQ(arm.arm.physics.gravity.z(), -9.81);
+  EXPECT_EQ(arm.arm.control.gravity.z(), -9.81);
+  EXPECT_EQ(arm.commander, "phri-planner");
+  EXPECT_EQ(arm.arm.seed, 1u);
+
+  const TorqueMonitorServiceConfig monitor = loadTorqueMonitorConfig(cfg + "torque_monitor.yaml");
+  EXPECT_EQ(monitor.monitor.end_samples, 10);
+  EXPECT_EQ(monitor.monitor.release_fraction, 0.6);
+
+  const HumanSimServiceConfig human = loadHumanSimConfig(cfg + "human_sim.yaml");
+  EXPECT_EQ(human.human.acceptable_cost, 0.3);
+  EXPECT_EQ(human.human.style, PersonStyle::kCalibrated);
+  EXPECT_EQ(human.people_path, test::sourcePath("deploy/config/people.yaml"));
+  EXPECT_EQ(human.task.source, test::sourcePath("deploy/tasks/default.yaml"));
+
+  const BetaEstimatorServiceConfig estimator = loadBetaEstimatorServiceConfig(cfg + "beta_estimator.yaml");
+  EXPECT_EQ(estimator.known, std::vector<std::string>{"table"});
+  EXPECT_EQ(estimator.task.deformation_mu, 0.01);
+  EXPECT_EQ(estimator.inference.relevance_model_path, test::sourcePath("deploy/config/relevance.yaml"));
+  EXPECT_EQ(estimator.inference.estimator.tolerances.max_iterations, 50);
+  EXPECT_EQ(estimator.inference.learner.gains.at("laptop").alpha, 100.0);
+
+  const ThetaLearnerServiceConfig learner = loadThetaLearnerServiceConfig(cfg + "theta_learner.yaml");
+  EXPECT_EQ(learner.state_file, test::sourcePath("deploy/config/phri-theta-state.json"));
+  EXPECT_EQ(learner.initial_theta.size(), 1);
+  EXPECT_EQ(learner.inference.learner.relevance.switch_probability, 0.05);
+
+  const PlannerServiceConfig planner = loadPlannerServiceConfig(cfg + "planner.yaml");
+  EXPECT_EQ(planner.node.state_file, test::sourcePath("deploy/config/phri-planner-state.json"));
+  EXPECT_EQ(planner.node.start_delay, 1.0);
+  EXPECT_EQ(planner.node.theta[planner.task.findFeature("efficiency")], 1.0);
+  EXPECT_EQ(planner.node.theta.sum(), 1.0);
+  EXPECT_EQ(planner.node.planner.linear_solver, PlannerOptions().linear_solver);
+
+  const Stack stack = loadStack(cfg + "stack_two_host.yaml");
+  ASSERT_EQ(stack.services.size(), 6u);
+  EXPECT_EQ(stack.services[3].config, test::sourcePath("deploy/config/beta_estimator.yaml"));
+  EXPECT_EQ(stack.services[3].host, "brain");
+  EXPECT_EQ(stack.restart.max_restarts, 20);
+}
 
 TEST(PlannerOptionsSection, DefaultsCrossKeyRulesAndUnknownKeys) {
   test::TempDir dir;
