@@ -58,11 +58,11 @@ class Every {
   std::chrono::steady_clock::time_point next_;
 };
 
-/// A service's whole main: `--config FILE` (required) and `--lcm-url URL` plus whatever
-/// `add_options` adds, the logger, the config from `load(path, overrides)`, then
-/// `run(config, lcm)`.
-/// `adjust` applies the added options to the config. Exit codes: run's; 2 for a bad command
-/// line or config (one line naming the input); 1 when LCM cannot be opened.
+/// A service's whole main: `--config FILE` (required), `--set KEY=VALUE` (repeatable) and
+/// `--lcm-url URL` plus whatever `add_options` adds, the logger, the config from
+/// `load(path, overrides)`, then `run(config, lcm)`. `adjust` applies the added options to the
+/// config. Exit codes: run's; 2 for a bad command line, config or override (one line naming the
+/// input); 1 when LCM cannot be opened.
 template <typename Config>
 int serviceMain(int argc, char** argv, const std::string& name, const std::string& description,
                 const std::string& default_config,
@@ -72,13 +72,16 @@ int serviceMain(int argc, char** argv, const std::string& name, const std::strin
                 const std::function<void(Config&)>& adjust = {}) {
   CLI::App app{name + ": " + description};
   std::string config_path, lcm_url;
+  std::vector<std::string> overrides;
   app.add_option("--config", config_path, "YAML config (" + default_config + ")")->required();
+  app.add_option("--set", overrides, "KEY=VALUE over the config's key (dotted KEY for a nested section, VALUE as YAML); repeatable")
+      ->allow_extra_args(false);
   app.add_option("--lcm-url", lcm_url, "LCM URL, e.g. udpm://239.255.76.67:7667?ttl=0 (default: LCM's)");
   if (add_options) add_options(app);
   if (const auto exit_code = cli::parseCommandLine(app, argc, argv, name)) return *exit_code;
   setUp(name);
   try {
-    Config config = load(config_path, {});
+    Config config = load(config_path, overrides);
     if (adjust) adjust(config);
     lcm::LCM lcm(lcm_url);
     if (!lcm.good()) {

@@ -1,5 +1,5 @@
-// The config schema: --set merged into a document, the one reader's errors, and the loaders
-// read through it.
+// The config schema: --set merged into a document, the one reader's errors, and every shipped
+// config read through it with the values it had before.
 #include <gtest/gtest.h>
 
 #include <phri/config/inference_config.hpp>
@@ -164,7 +164,7 @@ TEST(ConfigReader, ErrorsOfAnOverriddenKeyNameTheOverride) {
             dir.path("t.yaml") + ": count: must be at least 1, got 0");
 }
 
-// ------------------------------------------------------------ the loaders
+// ------------------------------------------------------------ the shipped configs
 
 TEST(ShippedConfigs, LoadWithTheirValuesAndPathsRelativeToTheirFile) {
   const std::string cfg = test::sourcePath("deploy/config/");
@@ -211,6 +211,35 @@ TEST(ShippedConfigs, LoadWithTheirValuesAndPathsRelativeToTheirFile) {
   EXPECT_EQ(stack.services[3].config, test::sourcePath("deploy/config/beta_estimator.yaml"));
   EXPECT_EQ(stack.services[3].host, "brain");
   EXPECT_EQ(stack.restart.max_restarts, 20);
+}
+
+TEST(ShippedConfigs, SetOverridesTheirKeysWithTheSameChecks) {
+  const std::string cfg = test::sourcePath("deploy/config/");
+  EXPECT_EQ(loadTorqueMonitorConfig(cfg + "torque_monitor.yaml", {"end_samples=12"}).monitor.end_samples, 12);
+  EXPECT_EQ(loadArmSimConfig(cfg + "arm_sim.yaml", {"safety.watchdog_timeout=6"}).arm.control.watchdog_timeout, 6.0);
+  EXPECT_EQ(loadHumanSimConfig(cfg + "human_sim.yaml", {"preset=cup_relevant"}).human.theta_star.count("cup"), 1u);
+  const ThetaLearnerServiceConfig learner =
+      loadThetaLearnerServiceConfig(cfg + "theta_learner.yaml", {"known=[table, cup]", "initial_theta=[0.5, 0]", "method=fixed"});
+  EXPECT_EQ(learner.known.size(), 2u);
+  EXPECT_EQ(learner.initial_theta[0], 0.5);
+  EXPECT_EQ(learner.inference.learner.method, LearningMethod::kFixed);
+  EXPECT_EQ(loadStack(cfg + "stack_sim.yaml", {"restart.initial_backoff=0.2"}).restart.initial_backoff, 0.2);
+
+  const std::string monitor = cfg + "torque_monitor.yaml";
+  EXPECT_EQ(errorOf([&] { loadTorqueMonitorConfig(monitor, {"end_samples=0"}); }),
+            "--set end_samples=0: " + monitor + ": end_samples: must be at least 1, got 0");
+  EXPECT_EQ(errorOf([&] { loadTorqueMonitorConfig(monitor, {"monitor.end_samples=12"}); }),
+            "--set monitor.end_samples=12: " + monitor + ": monitor: unknown key");
+  EXPECT_EQ(errorOf([&] { loadTorqueMonitorConfig(monitor, {"bias=[1, 2]"}); }),
+            "--set bias=[1, 2]: " + monitor + ": bias: expected 7 numbers (one per threshold), got 2");
+  const std::string arm = cfg + "arm_sim.yaml";
+  EXPECT_EQ(errorOf([&] { loadArmSimConfig(arm, {"initial_q=[1, 2]"}); }),
+            "--set initial_q=[1, 2]: " + arm + ": initial_q: expected 7 numbers, got 2");
+  const std::string what = errorOf([&] { loadThetaLearnerServiceConfig(cfg + "theta_learner.yaml", {"known=[table, cup]"}); });
+  EXPECT_NE(what.find("initial_theta: expected 2 numbers, got 1"), std::string::npos) << what;
+  const std::string planner = cfg + "planner.yaml";
+  EXPECT_EQ(errorOf([&] { loadPlannerServiceConfig(planner, {"initial_theta.tabel=1"}); }),
+            "--set initial_theta.tabel=1: " + planner + ": initial_theta.tabel: the task has no such feature");
 }
 
 TEST(PlannerOptionsSection, DefaultsCrossKeyRulesAndUnknownKeys) {

@@ -150,6 +150,12 @@ TEST(RunReportCli, BadInputGivesOneLineErrors) {
   test::expectOneLineError(test::runCli("run-report --log /nonexistent.lcmlog --task " + task), "--theta-star");
   test::expectOneLineError(test::runCli("run-report --log /x --task " + task + " --theta-star table"), "name=weight");
   test::expectOneLineError(test::runCli("wait-arrival --task /nonexistent.yaml"), "/nonexistent.yaml");
+  // The person's config takes phri-human-sim's overrides.
+  const std::string person = " --person " + test::sourcePath("deploy/config/human_sim.yaml");
+  test::expectOneLineError(test::runCli("run-report --log /x --task " + task + person + " --person-set preset=nobody"),
+                           "--set preset=nobody: ");
+  test::expectOneLineError(test::runCli("run-report --log /x --task " + task + " --theta-star table=1 --person-set preset=a"),
+                           "--person");
 }
 
 }  // namespace

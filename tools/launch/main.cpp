@@ -1,16 +1,20 @@
 // phri-launch: starts the services a stack file names for this host, restarts crashed ones
 // with backoff, forwards SIGINT/SIGTERM and stops them all cleanly; or writes systemd units.
+// --set KEY=VALUE overrides the stack file; --set SERVICE:KEY=VALUE is that service's --set.
 #include <CLI/CLI.hpp>
 
 #include "command_line.hpp"
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <atomic>
 #include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
+#include <vector>
 
 #include <phri/config/stack_file.hpp>
 #include <phri/util/error.hpp>
@@ -53,13 +57,32 @@ void writeSystemdUnits(const phri::Stack& stack, const std::vector<phri::Service
   std::cout << dir << "/" << target << "\n";
 }
 
+/// Splits --set values into the stack file's overrides and, per service, theirs
+/// ("phri-planner:state_file=x": keys have no ':', so the first one before '=' names a service).
+std::map<std::string, std::vector<std::string>> serviceOverrides(const std::vector<std::string>& sets,
+                                                                 std::vector<std::string>& stack_sets) {
+  std::map<std::string, std::vector<std::string>> by_service;
+  for (const std::string& set : sets) {
+    const size_t colon = set.find(':');
+    if (colon == std::string::npos || colon > set.find('=')) {
+      stack_sets.push_back(set);
+    } else {
+      by_service[set.substr(0, colon)].push_back(set.substr(colon + 1));
+    }
+  }
+  return by_service;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"phri-launch: runs a host's phri services and keeps them running"};
   std::string stack_path, host, lcm_url, bin_dir, systemd_dir;
   double run_for = 0.0;
+  std::vector<std::string> sets;
   app.add_option("--stack", stack_path, "stack YAML (deploy/config/stack_sim.yaml)")->required();
+  app.add_option("--set", sets, "KEY=VALUE over the stack file, or SERVICE:KEY=VALUE passed to that service's --set; repeatable")
+      ->allow_extra_args(false);
   app.add_option("--host", host, "run only the services for this host (and those without a host)");
   app.add_option("--lcm-url", lcm_url, "override the stack's LCM URL");
   app.add_option("--bin-dir", bin_dir, "directory of the service executables");
@@ -69,13 +92,25 @@ int main(int argc, char** argv) {
   spdlog::set_default_logger(spdlog::stderr_color_mt("phri-launch"));
   spdlog::set_pattern("%Y-%m-%dT%H:%M:%S.%e [%n] %^%l%$ %v");
   try {
-    const phri::Stack stack = phri::loadStack(stack_path);
+    std::vector<std::string> stack_sets;
+    const auto service_sets = serviceOverrides(sets, stack_sets);
+    const phri::Stack stack = phri::loadStack(stack_path, stack_sets);
+    for (const auto& [name, values] : service_sets) {
+      const bool named = std::any_of(stack.services.begin(), stack.services.end(), [&](const auto& s) { return s.exec == name; });
+      if (!named) throw phri::InputError("--set " + name + ":" + values.front(), "the stack runs no service '" + name + "'");
+      for (const auto& value : values) {
+        if (value.find('=') == std::string::npos) throw phri::InputError("--set " + name + ":" + value, "expected SERVICE:KEY=VALUE");
+      }
+    }
     const std::string url = lcm_url.empty() ? stack.lcm_url : lcm_url;
     std::vector<phri::ServiceSpec> specs;
     for (const auto& s : stack.services) {
       if (!host.empty() && !s.host.empty() && s.host != host) continue;
       phri::ServiceSpec spec{s.exec, findExecutable(s.exec, bin_dir), {"--config", s.config}};
       if (!url.empty()) spec.args.insert(spec.args.end(), {"--lcm-url", url});
+      if (const auto it = service_sets.find(s.exec); it != service_sets.end()) {
+        for (const auto& value : it->second) spec.args.insert(spec.args.end(), {"--set", value});
+      }
       specs.push_back(spec);
     }
     if (specs.empty()) throw phri::InputError(stack_path, "names no service for host '" + host + "'");

@@ -107,6 +107,10 @@ void addRunReportCommand(CLI::App& app) {
   auto* star = cmd->add_option("--theta-star", *theta_text, "the person's true weights, name=w,... (e.g. table=1)");
   auto* person = cmd->add_option("--person", *person_path, "or: the phri-human-sim config of the run (its θ*)");
   star->excludes(person);
+  auto person_sets = std::make_shared<std::vector<std::string>>();
+  cmd->add_option("--person-set", *person_sets, "KEY=VALUE over that config, as phri-human-sim's --set (e.g. preset=cup_relevant)")
+      ->needs(person)
+      ->allow_extra_args(false);
   cmd->add_option("--channel-prefix", *prefix, "prefix of the run's channels");
   cmd->add_flag("--text", *text, "a few human-readable lines instead of JSON");
   cmd->footer("ξ_θ* is the planner's plan from the task's start for efficiency 1 plus θ*. Exit code 2 on bad input.");
@@ -114,7 +118,7 @@ void addRunReportCommand(CLI::App& app) {
     const Task task = loadTask(*task_path);
     if (theta_text->empty() == person_path->empty()) throw InputError("run-report", "give one of --theta-star, --person");
     const auto theta_star =
-        person_path->empty() ? parseWeights(*theta_text, "--theta-star") : loadHumanSimConfig(*person_path).human.theta_star;
+        person_path->empty() ? parseWeights(*theta_text, "--theta-star") : loadHumanSimConfig(*person_path, *person_sets).human.theta_star;
     FeatureSet features = task.featureSet();
     const std::vector<std::string> names = features.names();
     const RunLog run = readRunLog(*log_path, task.robot->dof(), Channels{*prefix});
