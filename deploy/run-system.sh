@@ -46,36 +46,28 @@ task_file=$PWD/deploy/tasks/study.yaml   # the posture of the authors' user stud
 url="udpm://239.255.76.67:7667?ttl=0"
 # A duration in the arm clock's seconds for a wall-clock duration (the graph runs --speed × real time).
 scaled() { awk "BEGIN{print $1 * $speed}"; }
-sed "s|^preset:.*|preset: $preset|; s|^task: .*|task: $task_file|; s|^people: .*|people: $cfg/people.yaml|" "$cfg/human_sim.yaml" > "$work/human.yaml"
-sed "s|^known:.*|known: [$known]|; s|^task: .*|task: $task_file|; s|^inference: .*|inference: $cfg/inference.yaml|" \
-  "$cfg/beta_estimator.yaml" > "$work/estimator.yaml"
 learning=$method mode=per_push
 [[ $method == sequential ]] && learning=adaptive mode=sequential
-sed "s|^known:.*|known: [$known]|; s|^method:.*|method: $learning|; s|^state_file:.*|state_file: $work/theta.json|; s|^inference: .*|inference: $cfg/inference.yaml|" \
-  "$cfg/theta_learner.yaml" > "$work/learner.yaml"
-echo "relevance_mode: $mode" >> "$work/learner.yaml"
-sed "s|^state_file:.*|state_file: $work/planner.json|; s|^task: .*|task: $task_file|; s|^replan_lookahead: *[0-9.]*|replan_lookahead: $(scaled 1)|" \
-  "$cfg/planner.yaml" > "$work/planner.yaml"
-start=$(sed -n 's/^start: *//p' "$task_file")
-# Faster than real time: the arm's clock runs at --speed × the wall clock; the intervals that
-# must cover wall-clock work (the planner's heartbeat for the watchdog, a replan's compute time
-# for the lookahead) grow with it in simulated time.
-sed "s|^initial_q:.*|initial_q: $start|; s|^robot: .*|robot: $PWD/deploy/robots/j2s7s300.urdf|; s|^time_scale:.*|time_scale: $speed|;
-     s|^\( *watchdog_timeout:\) *[0-9.]*|\1 $(scaled 3)|" "$cfg/arm_sim.yaml" > "$work/arm.yaml"
-cat > "$work/stack.yaml" <<YAML
-lcm_url: $url
-services:
-  - {exec: phri-arm-sim, config: $work/arm.yaml}
-  - {exec: phri-torque-monitor, config: $cfg/torque_monitor.yaml}
-  - {exec: phri-human-sim, config: $work/human.yaml}
-  - {exec: phri-beta-estimator, config: $work/estimator.yaml}
-  - {exec: phri-theta-learner, config: $work/learner.yaml}
-  - {exec: phri-planner, config: $work/planner.yaml}
-YAML
+start=$(sed -n 's/^start: *//p' "$task_file")   # the arm starts where the task does
+# The shipped stack and configs, with this run's task, person and learner set on the command
+# line. Faster than real time: the arm's clock runs at --speed × the wall clock; the intervals
+# that must cover wall-clock work (the planner's heartbeat for the watchdog, a replan's compute
+# time for the lookahead) grow with it in simulated time.
+sets=(
+  --set "phri-arm-sim:initial_q=$start" --set "phri-arm-sim:time_scale=$speed"
+  --set "phri-arm-sim:safety.watchdog_timeout=$(scaled 3)"
+  --set "phri-human-sim:preset=$preset" --set "phri-human-sim:task=$task_file"
+  --set "phri-beta-estimator:known=[$known]" --set "phri-beta-estimator:task=$task_file"
+  --set "phri-theta-learner:known=[$known]" --set "phri-theta-learner:method=$learning"
+  --set "phri-theta-learner:relevance_mode=$mode" --set "phri-theta-learner:state_file=$work/theta.json"
+  --set "phri-planner:task=$task_file" --set "phri-planner:state_file=$work/planner.json"
+  --set "phri-planner:replan_lookahead=$(scaled 1)"
+)
 echo "task $task ($preset; the robot knows [$known]), $method learning, at most $seconds s, ${speed}× real time, log $log"
 lcm-logger -f -q --lcm-url="$url" "$log" &
 logger=$!
-timeout $((seconds + 15)) $bin/tools/launch/phri-launch --stack "$work/stack.yaml" --run-for "$seconds" 2>"$work/all.log" &
+timeout $((seconds + 15)) $bin/tools/launch/phri-launch --stack "$cfg/stack_sim.yaml" --lcm-url "$url" "${sets[@]}" \
+  --run-for "$seconds" 2>"$work/all.log" &
 launcher=$!
 # One line per interaction and θ̂ change, as the services log them.
 tail -F -n +1 "$work/all.log" 2>/dev/null | grep --line-buffered -E "phri-(beta-estimator|theta-learner)\] info (interaction|initial)|phri-human-sim\] info push|watchdog|rejected" &
@@ -88,5 +80,5 @@ sleep 0.3
 kill -INT "$logger" 2>/dev/null || true
 wait "$logger" || true
 echo "--- summary ($([[ $arrived == 1 ]] && echo "task finished" || echo "stopped after $seconds s"))"
-$bin/tools/phri/phri run-report --log "$log" --task "$task_file" --person "$work/human.yaml" --text
+$bin/tools/phri/phri run-report --log "$log" --task "$task_file" --person "$cfg/human_sim.yaml" --person-set "preset=$preset" --text
 [[ $arrived == 1 ]]

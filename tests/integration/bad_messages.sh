@@ -11,10 +11,11 @@ source "$(dirname "$0")/stack.sh"
 enter_private_netns "$0" "$@"
 make_workdir
 url="udpm://239.255.76.67:7789?ttl=0"
-write_stack "$work" "$source" stack_sim.yaml "$url"
+state_sets "$work"
 fail() { echo "FAIL: $*"; cat "$work/all.log"; exit 1; }
 timeout 60 lcm-logger -f -q --lcm-url="$url" "$work/run.lcmlog" >/dev/null 2>&1 &
-timeout 60 "$build/tools/launch/phri-launch" --stack "$work/stack.yaml" --run-for 45 >/dev/null 2>"$work/all.log" &
+timeout 60 "$build/tools/launch/phri-launch" --stack "$source/deploy/config/stack_sim.yaml" --lcm-url "$url" "${state_sets[@]}" \
+  --run-for 45 >/dev/null 2>"$work/all.log" &
 launcher=$!
 timeout 30 "$build/tests/bad_publisher" "$url" || fail "bad_publisher"
 timeout 40 "$build/tools/phri/phri" wait-arrival --task "$source/deploy/tasks/default.yaml" --lcm-url "$url" --timeout 35 \

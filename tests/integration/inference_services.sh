@@ -6,17 +6,16 @@
 set -euo pipefail
 build=$1 source=$2
 source "$(dirname "$0")/netns.sh"
-source "$(dirname "$0")/stack.sh"
 enter_private_netns "$0" "$@"
 url='udpm://239.255.76.67:7783?ttl=0'
 # SIGTERM at exit: `timeout` passes it on to the service it runs.
 make_workdir
 cfg=$source/deploy/config
-write_learner_config "$work" "$source"
+learner_args=(--config "$cfg/theta_learner.yaml" --set "state_file=$work/theta.json")
 timeout 60 "$build/services/phri-beta-estimator" --config "$cfg/beta_estimator.yaml" --lcm-url "$url" \
   >/dev/null 2>"$work/estimator.log" &
 # Not under `timeout`: this one is killed with SIGKILL below, by its own pid.
-"$build/services/phri-theta-learner" --config "$work/theta_learner.yaml" --lcm-url "$url" >/dev/null 2>"$work/learner1.log" &
+"$build/services/phri-theta-learner" "${learner_args[@]}" --lcm-url "$url" >/dev/null 2>"$work/learner1.log" &
 learner=$!
 probe="$build/tests/inference_probe"
 fail() { echo "FAIL: $*"; for f in "$work"/*.log; do echo "--- $f"; cat "$f"; done; exit 1; }
@@ -27,7 +26,7 @@ grep -q "dropped" "$work/learner1.log" || fail "the learner logged no dropped me
 kill -9 "$learner"
 wait "$learner" 2>/dev/null || true
 [[ -s "$work/theta.json" ]] || fail "no θ̂ state file"
-timeout 60 "$build/services/phri-theta-learner" --config "$work/theta_learner.yaml" --lcm-url "$url" \
+timeout 60 "$build/services/phri-theta-learner" "${learner_args[@]}" --lcm-url "$url" \
   >/dev/null 2>"$work/learner2.log" &
 resumed=$(timeout 30 "$probe" "$url" "$source/deploy/tasks/default.yaml" listen) || fail "no THETA after restart"
 echo "after restart: $resumed"

@@ -5,21 +5,20 @@
 set -euo pipefail
 build=$1 source=$2
 source "$(dirname "$0")/netns.sh"
-source "$(dirname "$0")/stack.sh"
 enter_private_netns "$0" "$@"
 make_workdir
 cfg=$source/deploy/config
-write_learner_config "$work" "$source"
 cat > "$work/stack.yaml" <<YAML
 lcm_url: udpm://239.255.76.67:7784?ttl=0
 restart: {initial_backoff: 0.2, max_backoff: 1, stable_after: 10, max_restarts: 5, stop_grace: 3}
 services:
   - {exec: phri-beta-estimator, config: $cfg/beta_estimator.yaml}
-  - {exec: phri-theta-learner, config: $work/theta_learner.yaml, host: brain}
+  - {exec: phri-theta-learner, config: $cfg/theta_learner.yaml, host: brain}
   - {exec: phri-arm-sim, config: $cfg/arm_sim.yaml, host: robot}
 YAML
 fail() { echo "FAIL: $*"; cat "$work/launch.log"; exit 1; }
 timeout 30 "$build/tools/launch/phri-launch" --stack "$work/stack.yaml" --host brain --run-for 20 \
+  --set "phri-theta-learner:state_file=$work/theta.json" \
   >/dev/null 2>"$work/launch.log" &
 launcher=$!
 for _ in $(seq 50); do grep -q "started phri-theta-learner" "$work/launch.log" && break; sleep 0.1; done

@@ -33,10 +33,11 @@ for ns in "$robot:vr$id:1" "$brain:vb$id:2"; do
   ip -n "$name" route add 224.0.0.0/4 dev "$dev"
 done
 source "$(dirname "$0")/stack.sh"
-write_stack "$work" "$source" stack_two_host.yaml "udpm://239.255.76.67:7787?ttl=1"
-launch=$build/tools/launch/phri-launch
-ip netns exec "$brain" timeout 45 "$launch" --stack "$work/stack.yaml" --host brain --run-for 26 >/dev/null 2>"$work/brain.log" &
-ip netns exec "$robot" timeout 45 "$launch" --stack "$work/stack.yaml" --host robot --run-for 25 >/dev/null 2>"$work/robot.log" &
+state_sets "$work"
+launch=("$build/tools/launch/phri-launch" --stack "$source/deploy/config/stack_two_host.yaml"
+        --lcm-url "udpm://239.255.76.67:7787?ttl=1" "${state_sets[@]}")
+ip netns exec "$brain" timeout 45 "${launch[@]}" --host brain --run-for 26 >/dev/null 2>"$work/brain.log" &
+ip netns exec "$robot" timeout 45 "${launch[@]}" --host robot --run-for 25 >/dev/null 2>"$work/robot.log" &
 wait
 fail() { echo "FAIL: $*"; echo "--- robot"; cat "$work/robot.log"; echo "--- brain"; cat "$work/brain.log"; exit 1; }
 grep -q "phri-arm-sim\] info tracking plan" "$work/robot.log" || fail "the robot never tracked a plan from the brain"

@@ -13,13 +13,11 @@ cfg=$source/deploy/config
 fail() { echo "FAIL: $*"; tail -n 20 "$work"/*.log 2>/dev/null; exit 1; }
 run_services() {  # PORT STATE_FILE TAG
   local url="udpm://239.255.76.67:$1?ttl=0"
-  sed "s|^state_file:.*|state_file: $2|; s|^inference: .*|inference: $cfg/inference.yaml|; s|^known:.*|known: [table, cup]|; s|^initial_theta:.*|initial_theta: [0.0, 0.0]|" \
-    "$cfg/theta_learner.yaml" > "$work/learner_$3.yaml"
-  sed "s|^task: .*|task: $source/deploy/tasks/default.yaml|; s|^inference: .*|inference: $cfg/inference.yaml|; s|^known:.*|known: [table, cup]|" \
-    "$cfg/beta_estimator.yaml" > "$work/estimator_$3.yaml"
   timeout 60 lcm-logger -f --lcm-url="$url" "$work/$3.lcmlog" >/dev/null 2>&1 &
-  timeout 60 "$build/services/phri-beta-estimator" --config "$work/estimator_$3.yaml" --lcm-url "$url" >/dev/null 2>"$work/estimator_$3.log" &
-  timeout 60 "$build/services/phri-theta-learner" --config "$work/learner_$3.yaml" --lcm-url "$url" >/dev/null 2>"$work/learner_$3.log" &
+  timeout 60 "$build/services/phri-beta-estimator" --config "$cfg/beta_estimator.yaml" --set "known=[table, cup]" \
+    --lcm-url "$url" >/dev/null 2>"$work/estimator_$3.log" &
+  timeout 60 "$build/services/phri-theta-learner" --config "$cfg/theta_learner.yaml" --set "known=[table, cup]" \
+    --set "initial_theta=[0.0, 0.0]" --set "state_file=$2" --lcm-url "$url" >/dev/null 2>"$work/learner_$3.log" &
 }
 stop_services() { kill $(jobs -p) 2>/dev/null || true; wait 2>/dev/null || true; }
 

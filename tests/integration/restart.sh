@@ -9,10 +9,10 @@ source "$(dirname "$0")/stack.sh"
 enter_private_netns "$0" "$@"
 make_workdir
 url="udpm://239.255.76.67:7788?ttl=0"
-write_stack "$work" "$source" stack_sim.yaml "$url"
-sed -i "s|initial_backoff: 0.5|initial_backoff: 0.2|" "$work/stack.yaml"
+state_sets "$work"
 timeout 60 lcm-logger -f -q --lcm-url="$url" "$work/run.lcmlog" >/dev/null 2>&1 &
-timeout 60 "$build/tools/launch/phri-launch" --stack "$work/stack.yaml" --run-for 32 >/dev/null 2>"$work/all.log" &
+timeout 60 "$build/tools/launch/phri-launch" --stack "$source/deploy/config/stack_sim.yaml" --lcm-url "$url" "${state_sets[@]}" \
+  --set restart.initial_backoff=0.2 --run-for 32 >/dev/null 2>"$work/all.log" &
 launcher=$!
 pid_of() { grep -o "started $1 (pid [0-9]*" "$work/all.log" | tail -1 | grep -o "[0-9]*$"; }
 sleep 4
