@@ -18,6 +18,11 @@ TEST(ServicesCli, ArmSimRunsInLockstepAndExits) {
                                              " --lcm-url memq:// --clock lockstep --run-for 2");
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("2.000 s simulated"), std::string::npos) << r.err;
+  // The same from overrides of the config's keys.
+  const ServiceRun set = runService(PHRI_ARM_SIM, "--config " + test::sourcePath("deploy/config/arm_sim.yaml") +
+                                                 " --lcm-url memq:// --set clock=lockstep --set run_for=1.5");
+  EXPECT_EQ(set.exit_code, 0) << set.err;
+  EXPECT_NE(set.err.find("1.500 s simulated"), std::string::npos) << set.err;
 }
 
 }  // namespace
