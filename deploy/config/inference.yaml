@@ -1,6 +1,6 @@
 # β-estimator and θ-learner parameters (docs/reference.md). Paths are relative to this file.
 beta:
-  variant: authors     # authors: K‖u*‖²/(2|‖u_H‖²−‖u*‖²|); paper: k/(2(‖u_H‖²−‖u*‖²)) (eq:beta_map)
+  variant: authors     # authors: K‖u*‖²/(2|‖u_H‖²−‖u*‖²|); paper: k/(2(‖u_H‖²−‖u*‖²)) (eq. 8)
   solver: newton       # u*_H solver: newton (projection SQP) or ipopt
   relative_constraint_tolerance: 1.0e-9   # |Φ_i(ξ(u*)) − Φ_i(ξ_H)| <= this · |ΔΦ_i|
   stationarity_tolerance: 1.0e-8          # ‖2u* + λ∇c‖ <= this · max(1, ‖u*‖)
@@ -19,7 +19,7 @@ relevance:
   switch_probability: 0.05
 
 learning:
-  method: adaptive     # adaptive (eq:theta_update) or fixed (eq:corl_update)
+  method: adaptive     # adaptive (eq. 13) or fixed (eq. 14); docs/reference.md
   # α: step size; cap: |θ| <= cap; λ: width of the r = 0 Gaussian on ΔΦ. The authors' values for
   # table, cup, human and laptop (their λ for the laptop is not published: we use the human's,
   # both being proximity features); origin is not in their study and takes the table's.

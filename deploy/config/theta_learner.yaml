@@ -1,7 +1,7 @@
 # phri-theta-learner: BETA_ESTIMATE → THETA. Paths relative to this file.
 channel_prefix: ""
 inference: inference.yaml          # learning gains; `method` below overrides its method
-method: adaptive                   # adaptive (eq:theta_update) or fixed (eq:corl_update)
+method: adaptive                   # adaptive (eq. 13) or fixed (eq. 14); docs/reference.md
 # relevance_mode: sequential       # optional: overrides inference.yaml's relevance.mode
 known: [table]                     # learned features, in THETA's order
 initial_theta: [0.0]

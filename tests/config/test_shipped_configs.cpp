@@ -14,16 +14,7 @@
 namespace phri {
 namespace {
 
-// What a loader reports for bad input, or "" when it accepted it.
-template <typename F>
-std::string errorOf(F&& load) {
-  try {
-    load();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+using test::errorOf;
 
 TEST(ShippedConfigs, LoadWithTheirValuesAndPathsRelativeToTheirFile) {
   const std::string cfg = test::sourcePath("deploy/config/");

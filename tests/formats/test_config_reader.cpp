@@ -9,16 +9,7 @@
 namespace phri {
 namespace {
 
-// What a loader reports for bad input, or "" when it accepted it.
-template <typename F>
-std::string errorOf(F&& load) {
-  try {
-    load();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+using test::errorOf;
 
 YAML::Node merged(const std::string& yaml, const std::vector<std::string>& overrides) {
   YAML::Node root = YAML::Load(yaml);

@@ -114,4 +114,15 @@ void expectInputError(F&& f, const std::string& input, const std::string& words)
   }
 }
 
+// What a loader reports for bad input (its InputError's message), or "" when it accepted it.
+template <typename F>
+std::string errorOf(F&& load) {
+  try {
+    load();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
 }  // namespace phri::test
