@@ -11,15 +11,7 @@ namespace phri {
 TorqueMonitor::TorqueMonitor(int dof, TorqueMonitorConfig config) : dof_(dof), config_(std::move(config)) {
   const char* where = "torque monitor";
   if (config_.thresholds.size() != dof) throw InputError(where, fmt::format("thresholds need {} values", dof));
-  if (!(config_.thresholds.array() > 0.0).all()) throw InputError(where, "thresholds must be positive");
-  if (config_.bias.size() != 0 && config_.bias.size() != dof) throw InputError(where, fmt::format("bias needs {} values", dof));
-  if (!config_.bias.allFinite()) throw InputError(where, "bias must be finite");
-  if (config_.start_samples < 1 || config_.end_samples < 1 || config_.bias_samples < 1) {
-    throw InputError(where, "start_samples, end_samples and bias_samples must be >= 1");
-  }
-  if (!(config_.release_fraction > 0.0 && config_.release_fraction <= 1.0)) {
-    throw InputError(where, "release_fraction must be in (0, 1]");
-  }
+  schema::check(config_, where);  // the rules its visit() declares, as a config file gets them
   bias_sum_ = Eigen::VectorXd::Zero(dof);
   bias_ready_ = config_.bias.size() == dof;
   bias_ = bias_ready_ ? config_.bias : Eigen::VectorXd::Zero(dof);

@@ -14,6 +14,8 @@
 /// and one reader (formats/config_reader.hpp) walks it over a YAML file. No YAML here, so any
 /// floor may declare its keys.
 
+#include <Eigen/Core>
+#include <cmath>
 #include <optional>
 #include <string>
 #include <type_traits>
@@ -57,15 +59,26 @@ Rule oneOf(std::vector<std::string> choices);
 /// A list that may instead be given as `word`, meaning empty (`bias: measure`).
 Rule orWord(std::string word);
 
-/// Checks the numbers (and cross-key rules) a struct's visit() declares against their rules,
-/// without a file: for structs a library is handed directly. Throws InputError "where: key: reason".
+/// Checks the numbers and number lists (and cross-key rules) a struct's visit() declares against
+/// their rules, without a file: for structs a library is handed directly. Throws InputError
+/// "where: key: reason".
 class RangeCheck {
  public:
   explicit RangeCheck(std::string where) : where_(std::move(where)) {}
   template <class T>
   void operator()(const std::string& key, const T& field, const Rule& rule = {}) const {
     if constexpr (std::is_arithmetic_v<T> && !std::is_same_v<T, bool>) {
-      if (const std::string why = rule.violation(static_cast<double>(field)); !why.empty()) throw InputError(where_ + ": " + key, why);
+      fail(key, rule.violation(static_cast<double>(field)));
+    } else if constexpr (std::is_base_of_v<Eigen::DenseBase<T>, T>) {
+      if (rule.non_empty && field.size() == 0) fail(key, "must not be empty");
+      if (rule.size >= 0 && field.size() != rule.size) {
+        fail(key, "expected " + std::to_string(rule.size) + " numbers, got " + std::to_string(field.size()));
+      }
+      for (Eigen::Index i = 0; i < field.size(); ++i) {
+        const std::string element = key + "[" + std::to_string(i) + "]";
+        if (!std::isfinite(field[i])) fail(element, "must be finite");
+        fail(element, rule.violation(field[i]));
+      }
     }
   }
   template <class T, class Parse>
@@ -77,10 +90,14 @@ class RangeCheck {
   template <class F>
   void section(const std::string&, F&&, const Rule& = {}) const {}
   void require(bool ok, const std::string& key, const std::string& reason) const {
-    if (!ok) throw InputError(where_ + ": " + key, reason);
+    if (!ok) fail(key, reason);
   }
 
  private:
+  void fail(const std::string& key, const std::string& reason) const {
+    if (!reason.empty()) throw InputError(where_ + ": " + key, reason);
+  }
+
   std::string where_;
 };
 

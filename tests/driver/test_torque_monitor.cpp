@@ -6,6 +6,7 @@
 
 #include <phri/driver/torque_monitor.hpp>
 #include <phri/util/error.hpp>
+#include "test_support.hpp"
 
 namespace phri {
 namespace {
@@ -157,6 +158,24 @@ TEST(TorqueMonitor, RefusesBadConfiguration) {
   EXPECT_THROW(TorqueMonitor(7, config), InputError);
   config.thresholds = -Eigen::VectorXd::Ones(7);
   EXPECT_THROW(TorqueMonitor(7, config), InputError);
+  // The rest of what TorqueMonitorConfig::visit declares holds for a config handed in directly.
+  const auto refused = [](TorqueMonitorConfig c, const std::string& words) {
+    test::expectInputError([&] { TorqueMonitor(7, c); }, "torque monitor", words);
+  };
+  TorqueMonitorConfig good;
+  TorqueMonitorConfig c = good;
+  c.bias = Eigen::VectorXd::Zero(6);
+  refused(c, "bias");
+  c.bias = Eigen::VectorXd::Zero(7);
+  c.bias[2] = std::nan("");
+  refused(c, "bias[2]: must be finite");
+  c = good;
+  c.end_samples = 0;
+  refused(c, "end_samples: must be at least 1");
+  c = good;
+  c.release_fraction = 1.5;
+  refused(c, "release_fraction");
+  EXPECT_NO_THROW(TorqueMonitor(7, good));
 }
 
 }  // namespace
