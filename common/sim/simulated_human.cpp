@@ -155,7 +155,8 @@ std::optional<TimedWrench> SimulatedHuman::observe(const ArmStatus& s) {
       worst_q = q;
     }
   }
-  if (worst <= config_.acceptable_cost) return std::nullopt;
+  const bool judges_cost = !calibrated() || config_.stops_when_content;
+  if (judges_cost && worst <= config_.acceptable_cost) return std::nullopt;
   if (calibrated()) {
     startCalibratedPush(s, worst);
   } else {

@@ -66,6 +66,11 @@ struct SimulatedHumanConfig {
   std::optional<PersonModel> person;
   /// kCalibrated: an accidental bump rather than a correction (θ* may then be empty).
   bool accidental = false;
+  /// kCalibrated: whether the person also stops (or never starts) once the motion is within
+  /// `acceptable_cost`. Off by default: in the pilot recordings people went on correcting after
+  /// the authors' learner had already saturated (docs/results.md, "When people stop"), so the
+  /// fitted per-push stop probability alone decides when they stop.
+  bool stops_when_content = false;
   /// kCalibrated: the deformation through which the person's steepest descent is taken, with
   /// the μ of the torque sign this arm reports (the β-estimator's).
   int deformation_window = 5;
@@ -91,6 +96,7 @@ struct SimulatedHumanConfig {
     v("seed", seed);
     v.parsed("person_model", style, parsePersonStyle);
     v("accidental", accidental);
+    v("stops_when_content", stops_when_content);
     v("deformation_mu", deformation_mu, nonZero());
   }
 };

@@ -20,6 +20,10 @@ presets:
 person_model: calibrated
 people: people.yaml
 deformation_mu: 0.01  # the β-estimator's μ (this simulator's torque sign): the person aims through it
+# calibrated: false = the fitted stop probability alone ends the pushes (the pilot's people went on
+# correcting after the robot had learned; docs/results.md, "When people stop"); true = they also
+# stop, or never start, while the motion is within acceptable_cost, as the wrench person does.
+stops_when_content: false
 
 lookahead: 2.0        # s of the published plan the person watches ahead
 lookahead_step: 0.25  # s

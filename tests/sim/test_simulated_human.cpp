@@ -318,6 +318,35 @@ TEST_F(CalibratedPersonTest, PushesAsItsPopulationSays) {
   EXPECT_LT(total, 20 * 4.5);
 }
 
+// The pilot's people went on correcting after the robot had learned, so by default the
+// calibrated person's fitted stop probability alone ends a task's pushes; `stops_when_content`
+// brings back the acceptable-cost rule of the first person model.
+TEST_F(CalibratedPersonTest, StopsWhenContentOnlyIfAskedTo) {
+  const Trajectory plan = task_.straightLine();
+  auto pushesOnAcceptedMotion = [&](bool stops_when_content) {
+    SimulatedHumanConfig c = config(3);
+    c.acceptable_cost = 10.0;  // above the cost of the whole motion
+    c.stops_when_content = stops_when_content;
+    SimulatedHuman human(features_, c);
+    human.setPlan(TimedPlan{1, 0, plan});
+    for (int i = 0; i < 2000; ++i) {
+      ArmStatus s;
+      s.utime = 10'000 * i;
+      s.seq = i;
+      s.trajectory_time = 0.01 * i;
+      s.q = plan.positionAt(s.trajectory_time);
+      s.dq = Eigen::VectorXd::Zero(7);
+      s.tau_external = Eigen::VectorXd::Zero(7);
+      s.mode = ArmMode::kTracking;
+      s.plan_id = 1;
+      human.observe(s);
+    }
+    return human.pushes().size();
+  };
+  EXPECT_GT(pushesOnAcceptedMotion(false), 0u);
+  EXPECT_EQ(pushesOnAcceptedMotion(true), 0u);
+}
+
 TEST_F(CalibratedPersonTest, NeedsAPopulation) {
   SimulatedHumanConfig c = config(1);
   c.person.reset();
