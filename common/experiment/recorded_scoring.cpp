@@ -59,8 +59,12 @@ std::vector<ScoredFeature> scoreRecordedPushes(const RecordedPushFile& data, con
     return std::tie(rows[a].participant, rows[a].run, rows[a].push) < std::tie(rows[b].participant, rows[b].run, rows[b].push);
   });
   std::map<std::pair<int, std::string>, RelevanceFilter> filters;
+  std::map<std::pair<int, std::string>, std::pair<int, int>> seen;  // run → (last push, pushes before it)
   for (size_t i : order) {
     ScoredFeature& row = rows[i];
+    auto [place, fresh] = seen.try_emplace({row.participant, row.run}, row.push, 0);
+    if (!fresh && place->second.first != row.push) place->second = {row.push, place->second.second + 1};
+    row.run_position = place->second.second;
     auto it = filters.try_emplace({row.participant, row.run}, config.learner.relevance).first;
     row.p_relevant_sequential = row.status == CorrectionStatus::kConverged ? it->second.update(row.feature, row.log_likelihood_ratio)
                                                                            : it->second.posterior(row.feature);

@@ -34,6 +34,7 @@ struct ScoredFeature {
   /// participant and run (records in index order; the config's prior and switch probability).
   /// A push whose u* did not converge leaves it where the earlier pushes put it.
   double p_relevant_sequential = 0.0;
+  int run_position = 0;          ///< this push's place among its run's scored pushes, 0 = first
   CorrectionStatus status = CorrectionStatus::kNotConverged;
   /// ‖u*‖² the authors' β̂ implies: β = K x / (2(‖u_H‖² − x)) ⇒ x = 2β‖u_H‖² / (K + 2β).
   double authorsImpliedUStarNorm2() const { return 2 * authors_beta * u_h_norm2 / (known_count + 2 * authors_beta); }

@@ -91,6 +91,35 @@ TEST(ScoreRecorded, SyntheticFileScoresGoodRecordsAndNamesBadOnes) {
   EXPECT_TRUE(std::filesystem::exists(out + "/report.md"));
 }
 
+// The report's one-feature table: the second push of a run is scored with the first as history.
+TEST(ScoreRecorded, OneFeatureRunsAreSummarisedFromTheirSecondPush) {
+  const Task task = loadTask(test::defaultTask());
+  Eigen::VectorXd u(7);
+  u << 4.0, -5.0, 2.0, 1.0, -0.5, 0.3, 0.1;
+  json pushes = json::array();
+  for (int index : {0, 1}) {
+    json push = record(task, u, 9 + 3 * index, {"table"}, "table");
+    push["run"] = "two_pushes";
+    push["index"] = index;
+    pushes.push_back(push);
+  }
+  test::TempDir dir;
+  const auto result = test::runCli("score-recorded --data " + dir.file("pushes.json", json{{"pushes", pushes}}.dump()) +
+                                   " --out " + dir.path("scored"));
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  std::ifstream csv(dir.path("scored") + "/scores.csv");
+  std::string line;
+  std::vector<double> sequential;
+  std::getline(csv, line);
+  while (std::getline(csv, line)) sequential.push_back(std::stod(line.substr(line.rfind(',') + 1)));
+  ASSERT_EQ(sequential.size(), 2u);
+  const json table = json::parse(result.out)["sequential"]["one_feature_runs"]["table relevant"];
+  EXPECT_EQ(table["pushes"], 2);
+  EXPECT_EQ(table["pushes_from_second"], 1);
+  EXPECT_NEAR(table["mean_p_sequential_from_second"].get<double>(), sequential[1], 1e-12);
+  EXPECT_NEAR(table["mean_p_sequential"].get<double>(), 0.5 * (sequential[0] + sequential[1]), 1e-12);
+}
+
 TEST(ScoreRecorded, NotAPushFileIsAOneLineError) {
   test::TempDir dir;
   const auto result = test::runCli("score-recorded --data " + dir.file("x.json", "{\"runs\": []}") + " --out " + dir.path("o"));

@@ -84,6 +84,18 @@ void writeScoreReport(const std::string& dir, const nlohmann::json& s) {
        << q["runs"] << " runs hold " << q["min_pushes_per_run"] << "–" << q["max_pushes_per_run"]
        << " pushes (median " << q["median_pushes_per_run"] << "): the first push of every run is scored as per push "
        << "(with the filter's prior), so the difference between the two rows of the table comes from later pushes only.\n\n";
+    if (q.contains("one_feature_runs") && !q["one_feature_runs"].empty()) {
+      md << "One-feature robots (K = 1), converged pushes, mean scores by class:\n\n"
+         << "| class | pushes | P(r=1\\|β̂) per push | posterior | pushes from the second | posterior from the second |\n"
+         << "|---|---|---|---|---|---|\n";
+      for (const auto& [name, c] : q["one_feature_runs"].items()) {
+        md << "| " << name << " | " << c["pushes"].get<int>() << " | " << fixed(c["mean_p_relevant"].get<double>(), 3) << " | "
+           << fixed(c["mean_p_sequential"].get<double>(), 3) << " | " << c["pushes_from_second"].get<int>() << " | "
+           << (c["mean_p_sequential_from_second"].is_null() ? std::string("–") : fixed(c["mean_p_sequential_from_second"].get<double>(), 3))
+           << " |\n";
+      }
+      md << "\n";
+    }
   }
   if (plots) {
     md << "## Plots\n\n"

@@ -1,6 +1,7 @@
 // phri score-recorded: the production β-estimator on recorded real pushes, beside the
 // authors' own logged ΔΦ and β̂.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <functional>
@@ -162,6 +163,30 @@ void addScoreRecordedCommand(CLI::App& app) {
     for (const auto& r : rows) run_pushes[{r.participant, r.run}].insert(r.push);
     std::vector<double> per_run;
     for (const auto& [_, pushes] : run_pushes) per_run.push_back(static_cast<double>(pushes.size()));
+    // What the filter makes of the one-feature runs, by class: how close each score comes to
+    // 1 on relevant and 0 on irrelevant pushes, from the run's first and from its second push.
+    nlohmann::json by_class = nlohmann::json::object();
+    {
+      std::map<std::string, std::array<double, 5>> sums;  // n, Σp, Σposterior, n from push 2, Σposterior from push 2
+      for (const auto& r : rows) {
+        if (r.known_count != 1 || r.status != CorrectionStatus::kConverged) continue;
+        auto& a = sums[r.feature + (r.relevant ? " relevant" : " irrelevant")];
+        a[0] += 1;
+        a[1] += r.p_relevant;
+        a[2] += r.p_relevant_sequential;
+        if (r.run_position >= 1) {
+          a[3] += 1;
+          a[4] += r.p_relevant_sequential;
+        }
+      }
+      for (const auto& [name, a] : sums) {
+        by_class[name] = {{"pushes", static_cast<int>(a[0])},
+                          {"mean_p_relevant", a[1] / a[0]},
+                          {"mean_p_sequential", a[2] / a[0]},
+                          {"pushes_from_second", static_cast<int>(a[3])},
+                          {"mean_p_sequential_from_second", a[3] > 0 ? nlohmann::json(a[4] / a[3]) : nlohmann::json()}};
+      }
+    }
     const RelevanceFilterOptions& filter = config.learner.relevance;
     nlohmann::json summary = {
         {"data", o->data},
@@ -182,6 +207,7 @@ void addScoreRecordedCommand(CLI::App& app) {
                         {"median_pushes_per_run", median(per_run)},
                         {"min_pushes_per_run", per_run.empty() ? 0.0 : *std::min_element(per_run.begin(), per_run.end())},
                         {"max_pushes_per_run", per_run.empty() ? 0.0 : *std::max_element(per_run.begin(), per_run.end())},
+                        {"one_feature_runs", by_class},
                         {"prior", filter.prior},
                         {"switch_probability", filter.switch_probability}}},
     };
