@@ -2,7 +2,8 @@
 /// @file
 /// Inference config (deploy/config/inference.yaml): β̂ variant and u* solver, the relevance
 /// model file, the relevance mode (per push or sequential, with the filter's prior and switch
-/// probability), the learning method and per-feature gains.
+/// probability), the misspecification alarm's thresholds, the learning method and per-feature
+/// gains.
 
 #include <string>
 #include <vector>
@@ -25,6 +26,7 @@ struct InferenceConfig {
     v.section("beta", estimator, required());
     v.path("relevance_model", relevance_model_path, required());
     v.section("relevance", learner.relevance);  // optional: which P(r = 1) drives θ̂, the filter's parameters
+    v.section("misspecification", learner.misspecification);  // optional: the alarm's thresholds
     v.section("learning", [&](V& s) {
       s.parsed("method", learner.method, parseLearningMethod);
       s("gains", learner.gains, required());

@@ -1,5 +1,6 @@
 #include <phri/experiment/recorded_scoring.hpp>
 
+#include <algorithm>
 #include <map>
 #include <numeric>
 #include <tuple>
@@ -70,6 +71,68 @@ std::vector<ScoredFeature> scoreRecordedPushes(const RecordedPushFile& data, con
                                                                            : it->second.posterior(row.feature);
   }
   return rows;
+}
+
+RecordedSuggestions suggestForRecordedRuns(const RecordedPushFile& data, const Task& task, const InferenceConfig& config,
+                                           const std::vector<ScoredFeature>& rows, const MisspecificationOptions& options) {
+  const FeatureSet all = task.featureSet();
+  const TrajectoryDeformation deformation(task.deformation_window, task.deformation_mu);
+  RecordedSuggestions out;
+  std::map<std::vector<std::string>, BetaEstimator> estimators;  // candidates, per hypothesis space
+  std::map<int, std::vector<FeatureEstimate>> candidates_of;      // by push
+  std::map<int, const RecordedPush*> push_of;
+  for (const RecordedPush& push : data.pushes) {
+    push_of[push.index] = &push;
+    auto it = estimators.find(push.known);
+    if (it == estimators.end()) {
+      std::vector<std::string> others;
+      for (const std::string& name : all.learnableNames()) {
+        if (std::find(push.known.begin(), push.known.end(), name) == push.known.end()) others.push_back(name);
+      }
+      it = estimators.emplace(push.known, BetaEstimator(all.subset(others), deformation, config.relevance, config.estimator)).first;
+    }
+    Trajectory plan;
+    plan.waypoints = push.plan;
+    plan.times = Eigen::VectorXd::LinSpaced(push.plan.rows(), 0.0, task.waypoint_spacing * (push.plan.rows() - 1));
+    const PushEstimate estimate = it->second.estimateWithWindow(plan, push.window_start, push.u_h);
+    for (const FeatureEstimate& f : estimate.features) {
+      out.candidates.push_back({push.index, f.name, f.status(), f.usable() ? f.u_star_norm2 / estimate.u_h_norm2 : 0.0});
+    }
+    candidates_of[push.index] = estimate.features;
+  }
+  // The known features' rows of each push, runs in order, pushes in index order.
+  std::map<std::pair<int, std::string>, std::map<int, std::vector<const ScoredFeature*>>> runs;
+  for (const ScoredFeature& row : rows) runs[{row.participant, row.run}][row.push].push_back(&row);
+  for (const auto& [key, pushes] : runs) {
+    MisspecificationMonitor monitor(options);
+    RunSuggestion run;
+    run.participant = key.first;
+    run.run = key.second;
+    const RecordedPush& first = *push_of.at(pushes.begin()->first);
+    run.known = first.known;
+    run.corrected = first.corrected;
+    for (const auto& [index, features] : pushes) {
+      std::map<std::string, double> posteriors;
+      std::vector<FeatureEstimate> known;
+      double u_h_norm2 = 0.0;
+      for (const ScoredFeature* row : features) {
+        posteriors[row->feature] = row->p_relevant_sequential;
+        FeatureEstimate f;
+        f.name = row->feature;
+        f.u_star_norm2 = row->u_star_norm2;
+        f.correction.status = row->status;
+        known.push_back(f);
+        u_h_norm2 = row->u_h_norm2;
+      }
+      ++run.pushes;
+      if (monitor.update(posteriors, u_h_norm2, known, candidates_of.at(index)).alarm && run.first_alarm_push < 0) {
+        run.first_alarm_push = run.pushes;
+      }
+    }
+    run.verdict = monitor.verdict();
+    out.runs.push_back(std::move(run));
+  }
+  return out;
 }
 
 }  // namespace phri

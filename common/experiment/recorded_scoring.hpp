@@ -7,6 +7,7 @@
 #include <vector>
 
 #include <phri/config/inference_config.hpp>
+#include <phri/inference/misspecification_monitor.hpp>
 #include <phri/formats/recorded_pushes.hpp>
 #include <phri/task/task_file.hpp>
 
@@ -45,5 +46,36 @@ struct ScoredFeature {
 /// the sequential posterior over each (participant, run) (RelevanceFilter). Rows in file order.
 std::vector<ScoredFeature> scoreRecordedPushes(const RecordedPushFile& data, const Task& task,
                                                const InferenceConfig& config);
+
+/// One recorded push's efficiency ρ = ‖u*_f‖²/‖u_H‖² for a feature the robot did not know.
+struct CandidateEvidence {
+  int push = 0;                  ///< the record's index in the file
+  std::string feature;
+  CorrectionStatus status = CorrectionStatus::kNotConverged;
+  double rho = 0.0;              ///< 0 unless converged
+};
+
+/// The misspecification monitor's verdict over one recorded (participant, run).
+struct RunSuggestion {
+  int participant = -1;
+  std::string run;
+  std::vector<std::string> known;
+  std::string corrected;
+  int pushes = 0;                ///< the run's pushes
+  MisspecificationVerdict verdict;  ///< after the run's last push
+  int first_alarm_push = -1;     ///< 1-based push of the run that first raised the alarm, -1 if none
+};
+
+struct RecordedSuggestions {
+  std::vector<CandidateEvidence> candidates;  ///< per push and candidate, file order
+  std::vector<RunSuggestion> runs;            ///< per run, in (participant, run) order
+};
+
+/// Runs the misspecification monitor over every recorded run: candidates are the task's
+/// learnable features that the record's robot did not know, estimated with the same
+/// estimator options as `rows` (scoreRecordedPushes of the same data, task and config); the
+/// known features' posteriors are the rows' sequential ones.
+RecordedSuggestions suggestForRecordedRuns(const RecordedPushFile& data, const Task& task, const InferenceConfig& config,
+                                           const std::vector<ScoredFeature>& rows, const MisspecificationOptions& options);
 
 }  // namespace phri

@@ -1,5 +1,6 @@
 #include <phri/inference/beta_estimator.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 #include <phri/inference/windowed_feature.hpp>
@@ -43,6 +44,35 @@ PushEstimate BetaEstimator::estimateWithWindow(const Trajectory& plan, int windo
   return estimateAt(plan, window_start, u_h);
 }
 
+FeatureEstimate BetaEstimator::correctionFor(FeatureSet& set, int i, const std::string& name, const Trajectory& plan,
+                                             std::optional<int> window_start, const Eigen::VectorXd& u_h) {
+  FeatureEstimate f;
+  f.name = name;
+  f.u_star = Eigen::VectorXd::Zero(u_h.size());
+  if (!window_start) {
+    f.correction.status = CorrectionStatus::kNoFeatureChange;
+    f.correction.u = f.u_star;
+    return f;
+  }
+  WindowedFeature windowed(set.feature(i), set.kinematics(), plan.waypoints, *window_start, deformation_);
+  f.delta_phi = windowed.value(u_h) - windowed.value(Eigen::VectorXd::Zero(u_h.size()));
+  f.correction = solver_->solve(windowed, f.delta_phi, u_h, options_.tolerances);
+  f.u_star = f.correction.u;
+  f.u_star_norm2 = f.u_star.squaredNorm();
+  return f;
+}
+
+void BetaEstimator::setCandidates(const FeatureSet& candidates) {
+  FeatureSet learnable = candidates.subset(candidates.learnableNames());
+  std::vector<std::string> others;
+  for (const auto& name : learnable.names()) {
+    if (std::find(names_.begin(), names_.end(), name) == names_.end()) others.push_back(name);
+  }
+  candidates_.reset();
+  candidates_.emplace(learnable.subset(others));
+  candidate_names_ = candidates_->names();
+}
+
 PushEstimate BetaEstimator::estimateAt(const Trajectory& plan, std::optional<int> window_start,
                                        const Eigen::VectorXd& u_h) {
   PHRI_EXPECT(u_h.size() == plan.dof(), "u_H has one torque per joint of the plan");
@@ -55,21 +85,7 @@ PushEstimate BetaEstimator::estimateAt(const Trajectory& plan, std::optional<int
   const int dimension = options_.variant == BetaVariant::kAuthors ? static_cast<int>(names_.size())
                                                                  : static_cast<int>(u_h.size());
   for (int i = 0; i < known_.size(); ++i) {
-    FeatureEstimate f;
-    f.name = names_[i];
-    f.u_star = Eigen::VectorXd::Zero(u_h.size());
-    if (!estimate.window_start) {
-      f.correction.status = CorrectionStatus::kNoFeatureChange;
-      f.correction.u = f.u_star;
-      estimate.features.push_back(f);
-      continue;
-    }
-    WindowedFeature windowed(known_.feature(i), known_.kinematics(), plan.waypoints, *estimate.window_start,
-                             deformation_);
-    f.delta_phi = windowed.value(u_h) - windowed.value(Eigen::VectorXd::Zero(u_h.size()));
-    f.correction = solver_->solve(windowed, f.delta_phi, u_h, options_.tolerances);
-    f.u_star = f.correction.u;
-    f.u_star_norm2 = f.u_star.squaredNorm();
+    FeatureEstimate f = correctionFor(known_, i, names_[static_cast<size_t>(i)], plan, estimate.window_start, u_h);
     if (f.usable()) {
       f.beta = betaHat(options_.variant, estimate.u_h_norm2, f.u_star_norm2, dimension);
       // The fits of a robot with this many known features, if the model has them (by_k).
@@ -78,6 +94,10 @@ PushEstimate BetaEstimator::estimateAt(const Trajectory& plan, std::optional<int
       f.p_relevant = relevance_.probabilityRelevant(f.name, f.beta, k);
     }
     estimate.features.push_back(f);
+  }
+  for (int i = 0; candidates_ && i < candidates_->size(); ++i) {
+    estimate.candidates.push_back(
+        correctionFor(*candidates_, i, candidate_names_[static_cast<size_t>(i)], plan, estimate.window_start, u_h));
   }
   return estimate;
 }

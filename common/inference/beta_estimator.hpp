@@ -58,6 +58,12 @@ class BetaEstimator {
   /// waypoints window_start .. window_start + n − 1 move. Throws InputError if they do not fit.
   PushEstimate estimateWithWindow(const Trajectory& plan, int window_start, const Eigen::VectorXd& u_h);
 
+  /// Candidate features (FeatureSet of the task; non-learnable and known ones are left out):
+  /// every estimate also carries their u*_H (PushEstimate::candidates), for the
+  /// misspecification monitor. Empty by default.
+  void setCandidates(const FeatureSet& candidates);
+  const std::vector<std::string>& candidateNames() const { return candidate_names_; }
+
   const std::vector<std::string>& featureNames() const { return names_; }
   const TrajectoryDeformation& deformation() const { return deformation_; }
   const RelevanceModel& relevance() const { return relevance_; }
@@ -65,9 +71,14 @@ class BetaEstimator {
 
  private:
   PushEstimate estimateAt(const Trajectory& plan, std::optional<int> window_start, const Eigen::VectorXd& u_h);
+  /// ΔΦ and u*_H (eq. 5) of feature i of `set`; no β̂.
+  FeatureEstimate correctionFor(FeatureSet& set, int i, const std::string& name, const Trajectory& plan,
+                                std::optional<int> window_start, const Eigen::VectorXd& u_h);
 
   FeatureSet known_;
   std::vector<std::string> names_;
+  std::optional<FeatureSet> candidates_;
+  std::vector<std::string> candidate_names_;
   TrajectoryDeformation deformation_;
   RelevanceModel relevance_;
   BetaEstimatorOptions options_;

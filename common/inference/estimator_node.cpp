@@ -86,7 +86,7 @@ BetaEstimatorNode::Result BetaEstimatorNode::onInteraction(const InteractionEven
   report.plan_id = peak.plan_id;
   report.trajectory_time = peak.trajectory_time;
   try {
-    report.estimate = estimator_.estimate(peak_plan->trajectory, std::max(0.0, peak.trajectory_time), peak.u_h);
+    report.estimate = estimator_->estimate(peak_plan->trajectory, std::max(0.0, peak.trajectory_time), peak.u_h);
   } catch (const InputError& e) {
     result.dropped = what + ": " + e.what();
     return result;

@@ -37,13 +37,20 @@ class BetaEstimatorNode {
   /// plan's, a utime off its time on the plan) are dropped with the reason.
   Result onInteraction(const InteractionEvent& event);
 
-  const BetaEstimator& estimator() const { return estimator_; }
+  /// Another hypothesis space (an accepted feature): later pushes are estimated with
+  /// `estimator`; the remembered plans are kept.
+  void replaceEstimator(BetaEstimator estimator) {
+    estimator_.reset();
+    estimator_.emplace(std::move(estimator));
+  }
+  const BetaEstimator& estimator() const { return *estimator_; }
+  BetaEstimator& estimator() { return *estimator_; }
   int64_t lastSeqHandled() const { return last_seq_; }
 
  private:
   const TimedPlan* findPlan(int64_t plan_id) const;
 
-  BetaEstimator estimator_;
+  std::optional<BetaEstimator> estimator_;  // always set; optional only to be replaceable
   size_t remembered_plans_;
   std::deque<TimedPlan> plans_;  // oldest first
   int64_t newest_plan_id_ = -1;

@@ -90,7 +90,7 @@ ThetaState loadThetaState(const std::string& path) {
 }
 
 ThetaLearnerNode::ThetaLearnerNode(ThetaLearner learner, std::string state_path)
-    : learner_(std::move(learner)), state_path_(std::move(state_path)) {
+    : learner_(std::move(learner)), monitor_(learner_.config().misspecification), state_path_(std::move(state_path)) {
   state_.features = learner_.featureNames();
   state_.theta = learner_.theta();
   state_.method = learner_.config().method;
@@ -99,9 +99,11 @@ ThetaLearnerNode::ThetaLearnerNode(ThetaLearner learner, std::string state_path)
   syncRelevance();
   if (!state_path_.empty() && std::filesystem::exists(state_path_)) {
     const ThetaState saved = loadThetaState(state_path_);
-    if (saved.features != state_.features) {
-      throw InputError(state_path_, "holds θ̂ for other features than this learner's");
-    }
+    // The configured features first, then any accepted at run time.
+    const bool extends = saved.features.size() >= state_.features.size() &&
+                         std::equal(state_.features.begin(), state_.features.end(), saved.features.begin());
+    if (!extends) throw InputError(state_path_, "holds θ̂ for other features than this learner's");
+    for (size_t i = state_.features.size(); i < saved.features.size(); ++i) learner_.addFeature(saved.features[i], 0.0);
     learner_.setTheta(saved.theta);
     learner_.filter().restore(saved.relevance_log_odds, state_path_);
     state_ = saved;
@@ -142,6 +144,19 @@ bool ThetaLearnerNode::adopt(const ThetaState& heard) {
   return true;
 }
 
+ThetaState ThetaLearnerNode::acceptFeature(const std::string& feature) {
+  learner_.addFeature(feature, 0.0);
+  state_.features = learner_.featureNames();
+  state_.theta = learner_.theta();
+  state_.p_relevant.conservativeResize(state_.theta.size());
+  state_.p_relevant[state_.theta.size() - 1] = std::nan("");
+  ++state_.seq;
+  syncRelevance();
+  monitor_.reset();
+  if (!state_path_.empty()) saveThetaState(state_, state_path_);
+  return state_;
+}
+
 ThetaLearnerNode::Result ThetaLearnerNode::onEstimate(const BetaReport& report) {
   Result result;
   const std::string what = "estimate of interaction " + std::to_string(report.interaction_seq);
@@ -167,12 +182,19 @@ ThetaLearnerNode::Result ThetaLearnerNode::onEstimate(const BetaReport& report) 
   if (goal.size() > 0) {
     if (state_.task_goal.size() > 0 && !sameGoal(goal, state_.task_goal)) {
       learner_.startTask();
+      monitor_.reset();
     }
     state_.task_goal = goal;
   }
   result.update = learner_.update(report.estimate);
   state_.p_relevant = result.update.p_relevant;
   syncRelevance();
+  std::map<std::string, double> posteriors;
+  for (const std::string& name : state_.features) posteriors[name] = learner_.filter().posterior(name);
+  const int counted = monitor_.verdict().pushes;
+  const MisspecificationVerdict& verdict =
+      monitor_.update(posteriors, report.estimate.u_h_norm2, report.estimate.features, report.estimate.candidates);
+  if (verdict.pushes > counted) result.verdict = verdict;
   state_.interaction_seq = report.interaction_seq;
   state_.utime = report.utime;
   if (result.update.changed()) {

@@ -14,6 +14,7 @@
 #include <optional>
 #include <string>
 
+#include <phri/inference/misspecification_monitor.hpp>
 #include <phri/inference/theta_learner.hpp>
 #include <phri/messages/beta_estimate.hpp>
 #include <phri/messages/theta.hpp>
@@ -28,14 +29,17 @@ ThetaState loadThetaState(const std::string& path);
 
 class ThetaLearnerNode {
  public:
-  /// Starts from `initial` unless `state_path` (may be empty) holds a θ̂ for the same features,
-  /// which it resumes. A state file for other features is an InputError naming it.
+  /// Starts from `initial` unless `state_path` (may be empty) holds a θ̂ for the same features
+  /// (or for them and features accepted later, acceptFeature), which it resumes. A state file
+  /// for other features is an InputError naming it.
   ThetaLearnerNode(ThetaLearner learner, std::string state_path);
 
   struct Result {
     std::optional<ThetaState> changed;   ///< θ̂ after a change (persisted before it is returned)
     std::optional<std::string> dropped;  ///< why the estimate was ignored; state untouched
     ThetaUpdate update;                  ///< per-feature detail when applied
+    /// The misspecification monitor after this push (applied pushes with a converged feature).
+    std::optional<MisspecificationVerdict> verdict;
   };
   /// One β-estimate: applied once, in utime order (a push is known by its utime: a restarted
   /// monitor counts seqs from 1 again); dropped unless it names exactly the learner's features.
@@ -46,6 +50,12 @@ class ThetaLearnerNode {
   /// filter's state rebuilt from its posteriors. Returns whether it was.
   bool adopt(const ThetaState& heard);
 
+  /// Adds `feature` to the hypothesis space with θ̂ = 0 (an accepted suggestion): persisted, so
+  /// a restarted learner keeps it; the monitor starts over for the new space. Returns the new
+  /// state. Throws InputError if it is known already or has no learning gains.
+  ThetaState acceptFeature(const std::string& feature);
+
+  const MisspecificationMonitor& monitor() const { return monitor_; }
   const ThetaState& state() const { return state_; }
   const ThetaLearner& learner() const { return learner_; }
   bool resumed() const { return resumed_; }
@@ -54,6 +64,7 @@ class ThetaLearnerNode {
   void syncRelevance();  // state_'s filter fields from learner_'s filter
 
   ThetaLearner learner_;
+  MisspecificationMonitor monitor_;
   std::string state_path_;
   ThetaState state_;
   bool resumed_ = false;

@@ -1,5 +1,6 @@
 #include <phri/inference/theta_learner.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 #include <phri/util/error.hpp>
@@ -21,6 +22,17 @@ void ThetaLearner::setTheta(const Eigen::VectorXd& theta) {
   }
   if (!theta.allFinite()) throw InputError("θ̂", "contains a non-finite weight");
   theta_ = theta;
+}
+
+void ThetaLearner::addFeature(const std::string& feature, double theta) {
+  if (std::find(features_.begin(), features_.end(), feature) != features_.end()) {
+    throw InputError("feature '" + feature + "'", "is already in the hypothesis space");
+  }
+  if (!config_.gains.count(feature)) throw InputError("learning gains", "none configured for feature '" + feature + "'");
+  if (!std::isfinite(theta)) throw InputError("initial weight of '" + feature + "'", "is not finite");
+  features_.push_back(feature);
+  theta_.conservativeResize(theta_.size() + 1);
+  theta_[theta_.size() - 1] = theta;
 }
 
 ThetaUpdate ThetaLearner::update(const PushEstimate& estimate) {

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include <phri/inference/beta_estimator.hpp>
+#include <phri/inference/misspecification_monitor.hpp>
 #include <phri/inference/relevance_filter.hpp>
 #include <phri/inference/theta_update.hpp>
 
@@ -19,6 +20,8 @@ struct LearnerConfig {
   std::map<std::string, LearningGains> gains;  ///< per feature name
   /// Which P(r = 1) drives eq. 13 (per push or the filter's posterior), and the filter.
   RelevanceFilterOptions relevance;
+  /// The misspecification alarm over the task's pushes (ThetaLearnerNode).
+  MisspecificationOptions misspecification;
 };
 
 struct ThetaUpdate {
@@ -49,6 +52,9 @@ class ThetaLearner {
   const std::vector<std::string>& featureNames() const { return features_; }
   const Eigen::VectorXd& theta() const { return theta_; }
   void setTheta(const Eigen::VectorXd& theta);
+  /// Grows the hypothesis space by `feature` with weight `theta` (an accepted suggestion of
+  /// the misspecification monitor). Throws InputError if it is known already or has no gains.
+  void addFeature(const std::string& feature, double theta);
   const LearnerConfig& config() const { return config_; }
 
  private:

@@ -51,6 +51,9 @@ struct PushEstimate {
   std::optional<int> window_start;  ///< first deformed waypoint; nullopt: too close to the end
   double u_h_norm2 = 0.0;
   std::vector<FeatureEstimate> features;
+  /// Features the robot does not know but the task defines (BetaEstimator::setCandidates):
+  /// ΔΦ and u*_H only (β̂, P and the ratio stay 0), for the misspecification monitor.
+  std::vector<FeatureEstimate> candidates;
   /// The deformed plan's last waypoint (its goal, rad): the learner's task key (a push on a
   /// plan with another goal starts a new task for the relevance filter). Empty when unknown.
   Eigen::VectorXd goal;

@@ -6,10 +6,12 @@
 #include <filesystem>
 #include <functional>
 #include <fstream>
+#include <iomanip>
 #include <iostream>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <set>
+#include <sstream>
 
 #include <phri/experiment/recorded_scoring.hpp>
 #include <phri/formats/trajectory_file.hpp>
@@ -68,12 +70,61 @@ void writeSamples(const std::vector<ScoredFeature>& rows, BetaVariant variant, c
   }
 }
 
+std::string joined(const std::vector<std::string>& names) {
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "" : "+") + n;
+  return out;
+}
+
+/// suggestions.csv and candidates.csv; returns the summary: alarm and naming rates by class.
+nlohmann::json writeSuggestions(const RecordedSuggestions& s, const MisspecificationOptions& options, const std::string& dir) {
+  std::ofstream candidates(dir + "/candidates.csv");
+  candidates.precision(17);
+  candidates << "push,feature,status,rho\n";
+  for (const auto& c : s.candidates) candidates << c.push << "," << c.feature << "," << toString(c.status) << "," << c.rho << "\n";
+  std::ofstream csv(dir + "/suggestions.csv");
+  csv.precision(6);
+  csv << "participant,run,known,corrected,pushes_used,alarm,suggested,evidence,first_alarm_push\n";
+  // Runs by what the person corrected relative to what the robot knew.
+  std::map<std::string, std::map<std::string, int>> confusion;  // corrected (not known) → suggested
+  int relevant_runs = 0, false_alarms = 0;
+  std::map<std::string, std::array<int, 3>> by_corrected;  // runs, alarms, alarms within 3 pushes
+  for (const auto& run : s.runs) {
+    std::ostringstream evidence;
+    evidence << std::fixed << std::setprecision(3);
+    for (const auto& [name, rho] : run.verdict.candidate_evidence) evidence << (evidence.tellp() > 0 ? " " : "") << name << "=" << rho;
+    csv << run.participant << "," << run.run << "," << joined(run.known) << "," << run.corrected << "," << run.verdict.evidence_pushes
+        << "," << run.verdict.alarm << "," << run.verdict.suggestion << ",\"" << evidence.str() << "\"," << run.first_alarm_push << "\n";
+    const bool relevant = std::find(run.known.begin(), run.known.end(), run.corrected) != run.known.end();
+    const bool alarmed = run.first_alarm_push > 0;
+    if (relevant) {
+      ++relevant_runs;
+      false_alarms += alarmed;
+      continue;
+    }
+    auto& counts = by_corrected[run.corrected];
+    ++counts[0];
+    counts[1] += alarmed;
+    counts[2] += alarmed && run.first_alarm_push <= 3;
+    if (alarmed) ++confusion[run.corrected][run.verdict.suggestion];
+  }
+  nlohmann::json rates = nlohmann::json::object();
+  for (const auto& [corrected, c] : by_corrected) rates[corrected] = {{"runs", c[0]}, {"alarms", c[1]}, {"alarms_within_3", c[2]}};
+  return {{"options", {{"alarm_below", options.alarm_below}, {"alarm_after", options.alarm_after},
+                       {"evidence_pushes", options.evidence_pushes}, {"explain_min", options.explain_min}}},
+          {"relevant_runs", relevant_runs},
+          {"false_alarms", false_alarms},
+          {"irrelevant", rates},
+          {"confusion_alarmed", confusion}};
+}
+
 }  // namespace
 
 void addScoreRecordedCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand("score-recorded", "re-score recorded human pushes (authors' pilot-data schema) with phri's β-estimator");
   struct Options {
     std::string data, variant = "authors", relevance, out, task, config;
+    bool suggest = false;
   };
   auto o = std::make_shared<Options>();
   cmd->add_option("--data", o->data, "recorded pushes JSON")->required();
@@ -82,6 +133,8 @@ void addScoreRecordedCommand(CLI::App& app) {
   cmd->add_option("--out", o->out, "output directory")->required();
   cmd->add_option("--task", o->task, "task YAML (default: the shipped default task)");
   cmd->add_option("--config", o->config, "inference config YAML (default: the shipped one)");
+  cmd->add_flag("--suggest", o->suggest,
+                "also run the misspecification monitor over every run: DIR/suggestions.csv, DIR/candidates.csv");
   cmd->callback([o] {
     const Task task = loadTask(o->task.empty() ? dataPath("tasks/default.yaml") : o->task);
     InferenceConfig config = loadInferenceConfig(o->config.empty() ? defaultInferenceConfigPath() : o->config);
@@ -211,6 +264,8 @@ void addScoreRecordedCommand(CLI::App& app) {
                         {"prior", filter.prior},
                         {"switch_probability", filter.switch_probability}}},
     };
+    if (o->suggest) summary["misspecification"] = writeSuggestions(suggestForRecordedRuns(data, task, config, rows, config.learner.misspecification),
+                                                                   config.learner.misspecification, o->out);
     std::ofstream(o->out + "/summary.json") << summary.dump(2) << "\n";
     writeScoreReport(o->out, summary);
     std::cout << summary.dump(2) << "\n";

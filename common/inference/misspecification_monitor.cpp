@@ -1,0 +1,89 @@
+#include <phri/inference/misspecification_monitor.hpp>
+
+#include <algorithm>
+
+#include <phri/util/error.hpp>
+
+namespace phri {
+namespace {
+
+/// ρ of one feature's estimate; nullopt when the solve says nothing (not converged, no push).
+/// A feature the push does not change (ΔΦ = 0) or cannot reach explains none of it: ρ = 0.
+std::optional<double> efficiency(const FeatureEstimate& f, double u_h_norm2) {
+  switch (f.status()) {
+    case CorrectionStatus::kConverged:
+      return std::clamp(f.u_star_norm2 / u_h_norm2, 0.0, 1.0);
+    case CorrectionStatus::kNoFeatureChange:
+    case CorrectionStatus::kUnreachable:
+      return 0.0;
+    case CorrectionStatus::kNotConverged:
+    case CorrectionStatus::kNoPush:
+      return std::nullopt;
+  }
+  return std::nullopt;
+}
+
+void accumulate(std::map<std::string, std::pair<double, int>>& sums, const std::vector<FeatureEstimate>& estimates,
+                double u_h_norm2) {
+  for (const FeatureEstimate& f : estimates) {
+    if (const auto rho = efficiency(f, u_h_norm2)) {
+      auto& [sum, count] = sums[f.name];
+      sum += *rho;
+      ++count;
+    }
+  }
+}
+
+std::map<std::string, double> means(const std::map<std::string, std::pair<double, int>>& sums) {
+  std::map<std::string, double> out;
+  for (const auto& [name, s] : sums) {
+    if (s.second > 0) out[name] = s.first / s.second;
+  }
+  return out;
+}
+
+}  // namespace
+
+MisspecificationMonitor::MisspecificationMonitor(MisspecificationOptions options) : options_(options) {
+  schema::check(options_, "misspecification monitor");
+}
+
+void MisspecificationMonitor::reset() {
+  known_sums_.clear();
+  candidate_sums_.clear();
+  verdict_ = MisspecificationVerdict{};
+}
+
+const MisspecificationVerdict& MisspecificationMonitor::update(const std::map<std::string, double>& known_posteriors,
+                                                               double u_h_norm2, const std::vector<FeatureEstimate>& known,
+                                                               const std::vector<FeatureEstimate>& candidates) {
+  const bool counted = u_h_norm2 > 0.0 && std::any_of(known.begin(), known.end(), [](const FeatureEstimate& f) { return f.usable(); });
+  if (!counted) return verdict_;
+  ++verdict_.pushes;
+  const bool all_below = !known_posteriors.empty() &&
+                         std::all_of(known_posteriors.begin(), known_posteriors.end(),
+                                     [&](const auto& p) { return p.second < options_.alarm_below; });
+  verdict_.pushes_below = all_below ? verdict_.pushes_below + 1 : 0;
+  if (verdict_.evidence_pushes < options_.evidence_pushes) {
+    accumulate(known_sums_, known, u_h_norm2);
+    accumulate(candidate_sums_, candidates, u_h_norm2);
+    ++verdict_.evidence_pushes;
+  }
+  decide();
+  return verdict_;
+}
+
+void MisspecificationMonitor::decide() {
+  verdict_.alarm = options_.enabled && verdict_.pushes_below >= options_.alarm_after;
+  verdict_.candidate_evidence = means(candidate_sums_);
+  verdict_.known_evidence = means(known_sums_);
+  double best_known = 0.0;
+  for (const auto& [_, rho] : verdict_.known_evidence) best_known = std::max(best_known, rho);
+  const auto best = std::max_element(verdict_.candidate_evidence.begin(), verdict_.candidate_evidence.end(),
+                                     [](const auto& a, const auto& b) { return a.second < b.second; });
+  const bool explains = best != verdict_.candidate_evidence.end() && best->second >= options_.explain_min &&
+                        best->second > best_known;
+  verdict_.suggestion = explains ? best->first : kUnexplained;
+}
+
+}  // namespace phri

@@ -1,0 +1,96 @@
+#pragma once
+/// @file
+/// Misspecification alarm: notices when a task's corrections keep looking irrelevant to every
+/// feature the robot knows, and names the candidate feature (one the task defines but the
+/// robot does not optimise) that explains them best — or says none does.
+///
+/// Bobu et al. (2018) stop at "learn less from corrections the robot cannot explain"
+/// (eq. 13 with P(r | β̂)); their follow-up (FERL, Bobu et al. 2021) asks the person for
+/// feature traces to learn a new feature. Between the two: the robot checks the candidates it
+/// already has.
+///
+/// Evidence per feature f and push t is the push's efficiency for that feature,
+/// ρ_f = ‖u*_f‖² / ‖u_H‖² ∈ [0, 1]: the share of the push's energy that the smallest push
+/// producing the same ΔΦ_f would need (eq. 5's u*). It does not scale with the hypothesis-space
+/// size K (β̂ does, through its factor K), so known and candidate features compare on one scale.
+///  - Alarm: the relevance posterior P(r_i = 1 | β̂_1..β̂_t) (RelevanceFilter) of every known
+///    feature i has been below `alarm_below` for the last `alarm_after` converged pushes of
+///    the task.
+///  - Suggestion: the candidate with the largest mean ρ over the task's first `evidence_pushes`
+///    converged pushes; "unexplained" when that mean is below `explain_min`, or not above the
+///    best known feature's mean ρ over the same pushes (a candidate must explain the pushes
+///    better than what the robot already knows).
+/// Both are re-evaluated after every push, so the suggestion can change while the alarm stands.
+/// docs/misspecification.md has the thresholds' derivation from the pilot pushes.
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <phri/messages/beta_estimate.hpp>
+#include <phri/util/schema.hpp>
+
+namespace phri {
+
+struct MisspecificationOptions {
+  bool enabled = true;
+  double alarm_below = 0.5;   ///< known posteriors below this count toward the alarm
+  int alarm_after = 2;        ///< consecutive such pushes of a task that raise it
+  int evidence_pushes = 3;    ///< the task's first pushes whose ρ names the candidate
+  double explain_min = 0.3;   ///< mean ρ a candidate needs to be named
+
+  template <class V>
+  void visit(V& v) {
+    using namespace schema;
+    v("enabled", enabled);
+    v("alarm_below", alarm_below, above(0.0) & atMost(1.0));
+    v("alarm_after", alarm_after, atLeast(1));
+    v("evidence_pushes", evidence_pushes, atLeast(1));
+    v("explain_min", explain_min, nonNegative() & atMost(1.0));
+  }
+};
+
+/// The monitor's verdict after a push.
+struct MisspecificationVerdict {
+  bool alarm = false;
+  /// The candidate that explains the task's pushes best, or "unexplained"; empty while fewer
+  /// than one push has been seen.
+  std::string suggestion;
+  std::map<std::string, double> candidate_evidence;  ///< mean ρ per candidate over the evidence pushes
+  std::map<std::string, double> known_evidence;      ///< mean ρ per known feature, same pushes
+  int pushes_below = 0;       ///< consecutive pushes with every known posterior below alarm_below
+  int evidence_pushes = 0;    ///< pushes the evidence is based on
+  int pushes = 0;             ///< converged pushes of the task so far
+};
+
+class MisspecificationMonitor {
+ public:
+  static constexpr const char* kUnexplained = "unexplained";
+
+  /// Throws InputError naming the option when one is out of range.
+  explicit MisspecificationMonitor(MisspecificationOptions options = {});
+
+  /// A new task: no pushes, no alarm.
+  void reset();
+
+  /// One push. `known_posteriors`: P(r_i = 1 | the task's pushes) of every known feature after
+  /// this push; `known` and `candidates`: the push's estimates for the known and the candidate
+  /// features (only converged ones count). A push in which no known feature converged is not
+  /// counted (like the relevance filter, it leaves the state as it was).
+  const MisspecificationVerdict& update(const std::map<std::string, double>& known_posteriors, double u_h_norm2,
+                                        const std::vector<FeatureEstimate>& known,
+                                        const std::vector<FeatureEstimate>& candidates);
+
+  const MisspecificationVerdict& verdict() const { return verdict_; }
+  const MisspecificationOptions& options() const { return options_; }
+
+ private:
+  void decide();
+
+  MisspecificationOptions options_;
+  std::map<std::string, std::pair<double, int>> known_sums_, candidate_sums_;  // Σρ, pushes
+  MisspecificationVerdict verdict_;
+};
+
+}  // namespace phri

@@ -1,0 +1,178 @@
+// The misspecification monitor: alarm when pushes keep looking irrelevant to every known
+// feature, and which candidate feature explains them — on pushes made along real features'
+// gradients through the production estimator.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include <phri/inference/learner_node.hpp>
+#include <phri/inference/misspecification_monitor.hpp>
+#include <phri/inference/windowed_feature.hpp>
+#include <phri/util/error.hpp>
+#include "inference_support.hpp"
+
+namespace phri {
+namespace {
+
+using test::Fixture;
+
+constexpr double kPushTime = 4.0;
+
+// A robot that knows only the cup; the task's other features are its candidates.
+class MonitorTest : public ::testing::Test {
+ protected:
+  MonitorTest() : estimator_(fx_.features.subset({"cup"}), fx_.deformation, fx_.config.relevance, fx_.config.estimator) {
+    estimator_.setCandidates(fx_.features);
+  }
+
+  /// A push of `size` N·m along the steepest descent of `feature` through the deformation.
+  Eigen::VectorXd alongFeature(const std::string& feature, double size = 8.0) {
+    const int start = *fx_.deformation.windowStart(fx_.plan, kPushTime);
+    WindowedFeature w(fx_.features.feature(fx_.features.find(feature)), fx_.features.kinematics(), fx_.plan.waypoints, start,
+                      fx_.deformation);
+    Eigen::VectorXd g(7);
+    w.value(Eigen::VectorXd::Zero(7), g);
+    return -size * g.normalized();
+  }
+
+  /// The learner's view of a push: the cup's posterior after it, then the monitor.
+  const MisspecificationVerdict& feed(MisspecificationMonitor& monitor, RelevanceFilter& filter, const Eigen::VectorXd& u) {
+    const PushEstimate e = estimator_.estimate(fx_.plan, kPushTime, u);
+    std::map<std::string, double> posteriors;
+    for (const auto& f : e.features) {
+      posteriors[f.name] = f.usable() ? filter.update(f.name, f.log_likelihood_ratio) : filter.posterior(f.name);
+    }
+    return monitor.update(posteriors, e.u_h_norm2, e.features, e.candidates);
+  }
+
+  Fixture fx_;
+  BetaEstimator estimator_;
+};
+
+TEST_F(MonitorTest, EstimatesCarryEveryUnknownLearnableFeatureAsACandidate) {
+  const PushEstimate e = estimator_.estimate(fx_.plan, kPushTime, alongFeature("table"));
+  std::vector<std::string> names;
+  for (const auto& c : e.candidates) names.push_back(c.name);
+  EXPECT_EQ(names, (std::vector<std::string>{"table", "laptop", "human", "origin"}));  // task order
+  ASSERT_EQ(e.candidates[0].status(), CorrectionStatus::kConverged);
+  // A push straight down the table's gradient is all table: ρ = ‖u*‖²/‖u_H‖² ≈ 1.
+  EXPECT_GT(e.candidates[0].u_star_norm2 / e.u_h_norm2, 0.99);
+}
+
+TEST_F(MonitorTest, RelevantPushesRaiseNoAlarm) {
+  MisspecificationMonitor monitor;
+  RelevanceFilter filter(fx_.config.learner.relevance);
+  for (int i = 0; i < 5; ++i) EXPECT_FALSE(feed(monitor, filter, alongFeature("cup", 4.0 + i)).alarm) << "push " << i;
+  EXPECT_EQ(monitor.verdict().pushes, 5);
+  EXPECT_EQ(monitor.verdict().pushes_below, 0);
+}
+
+TEST_F(MonitorTest, PushesOnAnUnknownFeatureRaiseTheAlarmAfterTheConfiguredPushesAndNameIt) {
+  MisspecificationOptions options;
+  options.alarm_after = 3;
+  MisspecificationMonitor monitor(options);
+  RelevanceFilter filter(fx_.config.learner.relevance);
+  EXPECT_FALSE(feed(monitor, filter, alongFeature("table", 8.0)).alarm);
+  EXPECT_FALSE(feed(monitor, filter, alongFeature("table", 9.0)).alarm);
+  const MisspecificationVerdict& v = feed(monitor, filter, alongFeature("table", 10.0));
+  EXPECT_TRUE(v.alarm);
+  EXPECT_EQ(v.pushes_below, 3);
+  EXPECT_EQ(v.suggestion, "table");
+  EXPECT_GT(v.candidate_evidence.at("table"), 0.99);
+  EXPECT_EQ(v.evidence_pushes, 3);
+}
+
+TEST_F(MonitorTest, RandomDirectionPushesAreUnexplained) {
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  MisspecificationMonitor monitor;
+  RelevanceFilter filter(fx_.config.learner.relevance);
+  for (int i = 0; i < 3; ++i) {
+    Eigen::VectorXd u(7);
+    for (int j = 0; j < 7; ++j) u[j] = normal(rng);
+    feed(monitor, filter, 8.0 * u.normalized());
+  }
+  EXPECT_EQ(monitor.verdict().suggestion, MisspecificationMonitor::kUnexplained);
+  for (const auto& [name, rho] : monitor.verdict().candidate_evidence) EXPECT_LT(rho, 0.3) << name;
+}
+
+TEST_F(MonitorTest, ACandidateMustExplainThePushesBetterThanTheKnownFeature) {
+  MisspecificationMonitor monitor;
+  RelevanceFilter filter(fx_.config.learner.relevance);
+  feed(monitor, filter, alongFeature("cup"));
+  // Cup pushes are explained by the cup itself, whatever a candidate gets.
+  EXPECT_EQ(monitor.verdict().suggestion, MisspecificationMonitor::kUnexplained);
+  EXPECT_GT(monitor.verdict().known_evidence.at("cup"), 0.99);
+}
+
+TEST_F(MonitorTest, ResetStartsATaskAfresh) {
+  MisspecificationMonitor monitor;
+  RelevanceFilter filter(fx_.config.learner.relevance);
+  for (int i = 0; i < 3; ++i) feed(monitor, filter, alongFeature("table"));
+  ASSERT_TRUE(monitor.verdict().alarm);
+  monitor.reset();
+  EXPECT_FALSE(monitor.verdict().alarm);
+  EXPECT_EQ(monitor.verdict().pushes, 0);
+  EXPECT_TRUE(monitor.verdict().candidate_evidence.empty());
+}
+
+TEST_F(MonitorTest, APushWithNothingConvergedChangesNothing) {
+  MisspecificationMonitor monitor;
+  RelevanceFilter filter(fx_.config.learner.relevance);
+  feed(monitor, filter, alongFeature("table"));
+  const MisspecificationVerdict before = monitor.verdict();
+  // Too late in the plan to deform: no feature converges.
+  const PushEstimate late = estimator_.estimate(fx_.plan, 19.5, alongFeature("table"));
+  monitor.update({{"cup", 0.1}}, late.u_h_norm2, late.features, late.candidates);
+  EXPECT_EQ(monitor.verdict().pushes, before.pushes);
+  EXPECT_EQ(monitor.verdict().pushes_below, before.pushes_below);
+}
+
+TEST(MisspecificationOptions, OutOfRangeOptionsAreRefusedByName) {
+  MisspecificationOptions options;
+  options.alarm_after = 0;
+  EXPECT_NE(test::errorOf([&] { MisspecificationMonitor m(options); }).find("alarm_after"), std::string::npos);
+  options = {};
+  options.explain_min = 1.5;
+  EXPECT_NE(test::errorOf([&] { MisspecificationMonitor m(options); }).find("explain_min"), std::string::npos);
+}
+
+// In the θ-learner: the monitor follows the learner's task boundary, and an accepted feature
+// joins θ̂ at 0 and survives a restart.
+TEST(LearnerMonitor, TaskBoundaryResetsTheMonitorAndAcceptedFeaturesPersist) {
+  test::TempDir dir;
+  const std::string path = dir.path("theta.json");
+  LearnerConfig config = test::sequentialConfig();
+  config.misspecification.alarm_after = 1;
+  ThetaLearnerNode node(ThetaLearner({"table"}, Eigen::VectorXd::Zero(1), config), path);
+  Eigen::VectorXd goal = Eigen::VectorXd::Zero(7);
+  // Strong evidence against the table: every push counts toward the alarm.
+  auto pushed = [](int64_t utime, double llr, const Eigen::VectorXd& goal) {
+    BetaReport r = test::report(utime, llr, goal);
+    r.estimate.u_h_norm2 = 16.0;
+    return r;
+  };
+  auto r1 = node.onEstimate(pushed(1000, -5.0, goal));
+  ASSERT_TRUE(r1.verdict);
+  EXPECT_TRUE(r1.verdict->alarm);
+  goal[0] = 0.5;  // another goal: another task
+  auto r2 = node.onEstimate(pushed(2000, 5.0, goal));
+  ASSERT_TRUE(r2.verdict);
+  EXPECT_FALSE(r2.verdict->alarm);
+  EXPECT_EQ(r2.verdict->pushes, 1);
+
+  const ThetaState accepted = node.acceptFeature("cup");
+  EXPECT_EQ(accepted.features, (std::vector<std::string>{"table", "cup"}));
+  EXPECT_EQ(accepted.theta[1], 0.0);
+  EXPECT_EQ(node.monitor().verdict().pushes, 0);
+  EXPECT_THROW(node.acceptFeature("cup"), InputError);
+  EXPECT_THROW(node.acceptFeature("no_such_feature"), InputError);
+
+  ThetaLearnerNode restarted(ThetaLearner({"table"}, Eigen::VectorXd::Zero(1), config), path);
+  EXPECT_TRUE(restarted.resumed());
+  EXPECT_EQ(restarted.state().features, (std::vector<std::string>{"table", "cup"}));
+  EXPECT_EQ(restarted.learner().featureNames(), (std::vector<std::string>{"table", "cup"}));
+}
+
+}  // namespace
+}  // namespace phri
