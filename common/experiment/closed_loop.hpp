@@ -28,6 +28,11 @@ struct ClosedLoopConfig {
   LearningMethod method = LearningMethod::kAdaptive;
   /// Which P(r = 1) drives the adaptive update (inference.yaml's relevance.mode by default).
   std::optional<RelevanceMode> relevance_mode;
+  /// Estimate the task's other learnable features as candidates and record the θ-learner's
+  /// misspecification verdicts; with accept_suggestions the robot accepts the suggestion when
+  /// the alarm is raised (once per run): the feature joins θ̂, the estimator and the planner.
+  bool suggest = false;
+  bool accept_suggestions = false;
   SimulatedHumanConfig human;
   /// The person judges (and may push) only from this trajectory time of the first plan on, s.
   double human_from = 0.0;
@@ -49,6 +54,8 @@ struct LoopPush {
   /// The θ-learner's relevance posterior after this push, per learned feature (NaN: not
   /// converged, or not learning)
   Eigen::VectorXd p_sequential;
+  /// The misspecification monitor after this push (learning runs with a counted push).
+  std::optional<MisspecificationVerdict> verdict;
 };
 
 struct LoopRecord {
@@ -64,6 +71,7 @@ struct LoopRecord {
   double wall_time = 0.0;                   ///< s of wall clock
   double planning_time = 0.0;               ///< s of wall clock inside the planner
   bool reached_goal = false;                ///< the task's goal time passed while tracking
+  std::string accepted_feature;             ///< accepted from the monitor's suggestion, if any
 };
 
 /// Lockstep composition of the system of Bobu et al. (2018), "Online Learning User Study":
@@ -88,6 +96,9 @@ class ClosedLoop {
  private:
   void deliver(const TimedPlan& plan, LoopRecord& record);
   void handle(const PlannerNode::Result& result, LoopRecord& record);
+  /// The robot's hypothesis space grows by `feature`: learner, estimator[0] and planner.
+  void accept(const std::string& feature, LoopRecord& record);
+  BetaEstimator estimatorFor(const std::vector<std::string>& known) const;
 
   const ExperimentSetup& setup_;
   ClosedLoopConfig config_;

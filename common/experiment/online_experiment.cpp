@@ -34,11 +34,12 @@ const std::vector<StudyTask>& studyTasks() {
   return tasks;
 }
 
-std::pair<LearningMethod, RelevanceMode> studyMethod(const std::string& name, const std::string& where) {
-  if (name == "fixed") return {LearningMethod::kFixed, RelevanceMode::kPerPush};
-  if (name == "adaptive") return {LearningMethod::kAdaptive, RelevanceMode::kPerPush};
-  if (name == "sequential") return {LearningMethod::kAdaptive, RelevanceMode::kSequential};
-  throw InputError(where, "unknown method '" + name + "' (fixed, adaptive, sequential)");
+StudyMethod studyMethod(const std::string& name, const std::string& where) {
+  if (name == "fixed") return {LearningMethod::kFixed, RelevanceMode::kPerPush, false};
+  if (name == "adaptive") return {LearningMethod::kAdaptive, RelevanceMode::kPerPush, false};
+  if (name == "sequential") return {LearningMethod::kAdaptive, RelevanceMode::kSequential, false};
+  if (name == "sequential+suggest") return {LearningMethod::kAdaptive, RelevanceMode::kSequential, true};
+  throw InputError(where, "unknown method '" + name + "' (fixed, adaptive, sequential, sequential+suggest)");
 }
 
 OnlineResult runOnlineExperiment(const ExperimentSetup& setup, const OnlineOptions& options,
@@ -83,14 +84,16 @@ OnlineResult runOnlineExperiment(const ExperimentSetup& setup, const OnlineOptio
   for (const Participant& person : result.participants) {
     for (const auto& task : tasks) {
       for (const std::string& method_name : options.methods) {
-        const auto [method, relevance_mode] = studyMethod(method_name, "--methods");
+        const StudyMethod method = studyMethod(method_name, "--methods");
         for (int trial = 1; trial <= options.trials; ++trial) {
           const uint64_t trial_seed = mixSeed(person.seed, 100 + static_cast<uint64_t>(task.number), static_cast<uint64_t>(trial));
           ClosedLoopConfig loop;
           loop.estimators = {{task.known}};
           loop.learn = true;
-          loop.method = method;
-          loop.relevance_mode = relevance_mode;
+          loop.method = method.learning;
+          loop.relevance_mode = method.relevance;
+          loop.suggest = true;
+          loop.accept_suggestions = method.accept_suggestions;
           loop.human = person.apply(people.at(task.preset).human, trial_seed);
           loop.sensor_seed = mixSeed(trial_seed, 1);
           loop.max_sim_time = setup.planner.start_delay + setup.task.duration + 20.0;
@@ -126,7 +129,18 @@ OnlineResult runOnlineExperiment(const ExperimentSetup& setup, const OnlineOptio
           }
           run.mean_p_sequential = n_all ? s_all / n_all : std::nan("");
           run.mean_p_sequential_later = n_later ? s_later / n_later : std::nan("");
-          run.path_length = thetaPathLength(thetaVectors(record.thetas));
+          for (size_t k = 0; k < record.pushes.size(); ++k) {
+            const auto& verdict = record.pushes[k].verdict;
+            if (verdict && verdict->alarm && run.first_alarm_push == 0) {
+              run.first_alarm_push = static_cast<int>(k) + 1;
+              run.suggestion = verdict->suggestion;
+            }
+          }
+          run.accepted = record.accepted_feature;
+          // The path through the weights of the features known from the start.
+          std::vector<ThetaState> thetas = record.thetas;
+          for (auto& t : thetas) t.theta.conservativeResize(static_cast<Eigen::Index>(1));
+          run.path_length = thetaPathLength(thetaVectors(thetas));
           run.theta_final = record.thetas.back().theta[0];
           run.regret_features = r.features;
           run.regret_corrected = regret(people.at(task.preset).human.theta_star, features.names(), phi, phi_ideal).feature_total;

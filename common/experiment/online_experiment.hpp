@@ -34,8 +34,8 @@ struct OnlineOptions {
   int trials = 2;        ///< the paper's two recorded rounds per task and method
   uint64_t seed = 1;
   std::vector<int> tasks = {1, 2, 3, 4};
-  /// Any of "fixed", "adaptive", "sequential" (see studyMethod()).
-  std::vector<std::string> methods = {"fixed", "adaptive", "sequential"};
+  /// Any of "fixed", "adaptive", "sequential", "sequential+suggest" (see studyMethod()).
+  std::vector<std::string> methods = {"fixed", "adaptive", "sequential", "sequential+suggest"};
   ParticipantRanges ranges;
 };
 
@@ -59,6 +59,12 @@ struct OnlineRun {
   /// Mean relevance-filter posterior over the run's converged pushes, and over those from the
   /// second push on (NaN without such pushes). The filter runs for every method.
   double mean_p_sequential = 0.0, mean_p_sequential_later = 0.0;
+  /// The misspecification monitor (it runs for every method): the push that first raised the
+  /// alarm (1-based, 0 if none), what it suggested then, and the feature the robot accepted
+  /// (sequential+suggest only; empty if none).
+  int first_alarm_push = 0;
+  std::string suggestion;
+  std::string accepted;
   bool reached_goal = false;
   int plans = 0, plan_refusals = 0, replan_failures = 0;
   double sim_time = 0.0;
@@ -81,9 +87,17 @@ struct OnlineResult {
   std::vector<OnlineThetaStep> theta_path;
 };
 
-/// A study method's learning method and relevance mode; throws InputError naming `where` for
-/// a name other than fixed, adaptive (per push) and sequential.
-std::pair<LearningMethod, RelevanceMode> studyMethod(const std::string& name, const std::string& where);
+/// How a study method learns.
+struct StudyMethod {
+  LearningMethod learning = LearningMethod::kAdaptive;
+  RelevanceMode relevance = RelevanceMode::kPerPush;
+  /// The robot accepts the misspecification monitor's suggestion when the alarm is raised
+  /// (MisspecificationMonitor): the named feature joins θ̂ at 0 and is learned from then on.
+  bool accept_suggestions = false;
+};
+/// fixed, adaptive (per push), sequential, or sequential+suggest (sequential, accepting the
+/// monitor's suggestions); throws InputError naming `where` otherwise.
+StudyMethod studyMethod(const std::string& name, const std::string& where);
 
 /// Runs participants × tasks × methods × trials, each a ClosedLoop from the task's initial θ̂
 /// (theta_learner.yaml's) to the goal. ξ_θ* is planned once per θ* with the person's weights on

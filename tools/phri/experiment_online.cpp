@@ -21,13 +21,14 @@ void writeCsvs(const OnlineResult& r, const std::string& dir) {
   runs.precision(17);
   runs << "participant,task,relevant,method,trial,interactions,interaction_time,path_length,theta_final,regret_features,"
           "regret_corrected,regret_cost,phi_table,phi_cup,ideal_phi_table,ideal_phi_cup,mean_p_relevant,reached_goal,plans,plan_refusals,"
-          "replan_failures,sim_time,mean_p_sequential,mean_p_sequential_later\n";
+          "replan_failures,sim_time,mean_p_sequential,mean_p_sequential_later,first_alarm_push,suggestion,accepted\n";
   for (const auto& x : r.runs) {
     runs << x.participant << "," << x.task << "," << x.relevant << "," << x.method << "," << x.trial << "," << x.interactions
          << "," << x.interaction_time << "," << x.path_length << "," << x.theta_final << "," << x.regret_features << ","
          << x.regret_corrected << "," << x.regret_cost << "," << x.phi_table << "," << x.phi_cup << "," << x.ideal_phi_table << "," << x.ideal_phi_cup
          << "," << x.mean_p_relevant << "," << x.reached_goal << "," << x.plans << "," << x.plan_refusals << ","
-         << x.replan_failures << "," << x.sim_time << "," << x.mean_p_sequential << "," << x.mean_p_sequential_later << "\n";
+         << x.replan_failures << "," << x.sim_time << "," << x.mean_p_sequential << "," << x.mean_p_sequential_later << ","
+         << x.first_alarm_push << "," << x.suggestion << "," << x.accepted << "\n";
   }
   std::ofstream path(dir + "/theta_path.csv");
   path.precision(17);
@@ -46,12 +47,13 @@ void addOnlineExperiment(CLI::App& experiment) {
   auto o = std::make_shared<ExperimentOptions>();
   addExperimentOptions(*cmd, *o, 2);
   auto tasks = std::make_shared<std::string>("1,2,3,4");
-  auto methods = std::make_shared<std::string>("fixed,adaptive,sequential");
+  auto methods = std::make_shared<std::string>("fixed,adaptive,sequential,sequential+suggest");
   cmd->add_option("--relevance", o->relevance, "relevance model YAML (default: deploy/config/relevance_sim.yaml, "
                                                "fitted by `phri experiment offline`)")->check(CLI::ExistingFile);
   cmd->add_option("--tasks", *tasks, "the paper's tasks to run, e.g. 1,2 (default 1,2,3,4)");
   cmd->add_option("--methods", *methods, "learning methods to compare: fixed (eq. 14), adaptive (eq. 13, "
-                                         "per-push relevance), sequential (the relevance filter) (default all three)");
+                                         "per-push relevance), sequential (the relevance filter), sequential+suggest (sequential, "
+                                         "accepting the misspecification monitor's suggestion) (default all four)");
   cmd->callback([o, tasks, methods] {
     const auto wall_start = std::chrono::steady_clock::now();
     OnlineOptions options;

@@ -23,10 +23,12 @@ import numpy as np  # noqa: E402
 from scipy import stats  # noqa: E402
 
 COLORS = {"irrelevant": "tab:blue", "relevant": "tab:orange", "fixed": "tab:gray", "adaptive": "tab:orange",
-          "sequential": "tab:green"}
-METHOD_ORDER = ["fixed", "adaptive", "sequential"]
+          "sequential": "tab:green", "sequential+suggest": "tab:purple"}
+METHOD_ORDER = ["fixed", "adaptive", "sequential", "sequential+suggest"]
 METHOD_TEXT = {"fixed": "fixed (eq. 14)", "adaptive": "adaptive (eq. 13, per-push P(r|β̂))",
-               "sequential": "sequential (eq. 13, relevance-filter posterior)"}
+               "sequential": "sequential (eq. 13, relevance-filter posterior)",
+               "sequential+suggest": "sequential+suggest (accepts the misspecification monitor's feature)"}
+CORRECTED = {1: "table", 2: "table", 3: "cup", 4: "cup"}  # what the person of each study task corrects
 NONINFERIORITY_MARGIN = 0.05  # H1: a method's relevant-task regret may exceed fixed's by at most 5 % of fixed's
 
 
@@ -379,6 +381,18 @@ def online(out):
                                 f"({irr_m / irr_f:.3f}×), p_Holm = {fmt_p(adj)}.")
     if verdicts:
         md += ["", "## Hypotheses of the paper's online study (judged on regret in feature space)\n"] + verdicts
+    if runs and "first_alarm_push" in runs[0]:
+        md += ["", "## Misspecification alarm (the monitor runs for every method; only sequential+suggest accepts)\n",
+               "| task | method | runs | alarm raised | alarm within 3 pushes | right feature named (of alarms) | accepted |",
+               "|---|---|---|---|---|---|---|"]
+        for t in tasks:
+            for m in methods:
+                sel = [r for r in runs if int(r["task"]) == t and r["method"] == m]
+                alarms = [r for r in sel if int(r["first_alarm_push"]) > 0]
+                early = [r for r in alarms if int(r["first_alarm_push"]) <= 3]
+                right = [r for r in alarms if r["suggestion"] == CORRECTED.get(t)]
+                accepted = [r for r in sel if r.get("accepted")]
+                md.append(f"| {t} | {m} | {len(sel)} | {len(alarms)} | {len(early)} | {len(right)}/{len(alarms)} | {len(accepted)} |")
     md.append("")
     open(f"{out}/report.md", "w").write("\n".join(md))
 
