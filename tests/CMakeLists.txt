@@ -39,42 +39,41 @@ add_test(NAME package.find_package_and_link
 set_tests_properties(package.find_package_and_link PROPERTIES TIMEOUT 300)
 
 # A multi-process test script, integration/NAME.sh BUILD SOURCE, as test integration.NAME.
-# SKIPPABLE: its exit code 77 (no user namespaces to make a private network in) is a skip.
+# Every script exits 77 when it cannot run here (no user namespaces for a private network, not
+# root for ip netns): ctest reports that as a skip, never as a pass (tests/integration/skips.sh
+# checks that no script skips any other way).
 function(phri_script_test name timeout)
   add_test(NAME integration.${name}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/${name}.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
-  set_tests_properties(integration.${name} PROPERTIES TIMEOUT ${timeout})
-  if("SKIPPABLE" IN_LIST ARGN)
-    set_tests_properties(integration.${name} PROPERTIES SKIP_RETURN_CODE 77)
-  endif()
+  set_tests_properties(integration.${name} PROPERTIES TIMEOUT ${timeout} SKIP_RETURN_CODE 77)
 endfunction()
 
 # Multi-process: the three physical-loop services in a private network namespace.
 add_executable(loop_commander integration/loop_commander.cpp)
 target_link_libraries(loop_commander PRIVATE phri::common)
-phri_script_test(physical_loop 60 SKIPPABLE)
+phri_script_test(physical_loop 60)
 add_dependencies(loop_commander phri-arm-sim phri-torque-monitor phri-human-sim)
 
 # The β-estimator and θ-learner services as processes (own network namespace).
 add_executable(inference_probe integration/inference_probe.cpp)
 target_link_libraries(inference_probe PRIVATE phri::common)
 add_dependencies(inference_probe phri-beta-estimator phri-theta-learner)
-phri_script_test(inference_services 120 SKIPPABLE)
-phri_script_test(launcher 60 SKIPPABLE)
+phri_script_test(inference_services 120)
+phri_script_test(launcher 60)
 
 # Record with lcm-logger, replay with lcm-logplayer, compare (own network namespace).
 add_executable(log_compare integration/log_compare.cpp)
 target_link_libraries(log_compare PRIVATE phri::common)
 add_dependencies(log_compare inference_probe)
-phri_script_test(replay 120 SKIPPABLE)
+phri_script_test(replay 120)
 phri_script_test(multi_host 90)
 add_executable(bad_publisher integration/bad_publisher.cpp)
 target_link_libraries(bad_publisher PRIVATE phri::common)
-phri_script_test(bad_messages 120 SKIPPABLE)
+phri_script_test(bad_messages 120)
 phri_script_test(end_to_end 600)
 add_executable(arm_log_check integration/arm_log_check.cpp)
 target_link_libraries(arm_log_check PRIVATE phri::common)
-phri_script_test(restart 120 SKIPPABLE)
+phri_script_test(restart 120)
 
 # Layering: a source compiled with exactly one library's include path (its own floor and those
 # below). An include of a floor above is out of reach, so it fails to build (common/CMakeLists.txt).
@@ -91,3 +90,7 @@ phri_layering_test(features_cannot_include_an_adapter phri_features features_inc
                    phri/config/sim_config.hpp)
 phri_layering_test(messages_cannot_include_inference phri_messages messages_includes_inference.cpp refused
                    phri/inference/theta_learner.hpp)
+
+# Skips are reported as skips: every test's skip rule, and multi_host.sh run without root.
+phri_script_test(skips 60)
+

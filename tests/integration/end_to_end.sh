@@ -12,6 +12,8 @@
 # Usage: end_to_end.sh BUILD SOURCE
 set -euo pipefail
 build=$1 source=$2
+# run-system.sh makes a private network with unshare -rn; without user namespaces: a skip (77).
+unshare -rn true 2>/dev/null || { echo "unshare -rn unavailable: skipped"; exit 77; }
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 task_file=$source/deploy/tasks/study.yaml

@@ -4,11 +4,11 @@
 # each half started by phri-launch --host from one stack file. The loop must close across the
 # link: the brain plans and learns from the robot's pushes, the robot tracks the brain's plans,
 # the task finishes, and θ_table is learned upward as on one host (the paper's task 1).
-# Needs root (ip netns); the namespaces and their addresses exist only for this test.
+# Needs root (ip netns; without it: exit 77, a skip in ctest); the namespaces and their addresses exist only for this test.
 # Usage: multi_host.sh BUILD SOURCE
 set -euo pipefail
 build=$1 source=$2
-if [[ $(id -u) != 0 ]]; then echo "skipped: needs root for ip netns"; exit 0; fi
+if [[ $(id -u) != 0 ]]; then echo "skipped: needs root for ip netns"; exit 77; fi
 id=$$
 robot=phri-robot-$id brain=phri-brain-$id
 work=$(mktemp -d)
