@@ -59,6 +59,7 @@ add_executable(inference_probe integration/inference_probe.cpp)
 target_link_libraries(inference_probe PRIVATE phri::common)
 add_dependencies(inference_probe phri-beta-estimator phri-theta-learner)
 phri_script_test(inference_services 120)
+phri_script_test(state_files 90)
 phri_script_test(launcher 60)
 
 # Record with lcm-logger, replay with lcm-logplayer, compare (own network namespace).

@@ -1,8 +1,14 @@
 #include <phri/formats/trajectory_file.hpp>
 
 #include <cmath>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <phri/util/error.hpp>
 
@@ -74,14 +80,34 @@ nlohmann::json trajectoryToJson(const Trajectory& trajectory) {
 
 void writeFileAtomically(const std::string& path, const std::string& text) {
   const std::string temporary = path + ".tmp";
-  {
-    std::ofstream file(temporary, std::ios::trunc);
-    if (!file) throw InputError(path, "cannot write file");
-    file << text;
-    file.flush();
-    if (!file) throw InputError(path, "write failed");
+  const auto failed = [&](const std::string& what, int error) {
+    // A partial temporary file would only hold the disk space a full disk lacks.
+    struct stat st {};
+    if (::lstat(temporary.c_str(), &st) == 0 && S_ISREG(st.st_mode)) ::unlink(temporary.c_str());
+    throw InputError(path, what + " (" + std::strerror(error) + ")");
+  };
+  const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) failed("cannot write file", errno);
+  size_t written = 0;
+  while (written < text.size()) {
+    const ssize_t n = ::write(fd, text.data() + written, text.size() - written);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      const int error = n < 0 ? errno : EIO;
+      ::close(fd);
+      failed("write failed", error);
+    }
+    written += static_cast<size_t>(n);
   }
-  if (std::rename(temporary.c_str(), path.c_str()) != 0) throw InputError(path, "cannot replace file");
+  // On disk before the rename: after a power cut the file is the old one or the new one, never
+  // a truncated new one.
+  if (::fsync(fd) != 0 && errno != EINVAL) {
+    const int error = errno;
+    ::close(fd);
+    failed("write failed", error);
+  }
+  if (::close(fd) != 0) failed("write failed", errno);
+  if (std::rename(temporary.c_str(), path.c_str()) != 0) failed("cannot replace file", errno);
 }
 
 void writeTrajectoryFile(const Trajectory& trajectory, const std::string& path) {

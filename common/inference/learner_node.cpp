@@ -41,7 +41,7 @@ Eigen::VectorXd readProbabilities(const nlohmann::json& json, const char* key, s
 
 }  // namespace
 
-void saveThetaState(const ThetaState& state, const std::string& path) {
+std::string thetaStateText(const ThetaState& state) {
   const nlohmann::json json = {{"utime", state.utime},
                                {"seq", state.seq},
                                {"interaction_seq", state.interaction_seq},
@@ -52,8 +52,10 @@ void saveThetaState(const ThetaState& state, const std::string& path) {
                                {"p_sequential", nullableArray(state.p_sequential)},
                                {"relevance_log_odds", state.relevance_log_odds},
                                {"task_goal", toVector(state.task_goal)}};
-  writeFileAtomically(path, json.dump(1) + "\n");
+  return json.dump(1) + "\n";
 }
+
+void saveThetaState(const ThetaState& state, const std::string& path) { writeFileAtomically(path, thetaStateText(state)); }
 
 ThetaState loadThetaState(const std::string& path) {
   std::ifstream file(path);
@@ -90,21 +92,27 @@ ThetaState loadThetaState(const std::string& path) {
 }
 
 ThetaLearnerNode::ThetaLearnerNode(ThetaLearner learner, std::string state_path)
-    : learner_(std::move(learner)), state_path_(std::move(state_path)) {
+    : learner_(std::move(learner)), file_(std::move(state_path)) {
   state_.features = learner_.featureNames();
   state_.theta = learner_.theta();
   state_.method = learner_.config().method;
   state_.relevance_mode = learner_.config().relevance.mode;
   state_.p_relevant = Eigen::VectorXd::Constant(state_.theta.size(), std::nan(""));
   syncRelevance();
-  if (!state_path_.empty() && std::filesystem::exists(state_path_)) {
-    const ThetaState saved = loadThetaState(state_path_);
-    if (saved.features != state_.features) {
-      throw InputError(state_path_, "holds θ̂ for other features than this learner's");
+  const std::optional<ThetaState> saved = file_.load<ThetaState>([&](const std::string& path) {
+    ThetaState s = loadThetaState(path);
+    if (s.features != state_.features) {
+      throw InputError(path, fmt::format("holds θ̂ for features [{}], this learner's are [{}]", fmt::join(s.features, ", "),
+                                         fmt::join(state_.features, ", ")));
     }
-    learner_.setTheta(saved.theta);
-    learner_.filter().restore(saved.relevance_log_odds, state_path_);
-    state_ = saved;
+    ThetaLearner trial = learner_;  // the filter's state must restore too, or the file is not used at all
+    trial.filter().restore(s.relevance_log_odds, path);
+    return s;
+  });
+  if (saved) {
+    learner_.setTheta(saved->theta);
+    learner_.filter().restore(saved->relevance_log_odds, file_.path());
+    state_ = *saved;
     state_.method = learner_.config().method;
     state_.relevance_mode = learner_.config().relevance.mode;
     syncRelevance();
@@ -138,7 +146,7 @@ bool ThetaLearnerNode::adopt(const ThetaState& heard) {
   state_.relevance_mode = learner_.config().relevance.mode;
   if (state_.p_relevant.size() != state_.theta.size()) state_.p_relevant = Eigen::VectorXd::Constant(state_.theta.size(), std::nan(""));
   syncRelevance();
-  if (!state_path_.empty()) saveThetaState(state_, state_path_);
+  file_.save(thetaStateText(state_));
   return true;
 }
 
@@ -181,7 +189,7 @@ ThetaLearnerNode::Result ThetaLearnerNode::onEstimate(const BetaReport& report) 
     result.changed = state_;
   }
   // Persist even without a change: a restart must not apply this interaction again.
-  if (!state_path_.empty()) saveThetaState(state_, state_path_);
+  result.save_error = file_.save(thetaStateText(state_));
   return result;
 }
 

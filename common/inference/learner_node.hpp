@@ -14,6 +14,7 @@
 #include <optional>
 #include <string>
 
+#include <phri/formats/state_file.hpp>
 #include <phri/inference/theta_learner.hpp>
 #include <phri/messages/beta_estimate.hpp>
 #include <phri/messages/theta.hpp>
@@ -22,6 +23,8 @@ namespace phri {
 
 /// θ̂ on disk: a small JSON file, written atomically (temporary file, then rename).
 void saveThetaState(const ThetaState& state, const std::string& path);
+/// The text saveThetaState writes.
+std::string thetaStateText(const ThetaState& state);
 /// Reads a θ̂ file; throws InputError naming it when it is unreadable or malformed. Files
 /// without the relevance filter's keys (older ones) load with the filter at its prior.
 ThetaState loadThetaState(const std::string& path);
@@ -29,13 +32,19 @@ ThetaState loadThetaState(const std::string& path);
 class ThetaLearnerNode {
  public:
   /// Starts from `initial` unless `state_path` (may be empty) holds a θ̂ for the same features,
-  /// which it resumes. A state file for other features is an InputError naming it.
+  /// which it resumes. A state file it cannot use (truncated, empty, malformed, for other
+  /// features, unreadable) is moved aside (StateFile) and the learner starts from `initial`;
+  /// stateProblem() says so, and a newer θ̂ heard on THETA is then adopted (adopt). Never throws
+  /// for the file: a bad file must not stop the learner at every start.
   ThetaLearnerNode(ThetaLearner learner, std::string state_path);
 
   struct Result {
     std::optional<ThetaState> changed;   ///< θ̂ after a change (persisted before it is returned)
     std::optional<std::string> dropped;  ///< why the estimate was ignored; state untouched
     ThetaUpdate update;                  ///< per-feature detail when applied
+    /// The state file could not be written (e.g. a full disk): θ̂ changed in memory, the
+    /// previous file is kept.
+    std::optional<std::string> save_error;
   };
   /// One β-estimate: applied once, in utime order (a push is known by its utime: a restarted
   /// monitor counts seqs from 1 again); dropped unless it names exactly the learner's features.
@@ -43,8 +52,14 @@ class ThetaLearnerNode {
 
   /// A THETA heard on the bus (e.g. from this learner before a restart that lost its file):
   /// adopted when it is for the same features and newer (higher seq) than ours, with the
-  /// filter's state rebuilt from its posteriors. Returns whether it was.
+  /// filter's state rebuilt from its posteriors. Returns whether it was (persisting it may have
+  /// failed: stateFile().writeError()).
   bool adopt(const ThetaState& heard);
+
+  /// The one line about a state file found unusable at start (and where it was moved); nullopt
+  /// when the file was fine or absent.
+  const std::optional<std::string>& stateProblem() const { return file_.problem(); }
+  const StateFile& stateFile() const { return file_; }
 
   const ThetaState& state() const { return state_; }
   const ThetaLearner& learner() const { return learner_; }
@@ -54,7 +69,7 @@ class ThetaLearnerNode {
   void syncRelevance();  // state_'s filter fields from learner_'s filter
 
   ThetaLearner learner_;
-  std::string state_path_;
+  StateFile file_;
   ThetaState state_;
   bool resumed_ = false;
 };

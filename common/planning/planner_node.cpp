@@ -13,24 +13,39 @@
 namespace phri {
 
 PlannerNode::PlannerNode(const Task& task, PlannerNodeOptions options)
-    : task_(task), planner_(task, options.planner), theta_(std::move(options.theta)), options_(std::move(options)) {
-  const std::string& state_path = options_.state_file;
-  if (!state_path.empty() && std::filesystem::exists(state_path)) {
-    std::ifstream file(state_path);
+    : task_(task),
+      planner_(task, options.planner),
+      theta_(std::move(options.theta)),
+      options_(std::move(options)),
+      file_(options_.state_file) {
+  struct Saved {
+    TimedPlan plan;
+    Eigen::VectorXd theta;
+    int64_t theta_seq = -1;
+  };
+  const std::optional<Saved> saved = file_.load<Saved>([&](const std::string& path) {
+    std::ifstream file(path);
     try {
       const nlohmann::json json = nlohmann::json::parse(file);
-      TimedPlan plan;
-      plan.plan_id = json.at("plan_id").get<int64_t>();
-      plan.start_utime = json.at("start_utime").get<int64_t>();
-      plan.trajectory = trajectoryFromJson(json.at("trajectory"), state_path);
+      Saved s;
+      s.plan.plan_id = json.at("plan_id").get<int64_t>();
+      s.plan.start_utime = json.at("start_utime").get<int64_t>();
+      s.plan.trajectory = trajectoryFromJson(json.at("trajectory"), path);
+      if (s.plan.trajectory.dof() != task_.robot->dof()) throw InputError(path, "a plan for another arm");
       const auto weights = json.at("theta").get<std::vector<double>>();
-      if (weights.size() != static_cast<size_t>(theta_.size())) throw InputError(state_path, "θ of another task");
-      saved_theta_ = Eigen::Map<const Eigen::VectorXd>(weights.data(), theta_.size());
-      saved_theta_seq_ = json.at("theta_seq").get<int64_t>();
-      saved_ = plan;
+      if (weights.size() != static_cast<size_t>(theta_.size())) throw InputError(path, "θ of another task");
+      s.theta = Eigen::Map<const Eigen::VectorXd>(weights.data(), theta_.size());
+      if (!s.theta.allFinite()) throw InputError(path, "non-finite θ");
+      s.theta_seq = json.at("theta_seq").get<int64_t>();
+      return s;
     } catch (const nlohmann::json::exception& e) {
-      throw InputError(state_path, std::string("malformed planner state (") + e.what() + ")");
+      throw InputError(path, std::string("malformed planner state (") + e.what() + ")");
     }
+  });
+  if (saved) {
+    saved_ = saved->plan;
+    saved_theta_ = saved->theta;
+    saved_theta_seq_ = saved->theta_seq;
   }
   if (theta_.size() != static_cast<Eigen::Index>(task.features.size())) {
     throw InputError("planner θ", "has " + std::to_string(theta_.size()) + " weights for " +
@@ -79,6 +94,18 @@ PlannerNode::Result PlannerNode::onStatus(const ArmStatus& status) {
     Result recovery = planFrom(status, false);
     if (recovery.plan) recovery.note = "the arm was holding: replanned from where it is";
     return recovery;
+  }
+  if ((status.mode == ArmMode::kTracking || status.mode == ArmMode::kIdle) && status.plan_id < current_->plan_id &&
+      !current_->finishedAt(status.utime) &&
+      status.utime - last_publish_utime_ >= kRepublishPeriodUs) {
+    // The arm still tracks an older plan of ours, or none (the first plan lost): the current
+    // one was lost on the way. Send it again (the driver takes a copy of a plan it already has
+    // as a sign of life only).
+    last_publish_utime_ = status.utime;
+    result.plan = current_;
+    result.note = "the arm " + (status.plan_id < 0 ? std::string("tracks no plan") : "still tracks plan " + std::to_string(status.plan_id)) +
+                  ": sent plan " +
+                  std::to_string(current_->plan_id) + " again (lost on the way?)";
   }
   return result;
 }
@@ -181,13 +208,14 @@ PlannerNode::Result PlannerNode::planFrom(const ArmStatus& status, bool warm) {
   timed.trajectory = plan.trajectory;
   current_ = timed;
   result.plan = timed;
-  if (const std::string& state_path = options_.state_file; !state_path.empty()) {
+  last_publish_utime_ = status.utime;
+  if (file_.enabled()) {
     const nlohmann::json json = {{"plan_id", timed.plan_id},
                                  {"start_utime", timed.start_utime},
                                  {"theta_seq", theta_seq_},
                                  {"theta", std::vector<double>(theta_.data(), theta_.data() + theta_.size())},
                                  {"trajectory", trajectoryToJson(timed.trajectory)}};
-    writeFileAtomically(state_path, json.dump() + "\n");
+    result.save_error = file_.save(json.dump() + "\n");
   }
   return result;
 }

@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 
+#include <phri/formats/state_file.hpp>
 #include <phri/messages/arm.hpp>
 #include <phri/messages/theta.hpp>
 #include <phri/planning/planner.hpp>
@@ -45,20 +46,30 @@ struct PlannerNodeOptions {
 
 class PlannerNode {
  public:
-  /// The task's start is replaced by the arm's state.
+  /// The task's start is replaced by the arm's state. A state file it cannot use (truncated,
+  /// empty, malformed, for another task or arm, unreadable) is moved aside (StateFile) and the
+  /// node plans cold from the arm's state; stateProblem() says so. Never throws for the file.
   PlannerNode(const Task& task, PlannerNodeOptions options);
+
+  /// The one line about a state file found unusable at start; nullopt when fine or absent.
+  const std::optional<std::string>& stateProblem() const { return file_.problem(); }
 
   struct Result {
     std::optional<TimedPlan> plan;       ///< to publish
-    std::optional<PlanResult> result;    ///< the planner's report when it planned
+    std::optional<PlanResult> result;    ///< the planner's report when it planned (none for a plan sent again)
     std::optional<std::string> dropped;  ///< why the input was ignored
     std::optional<std::string> note;     ///< why it planned, when not for a θ̂ or the first status
+    /// The plan could not be saved to the state file (e.g. a full disk): it is published all
+    /// the same; the previous file is kept.
+    std::optional<std::string> save_error;
   };
 
   /// ARM_STATUS. Plans the task on the first status (plan ids are the status utimes, so they
   /// keep increasing across planner restarts). When the arm reports HOLDING away from the goal
   /// (it refused a plan, or its watchdog fired), plans the rest of the task from where it
-  /// holds, at most once a second — but not after it has seen an ESTOP.
+  /// holds, at most once a second — but not after it has seen an ESTOP. When the arm still
+  /// tracks an older plan than the current one (or none) a second after it was sent (the TRAJECTORY was
+  /// lost), sends the current plan again (`plan` without `result`), at most once a second.
   Result onStatus(const ArmStatus& status);
   /// THETA. On a θ̂ newer than the last one used, replans from the latest status.
   Result onTheta(const ThetaState& theta);
@@ -73,6 +84,9 @@ class PlannerNode {
   Result planFrom(const ArmStatus& status, bool warm);
   bool atGoal(const Eigen::VectorXd& q) const;
   static constexpr int64_t kRecoveryPeriodUs = 1'000'000;
+  /// µs of arm time between copies of a plan the arm has not taken up (a lost TRAJECTORY);
+  /// longer than a replan takes, so a plan still on its way is not sent twice.
+  static constexpr int64_t kRepublishPeriodUs = 1'000'000;
 
   const Task& task_;
   Planner planner_;
@@ -83,12 +97,14 @@ class PlannerNode {
   std::optional<TimedPlan> current_;
   bool theta_pending_ = false;  // θ̂ changed before there was a state to plan from
   PlannerNodeOptions options_;
+  StateFile file_;
   std::optional<TimedPlan> saved_;   // from the state file, until the arm confirms or denies it
   Eigen::VectorXd saved_theta_;
   int64_t saved_theta_seq_ = -1;
   int64_t first_utime_ = -1;
   bool estopped_ = false;
   int64_t last_recovery_utime_ = -1;
+  int64_t last_publish_utime_ = -1;  // status utime of the last plan sent
 };
 
 }  // namespace phri

@@ -23,6 +23,9 @@ class PlannerService {
   }
 
   int run() {
+    if (const auto& problem = node_.stateProblem()) {
+      spdlog::error("plan {}; planning cold from the arm's state", *problem);
+    }
     spdlog::info("planning {} ({} mode) once the arm reports its state", config_.task.source, modeName(config_.node.planner.mode));
     loop_.run(std::chrono::milliseconds(50));
     return 0;
@@ -35,6 +38,7 @@ class PlannerService {
   void handle(const std::string& ch, const PlannerNode::Result& result) {
     if (result.dropped) loop_.drop(ch, *result.dropped);
     if (result.note) spdlog::info("{}", *result.note);
+    if (result.save_error) spdlog::error("plan not saved: {}", *result.save_error);
     if (!result.plan) return;
     phri::trajectory_t msg = lcmio::toLcm(*result.plan, last_utime_);
     msg.theta_seq = node_.lastThetaSeq();
@@ -43,6 +47,7 @@ class PlannerService {
     for (const auto& f : config_.task.features) msg.feature_names.push_back(f->name());
     msg.theta.assign(node_.theta().data(), node_.theta().data() + node_.theta().size());
     lcm_.publish(channel("TRAJECTORY"), &msg);
+    if (!result.result) return;  // a plan sent again: its note said so
     const PlanResult& r = *result.result;
     spdlog::info("plan {} ({} waypoints, {:.1f} s) for θ̂ seq {}: {} in {:.0f} ms, {} Ipopt iterations, clearance {:.3f} m",
                  result.plan->plan_id, r.trajectory.numWaypoints(), r.trajectory.duration(), node_.lastThetaSeq(),

@@ -26,6 +26,12 @@ class ThetaLearnerService {
 
   int run() {
     service::Every republish(std::chrono::milliseconds(static_cast<int64_t>(1000 * config_.republish_period)));
+    if (const auto& problem = node_.stateProblem()) {
+      // One line: what was wrong, where the file went, what θ̂ the learner starts from.
+      spdlog::error("θ̂ {}; starting from the configured initial θ̂ [{:.4f}] until a newer θ̂ is heard on {}",
+                    *problem, fmt::join(node_.state().theta.data(), node_.state().theta.data() + node_.state().theta.size(), ", "),
+                    config_.channels("THETA"));
+    }
     spdlog::info("{} θ̂ [{}] = [{:.4f}] ({}), seq {}", node_.resumed() ? "resumed" : "initial", fmt::join(config_.known, ", "),
                  fmt::join(node_.state().theta.data(), node_.state().theta.data() + node_.state().theta.size(), ", "),
                  toString(node_.state().method), node_.state().seq);
@@ -53,19 +59,36 @@ class ThetaLearnerService {
     spdlog::info("interaction {}: θ̂ [{:.4f}] → [{:.4f}]", node_.state().interaction_seq,
                  fmt::join(u.before.data(), u.before.data() + u.before.size(), ", "),
                  fmt::join(u.after.data(), u.after.data() + u.after.size(), ", "));
+    reportSave(result.save_error);
     if (result.changed) publishTheta();
   }
 
   void onTheta(const lcm::ReceiveBuffer*, const std::string& channel, const phri::theta_t* msg) {
     try {
-      if (node_.adopt(lcmio::fromLcm(*msg, channel))) spdlog::info("adopted θ̂ seq {} from the bus", node_.state().seq);
+      if (node_.adopt(lcmio::fromLcm(*msg, channel))) {
+        spdlog::info("adopted θ̂ seq {} [{:.4f}] from the bus{}", node_.state().seq,
+                     fmt::join(node_.state().theta.data(), node_.state().theta.data() + node_.state().theta.size(), ", "),
+                     node_.stateProblem() ? " (instead of the unusable state file's)" : "");
+        reportSave(node_.stateFile().writeError());
+      }
     } catch (const InputError& e) {
       loop_.drop(channel, e.what());
     }
   }
 
+  /// A failed state write is an error line each time; the first good write after one says so.
+  void reportSave(const std::optional<std::string>& error) {
+    if (error) {
+      spdlog::error("θ̂ not saved: {}", *error);
+    } else if (save_failing_) {
+      spdlog::info("θ̂ saved to {} again", node_.stateFile().path());
+    }
+    save_failing_ = error.has_value();
+  }
+
   const ThetaLearnerServiceConfig& config_;
   lcm::LCM& lcm_;
+  bool save_failing_ = false;
   ThetaLearnerNode node_;
   service::ServiceLoop loop_{lcm_, kName, config_.channels("HEARTBEAT"), [this] {
     return service::ServiceLoop::Status{service::utimeOrWall(node_.state().utime), node_.state().interaction_seq,

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 
 #include <phri/inference/learner_node.hpp>
 #include <phri/util/error.hpp>
@@ -54,10 +55,107 @@ TEST(ThetaLearnerNode, AppliesEachEstimateOncePersistsAndResumes) {
   EXPECT_EQ(restarted.state().seq, 1);
   EXPECT_EQ(restarted.state().theta, applied.changed->theta);
   EXPECT_TRUE(restarted.onEstimate(report).dropped);  // a restart does not learn twice
-  EXPECT_THROW(ThetaLearnerNode(ThetaLearner({"cup"}, Eigen::VectorXd::Zero(1), n.config.learner), state), InputError);
-  test::TempDir other;
-  const std::string broken = other.file("theta.json", "{\"seq\": 1");
-  EXPECT_THROW(ThetaLearnerNode(ThetaLearner({"table", "cup"}, Eigen::VectorXd::Zero(2), n.config.learner), broken), InputError);
+}
+
+// A state file the learner cannot use must not stop it at every start (a crash loop under
+// phri-launch): it is moved aside, kept, and the learner starts from its initial θ̂.
+TEST(ThetaLearnerNode, AnUnusableStateFileIsSetAsideNotFatal) {
+  Nodes n;
+  const BetaReport report = onePush(n);
+  std::string good;
+  {
+    test::TempDir dir;
+    ThetaLearnerNode learner(ThetaLearner({"table", "cup"}, Eigen::VectorXd::Zero(2), n.config.learner), dir.path("t.json"));
+    learner.onEstimate(report);
+    good = thetaStateText(learner.state());
+  }
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"truncated", good.substr(0, good.size() / 2)},
+      {"empty", ""},
+      {"wrong schema", R"({"seq": "one", "theta": {}})"},
+      {"not JSON", "\x7f\x45\x4c\x46 binary"},
+      {"other features", R"({"utime": 5, "seq": 2, "interaction_seq": 3, "features": ["cup"], "theta": [0.25], "method": "adaptive"})"},
+      {"bad relevance", R"({"utime": 5, "seq": 2, "interaction_seq": 3, "features": ["table", "cup"], "theta": [0.1, 0.2],
+                            "method": "adaptive", "p_sequential": [1.5, 0.5]})"},
+  };
+  for (const auto& [what, text] : cases) {
+    SCOPED_TRACE(what);
+    test::TempDir dir;
+    const std::string path = dir.file("theta.json", text);
+    ThetaLearnerNode learner(ThetaLearner({"table", "cup"}, Eigen::Vector2d(0.5, -0.5), n.config.learner), path);
+    EXPECT_FALSE(learner.resumed());
+    EXPECT_EQ(learner.state().theta, Eigen::Vector2d(0.5, -0.5));  // the configured initial θ̂
+    EXPECT_EQ(learner.state().seq, 0);
+    ASSERT_TRUE(learner.stateProblem());
+    const std::string& aside = learner.stateFile().setAsidePath();
+    ASSERT_FALSE(aside.empty());
+    EXPECT_NE(learner.stateProblem()->find("moved to " + aside), std::string::npos) << *learner.stateProblem();
+    EXPECT_NE(learner.stateProblem()->find(path), std::string::npos) << *learner.stateProblem();
+    EXPECT_EQ(learner.stateProblem()->find('\n'), std::string::npos);
+    EXPECT_NE(aside.find(path + ".corrupt-"), std::string::npos);
+    EXPECT_EQ(test::readFile(aside), text);  // kept for inspection, as it was
+    EXPECT_FALSE(std::filesystem::exists(path));
+    // It learns and persists again; the next start resumes from the new file.
+    ASSERT_TRUE(learner.onEstimate(report).changed);
+    ThetaLearnerNode restarted(ThetaLearner({"table", "cup"}, Eigen::Vector2d(0.5, -0.5), n.config.learner), path);
+    EXPECT_TRUE(restarted.resumed());
+    EXPECT_FALSE(restarted.stateProblem());
+    EXPECT_EQ(restarted.state().theta, learner.state().theta);
+  }
+  // A directory where the file should be: unreadable, moved aside too.
+  test::TempDir dir;
+  const std::string path = dir.path("theta.json");
+  std::filesystem::create_directory(path);
+  ThetaLearnerNode learner(ThetaLearner({"table", "cup"}, Eigen::VectorXd::Zero(2), n.config.learner), path);
+  ASSERT_TRUE(learner.stateProblem());
+  EXPECT_TRUE(std::filesystem::is_directory(learner.stateFile().setAsidePath()));
+}
+
+// After an unusable file, θ̂ comes from the bus when a newer one is heard there.
+TEST(ThetaLearnerNode, AfterAnUnusableFileThetaIsRecoveredFromTheBus) {
+  Nodes n;
+  test::TempDir dir;
+  const std::string path = dir.file("theta.json", "{\"utime\": 12, \"seq\"");
+  ThetaLearnerNode learner(ThetaLearner({"table"}, Eigen::VectorXd::Zero(1), n.config.learner), path);
+  ASSERT_TRUE(learner.stateProblem());
+  ThetaState heard = learner.state();
+  heard.seq = 4;
+  heard.theta[0] = 0.3;
+  ASSERT_TRUE(learner.adopt(heard));
+  EXPECT_EQ(loadThetaState(path).theta[0], 0.3);  // and persisted
+}
+
+// A state write that fails (a full disk) keeps the learner learning, reports it, and leaves
+// the previous file intact.
+TEST(ThetaLearnerNode, AFailedStateWriteKeepsThePreviousFile) {
+  Nodes n;
+  const BetaReport first = onePush(n);
+  test::TempDir dir;
+  const std::string path = dir.path("theta.json");
+  ThetaLearnerNode learner(ThetaLearner({"table", "cup"}, Eigen::VectorXd::Zero(2), n.config.learner), path);
+  ASSERT_TRUE(learner.onEstimate(first).changed);
+  const std::string before = test::readFile(path);
+  // The temporary file the write goes through is /dev/full: every write fails with ENOSPC.
+  std::filesystem::create_symlink("/dev/full", path + ".tmp");
+  BetaReport second = first;
+  second.utime += 1'000'000;
+  second.interaction_seq += 1;
+  const auto result = learner.onEstimate(second);
+  EXPECT_FALSE(result.dropped);
+  ASSERT_TRUE(result.save_error);
+  EXPECT_NE(result.save_error->find("No space left on device"), std::string::npos) << *result.save_error;
+  EXPECT_NE(result.save_error->find(path), std::string::npos) << *result.save_error;
+  EXPECT_EQ(test::readFile(path), before);
+  EXPECT_EQ(learner.state().interaction_seq, second.interaction_seq);  // applied in memory
+  EXPECT_TRUE(learner.onEstimate(second).dropped);  // and still only once
+  // Space again: the next write succeeds and clears the error.
+  std::filesystem::remove(path + ".tmp");
+  BetaReport third = second;
+  third.utime += 1'000'000;
+  third.interaction_seq += 1;
+  EXPECT_FALSE(learner.onEstimate(third).save_error);
+  EXPECT_FALSE(learner.stateFile().writeError());
+  EXPECT_EQ(loadThetaState(path).interaction_seq, third.interaction_seq);
 }
 
 TEST(ThetaLearnerNode, AdoptsANewerThetaFromTheBus) {
@@ -136,7 +234,10 @@ TEST(ThetaLearnerRelevance, ARestartedLearnerResumesTheFilterWithTheta) {
   EXPECT_NEAR(from_old.state().p_sequential[0], logistic(0.8), 1e-15);
   const std::string bad = dir.file("bad.json", R"({"utime": 5, "seq": 2, "interaction_seq": 3, "features": ["table"],
                                                    "theta": [0.25], "method": "adaptive", "p_sequential": [1.5]})");
-  EXPECT_THROW(ThetaLearnerNode(ThetaLearner({"table"}, Eigen::VectorXd::Zero(1), sequentialConfig()), bad), InputError);
+  ThetaLearnerNode from_bad(ThetaLearner({"table"}, Eigen::VectorXd::Zero(1), sequentialConfig()), bad);
+  EXPECT_FALSE(from_bad.resumed());
+  ASSERT_TRUE(from_bad.stateProblem());
+  EXPECT_NE(from_bad.stateProblem()->find("outside [0, 1]"), std::string::npos) << *from_bad.stateProblem();
 }
 
 }  // namespace

@@ -4,6 +4,8 @@
 
 #include <phri/config/planner_options_file.hpp>
 #include <phri/planning/planner_node.hpp>
+#include <filesystem>
+
 #include "test_support.hpp"
 
 namespace phri {
@@ -14,6 +16,14 @@ ArmStatus statusAt(int64_t utime, const Eigen::VectorXd& q) {
   s.utime = utime;
   s.q = q;
   s.dq = Eigen::VectorXd::Zero(q.size());
+  return s;
+}
+
+/// The arm tracking `plan` (a status of an arm that took the plan up).
+ArmStatus trackingAt(int64_t utime, const Eigen::VectorXd& q, const TimedPlan& plan) {
+  ArmStatus s = statusAt(utime, q);
+  s.plan_id = plan.plan_id;
+  s.mode = ArmMode::kTracking;
   return s;
 }
 
@@ -49,7 +59,7 @@ TEST(PlannerNode, PlansAfterTheDelayAndReplansWarmOnThetaChanges) {
   // 3.3 s into the plan, θ_table rises: keep the plan's next second, then the new optimum.
   const int64_t now = first.plan->start_utime + 3'300'000;
   const Eigen::VectorXd q_now = first.plan->trajectory.positionAt(3.3);
-  EXPECT_FALSE(node.onStatus(statusAt(now, q_now)).plan);
+  EXPECT_FALSE(node.onStatus(trackingAt(now, q_now, *first.plan)).plan);
   ThetaState learned;
   learned.seq = 1;
   learned.features = {"table"};
@@ -71,7 +81,7 @@ TEST(PlannerNode, PlansAfterTheDelayAndReplansWarmOnThetaChanges) {
 
   // A second change plans from the joined plan: still the same goal time, still within limits.
   const int64_t later = now + 2'700'000;
-  node.onStatus(statusAt(later, joined.positionAt(2.7)));
+  EXPECT_FALSE(node.onStatus(trackingAt(later, joined.positionAt(2.7), *replan.plan)).plan);
   learned.seq = 2;
   learned.theta[0] = 0.5;
   const auto again = node.onTheta(learned);
@@ -85,6 +95,111 @@ TEST(PlannerNode, PlansAfterTheDelayAndReplansWarmOnThetaChanges) {
   learned.seq = 3;
   learned.features = {"elbow"};
   EXPECT_TRUE(node.onTheta(learned).dropped);
+}
+
+// The planner's state file: a plan saved is adopted by a restarted planner whose arm tracks it;
+// an unusable file is moved aside (not a crash loop) and a failed write keeps the old file.
+TEST(PlannerNode, StateFileFaultsNeverStopThePlanner) {
+  const Task task = loadTask(test::defaultTask());
+  PlannerNodeOptions options;
+  options.planner = loadPlannerOptions(test::defaultTask());
+  options.theta = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(task.features.size()));
+  options.theta[0] = 1.0;
+  options.start_delay = 0.0;
+  test::TempDir dir;
+  options.state_file = dir.path("planner.json");
+  const int64_t t0 = 10'000'000;
+  std::optional<TimedPlan> first;
+  {
+    PlannerNode node(task, options);
+    first = node.onStatus(statusAt(t0, task.start)).plan;
+    ASSERT_TRUE(first);
+  }
+  const std::string good = test::readFile(options.state_file);
+  ASSERT_FALSE(good.empty());
+  {
+    PlannerNode restarted(task, options);  // its arm tracks the saved plan: adopted, no new plan
+    EXPECT_FALSE(restarted.stateProblem());
+    ArmStatus tracking = statusAt(t0 + 2'000'000, first->trajectory.positionAt(2.0));
+    tracking.plan_id = first->plan_id;
+    EXPECT_FALSE(restarted.onStatus(tracking).plan);
+    ASSERT_TRUE(restarted.current());
+    EXPECT_EQ(restarted.current()->plan_id, first->plan_id);
+  }
+  for (const auto& [what, text] : std::vector<std::pair<std::string, std::string>>{
+           {"truncated", good.substr(0, good.size() / 3)},
+           {"empty", ""},
+           {"wrong schema", R"({"plan_id": 1, "start_utime": 2, "theta_seq": 0, "theta": [1], "trajectory": {}})"},
+           {"another arm", R"({"plan_id": 1, "start_utime": 2, "theta_seq": 0, "theta": [1, 0, 0, 0],
+                              "trajectory": {"times": [0, 1], "waypoints": [[0, 0], [1, 1]]}})"}}) {
+    SCOPED_TRACE(what);
+    std::ofstream(options.state_file, std::ios::trunc) << text;
+    PlannerNode node(task, options);
+    ASSERT_TRUE(node.stateProblem());
+    const std::string aside = node.stateProblem()->substr(node.stateProblem()->find("moved to ") + 9);
+    EXPECT_EQ(test::readFile(aside), text);
+    EXPECT_NE(node.stateProblem()->find(options.state_file), std::string::npos) << *node.stateProblem();
+    EXPECT_TRUE(node.onStatus(statusAt(t0, task.start)).plan);  // plans cold, and saves again
+    EXPECT_NE(test::readFile(options.state_file), text);
+  }
+  // A full disk: the plan is published, the error reported, the previous file kept.
+  PlannerNode node(task, options);
+  ASSERT_TRUE(node.onStatus(statusAt(t0, task.start)).plan);
+  const std::string before = test::readFile(options.state_file);
+  std::filesystem::create_symlink("/dev/full", options.state_file + ".tmp");
+  node.onStatus(trackingAt(t0 + 500'000, task.start, *node.current()));
+  ThetaState learned;
+  learned.seq = 1;
+  learned.features = {"table"};
+  learned.theta = Eigen::VectorXd::Constant(1, 1.0);
+  const auto replan = node.onTheta(learned);
+  ASSERT_TRUE(replan.plan) << (replan.dropped ? *replan.dropped : "");
+  ASSERT_TRUE(replan.save_error);
+  EXPECT_NE(replan.save_error->find("No space left on device"), std::string::npos) << *replan.save_error;
+  EXPECT_EQ(test::readFile(options.state_file), before);
+}
+
+// A TRAJECTORY lost on the way: the arm keeps tracking the older plan, and the planner sends
+// the current one again a second (of arm time) after it sent it — once a second, not per status.
+TEST(PlannerNode, SendsAPlanAgainWhileTheArmStillTracksAnOlderOne) {
+  const Task task = loadTask(test::defaultTask());
+  PlannerNodeOptions options;
+  options.planner = loadPlannerOptions(test::defaultTask());
+  options.theta = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(task.features.size()));
+  options.theta[0] = 1.0;
+  options.start_delay = 0.0;
+  PlannerNode node(task, options);
+  const int64_t t0 = 10'000'000;
+  const auto first = node.onStatus(statusAt(t0, task.start));
+  ASSERT_TRUE(first.plan);
+  auto tracking = [&](int64_t utime, int64_t plan_id, const TimedPlan& on) {
+    ArmStatus s = statusAt(utime, on.trajectory.positionAt(1e-6 * static_cast<double>(utime - on.start_utime)));
+    s.plan_id = plan_id;
+    s.mode = ArmMode::kTracking;
+    return s;
+  };
+  EXPECT_FALSE(node.onStatus(tracking(t0 + 500'000, first.plan->plan_id, *first.plan)).plan);  // taken up
+  const int64_t now = t0 + 2'000'000;
+  node.onStatus(tracking(now, first.plan->plan_id, *first.plan));
+  ThetaState learned;
+  learned.seq = 1;
+  learned.features = {"table"};
+  learned.theta = Eigen::VectorXd::Constant(1, 1.0);
+  const auto replan = node.onTheta(learned);
+  ASSERT_TRUE(replan.plan);
+  // The replan is lost: the arm reports the first plan still.
+  EXPECT_FALSE(node.onStatus(tracking(now + 500'000, first.plan->plan_id, *first.plan)).plan);  // may be on its way
+  const auto again = node.onStatus(tracking(now + 1'000'000, first.plan->plan_id, *first.plan));
+  ASSERT_TRUE(again.plan);
+  EXPECT_FALSE(again.result);  // not planned again: the same plan
+  EXPECT_EQ(again.plan->plan_id, replan.plan->plan_id);
+  EXPECT_EQ(again.plan->trajectory.waypoints, replan.plan->trajectory.waypoints);
+  ASSERT_TRUE(again.note);
+  EXPECT_NE(again.note->find("sent plan " + std::to_string(replan.plan->plan_id) + " again"), std::string::npos) << *again.note;
+  EXPECT_FALSE(node.onStatus(tracking(now + 1'500'000, first.plan->plan_id, *first.plan)).plan);  // once a second
+  EXPECT_TRUE(node.onStatus(tracking(now + 2'000'000, first.plan->plan_id, *first.plan)).plan);
+  // Taken up: nothing more.
+  EXPECT_FALSE(node.onStatus(tracking(now + 3'500'000, replan.plan->plan_id, *replan.plan)).plan);
 }
 
 }  // namespace
