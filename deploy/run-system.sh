@@ -4,6 +4,11 @@
 # a private network namespace of its own (nothing leaves this machine), for a bounded time,
 # and prints each interaction as the estimator and learner log it. Records an LCM log.
 #   deploy/run-system.sh [--task 1|2|3|4] [--method adaptive|fixed|sequential] [--seconds 60] [--speed 1] [--log FILE]
+#                        [--bridge KEY=VALUE ...] [--service-log FILE]
+# --bridge: run split over two LCM buses (deploy/config/stack_bridged.yaml: the arm and torque
+# monitor on one, the rest on the other) joined by phri-lcm-bridge with this key of its config
+# set (lcm_bridge.yaml, e.g. to_remote.drop=0.1; repeatable; --bridge none: a plain relay). The
+# LCM log then records the arm's bus. --service-log: every service's log lines to FILE.
 # (sequential: the adaptive update with the relevance filter's posterior, relevance_mode: sequential)
 # Tasks (Bobu et al. 2018): 1 knows table, person corrects table; 2 knows cup, corrects table;
 # 3 knows cup, corrects cup; 4 knows table, corrects cup. Expects a build in build/ (or $PHRI_BUILD).
@@ -12,9 +17,12 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bin=${PHRI_BUILD:-$PWD/build}
-task=1 method=adaptive seconds=60 log="" speed=1
+task=1 method=adaptive seconds=60 log="" speed=1 service_log="" bridged=0
+bridge_sets=()
 while [[ $# -gt 0 ]]; do
   case $1 in
+    --bridge) bridged=1; [[ $2 == none ]] || bridge_sets+=(--set "phri-lcm-bridge:$2"); shift 2 ;;
+    --service-log) service_log=$2; shift 2 ;;
     --task) task=$2; shift 2 ;;
     --method) method=$2; shift 2 ;;
     --seconds) seconds=$2; shift 2 ;;
@@ -35,7 +43,11 @@ esac
 [[ $speed =~ ^[0-9]+([.][0-9]+)?$ ]] && awk "BEGIN{exit !($speed >= 0.1 && $speed <= 8)}" ||
   { echo "run-system.sh: --speed must be a number from 0.1 to 8, got '$speed'" >&2; exit 2; }
 if [[ "${PHRI_IN_NETNS:-}" != 1 ]]; then
-  exec env PHRI_IN_NETNS=1 unshare -rn "$0" --task "$task" --method "$method" --seconds "$seconds" --speed "$speed" --log "${log:-$PWD/phri-task$task-$method.lcmlog}"
+  again=(--task "$task" --method "$method" --seconds "$seconds" --speed "$speed" --log "${log:-$PWD/phri-task$task-$method.lcmlog}")
+  [[ -n $service_log ]] && again+=(--service-log "$service_log")
+  [[ $bridged == 1 ]] && again+=(--bridge none)
+  for set in "${bridge_sets[@]}"; do [[ $set == --set ]] || again+=(--bridge "${set#phri-lcm-bridge:}"); done
+  exec env PHRI_IN_NETNS=1 unshare -rn "$0" "${again[@]}"
 fi
 ip link set lo up
 ip route add 224.0.0.0/4 dev lo
@@ -44,6 +56,7 @@ trap 'kill $(jobs -p) 2>/dev/null || true; wait 2>/dev/null || true; rm -rf "$wo
 cfg=$PWD/deploy/config
 task_file=$PWD/deploy/tasks/study.yaml   # the posture of the authors' user study
 url="udpm://239.255.76.67:7667?ttl=0"
+brain_url="udpm://239.255.76.68:7668?ttl=0"   # bridged: the bus of everything but the arm's side
 # A duration in the arm clock's seconds for a wall-clock duration (the graph runs --speed × real time).
 scaled() { awk "BEGIN{print $1 * $speed}"; }
 learning=$method mode=per_push
@@ -66,16 +79,27 @@ sets=(
 echo "task $task ($preset; the robot knows [$known]), $method learning, at most $seconds s, ${speed}× real time, log $log"
 lcm-logger -f -q --lcm-url="$url" "$log" &
 logger=$!
-timeout $((seconds + 15)) $bin/tools/launch/phri-launch --stack "$cfg/stack_sim.yaml" --lcm-url "$url" "${sets[@]}" \
-  --run-for "$seconds" 2>"$work/all.log" &
+if [[ $bridged == 1 ]]; then
+  echo "split over two buses joined by phri-lcm-bridge (${bridge_sets[*]:-no faults})"
+  launch=("$bin/tools/launch/phri-launch" --stack "$cfg/stack_bridged.yaml" "${sets[@]}" --run-for "$seconds")
+  timeout $((seconds + 15)) "${launch[@]}" --host brain --lcm-url "$brain_url" 2>>"$work/all.log" &
+  brain=$!
+  timeout $((seconds + 15)) "${launch[@]}" --host robot --lcm-url "$url" --set "phri-lcm-bridge:remote_url=$brain_url" \
+    "${bridge_sets[@]}" 2>>"$work/all.log" &
+else
+  timeout $((seconds + 15)) $bin/tools/launch/phri-launch --stack "$cfg/stack_sim.yaml" --lcm-url "$url" "${sets[@]}" \
+    --run-for "$seconds" 2>"$work/all.log" &
+fi
 launcher=$!
 # One line per interaction and θ̂ change, as the services log them.
 tail -F -n +1 "$work/all.log" 2>/dev/null | grep --line-buffered -E "phri-(beta-estimator|theta-learner)\] info (interaction|initial)|phri-human-sim\] info push|watchdog|rejected" &
 # The task ends when the arm is at the goal and still; --seconds bounds the run either way.
 arrived=0
 $bin/tools/phri/phri wait-arrival --task "$task_file" --lcm-url "$url" --timeout "$seconds" >/dev/null && arrived=1
-kill -INT "$launcher" 2>/dev/null || true
+kill -INT "$launcher" ${brain:-} 2>/dev/null || true
 wait "$launcher" || true
+[[ -n ${brain:-} ]] && { wait "$brain" || true; }
+[[ -n $service_log ]] && cp "$work/all.log" "$service_log"
 sleep 0.3
 kill -INT "$logger" 2>/dev/null || true
 wait "$logger" || true

@@ -95,3 +95,10 @@ phri_layering_test(messages_cannot_include_inference phri_messages messages_incl
 # Skips are reported as skips: every test's skip rule, and multi_host.sh run without root.
 phri_script_test(skips 60)
 
+# The graph split over two buses joined by phri-lcm-bridge, under loss, bursts, duplicates.
+add_dependencies(arm_log_check phri-lcm-bridge)
+foreach(scenario none loss bursts duplicates lost_plans)
+  add_test(NAME integration.lossy_link.${scenario}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/lossy_link.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${scenario})
+  set_tests_properties(integration.lossy_link.${scenario} PROPERTIES TIMEOUT 150 SKIP_RETURN_CODE 77)
+endforeach()

@@ -68,17 +68,32 @@ BetaEstimatorNode::Result BetaEstimatorNode::onInteraction(const InteractionEven
     return result;
   }
   last_utime_ = event.utime;
-  if (event.phase == InteractionEvent::Phase::kStart || !peak_ || peak_->seq != event.seq) peak_ = event;
+  if (peak_ && (peak_->seq != event.seq || event.phase == InteractionEvent::Phase::kStart)) {
+    // A new push began while one was open: the open push's end event was lost (or a restarted
+    // monitor started over). It ended before this one began, so estimate it now.
+    const InteractionEvent open = *peak_;
+    peak_.reset();
+    last_seq_ = open.seq;
+    estimatePeak(open, result.recovered, result.recovered_dropped);
+  }
+  if (!peak_) peak_ = event;
   if (event.u_h.squaredNorm() > peak_->u_h.squaredNorm()) peak_ = event;
   if (event.phase != InteractionEvent::Phase::kEnd) return result;
 
   const InteractionEvent peak = *peak_;
   peak_.reset();
   last_seq_ = event.seq;
+  estimatePeak(peak, result.report, result.dropped);
+  return result;
+}
+
+void BetaEstimatorNode::estimatePeak(const InteractionEvent& peak, std::optional<BetaReport>& out,
+                                     std::optional<std::string>& dropped) {
+  const std::string what = "interaction " + std::to_string(peak.seq);
   const TimedPlan* peak_plan = findPlan(peak.plan_id);
   if (!peak_plan) {
-    result.dropped = what + ": plan " + std::to_string(peak.plan_id) + " of the push's peak is no longer remembered";
-    return result;
+    dropped = what + ": plan " + std::to_string(peak.plan_id) + " of the push's peak is no longer remembered";
+    return;
   }
   BetaReport report;
   report.utime = peak.utime;
@@ -88,11 +103,10 @@ BetaEstimatorNode::Result BetaEstimatorNode::onInteraction(const InteractionEven
   try {
     report.estimate = estimator_.estimate(peak_plan->trajectory, std::max(0.0, peak.trajectory_time), peak.u_h);
   } catch (const InputError& e) {
-    result.dropped = what + ": " + e.what();
-    return result;
+    dropped = what + ": " + e.what();
+    return;
   }
-  result.report = std::move(report);
-  return result;
+  out = std::move(report);
 }
 
 }  // namespace phri

@@ -29,12 +29,18 @@ class BetaEstimatorNode {
   std::optional<std::string> onPlan(const TimedPlan& plan);
 
   struct Result {
+    /// The estimate of an earlier push whose end event was lost on the way: estimated from its
+    /// peak when this event shows a new push has begun. Published before `report`.
+    std::optional<BetaReport> recovered;
     std::optional<BetaReport> report;
     std::optional<std::string> dropped;  ///< why the event was ignored; state untouched
+    /// Why the recovered push could not be estimated (its plan forgotten, u* failed).
+    std::optional<std::string> recovered_dropped;
   };
   /// One INTERACTION event, as bus/lcm_arm validates it (finite u_h, q and trajectory_time).
   /// Events that do not fit the node's state (unknown plan, stale, a joint count unlike the
-  /// plan's, a utime off its time on the plan) are dropped with the reason.
+  /// plan's, a utime off its time on the plan) are dropped with the reason. A copy of an event
+  /// already handled (same utime: a duplicated message) is dropped, so a push is estimated once.
   Result onInteraction(const InteractionEvent& event);
 
   const BetaEstimator& estimator() const { return estimator_; }
@@ -42,6 +48,8 @@ class BetaEstimatorNode {
 
  private:
   const TimedPlan* findPlan(int64_t plan_id) const;
+  /// The push whose peak is `peak` ends: its estimate, or why there is none.
+  void estimatePeak(const InteractionEvent& peak, std::optional<BetaReport>& report, std::optional<std::string>& dropped);
 
   BetaEstimator estimator_;
   size_t remembered_plans_;

@@ -52,16 +52,24 @@ class BetaEstimatorService {
     } catch (const InputError& e) {
       result.dropped = e.what();
     }
+    if (result.recovered_dropped) loop_.drop(channel, *result.recovered_dropped);
+    if (result.recovered) {
+      spdlog::info("interaction {}: its end event was lost; estimated from its peak as the next push began",
+                   result.recovered->interaction_seq);
+      publish(*result.recovered);
+    }
     if (result.dropped) return loop_.drop(channel, *result.dropped);
-    if (!result.report) return;
-    last_utime_ = result.report->utime;
-    const phri::beta_estimate_t out = lcmio::toLcm(*result.report);
+    if (result.report) publish(*result.report);
+  }
+
+  void publish(const BetaReport& report) {
+    last_utime_ = report.utime;
+    const phri::beta_estimate_t out = lcmio::toLcm(report);
     lcm_.publish(config_.channels("BETA_ESTIMATE"), &out);
     ++estimates_;
-    for (const FeatureEstimate& f : result.report->estimate.features) {
-      spdlog::info("interaction {} plan {} t {:.2f} s: {} ΔΦ {:+.4f} β̂ {:.4f} P(relevant) {:.3f} ({})",
-                   result.report->interaction_seq, result.report->plan_id, result.report->trajectory_time, f.name,
-                   f.delta_phi, f.beta, f.p_relevant, toString(f.status()));
+    for (const FeatureEstimate& f : report.estimate.features) {
+      spdlog::info("interaction {} plan {} t {:.2f} s: {} ΔΦ {:+.4f} β̂ {:.4f} P(relevant) {:.3f} ({})", report.interaction_seq,
+                   report.plan_id, report.trajectory_time, f.name, f.delta_phi, f.beta, f.p_relevant, toString(f.status()));
     }
   }
 

@@ -73,5 +73,38 @@ TEST(BetaEstimatorNode, FollowsARestartedMonitorAndDropsEventsOffTheirPlansClock
   EXPECT_TRUE(n.estimator.onInteraction(event(2, 9'010'000, P::kEnd, 0.1)).report);
 }
 
+// Over a lossy network (phri-lcm-bridge): a duplicated event is handled once, so a push is
+// estimated once; a push whose end event was lost is estimated from its peak when the next
+// push begins, not forgotten.
+TEST(BetaEstimatorNode, DuplicatesCountOnceAndAPushWithALostEndIsStillEstimated) {
+  Nodes n;
+  ASSERT_FALSE(n.estimator.onPlan(n.plan()));
+  using P = InteractionEvent::Phase;
+  int reports = 0;
+  for (const auto& e : {event(1, 5'000'000, P::kStart, 0.5), event(1, 5'000'000, P::kStart, 0.5),
+                        event(1, 5'010'000, P::kOngoing, 1.0), event(1, 5'020'000, P::kEnd, 0.1),
+                        event(1, 5'020'000, P::kEnd, 0.1)}) {
+    const auto r = n.estimator.onInteraction(e);
+    reports += r.report.has_value() + r.recovered.has_value();
+  }
+  EXPECT_EQ(reports, 1);
+  // Push 2 loses its end event; push 3 begins.
+  n.estimator.onInteraction(event(2, 6'000'000, P::kStart, 0.4));
+  n.estimator.onInteraction(event(2, 6'010'000, P::kOngoing, 0.9));
+  const auto next = n.estimator.onInteraction(event(3, 7'000'000, P::kStart, 0.3));
+  ASSERT_TRUE(next.recovered) << next.recovered_dropped.value_or("");
+  EXPECT_FALSE(next.report);
+  EXPECT_EQ(next.recovered->interaction_seq, 2);
+  EXPECT_EQ(next.recovered->utime, 6'010'000);  // its peak
+  const auto end3 = n.estimator.onInteraction(event(3, 7'010'000, P::kEnd, 0.1));
+  ASSERT_TRUE(end3.report);
+  EXPECT_EQ(end3.report->interaction_seq, 3);
+  EXPECT_FALSE(end3.recovered);
+  // Push 2's end arriving late (reordered) is not a second estimate.
+  const auto late = n.estimator.onInteraction(event(2, 6'020'000, P::kEnd, 0.1));
+  EXPECT_FALSE(late.report);
+  EXPECT_FALSE(late.recovered);
+}
+
 }  // namespace
 }  // namespace phri

@@ -1,25 +1,44 @@
-// Test helper for restart.sh: scans the ARM_STATUS messages of an LCM log and checks every
-// joint stayed within the URDF's position limits (plus a tolerance). Prints the count and the
-// largest excursion; exit 0 when none left the limits.
+// Test helper for the multi-process tests: scans the ARM_STATUS messages of an LCM log and
+// checks every joint stayed within the URDF's position limits (plus a tolerance). Prints the
+// count and the largest excursion; exit 0 when none left the limits.
+//   arm_log_check LOG URDF [WATCHDOG_S COMMANDER]
+// With WATCHDOG_S: also that the arm never tracked a plan more than WATCHDOG_S (wall seconds,
+// by the log's receive times, plus one status period of slack) after the last sign of life of
+// COMMANDER (its HEARTBEAT or a TRAJECTORY) on the arm's bus: no stale plan past the watchdog.
 #include <lcm/lcm-cpp.hpp>
 
 #include <cstdio>
+#include <cstdlib>
+#include <string>
 #include <phri/arm_status_t.hpp>
+#include <phri/heartbeat_t.hpp>
 
 #include <phri/robot/robot_model.hpp>
 
 int main(int argc, char** argv) {
-  if (argc != 3) {
-    std::fprintf(stderr, "usage: %s LOG URDF\n", argv[0]);
+  if (argc != 3 && argc != 5) {
+    std::fprintf(stderr, "usage: %s LOG URDF [WATCHDOG_S COMMANDER]\n", argv[0]);
     return 2;
   }
   lcm::LogFile log(argv[1], "r");
   if (!log.good()) return 2;
   const phri::RobotModel robot = phri::RobotModel::fromUrdfFile(argv[2]);
-  long statuses = 0;
-  double worst = 0.0;  // rad beyond a limit (negative: margin left)
-  worst = -1e9;
+  const bool watch = argc == 5;
+  const double watchdog = watch ? std::atof(argv[3]) : 0.0;
+  const std::string commander = watch ? argv[4] : "";
+  long statuses = 0, tracking = 0;
+  double worst = -1e9;        // rad beyond a limit (negative: margin left)
+  double stalest = 0.0;       // s from the commander's last sign of life to a tracking status
+  int64_t last_alive = -1;    // log µs
   while (const lcm::LogEvent* event = log.readNextEvent()) {
+    if (event->channel == "TRAJECTORY") last_alive = event->timestamp;
+    if (event->channel == "HEARTBEAT") {
+      phri::heartbeat_t beat;
+      if (beat.decode(event->data, 0, event->datalen) >= 0 && beat.name == commander &&
+          beat.state != phri::heartbeat_t::STATE_STOPPING) {
+        last_alive = event->timestamp;
+      }
+    }
     if (event->channel != "ARM_STATUS") continue;
     phri::arm_status_t msg;
     if (msg.decode(event->data, 0, event->datalen) < 0 || msg.num_joints != robot.dof()) continue;
@@ -29,7 +48,17 @@ int main(int argc, char** argv) {
       if (!l.has_position_limits) continue;
       worst = std::max({worst, msg.q[j] - l.upper, l.lower - msg.q[j]});
     }
+    if (watch && msg.mode == phri::arm_status_t::MODE_TRACKING) {
+      ++tracking;
+      if (last_alive >= 0) stalest = std::max(stalest, 1e-6 * static_cast<double>(event->timestamp - last_alive));
+    }
   }
   std::printf("%ld statuses, closest approach to a limit %.4f rad (positive: beyond)\n", statuses, worst);
-  return statuses > 0 && worst <= 1e-3 ? 0 : 1;
+  bool ok = statuses > 0 && worst <= 1e-3;
+  if (watch) {
+    std::printf("%ld tracking, at most %.3f s after %s's last sign of life (watchdog %.3f s)\n", tracking, stalest,
+                commander.c_str(), watchdog);
+    ok = ok && tracking > 0 && stalest <= watchdog + 0.25;
+  }
+  return ok ? 0 : 1;
 }

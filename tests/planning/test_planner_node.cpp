@@ -202,5 +202,38 @@ TEST(PlannerNode, SendsAPlanAgainWhileTheArmStillTracksAnOlderOne) {
   EXPECT_FALSE(node.onStatus(tracking(now + 3'500'000, replan.plan->plan_id, *replan.plan)).plan);
 }
 
+// A lost THETA: the learner republishes θ̂ every republish_period (1 s), so the planner hears
+// the same θ̂ a second later and replans then; a lost change followed by a newer one is made up
+// by the newer one (θ̂ is a state, not a delta: nothing has to be replayed).
+TEST(PlannerNode, ALostThetaIsMadeUpByTheNextOneHeard) {
+  const Task task = loadTask(test::defaultTask());
+  PlannerNodeOptions options;
+  options.planner = loadPlannerOptions(test::defaultTask());
+  options.theta = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(task.features.size()));
+  options.theta[0] = 1.0;
+  options.start_delay = 0.0;
+  PlannerNode node(task, options);
+  const int64_t t0 = 10'000'000;
+  const auto first = node.onStatus(statusAt(t0, task.start));
+  ASSERT_TRUE(first.plan);
+  node.onStatus(trackingAt(t0 + 2'000'000, first.plan->trajectory.positionAt(2.0), *first.plan));
+  // θ̂ seq 1 was lost on the way; seq 2 (a later push) arrives: planned for seq 2's θ̂.
+  ThetaState later;
+  later.seq = 2;
+  later.features = {"table"};
+  later.theta = Eigen::VectorXd::Constant(1, 0.8);
+  const auto replan = node.onTheta(later);
+  ASSERT_TRUE(replan.plan) << replan.dropped.value_or("");
+  EXPECT_EQ(node.lastThetaSeq(), 2);
+  EXPECT_EQ(node.theta()[task.findFeature("table")], 0.8);
+  EXPECT_FALSE(node.onTheta(later).plan);  // its republish: nothing new
+  // seq 1 arriving late (reordered) is older than what the plan is for: ignored.
+  ThetaState stale = later;
+  stale.seq = 1;
+  stale.theta[0] = 0.3;
+  EXPECT_FALSE(node.onTheta(stale).plan);
+  EXPECT_EQ(node.theta()[task.findFeature("table")], 0.8);
+}
+
 }  // namespace
 }  // namespace phri
