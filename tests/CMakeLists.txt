@@ -29,9 +29,10 @@ target_compile_definitions(test_services PRIVATE
   PHRI_BETA_ESTIMATOR="$<TARGET_FILE:phri-beta-estimator>"
   PHRI_THETA_LEARNER="$<TARGET_FILE:phri-theta-learner>"
   PHRI_PLANNER="$<TARGET_FILE:phri-planner>"
+  PHRI_LCM_BRIDGE="$<TARGET_FILE:phri-lcm-bridge>"
   PHRI_LAUNCH="$<TARGET_FILE:phri-launch>")
 add_dependencies(test_services phri-arm-sim phri-torque-monitor phri-human-sim phri-beta-estimator
-                 phri-theta-learner phri-planner phri-launch)
+                 phri-theta-learner phri-planner phri-launch phri-lcm-bridge)
 
 # `cmake --install` + find_package(phri) from another project.
 add_test(NAME package.find_package_and_link

@@ -104,16 +104,16 @@ std::string describe(const BridgeDirection& d) {
 }
 
 int run(const BridgeServiceConfig& config) {
+  if (config.local_url == config.remote_url) {
+    spdlog::error("{}: local_url and remote_url are the same bus ({}): nothing to bridge", config.source, config.local_url);
+    return 2;
+  }
   lcm::LCM local(config.local_url), remote(config.remote_url);
   for (const auto& [lcm, url] : {std::pair<lcm::LCM*, std::string>{&local, config.local_url}, {&remote, config.remote_url}}) {
     if (!lcm->good()) {
       spdlog::error("{}: cannot open LCM", url.empty() ? "default LCM URL" : url);
       return 1;
     }
-  }
-  if (config.local_url == config.remote_url) {
-    spdlog::error("{}: local_url and remote_url are the same bus ({}): nothing to bridge", config.source, config.local_url);
-    return 2;
   }
   const double start = monotonicSeconds();
   EchoFilter local_echoes, remote_echoes;

@@ -72,6 +72,20 @@ TEST(ServicesCli, LcmThatCannotBeOpenedExits1) {
   }
 }
 
+// phri-lcm-bridge: the same exit codes. (Never run here on two real URLs: outside a test's
+// network namespace only memq:// is safe, and the bridge needs two different buses.)
+TEST(ServicesCli, TheBridgeExitsLikeTheServices) {
+  const std::string config = "--config " + shippedConfig("lcm_bridge.yaml");
+  expectOneLine(runService(PHRI_LCM_BRIDGE, config + " --lcm-url memq:// --remote-url memq://"), 2,
+                "are the same bus (memq://): nothing to bridge", "same URL");
+  expectOneLine(runService(PHRI_LCM_BRIDGE, config + " --lcm-url memq:// --remote-url memq:// --set to_local.reorder=2"), 2,
+                "lcm_bridge.yaml: to_local.reorder: must be in [0, 1], got 2", "bad fault");
+  const ServiceRun r = runService(PHRI_LCM_BRIDGE, config + " --lcm-url memq:// --remote-url nosuch://");
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find("nosuch://: cannot open LCM"), std::string::npos) << r.err;
+  expectOneLine(runService(PHRI_LCM_BRIDGE, "--lcm-url memq://"), 2, "--config is required", "no config");
+}
+
 // 0 for a normal stop: SIGTERM once running.
 TEST(ServicesCli, SigtermStopsEveryServiceWithExitCode0) {
   for (const auto& [binary, config] : kServices) {
