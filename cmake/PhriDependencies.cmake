@@ -35,6 +35,8 @@ phri_require_package(nlohmann_json nlohmann-json3-dev 3.2)
 phri_require_package(CLI11 libcli11-dev)
 phri_require_package(spdlog libspdlog-dev)
 phri_require_package(fmt libfmt-dev)
+# HMAC-SHA256 of the commands that move the arm, when a key is configured (common/bus/command_auth).
+phri_require_package(OpenSSL libssl-dev)
 
 find_program(LCM_GEN_EXECUTABLE lcm-gen)
 if(NOT LCM_GEN_EXECUTABLE)

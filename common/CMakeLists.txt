@@ -73,7 +73,7 @@ phri_add_layer(planning
 phri_add_layer(sim
   PUBLIC phri_driver phri_features phri_messages phri_robot phri_trajectory
   PRIVATE phri_inference PkgConfig::BULLET fmt::fmt)
-phri_add_layer(bus PUBLIC phri_messages phri_lcmtypes PRIVATE fmt::fmt)
+phri_add_layer(bus PUBLIC phri_messages phri_lcmtypes PRIVATE fmt::fmt OpenSSL::Crypto)
 phri_add_layer(config
   PUBLIC phri_driver phri_inference phri_launch phri_messages phri_planning phri_robot phri_sim phri_task
   PRIVATE phri_formats)

@@ -14,6 +14,8 @@ packages=(
   libgoogle-perftools-dev
   # config, interchange, command lines, logging
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libspdlog-dev libfmt-dev
+  # HMAC-SHA256 authentication of arm commands (OpenSSL's libcrypto)
+  libssl-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
   # network namespaces for multi-process tests

@@ -93,6 +93,12 @@ phri_layering_test(features_cannot_include_an_adapter phri_features features_inc
 phri_layering_test(messages_cannot_include_inference phri_messages messages_includes_inference.cpp refused
                    phri/inference/theta_learner.hpp)
 
+# Signed commands: the arm refuses unsigned, forged, tampered and replayed ones (own namespace).
+add_executable(command_forger integration/command_forger.cpp)
+target_link_libraries(command_forger PRIVATE phri::common)
+add_dependencies(command_forger phri-arm-sim phri-planner)
+phri_script_test(command_auth 60)
+
 # Skips are reported as skips: every test's skip rule, and multi_host.sh run without root.
 phri_script_test(skips 60)
 

@@ -17,6 +17,9 @@ struct PlannerServiceConfig {
   Task task;                                    ///< `task:`; its `planner:` section gives node.planner
   std::map<std::string, double> initial_theta;  ///< `{feature: weight}` before any THETA (others 0): node.theta
   PlannerNodeOptions node;
+  /// `auth_key_file:` when set, every TRAJECTORY is signed with this key (a command_auth_t tag
+  /// on TRAJECTORY_AUTH first; bus/command_auth.hpp, docs/security.md).
+  std::string auth_key_file;
   Channels channels;
 
   template <class V>
@@ -24,6 +27,7 @@ struct PlannerServiceConfig {
     v.file("task", task, loadTask, schema::required());
     v("initial_theta", initial_theta);
     node.visit(v);
+    v.path("auth_key_file", auth_key_file);
     v("channel_prefix", channels.prefix);
   }
 };

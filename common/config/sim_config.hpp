@@ -33,6 +33,10 @@ struct ArmSimServiceConfig {
   double run_for = 0.0;
   /// Service name whose HEARTBEAT keeps the driver's watchdog fed (besides TRAJECTORY).
   std::string commander = "phri-planner";
+  /// `auth_key_file:` when set, only TRAJECTORY and ESTOP releases with a valid, fresh, new
+  /// command_auth_t tag under this key are executed (bus/command_auth.hpp, docs/security.md).
+  std::string auth_key_file;
+  double auth_max_age = 2.0;  ///< s a signed command's utime may differ from the arm's clock
   Channels channels;
 
   /// "realtime" | "lockstep"; throws InputError naming `where` otherwise.
@@ -52,6 +56,8 @@ struct ArmSimServiceConfig {
     v("status_rate", arm.status_rate, positive());
     v.require(arm.status_rate <= arm.physics_rate, "status_rate", "must not exceed physics_rate");
     v("channel_prefix", channels.prefix);
+    v.path("auth_key_file", auth_key_file);
+    v("auth_max_age", auth_max_age, positive());
     v("gravity", arm.physics.gravity);  // the controller compensates the same (the loader copies it)
     v.section("joints", [&](V& s) {
       s("damping", arm.physics.damping, nonNegative() & size(n));

@@ -10,6 +10,7 @@
 #include <phri/config/sim_config.hpp>
 #include <phri/sim/realtime_pacer.hpp>
 #include <phri/util/error.hpp>
+#include "command_auth_support.hpp"
 #include "service_support.hpp"
 
 namespace phri {
@@ -34,6 +35,7 @@ class ArmSimService {
   }
 
   int run() {
+    if (gate_.enabled()) spdlog::info("executing only TRAJECTORY and ESTOP releases signed with the key in {}", config_.auth_key_file);
     const bool realtime = config_.clock == ArmSimServiceConfig::Clock::kRealtime;
     RealtimePacer pacer(std::chrono::nanoseconds(
         static_cast<int64_t>(std::llround(1e3 * static_cast<double>(arm_.stepPeriodUs()) / config_.time_scale))));
@@ -74,7 +76,8 @@ class ArmSimService {
   }
 
  private:
-  void onTrajectory(const lcm::ReceiveBuffer*, const std::string& channel, const phri::trajectory_t* msg) {
+  void onTrajectory(const lcm::ReceiveBuffer* buffer, const std::string& channel, const phri::trajectory_t* msg) {
+    if (auto refused = gate_.refusal(buffer, channel)) return loop_.reject(channel, *refused);
     try {
       const TimedPlan plan = lcmio::fromLcm(*msg, arm_.model().dof(), channel);
       if (auto reason = arm_.offerPlan(plan)) {
@@ -94,8 +97,12 @@ class ArmSimService {
       loop_.drop(channel, e.what());
     }
   }
-  void onEstop(const lcm::ReceiveBuffer*, const std::string& channel, const phri::estop_t* msg) {
+  void onEstop(const lcm::ReceiveBuffer* buffer, const std::string& channel, const phri::estop_t* msg) {
     const auto request = lcmio::fromLcm(*msg, channel);
+    // Stopping never needs a key; releasing the latch does.
+    if (!request.engage) {
+      if (auto refused = gate_.refusal(buffer, channel)) return loop_.reject(channel, *refused);
+    }
     arm_.setEstop(request.engage, request.source + ": " + request.reason);
   }
   void onHeartbeat(const lcm::ReceiveBuffer*, const std::string&, const phri::heartbeat_t* msg) {
@@ -107,6 +114,8 @@ class ArmSimService {
   SimulatedArm arm_;
   std::vector<std::string> names_;
   int64_t last_seq_ = -1;
+  service::CommandGate gate_{lcm_, config_.auth_key_file, config_.auth_max_age,
+                             {config_.channels("TRAJECTORY"), config_.channels("ESTOP")}, [this] { return arm_.utime(); }};
   service::ServiceLoop loop_{lcm_, kName, config_.channels("HEARTBEAT"), [this] {
     return service::ServiceLoop::Status{arm_.utime(), last_seq_, toString(arm_.controller().mode())};
   }};

@@ -7,6 +7,7 @@
 #include <phri/config/planner_service_config.hpp>
 #include <phri/planning/planner_node.hpp>
 #include <phri/util/error.hpp>
+#include "command_auth_support.hpp"
 #include "service_support.hpp"
 
 namespace phri {
@@ -23,6 +24,7 @@ class PlannerService {
   }
 
   int run() {
+    if (signer_) spdlog::info("signing TRAJECTORY with the key in {}", config_.auth_key_file);
     if (const auto& problem = node_.stateProblem()) {
       spdlog::error("plan {}; planning cold from the arm's state", *problem);
     }
@@ -46,7 +48,7 @@ class PlannerService {
     msg.feature_names.clear();
     for (const auto& f : config_.task.features) msg.feature_names.push_back(f->name());
     msg.theta.assign(node_.theta().data(), node_.theta().data() + node_.theta().size());
-    lcm_.publish(channel("TRAJECTORY"), &msg);
+    service::publishCommand(lcm_, signer_.get(), channel("TRAJECTORY"), msg);
     if (!result.result) return;  // a plan sent again: its note said so
     const PlanResult& r = *result.result;
     spdlog::info("plan {} ({} waypoints, {:.1f} s) for θ̂ seq {}: {} in {:.0f} ms, {} Ipopt iterations, clearance {:.3f} m",
@@ -74,6 +76,7 @@ class PlannerService {
   const PlannerServiceConfig& config_;
   lcm::LCM& lcm_;
   PlannerNode node_;
+  std::unique_ptr<CommandSigner> signer_ = service::makeSigner(config_.auth_key_file, "phri-planner");
   int64_t last_utime_ = 0;
   service::ServiceLoop loop_{lcm_, kName, config_.channels("HEARTBEAT"), [this] {
     return service::ServiceLoop::Status{service::utimeOrWall(last_utime_), node_.lastThetaSeq(),
