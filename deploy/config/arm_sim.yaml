@@ -10,6 +10,8 @@ time_scale: 1.0       # realtime clock: sim s per wall s (2 = twice as fast; sca
 run_for: 0            # sim s before exiting; 0 = until SIGINT/SIGTERM
 physics_rate: 1000    # Hz, fixed step
 status_rate: 100      # Hz, ARM_STATUS (the JACO's rate)
+# auth_key_file: command.key  # set: execute only signed plans and ESTOP releases (docs/security.md)
+# auth_max_age: 2.0           # s a signed command's utime may differ from the arm's clock
 channel_prefix: ""
 gravity: [0, 0, -9.81]
 

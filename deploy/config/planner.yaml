@@ -8,4 +8,5 @@ task: ../tasks/default.yaml     # robot, scene, features, goal; its `planner:` s
 initial_theta: {efficiency: 1.0}  # weights before any THETA (features not named: 0)
 start_delay: 1.0                # s of arm time before the first plan: the torque monitor measures its bias while the arm is still
 replan_lookahead: 1.0           # s of the tracked plan kept before a replan takes over
+# auth_key_file: command.key  # set: sign every TRAJECTORY (the arm's key; docs/security.md)
 state_file: phri-planner-state.json  # last plan and its θ̂ (beside this file): a restarted planner carries on with it
