@@ -41,7 +41,7 @@ Eigen::VectorXd readProbabilities(const nlohmann::json& json, const char* key, s
 
 }  // namespace
 
-void saveThetaState(const ThetaState& state, const std::string& path) {
+std::string thetaStateText(const ThetaState& state) {
   const nlohmann::json json = {{"utime", state.utime},
                                {"seq", state.seq},
                                {"interaction_seq", state.interaction_seq},
@@ -52,8 +52,10 @@ void saveThetaState(const ThetaState& state, const std::string& path) {
                                {"p_sequential", nullableArray(state.p_sequential)},
                                {"relevance_log_odds", state.relevance_log_odds},
                                {"task_goal", toVector(state.task_goal)}};
-  writeFileAtomically(path, json.dump(1) + "\n");
+  return json.dump(1) + "\n";
 }
+
+void saveThetaState(const ThetaState& state, const std::string& path) { writeFileAtomically(path, thetaStateText(state)); }
 
 ThetaState loadThetaState(const std::string& path) {
   std::ifstream file(path);
@@ -90,23 +92,32 @@ ThetaState loadThetaState(const std::string& path) {
 }
 
 ThetaLearnerNode::ThetaLearnerNode(ThetaLearner learner, std::string state_path)
-    : learner_(std::move(learner)), monitor_(learner_.config().misspecification), state_path_(std::move(state_path)) {
+    : learner_(std::move(learner)), monitor_(learner_.config().misspecification), file_(std::move(state_path)) {
   state_.features = learner_.featureNames();
   state_.theta = learner_.theta();
   state_.method = learner_.config().method;
   state_.relevance_mode = learner_.config().relevance.mode;
   state_.p_relevant = Eigen::VectorXd::Constant(state_.theta.size(), std::nan(""));
   syncRelevance();
-  if (!state_path_.empty() && std::filesystem::exists(state_path_)) {
-    const ThetaState saved = loadThetaState(state_path_);
-    // The configured features first, then any accepted at run time.
-    const bool extends = saved.features.size() >= state_.features.size() &&
-                         std::equal(state_.features.begin(), state_.features.end(), saved.features.begin());
-    if (!extends) throw InputError(state_path_, "holds θ̂ for other features than this learner's");
-    for (size_t i = state_.features.size(); i < saved.features.size(); ++i) learner_.addFeature(saved.features[i], 0.0);
-    learner_.setTheta(saved.theta);
-    learner_.filter().restore(saved.relevance_log_odds, state_path_);
-    state_ = saved;
+  const std::optional<ThetaState> saved = file_.load<ThetaState>([&](const std::string& path) {
+    ThetaState s = loadThetaState(path);
+    // The configured features first, then any accepted at run time (acceptFeature).
+    const bool extends = s.features.size() >= state_.features.size() &&
+                         std::equal(state_.features.begin(), state_.features.end(), s.features.begin());
+    if (!extends) {
+      throw InputError(path, fmt::format("holds θ̂ for features [{}], this learner's are [{}]", fmt::join(s.features, ", "),
+                                         fmt::join(state_.features, ", ")));
+    }
+    ThetaLearner trial = learner_;  // accepted features and the filter's state must restore too, or the file is not used
+    for (size_t i = state_.features.size(); i < s.features.size(); ++i) trial.addFeature(s.features[i], 0.0);
+    trial.filter().restore(s.relevance_log_odds, path);
+    return s;
+  });
+  if (saved) {
+    for (size_t i = state_.features.size(); i < saved->features.size(); ++i) learner_.addFeature(saved->features[i], 0.0);
+    learner_.setTheta(saved->theta);
+    learner_.filter().restore(saved->relevance_log_odds, file_.path());
+    state_ = *saved;
     state_.method = learner_.config().method;
     state_.relevance_mode = learner_.config().relevance.mode;
     syncRelevance();
@@ -140,7 +151,7 @@ bool ThetaLearnerNode::adopt(const ThetaState& heard) {
   state_.relevance_mode = learner_.config().relevance.mode;
   if (state_.p_relevant.size() != state_.theta.size()) state_.p_relevant = Eigen::VectorXd::Constant(state_.theta.size(), std::nan(""));
   syncRelevance();
-  if (!state_path_.empty()) saveThetaState(state_, state_path_);
+  file_.save(thetaStateText(state_));
   return true;
 }
 
@@ -153,7 +164,7 @@ ThetaState ThetaLearnerNode::acceptFeature(const std::string& feature) {
   ++state_.seq;
   syncRelevance();
   monitor_.reset();
-  if (!state_path_.empty()) saveThetaState(state_, state_path_);
+  file_.save(thetaStateText(state_));
   return state_;
 }
 
@@ -203,7 +214,7 @@ ThetaLearnerNode::Result ThetaLearnerNode::onEstimate(const BetaReport& report) 
     result.changed = state_;
   }
   // Persist even without a change: a restart must not apply this interaction again.
-  if (!state_path_.empty()) saveThetaState(state_, state_path_);
+  result.save_error = file_.save(thetaStateText(state_));
   return result;
 }
 
