@@ -35,8 +35,9 @@ namespace phri {
 
 struct MisspecificationOptions {
   bool enabled = true;
-  double alarm_below = 0.5;   ///< known posteriors below this count toward the alarm
-  int alarm_after = 2;        ///< consecutive such pushes of a task that raise it
+  /// Chosen on the pilot's real pushes and the simulated study (docs/misspecification.md).
+  double alarm_below = 0.3;   ///< known posteriors below this count toward the alarm
+  int alarm_after = 1;        ///< consecutive such pushes of a task that raise it
   int evidence_pushes = 3;    ///< the task's first pushes whose ρ names the candidate
   double explain_min = 0.3;   ///< mean ρ a candidate needs to be named
 

@@ -18,6 +18,17 @@ relevance:
   prior: 0.5
   switch_probability: 0.05
 
+# The misspecification alarm (docs/misspecification.md): raised once every known feature's
+# relevance posterior has been below alarm_below for alarm_after pushes of a task; it names the
+# candidate feature with the largest mean push efficiency ‖u*‖²/‖u_H‖² over the task's first
+# evidence_pushes pushes, or "unexplained" below explain_min.
+misspecification:
+  enabled: true
+  alarm_below: 0.3
+  alarm_after: 1
+  evidence_pushes: 3
+  explain_min: 0.3
+
 learning:
   method: adaptive     # adaptive (eq. 13) or fixed (eq. 14); docs/reference.md
   # α: step size; cap: |θ| <= cap; λ: width of the r = 0 Gaussian on ΔΦ. The authors' values for

@@ -102,7 +102,16 @@ TEST(ExperimentCli, OnlineWritesConsistentReproducibleOutputs) {
     EXPECT_TRUE(std::filesystem::exists(dir.path("a") + "/" + file)) << file;
   }
   const auto runs = readCsv(dir.path("a/runs.csv"));
-  ASSERT_EQ(runs.size(), 2u * 2u * 3u * 1u);  // participants × tasks × methods (fixed, adaptive, sequential) × trials
+  ASSERT_EQ(runs.size(), 2u * 2u * 4u * 1u);  // participants × tasks × methods (fixed, adaptive, sequential, +suggest) × trials
+  for (const auto& r : runs) {
+    // Only sequential+suggest accepts a feature, and only one the alarm suggested.
+    if (r.at("accepted") != "none") {
+      EXPECT_EQ(r.at("method"), "sequential+suggest");
+      EXPECT_EQ(r.at("accepted"), r.at("suggestion"));
+      EXPECT_GT(std::stoi(r.at("first_alarm_push")), 0);
+    }
+    EXPECT_EQ(r.at("suggestion") == "none", r.at("first_alarm_push") == "0");
+  }
   std::map<std::string, int> cells;
   for (const auto& r : runs) ++cells[r.at("participant") + "/" + r.at("task") + "/" + r.at("method")];
   EXPECT_EQ(cells.size(), runs.size());
@@ -121,7 +130,8 @@ TEST(ExperimentCli, OnlineWritesConsistentReproducibleOutputs) {
     for (size_t k = 1; k < theta.size(); ++k) length += std::abs(theta[k] - theta[k - 1]);
     EXPECT_NEAR(length, std::stod(r.at("path_length")), 1e-9);
     EXPECT_NEAR(theta.back(), std::stod(r.at("theta_final")), 1e-12);
-    EXPECT_LE(static_cast<int>(theta.size()) - 1, std::stoi(r.at("interactions")));
+    // One step per push at most, and one more where a feature was accepted.
+    EXPECT_LE(static_cast<int>(theta.size()) - 1, std::stoi(r.at("interactions")) + (r.at("accepted") != "none"));
     EXPECT_EQ(r.at("relevant"), r.at("task") == "1" ? "1" : "0");
     EXPECT_EQ(r.at("reached_goal"), "1");
     EXPECT_GE(std::stod(r.at("regret_features")), 0.0);

@@ -28,7 +28,8 @@ void writeCsvs(const OnlineResult& r, const std::string& dir) {
          << x.regret_corrected << "," << x.regret_cost << "," << x.phi_table << "," << x.phi_cup << "," << x.ideal_phi_table << "," << x.ideal_phi_cup
          << "," << x.mean_p_relevant << "," << x.reached_goal << "," << x.plans << "," << x.plan_refusals << ","
          << x.replan_failures << "," << x.sim_time << "," << x.mean_p_sequential << "," << x.mean_p_sequential_later << ","
-         << x.first_alarm_push << "," << x.suggestion << "," << x.accepted << "\n";
+         << x.first_alarm_push << "," << (x.suggestion.empty() ? "none" : x.suggestion) << ","
+         << (x.accepted.empty() ? "none" : x.accepted) << "\n";
   }
   std::ofstream path(dir + "/theta_path.csv");
   path.precision(17);
@@ -42,7 +43,7 @@ void writeCsvs(const OnlineResult& r, const std::string& dir) {
 }  // namespace
 
 void addOnlineExperiment(CLI::App& experiment) {
-  auto* cmd = experiment.add_subcommand("online", "the online study (method fixed|adaptive|sequential x relevance) "
+  auto* cmd = experiment.add_subcommand("online", "the online study (method fixed|adaptive|sequential|sequential+suggest x relevance) "
                                                   "over the paper's four tasks, with simulated people");
   auto o = std::make_shared<ExperimentOptions>();
   addExperimentOptions(*cmd, *o, 2);

@@ -391,7 +391,7 @@ def online(out):
                 alarms = [r for r in sel if int(r["first_alarm_push"]) > 0]
                 early = [r for r in alarms if int(r["first_alarm_push"]) <= 3]
                 right = [r for r in alarms if r["suggestion"] == CORRECTED.get(t)]
-                accepted = [r for r in sel if r.get("accepted")]
+                accepted = [r for r in sel if r.get("accepted") not in ("", "none", None)]
                 md.append(f"| {t} | {m} | {len(sel)} | {len(alarms)} | {len(early)} | {len(right)}/{len(alarms)} | {len(accepted)} |")
     md.append("")
     open(f"{out}/report.md", "w").write("\n".join(md))
