@@ -1,10 +1,13 @@
 // One full inference for one push: ΔΦ, u*_H and β̂ for the five learnable features,
 // P(r | β̂), and both θ̂ updates — with the projection-SQP ("newton") and Ipopt u* solvers —
-// and what the sequential relevance filter adds per push (BM_RelevanceFilterPerPush).
+// what the sequential relevance filter adds per push (BM_RelevanceFilterPerPush), and what the
+// misspecification monitor's candidates add (BM_PushWithCandidates: one known feature, with and
+// without the task's four other learnable features as candidates).
 //   build/tools/bench/phri_bench_inference --benchmark_repetitions=10 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
 #include <phri/config/inference_config.hpp>
+#include <phri/inference/misspecification_monitor.hpp>
 #include <phri/inference/relevance_filter.hpp>
 #include <phri/inference/theta_learner.hpp>
 #include <phri/task/task_file.hpp>
@@ -63,6 +66,30 @@ void BM_RelevanceFilterPerPush(benchmark::State& state) {
                                                      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_RelevanceFilterPerPush)->Unit(benchmark::kMicrosecond);
+
+/// One push's estimate for a robot that knows the cup, alone (0) or with the task's other four
+/// learnable features estimated as candidates and the monitor updated (1): the difference is
+/// the monitor's extra work per push.
+void BM_PushWithCandidates(benchmark::State& state) {
+  const phri::Task task = phri::loadTask(PHRI_SOURCE_DIR "/deploy/tasks/default.yaml");
+  const phri::InferenceConfig config = phri::loadInferenceConfig(PHRI_SOURCE_DIR "/deploy/config/inference.yaml");
+  const phri::Trajectory plan = task.straightLine();
+  const phri::FeatureSet all = task.featureSet();
+  phri::BetaEstimator estimator(all.subset({"cup"}), phri::TrajectoryDeformation(task.deformation_window, task.deformation_mu),
+                                config.relevance, config.estimator);
+  const bool candidates = state.range(0) == 1;
+  if (candidates) estimator.setCandidates(all);
+  phri::MisspecificationMonitor monitor(config.learner.misspecification);
+  Eigen::VectorXd u_h(7);
+  u_h << 4.0, -6.0, 2.0, 3.0, -1.0, 0.8, 0.4;
+  for (auto _ : state) {
+    const phri::PushEstimate estimate = estimator.estimate(plan, 4.1, u_h);
+    if (candidates) benchmark::DoNotOptimize(monitor.update({{"cup", 0.2}}, estimate.u_h_norm2, estimate.features, estimate.candidates));
+    benchmark::DoNotOptimize(estimate.features.data());
+  }
+  state.counters["candidates"] = static_cast<double>(estimator.candidateNames().size());
+}
+BENCHMARK(BM_PushWithCandidates)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 
