@@ -44,6 +44,9 @@ phri::arm_status_t toLcm(const ArmStatus& s, const std::vector<std::string>& joi
   msg.plan_id = s.plan_id;
   msg.trajectory_time = s.trajectory_time;
   msg.mode = static_cast<int8_t>(s.mode);
+  msg.limited = s.limited;
+  msg.refused_plan_id = s.refused_plan_id;
+  msg.reason = s.reason;
   return msg;
 }
 
@@ -60,6 +63,10 @@ ArmStatus fromLcm(const phri::arm_status_t& msg, int dof, const std::string& cha
   s.mode = static_cast<ArmMode>(msg.mode);
   s.plan_id = msg.plan_id;
   s.trajectory_time = msg.trajectory_time;
+  if ((msg.limited & ~kLimitedAll) != 0) throw InputError(channel, fmt::format("unknown limited bits {:#x}", msg.limited));
+  s.limited = msg.limited;
+  s.refused_plan_id = msg.refused_plan_id;
+  s.reason = msg.reason;
   if (s.mode == ArmMode::kTracking && !std::isfinite(s.trajectory_time)) {
     throw InputError(channel, "trajectory_time is not finite");
   }

@@ -72,9 +72,12 @@ struct ArmSimServiceConfig {
       s("max_start_deviation", c.max_start_deviation, positive());
       s("max_start_delay", c.max_start_delay, nonNegative());
       s("limit_margin", c.limit_margin, nonNegative());
-      s("velocity_scale", c.velocity_scale, positive());
+      s("velocity_scale", c.velocity_scale, positive() & atMost(1.0));
+      s("velocity_governor", c.velocity_governor, nonNegative() & atMost(1.0));
       s("watchdog_timeout", c.watchdog_timeout, nonNegative());
       s("velocity_brake", c.velocity_brake, nonNegative());
+      s("start_guard", c.start_guard, nonNegative());
+      s("max_plan_age", c.max_plan_age, nonNegative());
       s("commander", commander, nonEmpty());
     });
     v.section("sensor", [&](V& s) {

@@ -1,8 +1,10 @@
 #include <phri/driver/arm_controller.hpp>
 
+#include <Eigen/Cholesky>
 #include <fmt/format.h>
 
 #include <cmath>
+#include <vector>
 
 #include <phri/util/error.hpp>
 
@@ -31,6 +33,12 @@ ArmController::ArmController(const RobotModel& model, ArmControllerConfig config
   if (config_.stiffness.size() != n || config_.damping.size() != n) {
     throw InputError("arm controller", fmt::format("stiffness and damping need {} values", n));
   }
+  if (!(config_.velocity_scale > 0.0 && config_.velocity_scale <= 1.0)) {
+    throw InputError("arm controller", fmt::format("velocity_scale {} is not in (0, 1]", config_.velocity_scale));
+  }
+  if (!(config_.velocity_governor >= 0.0 && config_.velocity_governor <= 1.0)) {
+    throw InputError("arm controller", fmt::format("velocity_governor {} is not in [0, 1]", config_.velocity_governor));
+  }
   reset(0, Eigen::VectorXd::Zero(n));
 }
 
@@ -38,8 +46,12 @@ void ArmController::reset(int64_t utime, const Eigen::VectorXd& q) {
   mode_ = ArmMode::kIdle;
   plan_ = TimedPlan{};
   last_alive_ = utime;
+  started_ = utime;
+  reason_.clear();
   q_hold_ = q;
   q_desired_ = q;
+  dq_desired_ = Eigen::VectorXd::Zero(q.size());
+  ddq_desired_ = Eigen::VectorXd::Zero(q.size());
 }
 
 std::optional<std::string> ArmController::checkPlan(const TimedPlan& plan, int64_t now,
@@ -72,6 +84,10 @@ std::optional<std::string> ArmController::checkPlan(const TimedPlan& plan, int64
     }
   }
   const double t = plan.timeAt(now);
+  if (config_.max_plan_age > 0.0 && t > config_.max_plan_age) {
+    return fmt::format("plan {}: stale, started {:.3f} s before it arrived (max {:.3f} s)", plan.plan_id, t,
+                       config_.max_plan_age);
+  }
   if (plan.finishedAt(now)) return fmt::format("plan {}: already over ({:.3f} s after its start)", plan.plan_id, t);
   if (-t > config_.max_start_delay) {
     return fmt::format("plan {}: starts {:.3f} s in the future, more than {:.3f} s", plan.plan_id, -t, config_.max_start_delay);
@@ -86,7 +102,10 @@ std::optional<std::string> ArmController::checkPlan(const TimedPlan& plan, int64
 }
 
 std::optional<std::string> ArmController::offerPlan(const TimedPlan& plan, int64_t now, const Eigen::VectorXd& q) {
-  if (mode_ == ArmMode::kEstop) return fmt::format("plan {}: refused, emergency stop latched", plan.plan_id);
+  if (mode_ == ArmMode::kEstop) {
+    if (plan.plan_id > newest_plan_id_) refused_plan_id_ = plan.plan_id;
+    return fmt::format("plan {}: refused, emergency stop latched", plan.plan_id);
+  }
   if (plan.plan_id < newest_plan_id_) {
     return fmt::format("plan {}: out of order, plan {} is newer", plan.plan_id, newest_plan_id_);
   }
@@ -98,13 +117,23 @@ std::optional<std::string> ArmController::offerPlan(const TimedPlan& plan, int64
   }
   newest_plan_id_ = plan.plan_id;
   newest_refused_ = false;
-  if (auto reason = checkPlan(plan, now, q)) {
+  std::optional<std::string> reason;
+  const double since_start = 1e-6 * static_cast<double>(now - started_);
+  if (config_.start_guard > 0.0 && since_start < config_.start_guard) {
+    reason = fmt::format("plan {}: start guard, arrived {:.3f} s after the driver started (guard {:.3f} s)",
+                         plan.plan_id, since_start, config_.start_guard);
+  } else {
+    reason = checkPlan(plan, now, q);
+  }
+  if (reason) {
     newest_refused_ = true;
+    refused_plan_id_ = plan.plan_id;
     hold(ArmMode::kHolding, q, *reason);
     return reason;
   }
   plan_ = plan;
   mode_ = ArmMode::kTracking;
+  reason_.clear();
   last_alive_ = now;
   log(fmt::format("tracking plan {} ({} waypoints, {:.2f} s)", plan.plan_id, plan.trajectory.numWaypoints(),
                   plan.trajectory.duration()));
@@ -129,11 +158,11 @@ void ArmController::setEstop(bool engage, int64_t now, const Eigen::VectorXd& q,
 void ArmController::hold(ArmMode mode, const Eigen::VectorXd& q, const std::string& why) {
   mode_ = mode;
   q_hold_ = q;
+  reason_ = why;
   log(fmt::format("{}; {} at the current position", why, toString(mode)));
 }
 
-Eigen::VectorXd ArmController::update(int64_t now, const Eigen::VectorXd& q, const Eigen::VectorXd& dq,
-                                      const Eigen::VectorXd& external) {
+void ArmController::advance(int64_t now, const Eigen::VectorXd& q) {
   const int n = model_.dof();
   if (mode_ == ArmMode::kTracking) {
     if (config_.watchdog_timeout > 0.0 && 1e-6 * static_cast<double>(now - last_alive_) > config_.watchdog_timeout) {
@@ -141,22 +170,63 @@ Eigen::VectorXd ArmController::update(int64_t now, const Eigen::VectorXd& q, con
     } else if (plan_.finishedAt(now)) {
       mode_ = ArmMode::kIdle;
       q_hold_ = plan_.trajectory.waypoints.row(plan_.trajectory.numWaypoints() - 1).transpose();
+      reason_ = fmt::format("plan {} done", plan_.plan_id);
       log(fmt::format("plan {} done; idle", plan_.plan_id));
     }
   }
-  Eigen::VectorXd dq_desired = Eigen::VectorXd::Zero(n);
-  Eigen::VectorXd ddq_desired = Eigen::VectorXd::Zero(n);
+  dq_desired_.setZero(n);
+  ddq_desired_.setZero(n);
   if (mode_ == ArmMode::kTracking) {
     const double t = plan_.timeAt(now);
     q_desired_ = plan_.trajectory.positionAt(t);
-    dq_desired = plan_.trajectory.velocityAt(t);
+    dq_desired_ = plan_.trajectory.velocityAt(t);
     const double w = config_.acceleration_feedforward_window;
     if (w > 0.0) {
-      ddq_desired = (plan_.trajectory.velocityAt(t + 0.5 * w) - plan_.trajectory.velocityAt(t - 0.5 * w)) / w;
+      ddq_desired_ = (plan_.trajectory.velocityAt(t + 0.5 * w) - plan_.trajectory.velocityAt(t - 0.5 * w)) / w;
     }
   } else {
     q_desired_ = q_hold_;
   }
+  // A set point never lies beyond a position limit (a hold where the arm was pushed past one).
+  for (int j = 0; j < n; ++j) {
+    const JointLimits& limits = model_.movableJoint(j).limits;
+    if (!limits.has_position_limits) continue;
+    const double clamped = std::clamp(q_desired_[j], limits.lower, limits.upper);
+    if (clamped != q_desired_[j]) {
+      q_desired_[j] = clamped;
+      limited_ |= kLimitedPosition;
+    }
+  }
+}
+
+Eigen::VectorXd ArmController::velocityCommand(int64_t now, const Eigen::VectorXd& q, const Eigen::VectorXd&) {
+  advance(now, q);
+  const int n = model_.dof();
+  Eigen::VectorXd command = dq_desired_ + config_.velocity_gain * (q_desired_ - q);
+  for (int j = 0; j < n; ++j) {
+    const JointLimits& limits = model_.movableJoint(j).limits;
+    const double fraction = config_.velocity_governor > 0.0 ? config_.velocity_governor : 1.0;
+    if (limits.velocity > 0.0) {
+      const double vmax = fraction * limits.velocity;
+      const double clamped = std::clamp(command[j], -vmax, vmax);
+      if (clamped != command[j]) limited_ |= kLimitedVelocity;
+      command[j] = clamped;
+    }
+    if (limits.has_position_limits &&
+        ((q[j] >= limits.upper && command[j] > 0.0) || (q[j] <= limits.lower && command[j] < 0.0))) {
+      command[j] = 0.0;
+      limited_ |= kLimitedPosition;
+    }
+  }
+  return command;
+}
+
+Eigen::VectorXd ArmController::update(int64_t now, const Eigen::VectorXd& q, const Eigen::VectorXd& dq,
+                                      const Eigen::VectorXd& external) {
+  const int n = model_.dof();
+  advance(now, q);
+  const Eigen::VectorXd& dq_desired = dq_desired_;
+  const Eigen::VectorXd& ddq_desired = ddq_desired_;
   // Spring-damper p plus the brake on speed above the limit (extra damping on the excess).
   const double dt = config_.control_period;
   Eigen::VectorXd damping = config_.damping;
@@ -178,9 +248,42 @@ Eigen::VectorXd ArmController::update(int64_t now, const Eigen::VectorXd& q, con
     // and Coriolis compensated, M q̈ = τ_pd + τ_ext and τ_pd = p − Δt D q̈ give
     // (M + Δt D) q̈ = p + τ_ext. At rest under a steady push q̈ = 0, so the static stiffness
     // stays K.
-    Eigen::MatrixXd implicit = dynamics_.massMatrix(q);
+    const Eigen::MatrixXd mass = dynamics_.massMatrix(q);
+    const Eigen::VectorXd ext = external.size() ? external : Eigen::VectorXd::Zero(n);
+    Eigen::MatrixXd implicit = mass;
     implicit.diagonal() += dt * damping;
-    const Eigen::VectorXd ddq = implicit.ldlt().solve(p + (external.size() ? external : Eigen::VectorXd::Zero(n)));
+    Eigen::LDLT<Eigen::MatrixXd> ldlt(implicit);
+    Eigen::VectorXd ddq = ldlt.solve(p + ext);
+    // Velocity governor: a joint whose predicted next velocity passes the governed speed gets
+    // a stiff implicit damper toward that speed (row j tends to Δt q̈_j = v_max − q̇_j as the
+    // gain grows). The prediction includes the URDF joint damping the feed-forward leaves
+    // (d (q̇_d − q̇)); governing one joint changes the others' through M: a few passes.
+    if (config_.velocity_governor > 0.0) {
+      Eigen::VectorXd loss = Eigen::VectorXd::Zero(n);
+      for (int j = 0; j < n && config_.damping_feedforward; ++j) loss[j] = model_.movableJoint(j).damping * (dq_desired[j] - dq[j]);
+      Eigen::VectorXd predicted = ldlt.solve(p + ext + loss);
+      std::vector<bool> governed(n, false);
+      for (int pass = 0; pass < 3; ++pass) {
+        bool more = false;
+        for (int j = 0; j < n; ++j) {
+          const double vmax = config_.velocity_governor * model_.movableJoint(j).limits.velocity;
+          if (governed[j] || vmax <= 0.0) continue;
+          const double next = dq[j] + dt * predicted[j];
+          if (std::abs(next) <= vmax) continue;
+          const double gain = 1000.0 * mass(j, j) / dt;
+          p[j] += gain * (std::copysign(vmax, next) - dq[j]);
+          damping[j] += gain;
+          governed[j] = more = true;
+        }
+        if (!more) break;
+        limited_ |= kLimitedVelocity;
+        implicit = mass;
+        implicit.diagonal() += dt * damping;
+        ldlt.compute(implicit);
+        predicted = ldlt.solve(p + ext + loss);
+        ddq = predicted;
+      }
+    }
     tau = p - dt * damping.cwiseProduct(ddq);
   }
   if (config_.gravity_compensation) tau += dynamics_.compute(q, dq, Eigen::VectorXd::Zero(n));
@@ -188,7 +291,10 @@ Eigen::VectorXd ArmController::update(int64_t now, const Eigen::VectorXd& q, con
     const Joint& joint = model_.movableJoint(j);
     if (config_.damping_feedforward) tau[j] += joint.damping * dq_desired[j];
     const double effort = joint.limits.effort;
-    if (effort > 0.0) tau[j] = std::clamp(tau[j], -effort, effort);
+    if (effort > 0.0 && std::abs(tau[j]) > effort) {
+      tau[j] = std::clamp(tau[j], -effort, effort);
+      limited_ |= kLimitedEffort;
+    }
   }
   return tau;
 }

@@ -29,7 +29,22 @@ struct ArmControllerConfig {
   double max_start_deviation = 0.1;  ///< rad: plan position at "now" vs measured, per joint
   double max_start_delay = 5.0;      ///< s a plan may start in the future
   double limit_margin = 0.0;         ///< rad a plan must stay inside the position limits
-  double velocity_scale = 1.0;       ///< plan joint speed ≤ scale · URDF velocity limit
+  /// Plan joint speed ≤ scale · URDF velocity limit (≤ 1): a faster plan is refused, never
+  /// tracked or slowed, so what the arm does is what the planner planned.
+  double velocity_scale = 1.0;
+  /// Velocity governor: with a control period (stable PD), a torque command whose predicted
+  /// next-step speed exceeds this fraction of the URDF limit gets a stiff implicit damper toward
+  /// it on that joint, so the arm never passes the limit even when catching up on a plan that
+  /// runs at the limit (the impedance overshoots 1–2 % there). 0: off.
+  double velocity_governor = 0.999;
+  /// s after reset() (the driver's first status) during which every plan is refused: a
+  /// commander left running from an earlier run must not move a freshly started arm. 0: off.
+  double start_guard = 0.0;
+  /// s: a plan whose start_utime lies more than this before its arrival is refused as stale
+  /// (a delayed or replayed message). 0: off.
+  double max_plan_age = 0.0;
+  /// Velocity-command backends: q̇_cmd = q̇_d + velocity_gain · (q_d − q), 1/s.
+  double velocity_gain = 5.0;
   /// s without a new plan, a refresh of the current plan or a commander heartbeat before a
   /// tracking arm stops and holds; 0 disables the watchdog.
   double watchdog_timeout = 3.0;
@@ -91,6 +106,18 @@ class ArmController {
   /// it exactly, without it a steady push meets a slightly different stiffness.
   Eigen::VectorXd update(int64_t now, const Eigen::VectorXd& q, const Eigen::VectorXd& dq,
                          const Eigen::VectorXd& external = Eigen::VectorXd());
+  /// Joint velocity command (rad/s) for a backend that takes velocities (the JACO2 API's
+  /// angular velocity mode): q̇_d + velocity_gain (q_d − q), clamped to velocity_governor ×
+  /// the URDF velocity limit, and zero on a joint at a position limit moving outward. Updates
+  /// the mode as update() does.
+  Eigen::VectorXd velocityCommand(int64_t now, const Eigen::VectorXd& q, const Eigen::VectorXd& dq);
+
+  /// kLimited* bits of what the commands limited since the last call; clears them.
+  int32_t takeLimited() { const int32_t l = limited_; limited_ = 0; return l; }
+  /// Why the controller is in its mode (the last refusal, watchdog, e-stop, …); empty if none.
+  const std::string& reason() const { return reason_; }
+  /// The newest refused plan_id, -1 when none.
+  int64_t refusedPlanId() const { return refused_plan_id_; }
 
   ArmMode mode() const { return mode_; }
   /// The tracked plan's id, -1 unless tracking.
@@ -104,6 +131,8 @@ class ArmController {
  private:
   std::optional<std::string> checkPlan(const TimedPlan& plan, int64_t now, const Eigen::VectorXd& q) const;
   void hold(ArmMode mode, const Eigen::VectorXd& q, const std::string& why);
+  /// Mode transitions and the set point (q_desired_, dq_desired_, ddq_desired_) at `now`.
+  void advance(int64_t now, const Eigen::VectorXd& q);
   void log(const std::string& message) const { if (log_) log_(message); }
 
   const RobotModel& model_;
@@ -115,7 +144,11 @@ class ArmController {
   int64_t newest_plan_id_ = -1;
   bool newest_refused_ = false;
   int64_t last_alive_ = 0;
-  Eigen::VectorXd q_hold_, q_desired_;
+  int64_t started_ = 0;
+  int64_t refused_plan_id_ = -1;
+  int32_t limited_ = 0;
+  std::string reason_;
+  Eigen::VectorXd q_hold_, q_desired_, dq_desired_, ddq_desired_;
 };
 
 }  // namespace phri

@@ -27,6 +27,9 @@ ClosedLoop::ClosedLoop(const ExperimentSetup& setup, ClosedLoopConfig config)
   const Task& task = setup_.task;
   SimulatedArmConfig arm = setup_.arm;
   arm.seed = config_.sensor_seed;
+  // In process the first plan is made for this very arm at its first sample: no commander of
+  // an earlier run can be left over, so the services' start guard does not apply.
+  arm.control.start_guard = 0.0;
   arm_ = std::make_unique<SimulatedArm>(*task.robot, arm, 0);
   monitor_ = std::make_unique<TorqueMonitor>(task.robot->dof(), setup_.monitor);
   human_ = std::make_unique<SimulatedHuman>(task.featureSet(), config_.human);

@@ -25,7 +25,17 @@ struct ArmStatus {
   int64_t plan_id = -1;             ///< tracked plan, -1 when none
   double trajectory_time = -1.0;    ///< s since the plan's start_utime, -1 when none
   ArmMode mode = ArmMode::kIdle;
+  /// kLimited* bits: what the driver limited since the previous status (arm_status_t::LIMITED_*).
+  int32_t limited = 0;
+  int64_t refused_plan_id = -1;     ///< the newest plan the driver refused, -1 when none
+  std::string reason;               ///< why the driver is in its mode (a refusal, the watchdog, …), may be empty
 };
+
+/// ArmStatus::limited bits (arm_status_t::LIMITED_*).
+constexpr int32_t kLimitedVelocity = 1;  ///< a command was reduced so no joint passes its velocity limit
+constexpr int32_t kLimitedPosition = 2;  ///< a set point or velocity command was held inside a position limit
+constexpr int32_t kLimitedEffort = 4;    ///< a torque command was clamped to the effort limit
+constexpr int32_t kLimitedAll = kLimitedVelocity | kLimitedPosition | kLimitedEffort;
 
 /// A TRAJECTORY: a trajectory anchored in the driver's clock.
 struct TimedPlan {

@@ -31,9 +31,12 @@ safety:
   max_start_deviation: 0.1   # rad: a plan must start (at "now") this close to the arm
   max_start_delay: 5.0       # s a plan may start in the future
   limit_margin: 0.0          # rad a plan keeps inside the position limits
-  velocity_scale: 1.0        # plan speed ≤ scale × URDF velocity limit
-  watchdog_timeout: 3.0      # s without TRAJECTORY or commander HEARTBEAT before holding; 0 = off
+  velocity_scale: 1.0        # plan speed ≤ scale × URDF velocity limit (≤ 1); faster plans are refused
+  velocity_governor: 0.999   # commanded next-step speed ≤ this × URDF velocity limit (0 = off)
+  watchdog_timeout: 3.0      # s without TRAJECTORY or commander HEARTBEAT before holding (command expiry); 0 = off
   velocity_brake: 2.0        # extra damping (× control.damping) on speed above the limit
+  start_guard: 0.5           # s after the first status during which every plan is refused; 0 = off
+  max_plan_age: 2.0          # s: a plan whose start_utime is older than this on arrival is stale; 0 = off
   commander: phri-planner    # whose HEARTBEAT feeds the watchdog
 
 sensor:               # tau_external = Jᵀw + bias + N(0, noise²), seeded

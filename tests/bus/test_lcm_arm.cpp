@@ -27,6 +27,9 @@ ArmStatus sampleStatus() {
   s.plan_id = 4;
   s.trajectory_time = 2.5;
   s.mode = ArmMode::kTracking;
+  s.limited = kLimitedVelocity | kLimitedEffort;
+  s.refused_plan_id = 3;
+  s.reason = "plan 3: starts 0.2 rad from the arm";
   return s;
 }
 
@@ -43,6 +46,9 @@ TEST(LcmArm, StatusRoundTripsThroughTheWireFormat) {
   EXPECT_EQ(back.mode, s.mode);
   EXPECT_EQ(back.plan_id, 4);
   EXPECT_EQ(back.trajectory_time, 2.5);
+  EXPECT_EQ(back.limited, kLimitedVelocity | kLimitedEffort);
+  EXPECT_EQ(back.refused_plan_id, 3);
+  EXPECT_EQ(back.reason, s.reason);
 }
 
 TEST(LcmArm, BadStatusMessagesAreRefusedWithOneLine) {
@@ -57,6 +63,9 @@ TEST(LcmArm, BadStatusMessagesAreRefusedWithOneLine) {
   phri::arm_status_t mode = msg;
   mode.mode = 9;
   expectInputError([&] { lcmio::fromLcm(mode, 7, "ARM_STATUS"); }, "ARM_STATUS", "mode");
+  phri::arm_status_t limited = msg;
+  limited.limited = 64;
+  expectInputError([&] { lcmio::fromLcm(limited, 7, "ARM_STATUS"); }, "ARM_STATUS", "unknown limited bits 0x40");
 }
 
 TEST(LcmArm, TrajectoryRoundTripsAndBadOnesAreRefused) {

@@ -62,7 +62,9 @@ int main(int argc, char** argv) {
   double next_heartbeat = 0.0;
   while (elapsed() < seconds) {  // bounded by the wall clock
     bus.handleTimeout(20);
-    if (!sent && n.statuses > 50) {  // 0.5 s of stillness first: the monitor measures its bias
+    // 0.7 s of stillness first: the monitor measures its bias, and the arm refuses plans for
+    // its start guard (0.5 s after its first status).
+    if (!sent && n.statuses > 70) {
       const phri::TimedPlan plan{n.plan_id, n.first_utime + 700'000, task.straightLine()};
       const phri::trajectory_t msg = phri::lcmio::toLcm(plan, n.first_utime);
       bus.publish("TRAJECTORY", &msg);

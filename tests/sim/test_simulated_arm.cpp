@@ -91,9 +91,11 @@ Trajectory curvedPlan(const Task& task) {
   return traj;
 }
 
-double worstTrackingError(SimulatedArm& arm, const Trajectory& traj, int64_t start) {
+// Worst |q − plan| over 20 s; `fastest` (optional) gets the largest measured |q̇| / velocity limit.
+double worstTrackingError(SimulatedArm& arm, const Trajectory& traj, int64_t start, double* fastest = nullptr) {
   EXPECT_FALSE(arm.offerPlan(TimedPlan{1, start, traj}).has_value());
   double worst = 0.0;
+  if (fastest) *fastest = 0.0;
   while (arm.utime() < start + 20'000'000) {
     arm.step();
     if (arm.utime() % 1'000'000 == 0) arm.commandAlive();
@@ -101,6 +103,9 @@ double worstTrackingError(SimulatedArm& arm, const Trajectory& traj, int64_t sta
     const ArmStatus s = arm.status();
     EXPECT_EQ(s.mode, ArmMode::kTracking);
     worst = std::max(worst, (traj.positionAt(s.trajectory_time) - s.q).cwiseAbs().maxCoeff());
+    for (int j = 0; fastest && j < s.dq.size(); ++j) {
+      *fastest = std::max(*fastest, std::abs(s.dq[j]) / arm.model().movableJoint(j).limits.velocity);
+    }
   }
   return worst;
 }
@@ -217,9 +222,12 @@ TEST_F(SimulatedArmTest, TracksAPlannedTrajectory) {
   const PlanResult plan = planner.plan(request);
   ASSERT_TRUE(plan.usable) << plan.message;
   SimulatedArm arm(robot(), config_, kStart);
-  const double worst = worstTrackingError(arm, plan.trajectory, kStart);
-  std::printf("[ measured ] worst tracking error over the planned 20 s trajectory (θ_table = 1): %.4f rad\n", worst);
+  double fastest = 0.0;
+  const double worst = worstTrackingError(arm, plan.trajectory, kStart, &fastest);
+  std::printf("[ measured ] worst tracking error over the planned 20 s trajectory (θ_table = 1): %.4f rad, "
+              "max |q̇| / velocity limit %.4f\n", worst, fastest);
   EXPECT_LT(worst, 0.02);
+  EXPECT_LE(fastest, 1.0);  // the velocity governor: at the limit, never past it
 }
 
 }  // namespace
