@@ -53,6 +53,12 @@ endfunction()
 add_executable(loop_commander integration/loop_commander.cpp)
 target_link_libraries(loop_commander PRIVATE phri::common)
 phri_script_test(physical_loop 60 SKIPPABLE)
+
+# `phri estop` (engage, release) from outside against phri-arm-sim.
+add_executable(estop_probe integration/estop_probe.cpp)
+target_link_libraries(estop_probe PRIVATE phri::common)
+phri_script_test(estop 60 SKIPPABLE)
+add_dependencies(estop_probe phri-arm-sim phri)
 add_dependencies(loop_commander phri-arm-sim phri-torque-monitor phri-human-sim)
 
 # The β-estimator and θ-learner services as processes (own network namespace).

@@ -20,6 +20,7 @@ void addPlanCommand(CLI::App& app);
 void addExperimentCommand(CLI::App& app);
 void addWaitArrivalCommand(CLI::App& app);
 void addRunReportCommand(CLI::App& app);
+void addEstopCommand(CLI::App& app);
 
 /// "1,2.5,-3" → vector; throws InputError naming `option` for an empty list, a non-number or
 /// a non-finite value.

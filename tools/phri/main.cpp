@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   phri::cli::addExperimentCommand(app);
   phri::cli::addWaitArrivalCommand(app);
   phri::cli::addRunReportCommand(app);
+  phri::cli::addEstopCommand(app);
   try {
     // The sub-commands run inside the parse: their bad input arrives here as InputError.
     if (const auto exit_code = phri::cli::parseCommandLine(app, argc, argv, "phri")) return *exit_code;
