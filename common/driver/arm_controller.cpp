@@ -258,7 +258,14 @@ Eigen::VectorXd ArmController::update(int64_t now, const Eigen::VectorXd& q, con
     // a stiff implicit damper toward that speed (row j tends to Δt q̈_j = v_max − q̇_j as the
     // gain grows). The prediction includes the URDF joint damping the feed-forward leaves
     // (d (q̇_d − q̇)); governing one joint changes the others' through M: a few passes.
-    if (config_.velocity_governor > 0.0) {
+    // Most steps are far from every limit: the governor's own prediction only when one
+    // joint's next speed comes within 5 % of its governed speed.
+    bool near = false;
+    for (int j = 0; j < n && config_.velocity_governor > 0.0; ++j) {
+      const double vmax = config_.velocity_governor * model_.movableJoint(j).limits.velocity;
+      near = near || (vmax > 0.0 && std::abs(dq[j] + dt * ddq[j]) > 0.95 * vmax);
+    }
+    if (near) {
       Eigen::VectorXd loss = Eigen::VectorXd::Zero(n);
       for (int j = 0; j < n && config_.damping_feedforward; ++j) loss[j] = model_.movableJoint(j).damping * (dq_desired[j] - dq[j]);
       Eigen::VectorXd predicted = ldlt.solve(p + ext + loss);

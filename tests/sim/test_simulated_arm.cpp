@@ -214,7 +214,9 @@ namespace {
 // The figure on real planner output: the plan for a strong table preference
 // (θ_table = 1) bends the hand down toward the table and runs joints at their velocity limits,
 // stepping velocity at waypoints. Without the acceleration feed-forward the compliant impedance
-// law lagged each step (0.038 rad measured); with it, 0.016 rad.
+// law lagged each step (0.038 rad measured); with it, 0.016 rad. Catching up on that lag
+// overshot the velocity limit (1.07 × measured); the velocity governor keeps the arm at most at
+// the limit, for 0.017 rad.
 TEST_F(SimulatedArmTest, TracksAPlannedTrajectory) {
   Planner planner(task_, loadPlannerOptions(test::defaultTask()));
   PlanRequest request = planner.defaultRequest();
