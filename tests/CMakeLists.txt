@@ -74,6 +74,8 @@ target_link_libraries(log_compare PRIVATE phri::common)
 add_dependencies(log_compare inference_probe)
 phri_script_test(replay 120 SKIPPABLE)
 phri_script_test(multi_host 90)
+# The hardware example stack on two hosts, phri-arm-sim in the driver's line (config only).
+phri_script_test(hardware_stack 90 SKIPPABLE)
 add_executable(bad_publisher integration/bad_publisher.cpp)
 target_link_libraries(bad_publisher PRIVATE phri::common)
 phri_script_test(bad_messages 120 SKIPPABLE)
