@@ -76,6 +76,8 @@ phri_script_test(replay 120 SKIPPABLE)
 phri_script_test(multi_host 90)
 # The hardware example stack on two hosts, phri-arm-sim in the driver's line (config only).
 phri_script_test(hardware_stack 90 SKIPPABLE)
+# phri-launch --systemd units, checked by systemd-analyze verify.
+phri_script_test(systemd_units 60 SKIPPABLE)
 add_executable(bad_publisher integration/bad_publisher.cpp)
 target_link_libraries(bad_publisher PRIVATE phri::common)
 phri_script_test(bad_messages 120 SKIPPABLE)

@@ -17,6 +17,8 @@
 #include <vector>
 
 #include <phri/config/stack_file.hpp>
+#include <yaml-cpp/yaml.h>
+
 #include <phri/util/error.hpp>
 
 namespace {
@@ -40,18 +42,68 @@ std::string findExecutable(const std::string& name, const std::string& bin_dir) 
   throw phri::InputError(name, "executable not found (looked in --bin-dir, beside phri-launch and in the build tree)");
 }
 
+/// What the units need beyond the stack file: the service user and, when given, the network
+/// interface the multicast route goes on.
+struct SystemdOptions {
+  std::string user = "phri";
+  std::string multicast_dev;
+};
+
+/// True when `config` (a service's YAML file) has a top-level `state_file` key: that service
+/// keeps state, which in a unit goes into its StateDirectory instead of beside the config.
+bool keepsState(const std::vector<std::string>& args) {
+  for (size_t i = 0; i + 1 < args.size(); ++i) {
+    if (args[i] == "--set" && args[i + 1].rfind("state_file=", 0) == 0) return false;  // set explicitly
+  }
+  for (size_t i = 0; i + 1 < args.size(); ++i) {
+    if (args[i] != "--config") continue;
+    try {
+      return static_cast<bool>(YAML::LoadFile(args[i + 1])["state_file"]);
+    } catch (const YAML::Exception&) {
+      return false;  // the service itself reports a bad config, with its own exit code 2
+    }
+  }
+  return false;
+}
+
 void writeSystemdUnits(const phri::Stack& stack, const std::vector<phri::ServiceSpec>& specs, const std::string& dir,
-                       const std::string& host) {
+                       const std::string& host, const SystemdOptions& options) {
   std::filesystem::create_directories(dir);
   const std::string target = "phri-" + (host.empty() ? std::string("stack") : host) + ".target";
-  std::ofstream(dir + "/" + target) << "[Unit]\nDescription=phri services (" << stack.source << ")\n\n[Install]\nWantedBy=multi-user.target\n";
+  const std::string route = "phri-multicast-route.service";
+  std::ofstream(dir + "/" + target) << "[Unit]\nDescription=phri services (" << stack.source << ")\n"
+                                    << "Wants=network-online.target\nAfter=network-online.target\n\n"
+                                    << "[Install]\nWantedBy=multi-user.target\n";
+  if (!options.multicast_dev.empty()) {
+    // LCM is UDP multicast: without a route for 224.0.0.0/4 on the link to the other host the
+    // services only hear themselves (docs/hardware.md).
+    std::ofstream(dir + "/" + route) << "[Unit]\nDescription=multicast route for phri's LCM on " << options.multicast_dev
+                                     << "\nWants=network-online.target\nAfter=network-online.target\n\n"
+                                     << "[Service]\nType=oneshot\nRemainAfterExit=yes\n"
+                                     << "ExecStart=/sbin/ip route replace 224.0.0.0/4 dev " << options.multicast_dev
+                                     << "\n\n[Install]\nWantedBy=" << target << "\n";
+    std::cout << dir << "/" << route << "\n";
+  }
   for (const auto& spec : specs) {
     std::ofstream unit(dir + "/" + spec.name + ".service");
-    unit << "[Unit]\nDescription=" << spec.name << " (phri)\nPartOf=" << target << "\nAfter=network-online.target\n\n"
-         << "[Service]\nExecStart=" << spec.executable;
-    for (const auto& a : spec.args) unit << " '" << a << "'";
-    unit << "\nRestart=on-failure\nRestartSec=" << stack.restart.initial_backoff << "\nKillSignal=SIGTERM\nTimeoutStopSec="
-         << stack.restart.stop_grace << "\n\n[Install]\nWantedBy=" << target << "\n";
+    unit << "[Unit]\nDescription=" << spec.name << " (phri)\nPartOf=" << target
+         << "\nWants=network-online.target\nAfter=network-online.target\n";
+    if (!options.multicast_dev.empty()) unit << "Requires=" << route << "\nAfter=" << route << "\n";
+    // State and working directory /var/lib/phri (created for the user by systemd), so state
+    // files never land in / or in a read-only config directory.
+    unit << "\n[Service]\nUser=" << options.user << "\nStateDirectory=phri\nWorkingDirectory=%S/phri\nExecStart="
+         << spec.executable;
+    for (size_t i = 0; i < spec.args.size(); ++i) {
+      // The unit runs in its WorkingDirectory: a config path relative to where phri-launch ran
+      // would name nothing there.
+      const bool config = i > 0 && spec.args[i - 1] == "--config";
+      unit << " '" << (config ? std::filesystem::absolute(spec.args[i]).lexically_normal().string() : spec.args[i]) << "'";
+    }
+    if (keepsState(spec.args)) unit << " '--set' 'state_file=%S/phri/" << spec.name << "-state.json'";
+    // Exit code 2 is a bad config or command line: restarting cannot fix it.
+    unit << "\nRestart=on-failure\nRestartPreventExitStatus=2\nRestartSec=" << stack.restart.initial_backoff
+         << "\nKillSignal=SIGTERM\nTimeoutStopSec=" << stack.restart.stop_grace << "\n\n[Install]\nWantedBy=" << target
+         << "\n";
     std::cout << dir << "/" << spec.name << ".service\n";
   }
   std::cout << dir << "/" << target << "\n";
@@ -88,6 +140,10 @@ int main(int argc, char** argv) {
   app.add_option("--bin-dir", bin_dir, "directory of the service executables");
   app.add_option("--run-for", run_for, "stop everything after this many seconds (0: until a signal)");
   app.add_option("--systemd", systemd_dir, "write systemd units into this directory instead of running");
+  SystemdOptions systemd;
+  app.add_option("--service-user", systemd.user, "--systemd: the user the services run as (default phri)");
+  app.add_option("--multicast-dev", systemd.multicast_dev,
+                 "--systemd: the network interface to route multicast (224.0.0.0/4) on, by a oneshot unit");
   if (const auto exit_code = phri::cli::parseCommandLine(app, argc, argv, "phri-launch")) return *exit_code;
   spdlog::set_default_logger(spdlog::stderr_color_mt("phri-launch"));
   spdlog::set_pattern("%Y-%m-%dT%H:%M:%S.%e [%n] %^%l%$ %v");
@@ -115,7 +171,7 @@ int main(int argc, char** argv) {
     }
     if (specs.empty()) throw phri::InputError(stack_path, "names no service for host '" + host + "'");
     if (!systemd_dir.empty()) {
-      writeSystemdUnits(stack, specs, systemd_dir, host);
+      writeSystemdUnits(stack, specs, systemd_dir, host, systemd);
       return 0;
     }
     std::signal(SIGINT, onSignal);
