@@ -6,7 +6,7 @@ channel_prefix: ""
 commander: phri-planner          # whose HEARTBEAT feeds the watchdog
 kinova:
   connection: usb                # Kinova SDK (JACO2 API) over USB
-  control: torque                # the SDK's torque mode, with its gravity compensation off
+  control: torque                # torque (the SDK's gravity compensation off) or velocity (docs/hardware.md)
 # Conventions the driver converts to (docs/reference.md):
 angle_offset: [0, 0, 3.141592653589793, 0, 0, 0, 0]   # q = Kinova angle (rad) + offset
 external_torque_sign: -1         # Kinova's sign is opposite (the authors' data needs mu < 0); + must mean "pushed toward +q"
@@ -18,4 +18,11 @@ safety:
   max_start_deviation: 0.1
   max_start_delay: 5.0
   velocity_scale: 1.0
+  velocity_governor: 0.999
   watchdog_timeout: 3.0
+  start_guard: 0.5
+  max_plan_age: 2.0
+# The driver is DriverCore (common/driver/driver_core.hpp) over a Kinova backend: these keys
+# are those of arm_sim.yaml's control/safety sections, read the same way. On hardware the stable
+# PD is off (docs/hardware.md, torque mode).
+stable_pd: false
