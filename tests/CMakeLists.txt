@@ -53,6 +53,12 @@ endfunction()
 add_executable(loop_commander integration/loop_commander.cpp)
 target_link_libraries(loop_commander PRIVATE phri::common)
 phri_script_test(physical_loop 60)
+
+# `phri estop` (engage, release) from outside against phri-arm-sim.
+add_executable(estop_probe integration/estop_probe.cpp)
+target_link_libraries(estop_probe PRIVATE phri::common)
+phri_script_test(estop 60)
+add_dependencies(estop_probe phri-arm-sim phri)
 add_dependencies(loop_commander phri-arm-sim phri-torque-monitor phri-human-sim)
 
 # The β-estimator and θ-learner services as processes (own network namespace).
@@ -69,6 +75,10 @@ target_link_libraries(log_compare PRIVATE phri::common)
 add_dependencies(log_compare inference_probe)
 phri_script_test(replay 120)
 phri_script_test(multi_host 90)
+# The hardware example stack on two hosts, phri-arm-sim in the driver's line (config only).
+phri_script_test(hardware_stack 90)
+# phri-launch --systemd units, checked by systemd-analyze verify.
+phri_script_test(systemd_units 60)
 add_executable(bad_publisher integration/bad_publisher.cpp)
 target_link_libraries(bad_publisher PRIVATE phri::common)
 phri_script_test(bad_messages 120)

@@ -1,15 +1,19 @@
 // Test helper for the multi-process tests: scans the ARM_STATUS messages of an LCM log and
-// checks every joint stayed within the URDF's position limits (plus a tolerance). Prints the
-// count and the largest excursion; exit 0 when none left the limits.
+// checks every joint stayed within the URDF's position limits (plus 1e-3 rad) and its |q̇| within
+// the URDF velocity limit. Prints the count, the closest approach to a position limit and the
+// largest |q̇| / limit per joint; exit 0 when neither limit was exceeded.
 //   arm_log_check LOG URDF [WATCHDOG_S COMMANDER]
 // With WATCHDOG_S: also that the arm never tracked a plan more than WATCHDOG_S (wall seconds,
 // by the log's receive times, plus one status period of slack) after the last sign of life of
 // COMMANDER (its HEARTBEAT or a TRAJECTORY) on the arm's bus: no stale plan past the watchdog.
 #include <lcm/lcm-cpp.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
+#include <vector>
 #include <phri/arm_status_t.hpp>
 #include <phri/heartbeat_t.hpp>
 
@@ -30,6 +34,7 @@ int main(int argc, char** argv) {
   double worst = -1e9;        // rad beyond a limit (negative: margin left)
   double stalest = 0.0;       // s from the commander's last sign of life to a tracking status
   int64_t last_alive = -1;    // log µs
+  std::vector<double> speed(robot.dof(), 0.0);  // largest |q̇| / velocity limit per joint
   while (const lcm::LogEvent* event = log.readNextEvent()) {
     if (event->channel == "TRAJECTORY") last_alive = event->timestamp;
     if (event->channel == "HEARTBEAT") {
@@ -45,6 +50,7 @@ int main(int argc, char** argv) {
     ++statuses;
     for (int j = 0; j < robot.dof(); ++j) {
       const phri::JointLimits& l = robot.movableJoint(j).limits;
+      if (l.velocity > 0.0) speed[j] = std::max(speed[j], std::abs(msg.dq[j]) / l.velocity);
       if (!l.has_position_limits) continue;
       worst = std::max({worst, msg.q[j] - l.upper, l.lower - msg.q[j]});
     }
@@ -53,8 +59,11 @@ int main(int argc, char** argv) {
       if (last_alive >= 0) stalest = std::max(stalest, 1e-6 * static_cast<double>(event->timestamp - last_alive));
     }
   }
-  std::printf("%ld statuses, closest approach to a limit %.4f rad (positive: beyond)\n", statuses, worst);
-  bool ok = statuses > 0 && worst <= 1e-3;
+  std::printf("%ld statuses, closest approach to a limit %.4f rad (positive: beyond)\nmax |dq| / velocity limit:", statuses, worst);
+  for (double s : speed) std::printf(" %.4f", s);
+  std::printf("\n");
+  const double fastest = speed.empty() ? 0.0 : *std::max_element(speed.begin(), speed.end());
+  bool ok = statuses > 0 && worst <= 1e-3 && fastest <= 1.0;
   if (watch) {
     std::printf("%ld tracking, at most %.3f s after %s's last sign of life (watchdog %.3f s)\n", tracking, stalest,
                 commander.c_str(), watchdog);
