@@ -15,6 +15,7 @@
 #include <phri/task/task_file.hpp>
 #include <phri/trajectory/deformation.hpp>
 #include <phri/util/error.hpp>
+#include "arm_status_support.hpp"
 #include "people_support.hpp"
 #include "test_support.hpp"
 
@@ -271,15 +272,7 @@ TEST_F(CalibratedPersonTest, PushesAsItsPopulationSays) {
     human.setPlan(TimedPlan{1, 0, plan});
     double last_start = -1.0;
     for (int i = 0; i < 2000; ++i) {  // 20 s at 100 Hz, the arm on the plan
-      ArmStatus s;
-      s.utime = 10'000 * i;
-      s.seq = i;
-      s.trajectory_time = 0.01 * i;
-      s.q = plan.positionAt(s.trajectory_time);
-      s.dq = Eigen::VectorXd::Zero(7);
-      s.tau_external = Eigen::VectorXd::Zero(7);
-      s.mode = ArmMode::kTracking;
-      s.plan_id = 1;
+      const ArmStatus s = test::trackingSample(plan, i);
       const size_t before = human.pushes().size();
       human.observe(s);
       if (human.pushes().size() == before) continue;
@@ -329,18 +322,7 @@ TEST_F(CalibratedPersonTest, StopsWhenContentOnlyIfAskedTo) {
     c.stops_when_content = stops_when_content;
     SimulatedHuman human(features_, c);
     human.setPlan(TimedPlan{1, 0, plan});
-    for (int i = 0; i < 2000; ++i) {
-      ArmStatus s;
-      s.utime = 10'000 * i;
-      s.seq = i;
-      s.trajectory_time = 0.01 * i;
-      s.q = plan.positionAt(s.trajectory_time);
-      s.dq = Eigen::VectorXd::Zero(7);
-      s.tau_external = Eigen::VectorXd::Zero(7);
-      s.mode = ArmMode::kTracking;
-      s.plan_id = 1;
-      human.observe(s);
-    }
+    for (int i = 0; i < 2000; ++i) human.observe(test::trackingSample(plan, i));
     return human.pushes().size();
   };
   EXPECT_GT(pushesOnAcceptedMotion(false), 0u);

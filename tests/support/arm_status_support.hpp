@@ -16,4 +16,14 @@ inline ArmStatus sample(int64_t utime, const Eigen::VectorXd& q, double speed = 
   return s;
 }
 
+/// Status i of an arm tracking `plan` (id `plan_id`, started at utime 0) exactly, at 100 Hz.
+inline ArmStatus trackingSample(const Trajectory& plan, int i, int64_t plan_id = 1) {
+  ArmStatus s = sample(10'000 * static_cast<int64_t>(i), plan.positionAt(0.01 * i));
+  s.seq = i;
+  s.trajectory_time = 0.01 * i;
+  s.mode = ArmMode::kTracking;
+  s.plan_id = plan_id;
+  return s;
+}
+
 }  // namespace phri::test
