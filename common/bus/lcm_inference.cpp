@@ -32,6 +32,42 @@ CorrectionStatus fromLcmStatus(int8_t status, const std::string& channel) {
 
 }  // namespace
 
+namespace {
+
+phri::feature_estimate_t toLcm(const FeatureEstimate& f) {
+  phri::feature_estimate_t out;
+  out.name = f.name;
+  out.delta_phi = f.delta_phi;
+  out.u_star_norm2 = f.u_star_norm2;
+  out.beta = f.beta;
+  out.p_relevant = f.p_relevant;
+  out.log_likelihood_ratio = f.log_likelihood_ratio;
+  out.status = toLcmStatus(f.status());
+  return out;
+}
+
+FeatureEstimate fromLcm(const phri::feature_estimate_t& in, const std::string& channel) {
+  if (in.name.empty()) throw InputError(channel, "a feature estimate has no name");
+  if (!std::isfinite(in.delta_phi) || !std::isfinite(in.beta) || !std::isfinite(in.u_star_norm2) || in.beta < 0 ||
+      in.u_star_norm2 < 0 || !std::isfinite(in.log_likelihood_ratio)) {
+    throw InputError(channel, "feature '" + in.name + "' has a non-finite or negative value");
+  }
+  if (!(in.p_relevant >= 0.0 && in.p_relevant <= 1.0)) {
+    throw InputError(channel, "feature '" + in.name + "' has p_relevant outside [0, 1]");
+  }
+  FeatureEstimate f;
+  f.name = in.name;
+  f.delta_phi = in.delta_phi;
+  f.u_star_norm2 = in.u_star_norm2;
+  f.beta = in.beta;
+  f.p_relevant = in.p_relevant;
+  f.log_likelihood_ratio = in.log_likelihood_ratio;
+  f.correction.status = fromLcmStatus(in.status, channel);
+  return f;
+}
+
+}  // namespace
+
 phri::beta_estimate_t toLcm(const BetaReport& report) {
   phri::beta_estimate_t msg;
   msg.utime = report.utime;
@@ -39,17 +75,9 @@ phri::beta_estimate_t toLcm(const BetaReport& report) {
   msg.plan_id = report.plan_id;
   msg.u_h_norm2 = report.estimate.u_h_norm2;
   msg.num_features = static_cast<int32_t>(report.estimate.features.size());
-  for (const FeatureEstimate& f : report.estimate.features) {
-    phri::feature_estimate_t out;
-    out.name = f.name;
-    out.delta_phi = f.delta_phi;
-    out.u_star_norm2 = f.u_star_norm2;
-    out.beta = f.beta;
-    out.p_relevant = f.p_relevant;
-    out.log_likelihood_ratio = f.log_likelihood_ratio;
-    out.status = toLcmStatus(f.status());
-    msg.features.push_back(out);
-  }
+  for (const FeatureEstimate& f : report.estimate.features) msg.features.push_back(toLcm(f));
+  msg.num_candidates = static_cast<int32_t>(report.estimate.candidates.size());
+  for (const FeatureEstimate& f : report.estimate.candidates) msg.candidates.push_back(toLcm(f));
   msg.num_joints = static_cast<int32_t>(report.estimate.goal.size());
   msg.goal.assign(report.estimate.goal.data(), report.estimate.goal.data() + report.estimate.goal.size());
   return msg;
@@ -59,37 +87,45 @@ BetaReport fromLcm(const phri::beta_estimate_t& msg, const std::string& channel)
   if (msg.num_features < 0 || static_cast<size_t>(msg.num_features) != msg.features.size()) {
     throw InputError(channel, "num_features does not match the features sent");
   }
+  if (msg.num_candidates < 0 || static_cast<size_t>(msg.num_candidates) != msg.candidates.size()) {
+    throw InputError(channel, "num_candidates does not match the candidates sent");
+  }
   if (!std::isfinite(msg.u_h_norm2) || msg.u_h_norm2 < 0) throw InputError(channel, "u_h_norm2 is not a non-negative number");
   BetaReport report;
   report.utime = msg.utime;
   report.interaction_seq = msg.interaction_seq;
   report.plan_id = msg.plan_id;
   report.estimate.u_h_norm2 = msg.u_h_norm2;
-  for (const auto& in : msg.features) {
-    if (in.name.empty()) throw InputError(channel, "a feature estimate has no name");
-    if (!std::isfinite(in.delta_phi) || !std::isfinite(in.beta) || !std::isfinite(in.u_star_norm2) || in.beta < 0 ||
-        !std::isfinite(in.log_likelihood_ratio)) {
-      throw InputError(channel, "feature '" + in.name + "' has a non-finite or negative value");
-    }
-    if (!(in.p_relevant >= 0.0 && in.p_relevant <= 1.0)) {
-      throw InputError(channel, "feature '" + in.name + "' has p_relevant outside [0, 1]");
-    }
-    FeatureEstimate f;
-    f.name = in.name;
-    f.delta_phi = in.delta_phi;
-    f.u_star_norm2 = in.u_star_norm2;
-    f.beta = in.beta;
-    f.p_relevant = in.p_relevant;
-    f.log_likelihood_ratio = in.log_likelihood_ratio;
-    f.correction.status = fromLcmStatus(in.status, channel);
-    report.estimate.features.push_back(f);
-  }
+  for (const auto& in : msg.features) report.estimate.features.push_back(fromLcm(in, channel));
+  for (const auto& in : msg.candidates) report.estimate.candidates.push_back(fromLcm(in, channel));
   if (msg.num_joints < 0 || static_cast<size_t>(msg.num_joints) != msg.goal.size()) {
     throw InputError(channel, "num_joints does not match the goal sent");
   }
   report.estimate.goal = Eigen::Map<const Eigen::VectorXd>(msg.goal.data(), static_cast<Eigen::Index>(msg.goal.size()));
   if (!report.estimate.goal.allFinite()) throw InputError(channel, "goal is not finite");
   return report;
+}
+
+phri::misspecification_t toLcm(const MisspecificationVerdict& verdict, int64_t utime, int64_t interaction_seq) {
+  phri::misspecification_t msg;
+  msg.utime = utime;
+  msg.interaction_seq = interaction_seq;
+  msg.alarm = verdict.alarm;
+  msg.suggestion = verdict.suggestion;
+  msg.pushes = verdict.pushes;
+  msg.pushes_below = verdict.pushes_below;
+  msg.evidence_pushes = verdict.evidence_pushes;
+  for (const auto& [name, rho] : verdict.candidate_evidence) {
+    msg.candidate_names.push_back(name);
+    msg.candidate_evidence.push_back(rho);
+  }
+  msg.num_candidates = static_cast<int32_t>(msg.candidate_names.size());
+  for (const auto& [name, rho] : verdict.known_evidence) {
+    msg.known_names.push_back(name);
+    msg.known_evidence.push_back(rho);
+  }
+  msg.num_known = static_cast<int32_t>(msg.known_names.size());
+  return msg;
 }
 
 phri::theta_t toLcm(const ThetaState& state) {

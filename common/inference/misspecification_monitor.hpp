@@ -29,6 +29,7 @@
 #include <vector>
 
 #include <phri/messages/beta_estimate.hpp>
+#include <phri/messages/misspecification.hpp>
 #include <phri/util/schema.hpp>
 
 namespace phri {
@@ -50,19 +51,6 @@ struct MisspecificationOptions {
     v("evidence_pushes", evidence_pushes, atLeast(1));
     v("explain_min", explain_min, nonNegative() & atMost(1.0));
   }
-};
-
-/// The monitor's verdict after a push.
-struct MisspecificationVerdict {
-  bool alarm = false;
-  /// The candidate that explains the task's pushes best, or "unexplained"; empty while fewer
-  /// than one push has been seen.
-  std::string suggestion;
-  std::map<std::string, double> candidate_evidence;  ///< mean ρ per candidate over the evidence pushes
-  std::map<std::string, double> known_evidence;      ///< mean ρ per known feature, same pushes
-  int pushes_below = 0;       ///< consecutive pushes with every known posterior below alarm_below
-  int evidence_pushes = 0;    ///< pushes the evidence is based on
-  int pushes = 0;             ///< converged pushes of the task so far
 };
 
 class MisspecificationMonitor {

@@ -24,13 +24,16 @@ class BetaEstimatorService {
                             TrajectoryDeformation(config.task.deformation_window, config.task.deformation_mu),
                             config.inference.relevance, config.inference.estimator),
               config.remembered_plans) {
+    // The learner's misspecification monitor needs the task's other features' u* (docs/misspecification.md).
+    if (config.inference.learner.misspecification.enabled) node_.estimator().setCandidates(config.task.featureSet());
     lcm.subscribe(config.channels("TRAJECTORY"), &BetaEstimatorService::onTrajectory, this)->setQueueCapacity(100);
     lcm.subscribe(config.channels("INTERACTION"), &BetaEstimatorService::onInteraction, this)->setQueueCapacity(1000);
   }
 
   int run() {
-    spdlog::info("estimating β̂ for [{}] ({} β̂, {} solver)", fmt::join(node_.estimator().featureNames(), ", "),
-                 toString(config_.inference.estimator.variant), config_.inference.estimator.solver);
+    spdlog::info("estimating β̂ for [{}] ({} β̂, {} solver); u* of candidates [{}]", fmt::join(node_.estimator().featureNames(), ", "),
+                 toString(config_.inference.estimator.variant), config_.inference.estimator.solver,
+                 fmt::join(node_.estimator().candidateNames(), ", "));
     loop_.run(std::chrono::milliseconds(100));
     spdlog::info("stopping: {} estimates, {} messages dropped", estimates_, loop_.dropped());
     return 0;

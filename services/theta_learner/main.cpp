@@ -61,7 +61,20 @@ class ThetaLearnerService {
                  fmt::join(u.after.data(), u.after.data() + u.after.size(), ", "));
     reportSave(result.save_error);
     if (result.changed) publishTheta();
+    if (result.verdict) publishVerdict(*result.verdict, msg->utime, msg->interaction_seq);
   }
+
+  void publishVerdict(const MisspecificationVerdict& verdict, int64_t utime, int64_t interaction_seq) {
+    const phri::misspecification_t out = lcmio::toLcm(verdict, utime, interaction_seq);
+    lcm_.publish(config_.channels("MISSPECIFICATION"), &out);
+    if (verdict.alarm && !alarmed_) {
+      spdlog::warn("misspecification: no known feature explains the last {} push(es); suggested feature: {}",
+                   verdict.pushes_below, verdict.suggestion);
+    }
+    alarmed_ = verdict.alarm;
+  }
+
+  bool alarmed_ = false;  // the last verdict's alarm: warn once when it is raised
 
   void onTheta(const lcm::ReceiveBuffer*, const std::string& channel, const phri::theta_t* msg) {
     try {

@@ -64,6 +64,46 @@ TEST(LcmInference, EstimatesAndThetaRoundTripAndBadMessagesAreRefused) {
   EXPECT_THROW(lcmio::fromLcm(interaction, 7, "INTERACTION"), InputError);
 }
 
+// Candidates travel with the estimate (the learner's misspecification monitor needs them), and
+// are checked like the known features.
+TEST(LcmInference, CandidatesRoundTripAndBadOnesAreRefused) {
+  BetaReport report = test::report(10, 1.2, kGoalA);
+  FeatureEstimate candidate;
+  candidate.name = "human";
+  candidate.delta_phi = 0.03;
+  candidate.u_star_norm2 = 12.5;
+  candidate.correction.status = CorrectionStatus::kConverged;
+  report.estimate.candidates = {candidate};
+  const BetaReport back = lcmio::fromLcm(lcmio::toLcm(report), "BETA_ESTIMATE");
+  ASSERT_EQ(back.estimate.candidates.size(), 1u);
+  EXPECT_EQ(back.estimate.candidates[0].name, "human");
+  EXPECT_EQ(back.estimate.candidates[0].u_star_norm2, 12.5);
+  EXPECT_TRUE(back.estimate.candidates[0].usable());
+
+  phri::beta_estimate_t bad = lcmio::toLcm(report);
+  bad.num_candidates = 2;
+  EXPECT_NE(test::errorOf([&] { lcmio::fromLcm(bad, "BETA_ESTIMATE"); }).find("num_candidates"), std::string::npos);
+  bad = lcmio::toLcm(report);
+  bad.candidates[0].u_star_norm2 = -1.0;
+  EXPECT_NE(test::errorOf([&] { lcmio::fromLcm(bad, "BETA_ESTIMATE"); }).find("'human'"), std::string::npos);
+  bad = lcmio::toLcm(report);
+  bad.candidates[0].name.clear();
+  EXPECT_THROW(lcmio::fromLcm(bad, "BETA_ESTIMATE"), InputError);
+
+  MisspecificationVerdict verdict;
+  verdict.alarm = true;
+  verdict.suggestion = "human";
+  verdict.candidate_evidence = {{"human", 0.8}, {"table", 0.1}};
+  verdict.known_evidence = {{"cup", 0.05}};
+  const phri::misspecification_t msg = lcmio::toLcm(verdict, 10, 3);
+  EXPECT_TRUE(msg.alarm);
+  EXPECT_EQ(msg.num_candidates, 2);
+  EXPECT_EQ(msg.candidate_names, (std::vector<std::string>{"human", "table"}));
+  EXPECT_EQ(msg.candidate_evidence, (std::vector<double>{0.8, 0.1}));
+  EXPECT_EQ(msg.num_known, 1);
+  EXPECT_EQ(msg.interaction_seq, 3);
+}
+
 TEST(ThetaLearnerRelevance, ThetaAndEstimatesCarryBothNumbersThroughLcm) {
   ThetaLearnerNode node(ThetaLearner({"table"}, Eigen::VectorXd::Zero(1), sequentialConfig()), "");
   const BetaReport r = report(10, 1.2, kGoalA);

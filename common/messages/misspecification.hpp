@@ -1,0 +1,24 @@
+#pragma once
+/// @file
+/// The MISSPECIFICATION message (lcmtypes/misspecification_t.lcm) as a plain value: the
+/// misspecification monitor's verdict after a push (inference/misspecification_monitor.hpp).
+
+#include <map>
+#include <string>
+
+namespace phri {
+
+/// The monitor's verdict after a push.
+struct MisspecificationVerdict {
+  bool alarm = false;
+  /// The candidate that explains the task's pushes best, or "unexplained"; empty while fewer
+  /// than one push has been seen.
+  std::string suggestion;
+  std::map<std::string, double> candidate_evidence;  ///< mean ρ per candidate over the evidence pushes
+  std::map<std::string, double> known_evidence;      ///< mean ρ per known feature, same pushes
+  int pushes_below = 0;       ///< consecutive pushes with every known posterior below alarm_below
+  int evidence_pushes = 0;    ///< pushes the evidence is based on
+  int pushes = 0;             ///< converged pushes of the task so far
+};
+
+}  // namespace phri
