@@ -69,7 +69,7 @@ awk "BEGIN{exit !($final > 0.05)}" || fail "θ_table ended at $final, not learne
 lost_plans=$(grep -c "lost a TRAJECTORY" "$log" || true)
 last_plan=$(grep -o "phri-planner\] info plan [0-9]* (" "$log" | tail -1 | grep -o "[0-9]*")
 grep -q "phri-arm-sim\] info tracking plan $last_plan " "$log" || fail "the arm never tracked the planner's last plan $last_plan"
-resent=$(grep -c "phri-planner\] info the arm still tracks plan" "$log" || true)
+resent=$(grep -cE "phri-planner\] info the arm (still tracks plan|tracks no plan).* again" "$log" || true)
 echo "TRAJECTORY: $lost_plans lost by the bridge, $resent sent again; the arm tracked the last plan ($last_plan)"
 if [[ $scenario == lost_plans ]]; then
   grep -q "lost a TRAJECTORY" <(grep -m1 "TRAJECTORY" <(grep "lost a TRAJECTORY\|tracking plan" "$log")) ||
