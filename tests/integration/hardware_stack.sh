@@ -9,32 +9,13 @@ build=$1 source=$2
 if [[ $(id -u) != 0 ]]; then echo "skipped: needs root for ip netns"; exit 77; fi
 id=$$
 robot=phri-hwr-$id brain=phri-hwb-$id
-work=$(mktemp -d)
-cleanup() {
-  kill $(jobs -p) 2>/dev/null || true
-  wait 2>/dev/null || true
-  ip netns del "$robot" 2>/dev/null || true
-  ip netns del "$brain" 2>/dev/null || true
-  rm -rf "$work"
-}
-trap cleanup EXIT
+source "$(dirname "$0")/netns.sh"
+two_hosts "$robot" "$brain" 232
 cp -r "$source/deploy" "$work/deploy"
 stack=$work/deploy/config/stack_hardware.example.yaml
 sed -i 's|{exec: phri-arm-kinova, config: arm_kinova.example.yaml, host: robot}|{exec: phri-arm-sim, config: arm_sim.yaml, host: robot}|' "$stack"
 grep -q "exec: phri-arm-sim" "$stack" || { echo "FAIL: the driver's line of the example changed; update this test"; exit 1; }
 grep -q "phri-human-sim" "$stack" && { echo "FAIL: the hardware stack runs a simulated person"; exit 1; }
-ip netns add "$robot"
-ip netns add "$brain"
-ip link add "hr$id" type veth peer name "hb$id"
-ip link set "hr$id" netns "$robot"
-ip link set "hb$id" netns "$brain"
-for ns in "$robot:hr$id:1" "$brain:hb$id:2"; do
-  IFS=: read -r name dev host <<<"$ns"
-  ip -n "$name" link set lo up
-  ip -n "$name" link set "$dev" up
-  ip -n "$name" addr add "10.232.$((id % 250)).$host/24" dev "$dev"
-  ip -n "$name" route add 224.0.0.0/4 dev "$dev"
-done
 source "$(dirname "$0")/stack.sh"
 state_sets "$work"
 launch=("$build/tools/launch/phri-launch" --stack "$stack" --lcm-url "udpm://239.255.76.67:7796?ttl=1" "${state_sets[@]}")

@@ -11,27 +11,8 @@ build=$1 source=$2
 if [[ $(id -u) != 0 ]]; then echo "skipped: needs root for ip netns"; exit 77; fi
 id=$$
 robot=phri-robot-$id brain=phri-brain-$id
-work=$(mktemp -d)
-cleanup() {
-  kill $(jobs -p) 2>/dev/null || true
-  wait 2>/dev/null || true
-  ip netns del "$robot" 2>/dev/null || true
-  ip netns del "$brain" 2>/dev/null || true
-  rm -rf "$work"
-}
-trap cleanup EXIT
-ip netns add "$robot"
-ip netns add "$brain"
-ip link add "vr$id" type veth peer name "vb$id"
-ip link set "vr$id" netns "$robot"
-ip link set "vb$id" netns "$brain"
-for ns in "$robot:vr$id:1" "$brain:vb$id:2"; do
-  IFS=: read -r name dev host <<<"$ns"
-  ip -n "$name" link set lo up
-  ip -n "$name" link set "$dev" up
-  ip -n "$name" addr add "10.231.$((id % 250)).$host/24" dev "$dev"
-  ip -n "$name" route add 224.0.0.0/4 dev "$dev"
-done
+source "$(dirname "$0")/netns.sh"
+two_hosts "$robot" "$brain" 231
 source "$(dirname "$0")/stack.sh"
 state_sets "$work"
 launch=("$build/tools/launch/phri-launch" --stack "$source/deploy/config/stack_two_host.yaml"

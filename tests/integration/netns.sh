@@ -18,3 +18,26 @@ make_workdir() {
   work=$(mktemp -d)
   trap 'kill $(jobs -p) 2>/dev/null || true; wait 2>/dev/null || true; rm -rf "$work"' EXIT
 }
+
+# two_hosts ROBOT BRAIN SUBNET (needs root): two network namespaces joined by a veth pair, each
+# with lo up, an address 10.SUBNET.(pid % 250).{1,2}/24 and multicast routed onto the link (LCM
+# with ttl=1 crosses it, nothing else exists). Sets $work like make_workdir; on exit the jobs
+# are stopped, the namespaces deleted and $work removed.
+two_hosts() {
+  local robot=$1 brain=$2 subnet=$3 id=$$
+  work=$(mktemp -d)
+  trap "kill \$(jobs -p) 2>/dev/null || true; wait 2>/dev/null || true; ip netns del '$robot' 2>/dev/null || true; ip netns del '$brain' 2>/dev/null || true; rm -rf '$work'" EXIT
+  ip netns add "$robot"
+  ip netns add "$brain"
+  ip link add "r$subnet-$id" type veth peer name "b$subnet-$id"
+  ip link set "r$subnet-$id" netns "$robot"
+  ip link set "b$subnet-$id" netns "$brain"
+  local ns name dev host
+  for ns in "$robot:r$subnet-$id:1" "$brain:b$subnet-$id:2"; do
+    IFS=: read -r name dev host <<<"$ns"
+    ip -n "$name" link set lo up
+    ip -n "$name" link set "$dev" up
+    ip -n "$name" addr add "10.$subnet.$((id % 250)).$host/24" dev "$dev"
+    ip -n "$name" route add 224.0.0.0/4 dev "$dev"
+  done
+}
