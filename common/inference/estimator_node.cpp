@@ -1,5 +1,6 @@
 #include <phri/inference/estimator_node.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 #include <phri/util/error.hpp>
@@ -107,6 +108,23 @@ void BetaEstimatorNode::estimatePeak(const InteractionEvent& peak, std::optional
     return;
   }
   out = std::move(report);
+}
+
+bool BetaEstimatorNode::followHypothesisSpace(const std::vector<std::string>& names, const FeatureSet& task_features) {
+  std::vector<std::string> wanted = names, have = estimator_->featureNames();
+  std::sort(wanted.begin(), wanted.end());
+  std::sort(have.begin(), have.end());
+  if (wanted == have) return false;
+  const std::vector<std::string> learnable = task_features.learnableNames();
+  for (const std::string& name : names) {
+    if (std::find(learnable.begin(), learnable.end(), name) == learnable.end()) {
+      throw InputError("hypothesis space", "feature '" + name + "' is not a learnable feature of the task");
+    }
+  }
+  BetaEstimator next(task_features.subset(names), estimator_->deformation(), estimator_->relevance(), estimator_->options());
+  if (!estimator_->candidateNames().empty()) next.setCandidates(task_features);
+  replaceEstimator(std::move(next));
+  return true;
 }
 
 }  // namespace phri

@@ -11,6 +11,7 @@
 #include <deque>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <phri/inference/beta_estimator.hpp>
 #include <phri/messages/arm.hpp>
@@ -42,6 +43,13 @@ class BetaEstimatorNode {
   /// plan's, a utime off its time on the plan) are dropped with the reason. A copy of an event
   /// already handled (same utime: a duplicated message) is dropped, so a push is estimated once.
   Result onInteraction(const InteractionEvent& event);
+
+  /// Follows the θ-learner's hypothesis space (the features THETA names, e.g. after an accepted
+  /// feature): when `names` differ from the estimator's features, later pushes are estimated
+  /// for them, picked from `task_features`, with the same deformation, relevance model, options
+  /// and candidates. Returns whether it changed; throws InputError naming a feature the task
+  /// does not have or cannot learn (the state is then unchanged).
+  bool followHypothesisSpace(const std::vector<std::string>& names, const FeatureSet& task_features);
 
   /// Another hypothesis space (an accepted feature): later pushes are estimated with
   /// `estimator`; the remembered plans are kept.

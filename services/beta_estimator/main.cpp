@@ -27,6 +27,7 @@ class BetaEstimatorService {
     // The learner's misspecification monitor needs the task's other features' u* (docs/misspecification.md).
     if (config.inference.learner.misspecification.enabled) node_.estimator().setCandidates(config.task.featureSet());
     lcm.subscribe(config.channels("TRAJECTORY"), &BetaEstimatorService::onTrajectory, this)->setQueueCapacity(100);
+    lcm.subscribe(config.channels("THETA"), &BetaEstimatorService::onTheta, this)->setQueueCapacity(100);
     lcm.subscribe(config.channels("INTERACTION"), &BetaEstimatorService::onInteraction, this)->setQueueCapacity(1000);
   }
 
@@ -63,6 +64,19 @@ class BetaEstimatorService {
     }
     if (result.dropped) return loop_.drop(channel, *result.dropped);
     if (result.report) publish(*result.report);
+  }
+
+  /// The learner's hypothesis space is the one to estimate for (it grows by an accepted feature).
+  void onTheta(const lcm::ReceiveBuffer*, const std::string& channel, const phri::theta_t* msg) {
+    try {
+      const ThetaState theta = lcmio::fromLcm(*msg, channel);
+      if (node_.followHypothesisSpace(theta.features, config_.task.featureSet())) {
+        spdlog::info("estimating β̂ for [{}] from now on (THETA seq {})", fmt::join(node_.estimator().featureNames(), ", "),
+                     theta.seq);
+      }
+    } catch (const InputError& e) {
+      loop_.drop(channel, e.what());
+    }
   }
 
   void publish(const BetaReport& report) {

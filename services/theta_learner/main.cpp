@@ -2,6 +2,10 @@
 // config and LCM. θ̂ survives restarts in the state file (and, without one, from the bus).
 #include <lcm/lcm-cpp.hpp>
 
+#include <algorithm>
+
+#include <phri/feature_accept_t.hpp>
+
 #include <phri/bus/lcm_arm.hpp>
 #include <phri/bus/lcm_inference.hpp>
 #include <phri/config/inference_service_config.hpp>
@@ -22,6 +26,7 @@ class ThetaLearnerService {
         node_(ThetaLearner(config.known, config.initial_theta, config.inference.learner), config.state_file) {
     lcm.subscribe(config.channels("BETA_ESTIMATE"), &ThetaLearnerService::onEstimate, this)->setQueueCapacity(100);
     lcm.subscribe(config.channels("THETA"), &ThetaLearnerService::onTheta, this)->setQueueCapacity(100);
+    lcm.subscribe(config.channels("ACCEPT_FEATURE"), &ThetaLearnerService::onAccept, this)->setQueueCapacity(10);
   }
 
   int run() {
@@ -32,7 +37,7 @@ class ThetaLearnerService {
                     *problem, fmt::join(node_.state().theta.data(), node_.state().theta.data() + node_.state().theta.size(), ", "),
                     config_.channels("THETA"));
     }
-    spdlog::info("{} θ̂ [{}] = [{:.4f}] ({}), seq {}", node_.resumed() ? "resumed" : "initial", fmt::join(config_.known, ", "),
+    spdlog::info("{} θ̂ [{}] = [{:.4f}] ({}), seq {}", node_.resumed() ? "resumed" : "initial", fmt::join(node_.state().features, ", "),
                  fmt::join(node_.state().theta.data(), node_.state().theta.data() + node_.state().theta.size(), ", "),
                  toString(node_.state().method), node_.state().seq);
     loop_.run(std::chrono::milliseconds(50), [&] {
@@ -75,6 +80,24 @@ class ThetaLearnerService {
   }
 
   bool alarmed_ = false;  // the last verdict's alarm: warn once when it is raised
+
+  /// An operator's `phri accept-feature`: the feature joins θ̂ at 0 (once: the copies of the
+  /// same request find it known and change nothing).
+  void onAccept(const lcm::ReceiveBuffer*, const std::string& channel, const phri::feature_accept_t* msg) {
+    const auto& known = node_.state().features;
+    if (std::find(known.begin(), known.end(), msg->name) != known.end()) return;
+    try {
+      node_.acceptFeature(msg->name);
+    } catch (const InputError& e) {
+      return loop_.drop(channel, e.what());
+    }
+    spdlog::info("accepted feature {} from {}: θ̂ [{}] = [{:.4f}], seq {}", msg->name, msg->source,
+                 fmt::join(node_.state().features, ", "),
+                 fmt::join(node_.state().theta.data(), node_.state().theta.data() + node_.state().theta.size(), ", "),
+                 node_.state().seq);
+    reportSave(node_.stateFile().writeError());
+    publishTheta();
+  }
 
   void onTheta(const lcm::ReceiveBuffer*, const std::string& channel, const phri::theta_t* msg) {
     try {

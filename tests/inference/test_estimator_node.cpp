@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include <phri/inference/estimator_node.hpp>
+#include <phri/util/error.hpp>
 #include "inference_support.hpp"
 
 namespace phri {
@@ -104,6 +105,26 @@ TEST(BetaEstimatorNode, DuplicatesCountOnceAndAPushWithALostEndIsStillEstimated)
   const auto late = n.estimator.onInteraction(event(2, 6'020'000, P::kEnd, 0.1));
   EXPECT_FALSE(late.report);
   EXPECT_FALSE(late.recovered);
+}
+
+// An accepted feature: THETA names it, the node estimates it from the next push on, with its
+// candidates; a name the task does not have changes nothing.
+TEST(BetaEstimatorNode, FollowsTheLearnersHypothesisSpace) {
+  Nodes n;
+  n.estimator.estimator().setCandidates(n.task.featureSet());
+  ASSERT_FALSE(n.estimator.onPlan(n.plan()));
+  EXPECT_FALSE(n.estimator.followHypothesisSpace({"cup", "table"}, n.task.featureSet()));  // same set, other order
+  EXPECT_THROW(n.estimator.followHypothesisSpace({"table", "cup", "wind"}, n.task.featureSet()), InputError);
+  EXPECT_THROW(n.estimator.followHypothesisSpace({"table", "efficiency"}, n.task.featureSet()), InputError);
+  EXPECT_EQ(n.estimator.estimator().featureNames().size(), 2u);
+  ASSERT_TRUE(n.estimator.followHypothesisSpace({"table", "cup", "human"}, n.task.featureSet()));
+  EXPECT_EQ(n.estimator.estimator().candidateNames(), (std::vector<std::string>{"laptop", "origin"}));
+  using P = InteractionEvent::Phase;
+  n.estimator.onInteraction(event(1, 5'000'000, P::kStart, 1.0));
+  const auto end = n.estimator.onInteraction(event(1, 5'010'000, P::kEnd, 0.1));
+  ASSERT_TRUE(end.report);  // the remembered plan was kept
+  EXPECT_EQ(end.report->estimate.features.size(), 3u);
+  EXPECT_EQ(end.report->estimate.candidates.size(), 2u);
 }
 
 }  // namespace

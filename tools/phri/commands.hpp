@@ -21,6 +21,7 @@ void addExperimentCommand(CLI::App& app);
 void addWaitArrivalCommand(CLI::App& app);
 void addRunReportCommand(CLI::App& app);
 void addEstopCommand(CLI::App& app);
+void addAcceptFeatureCommand(CLI::App& app);
 
 /// "1,2.5,-3" → vector; throws InputError naming `option` for an empty list, a non-number or
 /// a non-finite value.

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   phri::cli::addWaitArrivalCommand(app);
   phri::cli::addRunReportCommand(app);
   phri::cli::addEstopCommand(app);
+  phri::cli::addAcceptFeatureCommand(app);
   try {
     // The sub-commands run inside the parse: their bad input arrives here as InputError.
     if (const auto exit_code = phri::cli::parseCommandLine(app, argc, argv, "phri")) return *exit_code;

@@ -1,0 +1,46 @@
+#!/bin/bash
+# The paper's task 2 under phri-launch (the robot knows cup, the person corrects table height):
+# the θ-learner's misspecification alarm is published on MISSPECIFICATION; `phri accept-feature
+# table` adds table to the hypothesis space, THETA names it, the β-estimator follows, θ_table is
+# learned from the next pushes, and a θ-learner killed with kill -9 resumes with table. In a
+# private network namespace it creates. Usage: accept_feature.sh BUILD SOURCE
+set -euo pipefail
+build=$1 source=$2
+source "$(dirname "$0")/netns.sh"
+source "$(dirname "$0")/stack.sh"
+enter_private_netns "$0" "$@"
+make_workdir
+url="udpm://239.255.76.67:7797?ttl=0"
+state_sets "$work"
+task=$source/deploy/tasks/study.yaml
+start=$(sed -n 's/^start: *//p' "$task")
+timeout 60 lcm-logger -f -q --lcm-url="$url" "$work/run.lcmlog" >/dev/null 2>&1 &
+timeout 60 "$build/tools/launch/phri-launch" --stack "$source/deploy/config/stack_sim.yaml" --lcm-url "$url" "${state_sets[@]}" \
+  --set "phri-arm-sim:initial_q=$start" --set "phri-human-sim:preset=table_irrelevant" --set "phri-human-sim:task=$task" \
+  --set "phri-beta-estimator:known=[cup]" --set "phri-beta-estimator:task=$task" --set "phri-theta-learner:known=[cup]" \
+  --set "phri-planner:task=$task" --set restart.initial_backoff=0.2 --run-for 28 >/dev/null 2>"$work/all.log" &
+launcher=$!
+fail() { echo "FAIL: $*"; cat "$work/all.log"; exit 1; }
+sleep 3
+"$build/tools/phri/phri" accept-feature table --lcm-url "$url" --timeout 5 >"$work/accept.json" || fail "accept-feature was not confirmed"
+grep -q '"features":\["cup","table"\]' "$work/accept.json" || fail "THETA does not name [cup, table]: $(cat "$work/accept.json")"
+sleep 6
+pid=$(grep -o "started phri-theta-learner (pid [0-9]*" "$work/all.log" | tail -1 | grep -o "[0-9]*$")
+kill -9 "$pid"
+wait "$launcher" || true
+sleep 0.5
+grep -q "phri-theta-learner\] info accepted feature table" "$work/all.log" || fail "the learner did not accept table"
+grep -q "phri-beta-estimator\] info estimating β̂ for \[.*table.*\] from now on" "$work/all.log" || fail "the estimator did not follow THETA"
+grep -q "phri-theta-learner\] info resumed θ̂ \[cup, table\]" "$work/all.log" || fail "the restarted learner lost the accepted feature"
+# θ_table is learned from the pushes after the acceptance: some θ̂ [cup, table] update moves it up.
+updates=$(grep -o "phri-theta-learner\] info interaction [0-9]*: θ̂ \[[^]]*, [^]]*\] → \[[^]]*\]" "$work/all.log" || true)
+[[ -n "$updates" ]] || fail "no push was learned after table was accepted"
+echo "$updates"
+python3 - "$updates" <<'PY' || fail "θ_table was not learned upward"
+import re, sys
+final = [float(m.split(",")[1]) for m in re.findall(r"→ \[([^]]*)\]", sys.argv[1])]
+print("θ_table after each push:", final)
+sys.exit(0 if final and final[-1] > 0.0 else 1)
+PY
+"$build/tests/arm_log_check" "$work/run.lcmlog" "$source/deploy/robots/j2s7s300.urdf" || fail "the arm left its limits"
+echo "accept_feature: ok"
