@@ -33,7 +33,13 @@ ClosedLoop::ClosedLoop(const ExperimentSetup& setup, ClosedLoopConfig config)
   arm_ = std::make_unique<SimulatedArm>(*task.robot, arm, 0);
   monitor_ = std::make_unique<TorqueMonitor>(task.robot->dof(), setup_.monitor);
   human_ = std::make_unique<SimulatedHuman>(task.featureSet(), config_.human);
-  for (const auto& known : config_.estimators) estimators_.emplace_back(estimatorFor(known), setup_.remembered_plans);
+  // As services/beta_estimator/main.cpp: the estimator's μ follows the simulator's torque sign.
+  const TrajectoryDeformation deformation(task.deformation_window, setup_.deformation_mu);
+  for (const auto& known : config_.estimators) {
+    estimators_.emplace_back(BetaEstimator(task.featureSet().subset(known), deformation, setup_.inference.relevance,
+                                           setup_.inference.estimator),
+                             setup_.remembered_plans);
+  }
   if (config_.suggest) estimators_.front().estimator().setCandidates(task.featureSet());
   LearnerConfig learner = setup_.inference.learner;
   learner.method = config_.method;
@@ -49,18 +55,9 @@ ClosedLoop::ClosedLoop(const ExperimentSetup& setup, ClosedLoopConfig config)
 
 ClosedLoop::~ClosedLoop() = default;
 
-BetaEstimator ClosedLoop::estimatorFor(const std::vector<std::string>& known) const {
-  // As services/beta_estimator/main.cpp: the estimator's μ follows the simulator's torque sign.
-  const TrajectoryDeformation deformation(setup_.task.deformation_window, setup_.deformation_mu);
-  return BetaEstimator(setup_.task.featureSet().subset(known), deformation, setup_.inference.relevance,
-                       setup_.inference.estimator);
-}
-
 void ClosedLoop::accept(const std::string& feature, LoopRecord& record) {
   const ThetaState state = learner_->acceptFeature(feature);
-  BetaEstimator estimator = estimatorFor(state.features);
-  estimator.setCandidates(setup_.task.featureSet());
-  estimators_.front().replaceEstimator(std::move(estimator));
+  estimators_.front().followHypothesisSpace(state.features, setup_.task.featureSet());
   record.accepted_feature = feature;
   record.thetas.push_back(state);
   handle(planner_->onTheta(state), record);

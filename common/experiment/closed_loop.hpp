@@ -98,7 +98,6 @@ class ClosedLoop {
   void handle(const PlannerNode::Result& result, LoopRecord& record);
   /// The robot's hypothesis space grows by `feature`: learner, estimator[0] and planner.
   void accept(const std::string& feature, LoopRecord& record);
-  BetaEstimator estimatorFor(const std::vector<std::string>& known) const;
 
   const ExperimentSetup& setup_;
   ClosedLoopConfig config_;
