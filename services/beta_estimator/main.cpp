@@ -20,12 +20,13 @@ class BetaEstimatorService {
       : config_(config),
         lcm_(lcm),
         dof_(config.task.robot->dof()),
-        node_(BetaEstimator(config.task.featureSet().subset(config.known),
+        task_features_(config.task.featureSet()),
+        node_(BetaEstimator(task_features_.subset(config.known),
                             TrajectoryDeformation(config.task.deformation_window, config.task.deformation_mu),
                             config.inference.relevance, config.inference.estimator),
               config.remembered_plans) {
     // The learner's misspecification monitor needs the task's other features' u* (docs/misspecification.md).
-    if (config.inference.learner.misspecification.enabled) node_.estimator().setCandidates(config.task.featureSet());
+    if (config.inference.learner.misspecification.enabled) node_.estimator().setCandidates(task_features_);
     lcm.subscribe(config.channels("TRAJECTORY"), &BetaEstimatorService::onTrajectory, this)->setQueueCapacity(100);
     lcm.subscribe(config.channels("THETA"), &BetaEstimatorService::onTheta, this)->setQueueCapacity(100);
     lcm.subscribe(config.channels("INTERACTION"), &BetaEstimatorService::onInteraction, this)->setQueueCapacity(1000);
@@ -70,7 +71,7 @@ class BetaEstimatorService {
   void onTheta(const lcm::ReceiveBuffer*, const std::string& channel, const phri::theta_t* msg) {
     try {
       const ThetaState theta = lcmio::fromLcm(*msg, channel);
-      if (node_.followHypothesisSpace(theta.features, config_.task.featureSet())) {
+      if (node_.followHypothesisSpace(theta.features, task_features_)) {
         spdlog::info("estimating β̂ for [{}] from now on (THETA seq {})", fmt::join(node_.estimator().featureNames(), ", "),
                      theta.seq);
       }
@@ -93,6 +94,7 @@ class BetaEstimatorService {
   const BetaEstimatorServiceConfig& config_;
   lcm::LCM& lcm_;
   int dof_;
+  FeatureSet task_features_;  // built once: THETA arrives every second
   BetaEstimatorNode node_;
   int64_t last_utime_ = 0, estimates_ = 0;
   service::ServiceLoop loop_{lcm_, kName, config_.channels("HEARTBEAT"), [this] {
