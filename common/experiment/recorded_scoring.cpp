@@ -8,6 +8,17 @@
 #include <phri/inference/relevance_filter.hpp>
 
 namespace phri {
+namespace {
+
+/// The plan a recorded push deformed, on the task's waypoint clock.
+Trajectory recordedPlan(const RecordedPush& push, const Task& task) {
+  Trajectory plan;
+  plan.waypoints = push.plan;
+  plan.times = Eigen::VectorXd::LinSpaced(push.plan.rows(), 0.0, task.waypoint_spacing * (push.plan.rows() - 1));
+  return plan;
+}
+
+}  // namespace
 
 std::vector<ScoredFeature> scoreRecordedPushes(const RecordedPushFile& data, const Task& task,
                                                const InferenceConfig& config) {
@@ -22,9 +33,7 @@ std::vector<ScoredFeature> scoreRecordedPushes(const RecordedPushFile& data, con
                                                         config.estimator)).first;
     }
     BetaEstimator& estimator = it->second;
-    Trajectory plan;
-    plan.waypoints = push.plan;
-    plan.times = Eigen::VectorXd::LinSpaced(push.plan.rows(), 0.0, task.waypoint_spacing * (push.plan.rows() - 1));
+    const Trajectory plan = recordedPlan(push, task);
     const PushEstimate estimate = estimator.estimateWithWindow(plan, push.window_start, push.u_h);
     const int k = static_cast<int>(estimate.features.size());
     for (const FeatureEstimate& f : estimate.features) {
@@ -91,9 +100,7 @@ RecordedSuggestions suggestForRecordedRuns(const RecordedPushFile& data, const T
       }
       it = estimators.emplace(push.known, BetaEstimator(all.subset(others), deformation, config.relevance, config.estimator)).first;
     }
-    Trajectory plan;
-    plan.waypoints = push.plan;
-    plan.times = Eigen::VectorXd::LinSpaced(push.plan.rows(), 0.0, task.waypoint_spacing * (push.plan.rows() - 1));
+    const Trajectory plan = recordedPlan(push, task);
     const PushEstimate estimate = it->second.estimateWithWindow(plan, push.window_start, push.u_h);
     for (const FeatureEstimate& f : estimate.features) {
       out.candidates.push_back({push.index, f.name, f.status(), f.usable() ? f.u_star_norm2 / estimate.u_h_norm2 : 0.0});
