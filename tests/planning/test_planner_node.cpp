@@ -27,6 +27,16 @@ ArmStatus trackingAt(int64_t utime, const Eigen::VectorXd& q, const TimedPlan& p
   return s;
 }
 
+/// The default task's planner options, efficiency only, planning at the first status.
+PlannerNodeOptions efficientAtOnce(const Task& task) {
+  PlannerNodeOptions options;
+  options.planner = loadPlannerOptions(test::defaultTask());
+  options.theta = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(task.features.size()));
+  options.theta[0] = 1.0;  // efficiency
+  options.start_delay = 0.0;
+  return options;
+}
+
 void expectWithinVelocityLimits(const Trajectory& t, const RobotModel& robot) {
   for (int k = 1; k < t.numWaypoints(); ++k) {
     const double dt = t.times[k] - t.times[k - 1];
@@ -101,11 +111,7 @@ TEST(PlannerNode, PlansAfterTheDelayAndReplansWarmOnThetaChanges) {
 // an unusable file is moved aside (not a crash loop) and a failed write keeps the old file.
 TEST(PlannerNode, StateFileFaultsNeverStopThePlanner) {
   const Task task = loadTask(test::defaultTask());
-  PlannerNodeOptions options;
-  options.planner = loadPlannerOptions(test::defaultTask());
-  options.theta = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(task.features.size()));
-  options.theta[0] = 1.0;
-  options.start_delay = 0.0;
+  PlannerNodeOptions options = efficientAtOnce(task);
   test::TempDir dir;
   options.state_file = dir.path("planner.json");
   const int64_t t0 = 10'000'000;
@@ -163,24 +169,18 @@ TEST(PlannerNode, StateFileFaultsNeverStopThePlanner) {
 // the current one again a second (of arm time) after it sent it — once a second, not per status.
 TEST(PlannerNode, SendsAPlanAgainWhileTheArmStillTracksAnOlderOne) {
   const Task task = loadTask(test::defaultTask());
-  PlannerNodeOptions options;
-  options.planner = loadPlannerOptions(test::defaultTask());
-  options.theta = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(task.features.size()));
-  options.theta[0] = 1.0;
-  options.start_delay = 0.0;
+  PlannerNodeOptions options = efficientAtOnce(task);
   PlannerNode node(task, options);
   const int64_t t0 = 10'000'000;
   const auto first = node.onStatus(statusAt(t0, task.start));
   ASSERT_TRUE(first.plan);
-  auto tracking = [&](int64_t utime, int64_t plan_id, const TimedPlan& on) {
-    ArmStatus s = statusAt(utime, on.trajectory.positionAt(1e-6 * static_cast<double>(utime - on.start_utime)));
-    s.plan_id = plan_id;
-    s.mode = ArmMode::kTracking;
-    return s;
+  // The arm on plan `on` where its clock puts it at `utime`.
+  auto tracking = [](int64_t utime, const TimedPlan& on) {
+    return trackingAt(utime, on.trajectory.positionAt(1e-6 * static_cast<double>(utime - on.start_utime)), on);
   };
-  EXPECT_FALSE(node.onStatus(tracking(t0 + 500'000, first.plan->plan_id, *first.plan)).plan);  // taken up
+  EXPECT_FALSE(node.onStatus(tracking(t0 + 500'000, *first.plan)).plan);  // taken up
   const int64_t now = t0 + 2'000'000;
-  node.onStatus(tracking(now, first.plan->plan_id, *first.plan));
+  node.onStatus(tracking(now, *first.plan));
   ThetaState learned;
   learned.seq = 1;
   learned.features = {"table"};
@@ -188,18 +188,18 @@ TEST(PlannerNode, SendsAPlanAgainWhileTheArmStillTracksAnOlderOne) {
   const auto replan = node.onTheta(learned);
   ASSERT_TRUE(replan.plan);
   // The replan is lost: the arm reports the first plan still.
-  EXPECT_FALSE(node.onStatus(tracking(now + 500'000, first.plan->plan_id, *first.plan)).plan);  // may be on its way
-  const auto again = node.onStatus(tracking(now + 1'000'000, first.plan->plan_id, *first.plan));
+  EXPECT_FALSE(node.onStatus(tracking(now + 500'000, *first.plan)).plan);  // may be on its way
+  const auto again = node.onStatus(tracking(now + 1'000'000, *first.plan));
   ASSERT_TRUE(again.plan);
   EXPECT_FALSE(again.result);  // not planned again: the same plan
   EXPECT_EQ(again.plan->plan_id, replan.plan->plan_id);
   EXPECT_EQ(again.plan->trajectory.waypoints, replan.plan->trajectory.waypoints);
   ASSERT_TRUE(again.note);
   EXPECT_NE(again.note->find("sent plan " + std::to_string(replan.plan->plan_id) + " again"), std::string::npos) << *again.note;
-  EXPECT_FALSE(node.onStatus(tracking(now + 1'500'000, first.plan->plan_id, *first.plan)).plan);  // once a second
-  EXPECT_TRUE(node.onStatus(tracking(now + 2'000'000, first.plan->plan_id, *first.plan)).plan);
+  EXPECT_FALSE(node.onStatus(tracking(now + 1'500'000, *first.plan)).plan);  // once a second
+  EXPECT_TRUE(node.onStatus(tracking(now + 2'000'000, *first.plan)).plan);
   // Taken up: nothing more.
-  EXPECT_FALSE(node.onStatus(tracking(now + 3'500'000, replan.plan->plan_id, *replan.plan)).plan);
+  EXPECT_FALSE(node.onStatus(tracking(now + 3'500'000, *replan.plan)).plan);
 }
 
 // A lost THETA: the learner republishes θ̂ every republish_period (1 s), so the planner hears
@@ -207,11 +207,7 @@ TEST(PlannerNode, SendsAPlanAgainWhileTheArmStillTracksAnOlderOne) {
 // by the newer one (θ̂ is a state, not a delta: nothing has to be replayed).
 TEST(PlannerNode, ALostThetaIsMadeUpByTheNextOneHeard) {
   const Task task = loadTask(test::defaultTask());
-  PlannerNodeOptions options;
-  options.planner = loadPlannerOptions(test::defaultTask());
-  options.theta = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(task.features.size()));
-  options.theta[0] = 1.0;
-  options.start_delay = 0.0;
+  PlannerNodeOptions options = efficientAtOnce(task);
   PlannerNode node(task, options);
   const int64_t t0 = 10'000'000;
   const auto first = node.onStatus(statusAt(t0, task.start));
