@@ -59,7 +59,7 @@ phri_add_layer(robot PUBLIC phri_util Eigen3::Eigen PRIVATE urdfdom::urdfdom_mod
 phri_add_layer(launch PUBLIC phri_util)
 phri_add_layer(dynamics PUBLIC phri_robot)
 phri_add_layer(formats PUBLIC phri_trajectory yaml-cpp nlohmann_json::nlohmann_json)
-phri_add_layer(messages PUBLIC phri_trajectory)
+phri_add_layer(messages PUBLIC phri_trajectory nlohmann_json::nlohmann_json)
 phri_add_layer(features PUBLIC phri_formats phri_robot)
 phri_add_layer(task PUBLIC phri_features phri_robot phri_trajectory PRIVATE phri_formats)
 phri_add_layer(evaluation PUBLIC phri_features phri_messages)

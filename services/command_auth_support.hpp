@@ -10,22 +10,13 @@
 #include <vector>
 
 #include <phri/bus/command_auth.hpp>
+#include <phri/bus/command_publish.hpp>
 #include <phri/command_auth_t.hpp>
 #include "service_support.hpp"
 
 namespace phri::service {
 
-/// Publishes `msg` on `channel`, preceded by its tag on `<channel>_AUTH` when `signer` is set.
-template <class Message>
-void publishCommand(lcm::LCM& lcm, CommandSigner* signer, const std::string& channel, const Message& msg) {
-  std::vector<uint8_t> bytes(static_cast<size_t>(msg.getEncodedSize()));
-  msg.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
-  if (signer) {
-    const command_auth_t tag = signer->sign(channel, bytes, msg.utime);
-    lcm.publish(channel + "_AUTH", &tag);
-  }
-  lcm.publish(channel, bytes.data(), static_cast<unsigned>(bytes.size()));
-}
+using phri::publishCommand;
 
 /// A signer for `sender` when `key_file` is set (counters from the wall clock), else none.
 inline std::unique_ptr<CommandSigner> makeSigner(const std::string& key_file, const std::string& sender) {

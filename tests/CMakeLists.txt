@@ -88,6 +88,8 @@ target_link_libraries(arm_log_check PRIVATE phri::common)
 phri_script_test(restart 120)
 # The misspecification alarm's feature accepted by an operator in the running graph.
 phri_script_test(accept_feature 90)
+# `phri task` mid-run: the next plan goes to the new goal; a killed planner keeps the task.
+phri_script_test(task_switch 90)
 
 # Layering: a source compiled with exactly one library's include path (its own floor and those
 # below). An include of a floor above is out of reach, so it fails to build (common/CMakeLists.txt).

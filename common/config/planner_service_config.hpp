@@ -18,8 +18,10 @@ struct PlannerServiceConfig {
   std::map<std::string, double> initial_theta;  ///< `{feature: weight}` before any THETA (others 0): node.theta
   PlannerNodeOptions node;
   /// `auth_key_file:` when set, every TRAJECTORY is signed with this key (a command_auth_t tag
-  /// on TRAJECTORY_AUTH first; bus/command_auth.hpp, docs/security.md).
+  /// on TRAJECTORY_AUTH first; bus/command_auth.hpp, docs/security.md), and a TASK is obeyed
+  /// only with a valid, fresh, new tag under it.
   std::string auth_key_file;
+  double auth_max_age = 2.0;  ///< s a signed TASK's utime may differ from the arm's clock
   Channels channels;
 
   template <class V>
@@ -28,6 +30,7 @@ struct PlannerServiceConfig {
     v("initial_theta", initial_theta);
     node.visit(v);
     v.path("auth_key_file", auth_key_file);
+    v("auth_max_age", auth_max_age, schema::positive());
     v("channel_prefix", channels.prefix);
   }
 };

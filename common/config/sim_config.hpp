@@ -86,6 +86,10 @@ struct ArmSimServiceConfig {
       s("max_plan_age", c.max_plan_age, nonNegative());
       s("commander", commander, nonEmpty());
     });
+    v.section("test_faults", [&](V& s) {  // contract breaches for testing phri driver-check only
+      s("ignore_plan_limits", arm.control.test_faults.ignore_plan_limits);
+      s("flip_torque_sign", arm.control.test_faults.flip_torque_sign);
+    });
     v.section("sensor", [&](V& s) {
       s("noise", arm.sensor_noise, nonNegative() & size(n));
       s("bias", arm.sensor_bias, size(n));

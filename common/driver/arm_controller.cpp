@@ -66,7 +66,7 @@ std::optional<std::string> ArmController::checkPlan(const TimedPlan& plan, int64
   if (!traj.joint_names.empty() && traj.joint_names != model_.movableJointNames()) {
     return fmt::format("plan {}: joint names do not match the arm's", plan.plan_id);
   }
-  for (int j = 0; j < model_.dof(); ++j) {
+  for (int j = 0; j < model_.dof() && !config_.test_faults.ignore_plan_limits; ++j) {
     const JointLimits& limits = model_.movableJoint(j).limits;
     for (int w = 0; w < traj.numWaypoints(); ++w) {
       const double v = traj.waypoints(w, j);

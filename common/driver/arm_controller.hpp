@@ -14,6 +14,15 @@
 
 namespace phri {
 
+/// Contract breaches on purpose, for testing a conformance check against a broken driver
+/// (`phri driver-check`, tests/integration/driver_check.sh). Never set on a real arm: the
+/// services log a warning at start when one is.
+struct DriverTestFaults {
+  bool ignore_plan_limits = false;  ///< accept plans outside the position and velocity limits
+  bool flip_torque_sign = false;    ///< report tau_external with the wrong sign
+  bool any() const { return ignore_plan_limits || flip_torque_sign; }
+};
+
 struct ArmControllerConfig {
   /// Joint impedance τ = g(q) + C(q,q̇)q̇ + K(q_d − q) + D(q̇_d − q̇): N·m/rad and N·m·s/rad per
   /// joint. Empty: defaults_for() of the model.
@@ -56,6 +65,7 @@ struct ArmControllerConfig {
   /// aligned-axis poses (joint 2, 4 or 6 near π) two joints drive one light link, whose tiny
   /// inertia makes explicit damping of 8 N·m·s/rad diverge at 1 kHz. 0: the plain PD law.
   double control_period = 0.0;
+  DriverTestFaults test_faults;
 };
 
 /// Default impedance gains: stiff enough to track a planned motion within 0.02 rad, soft enough

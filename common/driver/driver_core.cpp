@@ -57,6 +57,7 @@ ArmStatus DriverCore::status(int64_t now) {
   s.dq = state.dq;
   s.tau_measured = std::move(torques.tau_measured);
   s.tau_external = std::move(torques.tau_external);
+  if (config_.control.test_faults.flip_torque_sign) s.tau_external = -s.tau_external;
   s.mode = controller_.mode();
   s.plan_id = controller_.planId();
   s.trajectory_time = controller_.trajectoryTime(now);

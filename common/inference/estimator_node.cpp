@@ -127,4 +127,13 @@ bool BetaEstimatorNode::followHypothesisSpace(const std::vector<std::string>& na
   return true;
 }
 
+bool BetaEstimatorNode::onTask(const TaskSwitch& task, const FeatureSet& task_features) {
+  if (task.task_id <= task_id_) return false;
+  if (!task.known.empty()) followHypothesisSpace(task.known, task_features);
+  task_id_ = task.task_id;
+  peak_.reset();
+  last_utime_ = std::max(last_utime_, task.utime);
+  return true;
+}
+
 }  // namespace phri

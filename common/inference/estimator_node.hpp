@@ -17,6 +17,7 @@
 #include <phri/messages/arm.hpp>
 #include <phri/messages/beta_estimate.hpp>
 #include <phri/messages/interaction.hpp>
+#include <phri/messages/task_switch.hpp>
 
 namespace phri {
 
@@ -51,6 +52,13 @@ class BetaEstimatorNode {
   /// does not have or cannot learn (the state is then unchanged).
   bool followHypothesisSpace(const std::vector<std::string>& names, const FeatureSet& task_features);
 
+  /// TASK: the push in progress (on the previous task) is abandoned, events from before the
+  /// task are dropped as stale, and when the task names its known features later pushes are
+  /// estimated for them at once (else THETA's features are followed as always). Copies and
+  /// older tasks change nothing. Throws InputError as followHypothesisSpace (state unchanged).
+  /// Returns whether it switched.
+  bool onTask(const TaskSwitch& task, const FeatureSet& task_features);
+
   /// Another hypothesis space (an accepted feature): later pushes are estimated with
   /// `estimator`; the remembered plans are kept.
   void replaceEstimator(BetaEstimator estimator) {
@@ -73,6 +81,7 @@ class BetaEstimatorNode {
   std::optional<InteractionEvent> peak_;  // the push in progress
   int64_t last_utime_ = 0;
   int64_t last_seq_ = -1;
+  int64_t task_id_ = -1;
 };
 
 }  // namespace phri

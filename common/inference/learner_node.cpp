@@ -51,7 +51,10 @@ std::string thetaStateText(const ThetaState& state) {
                                {"p_relevant", nullableArray(state.p_relevant)},
                                {"p_sequential", nullableArray(state.p_sequential)},
                                {"relevance_log_odds", state.relevance_log_odds},
-                               {"task_goal", toVector(state.task_goal)}};
+                               {"task_goal", toVector(state.task_goal)},
+                               {"task_id", state.task_id},
+                               {"task_utime", state.task_utime},
+                               {"pending_task", state.pending_task ? toJson(*state.pending_task) : nlohmann::json()}};
   return json.dump(1) + "\n";
 }
 
@@ -85,6 +88,15 @@ ThetaState loadThetaState(const std::string& path) {
       state.task_goal = Eigen::Map<const Eigen::VectorXd>(goal.data(), static_cast<Eigen::Index>(goal.size()));
       if (!state.task_goal.allFinite()) throw InputError(path, "non-finite task_goal");
     }
+    if (json.contains("task_id")) {
+      state.task_id = json.at("task_id").get<int64_t>();
+      state.task_utime = json.at("task_utime").get<int64_t>();
+    }
+    if (json.contains("pending_task") && !json.at("pending_task").is_null()) {
+      const nlohmann::json& pending = json.at("pending_task");
+      const int dof = pending.contains("goal_joints") ? static_cast<int>(pending.at("goal_joints").size()) : 0;
+      state.pending_task = taskSwitchFromJson(pending, dof, path + ": pending_task");
+    }
     return state;
   } catch (const nlohmann::json::exception& e) {
     throw InputError(path, std::string("malformed θ̂ state (") + e.what() + ")");
@@ -92,7 +104,10 @@ ThetaState loadThetaState(const std::string& path) {
 }
 
 ThetaLearnerNode::ThetaLearnerNode(ThetaLearner learner, std::string state_path)
-    : learner_(std::move(learner)), monitor_(learner_.config().misspecification), file_(std::move(state_path)) {
+    : learner_(std::move(learner)),
+      configured_(learner_),
+      monitor_(learner_.config().misspecification),
+      file_(std::move(state_path)) {
   state_.features = learner_.featureNames();
   state_.theta = learner_.theta();
   state_.method = learner_.config().method;
@@ -101,6 +116,11 @@ ThetaLearnerNode::ThetaLearnerNode(ThetaLearner learner, std::string state_path)
   syncRelevance();
   const std::optional<ThetaState> saved = file_.load<ThetaState>([&](const std::string& path) {
     ThetaState s = loadThetaState(path);
+    if (s.task_id >= 0) {  // a switched task's features (onTask), whatever was configured
+      ThetaLearner trial(s.features, s.theta, learner_.config());
+      trial.filter().restore(s.relevance_log_odds, path);
+      return s;
+    }
     // The configured features first, then any accepted at run time (acceptFeature).
     const bool extends = s.features.size() >= state_.features.size() &&
                          std::equal(state_.features.begin(), state_.features.end(), s.features.begin());
@@ -114,7 +134,8 @@ ThetaLearnerNode::ThetaLearnerNode(ThetaLearner learner, std::string state_path)
     return s;
   });
   if (saved) {
-    for (size_t i = state_.features.size(); i < saved->features.size(); ++i) learner_.addFeature(saved->features[i], 0.0);
+    if (saved->task_id >= 0) learner_ = ThetaLearner(saved->features, saved->theta, learner_.config());
+    for (size_t i = learner_.featureNames().size(); i < saved->features.size(); ++i) learner_.addFeature(saved->features[i], 0.0);
     learner_.setTheta(saved->theta);
     learner_.filter().restore(saved->relevance_log_odds, file_.path());
     state_ = *saved;
@@ -145,9 +166,12 @@ bool ThetaLearnerNode::adopt(const ThetaState& heard) {
     if (p > 0.0 && p < 1.0) log_odds[heard.features[i]] = logit(p);
   }
   learner_.filter().restore(log_odds, "THETA");
-  const Eigen::VectorXd goal = state_.task_goal;
+  const ThetaState mine = state_;
   state_ = heard;
-  state_.task_goal = goal;  // THETA does not carry it
+  state_.task_goal = mine.task_goal;  // THETA carries none of these
+  state_.task_id = mine.task_id;
+  state_.task_utime = mine.task_utime;
+  state_.pending_task = mine.pending_task;
   state_.relevance_mode = learner_.config().relevance.mode;
   if (state_.p_relevant.size() != state_.theta.size()) state_.p_relevant = Eigen::VectorXd::Constant(state_.theta.size(), std::nan(""));
   syncRelevance();
@@ -168,9 +192,66 @@ ThetaState ThetaLearnerNode::acceptFeature(const std::string& feature) {
   return state_;
 }
 
+namespace {
+/// Plans end on their goal to the optimiser's tolerance, far below this.
+constexpr double kTaskGoalTolerance = 1e-3;  // rad
+bool nearGoal(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+  return a.size() == b.size() && (a.size() == 0 || (a - b).cwiseAbs().maxCoeff() <= kTaskGoalTolerance);
+}
+}  // namespace
+
+bool ThetaLearnerNode::onTask(const TaskSwitch& task) {
+  if (task.task_id <= state_.task_id || (state_.pending_task && state_.pending_task->task_id == task.task_id)) return false;
+  if (!task.known.empty()) ThetaLearner(task.known, task.initial_theta, learner_.config());  // throws without gains
+  state_.pending_task = task;
+  file_.save(thetaStateText(state_));
+  return true;
+}
+
+bool ThetaLearnerNode::startsPendingTask(const BetaReport& report) const {
+  const TaskSwitch& task = *state_.pending_task;
+  if (report.utime <= task.utime) return false;
+  const Eigen::VectorXd& goal = report.estimate.goal;
+  if (task.goal_joints) return nearGoal(goal, *task.goal_joints);
+  return goal.size() > 0 && (state_.task_goal.size() == 0 || !nearGoal(goal, state_.task_goal));
+}
+
+void ThetaLearnerNode::startTask(const TaskSwitch& task) {
+  learner_ = task.known.empty() ? configured_ : ThetaLearner(task.known, task.initial_theta, learner_.config());
+  state_.features = learner_.featureNames();
+  state_.theta = learner_.theta();
+  state_.p_relevant = Eigen::VectorXd::Constant(state_.theta.size(), std::nan(""));
+  state_.interaction_seq = -1;
+  state_.utime = task.utime;
+  ++state_.seq;
+  state_.task_id = task.task_id;
+  state_.task_utime = task.utime;
+  state_.task_goal = task.goal_joints.value_or(Eigen::VectorXd());
+  state_.pending_task.reset();
+  syncRelevance();
+  monitor_.reset();
+}
+
 ThetaLearnerNode::Result ThetaLearnerNode::onEstimate(const BetaReport& report) {
   Result result;
   const std::string what = "estimate of interaction " + std::to_string(report.interaction_seq);
+  if (state_.pending_task && startsPendingTask(report)) {
+    startTask(*state_.pending_task);
+    result.started_task = state_.task_id;
+    result.save_error = file_.save(thetaStateText(state_));  // also when this push is dropped below
+  }
+  if (state_.task_id >= 0) {
+    if (report.utime <= state_.task_utime) {
+      result.dropped = what + ": from before task " + std::to_string(state_.task_id);
+      return result;
+    }
+    // A push on a plan to another goal (the previous task's, tracked until the new plan arrives).
+    const Eigen::VectorXd& goal = report.estimate.goal;
+    if (goal.size() > 0 && state_.task_goal.size() > 0 && !nearGoal(goal, state_.task_goal)) {
+      result.dropped = what + ": on a plan to another goal than task " + std::to_string(state_.task_id) + "'s";
+      return result;
+    }
+  }
   // Pushes are identified by time, not seq: a restarted monitor counts from 1 again.
   if (state_.interaction_seq >= 0 && report.utime <= state_.utime) {
     result.dropped = what + ": already applied or older than θ̂ (utime " + std::to_string(report.utime) +

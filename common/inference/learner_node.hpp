@@ -9,6 +9,15 @@
 /// goal whenever θ̂ changes, so replans stay within the task; a new task file or TASK does not.
 /// The goal travels with every β-estimate, so the rule is the same in the service graph and in
 /// the in-process loop, and survives restarts of any service (the goal is persisted with θ̂).
+///
+/// TASK (onTask) is the explicit boundary. The learner knows no arm, so it cannot tell a TASK
+/// the planner will follow from one it refuses (a goal for another arm, unreachable, unsigned):
+/// it starts the task at the first push on a plan to the task's goal (for a position goal: the
+/// first push after the task on a plan to another goal than the previous task's), when the
+/// planner has shown it follows it. Starting: θ̂ back to its initial value (the task's own
+/// known features and weights, or the configured ones), the relevance filter and the
+/// misspecification monitor to their priors; from then on estimates from before the task or on
+/// a plan to another goal are not learned from.
 
 #include <map>
 #include <optional>
@@ -18,6 +27,7 @@
 #include <phri/inference/misspecification_monitor.hpp>
 #include <phri/inference/theta_learner.hpp>
 #include <phri/messages/beta_estimate.hpp>
+#include <phri/messages/task_switch.hpp>
 #include <phri/messages/theta.hpp>
 
 namespace phri {
@@ -49,6 +59,8 @@ class ThetaLearnerNode {
     /// The state file could not be written (e.g. a full disk): θ̂ changed in memory, the
     /// previous file is kept.
     std::optional<std::string> save_error;
+    /// The pending TASK this push started (θ̂ was reset before the push was applied).
+    std::optional<int64_t> started_task;
   };
   /// One β-estimate: applied once, in utime order (a push is known by its utime: a restarted
   /// monitor counts seqs from 1 again); dropped unless it names exactly the learner's features.
@@ -70,6 +82,12 @@ class ThetaLearnerNode {
   /// state. Throws InputError if it is known already or has no learning gains.
   ThetaState acceptFeature(const std::string& feature);
 
+  /// TASK: a task newer than the current one (higher id) becomes the pending task, persisted,
+  /// and starts with the first push on a plan to its goal (see the file comment; a later TASK
+  /// replaces it). Returns whether it is new; a copy returns false. Throws InputError, state
+  /// untouched, for a task naming a feature without learning gains.
+  bool onTask(const TaskSwitch& task);
+
   const MisspecificationMonitor& monitor() const { return monitor_; }
   const ThetaState& state() const { return state_; }
   const ThetaLearner& learner() const { return learner_; }
@@ -77,8 +95,12 @@ class ThetaLearnerNode {
 
  private:
   void syncRelevance();  // state_'s filter fields from learner_'s filter
+  /// Whether the push `report` starts the pending task (is on a plan to its goal).
+  bool startsPendingTask(const BetaReport& report) const;
+  void startTask(const TaskSwitch& task);  // θ̂ and relevance reset for `task`
 
   ThetaLearner learner_;
+  const ThetaLearner configured_;  // the learner as configured: what a TASK without features resets to
   MisspecificationMonitor monitor_;
   StateFile file_;
   ThetaState state_;

@@ -6,8 +6,11 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
+
+#include <phri/messages/task_switch.hpp>
 
 namespace phri {
 
@@ -41,6 +44,13 @@ struct ThetaState {
   /// unknown, e.g. an old state file; the next push then continues the filter).
   std::map<std::string, double> relevance_log_odds;
   Eigen::VectorXd task_goal;
+  /// The TASK the learner switched to last (-1: none, the configured task) and its utime:
+  /// estimates from before it are not learned from. Persisted, not published.
+  int64_t task_id = -1;
+  int64_t task_utime = -1;
+  /// A TASK heard and not yet started: it starts at the first push on a plan to its goal
+  /// (ThetaLearnerNode::onTask). Persisted, not published.
+  std::optional<TaskSwitch> pending_task;
 };
 
 }  // namespace phri

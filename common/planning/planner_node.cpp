@@ -13,15 +13,20 @@
 namespace phri {
 
 PlannerNode::PlannerNode(const Task& task, PlannerNodeOptions options)
-    : task_(task),
-      planner_(task, options.planner),
-      theta_(std::move(options.theta)),
+    : configured_(task),
+      task_(task),
+      theta_(options.theta),
       options_(std::move(options)),
       file_(options_.state_file) {
+  if (theta_.size() != static_cast<Eigen::Index>(task.features.size())) {
+    throw InputError("planner θ", "has " + std::to_string(theta_.size()) + " weights for " +
+                                      std::to_string(task.features.size()) + " task features");
+  }
   struct Saved {
     TimedPlan plan;
     Eigen::VectorXd theta;
     int64_t theta_seq = -1;
+    std::optional<TaskSwitch> task;
   };
   const std::optional<Saved> saved = file_.load<Saved>([&](const std::string& path) {
     std::ifstream file(path);
@@ -37,20 +42,77 @@ PlannerNode::PlannerNode(const Task& task, PlannerNodeOptions options)
       s.theta = Eigen::Map<const Eigen::VectorXd>(weights.data(), theta_.size());
       if (!s.theta.allFinite()) throw InputError(path, "non-finite θ");
       s.theta_seq = json.at("theta_seq").get<int64_t>();
+      if (json.contains("task")) {
+        s.task = taskSwitchFromJson(json.at("task"), task_.robot->dof(), path);
+        Eigen::VectorXd theta;
+        if (auto problem = initialTheta(*s.task, theta)) throw InputError(path, "saved task" + *problem);
+      }
       return s;
     } catch (const nlohmann::json::exception& e) {
       throw InputError(path, std::string("malformed planner state (") + e.what() + ")");
     }
   });
+  if (saved && saved->task) {
+    initialTheta(*saved->task, theta_);  // checked when loaded
+    switchTo(*saved->task);
+  }
+  if (!planner_) planner_ = std::make_unique<Planner>(task_, options_.planner);
   if (saved) {
+    last_plan_id_ = saved->plan.plan_id;
     saved_ = saved->plan;
     saved_theta_ = saved->theta;
     saved_theta_seq_ = saved->theta_seq;
   }
-  if (theta_.size() != static_cast<Eigen::Index>(task.features.size())) {
-    throw InputError("planner θ", "has " + std::to_string(theta_.size()) + " weights for " +
-                                      std::to_string(task.features.size()) + " task features");
+}
+
+std::optional<std::string> PlannerNode::initialTheta(const TaskSwitch& task, Eigen::VectorXd& theta) const {
+  theta = options_.theta;
+  for (size_t i = 0; i < task.known.size(); ++i) {
+    const int index = configured_.findFeature(task.known[i]);
+    if (index < 0) return " names feature '" + task.known[i] + "' the workcell's task does not have";
+    theta[index] = task.initial_theta[static_cast<Eigen::Index>(i)];
   }
+  return std::nullopt;
+}
+
+void PlannerNode::switchTo(const TaskSwitch& task) {
+  active_ = task;
+  task_ = configured_;
+  task_.goal_joints = task.goal_joints;
+  task_.goal_position = task.goal_position;
+  task_.duration = task.duration;
+  task_.waypoint_spacing = task.waypoint_spacing;
+  planner_ = std::make_unique<Planner>(task_, options_.planner);
+}
+
+PlannerNode::Result PlannerNode::onTask(const TaskSwitch& task) {
+  Result result;
+  if (active_ && task.task_id <= active_->task_id) return result;  // a copy of the current task, or an older one
+  const std::string what = "TASK " + std::to_string(task.task_id);
+  if (auto problem = taskSwitchProblem(task, task_.robot->dof())) {
+    result.dropped = what + ": " + *problem;
+    return result;
+  }
+  Eigen::VectorXd theta;
+  if (auto problem = initialTheta(task, theta)) {
+    result.dropped = what + *problem;
+    return result;
+  }
+  switchTo(task);
+  theta_ = theta;  // theta_seq_ stays: the learner's reset θ̂ comes with a higher seq
+  current_.reset();
+  saved_.reset();
+  theta_pending_ = false;
+  estopped_ = false;  // a new task is the operator's decision to move again
+  last_recovery_utime_ = -1;
+  const std::string note = what + " (" + task.name + "): planning to its goal from the arm's state";
+  if (!status_) {
+    result.note = note + " once the arm reports it";
+    return result;
+  }
+  result = planFrom(*status_, false);
+  result.note = note;
+  return result;
 }
 
 bool PlannerNode::finished() const {
@@ -118,6 +180,10 @@ bool PlannerNode::atGoal(const Eigen::VectorXd& q) const {
 PlannerNode::Result PlannerNode::onTheta(const ThetaState& theta) {
   Result result;
   if (theta.seq <= theta_seq_) return result;  // a republish of what we already use
+  if (active_ && theta.utime < active_->utime) {
+    result.dropped = "THETA seq " + std::to_string(theta.seq) + " is from before task " + std::to_string(active_->task_id);
+    return result;
+  }
   Eigen::VectorXd updated = theta_;
   for (size_t i = 0; i < theta.features.size(); ++i) {
     const int index = task_.findFeature(theta.features[i]);
@@ -177,7 +243,7 @@ PlannerNode::Result PlannerNode::planFrom(const ArmStatus& status, bool warm) {
     uniform.times = Eigen::VectorXd::LinSpaced(steps + 1, end - steps * h, end);
     uniform.waypoints.resize(steps + 1, old.dof());
     for (int k = 0; k <= steps; ++k) uniform.waypoints.row(k) = old.positionAt(uniform.times[k]).transpose();
-    plan = planner_.replan(uniform, t0, old.waypoints.row(k0).transpose(), theta_);
+    plan = planner_->replan(uniform, t0, old.waypoints.row(k0).transpose(), theta_);
     if (plan.usable) {
       // prefix, then the new plan from t0 (its first waypoint is the old plan's waypoint k0)
       const Trajectory& tail = plan.trajectory;
@@ -191,10 +257,10 @@ PlannerNode::Result PlannerNode::planFrom(const ArmStatus& status, bool warm) {
       plan.trajectory = joined;
     }
   } else {
-    PlanRequest request = planner_.defaultRequest();
+    PlanRequest request = planner_->defaultRequest();
     request.start = status.q;
     request.theta = theta_;
-    plan = planner_.plan(request);
+    plan = planner_->plan(request);
   }
   result.result = plan;
   if (!plan.usable) {
@@ -203,18 +269,20 @@ PlannerNode::Result PlannerNode::planFrom(const ArmStatus& status, bool warm) {
   }
   TimedPlan timed;
   // Ids follow the arm's clock, so they keep increasing across planner restarts.
-  timed.plan_id = std::max(status.utime, current_ ? current_->plan_id + 1 : int64_t{0});
+  timed.plan_id = std::max(status.utime, last_plan_id_ + 1);
+  last_plan_id_ = timed.plan_id;
   timed.start_utime = status.utime;
   timed.trajectory = plan.trajectory;
   current_ = timed;
   result.plan = timed;
   last_publish_utime_ = status.utime;
   if (file_.enabled()) {
-    const nlohmann::json json = {{"plan_id", timed.plan_id},
-                                 {"start_utime", timed.start_utime},
-                                 {"theta_seq", theta_seq_},
-                                 {"theta", std::vector<double>(theta_.data(), theta_.data() + theta_.size())},
-                                 {"trajectory", trajectoryToJson(timed.trajectory)}};
+    nlohmann::json json = {{"plan_id", timed.plan_id},
+                           {"start_utime", timed.start_utime},
+                           {"theta_seq", theta_seq_},
+                           {"theta", std::vector<double>(theta_.data(), theta_.data() + theta_.size())},
+                           {"trajectory", trajectoryToJson(timed.trajectory)}};
+    if (active_) json["task"] = toJson(*active_);
     result.save_error = file_.save(json.dump() + "\n");
   }
   return result;

@@ -10,6 +10,7 @@
 
 #include <phri/formats/state_file.hpp>
 #include <phri/messages/arm.hpp>
+#include <phri/messages/task_switch.hpp>
 #include <phri/messages/theta.hpp>
 #include <phri/planning/planner.hpp>
 #include <phri/util/schema.hpp>
@@ -71,8 +72,21 @@ class PlannerNode {
   /// tracks an older plan than the current one (or none) a second after it was sent (the TRAJECTORY was
   /// lost), sends the current plan again (`plan` without `result`), at most once a second.
   Result onStatus(const ArmStatus& status);
-  /// THETA. On a θ̂ newer than the last one used, replans from the latest status.
+  /// THETA. On a θ̂ newer than the last one used, replans from the latest status. After a
+  /// TASK, a THETA older than the task (utime below the task's: the previous task's θ̂) is
+  /// dropped.
   Result onTheta(const ThetaState& theta);
+  /// TASK. A task newer than the current one (higher id) replaces the goal and timing, resets
+  /// θ to the configured initial weights (those TASK names set to its initial weights), and
+  /// plans cold from the arm's latest state to the new goal at once (or at the next status).
+  /// Kept in the state file, so a restarted planner stays on the switched task. A copy of the
+  /// current task changes nothing; a task for another arm or naming a feature the workcell
+  /// does not have is dropped.
+  Result onTask(const TaskSwitch& task);
+  /// The task switched to last, if any.
+  const std::optional<TaskSwitch>& activeTask() const { return active_; }
+  /// The goal and timing being planned for: the configured task's, or the switched one's.
+  const Task& task() const { return task_; }
 
   const Eigen::VectorXd& theta() const { return theta_; }
   int64_t lastThetaSeq() const { return theta_seq_; }
@@ -88,8 +102,16 @@ class PlannerNode {
   /// longer than a replan takes, so a plan still on its way is not sent twice.
   static constexpr int64_t kRepublishPeriodUs = 1'000'000;
 
-  const Task& task_;
-  Planner planner_;
+  /// The configured task with `active_`'s goal and timing; planner_ plans for it.
+  void switchTo(const TaskSwitch& task);
+  /// The configured initial weights with `task`'s known ones set; why not, when it names a
+  /// feature the workcell does not have.
+  std::optional<std::string> initialTheta(const TaskSwitch& task, Eigen::VectorXd& theta) const;
+
+  const Task& configured_;
+  Task task_;
+  std::unique_ptr<Planner> planner_;
+  std::optional<TaskSwitch> active_;
   Eigen::VectorXd theta_;
   int64_t theta_seq_ = -1;
   std::optional<ArmStatus> status_;
@@ -105,6 +127,7 @@ class PlannerNode {
   bool estopped_ = false;
   int64_t last_recovery_utime_ = -1;
   int64_t last_publish_utime_ = -1;  // status utime of the last plan sent
+  int64_t last_plan_id_ = -1;
 };
 
 }  // namespace phri

@@ -35,6 +35,11 @@ class ArmSimService {
   }
 
   int run() {
+    if (const DriverTestFaults& f = config_.arm.control.test_faults; f.any()) {
+      spdlog::warn("TEST FAULTS: this driver breaks its contract on purpose ({}{}); never use it on a real arm",
+                   f.ignore_plan_limits ? "plans outside the limits accepted " : "",
+                   f.flip_torque_sign ? "tau_external sign flipped" : "");
+    }
     if (gate_.enabled()) spdlog::info("executing only TRAJECTORY and ESTOP releases signed with the key in {}", config_.auth_key_file);
     const bool realtime = config_.clock == ArmSimServiceConfig::Clock::kRealtime;
     RealtimePacer pacer(std::chrono::nanoseconds(

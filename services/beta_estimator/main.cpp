@@ -4,6 +4,7 @@
 
 #include <phri/bus/lcm_arm.hpp>
 #include <phri/bus/lcm_inference.hpp>
+#include <phri/bus/lcm_task.hpp>
 #include <phri/config/inference_service_config.hpp>
 #include <phri/inference/estimator_node.hpp>
 #include <phri/util/error.hpp>
@@ -30,6 +31,7 @@ class BetaEstimatorService {
     lcm.subscribe(config.channels("TRAJECTORY"), &BetaEstimatorService::onTrajectory, this)->setQueueCapacity(100);
     lcm.subscribe(config.channels("THETA"), &BetaEstimatorService::onTheta, this)->setQueueCapacity(100);
     lcm.subscribe(config.channels("INTERACTION"), &BetaEstimatorService::onInteraction, this)->setQueueCapacity(1000);
+    lcm.subscribe(config.channels("TASK"), &BetaEstimatorService::onTask, this)->setQueueCapacity(10);
   }
 
   int run() {
@@ -74,6 +76,18 @@ class BetaEstimatorService {
       if (node_.followHypothesisSpace(theta.features, task_features_)) {
         spdlog::info("estimating β̂ for [{}] from now on (THETA seq {})", fmt::join(node_.estimator().featureNames(), ", "),
                      theta.seq);
+      }
+    } catch (const InputError& e) {
+      loop_.drop(channel, e.what());
+    }
+  }
+
+  /// A new task: the push in progress is abandoned; the task's features, if it names them.
+  void onTask(const lcm::ReceiveBuffer*, const std::string& channel, const phri::task_t* msg) {
+    try {
+      if (node_.onTask(lcmio::fromLcm(*msg, dof_, channel), task_features_)) {
+        spdlog::info("task {} ({}): estimating β̂ for [{}]", msg->task_id, msg->name,
+                     fmt::join(node_.estimator().featureNames(), ", "));
       }
     } catch (const InputError& e) {
       loop_.drop(channel, e.what());

@@ -4,6 +4,7 @@
 
 #include <phri/bus/lcm_arm.hpp>
 #include <phri/bus/lcm_inference.hpp>
+#include <phri/bus/lcm_task.hpp>
 #include <phri/config/planner_service_config.hpp>
 #include <phri/planning/planner_node.hpp>
 #include <phri/util/error.hpp>
@@ -21,14 +22,16 @@ class PlannerService {
       : config_(config), lcm_(lcm), node_(config.task, config.node) {
     lcm.subscribe(channel("ARM_STATUS"), &PlannerService::onStatus, this)->setQueueCapacity(200);
     lcm.subscribe(channel("THETA"), &PlannerService::onTheta, this)->setQueueCapacity(100);
+    lcm.subscribe(channel("TASK"), &PlannerService::onTask, this)->setQueueCapacity(10);
   }
 
   int run() {
-    if (signer_) spdlog::info("signing TRAJECTORY with the key in {}", config_.auth_key_file);
+    if (signer_) spdlog::info("signing TRAJECTORY and obeying only signed TASK with the key in {}", config_.auth_key_file);
     if (const auto& problem = node_.stateProblem()) {
       spdlog::error("plan {}; planning cold from the arm's state", *problem);
     }
     spdlog::info("planning {} ({} mode) once the arm reports its state", config_.task.source, modeName(config_.node.planner.mode));
+    if (const auto& task = node_.activeTask()) spdlog::info("on task {} ({}) since TASK, from the state file", task->task_id, task->name);
     loop_.run(std::chrono::milliseconds(50));
     return 0;
   }
@@ -73,11 +76,22 @@ class PlannerService {
     }
   }
 
+  void onTask(const lcm::ReceiveBuffer* buffer, const std::string& ch, const phri::task_t* msg) {
+    if (auto refused = gate_.refusal(buffer, ch)) return loop_.reject(ch, *refused);
+    try {
+      handle(ch, node_.onTask(lcmio::fromLcm(*msg, config_.task.robot->dof(), ch)));
+    } catch (const InputError& e) {
+      loop_.reject(ch, e.what());
+    }
+  }
+
   const PlannerServiceConfig& config_;
   lcm::LCM& lcm_;
   PlannerNode node_;
   std::unique_ptr<CommandSigner> signer_ = service::makeSigner(config_.auth_key_file, "phri-planner");
   int64_t last_utime_ = 0;
+  service::CommandGate gate_{lcm_, config_.auth_key_file, config_.auth_max_age, {config_.channels("TASK")},
+                             [this] { return last_utime_; }};
   service::ServiceLoop loop_{lcm_, kName, config_.channels("HEARTBEAT"), [this] {
     return service::ServiceLoop::Status{service::utimeOrWall(last_utime_), node_.lastThetaSeq(),
                                         node_.finished() ? "task finished" : "planning"};

@@ -8,6 +8,7 @@
 
 #include <phri/bus/lcm_arm.hpp>
 #include <phri/bus/lcm_inference.hpp>
+#include <phri/bus/lcm_task.hpp>
 #include <phri/config/inference_service_config.hpp>
 #include <phri/inference/learner_node.hpp>
 #include <phri/util/error.hpp>
@@ -27,6 +28,7 @@ class ThetaLearnerService {
     lcm.subscribe(config.channels("BETA_ESTIMATE"), &ThetaLearnerService::onEstimate, this)->setQueueCapacity(100);
     lcm.subscribe(config.channels("THETA"), &ThetaLearnerService::onTheta, this)->setQueueCapacity(100);
     lcm.subscribe(config.channels("ACCEPT_FEATURE"), &ThetaLearnerService::onAccept, this)->setQueueCapacity(10);
+    lcm.subscribe(config.channels("TASK"), &ThetaLearnerService::onTask, this)->setQueueCapacity(10);
   }
 
   int run() {
@@ -58,6 +60,12 @@ class ThetaLearnerService {
       result = node_.onEstimate(lcmio::fromLcm(*msg, channel));
     } catch (const InputError& e) {
       result.dropped = e.what();
+    }
+    if (result.started_task) {
+      spdlog::info("task {} started by this push: θ̂ [{}] reset to its initial value, relevance to its prior",
+                   *result.started_task, fmt::join(node_.state().features, ", "));
+      alarmed_ = false;
+      if (result.dropped) publishTheta();  // the reset θ̂, though this push is not learned from
     }
     if (result.dropped) return loop_.drop(channel, *result.dropped);
     const auto& u = result.update;
@@ -97,6 +105,18 @@ class ThetaLearnerService {
                  node_.state().seq);
     reportSave(node_.stateFile().writeError());
     publishTheta();
+  }
+
+  /// A new task: pending until the first push on a plan to its goal (ThetaLearnerNode::onTask).
+  void onTask(const lcm::ReceiveBuffer*, const std::string& channel, const phri::task_t* msg) {
+    try {
+      // The learner knows no arm: any joint count; a goal the planner refuses never starts.
+      if (!node_.onTask(lcmio::fromLcm(*msg, msg->num_joints, channel))) return;
+    } catch (const InputError& e) {
+      return loop_.drop(channel, e.what());
+    }
+    spdlog::info("task {} ({}): θ̂ starts over at the first push on a plan to its goal", msg->task_id, msg->name);
+    reportSave(node_.stateFile().writeError());
   }
 
   void onTheta(const lcm::ReceiveBuffer*, const std::string& channel, const phri::theta_t* msg) {

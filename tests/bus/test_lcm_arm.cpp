@@ -152,3 +152,73 @@ TEST(LcmArm, StatusTravelsOverMemq) {
 
 }  // namespace
 }  // namespace phri
+
+#include <nlohmann/json.hpp>
+#include <phri/bus/lcm_task.hpp>
+
+namespace phri {
+namespace {
+
+phri::task_t sampleTask() {
+  TaskSwitch task;
+  task.utime = 42;
+  task.task_id = 42;
+  task.name = "back";
+  task.goal_joints = Eigen::VectorXd::LinSpaced(7, 0.1, 0.7);
+  task.duration = 12.0;
+  task.waypoint_spacing = 0.5;
+  task.known = {"table", "cup"};
+  task.initial_theta = Eigen::Vector2d(0.5, -0.25);
+  return lcmio::toLcm(task);
+}
+
+TEST(LcmTask, RoundTripsThroughTheWireFormat) {
+  const phri::task_t msg = sampleTask();
+  std::vector<uint8_t> buffer(msg.getEncodedSize());
+  ASSERT_EQ(msg.encode(buffer.data(), 0, static_cast<int>(buffer.size())), static_cast<int>(buffer.size()));
+  phri::task_t decoded;
+  ASSERT_EQ(decoded.decode(buffer.data(), 0, static_cast<int>(buffer.size())), static_cast<int>(buffer.size()));
+  const TaskSwitch task = lcmio::fromLcm(decoded, 7, "TASK");
+  EXPECT_EQ(task.task_id, 42);
+  ASSERT_TRUE(task.goal_joints);
+  EXPECT_EQ(*task.goal_joints, Eigen::VectorXd::LinSpaced(7, 0.1, 0.7));
+  EXPECT_FALSE(task.goal_position);
+  EXPECT_EQ(task.known, (std::vector<std::string>{"table", "cup"}));
+  EXPECT_EQ(task.initial_theta, Eigen::Vector2d(0.5, -0.25));
+  EXPECT_EQ(toJson(taskSwitchFromJson(toJson(task), 7, "state")), toJson(task));
+}
+
+TEST(LcmTask, BadTasksAreRefusedWithTheirReason) {
+  const auto refused = [](phri::task_t msg, int dof, const std::string& expected) {
+    SCOPED_TRACE(expected);
+    expectInputError([&] { lcmio::fromLcm(msg, dof, "TASK"); }, "TASK task 42", expected);
+  };
+  refused(sampleTask(), 6, "goal has 7 joints, the arm 6");
+  phri::task_t nan = sampleTask();
+  nan.goal_joints[3] = kNaN;
+  refused(nan, 7, "goal joints are not finite");
+  phri::task_t sizes = sampleTask();
+  sizes.num_known = 3;
+  refused(sizes, 7, "array sizes disagree");
+  phri::task_t type = sampleTask();
+  type.goal_type = 9;
+  refused(type, 7, "unknown goal_type 9");
+  phri::task_t duration = sampleTask();
+  duration.duration = 0.0;
+  refused(duration, 7, "duration must be a positive");
+  phri::task_t spacing = sampleTask();
+  spacing.waypoint_spacing = 20.0;
+  refused(spacing, 7, "waypoint spacing");
+  phri::task_t twice = sampleTask();
+  twice.known = {"table", "table"};
+  refused(twice, 7, "named twice");
+  phri::task_t position = sampleTask();
+  position.goal_type = phri::task_t::GOAL_POSITION;
+  refused(position, 7, "a position goal with joint values");
+  position.num_joints = 0;
+  position.goal_joints.clear();
+  EXPECT_TRUE(lcmio::fromLcm(position, 7, "TASK").goal_position);
+}
+
+}  // namespace
+}  // namespace phri

@@ -127,5 +127,33 @@ TEST(BetaEstimatorNode, FollowsTheLearnersHypothesisSpace) {
   EXPECT_EQ(end.report->estimate.candidates.size(), 2u);
 }
 
+// TASK: events from before it are stale, and the task's features are estimated from the next
+// push on.
+TEST(BetaEstimatorNode, ATaskAbandonsThePushInProgressAndTakesItsFeatures) {
+  Nodes n;
+  ASSERT_FALSE(n.estimator.onPlan(n.plan()));
+  using P = InteractionEvent::Phase;
+  n.estimator.onInteraction(event(1, 5'000'000, P::kStart, 1.0));
+  TaskSwitch task;
+  task.utime = 5'005'000;
+  task.task_id = 7;
+  task.goal_joints = n.task.start;
+  task.known = {"cup"};
+  task.initial_theta = Eigen::VectorXd::Zero(1);
+  EXPECT_TRUE(n.estimator.onTask(task, n.task.featureSet()));
+  EXPECT_FALSE(n.estimator.onTask(task, n.task.featureSet()));  // a copy
+  EXPECT_EQ(n.estimator.estimator().featureNames(), std::vector<std::string>{"cup"});
+  const auto stale = n.estimator.onInteraction(event(1, 5'004'000, P::kEnd, 0.1));
+  EXPECT_TRUE(stale.dropped);
+  n.estimator.onInteraction(event(2, 5'100'000, P::kStart, 1.0));
+  const auto next = n.estimator.onInteraction(event(2, 5'110'000, P::kEnd, 0.1));
+  ASSERT_TRUE(next.report) << next.dropped.value_or("");
+  ASSERT_EQ(next.report->estimate.features.size(), 1u);
+  EXPECT_EQ(next.report->estimate.features[0].name, "cup");
+  task.task_id = 8;
+  task.known = {"wind"};
+  EXPECT_THROW(n.estimator.onTask(task, n.task.featureSet()), InputError);
+}
+
 }  // namespace
 }  // namespace phri

@@ -242,3 +242,85 @@ TEST(ThetaLearnerRelevance, ARestartedLearnerResumesTheFilterWithTheta) {
 
 }  // namespace
 }  // namespace phri
+
+namespace phri {
+namespace {
+
+TaskSwitch taskTo(const Eigen::VectorXd& goal, int64_t utime, std::vector<std::string> known = {}, double initial = 0.0) {
+  TaskSwitch task;
+  task.utime = utime;
+  task.task_id = utime;
+  task.name = "test task";
+  task.goal_joints = goal;
+  task.initial_theta = Eigen::VectorXd::Constant(static_cast<Eigen::Index>(known.size()), initial);
+  task.known = std::move(known);
+  return task;
+}
+
+BetaReport cupReport(int64_t utime, double llr, const Eigen::VectorXd& goal) {
+  BetaReport r = report(utime, llr, goal);
+  r.estimate.features[0].name = "cup";
+  return r;
+}
+
+// TASK starts at the first push on a plan to its goal: θ̂ and the relevance state reset, then
+// that push is learned; estimates from before it or on the old task's plans are not; a copy
+// changes nothing; a pending or started task survives a restart.
+TEST(ThetaLearnerNode, ATaskStartsLearningOverAtItsFirstPush) {
+  test::TempDir dir;
+  const std::string path = dir.path("theta.json");
+  ThetaLearnerNode node(ThetaLearner({"table"}, Eigen::VectorXd::Zero(1), sequentialConfig()), path);
+  node.onEstimate(report(10, 3.0, test::kGoalA));
+  node.onEstimate(report(20, 3.0, test::kGoalA));
+  const double learned = node.state().theta[0];
+  ASSERT_GT(learned, 0.0);
+  const int64_t seq = node.state().seq;
+
+  EXPECT_TRUE(node.onTask(taskTo(test::kGoalB, 25)));
+  EXPECT_FALSE(node.onTask(taskTo(test::kGoalB, 25)));  // a copy
+  EXPECT_EQ(node.state().theta[0], learned);            // pending: nothing reset yet
+  ASSERT_TRUE(node.state().pending_task);
+  // A push on the old plan while the new one is on its way: still the old task.
+  EXPECT_FALSE(node.onEstimate(report(30, 3.0, test::kGoalA)).started_task);
+  EXPECT_TRUE(node.state().pending_task);
+
+  const auto first = node.onEstimate(report(40, 3.0, test::kGoalB));
+  ASSERT_EQ(first.started_task, 25);
+  ASSERT_TRUE(first.changed);
+  EXPECT_GT(first.update.after[0], 0.0);
+  EXPECT_EQ(first.update.before[0], 0.0);  // learned from the reset θ̂, not from the old one
+  EXPECT_EQ(node.state().seq, seq + 3);     // the old plan's push, the reset, this push
+  EXPECT_NEAR(node.state().p_sequential[0], byHand(0.5, 0.05, {std::exp(3.0)}), 1e-12);  // one push since the prior
+  EXPECT_FALSE(node.state().pending_task);
+  const auto old_plan = node.onEstimate(report(45, 3.0, test::kGoalA));
+  ASSERT_TRUE(old_plan.dropped);
+  EXPECT_NE(old_plan.dropped->find("another goal"), std::string::npos) << *old_plan.dropped;
+  const auto before = node.onEstimate(report(24, 3.0, test::kGoalB));
+  ASSERT_TRUE(before.dropped);
+
+  // A task with its own features, pending across a restart, then started: cup from 0.3.
+  EXPECT_THROW(node.onTask(taskTo(test::kGoalA, 48, {"no_such_feature"})), InputError);
+  EXPECT_FALSE(node.state().pending_task);
+  ASSERT_TRUE(node.onTask(taskTo(test::kGoalA, 50, {"cup"}, 0.3)));
+  ThetaLearnerNode restarted(ThetaLearner({"table"}, Eigen::VectorXd::Zero(1), sequentialConfig()), path);
+  EXPECT_FALSE(restarted.stateProblem());
+  ASSERT_TRUE(restarted.state().pending_task);
+  EXPECT_EQ(restarted.state().pending_task->task_id, 50);
+  const auto cup = restarted.onEstimate(cupReport(60, 3.0, test::kGoalA));
+  ASSERT_EQ(cup.started_task, 50);
+  EXPECT_EQ(restarted.state().features, std::vector<std::string>{"cup"});
+  EXPECT_EQ(cup.update.before[0], 0.3);
+  ThetaLearnerNode again(ThetaLearner({"table"}, Eigen::VectorXd::Zero(1), sequentialConfig()), path);
+  EXPECT_FALSE(again.stateProblem());
+  EXPECT_EQ(again.state().features, std::vector<std::string>{"cup"});
+  EXPECT_EQ(again.state().task_id, 50);
+  EXPECT_TRUE(again.onEstimate(cupReport(60, 3.0, test::kGoalA)).dropped);  // applied before the restart
+
+  // A goal no plan goes to (the planner refused the task): it never starts.
+  ASSERT_TRUE(again.onTask(taskTo(Eigen::VectorXd::Constant(6, 1.0), 70)));
+  EXPECT_FALSE(again.onEstimate(cupReport(80, 3.0, test::kGoalA)).started_task);
+  EXPECT_EQ(again.state().features, std::vector<std::string>{"cup"});
+}
+
+}  // namespace
+}  // namespace phri

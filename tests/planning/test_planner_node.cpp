@@ -4,7 +4,9 @@
 
 #include <phri/config/planner_options_file.hpp>
 #include <phri/planning/planner_node.hpp>
+#include <cmath>
 #include <filesystem>
+#include <tuple>
 
 #include "test_support.hpp"
 
@@ -229,6 +231,105 @@ TEST(PlannerNode, ALostThetaIsMadeUpByTheNextOneHeard) {
   stale.theta[0] = 0.3;
   EXPECT_FALSE(node.onTheta(stale).plan);
   EXPECT_EQ(node.theta()[task.findFeature("table")], 0.8);
+}
+
+}  // namespace
+}  // namespace phri
+
+namespace phri {
+namespace {
+
+/// The way back: from the default task's goal to its start, learning the table from 0.5.
+TaskSwitch wayBack(const Task& task, int64_t utime) {
+  TaskSwitch back;
+  back.utime = utime;
+  back.task_id = utime;
+  back.name = "way back";
+  back.goal_joints = task.start;
+  back.duration = 10.0;
+  back.waypoint_spacing = 0.5;
+  back.known = {"table"};
+  back.initial_theta = Eigen::VectorXd::Constant(1, 0.5);
+  return back;
+}
+
+// TASK mid-run: the next plan goes from the arm's state to the new goal in the new time, with
+// θ reset; a copy changes nothing, the old task's THETA is dropped, a restart keeps the task.
+TEST(PlannerNode, TaskSwitchPlansToTheNewGoalAndSurvivesARestart) {
+  const Task task = loadTask(test::defaultTask());
+  PlannerNodeOptions options = efficientAtOnce(task);
+  test::TempDir dir;
+  options.state_file = dir.path("planner.json");
+  const int64_t t0 = 10'000'000;
+  PlannerNode node(task, options);
+  const auto first = node.onStatus(statusAt(t0, task.start));
+  ASSERT_TRUE(first.plan);
+  ThetaState learned;
+  learned.utime = t0 + 1'000'000;
+  learned.seq = 4;
+  learned.features = {"table"};
+  learned.theta = Eigen::VectorXd::Constant(1, 2.0);
+  const int64_t now = t0 + 3'000'000;
+  const Eigen::VectorXd q_now = first.plan->trajectory.positionAt(3.0);
+  node.onStatus(trackingAt(now, q_now, *first.plan));
+  ASSERT_TRUE(node.onTheta(learned).plan);
+  const int table = task.findFeature("table");
+
+  const TaskSwitch back = wayBack(task, now + 10'000);
+  node.onStatus(trackingAt(now + 10'000, first.plan->trajectory.positionAt(3.01), *first.plan));
+  const auto switched = node.onTask(back);
+  ASSERT_TRUE(switched.plan) << (switched.dropped ? *switched.dropped : "");
+  ASSERT_TRUE(switched.note);
+  const Trajectory& t = switched.plan->trajectory;
+  EXPECT_LT((t.positionAt(0.0) - first.plan->trajectory.positionAt(3.01)).norm(), 1e-9);  // from the arm's state
+  EXPECT_LT((t.waypoints.bottomRows(1).transpose() - task.start).norm(), 1e-6);            // to the new goal
+  EXPECT_NEAR(t.duration(), back.duration, 1e-9);
+  EXPECT_DOUBLE_EQ(node.theta()[table], 0.5);  // the task's initial weight, not the learned 2.0
+  EXPECT_DOUBLE_EQ(node.theta()[0], 1.0);      // efficiency as configured
+  expectWithinVelocityLimits(t, *task.robot);
+
+  EXPECT_FALSE(node.onTask(back).plan);  // a copy
+  learned.seq = 5;                        // the old task's learner, before it heard TASK
+  EXPECT_TRUE(node.onTheta(learned).dropped);
+  learned.utime = back.utime;             // the learner's reset θ̂ for the new task
+  learned.seq = 6;
+  learned.theta[0] = 0.5;
+  const auto same = node.onTheta(learned);
+  EXPECT_FALSE(same.plan);  // the same weights: nothing to replan
+  EXPECT_FALSE(same.dropped);
+
+  PlannerNode restarted(task, options);
+  EXPECT_FALSE(restarted.stateProblem());
+  ASSERT_TRUE(restarted.activeTask());
+  EXPECT_EQ(restarted.activeTask()->task_id, back.task_id);
+  ASSERT_TRUE(restarted.task().goal_joints);
+  EXPECT_LT((*restarted.task().goal_joints - task.start).norm(), 1e-12);
+  EXPECT_DOUBLE_EQ(restarted.theta()[table], 0.5);
+}
+
+TEST(PlannerNode, BadTasksAreDroppedAndChangeNothing) {
+  const Task task = loadTask(test::defaultTask());
+  PlannerNode node(task, efficientAtOnce(task));
+  ASSERT_TRUE(node.onStatus(statusAt(10'000'000, task.start)).plan);
+  const int64_t first_plan = node.current()->plan_id;
+  TaskSwitch wrong_size = wayBack(task, 10'010'000);
+  wrong_size.goal_joints = Eigen::VectorXd::Zero(6);
+  TaskSwitch unknown_feature = wayBack(task, 10'020'000);
+  unknown_feature.known = {"elbow"};
+  TaskSwitch nan_goal = wayBack(task, 10'030'000);
+  (*nan_goal.goal_joints)[2] = std::nan("");
+  for (const auto& [what, bad, expected] : std::vector<std::tuple<std::string, TaskSwitch, std::string>>{
+           {"wrong joint count", wrong_size, "goal has 6 joints, the arm 7"},
+           {"unknown feature", unknown_feature, "feature 'elbow'"},
+           {"NaN goal", nan_goal, "not finite"}}) {
+    SCOPED_TRACE(what);
+    const auto result = node.onTask(bad);
+    ASSERT_TRUE(result.dropped);
+    EXPECT_NE(result.dropped->find(expected), std::string::npos) << *result.dropped;
+    EXPECT_FALSE(result.plan);
+    EXPECT_FALSE(node.activeTask());
+    EXPECT_EQ(node.current()->plan_id, first_plan);
+  }
 }
 
 }  // namespace

@@ -22,6 +22,8 @@ void addWaitArrivalCommand(CLI::App& app);
 void addRunReportCommand(CLI::App& app);
 void addEstopCommand(CLI::App& app);
 void addAcceptFeatureCommand(CLI::App& app);
+void addTaskCommand(CLI::App& app);
+void addDriverCheckCommand(CLI::App& app);
 
 /// "1,2.5,-3" → vector; throws InputError naming `option` for an empty list, a non-number or
 /// a non-finite value.

@@ -21,6 +21,8 @@ int main(int argc, char** argv) {
   phri::cli::addRunReportCommand(app);
   phri::cli::addEstopCommand(app);
   phri::cli::addAcceptFeatureCommand(app);
+  phri::cli::addTaskCommand(app);
+  phri::cli::addDriverCheckCommand(app);
   try {
     // The sub-commands run inside the parse: their bad input arrives here as InputError.
     if (const auto exit_code = phri::cli::parseCommandLine(app, argc, argv, "phri")) return *exit_code;

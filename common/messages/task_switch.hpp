@@ -1,0 +1,40 @@
+#pragma once
+/// @file
+/// The TASK message (lcmtypes/task_t.lcm) as a plain value: a new goal, its timing and the
+/// features to learn, for the services that were configured with a workcell (robot, scene,
+/// feature definitions) to switch to. How each service switches: docs/services.md.
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <nlohmann/json_fwd.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace phri {
+
+struct TaskSwitch {
+  int64_t utime = 0;     ///< arm time of the latest ARM_STATUS the sender heard, µs
+  int64_t task_id = -1;  ///< increasing; a copy of the current task is ignored
+  std::string name;      ///< for logs
+  std::optional<Eigen::VectorXd> goal_joints;    ///< rad; exactly one of the goals is set
+  std::optional<Eigen::Vector3d> goal_position;  ///< m, world frame, feature frame origin
+  double duration = 20.0;                        ///< s
+  double waypoint_spacing = 0.5;                 ///< s
+  /// The features learned in this task and their initial weights; empty: the configured ones.
+  std::vector<std::string> known;
+  Eigen::VectorXd initial_theta;
+};
+
+/// The one line that says what is wrong with `task` for an arm with `dof` joints (a goal of
+/// another size, not exactly one goal, non-finite numbers, a non-positive duration or spacing,
+/// more waypoint spacing than duration, `known` and `initial_theta` of different lengths or a
+/// feature named twice); nullopt when it is usable.
+std::optional<std::string> taskSwitchProblem(const TaskSwitch& task, int dof);
+
+/// For the services' state files (the switched task survives their restarts).
+nlohmann::json toJson(const TaskSwitch& task);
+/// Throws InputError naming `where` when `json` is not a usable task for `dof` joints.
+TaskSwitch taskSwitchFromJson(const nlohmann::json& json, int dof, const std::string& where);
+
+}  // namespace phri

@@ -1,0 +1,130 @@
+// phri task: switches the running robot to another task (TASK), and waits until the planner
+// sends a plan to its goal.
+#include <lcm/lcm-cpp.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <functional>
+#include <cstdlib>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <thread>
+
+#include <phri/arm_status_t.hpp>
+#include <phri/trajectory_t.hpp>
+
+#include <phri/bus/command_publish.hpp>
+#include <phri/bus/lcm_task.hpp>
+#include <phri/messages/channels.hpp>
+#include <phri/task/task_file.hpp>
+#include <phri/util/error.hpp>
+#include "commands.hpp"
+
+namespace phri::cli {
+namespace {
+
+/// What the bus says about the switch: the arm's time, then the planner's answer.
+struct SwitchWatcher {
+  std::optional<int64_t> arm_utime;
+  std::optional<TaskSwitch> task;  // once sent
+  std::optional<int64_t> plan_id;  // first TRAJECTORY to the task's goal made after the switch
+
+  void onStatus(const lcm::ReceiveBuffer*, const std::string&, const phri::arm_status_t* msg) { arm_utime = msg->utime; }
+  void onPlan(const lcm::ReceiveBuffer*, const std::string&, const phri::trajectory_t* msg) {
+    if (!task || plan_id || msg->utime < task->utime || msg->num_waypoints < 1) return;
+    const std::vector<double>& last = msg->waypoints.back();
+    if (task->goal_joints) {
+      if (static_cast<int>(last.size()) != task->goal_joints->size()) return;
+      for (size_t j = 0; j < last.size(); ++j) {
+        if (std::abs(last[j] - (*task->goal_joints)[static_cast<Eigen::Index>(j)]) > 1e-3) return;
+      }
+    }
+    plan_id = msg->plan_id;
+  }
+};
+
+void spin(lcm::LCM& lcm, double seconds, const std::function<bool()>& done) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  while (!done() && std::chrono::steady_clock::now() < deadline) lcm.handleTimeout(20);
+}
+
+}  // namespace
+
+void addTaskCommand(CLI::App& app) {
+  auto* cmd = app.add_subcommand("task", "switch the running robot to another task (goal, timing, learned features)");
+  auto file = std::make_shared<std::string>();
+  auto known = std::make_shared<std::string>();
+  auto initial = std::make_shared<std::string>();
+  auto url = std::make_shared<std::string>();
+  auto prefix = std::make_shared<std::string>();
+  auto key = std::make_shared<std::string>();
+  auto timeout = std::make_shared<double>(5.0);
+  cmd->add_option("--task", *file, "task file: its goal (or goal_position), duration and waypoint_spacing")
+      ->required()->check(CLI::ExistingFile);
+  cmd->add_option("--known", *known, "features the robot learns in the task, e.g. table,cup (default: the configured ones)");
+  cmd->add_option("--initial-theta", *initial, "their weights at the start, e.g. 0,0 (default: 0 each)");
+  cmd->add_option("--lcm-url", *url, "LCM URL (default: LCM's)");
+  cmd->add_option("--channel-prefix", *prefix, "prefix of the run's channels");
+  cmd->add_option("--auth-key", *key, "sign TASK with this key (when the planner has auth_key_file)");
+  cmd->add_option("--timeout", *timeout, "wall-clock seconds to wait for each answer")->check(CLI::PositiveNumber);
+  cmd->footer("Waits for an ARM_STATUS (TASK carries the arm's time), publishes TASK (three copies 10 ms apart: UDP "
+              "may drop one; a copy of the current task changes nothing), then waits for the planner's TRAJECTORY to the "
+              "new goal. The θ-learner starts the task over at the first push on that plan. The robot, scene and feature "
+              "definitions stay the services' own; only the goal, timing and learned features change (docs/services.md, "
+              "\"Switching tasks\"). Prints {\"task_id\": …, \"confirmed\": …, \"plan_id\": …}. Exit 0 when the plan "
+              "came, 1 when not (or LCM cannot be opened or no arm is heard), 2 on bad input.");
+  cmd->callback([=] {
+    const Task source = loadTask(*file);
+    TaskSwitch task;
+    task.name = *file;
+    task.goal_joints = source.goal_joints;
+    if (!source.goal_joints) task.goal_position = source.goal_position;
+    task.duration = source.duration;
+    task.waypoint_spacing = source.waypoint_spacing;
+    if (!known->empty()) task.known = parseNameList(*known);
+    task.initial_theta = initial->empty() ? Eigen::VectorXd::Zero(static_cast<Eigen::Index>(task.known.size()))
+                                          : parseNumberList(*initial, "--initial-theta");
+    if (task.initial_theta.size() != static_cast<Eigen::Index>(task.known.size())) {
+      throw InputError("--initial-theta", "needs one weight per --known feature");
+    }
+    std::unique_ptr<CommandSigner> signer;
+    if (!key->empty()) {
+      signer = std::make_unique<CommandSigner>(loadCommandKey(*key), "phri task",
+                                               std::chrono::duration_cast<std::chrono::microseconds>(
+                                                   std::chrono::system_clock::now().time_since_epoch()).count());
+    }
+    lcm::LCM lcm(*url);
+    if (!lcm.good()) {
+      std::cerr << "phri: " << (url->empty() ? "default LCM URL" : *url) << ": cannot open LCM\n";
+      std::exit(1);
+    }
+    const Channels channels{*prefix};
+    SwitchWatcher watcher;
+    lcm.subscribe(channels("ARM_STATUS"), &SwitchWatcher::onStatus, &watcher)->setQueueCapacity(1000);
+    lcm.subscribe(channels("TRAJECTORY"), &SwitchWatcher::onPlan, &watcher)->setQueueCapacity(100);
+    spin(lcm, *timeout, [&] { return watcher.arm_utime.has_value(); });
+    if (!watcher.arm_utime) {
+      std::cerr << "phri: task: no ARM_STATUS on " << channels("ARM_STATUS") << " within " << *timeout << " s\n";
+      std::exit(1);
+    }
+    task.utime = *watcher.arm_utime;
+    task.task_id = task.utime;  // arm time: increases from task to task, across tool runs
+    if (auto problem = taskSwitchProblem(task, static_cast<int>(source.start.size()))) throw InputError(*file, *problem);
+    watcher.task = task;
+    const phri::task_t msg = lcmio::toLcm(task);
+    for (int copy = 0; copy < 3; ++copy) {
+      publishCommand(lcm, signer.get(), channels("TASK"), msg);
+      if (copy < 2) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    spin(lcm, *timeout, [&] { return watcher.plan_id.has_value(); });
+    const bool confirmed = watcher.plan_id.has_value();
+    nlohmann::json out = {{"task_id", task.task_id}, {"utime", task.utime}, {"confirmed", confirmed}};
+    out["plan_id"] = watcher.plan_id ? nlohmann::json(*watcher.plan_id) : nlohmann::json();
+    std::cout << out.dump() << std::endl;
+    if (!confirmed) std::exit(1);
+  });
+}
+
+}  // namespace phri::cli
