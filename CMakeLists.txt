@@ -29,6 +29,18 @@ include(cmake/PhriLcmTypes.cmake)
 # Data files installed with the project (robot, scene, tasks, configs).
 set(PHRI_DATA_INSTALL_DIR "${CMAKE_INSTALL_DATADIR}/phri")
 
+# The fuzzing tree (tests/fuzz/CMakeLists.txt configures it with clang as an external project):
+# the libraries of common/ and the libFuzzer harnesses, built with ASan + UBSan, nothing else.
+if(PHRI_FUZZ_TREE)
+  set(CMAKE_CXX_FLAGS_FUZZ "-O1 -g")  # asserts on (Eigen's bounds checks too)
+  add_compile_options(-fsanitize=address,undefined -fsanitize=fuzzer-no-link -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+  add_subdirectory(common EXCLUDE_FROM_ALL)  # only what the harnesses link
+  add_subdirectory(tests/fuzz/harnesses)
+  return()
+endif()
+
 add_subdirectory(common)
 # What only phri's own executables get, never a program that links phri::common: tcmalloc as
 # the allocator and the replacement of Ipopt's task timing (tools/runtime/ipopt_timing.cpp).

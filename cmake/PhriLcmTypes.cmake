@@ -13,7 +13,9 @@ add_custom_command(
   OUTPUT ${PHRI_LCM_HEADERS}
   COMMAND ${CMAKE_COMMAND} -E make_directory "${PHRI_LCM_CPP_DIR}"
   COMMAND ${LCM_GEN_EXECUTABLE} --cpp --cpp-hpath "${PHRI_LCM_CPP_DIR}" ${PHRI_LCM_FILES}
-  DEPENDS ${PHRI_LCM_FILES}
+  # Lengths checked against the message before anything is allocated (see the script).
+  COMMAND ${CMAKE_COMMAND} -DDIR=${PHRI_LCM_CPP_DIR} -P "${PROJECT_SOURCE_DIR}/cmake/PhriLcmHarden.cmake"
+  DEPENDS ${PHRI_LCM_FILES} "${PROJECT_SOURCE_DIR}/cmake/PhriLcmHarden.cmake"
   COMMENT "lcm-gen: C++ headers for ${PHRI_LCM_FILES}"
   VERBATIM)
 add_custom_target(phri_lcmtypes_gen DEPENDS ${PHRI_LCM_HEADERS})
@@ -31,7 +33,7 @@ install(FILES ${PHRI_LCM_HEADERS} DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/phri"
 # Java types for lcm-spy.
 find_package(Java COMPONENTS Development QUIET)
 find_file(LCM_JAR lcm.jar PATHS /usr/share/java NO_DEFAULT_PATH)
-if(Java_FOUND AND LCM_JAR)
+if(Java_FOUND AND LCM_JAR AND NOT PHRI_FUZZ_TREE)
   set(PHRI_LCM_JAVA_DIR "${PROJECT_BINARY_DIR}/lcmtypes/java")
   set(PHRI_LCM_JAR "${PROJECT_BINARY_DIR}/lcmtypes/phri_lcmtypes.jar")
   add_custom_command(

@@ -121,3 +121,7 @@ foreach(scenario none loss bursts duplicates lost_plans)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/lossy_link.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${scenario})
   set_tests_properties(integration.lossy_link.${scenario} PROPERTIES TIMEOUT 150 SKIP_RETURN_CODE 77)
 endforeach()
+
+# libFuzzer harnesses over every input phri reads (messages, YAML, URDF, JSON), built by clang
+# with ASan + UBSan in a tree of their own and run for a few seconds each (tests/fuzz/).
+add_subdirectory(fuzz)

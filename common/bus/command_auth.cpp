@@ -18,6 +18,14 @@ namespace {
 
 constexpr int64_t kTagLifetimeUs = 2'000'000;
 
+/// |now − utime| in µs, saturated at INT64_MAX: a tag's utime may be anything (its signer's
+/// clock, or a value chosen to overflow the difference).
+int64_t distanceUs(int64_t now, int64_t utime) {
+  int64_t difference = 0;
+  if (__builtin_sub_overflow(now, utime, &difference) || difference == INT64_MIN) return INT64_MAX;
+  return std::llabs(difference);
+}
+
 void appendField(std::vector<uint8_t>& out, const std::string& text) {
   const uint64_t n = text.size();  // length-prefixed: no two field lists encode alike
   for (int i = 7; i >= 0; --i) out.push_back(static_cast<uint8_t>(n >> (8 * i)));
@@ -78,7 +86,8 @@ command_auth_t CommandSigner::sign(const std::string& channel, const std::vector
   tag.utime = utime;
   tag.channel = channel;
   tag.sender = sender_;
-  tag.counter = counter_++;
+  tag.counter = counter_;
+  if (counter_ < INT64_MAX) ++counter_;  // at the end the counter stays: the driver refuses repeats
   const std::vector<uint8_t> digest = sha256(bytes.data(), bytes.size());
   std::copy(digest.begin(), digest.end(), tag.digest);
   const std::vector<uint8_t> mac = macOf(key_, tag);
@@ -112,9 +121,10 @@ std::optional<std::string> CommandVerifier::check(const std::string& channel, co
     } else if (const auto seen = last_counter_.find(tag.sender); seen != last_counter_.end() && tag.counter <= seen->second) {
       why = channel + ": replayed (counter " + std::to_string(tag.counter) + " from " + tag.sender + ", " +
             std::to_string(seen->second) + " already seen)";
-    } else if (std::llabs(now - tag.utime) > max_age_us_) {
+    } else if (distanceUs(now, tag.utime) > max_age_us_) {
       why = channel + ": stale (signed for utime " + std::to_string(tag.utime) + ", " +
-            std::to_string(1e-6 * static_cast<double>(now - tag.utime)) + " s from the driver's clock)";
+            std::to_string(1e-6 * (static_cast<double>(now) - static_cast<double>(tag.utime))) +
+            " s from the driver's clock)";
     } else {
       last_counter_[tag.sender] = tag.counter;
       pending_.erase(it);

@@ -1,0 +1,27 @@
+// The services' state files, as read at start: the θ-learner's θ̂ file (loadThetaState, an
+// InputError when unusable) and the planner's last plan (PlannerNode, which sets an unusable
+// file aside and starts without it: it must never throw for the file).
+#include <phri/inference/learner_node.hpp>
+#include <phri/planning/planner_node.hpp>
+#include <phri/task/task_file.hpp>
+#include "fuzz_support.hpp"
+
+namespace {
+
+const phri::Task& task() {
+  static const phri::Task t = phri::loadTask(PHRI_SOURCE_DIR "/deploy/tasks/default.yaml");
+  return t;
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  const std::string path = phri::fuzz::scratch().write("state.json", data, size);
+  phri::fuzz::expectOnlyInputError([&] { (void)phri::loadThetaState(path); });
+  phri::PlannerNodeOptions options;
+  options.theta = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(task().features.size()));
+  options.state_file = path;
+  phri::PlannerNode node(task(), options);  // an unusable file is moved aside, not thrown
+  phri::fuzz::scratch().removeStartingWith("state.json.corrupt-");
+  return 0;
+}
