@@ -13,8 +13,8 @@ file(GLOB headers "${DIR}/phri/*.hpp")
 foreach(header ${headers})
   file(READ "${header}" text)
   string(REGEX MATCHALL "\\.resize\\(this->[A-Za-z0-9_]+\\)" resizes "${text}")
-  string(REGEX REPLACE "(this->[A-Za-z0-9_]+(\\[a[0-9]+\\])*)\\.resize\\(this->([A-Za-z0-9_]+)\\);"
-         "if (this->\\3 < 0 || this->\\3 > maxlen - pos) return -1;  /* phri: count beyond the message */ \\1.resize(this->\\3);"
+  string(REGEX REPLACE "\n( *)(this->[A-Za-z0-9_]+(\\[a[0-9]+\\])*)\\.resize\\(this->([A-Za-z0-9_]+)\\);"
+         "\n\\1if (this->\\4 < 0 || this->\\4 > maxlen - pos) return -1;  /* phri: count beyond the message */\n\\1\\2.resize(this->\\4);"
          text "${text}")
   # Strings: in arrays the length is __elem_len, a plain field's is __<field>_len__.
   string(REGEX REPLACE "if\\((__[A-Za-z0-9_]+_len(__)?) > maxlen - pos\\) return -1;"

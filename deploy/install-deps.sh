@@ -18,6 +18,8 @@ packages=(
   libssl-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
+  # fuzzing (tests/fuzz): clang with libFuzzer and the ASan/UBSan runtimes (not a recommend of clang)
+  clang libclang-rt-14-dev
   # network namespaces for multi-process tests
   iproute2
   # plots and statistics in reports (Debian's python, not a virtualenv)

@@ -10,6 +10,8 @@
 
 #include <atomic>
 #include <chrono>
+#include <cmath>
+#include <cstdlib>
 #include <csignal>
 #include <functional>
 #include <map>
@@ -40,8 +42,22 @@ inline void setUp(const std::string& name) {
   sigaction(SIGTERM, &action, nullptr);
 }
 
+/// For tests only: PHRI_TEST_CLOCK_OFFSET (s, e.g. 0.5 or -0.5) shifts this process's wall clock,
+/// as a host whose clock is off by that much (tests/integration/multi_host.sh runs the compute
+/// host so; docs/hardware.md, "Clocks"). Read once; unset or unparsable: 0.
+inline int64_t testClockOffsetUs() {
+  static const int64_t offset = [] {
+    const char* text = std::getenv("PHRI_TEST_CLOCK_OFFSET");
+    char* end = nullptr;
+    const double seconds = text ? std::strtod(text, &end) : 0.0;
+    return (text && end != text && std::isfinite(seconds)) ? static_cast<int64_t>(std::llround(1e6 * seconds)) : int64_t{0};
+  }();
+  return offset;
+}
+
 inline int64_t wallUtime() {
-  return std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::system_clock::now().time_since_epoch()).count();
+  return std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::system_clock::now().time_since_epoch()).count() +
+         testClockOffsetUs();
 }
 
 /// `utime`, or the wall clock before the service has a time of its own (no message yet).
@@ -85,6 +101,9 @@ int serviceMain(int argc, char** argv, const std::string& name, const std::strin
   if (add_options) add_options(app);
   if (const auto exit_code = cli::parseCommandLine(app, argc, argv, name)) return *exit_code;
   setUp(name);
+  if (const int64_t offset = testClockOffsetUs()) {
+    spdlog::warn("wall clock shifted by {:+.3f} s (PHRI_TEST_CLOCK_OFFSET, for tests only)", 1e-6 * static_cast<double>(offset));
+  }
   try {
     Config config = load(config_path, overrides);
     if (adjust) adjust(config);

@@ -75,6 +75,16 @@ target_link_libraries(log_compare PRIVATE phri::common)
 add_dependencies(log_compare inference_probe)
 phri_script_test(replay 120)
 phri_script_test(multi_host 90)
+# The same with the compute host's clock 0.5 s ahead of and behind the robot's.
+foreach(skew plus minus)
+  set(offset 0.5)
+  if(skew STREQUAL minus)
+    set(offset -0.5)
+  endif()
+  add_test(NAME integration.multi_host.clock_${skew}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/multi_host.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${offset})
+  set_tests_properties(integration.multi_host.clock_${skew} PROPERTIES TIMEOUT 90 SKIP_RETURN_CODE 77)
+endforeach()
 # The hardware example stack on two hosts, phri-arm-sim in the driver's line (config only).
 phri_script_test(hardware_stack 90)
 # phri-launch --systemd units, checked by systemd-analyze verify.

@@ -57,7 +57,7 @@ BetaEstimatorNode::Result BetaEstimatorNode::onInteraction(const InteractionEven
   }
   // The monitor stamps an event with the sample's utime and its time on the plan, so the two
   // must agree: that catches a stale or future utime on a channel too sporadic to order.
-  const double offset = 1e-6 * static_cast<double>(event.utime - plan->start_utime) - event.trajectory_time;
+  const double offset = plan->timeAt(event.utime) - event.trajectory_time;
   if (std::abs(offset) > kMaxClockOffset) {
     result.dropped = what + ": utime " + std::to_string(event.utime) + " is " + std::to_string(offset) +
                      " s off its time on plan " + std::to_string(event.plan_id) + " (start + trajectory_time)";

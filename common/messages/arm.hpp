@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <limits>
 #include <string>
 
 #include <phri/trajectory/trajectory.hpp>
@@ -42,8 +43,15 @@ struct TimedPlan {
   int64_t plan_id = -1;
   int64_t start_utime = 0;  ///< µs at which trajectory.times[0] applies (times are usually from 0)
   Trajectory trajectory;
-  /// Trajectory time (s since start_utime) at driver time `utime`.
-  double timeAt(int64_t utime) const { return 1e-6 * static_cast<double>(utime - start_utime); }
+  /// Trajectory time (s since start_utime) at driver time `utime`; ±infinity when the two are
+  /// further apart than int64 µs can say (a start_utime off by centuries, from a bad message).
+  double timeAt(int64_t utime) const {
+    int64_t elapsed = 0;
+    if (__builtin_sub_overflow(utime, start_utime, &elapsed)) {
+      return utime > start_utime ? std::numeric_limits<double>::infinity() : -std::numeric_limits<double>::infinity();
+    }
+    return 1e-6 * static_cast<double>(elapsed);
+  }
   /// True once the trajectory's last waypoint time has passed.
   bool finishedAt(int64_t utime) const {
     return trajectory.numWaypoints() > 0 && timeAt(utime) > trajectory.times[trajectory.numWaypoints() - 1];

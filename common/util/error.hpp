@@ -12,14 +12,39 @@ namespace phri {
 /// "<input>: <problem>".
 class InputError : public std::runtime_error {
  public:
+  /// Control characters in either (a newline in a feature name of a message, say) are written
+  /// as escapes (\n, \x1b), so the error stays one line and cannot forge lines of a log.
   InputError(const std::string& input, const std::string& problem)
-      : std::runtime_error(input + ": " + problem), input_(input), problem_(problem) {}
+      : std::runtime_error(oneLine(input) + ": " + oneLine(problem)), input_(oneLine(input)), problem_(oneLine(problem)) {}
   /// The input that was wrong (a path, a message channel, an option).
   const std::string& input() const { return input_; }
   /// What is wrong with it.
   const std::string& problem() const { return problem_; }
 
  private:
+  static std::string oneLine(const std::string& text) {
+    std::string out;
+    out.reserve(text.size());
+    for (const char c : text) {
+      const auto u = static_cast<unsigned char>(c);
+      if (c == '\n') {
+        out += "\\n";
+      } else if (c == '\r') {
+        out += "\\r";
+      } else if (c == '\t') {
+        out += "\\t";
+      } else if (u < 0x20 || u == 0x7f) {
+        static const char* const kHex = "0123456789abcdef";
+        out += "\\x";
+        out += kHex[u >> 4];
+        out += kHex[u & 0xf];
+      } else {
+        out += c;
+      }
+    }
+    return out;
+  }
+
   std::string input_;
   std::string problem_;
 };

@@ -33,11 +33,14 @@ bool decode(const uint8_t* data, size_t size, Message& msg) {
   return msg.decode(data, 0, static_cast<int>(size)) >= 0;
 }
 
+/// Offered at a driver time of today's wall clock and at the plan's own start.
 void offerToDriver(const phri::TimedPlan& plan) {
-  phri::ArmController controller(arm(), phri::ArmControllerConfig{});
   const Eigen::VectorXd q = Eigen::VectorXd::Zero(kDof);
-  controller.reset(plan.start_utime, q);
-  (void)controller.offerPlan(plan, plan.start_utime, q);
+  for (const int64_t now : {int64_t{1'766'000'000'000'000}, plan.start_utime}) {
+    phri::ArmController controller(arm(), phri::ArmControllerConfig{});
+    controller.reset(now, q);
+    (void)controller.offerPlan(plan, now, q);
+  }
 }
 
 }  // namespace
