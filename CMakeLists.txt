@@ -28,6 +28,10 @@ include(cmake/PhriLcmTypes.cmake)
 
 # Data files installed with the project (robot, scene, tasks, configs).
 set(PHRI_DATA_INSTALL_DIR "${CMAKE_INSTALL_DATADIR}/phri")
+# The Python module `phri`: a dist-packages directory under the prefix (on Debian, prefix
+# /usr/local puts it on python3's path; elsewhere PYTHONPATH=<prefix>/<this>, docs/python.md).
+set(PHRI_PYTHON_INSTALL_DIR "${CMAKE_INSTALL_LIBDIR}/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages"
+    CACHE STRING "where cmake --install puts the phri Python module, relative to the prefix")
 
 add_subdirectory(common)
 # What only phri's own executables get, never a program that links phri::common: tcmalloc as
@@ -41,6 +45,7 @@ target_include_directories(phri_command_line INTERFACE "${PROJECT_SOURCE_DIR}/to
 target_link_libraries(phri_command_line INTERFACE CLI11::CLI11)
 add_subdirectory(services)
 add_subdirectory(tools)
+add_subdirectory(python)
 
 if(PHRI_BUILD_TESTS)
   enable_testing()

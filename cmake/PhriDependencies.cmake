@@ -38,6 +38,16 @@ phri_require_package(fmt libfmt-dev)
 # HMAC-SHA256 of the commands that move the arm, when a key is configured (common/bus/command_auth).
 phri_require_package(OpenSSL libssl-dev)
 
+# The `phri` Python module (python/): pybind11 and the interpreter's headers.
+# Debian's python3 (with python3-numpy), not whichever python3 is first on PATH (a pyenv or a
+# virtualenv may lack numpy); -DPython3_EXECUTABLE=... chooses another.
+if(NOT Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+set(PYBIND11_FINDPYTHON ON)
+phri_require_package(Python3 "python3-dev" COMPONENTS Interpreter Development.Module)
+phri_require_package(pybind11 "pybind11-dev" CONFIG)
+
 find_program(LCM_GEN_EXECUTABLE lcm-gen)
 if(NOT LCM_GEN_EXECUTABLE)
   message(FATAL_ERROR "phri: lcm-gen not found (Debian package: liblcm-bin); run deploy/install-deps.sh")

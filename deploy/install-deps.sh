@@ -8,6 +8,8 @@ packages=(
   build-essential cmake ninja-build pkg-config ccache git
   # middleware: LCM (library, lcm-gen / lcm-logger / lcm-logplayer, Java for lcm-spy); lcm.pc needs glib
   liblcm-dev liblcm-bin liblcm-java libglib2.0-dev
+  # a JDK to build the Java jar of phri's types, and jchart2d, which lcm-spy's plots need (tools/phri-spy)
+  default-jdk-headless libjchart2d-java
   # math, optimisation, collision, robot description, physics
   libeigen3-dev coinor-libipopt-dev libfcl-dev liburdfdom-dev libbullet-dev
   # allocator (tcmalloc): Ipopt's many small allocations per QP
@@ -22,6 +24,8 @@ packages=(
   iproute2
   # plots and statistics in reports (Debian's python, not a virtualenv)
   python3 python3-numpy python3-scipy python3-matplotlib
+  # the `phri` Python module (python/): pybind11 and the interpreter's headers
+  pybind11-dev python3-dev
 )
 
 missing=()

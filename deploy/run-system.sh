@@ -13,7 +13,8 @@
 # Tasks (Bobu et al. 2018): 1 knows table, person corrects table; 2 knows cup, corrects table;
 # 3 knows cup, corrects cup; 4 knows table, corrects cup. Expects a build in build/ (or $PHRI_BUILD).
 # Ends when the arm is at the goal and still (exit 0), or after --seconds (exit 1), then prints
-# a summary: θ̂ path, interactions, regret against the person's θ* (phri run-report).
+# a summary: θ̂ path, interactions, regret against the person's θ* (phri run-report), and the
+# run's plots (phri plot-run) in a directory beside the log, LOG without .lcmlog + "-plots".
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bin=${PHRI_BUILD:-$PWD/build}
@@ -77,6 +78,7 @@ sets=(
   --set "phri-planner:replan_lookahead=$(scaled 1)"
 )
 echo "task $task ($preset; the robot knows [$known]), $method learning, at most $seconds s, ${speed}× real time, log $log"
+echo "watch the bus: tools/phri-spy --pid $$"
 lcm-logger -f -q --lcm-url="$url" "$log" &
 logger=$!
 if [[ $bridged == 1 ]]; then
@@ -105,4 +107,10 @@ kill -INT "$logger" 2>/dev/null || true
 wait "$logger" || true
 echo "--- summary ($([[ $arrived == 1 ]] && echo "task finished" || echo "stopped after $seconds s"))"
 $bin/tools/phri/phri run-report --log "$log" --task "$task_file" --person "$cfg/human_sim.yaml" --person-set "preset=$preset" --text
+plots=${log%.lcmlog}-plots
+if $bin/tools/phri/phri plot-run --log "$log" --task "$task_file" --out "$plots" >/dev/null; then
+  echo "plots: $plots/theta.png (θ̂ over time), pushes.png (β̂ and P(r) per push), path.png (planned and executed path), torque.png (torque monitor)"
+else
+  echo "plots: not made (phri plot-run failed)"
+fi
 [[ $arrived == 1 ]]

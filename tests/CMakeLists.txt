@@ -39,6 +39,12 @@ add_test(NAME package.find_package_and_link
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package_consumer/run.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(package.find_package_and_link PROPERTIES TIMEOUT 300)
 
+# The `phri` Python module imported from a `cmake --install` tree, against `phri infer` and
+# `phri fk`, and the example of docs/python.md.
+add_test(NAME python.installed_module
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/python/run.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${Python3_EXECUTABLE})
+set_tests_properties(python.installed_module PROPERTIES TIMEOUT 120)
+
 # A multi-process test script, integration/NAME.sh BUILD SOURCE, as test integration.NAME.
 # Every script exits 77 when it cannot run here (no user namespaces for a private network, not
 # root for ip netns): ctest reports that as a skip, never as a pass (tests/integration/skips.sh
@@ -58,6 +64,12 @@ phri_script_test(physical_loop 60)
 add_executable(estop_probe integration/estop_probe.cpp)
 target_link_libraries(estop_probe PRIVATE phri::common)
 phri_script_test(estop 60)
+
+# tools/phri-spy's class path: java loads every phri type and decodes a recorded log.
+phri_script_test(lcm_spy_types 60)
+
+# phri plot-run on a run recorded by deploy/run-system.sh.
+phri_script_test(plot_run 120)
 add_dependencies(estop_probe phri-arm-sim phri)
 add_dependencies(loop_commander phri-arm-sim phri-torque-monitor phri-human-sim)
 

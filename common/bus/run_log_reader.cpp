@@ -4,6 +4,7 @@
 
 #include <phri/arm_status_t.hpp>
 #include <phri/beta_estimate_t.hpp>
+#include <phri/interaction_t.hpp>
 #include <phri/theta_t.hpp>
 #include <phri/trajectory_t.hpp>
 
@@ -34,7 +35,7 @@ RunLog readRunLog(const std::string& path, int dof, const Channels& channels) {
   if (!file.good()) throw InputError(path, "cannot be read as an LCM log");
   RunLog run;
   const std::string arm = channels("ARM_STATUS"), plan = channels("TRAJECTORY"), beta = channels("BETA_ESTIMATE"),
-                    theta = channels("THETA");
+                    theta = channels("THETA"), interaction = channels("INTERACTION");
   while (const lcm::LogEvent* event = file.readNextEvent()) {
     const std::string& channel = event->channel;
     bool ok = true;
@@ -46,6 +47,10 @@ RunLog readRunLog(const std::string& path, int dof, const Channels& channels) {
       ok = decodeInto<beta_estimate_t>(*event, [&](const beta_estimate_t& m) { run.estimates.push_back(lcmio::fromLcm(m, channel)); });
     } else if (channel == theta) {
       ok = decodeInto<theta_t>(*event, [&](const theta_t& m) { run.thetas.push_back(lcmio::fromLcm(m, channel)); });
+    } else if (channel == interaction) {
+      ok = decodeInto<interaction_t>(*event, [&](const interaction_t& m) {
+        run.interactions.push_back(lcmio::fromLcm(m, dof, channel));
+      });
     }
     if (!ok) ++run.undecodable;
   }

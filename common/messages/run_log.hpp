@@ -6,6 +6,7 @@
 
 #include <phri/messages/arm.hpp>
 #include <phri/messages/beta_estimate.hpp>
+#include <phri/messages/interaction.hpp>
 #include <phri/messages/theta.hpp>
 
 namespace phri {
@@ -16,6 +17,7 @@ struct RunLog {
   std::vector<TimedPlan> plans;      ///< TRAJECTORY
   std::vector<BetaReport> estimates; ///< BETA_ESTIMATE
   std::vector<ThetaState> thetas;    ///< THETA (republished ones included)
+  std::vector<InteractionEvent> interactions;  ///< INTERACTION (every phase of every push)
   int undecodable = 0;               ///< messages on those channels that failed to decode or validate
 };
 

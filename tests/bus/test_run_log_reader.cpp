@@ -3,6 +3,7 @@
 #include <lcm/lcm-cpp.hpp>
 
 #include <phri/arm_status_t.hpp>
+#include <phri/interaction_t.hpp>
 
 #include <phri/bus/lcm_arm.hpp>
 #include <phri/bus/run_log_reader.hpp>
@@ -39,6 +40,37 @@ TEST(RunLog, ReadsValidMessagesAndCountsMalformedOnes) {
   EXPECT_EQ(run.undecodable, 1);
   EXPECT_EQ(readRunLog(path, 6).undecodable, 2);  // the wrong joint count for this arm
   EXPECT_THROW(readRunLog(dir.path("missing.lcmlog"), 7), InputError);
+}
+
+TEST(RunLog, ReadsInteractions) {
+  test::TempDir dir;
+  const std::string path = dir.path("run.lcmlog");
+  InteractionEvent push;
+  push.utime = 7;
+  push.seq = 3;
+  push.plan_id = 2;
+  push.trajectory_time = 1.5;
+  push.u_h = Eigen::VectorXd::LinSpaced(7, 1.0, 7.0);
+  push.q = Eigen::VectorXd::Zero(7);
+  push.phase = InteractionEvent::Phase::kEnd;
+  {
+    lcm::LogFile log(path, "w");
+    const phri::interaction_t msg = lcmio::toLcm(push);
+    std::vector<uint8_t> bytes(msg.getEncodedSize());
+    msg.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
+    lcm::LogEvent event{};
+    event.channel = "RUN_INTERACTION";
+    event.data = bytes.data();
+    event.datalen = static_cast<int32_t>(bytes.size());
+    log.writeEvent(&event);
+  }
+  EXPECT_TRUE(readRunLog(path, 7).interactions.empty());  // another run's channel
+  const RunLog run = readRunLog(path, 7, Channels{"RUN_"});
+  ASSERT_EQ(run.interactions.size(), 1u);
+  EXPECT_EQ(run.interactions[0].seq, 3);
+  EXPECT_EQ(run.interactions[0].phase, InteractionEvent::Phase::kEnd);
+  EXPECT_EQ(run.interactions[0].u_h, push.u_h);
+  EXPECT_EQ(readRunLog(path, 6, Channels{"RUN_"}).undecodable, 1);
 }
 
 }  // namespace

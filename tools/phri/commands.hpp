@@ -20,6 +20,7 @@ void addPlanCommand(CLI::App& app);
 void addExperimentCommand(CLI::App& app);
 void addWaitArrivalCommand(CLI::App& app);
 void addRunReportCommand(CLI::App& app);
+void addPlotRunCommand(CLI::App& app);
 void addEstopCommand(CLI::App& app);
 void addAcceptFeatureCommand(CLI::App& app);
 

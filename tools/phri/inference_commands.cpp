@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include <phri/config/inference_config.hpp>
+#include <phri/experiment/push_inference.hpp>
 #include <phri/formats/trajectory_file.hpp>
 #include <phri/inference/relevance_fit.hpp>
 #include <phri/task/task_file.hpp>
@@ -40,37 +41,20 @@ void addInferCommand(CLI::App& app) {
   cmd->callback([o] {
     const Task task = loadTask(o->task);
     const Trajectory plan = readTrajectoryFile(o->trajectory);
-    if (plan.dof() != task.robot->dof()) {
-      throw InputError(o->trajectory, "waypoints have " + std::to_string(plan.dof()) + " joints; the task's robot has " +
-                                          std::to_string(task.robot->dof()));
-    }
-    const Eigen::VectorXd u_h = parseNumberList(o->push, "--push");
-    if (u_h.size() != plan.dof()) {
-      throw InputError("--push", "has " + std::to_string(u_h.size()) + " torques for a " + std::to_string(plan.dof()) + "-joint arm");
-    }
     const InferenceConfig config = loadInferenceConfig(o->config.empty() ? defaultInferenceConfigPath() : o->config);
-    const FeatureSet all = task.featureSet();
-    const std::vector<std::string> known_names = o->known.empty() ? all.learnableNames() : parseNameList(o->known);
-    const FeatureSet known = all.subset(known_names);
-
-    BetaEstimator estimator(known, TrajectoryDeformation(task.deformation_window, task.deformation_mu),
-                            config.relevance, config.estimator);
-    const PushEstimate estimate = estimator.estimate(plan, o->push_time, u_h);
-    const auto& names = estimator.featureNames();
-    Eigen::VectorXd theta = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(names.size()));
-    if (!o->theta.empty()) {
-      theta = parseNumberList(o->theta, "--theta");
-      if (theta.size() != static_cast<Eigen::Index>(names.size())) {
-        throw InputError("--theta", "has " + std::to_string(theta.size()) + " weights for " +
-                                        std::to_string(names.size()) + " known learnable features");
-      }
+    const std::vector<std::string> known = o->known.empty() ? std::vector<std::string>{} : parseNameList(o->known);
+    const Eigen::VectorXd theta = o->theta.empty() ? Eigen::VectorXd() : parseNumberList(o->theta, "--theta");
+    PushInference result;
+    try {
+      result = inferPush(task, plan, o->push_time, parseNumberList(o->push, "--push"), known, theta, config);
+    } catch (const InputError& e) {  // the inputs by their command-line names
+      const std::map<std::string, std::string> option{{"plan", o->trajectory}, {"u_h", "--push"}, {"theta", "--theta"}};
+      const auto it = option.find(e.input());
+      if (it == option.end()) throw;
+      throw InputError(it->second, e.problem());
     }
-    LearnerConfig fixed_config = config.learner, adaptive_config = config.learner;
-    fixed_config.method = LearningMethod::kFixed;
-    adaptive_config.method = LearningMethod::kAdaptive;
-    ThetaLearner fixed(names, theta, fixed_config), adaptive(names, theta, adaptive_config);
-    fixed.update(estimate);
-    adaptive.update(estimate);
+    const PushEstimate& estimate = result.estimate;
+    const auto& names = result.features;
 
     nlohmann::json features = nlohmann::json::object();
     for (const FeatureEstimate& f : estimate.features) {
@@ -86,8 +70,8 @@ void addInferCommand(CLI::App& app) {
                           {"stationarity", f.correction.stationarity}};
     }
     nlohmann::json out = {{"features", features},
-                          {"theta_fixed", thetaJson(names, fixed.theta())},
-                          {"theta_adaptive", thetaJson(names, adaptive.theta())},
+                          {"theta_fixed", thetaJson(names, result.theta_fixed)},
+                          {"theta_adaptive", thetaJson(names, result.theta_adaptive)},
                           {"variant", toString(config.estimator.variant)},
                           {"solver", config.estimator.solver},
                           {"window_start", estimate.window_start ? nlohmann::json(*estimate.window_start) : nlohmann::json()}};

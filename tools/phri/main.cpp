@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   phri::cli::addExperimentCommand(app);
   phri::cli::addWaitArrivalCommand(app);
   phri::cli::addRunReportCommand(app);
+  phri::cli::addPlotRunCommand(app);
   phri::cli::addEstopCommand(app);
   phri::cli::addAcceptFeatureCommand(app);
   try {
