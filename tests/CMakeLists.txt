@@ -64,6 +64,8 @@ phri_script_test(physical_loop 60)
 add_executable(estop_probe integration/estop_probe.cpp)
 target_link_libraries(estop_probe PRIVATE phri::common)
 phri_script_test(estop 60)
+# phri driver-check against the shipped simulator (passes) and a broken one (fails its breaches).
+phri_script_test(driver_check 150)
 
 # tools/phri-spy's class path: java loads every phri type and decodes a recorded log.
 phri_script_test(lcm_spy_types 60)
@@ -79,6 +81,8 @@ target_link_libraries(inference_probe PRIVATE phri::common)
 add_dependencies(inference_probe phri-beta-estimator phri-theta-learner)
 phri_script_test(inference_services 120)
 phri_script_test(state_files 90)
+# A short soak: four tasks switched by TASK with a random kill -9 every 30 s of arm time.
+phri_script_test(soak 240)
 phri_script_test(launcher 60)
 
 # Record with lcm-logger, replay with lcm-logplayer, compare (own network namespace).

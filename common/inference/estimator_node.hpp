@@ -68,6 +68,8 @@ class BetaEstimatorNode {
   const BetaEstimator& estimator() const { return *estimator_; }
   BetaEstimator& estimator() { return *estimator_; }
   int64_t lastSeqHandled() const { return last_seq_; }
+  /// The TASK followed since onTask, -1 when none (the configured task).
+  int64_t taskId() const { return task_id_; }
 
  private:
   const TimedPlan* findPlan(int64_t plan_id) const;

@@ -90,6 +90,8 @@ class ThetaLearnerNode {
 
   const MisspecificationMonitor& monitor() const { return monitor_; }
   const ThetaState& state() const { return state_; }
+  /// The newest TASK heard (pending or started), -1 when none (the configured task).
+  int64_t heardTaskId() const { return state_.pending_task ? state_.pending_task->task_id : state_.task_id; }
   const ThetaLearner& learner() const { return learner_; }
   bool resumed() const { return resumed_; }
 

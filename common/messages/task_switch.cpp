@@ -74,4 +74,14 @@ TaskSwitch taskSwitchFromJson(const nlohmann::json& json, int dof, const std::st
   return task;
 }
 
+std::string taskAcknowledgement(int64_t task_id) { return "task " + std::to_string(task_id); }
+
+std::optional<int64_t> acknowledgedTask(const std::string& detail) {
+  const size_t at = detail.rfind("task ");
+  if (at == std::string::npos || at + 5 >= detail.size()) return std::nullopt;
+  const std::string digits = detail.substr(at + 5);
+  if (digits.find_first_not_of("0123456789") != std::string::npos || digits.size() > 18) return std::nullopt;
+  return std::stoll(digits);
+}
+
 }  // namespace phri

@@ -32,6 +32,13 @@ struct TaskSwitch {
 /// feature named twice); nullopt when it is usable.
 std::optional<std::string> taskSwitchProblem(const TaskSwitch& task, int dof);
 
+/// How a service says on its HEARTBEAT which TASK it follows: "task N" at the end of its
+/// detail. `phri task` waits for it from the planner, the β-estimator and the θ-learner and
+/// sends the TASK again until each has it (one restarting when it was sent missed it).
+std::string taskAcknowledgement(int64_t task_id);
+/// The task id a HEARTBEAT detail ends with ("… task N"), nullopt when none.
+std::optional<int64_t> acknowledgedTask(const std::string& detail);
+
 /// For the services' state files (the switched task survives their restarts).
 nlohmann::json toJson(const TaskSwitch& task);
 /// Throws InputError naming `where` when `json` is not a usable task for `dof` joints.

@@ -112,8 +112,9 @@ class BetaEstimatorService {
   BetaEstimatorNode node_;
   int64_t last_utime_ = 0, estimates_ = 0;
   service::ServiceLoop loop_{lcm_, kName, config_.channels("HEARTBEAT"), [this] {
-    return service::ServiceLoop::Status{service::utimeOrWall(last_utime_), node_.lastSeqHandled(),
-                                        std::to_string(estimates_) + " estimates"};
+    std::string detail = std::to_string(estimates_) + " estimates";
+    if (node_.taskId() >= 0) detail += "; " + taskAcknowledgement(node_.taskId());
+    return service::ServiceLoop::Status{service::utimeOrWall(last_utime_), node_.lastSeqHandled(), detail};
   }};
 };
 

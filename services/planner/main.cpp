@@ -93,8 +93,9 @@ class PlannerService {
   service::CommandGate gate_{lcm_, config_.auth_key_file, config_.auth_max_age, {config_.channels("TASK")},
                              [this] { return last_utime_; }};
   service::ServiceLoop loop_{lcm_, kName, config_.channels("HEARTBEAT"), [this] {
-    return service::ServiceLoop::Status{service::utimeOrWall(last_utime_), node_.lastThetaSeq(),
-                                        node_.finished() ? "task finished" : "planning"};
+    std::string detail = node_.finished() ? "task finished" : "planning";
+    if (const auto& task = node_.activeTask()) detail += "; " + taskAcknowledgement(task->task_id);
+    return service::ServiceLoop::Status{service::utimeOrWall(last_utime_), node_.lastThetaSeq(), detail};
   }};
 };
 

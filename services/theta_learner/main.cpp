@@ -147,8 +147,9 @@ class ThetaLearnerService {
   bool save_failing_ = false;
   ThetaLearnerNode node_;
   service::ServiceLoop loop_{lcm_, kName, config_.channels("HEARTBEAT"), [this] {
-    return service::ServiceLoop::Status{service::utimeOrWall(node_.state().utime), node_.state().interaction_seq,
-                                        "θ̂ seq " + std::to_string(node_.state().seq)};
+    std::string detail = "θ̂ seq " + std::to_string(node_.state().seq);
+    if (node_.heardTaskId() >= 0) detail += "; " + taskAcknowledgement(node_.heardTaskId());
+    return service::ServiceLoop::Status{service::utimeOrWall(node_.state().utime), node_.state().interaction_seq, detail};
   }};
 };
 

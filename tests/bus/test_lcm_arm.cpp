@@ -188,6 +188,14 @@ TEST(LcmTask, RoundTripsThroughTheWireFormat) {
   EXPECT_EQ(toJson(taskSwitchFromJson(toJson(task), 7, "state")), toJson(task));
 }
 
+TEST(LcmTask, AHeartbeatDetailAcknowledgesTheTaskItEndsWith) {
+  EXPECT_EQ(acknowledgedTask("planning; " + taskAcknowledgement(1766000000123456)), 1766000000123456);
+  EXPECT_EQ(acknowledgedTask("θ̂ seq 4; " + taskAcknowledgement(0)), 0);
+  for (const std::string detail : {"planning", "task finished", "task ", "task 12x", "task -3", "task 99999999999999999999"}) {
+    EXPECT_FALSE(acknowledgedTask(detail)) << detail;
+  }
+}
+
 TEST(LcmTask, BadTasksAreRefusedWithTheirReason) {
   const auto refused = [](phri::task_t msg, int dof, const std::string& expected) {
     SCOPED_TRACE(expected);

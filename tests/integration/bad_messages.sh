@@ -34,6 +34,10 @@ done
 grep -E "warning [0-9]+ more (dropped|rejected) on" "$work/all.log" && fail "a bad message was counted, not logged in full"
 grep -q "jump, followed only once confirmed" "$work/all.log" || fail "no service said it dropped the far-future ARM_STATUS"
 grep -q "s off its time on plan" "$work/all.log" || fail "the β-estimator did not drop the INTERACTION an hour off"
+grep -E "TASK [0-9]+ .*planning to its goal|task [0-9]+ .*(estimating β̂|θ̂ starts over)" "$work/all.log" && fail "a bad TASK switched a service"
+for service in phri-beta-estimator phri-theta-learner phri-planner; do
+  grep -qE "\[$service\] warning .*TASK" "$work/all.log" || fail "$service did not say it dropped the bad TASKs"
+done
 grep "theta-learner\] info interaction" "$work/all.log" | grep -qi "nan" && fail "θ̂ became NaN"
 "$build/tests/arm_log_check" "$work/run.lcmlog" "$source/deploy/robots/j2s7s300.urdf" || fail "the arm left its joint limits"
 echo "bad messages: every service dropped them and the task finished"

@@ -18,6 +18,7 @@
 #include <phri/heartbeat_t.hpp>
 #include <phri/human_wrench_t.hpp>
 #include <phri/interaction_t.hpp>
+#include <phri/task_t.hpp>
 #include <phri/theta_t.hpp>
 #include <phri/trajectory_t.hpp>
 
@@ -213,6 +214,34 @@ int main(int argc, char** argv) {
   t.theta.assign(plan.feature_names.size(), 0.5);
   out.send("THETA", t);
   out.truncated("THETA", t);
+
+  // TASK → planner, learner, estimator: a goal to go back to the start, made bad.
+  phri::task_t task{};
+  task.utime = status.utime;
+  task.task_id = 1'000'000;
+  task.name = "bad_publisher";
+  task.goal_type = phri::task_t::GOAL_JOINTS;
+  task.num_joints = status.num_joints;
+  task.goal_joints = status.q;
+  task.duration = 20.0;
+  task.waypoint_spacing = 0.5;
+  task.num_known = static_cast<int32_t>(plan.feature_names.size());
+  task.known = plan.feature_names;
+  task.initial_theta.assign(plan.feature_names.size(), 0.0);
+  phri::task_t nan_goal = task;
+  nan_goal.goal_joints[2] = kNan;
+  out.send("TASK", nan_goal);
+  phri::task_t six_joints = task;
+  six_joints.num_joints = 6;
+  six_joints.goal_joints.pop_back();
+  out.send("TASK", six_joints);
+  phri::task_t unknown_feature = task;
+  unknown_feature.known.assign(task.known.size(), "no_such_feature");
+  out.send("TASK", unknown_feature);
+  phri::task_t no_goal_type = task;
+  no_goal_type.goal_type = 7;
+  out.send("TASK", no_goal_type);
+  out.truncated("TASK", task);
 
   // HEARTBEAT and ESTOP → arm: only truncated (a valid ESTOP would rightly stop the arm).
   phri::heartbeat_t h{};

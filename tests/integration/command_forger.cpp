@@ -5,6 +5,8 @@
 //   3. the genuine tag with tampered plan bytes        → "unsigned" (no tag for these bytes)
 //   4. the genuine tag and plan again (a replay)       → "replayed"
 //   5. an ESTOP release signed with another key        → "forged"
+//   6. a TASK (back to the plan's start) without a tag → the planner must say "unsigned"
+//   7. the same TASK signed with another key           → "forged"
 // Prints the genuine plan id. Usage: command_forger LCM_URL
 #include <lcm/lcm-cpp.hpp>
 
@@ -17,6 +19,7 @@
 #include <phri/bus/command_auth.hpp>
 #include <phri/command_auth_t.hpp>
 #include <phri/estop_t.hpp>
+#include <phri/task_t.hpp>
 #include <phri/trajectory_t.hpp>
 
 namespace {
@@ -36,7 +39,8 @@ struct Heard {
   }
 };
 
-std::vector<uint8_t> encode(const phri::trajectory_t& m) {
+template <class Message>
+std::vector<uint8_t> encode(const Message& m) {
   std::vector<uint8_t> bytes(static_cast<size_t>(m.getEncodedSize()));
   m.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
   return bytes;
@@ -89,11 +93,27 @@ int main(int argc, char** argv) {
   release.source = "intruder";
   release.engage = false;
   release.reason = "forged release";
-  std::vector<uint8_t> release_bytes(static_cast<size_t>(release.getEncodedSize()));
-  release.encode(release_bytes.data(), 0, static_cast<int>(release_bytes.size()));
+  const std::vector<uint8_t> release_bytes = encode(release);
   const phri::command_auth_t release_tag = intruder.sign("ESTOP", release_bytes, release.utime);
   bus.publish("ESTOP_AUTH", &release_tag);
   bus.publish("ESTOP", release_bytes.data(), static_cast<unsigned>(release_bytes.size()));
+  pause();
+  phri::task_t task{};
+  task.utime = genuine.utime;
+  task.task_id = 1'000'000;
+  task.name = "intruder";
+  task.goal_type = phri::task_t::GOAL_JOINTS;
+  task.num_joints = genuine.num_joints;
+  task.goal_joints = genuine.waypoints.front();
+  task.duration = 20.0;
+  task.waypoint_spacing = 0.5;
+  bus.publish("TASK", &task);
+  pause();
+  task.task_id += 1;
+  const std::vector<uint8_t> task_bytes = encode(task);
+  const phri::command_auth_t task_tag = intruder.sign("TASK", task_bytes, task.utime);
+  bus.publish("TASK_AUTH", &task_tag);
+  bus.publish("TASK", task_bytes.data(), static_cast<unsigned>(task_bytes.size()));
   pause();
   std::printf("%lld\n", static_cast<long long>(genuine.plan_id));
   return 0;

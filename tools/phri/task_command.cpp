@@ -1,5 +1,6 @@
 // phri task: switches the running robot to another task (TASK), and waits until the planner
-// sends a plan to its goal.
+// sends a plan to its goal and every expected service says on its HEARTBEAT that it has the
+// task, sending TASK again meanwhile (a service restarting when it was sent missed it).
 #include <lcm/lcm-cpp.hpp>
 
 #include <chrono>
@@ -10,9 +11,11 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <set>
 #include <thread>
 
 #include <phri/arm_status_t.hpp>
+#include <phri/heartbeat_t.hpp>
 #include <phri/trajectory_t.hpp>
 
 #include <phri/bus/command_publish.hpp>
@@ -30,6 +33,11 @@ struct SwitchWatcher {
   std::optional<int64_t> arm_utime;
   std::optional<TaskSwitch> task;  // once sent
   std::optional<int64_t> plan_id;  // first TRAJECTORY to the task's goal made after the switch
+  std::set<std::string> acknowledged;  // services whose HEARTBEAT names the task
+
+  void onHeartbeat(const lcm::ReceiveBuffer*, const std::string&, const phri::heartbeat_t* msg) {
+    if (task && acknowledgedTask(msg->detail) == task->task_id) acknowledged.insert(msg->name);
+  }
 
   void onStatus(const lcm::ReceiveBuffer*, const std::string&, const phri::arm_status_t* msg) { arm_utime = msg->utime; }
   void onPlan(const lcm::ReceiveBuffer*, const std::string&, const phri::trajectory_t* msg) {
@@ -61,6 +69,7 @@ void addTaskCommand(CLI::App& app) {
   auto prefix = std::make_shared<std::string>();
   auto key = std::make_shared<std::string>();
   auto timeout = std::make_shared<double>(5.0);
+  auto expect = std::make_shared<std::string>("phri-planner,phri-beta-estimator,phri-theta-learner");
   cmd->add_option("--task", *file, "task file: its goal (or goal_position), duration and waypoint_spacing")
       ->required()->check(CLI::ExistingFile);
   cmd->add_option("--known", *known, "features the robot learns in the task, e.g. table,cup (default: the configured ones)");
@@ -69,12 +78,15 @@ void addTaskCommand(CLI::App& app) {
   cmd->add_option("--channel-prefix", *prefix, "prefix of the run's channels");
   cmd->add_option("--auth-key", *key, "sign TASK with this key (when the planner has auth_key_file)");
   cmd->add_option("--timeout", *timeout, "wall-clock seconds to wait for each answer")->check(CLI::PositiveNumber);
+  cmd->add_option("--expect", *expect, "services that must acknowledge the task on their HEARTBEAT (comma-separated)")
+      ->capture_default_str();
   cmd->footer("Waits for an ARM_STATUS (TASK carries the arm's time), publishes TASK (three copies 10 ms apart: UDP "
               "may drop one; a copy of the current task changes nothing), then waits for the planner's TRAJECTORY to the "
-              "new goal. The θ-learner starts the task over at the first push on that plan. The robot, scene and feature "
+              "new goal and for each --expect service's HEARTBEAT to end with \"task <id>\", sending TASK again every "
+              "second until then (same id, the arm's latest time). The θ-learner starts the task over at the first push on that plan. The robot, scene and feature "
               "definitions stay the services' own; only the goal, timing and learned features change (docs/services.md, "
-              "\"Switching tasks\"). Prints {\"task_id\": …, \"confirmed\": …, \"plan_id\": …}. Exit 0 when the plan "
-              "came, 1 when not (or LCM cannot be opened or no arm is heard), 2 on bad input.");
+              "\"Switching tasks\"). Prints {\"task_id\": …, \"confirmed\": …, \"plan_id\": …, "
+              "\"missing\": […]}. Exit 0 when the plan and every acknowledgement came, 1 when not (or LCM cannot be opened or no arm is heard), 2 on bad input.");
   cmd->callback([=] {
     const Task source = loadTask(*file);
     TaskSwitch task;
@@ -104,6 +116,8 @@ void addTaskCommand(CLI::App& app) {
     SwitchWatcher watcher;
     lcm.subscribe(channels("ARM_STATUS"), &SwitchWatcher::onStatus, &watcher)->setQueueCapacity(1000);
     lcm.subscribe(channels("TRAJECTORY"), &SwitchWatcher::onPlan, &watcher)->setQueueCapacity(100);
+    lcm.subscribe(channels("HEARTBEAT"), &SwitchWatcher::onHeartbeat, &watcher)->setQueueCapacity(100);
+    const std::vector<std::string> expected = expect->empty() ? std::vector<std::string>{} : parseNameList(*expect);
     spin(lcm, *timeout, [&] { return watcher.arm_utime.has_value(); });
     if (!watcher.arm_utime) {
       std::cerr << "phri: task: no ARM_STATUS on " << channels("ARM_STATUS") << " within " << *timeout << " s\n";
@@ -113,14 +127,28 @@ void addTaskCommand(CLI::App& app) {
     task.task_id = task.utime;  // arm time: increases from task to task, across tool runs
     if (auto problem = taskSwitchProblem(task, static_cast<int>(source.start.size()))) throw InputError(*file, *problem);
     watcher.task = task;
-    const phri::task_t msg = lcmio::toLcm(task);
-    for (int copy = 0; copy < 3; ++copy) {
-      publishCommand(lcm, signer.get(), channels("TASK"), msg);
-      if (copy < 2) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    const auto missing = [&] {
+      std::vector<std::string> out;
+      for (const std::string& name : expected) {
+        if (!watcher.acknowledged.count(name)) out.push_back(name);
+      }
+      return out;
+    };
+    const auto done = [&] { return watcher.plan_id.has_value() && missing().empty(); };
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(*timeout);
+    for (int round = 0; !done() && std::chrono::steady_clock::now() < deadline; ++round) {
+      // A copy of the current task changes nothing, so sending again is safe; it carries the
+      // arm's latest time so that a signed copy is as fresh as the first.
+      phri::task_t msg = lcmio::toLcm(task);
+      msg.utime = std::max(task.utime, *watcher.arm_utime);
+      for (int copy = 0; copy < (round == 0 ? 3 : 1); ++copy) {
+        publishCommand(lcm, signer.get(), channels("TASK"), msg);
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      }
+      spin(lcm, std::min(1.0, std::chrono::duration<double>(deadline - std::chrono::steady_clock::now()).count()), done);
     }
-    spin(lcm, *timeout, [&] { return watcher.plan_id.has_value(); });
-    const bool confirmed = watcher.plan_id.has_value();
-    nlohmann::json out = {{"task_id", task.task_id}, {"utime", task.utime}, {"confirmed", confirmed}};
+    const bool confirmed = done();
+    nlohmann::json out = {{"task_id", task.task_id}, {"utime", task.utime}, {"confirmed", confirmed}, {"missing", missing()}};
     out["plan_id"] = watcher.plan_id ? nlohmann::json(*watcher.plan_id) : nlohmann::json();
     std::cout << out.dump() << std::endl;
     if (!confirmed) std::exit(1);

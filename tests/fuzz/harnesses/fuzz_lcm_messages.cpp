@@ -14,6 +14,7 @@
 
 #include <phri/bus/lcm_arm.hpp>
 #include <phri/bus/lcm_inference.hpp>
+#include <phri/bus/lcm_task.hpp>
 #include <phri/driver/arm_controller.hpp>
 #include <phri/robot/robot_model.hpp>
 #include "fuzz_support.hpp"
@@ -68,6 +69,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   }
   if (phri::theta_t m; decode(data, size, m)) {
     expectOnlyInputError([&] { lcmio::fromLcm(m, "THETA"); });
+  }
+  if (phri::task_t m; decode(data, size, m)) {
+    expectOnlyInputError([&] { lcmio::fromLcm(m, kDof, "TASK"); });
   }
   // Decoded and used as is by the services (a name compared, a feature name looked up).
   if (phri::heartbeat_t m; decode(data, size, m)) {

@@ -13,6 +13,7 @@
 
 #include <phri/bus/lcm_arm.hpp>
 #include <phri/bus/lcm_inference.hpp>
+#include <phri/bus/lcm_task.hpp>
 #include <phri/formats/trajectory_file.hpp>
 #include <phri/inference/learner_node.hpp>
 #include <phri/task/task_file.hpp>
@@ -114,6 +115,18 @@ int main(int argc, char** argv) {
   accept.name = "cup";
   accept.source = "phri accept-feature";
   writeMessage(messages, "feature_accept", accept);
+
+  TaskSwitch task_switch;
+  task_switch.utime = 5000000;
+  task_switch.task_id = 3;
+  task_switch.name = "return";
+  task_switch.goal_joints = task.start;
+  task_switch.known = {"table"};
+  task_switch.initial_theta = Eigen::VectorXd::Zero(1);
+  writeMessage(messages, "task_joints", lcmio::toLcm(task_switch));
+  task_switch.goal_joints.reset();
+  task_switch.goal_position = Eigen::Vector3d(0.4, -0.3, 0.2);
+  writeMessage(messages, "task_position", lcmio::toLcm(task_switch));
 
   // Files.
   writeTrajectoryFile(line, (out / "trajectory_file" / "straight_line.json").string());
