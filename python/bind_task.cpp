@@ -17,16 +17,6 @@ struct Features {
   FeatureSet set;
 };
 
-const char* shapeName(SceneObject::Shape shape) {
-  switch (shape) {
-    case SceneObject::Shape::kBox: return "box";
-    case SceneObject::Shape::kCylinder: return "cylinder";
-    case SceneObject::Shape::kSphere: return "sphere";
-    case SceneObject::Shape::kNone: break;
-  }
-  return "none";
-}
-
 }  // namespace
 
 void bindTask(py::module_& m) {

@@ -37,6 +37,9 @@ struct ArmSimServiceConfig {
   /// command_auth_t tag under this key are executed (bus/command_auth.hpp, docs/security.md).
   std::string auth_key_file;
   double auth_max_age = 2.0;  ///< s a signed command's utime may differ from the arm's clock
+  /// `state_file:` when set, where the arm is (sim/arm_rest.hpp), saved every 0.1 s of sim time: a
+  /// restarted simulator starts there, its clock going on, instead of at `initial_q`.
+  std::string state_file;
   Channels channels;
 
   /// "realtime" | "lockstep"; throws InputError naming `where` otherwise.
@@ -57,6 +60,7 @@ struct ArmSimServiceConfig {
     v.require(arm.status_rate <= arm.physics_rate, "status_rate", "must not exceed physics_rate");
     v("channel_prefix", channels.prefix);
     v.path("auth_key_file", auth_key_file);
+    v.path("state_file", state_file);
     v("auth_max_age", auth_max_age, positive());
     v("gravity", arm.physics.gravity);  // the controller compensates the same (the loader copies it)
     v.section("joints", [&](V& s) {

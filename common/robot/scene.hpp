@@ -19,6 +19,17 @@ struct SceneObject {
   bool collision = false;  ///< the planner must keep the arm clear of it
 };
 
+/// The task file's word for `shape` ("box", "cylinder", "sphere"; "none" for a point).
+inline const char* shapeName(SceneObject::Shape shape) {
+  switch (shape) {
+    case SceneObject::Shape::kBox: return "box";
+    case SceneObject::Shape::kCylinder: return "cylinder";
+    case SceneObject::Shape::kSphere: return "sphere";
+    case SceneObject::Shape::kNone: break;
+  }
+  return "none";
+}
+
 struct Scene {
   std::vector<SceneObject> objects;
   /// The object called `name`, or nullptr.

@@ -12,6 +12,7 @@ physics_rate: 1000    # Hz, fixed step
 status_rate: 100      # Hz, ARM_STATUS (the JACO's rate)
 # auth_key_file: command.key  # set: execute only signed plans and ESTOP releases (docs/security.md)
 # auth_max_age: 2.0           # s a signed command's utime may differ from the arm's clock
+# state_file: arm_sim_state.json  # set: a restarted simulator resumes where the arm was, its clock going on
 channel_prefix: ""
 gravity: [0, 0, -9.81]
 

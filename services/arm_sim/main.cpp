@@ -8,6 +8,8 @@
 
 #include <phri/bus/lcm_arm.hpp>
 #include <phri/config/sim_config.hpp>
+#include <phri/formats/state_file.hpp>
+#include <phri/sim/arm_rest.hpp>
 #include <phri/sim/realtime_pacer.hpp>
 #include <phri/util/error.hpp>
 #include "command_auth_support.hpp"
@@ -20,8 +22,9 @@ constexpr const char* kName = "phri-arm-sim";
 
 class ArmSimService {
  public:
-  ArmSimService(const ArmSimServiceConfig& config, lcm::LCM& lcm, int64_t start_utime)
+  ArmSimService(const ArmSimServiceConfig& config, lcm::LCM& lcm, int64_t start_utime, StateFile& rest_file)
       : config_(config),
+        rest_file_(rest_file),
         lcm_(lcm),
         arm_(*config.robot, config.arm, start_utime, [](const std::string& m) { spdlog::info("{}", m); }),
         names_(config.robot->movableJointNames()) {
@@ -61,8 +64,10 @@ class ArmSimService {
       arm_.step();
       ++steps;
       if (arm_.statusDue()) {
-        const phri::arm_status_t msg = lcmio::toLcm(arm_.status(), names_);
+        const ArmStatus status = arm_.status();
+        const phri::arm_status_t msg = lcmio::toLcm(status, names_);
         lcm_.publish(config_.channels("ARM_STATUS"), &msg);
+        if (rest_file_.enabled() && status.seq % 10 == 0) saveRest(status);
       }
       loop_.tick();
       if (config_.run_for > 0.0 && 1e-6 * static_cast<double>(arm_.utime() - start) >= config_.run_for) break;
@@ -114,7 +119,17 @@ class ArmSimService {
     if (msg->name == config_.commander && msg->state != phri::heartbeat_t::STATE_STOPPING) arm_.commandAlive();
   }
 
+  void saveRest(const ArmStatus& status) {
+    const bool failing = rest_file_.writeError().has_value();
+    if (auto error = rest_file_.save(armRestText(ArmRest{status.utime, status.q}))) {
+      if (!failing) spdlog::error("arm state not saved: {}", *error);
+    } else if (failing) {
+      spdlog::info("arm state saved again to {}", rest_file_.path());
+    }
+  }
+
   const ArmSimServiceConfig& config_;
+  StateFile& rest_file_;
   lcm::LCM& lcm_;
   SimulatedArm arm_;
   std::vector<std::string> names_;
@@ -151,7 +166,17 @@ int main(int argc, char** argv) {
       "deploy/config/arm_sim.yaml", phri::loadArmSimConfig,
       [](phri::ArmSimServiceConfig& config, lcm::LCM& lcm) {
         const bool realtime = config.clock == phri::ArmSimServiceConfig::Clock::kRealtime;
-        return phri::ArmSimService(config, lcm, realtime ? phri::service::wallUtime() : 0).run();
+        int64_t start_utime = realtime ? phri::service::wallUtime() : 0;
+        phri::StateFile rest_file(config.state_file);
+        const int dof = config.robot->dof();
+        if (auto rest = rest_file.load<phri::ArmRest>([dof](const std::string& path) { return phri::readArmRest(path, dof); })) {
+          config.arm.initial_q = rest->q;
+          start_utime = phri::restartUtime(*rest, start_utime, std::llround(1e6 / config.arm.status_rate));
+          spdlog::info("the arm resumes where it was ({}), its clock from {}", rest_file.path(), start_utime);
+        } else if (rest_file.problem()) {
+          spdlog::error("{}; starting at initial_q", *rest_file.problem());
+        }
+        return phri::ArmSimService(config, lcm, start_utime, rest_file).run();
       },
       add_options, adjust);
 }

@@ -11,14 +11,11 @@ source "$(dirname "$0")/stack.sh"
 enter_private_netns "$0" "$@"
 make_workdir
 url="udpm://239.255.76.67:7797?ttl=0"
-state_sets "$work"
 task=$source/deploy/tasks/study.yaml
-start=$(sed -n 's/^start: *//p' "$task")
+study_sets "$work" "$task" table_irrelevant cup
 timeout 60 lcm-logger -f -q --lcm-url="$url" "$work/run.lcmlog" >/dev/null 2>&1 &
-timeout 60 "$build/tools/launch/phri-launch" --stack "$source/deploy/config/stack_sim.yaml" --lcm-url "$url" "${state_sets[@]}" \
-  --set "phri-arm-sim:initial_q=$start" --set "phri-human-sim:preset=table_irrelevant" --set "phri-human-sim:task=$task" \
-  --set "phri-beta-estimator:known=[cup]" --set "phri-beta-estimator:task=$task" --set "phri-theta-learner:known=[cup]" \
-  --set "phri-planner:task=$task" --set restart.initial_backoff=0.2 --run-for 28 >/dev/null 2>"$work/all.log" &
+timeout 60 "$build/tools/launch/phri-launch" --stack "$source/deploy/config/stack_sim.yaml" --lcm-url "$url" "${study_sets[@]}" \
+  --run-for 28 >/dev/null 2>"$work/all.log" &
 launcher=$!
 fail() { echo "FAIL: $*"; cat "$work/all.log"; exit 1; }
 sleep 3

@@ -22,6 +22,7 @@ while [[ $# -gt 0 ]]; do
 done
 [[ $tasks =~ ^[1-9][0-9]*$ && $seed =~ ^[0-9]+$ ]] || { echo "soak.sh: --tasks and --seed must be whole numbers" >&2; exit 2; }
 source "$(dirname "$0")/netns.sh"
+source "$(dirname "$0")/stack.sh"
 enter_private_netns "$0" "$build" "$source" --tasks "$tasks" --speed "$speed" --kill-every "$kill_every" --seed "$seed" \
   ${out:+--out "$out"}
 make_workdir
@@ -31,19 +32,16 @@ url="udpm://239.255.76.67:7800?ttl=0"
 phri=$build/tools/phri/phri
 forward=$source/deploy/tasks/study.yaml
 back=$source/deploy/tasks/study_return.yaml
-start=$(sed -n 's/^start: *//p' "$forward")
 scaled() { awk "BEGIN{print $1 * $speed}"; }
 services=(phri-arm-sim phri-torque-monitor phri-human-sim phri-beta-estimator phri-theta-learner phri-planner)
 budget=$((tasks * 40 + 60))  # wall s: a task takes about 25 s of arm time
+# The simulated arm keeps its rest state, so a killed simulator comes back with the arm where it
+# was and its clock going on, as a real arm and driver would (sim/arm_rest.hpp).
+study_sets "$work" "$forward" table_relevant table
 timeout $((budget + 20)) "$build/tools/launch/phri-launch" --stack "$source/deploy/config/stack_sim.yaml" --lcm-url "$url" \
-  --set "phri-arm-sim:initial_q=$start" --set "phri-arm-sim:time_scale=$speed" \
-  --set "phri-arm-sim:safety.watchdog_timeout=$(scaled 3)" \
-  --set "phri-human-sim:preset=table_relevant" --set "phri-human-sim:task=$forward" \
-  --set "phri-beta-estimator:known=[table]" --set "phri-beta-estimator:task=$forward" \
-  --set "phri-theta-learner:known=[table]" --set "phri-theta-learner:state_file=$work/theta.json" \
-  --set "phri-planner:task=$forward" --set "phri-planner:state_file=$work/planner.json" \
-  --set "phri-planner:replan_lookahead=$(scaled 1)" --set restart.initial_backoff=0.2 --set restart.max_restarts=100000 \
-  --run-for "$budget" >/dev/null 2>"$work/all.log" &
+  "${study_sets[@]}" --set "phri-arm-sim:state_file=$work/arm.json" --set "phri-arm-sim:time_scale=$speed" \
+  --set "phri-arm-sim:safety.watchdog_timeout=$(scaled 3)" --set "phri-planner:replan_lookahead=$(scaled 1)" \
+  --set restart.max_restarts=100000 --run-for "$budget" >/dev/null 2>"$work/all.log" &
 launcher=$!
 pid_of() { grep -o "started $1 (pid [0-9]*" "$work/all.log" | tail -1 | grep -o "[0-9]*$" || true; }
 
@@ -111,4 +109,5 @@ print(r["interactions"], r["theta_path"][-1][names.index("table")] if "table" in
 done
 kill -INT "$launcher" 2>/dev/null || true
 wait "$launcher" || true
+cp "$work/all.log" "$out/services.log"
 python3 "$source/tests/integration/soak_report.py" "$out" | tee "$out/report.md"

@@ -32,6 +32,8 @@ def main(out):
     samples = read(f"{out}/resources.csv")
     with open(f"{out}/kills.csv") as f:
         kills = [line.strip().split(",") for line in f if line.strip()]
+    with open(f"{out}/services.log", errors="replace") as f:
+        log = f.read()
     problems = []
     for t in tasks:
         if t["started"] != "1" or t["finished"] != "1":
@@ -64,6 +66,14 @@ def main(out):
         if row["fd_rise"]:
             problems.append(f"{service}: {row['fd_rise']} more open descriptors at the end of its longest life")
 
+    # A killed simulator must come back with the arm where it was (its state file), not at its
+    # initial pose, and its clock must not go back behind what the others heard.
+    arm_restarts = log.count("[phri-launch] info phri-arm-sim killed by signal 9")
+    resumed = log.count("[phri-arm-sim] info the arm resumes where it was")
+    old_statuses = log.count("is not after the last one")
+    if resumed < arm_restarts:
+        problems.append(f"phri-arm-sim restarted {arm_restarts} times, resumed where the arm was {resumed} times")
+
     finished = sum(t["finished"] == "1" for t in tasks)
     within = sum(t["within_limits"] == "1" for t in tasks)
     pushed = [t for t in tasks if int(t["pushes"]) > 0]
@@ -77,7 +87,9 @@ def main(out):
           f"{statistics.median(float(t['theta_table']) for t in pushed) if pushed else float('nan'):.3f}, "
           f"moved from 0 in {sum(t['theta_table'] not in ('nan', '0', '0.0') and float(t['theta_table']) != 0.0 for t in pushed)}")
     print(f"- wall time per task: median {statistics.median(walls):.1f} s, max {max(walls):.1f} s")
-    print(f"- kills: {', '.join(f'{s} {n}' for s, n in sorted(killed.items())) or 'none'}\n")
+    print(f"- kills: {', '.join(f'{s} {n}' for s, n in sorted(killed.items())) or 'none'}")
+    print(f"- phri-arm-sim restarts: {arm_restarts}, resumed where the arm was: {resumed}; "
+          f"statuses dropped as older than one already heard: {old_statuses}\n")
     print("| service | processes | max RSS (MB) | max fds | longest life (samples) | RSS growth there (kB/min) | fd rise |")
     print("| --- | --- | --- | --- | --- | --- | --- |")
     for service, row in sorted(per_service.items()):

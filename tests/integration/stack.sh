@@ -6,3 +6,16 @@
 state_sets() {
   state_sets=(--set "phri-theta-learner:state_file=$1/theta.json" --set "phri-planner:state_file=$1/planner.json")
 }
+
+# study_sets WORK TASK PRESET KNOWN sets the array `study_sets`: phri-launch --set arguments
+# for the whole graph in TASK's posture (the arm starts at its start), the simulated person's
+# PRESET (deploy/config/human_sim.yaml), the robot learning KNOWN (e.g. table, or cup,table),
+# state files in WORK and quick restarts.
+study_sets() {
+  local task=$2 preset=$3 known=$4 start
+  start=$(sed -n 's/^start: *//p' "$task")
+  state_sets "$1"
+  study_sets=("${state_sets[@]}" --set "phri-arm-sim:initial_q=$start" --set "phri-human-sim:preset=$preset"
+    --set "phri-human-sim:task=$task" --set "phri-beta-estimator:known=[$known]" --set "phri-beta-estimator:task=$task"
+    --set "phri-theta-learner:known=[$known]" --set "phri-planner:task=$task" --set restart.initial_backoff=0.2)
+}

@@ -13,15 +13,12 @@ source "$(dirname "$0")/stack.sh"
 enter_private_netns "$0" "$@"
 make_workdir
 url="udpm://239.255.76.67:7798?ttl=0"
-state_sets "$work"
 task=$source/deploy/tasks/study.yaml
 back=$source/deploy/tasks/study_return.yaml
-start=$(sed -n 's/^start: *//p' "$task")
+study_sets "$work" "$task" table_relevant table
 timeout 70 lcm-logger -f -q --lcm-url="$url" "$work/run.lcmlog" >/dev/null 2>&1 &
-timeout 70 "$build/tools/launch/phri-launch" --stack "$source/deploy/config/stack_sim.yaml" --lcm-url "$url" "${state_sets[@]}" \
-  --set "phri-arm-sim:initial_q=$start" --set "phri-human-sim:preset=table_relevant" --set "phri-human-sim:task=$task" \
-  --set "phri-beta-estimator:known=[table]" --set "phri-beta-estimator:task=$task" --set "phri-theta-learner:known=[table]" \
-  --set "phri-planner:task=$task" --set restart.initial_backoff=0.2 --run-for 55 >/dev/null 2>"$work/all.log" &
+timeout 70 "$build/tools/launch/phri-launch" --stack "$source/deploy/config/stack_sim.yaml" --lcm-url "$url" "${study_sets[@]}" \
+  --run-for 55 >/dev/null 2>"$work/all.log" &
 launcher=$!
 fail() { echo "FAIL: $*"; cat "$work/all.log"; exit 1; }
 sleep 5

@@ -23,16 +23,6 @@ namespace {
 std::vector<double> vec(const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
 std::vector<double> vec3(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 
-const char* shapeName(SceneObject::Shape shape) {
-  switch (shape) {
-    case SceneObject::Shape::kBox: return "box";
-    case SceneObject::Shape::kCylinder: return "cylinder";
-    case SceneObject::Shape::kSphere: return "sphere";
-    case SceneObject::Shape::kNone: break;
-  }
-  return "none";
-}
-
 /// Every series the plots need, times in s since the run's first ARM_STATUS.
 nlohmann::json runSeries(const RunLog& run, const Task& task, const TorqueMonitorConfig& monitor_config,
                          const std::string& log_path) {
