@@ -22,7 +22,8 @@ ExperimentSetup loadExperimentSetup(const std::string& config_dir, const std::st
                                     const std::string& relevance_path) {
   const auto file = [&](const std::string& name) {
     const std::string path = (std::filesystem::path(config_dir) / name).string();
-    if (!std::filesystem::exists(path)) throw InputError(path, "not found (expected in the config directory)");
+    std::error_code ec;
+    if (!std::filesystem::exists(path, ec)) throw InputError(path, "not found (expected in the config directory)");
     return path;
   };
   ExperimentSetup s;

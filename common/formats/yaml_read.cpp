@@ -33,7 +33,13 @@ double finiteDouble(const YAML::Node& node, const std::string& where) {
 }  // namespace
 
 YamlContext loadYamlFile(const std::string& path) {
-  if (!std::filesystem::is_regular_file(path)) throw InputError(path, "no such file");
+  // The error_code form: a path the system cannot even look up (a name too long, a loop of
+  // links) is bad input like a missing file, not an exception of another kind.
+  std::error_code ec;
+  const std::filesystem::file_status status = std::filesystem::status(path, ec);
+  if (status.type() == std::filesystem::file_type::not_found) throw InputError(path, "no such file");
+  if (ec) throw InputError(path, "cannot be looked up (" + ec.message() + ")");
+  if (!std::filesystem::is_regular_file(status)) throw InputError(path, "not a file");
   try {
     return {YAML::LoadFile(path), path};
   } catch (const YAML::Exception& e) {

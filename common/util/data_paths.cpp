@@ -10,7 +10,8 @@ std::string dataPath(const std::string& relative) {
   // The source tree first (a build being developed), then the install location.
   for (const char* dir : {PHRI_SOURCE_DATA_DIR, PHRI_INSTALLED_DATA_DIR}) {
     const std::filesystem::path candidate = std::filesystem::path(dir) / relative;
-    if (std::filesystem::exists(candidate)) return candidate.string();
+    std::error_code ec;
+    if (std::filesystem::exists(candidate, ec)) return candidate.string();
   }
   return (std::filesystem::path(PHRI_INSTALLED_DATA_DIR) / relative).string();
 }

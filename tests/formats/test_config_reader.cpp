@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <phri/formats/config_reader.hpp>
+#include <phri/formats/yaml_read.hpp>
 
 #include "test_support.hpp"
 
@@ -150,6 +151,16 @@ TEST(ConfigReader, ErrorsOfAnOverriddenKeyNameTheOverride) {
 }
 
 // ------------------------------------------------------------ the shipped configs
+
+// Found by the fuzzer: a config naming a file whose name is too long for the system made
+// std::filesystem throw its own exception, which ended the service instead of a one-line error.
+TEST(YamlFile, APathTheSystemCannotLookUpIsBadInputNamingIt) {
+  const std::string path = "/tmp/" + std::string(300, 'x') + ".yaml";
+  const std::string error = errorOf([&] { loadYamlFile(path); });
+  EXPECT_NE(error.find(path), std::string::npos);
+  EXPECT_NE(error.find("cannot be looked up"), std::string::npos) << error;
+  EXPECT_NE(errorOf([] { loadYamlFile("/tmp/no-such-phri-file.yaml"); }).find("no such file"), std::string::npos);
+}
 
 }  // namespace
 }  // namespace phri
