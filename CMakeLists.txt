@@ -55,6 +55,7 @@ target_compile_options(phri_runtime PRIVATE -Wall -Wextra)
 add_library(phri_command_line INTERFACE)
 target_include_directories(phri_command_line INTERFACE "${PROJECT_SOURCE_DIR}/tools/command_line")
 target_link_libraries(phri_command_line INTERFACE CLI11::CLI11)
+add_subdirectory(viz)  # phri-viz's page (node, npm), before the service that serves it
 add_subdirectory(services)
 add_subdirectory(tools)
 add_subdirectory(python)

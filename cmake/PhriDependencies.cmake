@@ -38,6 +38,11 @@ phri_require_package(fmt libfmt-dev)
 # HMAC-SHA256 of the commands that move the arm, when a key is configured (common/bus/command_auth).
 phri_require_package(OpenSSL libssl-dev)
 
+# phri-viz's HTTP and WebSocket server: Boost.Beast (header-only, with Asio) and a thread.
+phri_require_package(Boost libboost-dev 1.74)
+set(THREADS_PREFER_PTHREAD_FLAG ON)
+find_package(Threads REQUIRED)
+
 # The `phri` Python module (python/): pybind11 and the interpreter's headers.
 # Debian's python3 (with python3-numpy), not whichever python3 is first on PATH (a pyenv or a
 # virtualenv may lack numpy); -DPython3_EXECUTABLE=... chooses another.

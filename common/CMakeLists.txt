@@ -8,6 +8,7 @@
 #
 #   top     experiment     the simulated studies and their calibration
 #   adapter bus, config    LCM conversions and run logs; every service's and file's config
+#           viz            what phri-viz's page shows, and its HTTP/WebSocket server
 #           sim            Bullet arm, simulated person
 #           planning       the TrajOpt-style planner and its service logic
 #           inference      β̂, the relevance model and filter, the θ-learner
@@ -73,9 +74,12 @@ phri_add_layer(planning
 phri_add_layer(sim
   PUBLIC phri_driver phri_features phri_messages phri_robot phri_trajectory
   PRIVATE phri_inference PkgConfig::BULLET fmt::fmt)
+phri_add_layer(viz
+  PUBLIC phri_features phri_messages phri_robot phri_task nlohmann_json::nlohmann_json
+  PRIVATE Boost::headers Threads::Threads)
 phri_add_layer(bus PUBLIC phri_messages phri_lcmtypes PRIVATE fmt::fmt OpenSSL::Crypto)
 phri_add_layer(config
-  PUBLIC phri_driver phri_inference phri_launch phri_messages phri_planning phri_robot phri_sim phri_task
+  PUBLIC phri_driver phri_inference phri_launch phri_messages phri_planning phri_robot phri_sim phri_task phri_viz
   PRIVATE phri_formats)
 phri_add_layer(experiment
   PUBLIC phri_config phri_driver phri_formats phri_inference phri_planning phri_sim phri_task

@@ -24,11 +24,18 @@ packages=(
   clang libclang-rt-14-dev
   # network namespaces for multi-process tests
   iproute2
+  # phri-viz: Boost.Beast (header-only, HTTP + WebSocket on Asio) for its server; node and npm to
+  # build its page (three.js, urdf-loader); chromium for the page test (headless); socat to
+  # forward the page's port into the demo's namespace (run-system.sh --viz)
+  libboost-dev nodejs chromium socat
   # plots and statistics in reports (Debian's python, not a virtualenv)
   python3 python3-numpy python3-scipy python3-matplotlib
   # the `phri` Python module (python/): pybind11 and the interpreter's headers
   pybind11-dev python3-dev
 )
+# Debian's nodejs needs its npm package; a nodejs from elsewhere (NodeSource) brings npm itself
+# and conflicts with Debian's.
+command -v npm >/dev/null || packages+=(npm)
 
 missing=()
 for p in "${packages[@]}"; do

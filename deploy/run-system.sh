@@ -4,7 +4,9 @@
 # a private network namespace of its own (nothing leaves this machine), for a bounded time,
 # and prints each interaction as the estimator and learner log it. Records an LCM log.
 #   deploy/run-system.sh [--task 1|2|3|4] [--method adaptive|fixed|sequential] [--seconds 60] [--speed 1] [--log FILE]
-#                        [--bridge KEY=VALUE ...] [--service-log FILE]
+#                        [--bridge KEY=VALUE ...] [--service-log FILE] [--viz [--viz-port 8080]]
+# --viz: phri-viz in the run's namespace too, and its page forwarded to this machine's
+# http://127.0.0.1:PORT/ (socat on the host, nsenter into the namespace per connection; docs/viz.md).
 # --bridge: run split over two LCM buses (deploy/config/stack_bridged.yaml: the arm and torque
 # monitor on one, the rest on the other) joined by phri-lcm-bridge with this key of its config
 # set (lcm_bridge.yaml, e.g. to_remote.drop=0.1; repeatable; --bridge none: a plain relay). The
@@ -18,12 +20,14 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bin=${PHRI_BUILD:-$PWD/build}
-task=1 method=adaptive seconds=60 log="" speed=1 service_log="" bridged=0
+task=1 method=adaptive seconds=60 log="" speed=1 service_log="" bridged=0 viz=0 viz_port=8080
 bridge_sets=()
 while [[ $# -gt 0 ]]; do
   case $1 in
     --bridge) bridged=1; [[ $2 == none ]] || bridge_sets+=(--set "phri-lcm-bridge:$2"); shift 2 ;;
     --service-log) service_log=$2; shift 2 ;;
+    --viz) viz=1; shift ;;
+    --viz-port) viz_port=$2; shift 2 ;;
     --task) task=$2; shift 2 ;;
     --method) method=$2; shift 2 ;;
     --seconds) seconds=$2; shift 2 ;;
@@ -48,7 +52,27 @@ if [[ "${PHRI_IN_NETNS:-}" != 1 ]]; then
   [[ -n $service_log ]] && again+=(--service-log "$service_log")
   [[ $bridged == 1 ]] && again+=(--bridge none)
   for set in "${bridge_sets[@]}"; do [[ $set == --set ]] || again+=(--bridge "${set#phri-lcm-bridge:}"); done
-  exec env PHRI_IN_NETNS=1 unshare -rn "$0" "${again[@]}"
+  [[ $viz == 0 ]] && exec env PHRI_IN_NETNS=1 unshare -rn "$0" "${again[@]}"
+  [[ $viz_port =~ ^[0-9]+$ ]] && ((viz_port >= 1 && viz_port <= 65535)) ||
+    { echo "run-system.sh: --viz-port must be a port number, got '$viz_port'" >&2; exit 2; }
+  command -v socat >/dev/null || { echo "run-system.sh: --viz needs socat (Debian package socat; deploy/install-deps.sh)" >&2; exit 2; }
+  # The run's namespace has only its own loopback: a host port forwarded into it, one nsenter +
+  # socat per connection (unshare -rn made a user namespace too, so nsenter joins both).
+  env PHRI_IN_NETNS=1 unshare -rn "$0" "${again[@]}" --viz --viz-port "$viz_port" &
+  run=$!
+  for _ in $(seq 100); do  # until unshare has made the namespace
+    [[ $(readlink "/proc/$run/ns/net" 2>/dev/null) != "$(readlink /proc/self/ns/net)" ]] && break
+    sleep 0.02
+  done
+  join=(-t "$run" -n -U --preserve-credentials)
+  socat "TCP-LISTEN:$viz_port,bind=127.0.0.1,reuseaddr,fork" \
+    "EXEC:nsenter ${join[*]} -- socat STDIO TCP\:127.0.0.1\:$viz_port" 2>/dev/null &
+  forwarder=$!
+  trap 'kill $forwarder 2>/dev/null || true' EXIT
+  echo "viewer: http://127.0.0.1:$viz_port/ (phri-viz in the run's namespace, forwarded)"
+  status=0
+  wait "$run" || status=$?
+  exit $status
 fi
 ip link set lo up
 ip route add 224.0.0.0/4 dev lo
@@ -81,6 +105,10 @@ echo "task $task ($preset; the robot knows [$known]), $method learning, at most 
 echo "watch the bus: tools/phri-spy --pid $$"
 lcm-logger -f -q --lcm-url="$url" "$log" &
 logger=$!
+if [[ $viz == 1 ]]; then
+  $bin/services/phri-viz --config "$cfg/viz.yaml" --lcm-url "$url" --set "task=$task_file" --set "port=$viz_port" \
+    2>>"$work/viz.log" &
+fi
 if [[ $bridged == 1 ]]; then
   echo "split over two buses joined by phri-lcm-bridge (${bridge_sets[*]:-no faults})"
   launch=("$bin/tools/launch/phri-launch" --stack "$cfg/stack_bridged.yaml" "${sets[@]}" --run-for "$seconds")
@@ -94,7 +122,7 @@ else
 fi
 launcher=$!
 # One line per interaction and θ̂ change, as the services log them.
-tail -F -n +1 "$work/all.log" 2>/dev/null | grep --line-buffered -E "phri-(beta-estimator|theta-learner)\] info (interaction|initial)|phri-theta-learner\] warning misspecification|phri-human-sim\] info push|watchdog|rejected" &
+tail -F -n +1 "$work/all.log" "$work/viz.log" 2>/dev/null | grep --line-buffered -E "phri-viz\] (info page|error)|phri-(beta-estimator|theta-learner)\] info (interaction|initial)|phri-theta-learner\] warning misspecification|phri-human-sim\] info push|watchdog|rejected" &
 # The task ends when the arm is at the goal and still; --seconds bounds the run either way.
 arrived=0
 $bin/tools/phri/phri wait-arrival --task "$task_file" --lcm-url "$url" --timeout "$seconds" >/dev/null && arrived=1

@@ -19,3 +19,9 @@ phri_add_service(phri-beta-estimator beta_estimator/main.cpp)
 phri_add_service(phri-theta-learner theta_learner/main.cpp)
 phri_add_service(phri-planner planner/main.cpp)
 phri_add_service(phri-lcm-bridge lcm_bridge/main.cpp)
+phri_add_service(phri-viz viz/main.cpp)
+# The page it serves: built into the build tree by viz/CMakeLists.txt, installed beside the data.
+target_compile_definitions(phri-viz PRIVATE
+  PHRI_VIZ_WEB_BUILD_DIR="${PHRI_VIZ_WEB_DIST}"
+  PHRI_VIZ_WEB_INSTALL_DIR="${CMAKE_INSTALL_PREFIX}/${PHRI_DATA_INSTALL_DIR}/viz-web")
+add_dependencies(phri-viz phri-viz-web)

@@ -14,12 +14,13 @@ function(phri_add_test name)
 endfunction()
 
 foreach(folder util robot trajectory dynamics formats features task evaluation driver inference planning sim bus
-               config experiment launch tools services)
+               config experiment launch tools services viz)
   file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${folder}/test_*.cpp")
   phri_add_test(test_${folder} ${sources})
 endforeach()
 target_link_libraries(test_planning PRIVATE phri_hsl)  # hsl_ma27.h: the MA27 interface tested directly
 add_dependencies(test_tools phri)  # the phri CLI, run by its black-box tests
+target_link_libraries(test_viz PRIVATE Boost::headers Threads::Threads)  # a Beast client for the server
 target_link_libraries(test_services PRIVATE phri_service_support)  # its loop and drop log, tested directly
 # The services and phri-launch, run as processes by tests/services/.
 target_compile_definitions(test_services PRIVATE
@@ -67,6 +68,14 @@ phri_script_test(estop 60)
 
 # tools/phri-spy's class path: java loads every phri type and decodes a recorded log.
 phri_script_test(lcm_spy_types 60)
+
+# phri-viz's page in Debian's chromium (headless, puppeteer-core from viz/web's npm ci), fed a
+# run recorded by deploy/run-system.sh and played twice in a private namespace.
+add_executable(viz_log_facts integration/viz_log_facts.cpp)
+target_link_libraries(viz_log_facts PRIVATE phri::common)
+add_dependencies(viz_log_facts phri-viz phri phri-launch phri-arm-sim phri-torque-monitor phri-human-sim
+                 phri-beta-estimator phri-theta-learner phri-planner)
+phri_script_test(viz_page 120)
 
 # phri plot-run on a run recorded by deploy/run-system.sh.
 phri_script_test(plot_run 120)

@@ -182,6 +182,22 @@ EstopRequest fromLcm(const phri::estop_t& msg, const std::string& channel) {
   return EstopRequest{msg.utime, msg.engage != 0, msg.source, msg.reason};
 }
 
+ServiceHeartbeat fromLcm(const phri::heartbeat_t& msg, const std::string& channel) {
+  if (msg.name.empty() || msg.name.size() > 128) throw InputError(channel, fmt::format("name has {} characters, expected 1 to 128", msg.name.size()));
+  if (msg.state < 0 || msg.state > 3) throw InputError(channel, fmt::format("unknown state {}", msg.state));
+  if (msg.utime < 0) throw InputError(channel, fmt::format("utime {} is negative", msg.utime));
+  if (msg.host.size() > 256 || msg.detail.size() > 1024) throw InputError(channel, "host or detail longer than 256 / 1024 characters");
+  ServiceHeartbeat h;
+  h.utime = msg.utime;
+  h.name = msg.name;
+  h.host = msg.host;
+  h.pid = msg.pid;
+  h.state = static_cast<ServiceHeartbeat::State>(msg.state);
+  h.last_seq_handled = msg.last_seq_handled;
+  h.detail = msg.detail;
+  return h;
+}
+
 phri::heartbeat_t makeHeartbeat(int64_t utime, const std::string& name, int8_t state, int64_t last_seq,
                                 const std::string& detail) {
   phri::heartbeat_t msg;

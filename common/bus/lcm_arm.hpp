@@ -16,6 +16,7 @@
 #include <vector>
 
 #include <phri/messages/arm.hpp>
+#include <phri/messages/heartbeat.hpp>
 #include <phri/messages/interaction.hpp>
 
 namespace phri::lcmio {
@@ -46,6 +47,8 @@ struct EstopRequest {
 };
 EstopRequest fromLcm(const phri::estop_t& msg, const std::string& channel);
 
+/// A service's HEARTBEAT: a name of 1–128 characters, a known state, utime ≥ 0.
+ServiceHeartbeat fromLcm(const phri::heartbeat_t& msg, const std::string& channel);
 /// A HEARTBEAT of this process (`state` one of heartbeat_t::STATE_*).
 phri::heartbeat_t makeHeartbeat(int64_t utime, const std::string& name, int8_t state, int64_t last_seq,
                                 const std::string& detail);

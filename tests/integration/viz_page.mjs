@@ -1,0 +1,103 @@
+// Drives phri-viz's page in Debian's chromium (headless) with puppeteer-core, for viz_page.sh:
+// opens the page, plays the log twice with lcm-logplayer, then checks what the page shows
+// against the log (--facts, from viz_log_facts) and phri fk (--fk). Exit 0 when all hold.
+import { execFileSync } from 'node:child_process';
+import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
+import { createRequire } from 'node:module';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { parseArgs } from 'node:util';
+
+const { values: args } = parseArgs({
+  options: Object.fromEntries(['modules', 'url', 'log', 'lcm-url', 'facts', 'fk', 'screenshot'].map((k) => [k, { type: 'string' }])),
+});
+const puppeteer = createRequire(join(args.modules, 'noop.js'))('puppeteer-core');
+const facts = JSON.parse(readFileSync(args.facts, 'utf8'));
+const fk = JSON.parse(readFileSync(args.fk, 'utf8')).links.j2s7s300_link_7.position;
+const problems = [];
+const check = (ok, what) => { console.log(`${ok ? 'ok  ' : 'FAIL'} ${what}`); if (!ok) problems.push(what); };
+const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
+
+async function waitFor(page, expression, ms, what) {
+  try {
+    await page.waitForFunction(expression, { timeout: ms, polling: 100 });
+  } catch {
+    throw new Error(`timed out after ${ms} ms waiting for ${what}`);
+  }
+}
+
+const profile = mkdtempSync(join(tmpdir(), 'phri-viz-chromium-'));
+const browser = await puppeteer.launch({
+  executablePath: '/usr/bin/chromium',
+  headless: true,
+  args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
+    '--disable-background-networking', '--disable-component-update', '--disable-sync',
+    '--use-angle=swiftshader', '--enable-unsafe-swiftshader',  // WebGL on the CPU: no GPU here
+    `--user-data-dir=${profile}`, '--window-size=1400,900'],
+});
+try {
+  const page = await browser.newPage();
+  page.on('console', (m) => { if (m.type() === 'error' || m.type() === 'warning') console.log(`page ${m.type()}: ${m.text()}`); });
+  page.on('pageerror', (e) => problems.push(`page error: ${e.message}`));
+  await page.setViewport({ width: 1400, height: 900 });
+  await page.goto(args.url, { waitUntil: 'load' });
+  await waitFor(page, () => window.phriView && window.phriView.snapshots() >= 1 && window.phriView.link7Position() !== null,
+    20000, 'the snapshot and the URDF');
+
+  // Twice: the second play starts at the first's oldest utimes, so the page must start over.
+  for (const play of [1, 2]) {
+    const start = Date.now();
+    execFileSync('lcm-logplayer', ['--speed=2', `--lcm-url=${args['lcm-url']}`, args.log], { stdio: 'inherit' });
+    console.log(`play ${play}: ${((Date.now() - start) / 1000).toFixed(1)} s`);
+  }
+  const last = facts.last_arm;
+  await waitFor(page, (utime) => window.phriView.lastStatus()?.utime === utime, 5000, 'the last ARM_STATUS')
+    .catch((e) => problems.push(e.message));
+  await sleep(500);  // the last frames drawn
+
+  const shown = await page.evaluate(() => ({
+    status: window.phriView.lastStatus(),
+    link7: window.phriView.link7Position(),
+    theta: window.phriView.thetaShown(),
+    arrows: window.phriView.pushArrows(),
+    thetas: window.phriView.thetaCount(),
+  }));
+  check(shown.status?.utime === last.utime, `the page's arm is at the log's last ARM_STATUS (utime ${shown.status?.utime} vs ${last.utime})`);
+  check(shown.status && shown.status.q.every((v, i) => v === last.q[i]), 'with its joint angles');
+  const error = Math.hypot(...shown.link7.map((v, i) => v - fk[i]));
+  check(error <= 1e-3, `link 7 at [${shown.link7.map((v) => v.toFixed(4))}] m, phri fk [${fk.map((v) => v.toFixed(4))}]: ${(1e3 * error).toFixed(4)} mm ≤ 1 mm`);
+  const theta = facts.last_theta;
+  theta.features.forEach((name, i) => {
+    check(shown.theta[name] === theta.theta[i].toFixed(4), `θ̂ panel: ${name} = ${shown.theta[name]} (log's last THETA: ${theta.theta[i]})`);
+  });
+  check(shown.arrows === facts.pushes, `${shown.arrows} push arrows for ${facts.pushes} pushes in the log`);
+
+  // Not blank: the share of canvas pixels that differ from the background (0xf4f4f2).
+  const drawn = await page.evaluate(() => {
+    const gl = document.getElementById('scene');
+    const c = document.createElement('canvas');
+    c.width = gl.width; c.height = gl.height;
+    const ctx = c.getContext('2d');
+    ctx.drawImage(gl, 0, 0);
+    const d = ctx.getImageData(0, 0, c.width, c.height).data;
+    let differ = 0, red = 0;
+    for (let i = 0; i < d.length; i += 4) {
+      if (Math.abs(d[i] - 0xf4) + Math.abs(d[i + 1] - 0xf4) + Math.abs(d[i + 2] - 0xf2) > 30) ++differ;
+      if (d[i] > 180 && d[i + 1] < 90 && d[i + 2] < 80) ++red;  // the push arrows' colour
+    }
+    return { share: differ / (d.length / 4), red, width: c.width, height: c.height };
+  });
+  check(drawn.share > 0.05, `canvas ${drawn.width}×${drawn.height}: ${(100 * drawn.share).toFixed(1)} % drawn (> 5 %)`);
+  check(facts.pushes === 0 || drawn.red > 20, `push arrows visible (${drawn.red} arrow-red pixels)`);
+  await page.screenshot({ path: args.screenshot });
+  console.log(`screenshot: ${args.screenshot}`);
+} catch (e) {
+  problems.push(e.message);
+} finally {
+  await browser.close();
+  rmSync(profile, { recursive: true, force: true });
+}
+if (problems.length) {
+  console.log(`${problems.length} problem(s):\n${problems.join('\n')}`);
+  process.exit(1);
+}

@@ -1,0 +1,65 @@
+// phri-viz's page: one WebSocket to phri-viz (/ws), a snapshot on connecting, then frames.
+// window.phriView is what the page test (tests/integration/viz_page.mjs) reads back.
+import { Panels } from './panels.js';
+import { SceneView } from './scene_view.js';
+
+const view = new SceneView(document.getElementById('scene'));
+const panels = new Panels(document);
+const status = document.getElementById('status');
+let frames = 0, snapshots = 0, sceneReady = null;
+
+function showStatus(text) {
+  const arm = view.arm;
+  status.textContent = `${text}${arm ? ` · arm t = ${(arm.utime / 1e6).toFixed(2)} s, ${arm.mode}, plan ${arm.plan_id}` : ''}`;
+}
+
+async function onSnapshot(s) {
+  ++snapshots;
+  panels.reset();
+  view.clearPushes();
+  sceneReady = view.setScene(s.scene);
+  await sceneReady;
+  view.setArm(s.arm);
+  view.resetExecuted(s.executed);
+  view.setPlan(s.plan);
+  s.pushes.forEach((p) => view.setPush(p));
+  s.thetas.forEach((t) => panels.addTheta(t));
+  s.estimates.forEach((e) => panels.addEstimate(e));
+  s.health.forEach((h) => panels.setHealth(h));
+}
+
+const handlers = {
+  snapshot: onSnapshot,
+  reset: () => { panels.reset(); view.clearPushes(); view.resetExecuted([]); view.setPlan(null); },
+  arm: (f) => { view.setArm(f.arm); view.appendExecuted(f.executed); },
+  plan: (f) => view.setPlan(f.plan),
+  push: (f) => view.setPush(f.push),
+  theta: (f) => { panels.addTheta(f.theta); panels.drawPushes(); },
+  estimate: (f) => panels.addEstimate(f.estimate),
+  health: (f) => panels.setHealth(f.health),
+};
+
+function connect() {
+  const socket = new WebSocket(`${location.protocol === 'https:' ? 'wss' : 'ws'}://${location.host}/ws`);
+  let chain = Promise.resolve();  // frames in order, after the snapshot's URDF has loaded
+  socket.onopen = () => showStatus('connected');
+  socket.onmessage = (event) => {
+    const frame = JSON.parse(event.data);
+    chain = chain.then(() => handlers[frame.type]?.(frame)).then(() => { ++frames; showStatus('live'); })
+      .catch((e) => { console.error(e); showStatus(`error: ${e.message}`); });
+  };
+  socket.onclose = () => { showStatus('disconnected, retrying'); setTimeout(connect, 1000); };
+}
+connect();
+
+window.phriView = {
+  frames: () => frames,
+  snapshots: () => snapshots,
+  lastStatus: () => view.arm,
+  /// The task's feature-frame link (j2s7s300_link_7) where three.js and urdf-loader put it, m.
+  link7Position: () => view.linkPosition(view.frameLink),
+  linkPosition: (name) => view.linkPosition(name),
+  pushArrows: () => view.pushCount(),
+  thetaShown: () => panels.thetaShown(),
+  thetaCount: () => panels.thetas.length,
+};

@@ -1,0 +1,171 @@
+// The 3-D view: the arm from the task's URDF (collision primitives: the URDF has no meshes),
+// the scene objects, the plan and executed paths of the feature frame, one arrow per push.
+// Everything is in phri's world frame (z up), inside a group turned to three.js's y up.
+import * as THREE from 'three';
+import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
+import URDFLoader from 'urdf-loader';
+
+const ARROW_M_PER_N = 0.02;  // arrow length per newton of hand force, clamped below
+
+function line(color) {
+  const geometry = new THREE.BufferGeometry();
+  geometry.setAttribute('position', new THREE.Float32BufferAttribute([], 3));
+  return new THREE.Line(geometry, new THREE.LineBasicMaterial({ color }));
+}
+
+function setPoints(object, points) {
+  object.geometry.dispose();
+  object.geometry = new THREE.BufferGeometry();
+  object.geometry.setAttribute('position', new THREE.Float32BufferAttribute(points.flat(), 3));
+}
+
+function objectMesh(o) {
+  const solid = o.collision;
+  const material = new THREE.MeshStandardMaterial({
+    color: solid ? 0x8d8a83 : 0x6f9fd8, transparent: !solid, opacity: solid ? 1 : 0.35 });
+  let geometry;
+  if (o.shape === 'box') {
+    geometry = new THREE.BoxGeometry(2 * o.half_extents[0], 2 * o.half_extents[1], 2 * o.half_extents[2]);
+  } else if (o.shape === 'cylinder') {
+    geometry = new THREE.CylinderGeometry(o.radius, o.radius, o.length, 32).rotateX(Math.PI / 2);  // its z
+  } else if (o.shape === 'sphere') {
+    geometry = new THREE.SphereGeometry(o.radius, 24, 16);
+  } else {
+    geometry = new THREE.SphereGeometry(0.015, 8, 6);  // a point of interest
+  }
+  const mesh = new THREE.Mesh(geometry, material);
+  mesh.position.fromArray(o.position);
+  mesh.quaternion.fromArray(o.quaternion);
+  mesh.name = o.name;
+  return mesh;
+}
+
+export class SceneView {
+  constructor(canvas) {
+    this.canvas = canvas;
+    // preserveDrawingBuffer: the page test reads the canvas's pixels back.
+    this.renderer = new THREE.WebGLRenderer({ canvas, antialias: true, preserveDrawingBuffer: true });
+    this.renderer.setClearColor(0xf4f4f2);
+    this.scene = new THREE.Scene();
+    this.camera = new THREE.PerspectiveCamera(45, 1, 0.01, 50);
+    this.camera.position.set(0.9, 1.1, 1.6);
+    this.controls = new OrbitControls(this.camera, canvas);
+    this.controls.target.set(-0.3, 0.2, -0.2);
+    this.scene.add(new THREE.HemisphereLight(0xffffff, 0x777777, 2.0));
+    const sun = new THREE.DirectionalLight(0xffffff, 1.5);
+    sun.position.set(1, 3, 2);
+    this.scene.add(sun);
+    this.world = new THREE.Group();
+    this.world.rotation.x = -Math.PI / 2;  // phri's z up → three's y up
+    this.scene.add(this.world);
+    this.world.add(new THREE.AxesHelper(0.15));
+    this.objects = new THREE.Group();
+    this.arrows = new THREE.Group();
+    this.plan = line(0x1f6fd1);
+    this.executed = line(0x333333);
+    this.world.add(this.objects, this.arrows, this.plan, this.executed);
+    this.executedPoints = [];
+    this.robot = null;
+    this.urdf = null;
+    this.jointNames = [];
+    this.frameLink = null;
+    this.arm = null;
+    this.dirty = true;
+    this.controls.addEventListener('change', () => { this.dirty = true; });
+    const loop = () => { this.render(); requestAnimationFrame(loop); };
+    requestAnimationFrame(loop);
+  }
+
+  async setScene(scene) {
+    this.objects.clear();
+    for (const o of scene.objects) this.objects.add(objectMesh(o));
+    this.jointNames = scene.joint_names;
+    this.frameLink = scene.feature_frame;
+    if (this.urdf !== scene.urdf) {
+      this.urdf = scene.urdf;
+      const loader = new URDFLoader();
+      loader.parseCollision = true;  // the only geometry this URDF has
+      const robot = await loader.loadAsync(scene.urdf);
+      const material = new THREE.MeshStandardMaterial({ color: 0xe08a2c, roughness: 0.6 });
+      robot.traverse((c) => {
+        if (c.isURDFCollider) c.visible = true;
+        if (c.isMesh) c.material = material;
+        if (c.isURDFJoint) c.ignoreLimits = true;  // show what the arm reports, as phri's FK computes it
+      });
+      if (this.robot) this.world.remove(this.robot);
+      this.robot = robot;
+      this.world.add(robot);
+    }
+    if (this.arm) this.setArm(this.arm);
+    this.dirty = true;
+  }
+
+  setArm(arm) {
+    this.arm = arm;
+    if (this.robot && arm) {
+      this.jointNames.forEach((name, i) => this.robot.setJointValue(name, arm.q[i]));
+    }
+    this.dirty = true;
+  }
+
+  setPlan(plan) {
+    setPoints(this.plan, plan ? plan.path : []);
+    this.dirty = true;
+  }
+
+  resetExecuted(points) {
+    this.executedPoints = points.slice();
+    setPoints(this.executed, this.executedPoints);
+    this.dirty = true;
+  }
+
+  appendExecuted(points) {
+    if (!points.length) return;
+    this.executedPoints.push(...points);
+    setPoints(this.executed, this.executedPoints);
+    this.dirty = true;
+  }
+
+  setPush(push) {
+    const old = this.arrows.getObjectByName(`push-${push.seq}`);
+    if (old) this.arrows.remove(old);
+    const force = new THREE.Vector3().fromArray(push.force);
+    const newtons = force.length();
+    if (newtons === 0) force.set(0, 0, 1);
+    const length = Math.min(0.4, Math.max(0.06, ARROW_M_PER_N * newtons));
+    const arrow = new THREE.ArrowHelper(force.normalize(), new THREE.Vector3().fromArray(push.origin), length,
+      0xd1341f, 0.05, 0.03);
+    arrow.name = `push-${push.seq}`;
+    this.arrows.add(arrow);
+    this.dirty = true;
+  }
+
+  clearPushes() {
+    this.arrows.clear();
+    this.dirty = true;
+  }
+
+  pushCount() { return this.arrows.children.length; }
+
+  /// The feature-frame link's origin in phri's world frame, as three.js places it (m).
+  linkPosition(name) {
+    if (!this.robot || !this.robot.links[name]) return null;
+    this.scene.updateMatrixWorld(true);
+    const p = this.robot.links[name].getWorldPosition(new THREE.Vector3());
+    this.world.worldToLocal(p);
+    return [p.x, p.y, p.z];
+  }
+
+  render() {
+    const w = this.canvas.clientWidth, h = this.canvas.clientHeight;
+    if (this.canvas.width !== w || this.canvas.height !== h) {
+      this.renderer.setSize(w, h, false);
+      this.camera.aspect = w / Math.max(1, h);
+      this.camera.updateProjectionMatrix();
+      this.dirty = true;
+    }
+    if (!this.dirty) return;
+    this.dirty = false;
+    this.renderer.render(this.scene, this.camera);
+  }
+}
