@@ -18,9 +18,9 @@ const problems = [];
 const check = (ok, what) => { console.log(`${ok ? 'ok  ' : 'FAIL'} ${what}`); if (!ok) problems.push(what); };
 const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
 
-async function waitFor(page, expression, ms, what) {
+async function waitFor(page, expression, ms, what, ...args) {
   try {
-    await page.waitForFunction(expression, { timeout: ms, polling: 100 });
+    await page.waitForFunction(expression, { timeout: ms, polling: 100 }, ...args);
   } catch {
     throw new Error(`timed out after ${ms} ms waiting for ${what}`);
   }
@@ -51,7 +51,7 @@ try {
     console.log(`play ${play}: ${((Date.now() - start) / 1000).toFixed(1)} s`);
   }
   const last = facts.last_arm;
-  await waitFor(page, (utime) => window.phriView.lastStatus()?.utime === utime, 5000, 'the last ARM_STATUS')
+  await waitFor(page, (utime) => window.phriView.lastStatus()?.utime === utime, 5000, 'the last ARM_STATUS', last.utime)
     .catch((e) => problems.push(e.message));
   await sleep(500);  // the last frames drawn
 
@@ -60,12 +60,19 @@ try {
     link7: window.phriView.link7Position(),
     theta: window.phriView.thetaShown(),
     arrows: window.phriView.pushArrows(),
+    executed: window.phriView.lastExecuted(),
     thetas: window.phriView.thetaCount(),
+    snapshots: window.phriView.snapshots(),
+    frames: window.phriView.frames(),
   }));
+  console.log(`the page took ${shown.frames} frames, ${shown.snapshots} of them snapshots`);
   check(shown.status?.utime === last.utime, `the page's arm is at the log's last ARM_STATUS (utime ${shown.status?.utime} vs ${last.utime})`);
   check(shown.status && shown.status.q.every((v, i) => v === last.q[i]), 'with its joint angles');
   const error = Math.hypot(...shown.link7.map((v, i) => v - fk[i]));
   check(error <= 1e-3, `link 7 at [${shown.link7.map((v) => v.toFixed(4))}] m, phri fk [${fk.map((v) => v.toFixed(4))}]: ${(1e3 * error).toFixed(4)} mm ≤ 1 mm`);
+  // The executed path (phri's FK in phri-viz, one point per 0.05 s of arm time) ends at the arm.
+  const gap = shown.executed ? Math.hypot(...shown.executed.map((v, i) => v - shown.link7[i])) : Infinity;
+  check(gap <= 0.02, `the executed path ends ${(1e3 * gap).toFixed(1)} mm from link 7 (≤ 20 mm)`);
   const theta = facts.last_theta;
   theta.features.forEach((name, i) => {
     check(shown.theta[name] === theta.theta[i].toFixed(4), `θ̂ panel: ${name} = ${shown.theta[name]} (log's last THETA: ${theta.theta[i]})`);

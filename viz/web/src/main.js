@@ -10,7 +10,9 @@ let frames = 0, snapshots = 0, sceneReady = null;
 
 function showStatus(text) {
   const arm = view.arm;
-  status.textContent = `${text}${arm ? ` · arm t = ${(arm.utime / 1e6).toFixed(2)} s, ${arm.mode}, plan ${arm.plan_id}` : ''}`;
+  // The driver's clock (µs since the epoch; a replay shows the recorded run's times).
+  const clock = arm ? new Date(arm.utime / 1000).toISOString().slice(11, 23) : '';
+  status.textContent = `${text}${arm ? ` · arm clock ${clock}, ${arm.mode}, plan ${arm.plan_id}` : ''}`;
 }
 
 async function onSnapshot(s) {
@@ -60,6 +62,7 @@ window.phriView = {
   link7Position: () => view.linkPosition(view.frameLink),
   linkPosition: (name) => view.linkPosition(name),
   pushArrows: () => view.pushCount(),
+  lastExecuted: () => view.lastExecuted(),
   thetaShown: () => panels.thetaShown(),
   thetaCount: () => panels.thetas.length,
 };

@@ -79,8 +79,10 @@ export class Panels {
     const w = this.chart.width, h = this.chart.height, pad = 28;
     c.clearRect(0, 0, w, h);
     if (this.thetas.length === 0) return;
-    const t0 = this.thetas[0].utime;
-    const xs = this.thetas.map((t) => (t.utime - t0) / 1e6);
+    // The initial θ̂ has no push behind it (utime 0): it starts the chart at the first push's time.
+    const timed = this.thetas.filter((t) => t.utime > 0);
+    const t0 = timed.length ? timed[0].utime : 0;
+    const xs = this.thetas.map((t) => Math.max(0, (t.utime - t0) / 1e6));
     const values = this.thetas.flatMap((t) => t.theta);
     let lo = Math.min(0, ...values), hi = Math.max(0, ...values);
     if (hi - lo < 1e-9) hi = lo + 1;
@@ -90,7 +92,7 @@ export class Panels {
     c.beginPath(); c.moveTo(pad, Y(0)); c.lineTo(w - 6, Y(0)); c.stroke();
     c.fillStyle = '#555'; c.font = '10px sans-serif';
     c.fillText(hi.toFixed(2), 0, Y(hi) + 8); c.fillText(lo.toFixed(2), 0, Y(lo));
-    c.fillText(`arm time, s (0 – ${tMax.toFixed(0)})`, pad, h - 2);
+    c.fillText(`arm time since the first push, s (0 – ${tMax.toFixed(1)})`, pad, h - 2);
     const names = this.thetas[this.thetas.length - 1].features;
     // θ̂ holds between changes: a step line per feature of the latest THETA.
     names.forEach((name, i) => {

@@ -22,7 +22,7 @@ function setPoints(object, points) {
 function objectMesh(o) {
   const solid = o.collision;
   const material = new THREE.MeshStandardMaterial({
-    color: solid ? 0x8d8a83 : 0x6f9fd8, transparent: !solid, opacity: solid ? 1 : 0.35 });
+    color: solid ? 0x8d8a83 : 0x6f9fd8, transparent: !solid, opacity: solid ? 1 : 0.15, depthWrite: solid });
   let geometry;
   if (o.shape === 'box') {
     geometry = new THREE.BoxGeometry(2 * o.half_extents[0], 2 * o.half_extents[1], 2 * o.half_extents[2]);
@@ -48,9 +48,10 @@ export class SceneView {
     this.renderer.setClearColor(0xf4f4f2);
     this.scene = new THREE.Scene();
     this.camera = new THREE.PerspectiveCamera(45, 1, 0.01, 50);
-    this.camera.position.set(0.9, 1.1, 1.6);
+    // From beside the table, opposite the person (three.js (x, y, z) is phri's (x, z, −y)).
+    this.camera.position.set(0.7, 1.0, -1.5);
     this.controls = new OrbitControls(this.camera, canvas);
-    this.controls.target.set(-0.3, 0.2, -0.2);
+    this.controls.target.set(-0.35, 0.1, 0.0);
     this.scene.add(new THREE.HemisphereLight(0xffffff, 0x777777, 2.0));
     const sun = new THREE.DirectionalLight(0xffffff, 1.5);
     sun.position.set(1, 3, 2);
@@ -146,6 +147,8 @@ export class SceneView {
   }
 
   pushCount() { return this.arrows.children.length; }
+
+  lastExecuted() { return this.executedPoints[this.executedPoints.length - 1] ?? null; }
 
   /// The feature-frame link's origin in phri's world frame, as three.js places it (m).
   linkPosition(name) {
