@@ -73,6 +73,9 @@ phri_script_test(lcm_spy_types 60)
 # run recorded by deploy/run-system.sh and played twice in a private namespace.
 add_executable(viz_log_facts integration/viz_log_facts.cpp)
 target_link_libraries(viz_log_facts PRIVATE phri::common)
+add_executable(viz_bad_publisher integration/viz_bad_publisher.cpp)
+target_link_libraries(viz_bad_publisher PRIVATE phri::common)
+add_dependencies(viz_log_facts viz_bad_publisher)
 add_dependencies(viz_log_facts phri-viz phri phri-launch phri-arm-sim phri-torque-monitor phri-human-sim
                  phri-beta-estimator phri-theta-learner phri-planner)
 phri_script_test(viz_page 120)

@@ -3,6 +3,8 @@
 #include <Eigen/QR>
 #include <cmath>
 
+#include <phri/util/error.hpp>
+
 namespace phri::viz {
 namespace {
 
@@ -66,10 +68,6 @@ void ViewState::reset() {
   health_.clear();
 }
 
-bool ViewState::rewound(int64_t utime) const {
-  return arm_ && static_cast<double>(arm_->utime - utime) > 1e6 * options_.rewind;
-}
-
 template <class T>
 void ViewState::keep(std::deque<T>& history, T entry) const {
   history.push_back(std::move(entry));
@@ -78,7 +76,8 @@ void ViewState::keep(std::deque<T>& history, T entry) const {
 
 ViewState::Frames ViewState::onArmStatus(const ArmStatus& status) {
   Frames frames;
-  if (rewound(status.utime)) {
+  if (const auto why = clock_.admit(status.utime)) throw InputError("utime " + std::to_string(status.utime), *why);
+  if (clock_.jumped()) {
     reset();
     frames.push_back({{"type", "reset"}, {"utime", status.utime}});
   }

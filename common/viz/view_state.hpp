@@ -23,6 +23,7 @@
 #include <phri/messages/theta.hpp>
 #include <phri/task/task_file.hpp>
 #include <phri/util/schema.hpp>
+#include <phri/util/utime_gate.hpp>
 
 namespace phri::viz {
 
@@ -31,7 +32,6 @@ struct ViewOptions {
   int max_executed_points = 20000;  ///< the oldest go first (at 0.05 s: 1000 s of motion)
   double plan_spacing = 0.1;        ///< s between the plan path's points
   int max_history = 2000;           ///< θ̂ changes, pushes and estimates kept for a new page
-  double rewind = 1.0;              ///< s: an ARM_STATUS this much older than the last starts over
 
   template <class V>
   void visit(V& v) {
@@ -39,7 +39,6 @@ struct ViewOptions {
     v("max_executed_points", max_executed_points, schema::atLeast(2));
     v("plan_spacing", plan_spacing, schema::positive());
     v("max_history", max_history, schema::atLeast(1));
-    v("rewind", rewind, schema::positive());
   }
 };
 
@@ -50,8 +49,10 @@ class ViewState {
   ViewState(const Task& task, std::string urdf_url, ViewOptions options = {});
 
   /// Updates the arm and the executed path; the arm's frame waits for takeArmFrame() (the
-  /// service throttles it). Returns {"type": "reset"} when the status is older than the last by
-  /// more than `rewind` (a replay started again): everything before it is forgotten.
+  /// service throttles it). Statuses pass a UtimeGate, as in the other services: a repeat, an
+  /// older or a far-future utime throws InputError (the service drops it); a new timeline the
+  /// gate follows (a replay started again, a restarted driver) returns {"type": "reset"} and
+  /// everything before it is forgotten.
   Frames onArmStatus(const ArmStatus& status);
   Frames onPlan(const TimedPlan& plan);
   /// One arrow per push (seq): at the feature frame, the force there that best explains u_H.
@@ -74,7 +75,6 @@ class ViewState {
 
  private:
   void reset();
-  bool rewound(int64_t utime) const;
   nlohmann::json armJson() const;
   template <class T>
   void keep(std::deque<T>& history, T entry) const;
@@ -83,6 +83,7 @@ class ViewState {
   std::string urdf_url_;
   ViewOptions options_;
   TrajectoryKinematics kinematics_;
+  UtimeGate clock_;
   std::optional<ArmStatus> arm_;
   bool arm_pending_ = false;
   std::vector<std::array<double, 3>> executed_;

@@ -13,4 +13,3 @@ view:
   max_executed_points: 20000
   plan_spacing: 0.1           # s between points of the plan's feature-frame path
   max_history: 2000           # θ̂ changes, estimates and pushes a newly opened page gets
-  rewind: 1.0                 # s: an ARM_STATUS this much older than the last (a replay restarted) clears the view

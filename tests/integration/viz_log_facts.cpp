@@ -1,6 +1,7 @@
 // Test helper for tests/integration/viz_page.sh: what phri-viz's page must show after a log
 // has been played, read from the log with phri's own reader. Prints JSON: the last ARM_STATUS
-// (utime, q), the number of pushes (distinct INTERACTION seqs), the last THETA.
+// (utime, q), the number of pushes (distinct INTERACTION seqs), the last THETA and the number
+// of θ̂ changes (THETAs with a new seq).
 //   viz_log_facts LOG DOF
 #include <cstdio>
 #include <cstdlib>
@@ -22,11 +23,17 @@ int main(int argc, char** argv) {
     if (log.arm.empty() || log.thetas.empty()) throw phri::InputError(argv[1], "no ARM_STATUS or no THETA");
     std::set<int64_t> pushes;
     for (const auto& e : log.interactions) pushes.insert(e.seq);
+    int64_t theta_changes = 0, last_seq = -1;  // what a page keeps: a THETA whose seq is new
+    for (const auto& t : log.thetas) {
+      if (t.seq != last_seq) ++theta_changes;
+      last_seq = t.seq;
+    }
     const phri::ArmStatus& arm = log.arm.back();
     const phri::ThetaState& theta = log.thetas.back();
     const nlohmann::json out = {
         {"last_arm", {{"utime", arm.utime}, {"q", std::vector<double>(arm.q.data(), arm.q.data() + arm.q.size())}}},
         {"pushes", pushes.size()},
+        {"theta_changes", theta_changes},
         {"last_theta",
          {{"seq", theta.seq},
           {"features", theta.features},

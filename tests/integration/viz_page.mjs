@@ -1,17 +1,17 @@
 // Drives phri-viz's page in Debian's chromium (headless) with puppeteer-core, for viz_page.sh:
 // opens the page, plays the log twice with lcm-logplayer, then checks what the page shows
 // against the log (--facts, from viz_log_facts) and phri fk (--fk). Exit 0 when all hold.
-import { execFileSync } from 'node:child_process';
+import { execFileSync, spawn } from 'node:child_process';
 import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import { tmpdir } from 'node:os';
-import { join } from 'node:path';
+import { join, resolve } from 'node:path';
 import { parseArgs } from 'node:util';
 
 const { values: args } = parseArgs({
-  options: Object.fromEntries(['modules', 'url', 'log', 'lcm-url', 'facts', 'fk', 'screenshot'].map((k) => [k, { type: 'string' }])),
+  options: Object.fromEntries(['modules', 'url', 'log', 'lcm-url', 'facts', 'fk', 'screenshot', 'bad-publisher'].map((k) => [k, { type: 'string' }])),
 });
-const puppeteer = createRequire(join(args.modules, 'noop.js'))('puppeteer-core');
+const puppeteer = createRequire(join(resolve(args.modules), 'noop.js'))('puppeteer-core');
 const facts = JSON.parse(readFileSync(args.facts, 'utf8'));
 const fk = JSON.parse(readFileSync(args.fk, 'utf8')).links.j2s7s300_link_7.position;
 const problems = [];
@@ -45,11 +45,21 @@ try {
     20000, 'the snapshot and the URDF');
 
   // Twice: the second play starts at the first's oldest utimes, so the page must start over.
+  // During the second, malformed messages on every channel: refused, they must change nothing.
+  let bad = null;
   for (const play of [1, 2]) {
     const start = Date.now();
+    if (play === 2) {
+      const child = spawn(args['bad-publisher'], [args['lcm-url']], { stdio: ['ignore', 'pipe', 'inherit'] });
+      let out = '';
+      child.stdout.on('data', (d) => { out += d; });
+      bad = new Promise((done) => child.on('close', (code) => done({ code, out })));
+    }
     execFileSync('lcm-logplayer', ['--speed=2', `--lcm-url=${args['lcm-url']}`, args.log], { stdio: 'inherit' });
     console.log(`play ${play}: ${((Date.now() - start) / 1000).toFixed(1)} s`);
   }
+  const published = await bad;
+  check(published.code === 0, `malformed messages sent: ${published.out.trim().split('\n').join(', ')}`);
   const last = facts.last_arm;
   await waitFor(page, (utime) => window.phriView.lastStatus()?.utime === utime, 5000, 'the last ARM_STATUS', last.utime)
     .catch((e) => problems.push(e.message));
@@ -63,6 +73,7 @@ try {
     executed: window.phriView.lastExecuted(),
     thetas: window.phriView.thetaCount(),
     snapshots: window.phriView.snapshots(),
+    resets: window.phriView.resets(),
     frames: window.phriView.frames(),
   }));
   console.log(`the page took ${shown.frames} frames, ${shown.snapshots} of them snapshots`);
@@ -77,6 +88,8 @@ try {
   theta.features.forEach((name, i) => {
     check(shown.theta[name] === theta.theta[i].toFixed(4), `θ̂ panel: ${name} = ${shown.theta[name]} (log's last THETA: ${theta.theta[i]})`);
   });
+  check(shown.resets >= 1, `the second play reset the view (${shown.resets} reset(s))`);
+  check(shown.thetas === facts.theta_changes, `θ̂ history of ${shown.thetas} changes, the log's ${facts.theta_changes}: the run shown once`);
   check(shown.arrows === facts.pushes, `${shown.arrows} push arrows for ${facts.pushes} pushes in the log`);
 
   // Not blank: the share of canvas pixels that differ from the background (0xf4f4f2).

@@ -5,7 +5,8 @@
 # puppeteer-core) opens it, and lcm-logplayer plays the run twice: the second play starts at
 # older utimes, so the page must reset and show the run once. The page must show the last
 # ARM_STATUS with link 7 where phri fk puts it (1 mm), the last THETA in its θ̂ panel, one
-# arrow per push, and a canvas that is not blank. Screenshot: BUILD/tests/viz_page/page.png.
+# arrow per push, and a canvas that is not blank; malformed messages sent during the second
+# play are each dropped with one warning line and change nothing. Screenshot: BUILD/tests/viz_page/page.png.
 # Usage: viz_page.sh BUILD SOURCE
 set -euo pipefail
 build=$1 source=$2
@@ -37,6 +38,26 @@ for _ in $(seq 50); do grep -q "page at" "$work/viz.log" && break; sleep 0.1; do
 grep -q "page at http://127.0.0.1:$port/" "$work/viz.log" || { cat "$work/viz.log"; fail "phri-viz did not start"; }
 node "$source/tests/integration/viz_page.mjs" --modules "$build/viz/web/node_modules" --url "http://127.0.0.1:$port/" \
   --log "$VIZ_LOG" --lcm-url "$url" --facts "$work/facts.json" --fk "$work/fk.json" --screenshot "$out/page.png" \
+  --bad-publisher "$build/tests/viz_bad_publisher" \
   || { echo "--- phri-viz"; cat "$work/viz.log"; fail "the page"; }
-! grep -E "\] (warning|error) " "$work/viz.log" || fail "phri-viz warned on a good log (above)"
+# Each malformed message dropped with one line naming its channel and why; nothing else warned
+# about but the replay's restart (older utimes dropped until the clock gate follows them).
+while IFS='|' read -r channel why; do
+  grep -q "warning dropped ([0-9]* so far on $channel): .*$why" "$work/viz.log" ||
+    { cat "$work/viz.log"; fail "no drop of '$why' logged on $channel"; }
+done <<'EXPECTED'
+ARM_STATUS|q is not finite
+ARM_STATUS|unknown mode 9
+ARM_STATUS|utime
+TRAJECTORY|non-finite waypoint value
+TRAJECTORY|times must strictly increase
+INTERACTION|u_h is not finite
+INTERACTION|unknown phase 7
+BETA_ESTIMATE|non-finite or negative value
+THETA|θ̂ is not finite
+THETA|p_sequential of 'table' is not strictly inside
+HEARTBEAT|name has 0 characters
+HEARTBEAT|unknown state 9
+EXPECTED
+! grep -E "\] (warning|error) " "$work/viz.log" | grep -v "warning dropped (" || fail "phri-viz warned about more than the malformed messages (above)"
 echo "viz page: ok ($out/page.png)"

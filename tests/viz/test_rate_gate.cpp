@@ -8,7 +8,7 @@ namespace {
 
 using namespace std::chrono_literals;
 
-TEST(RateGate, OpensAtMostOncePerPeriod) {
+TEST(VizRateGate, OpensAtMostOncePerPeriod) {
   RateGate gate(30.0);
   const auto t0 = RateGate::Clock::time_point{} + 1h;
   int opened = 0;
@@ -18,12 +18,12 @@ TEST(RateGate, OpensAtMostOncePerPeriod) {
   EXPECT_FALSE(gate.open(t0 + 2s + 30ms));
 }
 
-TEST(RateGate, RefusesRatesOutOfRange) {
+TEST(VizRateGate, RefusesRatesOutOfRange) {
   EXPECT_THROW(RateGate(0.0), InputError);
   EXPECT_THROW(RateGate(-1.0), InputError);
 }
 
-TEST(ClientQueue, DropsTheOldestWhenFull) {
+TEST(VizClientQueue, DropsTheOldestWhenFull) {
   ClientQueue queue(3);
   for (int i = 0; i < 5; ++i) EXPECT_EQ(queue.push(std::make_shared<const std::string>(std::to_string(i))), i >= 3);
   EXPECT_EQ(queue.size(), 3u);

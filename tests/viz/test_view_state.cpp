@@ -14,14 +14,14 @@ namespace {
 
 using nlohmann::json;
 
-class ViewStateTest : public ::testing::Test {
+class VizViewState : public ::testing::Test {
  protected:
   Task task = loadTask(test::sourcePath("deploy/tasks/study.yaml"));
   viz::ViewState state{task, "/robot.urdf"};
   ArmStatus at(int64_t utime) const { return test::sample(utime, task.start); }
 };
 
-TEST_F(ViewStateTest, SnapshotDescribesTheTaskScene) {
+TEST_F(VizViewState, SnapshotDescribesTheTaskScene) {
   const json s = state.snapshot();
   EXPECT_EQ(s["type"], "snapshot");
   EXPECT_EQ(s["scene"]["urdf"], "/robot.urdf");
@@ -37,7 +37,7 @@ TEST_F(ViewStateTest, SnapshotDescribesTheTaskScene) {
   EXPECT_TRUE(s["arm"].is_null());
 }
 
-TEST_F(ViewStateTest, ArmFrameCarriesTheLatestStatusAndTheNewExecutedPoints) {
+TEST_F(VizViewState, ArmFrameCarriesTheLatestStatusAndTheNewExecutedPoints) {
   EXPECT_FALSE(state.armPending());
   for (int i = 0; i < 10; ++i) state.onArmStatus(at(10'000 * i));  // 0.09 s at 100 Hz
   ASSERT_TRUE(state.armPending());
@@ -54,21 +54,32 @@ TEST_F(ViewStateTest, ArmFrameCarriesTheLatestStatusAndTheNewExecutedPoints) {
   EXPECT_EQ(state.snapshot()["executed"].size(), 3u);
 }
 
-TEST_F(ViewStateTest, AnOlderStatusBeyondTheRewindResetsEverything) {
+TEST_F(VizViewState, ANewTimelineResetsEverythingAndABadUtimeIsRefused) {
   state.onArmStatus(at(50'000'000));
   state.onTheta(ThetaState{});
   state.onPlan(TimedPlan{1, 0, task.straightLine()});
-  EXPECT_TRUE(state.onArmStatus(at(49'500'000)).empty());  // 0.5 s back: reordering, not a replay
-  const auto frames = state.onArmStatus(at(1'000'000));   // a replay started again
+  // One status an hour ahead, a repeat, one from the past: refused, nothing forgotten.
+  test::expectInputError([&] { state.onArmStatus(at(50'000'000 + 3'600'000'000)); }, "utime", "");
+  test::expectInputError([&] { state.onArmStatus(at(50'000'000)); }, "utime", "");
+  test::expectInputError([&] { state.onArmStatus(at(49'990'000)); }, "utime", "");
+  EXPECT_EQ(state.snapshot()["thetas"].size(), 1u);
+  // A replay started again: older statuses that agree with each other are a new timeline.
+  viz::ViewState::Frames frames;
+  for (int i = 0; i < 5 && frames.empty(); ++i) {
+    try {
+      frames = state.onArmStatus(at(1'000'000 + 10'000 * i));
+    } catch (const InputError&) {  // until the gate has seen enough of the new timeline
+    }
+  }
   ASSERT_EQ(frames.size(), 1u);
   EXPECT_EQ(frames[0]["type"], "reset");
   const json s = state.snapshot();
   EXPECT_TRUE(s["thetas"].empty());
   EXPECT_TRUE(s["plan"].is_null());
-  EXPECT_EQ(s["arm"]["utime"], 1'000'000);
+  EXPECT_LT(s["arm"]["utime"].get<int64_t>(), 1'100'000);
 }
 
-TEST_F(ViewStateTest, PlanPathIsTheFeatureFrameAlongThePlan) {
+TEST_F(VizViewState, PlanPathIsTheFeatureFrameAlongThePlan) {
   const Trajectory line = task.straightLine();
   const auto frames = state.onPlan(TimedPlan{7, 123, line});
   ASSERT_EQ(frames.size(), 1u);
@@ -83,7 +94,7 @@ TEST_F(ViewStateTest, PlanPathIsTheFeatureFrameAlongThePlan) {
   }
 }
 
-TEST_F(ViewStateTest, OneArrowPerPushAtItsPeakWithTheForceThatExplainsIt) {
+TEST_F(VizViewState, OneArrowPerPushAtItsPeakWithTheForceThatExplainsIt) {
   ForwardKinematics fk(*task.robot);
   fk.update(task.start);
   Jacobian j;
@@ -112,7 +123,7 @@ TEST_F(ViewStateTest, OneArrowPerPushAtItsPeakWithTheForceThatExplainsIt) {
   EXPECT_EQ(state.snapshot()["pushes"].size(), 2u);
 }
 
-TEST_F(ViewStateTest, ThetaOnlyWhenItChangesAndNaNAsNull) {
+TEST_F(VizViewState, ThetaOnlyWhenItChangesAndNaNAsNull) {
   ThetaState t;
   t.seq = 1;
   t.features = {"table"};
@@ -128,7 +139,7 @@ TEST_F(ViewStateTest, ThetaOnlyWhenItChangesAndNaNAsNull) {
   EXPECT_EQ(state.snapshot()["thetas"].size(), 2u);
 }
 
-TEST_F(ViewStateTest, HistoryIsBounded) {
+TEST_F(VizViewState, HistoryIsBounded) {
   viz::ViewOptions options;
   options.max_history = 3;
   options.max_executed_points = 10;
@@ -150,7 +161,7 @@ TEST_F(ViewStateTest, HistoryIsBounded) {
   EXPECT_LE(s["executed"].size(), 10u);
 }
 
-TEST_F(ViewStateTest, HealthKeepsTheLatestBeatPerService) {
+TEST_F(VizViewState, HealthKeepsTheLatestBeatPerService) {
   ServiceHeartbeat h;
   h.name = "phri-planner";
   h.state = ServiceHeartbeat::State::kRunning;

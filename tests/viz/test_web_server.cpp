@@ -22,7 +22,7 @@ namespace websocket = beast::websocket;
 using tcp = asio::ip::tcp;
 using Clock = std::chrono::steady_clock;
 
-class WebServerTest : public ::testing::Test {
+class VizWebServer : public ::testing::Test {
  protected:
   void SetUp() override {
     root = std::filesystem::temp_directory_path() / ("phri_viz_test_" + std::to_string(::getpid()));
@@ -82,7 +82,7 @@ class WebServerTest : public ::testing::Test {
   std::unique_ptr<WebServer> server;
 };
 
-TEST_F(WebServerTest, ServesThePageAndTheNamedFilesOnly) {
+TEST_F(VizWebServer, ServesThePageAndTheNamedFilesOnly) {
   auto index = get("/");
   EXPECT_EQ(index.result(), http::status::ok);
   EXPECT_EQ(index.body(), "<html>phri</html>");
@@ -95,7 +95,7 @@ TEST_F(WebServerTest, ServesThePageAndTheNamedFilesOnly) {
   EXPECT_EQ(get("/robot_file.urdf").result(), http::status::ok);  // under the root
 }
 
-TEST_F(WebServerTest, APageGetsItsSnapshotThenTheBroadcastsInOrder) {
+TEST_F(VizWebServer, APageGetsItsSnapshotThenTheBroadcastsInOrder) {
   auto ws = page();
   const auto ids = joined(1);
   ASSERT_EQ(ids.size(), 1u);
@@ -107,7 +107,7 @@ TEST_F(WebServerTest, APageGetsItsSnapshotThenTheBroadcastsInOrder) {
   EXPECT_EQ(server->stats().pages, 1);
 }
 
-TEST_F(WebServerTest, ASlowPageNeverHoldsUpTheCallerAndIsResyncedAfterDrops) {
+TEST_F(VizWebServer, ASlowPageNeverHoldsUpTheCallerAndIsResyncedAfterDrops) {
   auto slow = page();  // connects, never reads
   auto ids = joined(1);
   ASSERT_EQ(ids.size(), 1u);
@@ -132,7 +132,7 @@ TEST_F(WebServerTest, ASlowPageNeverHoldsUpTheCallerAndIsResyncedAfterDrops) {
   EXPECT_EQ(again[0], ids[0]);
 }
 
-TEST_F(WebServerTest, AClosedPageIsForgotten) {
+TEST_F(VizWebServer, AClosedPageIsForgotten) {
   {
     auto ws = page();
     const auto ids = joined(1);
@@ -147,7 +147,7 @@ TEST_F(WebServerTest, AClosedPageIsForgotten) {
   EXPECT_EQ(server->stats().pages, 0);
 }
 
-TEST(WebServer, BindsLoopbackByDefaultAndRefusesBadAddresses) {
+TEST(VizWebServerOptions, BindsLoopbackByDefaultAndRefusesBadAddresses) {
   EXPECT_EQ(ServerOptions{}.bind_address, "127.0.0.1");
   EXPECT_THROW(checkBindAddress("localhost", "bind_address"), InputError);
   EXPECT_THROW(checkBindAddress("300.1.1.1", "bind_address"), InputError);

@@ -6,7 +6,7 @@ import { SceneView } from './scene_view.js';
 const view = new SceneView(document.getElementById('scene'));
 const panels = new Panels(document);
 const status = document.getElementById('status');
-let frames = 0, snapshots = 0, sceneReady = null;
+let frames = 0, snapshots = 0, resets = 0, sceneReady = null;
 
 function showStatus(text) {
   const arm = view.arm;
@@ -32,7 +32,7 @@ async function onSnapshot(s) {
 
 const handlers = {
   snapshot: onSnapshot,
-  reset: () => { panels.reset(); view.clearPushes(); view.resetExecuted([]); view.setPlan(null); },
+  reset: () => { ++resets; panels.reset(); view.clearPushes(); view.resetExecuted([]); view.setPlan(null); },
   arm: (f) => { view.setArm(f.arm); view.appendExecuted(f.executed); },
   plan: (f) => view.setPlan(f.plan),
   push: (f) => view.setPush(f.push),
@@ -57,6 +57,7 @@ connect();
 window.phriView = {
   frames: () => frames,
   snapshots: () => snapshots,
+  resets: () => resets,
   lastStatus: () => view.arm,
   /// The task's feature-frame link (j2s7s300_link_7) where three.js and urdf-loader put it, m.
   link7Position: () => view.linkPosition(view.frameLink),
