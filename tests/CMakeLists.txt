@@ -31,9 +31,10 @@ target_compile_definitions(test_services PRIVATE
   PHRI_THETA_LEARNER="$<TARGET_FILE:phri-theta-learner>"
   PHRI_PLANNER="$<TARGET_FILE:phri-planner>"
   PHRI_LCM_BRIDGE="$<TARGET_FILE:phri-lcm-bridge>"
+  PHRI_VIZ="$<TARGET_FILE:phri-viz>"
   PHRI_LAUNCH="$<TARGET_FILE:phri-launch>")
 add_dependencies(test_services phri-arm-sim phri-torque-monitor phri-human-sim phri-beta-estimator
-                 phri-theta-learner phri-planner phri-launch phri-lcm-bridge)
+                 phri-theta-learner phri-planner phri-launch phri-lcm-bridge phri-viz)
 
 # `cmake --install` + find_package(phri) from another project.
 add_test(NAME package.find_package_and_link

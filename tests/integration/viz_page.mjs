@@ -75,8 +75,9 @@ try {
     snapshots: window.phriView.snapshots(),
     resets: window.phriView.resets(),
     frames: window.phriView.frames(),
+    software: window.phriView.softwareRendering(),
   }));
-  console.log(`the page took ${shown.frames} frames, ${shown.snapshots} of them snapshots`);
+  console.log(`the page took ${shown.frames} frames, ${shown.snapshots} of them snapshots; WebGL ${shown.software ? 'on the CPU' : 'on a GPU'}`);
   check(shown.status?.utime === last.utime, `the page's arm is at the log's last ARM_STATUS (utime ${shown.status?.utime} vs ${last.utime})`);
   check(shown.status && shown.status.q.every((v, i) => v === last.q[i]), 'with its joint angles');
   const error = Math.hypot(...shown.link7.map((v, i) => v - fk[i]));

@@ -64,6 +64,7 @@ window.phriView = {
   linkPosition: (name) => view.linkPosition(name),
   pushArrows: () => view.pushCount(),
   lastExecuted: () => view.lastExecuted(),
+  softwareRendering: () => view.software,
   thetaShown: () => panels.thetaShown(),
   thetaCount: () => panels.thetas.length,
 };

@@ -7,21 +7,51 @@ import URDFLoader from 'urdf-loader';
 
 const ARROW_M_PER_N = 0.02;  // arrow length per newton of hand force, clamped below
 
-function line(color) {
-  const geometry = new THREE.BufferGeometry();
-  geometry.setAttribute('position', new THREE.Float32BufferAttribute([], 3));
-  return new THREE.Line(geometry, new THREE.LineBasicMaterial({ color }));
+/// True when WebGL runs on the CPU (SwiftShader, llvmpipe): then the page draws cheaper and
+/// less often, so that a page on the robot's own computer takes little CPU from the services.
+function softwareRendering() {
+  const gl = document.createElement('canvas').getContext('webgl2');
+  if (!gl) return true;
+  const info = gl.getExtension('WEBGL_debug_renderer_info');
+  const name = String(info ? gl.getParameter(info.UNMASKED_RENDERER_WEBGL) : gl.getParameter(gl.RENDERER));
+  gl.getExtension('WEBGL_lose_context')?.loseContext();
+  return /swiftshader|llvmpipe|softpipe|software/i.test(name);
 }
 
-function setPoints(object, points) {
-  object.geometry.dispose();
-  object.geometry = new THREE.BufferGeometry();
-  object.geometry.setAttribute('position', new THREE.Float32BufferAttribute(points.flat(), 3));
+/// A polyline whose points are appended in place (the executed path grows at 20 points/s).
+class GrowingLine extends THREE.Line {
+  constructor(color) {
+    super(new THREE.BufferGeometry(), new THREE.LineBasicMaterial({ color }));
+    this.frustumCulled = false;  // no bounding sphere to recompute on every append
+    this.count = 0;
+    this.allocate(1024);
+  }
+
+  allocate(capacity) {
+    const old = this.array;
+    this.array = new Float32Array(3 * capacity);
+    if (old) this.array.set(old.subarray(0, 3 * this.count));
+    this.geometry.setAttribute('position', new THREE.BufferAttribute(this.array, 3));
+  }
+
+  set(points) {
+    this.count = 0;
+    this.append(points);
+  }
+
+  append(points) {
+    if (this.count + points.length > this.array.length / 3) this.allocate(2 * (this.count + points.length));
+    for (const p of points) this.array.set(p, 3 * this.count++);
+    this.geometry.attributes.position.needsUpdate = true;
+    this.geometry.setDrawRange(0, this.count);
+  }
+
+  last() { return this.count ? Array.from(this.array.subarray(3 * this.count - 3, 3 * this.count)) : null; }
 }
 
 function objectMesh(o) {
   const solid = o.collision;
-  const material = new THREE.MeshStandardMaterial({
+  const material = new THREE.MeshLambertMaterial({
     color: solid ? 0x8d8a83 : 0x6f9fd8, transparent: !solid, opacity: solid ? 1 : 0.15, depthWrite: solid });
   let geometry;
   if (o.shape === 'box') {
@@ -43,8 +73,11 @@ function objectMesh(o) {
 export class SceneView {
   constructor(canvas) {
     this.canvas = canvas;
+    this.software = softwareRendering();
+    this.frameMs = this.software ? 100 : 1000 / 30;  // ≤ 10 frames/s drawn on the CPU, else ≤ 30
+    this.lastRender = -Infinity;
     // preserveDrawingBuffer: the page test reads the canvas's pixels back.
-    this.renderer = new THREE.WebGLRenderer({ canvas, antialias: true, preserveDrawingBuffer: true });
+    this.renderer = new THREE.WebGLRenderer({ canvas, antialias: !this.software, preserveDrawingBuffer: true });
     this.renderer.setClearColor(0xf4f4f2);
     this.scene = new THREE.Scene();
     this.camera = new THREE.PerspectiveCamera(45, 1, 0.01, 50);
@@ -62,10 +95,9 @@ export class SceneView {
     this.world.add(new THREE.AxesHelper(0.15));
     this.objects = new THREE.Group();
     this.arrows = new THREE.Group();
-    this.plan = line(0x1f6fd1);
-    this.executed = line(0x333333);
+    this.plan = new GrowingLine(0x1f6fd1);
+    this.executed = new GrowingLine(0x333333);
     this.world.add(this.objects, this.arrows, this.plan, this.executed);
-    this.executedPoints = [];
     this.robot = null;
     this.urdf = null;
     this.jointNames = [];
@@ -73,7 +105,7 @@ export class SceneView {
     this.arm = null;
     this.dirty = true;
     this.controls.addEventListener('change', () => { this.dirty = true; });
-    const loop = () => { this.render(); requestAnimationFrame(loop); };
+    const loop = (now) => { this.render(now); requestAnimationFrame(loop); };
     requestAnimationFrame(loop);
   }
 
@@ -87,7 +119,7 @@ export class SceneView {
       const loader = new URDFLoader();
       loader.parseCollision = true;  // the only geometry this URDF has
       const robot = await loader.loadAsync(scene.urdf);
-      const material = new THREE.MeshStandardMaterial({ color: 0xe08a2c, roughness: 0.6 });
+      const material = new THREE.MeshLambertMaterial({ color: 0xe08a2c, roughness: 0.6 });
       robot.traverse((c) => {
         if (c.isURDFCollider) c.visible = true;
         if (c.isMesh) c.material = material;
@@ -110,20 +142,18 @@ export class SceneView {
   }
 
   setPlan(plan) {
-    setPoints(this.plan, plan ? plan.path : []);
+    this.plan.set(plan ? plan.path : []);
     this.dirty = true;
   }
 
   resetExecuted(points) {
-    this.executedPoints = points.slice();
-    setPoints(this.executed, this.executedPoints);
+    this.executed.set(points);
     this.dirty = true;
   }
 
   appendExecuted(points) {
     if (!points.length) return;
-    this.executedPoints.push(...points);
-    setPoints(this.executed, this.executedPoints);
+    this.executed.append(points);
     this.dirty = true;
   }
 
@@ -148,7 +178,7 @@ export class SceneView {
 
   pushCount() { return this.arrows.children.length; }
 
-  lastExecuted() { return this.executedPoints[this.executedPoints.length - 1] ?? null; }
+  lastExecuted() { return this.executed.last(); }
 
   /// The feature-frame link's origin in phri's world frame, as three.js places it (m).
   linkPosition(name) {
@@ -159,7 +189,8 @@ export class SceneView {
     return [p.x, p.y, p.z];
   }
 
-  render() {
+  render(now) {
+    if (now - this.lastRender < this.frameMs) return;
     const w = this.canvas.clientWidth, h = this.canvas.clientHeight;
     if (this.canvas.width !== w || this.canvas.height !== h) {
       this.renderer.setSize(w, h, false);
@@ -169,6 +200,7 @@ export class SceneView {
     }
     if (!this.dirty) return;
     this.dirty = false;
+    this.lastRender = now;
     this.renderer.render(this.scene, this.camera);
   }
 }

@@ -1,0 +1,46 @@
+// phri-viz as a process: exit 2 and one line naming the file and key for a bad config (a bind
+// address that is not an address, a page rate above 30 Hz, no built page); 1 and one line when
+// its port is taken; 0 on SIGTERM.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "service_run.hpp"
+#include "test_support.hpp"
+
+namespace phri {
+namespace {
+
+const std::string kConfig = " --config " + test::sourcePath("deploy/config/viz.yaml") + " --lcm-url memq://";
+
+void expectOneLine(const test::ServiceRun& r, int exit_code, const std::string& words) {
+  EXPECT_EQ(r.exit_code, exit_code) << r.err;
+  EXPECT_NE(r.err.find(words), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+}
+
+TEST(VizService, BadConfigExits2WithOneLine) {
+  expectOneLine(test::runService(PHRI_VIZ, kConfig + " --set bind_address=localhost"), 2,
+                "viz.yaml: bind_address: 'localhost' is not an IPv4 or IPv6 address");
+  expectOneLine(test::runService(PHRI_VIZ, kConfig + " --set arm_status_hz=60"), 2, "viz.yaml: arm_status_hz");
+  expectOneLine(test::runService(PHRI_VIZ, kConfig + " --set port=70000"), 2, "viz.yaml: port");
+  test::TempDir empty;
+  expectOneLine(test::runService(PHRI_VIZ, kConfig + " --set port=0 --set web_root=" + empty.path("")), 2, "no index.html");
+}
+
+TEST(VizService, StopsWith0OnSigtermAnd1WhenItsPortIsTaken) {
+  const test::ServiceRun stop = test::runInDir(std::string(PHRI_VIZ) + kConfig + " --set port=0", "kill -TERM $pid");
+  EXPECT_EQ(stop.exit_code, 0) << stop.err;
+  EXPECT_NE(stop.err.find("page at http://127.0.0.1:"), std::string::npos) << stop.err;
+  // A second phri-viz on the first one's port.
+  const test::ServiceRun taken = test::runInDir(
+      std::string(PHRI_VIZ) + kConfig + " --set port=0",
+      "port=$(grep -o '127.0.0.1:[0-9]*' err | head -1 | cut -d: -f2); " + std::string(PHRI_VIZ) + kConfig +
+          " --set port=$port 2>second; echo \"second exit $?\" >>second; cat second >>err; kill -TERM $pid");
+  EXPECT_EQ(taken.exit_code, 0) << taken.err;
+  EXPECT_NE(taken.err.find("cannot listen on 127.0.0.1:"), std::string::npos) << taken.err;
+  EXPECT_NE(taken.err.find("second exit 1"), std::string::npos) << taken.err;
+}
+
+}  // namespace
+}  // namespace phri
