@@ -33,13 +33,17 @@ TEST(VizService, StopsWith0OnSigtermAnd1WhenItsPortIsTaken) {
   EXPECT_EQ(stop.exit_code, 0) << stop.err;
   EXPECT_NE(stop.err.find("page at http://127.0.0.1:"), std::string::npos) << stop.err;
   // A second phri-viz on the first one's port.
-  const test::ServiceRun taken = test::runInDir(
+  test::TempDir dir;
+  const std::string second = dir.path("second");
+  const test::ServiceRun first = test::runInDir(
       std::string(PHRI_VIZ) + kConfig + " --set port=0",
       "port=$(grep -o '127.0.0.1:[0-9]*' err | head -1 | cut -d: -f2); " + std::string(PHRI_VIZ) + kConfig +
-          " --set port=$port 2>second; echo \"second exit $?\" >>second; cat second >>err; kill -TERM $pid");
-  EXPECT_EQ(taken.exit_code, 0) << taken.err;
-  EXPECT_NE(taken.err.find("cannot listen on 127.0.0.1:"), std::string::npos) << taken.err;
-  EXPECT_NE(taken.err.find("second exit 1"), std::string::npos) << taken.err;
+          " --set port=$port 2>" + second + "; echo \"exit $?\" >>" + second + "; kill -TERM $pid");
+  EXPECT_EQ(first.exit_code, 0) << first.err;
+  const std::string err = test::readFile(second);
+  EXPECT_NE(err.find("cannot listen on 127.0.0.1:"), std::string::npos) << err;
+  EXPECT_NE(err.find("exit 1\n"), std::string::npos) << err;
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 2) << err;  // one line, and the exit code
 }
 
 }  // namespace
