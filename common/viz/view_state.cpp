@@ -13,16 +13,6 @@ using nlohmann::json;
 json vec(const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
 json point(const Eigen::Vector3d& p) { return json::array({p.x(), p.y(), p.z()}); }
 
-const char* shapeName(SceneObject::Shape shape) {
-  switch (shape) {
-    case SceneObject::Shape::kBox: return "box";
-    case SceneObject::Shape::kCylinder: return "cylinder";
-    case SceneObject::Shape::kSphere: return "sphere";
-    case SceneObject::Shape::kNone: return "none";
-  }
-  return "none";
-}
-
 json sceneJson(const Task& task, const std::string& urdf_url) {
   json objects = json::array();
   for (const SceneObject& o : task.scene.objects) {

@@ -35,6 +35,7 @@ int main(int argc, char** argv) {
   double stalest = 0.0;       // s from the commander's last sign of life to a tracking status
   int64_t last_alive = -1;    // log µs
   std::vector<double> speed(robot.dof(), 0.0);  // largest |q̇| / velocity limit per joint
+  std::string fastest_sample;  // what the arm was doing when a joint was fastest past its limit
   while (const lcm::LogEvent* event = log.readNextEvent()) {
     if (event->channel == "TRAJECTORY") last_alive = event->timestamp;
     if (event->channel == "HEARTBEAT") {
@@ -50,7 +51,13 @@ int main(int argc, char** argv) {
     ++statuses;
     for (int j = 0; j < robot.dof(); ++j) {
       const phri::JointLimits& l = robot.movableJoint(j).limits;
-      if (l.velocity > 0.0) speed[j] = std::max(speed[j], std::abs(msg.dq[j]) / l.velocity);
+      const double s = l.velocity > 0.0 ? std::abs(msg.dq[j]) / l.velocity : 0.0;
+      if (s > speed[j] && s > 1.0) {
+        fastest_sample = "joint " + std::to_string(j + 1) + " at utime " + std::to_string(msg.utime) + ": tau_external " +
+                         std::to_string(msg.tau_external[j]) + " N·m, limited bits " + std::to_string(msg.limited) +
+                         ", mode " + std::to_string(msg.mode);
+      }
+      speed[j] = std::max(speed[j], s);
       if (!l.has_position_limits) continue;
       worst = std::max({worst, msg.q[j] - l.upper, l.lower - msg.q[j]});
     }
@@ -62,6 +69,7 @@ int main(int argc, char** argv) {
   std::printf("%ld statuses, closest approach to a limit %.4f rad (positive: beyond)\nmax |dq| / velocity limit:", statuses, worst);
   for (double s : speed) std::printf(" %.4f", s);
   std::printf("\n");
+  if (!fastest_sample.empty()) std::printf("fastest past its limit: %s\n", fastest_sample.c_str());
   const double fastest = speed.empty() ? 0.0 : *std::max_element(speed.begin(), speed.end());
   // The driver never commands more than 0.999 × the limit (DriverCore's governor, unit-tested);
   // a person's push on the wrist can carry a joint a little past it (1.0017 × seen on joint 7):

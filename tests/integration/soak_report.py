@@ -10,7 +10,7 @@ import sys
 from collections import defaultdict
 
 # A process leaks when, over the second half of a life of at least this many samples (5 s
-# apart), its RSS grows faster than this, or its descriptor count rises at all.
+# apart), its RSS grows faster than this, or its descriptor count rises and stays up.
 MIN_SAMPLES = 12
 MAX_RSS_GROWTH_KB_PER_MIN = 512.0
 
@@ -59,7 +59,9 @@ def main(out):
             continue
         half = life[len(life) // 2:]
         row["growth"] = 60.0 * slope([t for t, _, _ in half], [r for _, r, _ in half])
-        row["fd_rise"] = max(f for _, _, f in half) - half[0][2]
+        # The least of the last three samples: a file being written at the moment of one sample
+        # (the simulator's state file, 20 times a second at 2×) is not a leak; a leaked one stays.
+        row["fd_rise"] = min(f for _, _, f in half[-3:]) - half[0][2]
     for service, row in sorted(per_service.items()):
         if row["growth"] is not None and row["growth"] > MAX_RSS_GROWTH_KB_PER_MIN:
             problems.append(f"{service}: RSS grew {row['growth']:.0f} kB/min over its longest life")
