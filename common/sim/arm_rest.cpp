@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include <phri/util/error.hpp>
 
@@ -17,11 +16,9 @@ std::string armRestText(const ArmRest& rest) {
 ArmRest readArmRest(const std::string& path, int dof) {
   std::ifstream file(path);
   if (!file) throw InputError(path, "cannot be read");
-  std::stringstream text;
-  text << file.rdbuf();
   ArmRest rest;
   try {
-    const nlohmann::json json = nlohmann::json::parse(text.str());
+    const nlohmann::json json = nlohmann::json::parse(file);
     rest.utime = json.at("utime").get<int64_t>();
     const auto q = json.at("q").get<std::vector<double>>();
     rest.q = Eigen::Map<const Eigen::VectorXd>(q.data(), static_cast<Eigen::Index>(q.size()));

@@ -14,6 +14,7 @@
 #include <phri/theta_t.hpp>
 
 #include <phri/messages/channels.hpp>
+#include "bus_support.hpp"
 #include "commands.hpp"
 
 namespace phri::cli {
@@ -50,10 +51,7 @@ void addAcceptFeatureCommand(CLI::App& app) {
       std::exit(2);
     }
     lcm::LCM lcm(*url);
-    if (!lcm.good()) {
-      std::cerr << "phri: " << (url->empty() ? "default LCM URL" : *url) << ": cannot open LCM\n";
-      std::exit(1);
-    }
+    exitUnlessOpen(lcm, *url);
     const Channels channels{*prefix};
     ThetaWatcher watcher;
     watcher.feature = *name;

@@ -28,6 +28,7 @@
 #include <phri/robot/forward_kinematics.hpp>
 #include <phri/task/task_file.hpp>
 #include <phri/util/error.hpp>
+#include "bus_support.hpp"
 #include "commands.hpp"
 
 namespace phri::cli {
@@ -48,12 +49,8 @@ struct Options {
 class DriverProbe {
  public:
   DriverProbe(lcm::LCM& lcm, const Options& options, const RobotModel& model)
-      : lcm_(lcm), options_(options), model_(model), channels_{options.prefix} {
-    if (!options.auth_key.empty()) {
-      signer_ = std::make_unique<CommandSigner>(loadCommandKey(options.auth_key), "phri driver-check",
-                                                std::chrono::duration_cast<std::chrono::microseconds>(
-                                                    std::chrono::system_clock::now().time_since_epoch()).count());
-    }
+      : lcm_(lcm), options_(options), model_(model), channels_{options.prefix},
+        signer_(signerFromKeyFile(options.auth_key, "phri driver-check")) {
     lcm.subscribe(channels_("ARM_STATUS"), &DriverProbe::onStatus, this)->setQueueCapacity(1000);
   }
 
@@ -385,10 +382,7 @@ void addDriverCheckCommand(CLI::App& app) {
     const Task task = loadTask(o->task);
     if (o->joint > task.robot->dof()) throw InputError("--joint", fmt::format("the arm has {} joints", task.robot->dof()));
     lcm::LCM lcm(o->url);
-    if (!lcm.good()) {
-      std::cerr << "phri: " << (o->url.empty() ? "default LCM URL" : o->url) << ": cannot open LCM\n";
-      std::exit(1);
-    }
+    exitUnlessOpen(lcm, o->url);
     DriverProbe probe(lcm, *o, *task.robot);
     probe.heartbeats = false;
     if (!probe.waitUntil([&] { return probe.any(); }, o->timeout)) {

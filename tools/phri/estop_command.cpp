@@ -13,6 +13,7 @@
 #include <phri/estop_t.hpp>
 
 #include <phri/messages/channels.hpp>
+#include "bus_support.hpp"
 #include "commands.hpp"
 
 namespace phri::cli {
@@ -53,10 +54,7 @@ void addEstopCommand(CLI::App& app) {
               "input.");
   cmd->callback([=] {
     lcm::LCM lcm(*url);
-    if (!lcm.good()) {
-      std::cerr << "phri: " << (url->empty() ? "default LCM URL" : *url) << ": cannot open LCM\n";
-      std::exit(1);
-    }
+    exitUnlessOpen(lcm, *url);
     const Channels channels{*prefix};
     ModeWatcher watcher;
     watcher.release = *release;

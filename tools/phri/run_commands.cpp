@@ -21,6 +21,7 @@
 #include <phri/planning/planner.hpp>
 #include <phri/task/task_file.hpp>
 #include <phri/util/error.hpp>
+#include "bus_support.hpp"
 #include "commands.hpp"
 
 namespace phri::cli {
@@ -81,10 +82,7 @@ void addWaitArrivalCommand(CLI::App& app) {
     const Task task = loadTask(*task_path);
     ArrivalDetector arrival(taskGoal(task));
     lcm::LCM lcm(*url);
-    if (!lcm.good()) {  // the machine's network, not the command line: a runtime failure
-      std::cerr << "phri: " << (url->empty() ? "default LCM URL" : *url) << ": cannot open LCM\n";
-      std::exit(1);
-    }
+    exitUnlessOpen(lcm, *url);
     const int dof = task.robot->dof();
     const std::string channel = Channels{*prefix}("ARM_STATUS");
     StatusWatcher watcher{arrival, dof};

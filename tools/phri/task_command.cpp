@@ -23,6 +23,7 @@
 #include <phri/messages/channels.hpp>
 #include <phri/task/task_file.hpp>
 #include <phri/util/error.hpp>
+#include "bus_support.hpp"
 #include "commands.hpp"
 
 namespace phri::cli {
@@ -101,17 +102,9 @@ void addTaskCommand(CLI::App& app) {
     if (task.initial_theta.size() != static_cast<Eigen::Index>(task.known.size())) {
       throw InputError("--initial-theta", "needs one weight per --known feature");
     }
-    std::unique_ptr<CommandSigner> signer;
-    if (!key->empty()) {
-      signer = std::make_unique<CommandSigner>(loadCommandKey(*key), "phri task",
-                                               std::chrono::duration_cast<std::chrono::microseconds>(
-                                                   std::chrono::system_clock::now().time_since_epoch()).count());
-    }
+    const std::unique_ptr<CommandSigner> signer = signerFromKeyFile(*key, "phri task");
     lcm::LCM lcm(*url);
-    if (!lcm.good()) {
-      std::cerr << "phri: " << (url->empty() ? "default LCM URL" : *url) << ": cannot open LCM\n";
-      std::exit(1);
-    }
+    exitUnlessOpen(lcm, *url);
     const Channels channels{*prefix};
     SwitchWatcher watcher;
     lcm.subscribe(channels("ARM_STATUS"), &SwitchWatcher::onStatus, &watcher)->setQueueCapacity(1000);
