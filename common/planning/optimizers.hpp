@@ -4,6 +4,7 @@
 /// optimisation with Ipopt QP subproblems, and one Ipopt NLP over the whole problem.
 
 #include <Eigen/Core>
+#include <functional>
 #include <string>
 
 #include <phri/planning/ipopt_solver.hpp>
@@ -12,6 +13,13 @@
 namespace phri {
 
 enum class OptimizerStatus { kConverged, kInfeasible, kIterationLimit };
+
+/// Why the SQP stopped at its last penalty level: the convex model promised less than its
+/// tolerance within a trust box at least as large as the starting one (a first-order
+/// certificate: no step in that box improves the merit by more); the same only after rejected
+/// steps had shrunk the box (no certificate); or every step was rejected until the box shrank
+/// below its minimum.
+enum class SqpStop { kModelStationary, kStalled, kTrustCollapsed, kIterationLimit };
 
 struct OptimizerOutcome {
   OptimizerStatus status = OptimizerStatus::kIterationLimit;
@@ -22,7 +30,12 @@ struct OptimizerOutcome {
   long ipopt_iterations = 0;   ///< interior-point iterations over every Ipopt call
   double cost = 0.0;
   double max_violation = 0.0;  ///< largest constraint violation at the result (m, rad)
+  SqpStop stop = SqpStop::kIterationLimit;  ///< SQP only
 };
+
+/// Called by the SQP after every accepted step with the new waypoints and their objective
+/// (without the penalty): a budgeted replan hands the first good one out early.
+using SqpStepObserver = std::function<void(const Eigen::MatrixXd& waypoints, double cost)>;
 
 /// TrajOpt's sequential convex optimisation (Schulman et al., IJRR 2014, Algorithm 1):
 /// the ℓ1 merit f(x) + μ(Σ|h_i(x)| + Σ max(0, g_j(x))), convexified at each iterate (quadratic
@@ -31,7 +44,7 @@ struct OptimizerOutcome {
 /// predicted merit improvement, the trust region shrunk or expanded, and μ raised until the
 /// constraints hold. The trust region starts at `trust_box` (≤ 0: the options' trust_box).
 OptimizerOutcome optimizeSqp(TrajectoryProblem& problem, const Eigen::MatrixXd& seed, IpoptSolver& qp_solver,
-                             double trust_box = 0.0);
+                             double trust_box = 0.0, const SqpStepObserver& on_step = {});
 
 /// The same problem as one NLP for Ipopt: collision rows min over a segment's sub-steps and a
 /// link's pairs (clipped at the check distance), the constant efficiency Hessian as a

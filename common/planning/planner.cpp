@@ -15,6 +15,7 @@ std::string statusName(PlanStatus status) {
     case PlanStatus::kIterationLimit: return "iteration_limit";
     case PlanStatus::kBadInput: return "bad_input";
     case PlanStatus::kStartInCollision: return "start_in_collision";
+    case PlanStatus::kBudgetReached: return "budget_reached";
   }
   return "unknown";
 }
@@ -229,7 +230,21 @@ PostCheck Planner::postCheck(const Eigen::MatrixXd& w, const PlanRequest& r) {
   return check;
 }
 
-PlanResult Planner::plan(const PlanRequest& request) {
+void Planner::describe(const Eigen::MatrixXd& w, const PostCheck& check, const PlanRequest& request,
+                       TrajectoryProblem& problem, PlanResult& result) {
+  const int N = static_cast<int>(w.rows());
+  result.trajectory.waypoints = w;
+  result.trajectory.joint_names = task_.robot->movableJointNames();
+  result.trajectory.times.resize(N);
+  for (int t = 0; t < N; ++t) result.trajectory.times[t] = std::min(t * request.spacing, request.duration);
+  result.trajectory.times[N - 1] = std::max(request.duration, result.trajectory.times[N - 2] + 1e-9);
+  result.check = check;
+  result.cost = problem.cost(w, nullptr);
+  result.min_clearance = std::min(result.check.scene_clearance, result.check.self_clearance);
+  result.features = task_.featureSet().evaluate(w);
+}
+
+PlanResult Planner::plan(const PlanRequest& request, const EarlyPlan& early_plan) {
   const auto started = std::chrono::steady_clock::now();
   PlanResult result;
   const auto finish = [&]() -> PlanResult& {
@@ -279,19 +294,54 @@ PlanResult Planner::plan(const PlanRequest& request) {
     result.message = "the efficiency weight must be positive (it makes every convex subproblem strictly convex)";
     return finish();
   }
+  if (options_.spacing_invariant_cost && request.spacing != task_.waypoint_spacing) {
+    // Φ_i sums φ over waypoints (∝ 1/Δt for one path) and the efficiency term Σ‖Δw‖² is
+    // ≈ Δt ∫‖q̇‖² dt: weighed as the integrals they approximate, in units of the task's
+    // spacing, the problem keeps its optimum at any N and is unchanged at the task's own.
+    const double time_scale = request.spacing / task_.waypoint_spacing;
+    for (double& weight : weights) weight *= time_scale;
+    efficiency_weight /= time_scale;
+  }
   const int N = static_cast<int>(std::llround(request.duration / request.spacing)) + 1;
   FeatureSet all = task_.featureSet();
   TrajectoryProblem problem(*task_.robot, all.subset(names), Eigen::Map<const Eigen::VectorXd>(weights.data(), weights.size()),
                             efficiency_weight, *checker_, task_.frame, options_, request.start, request.goal, N,
                             request.spacing);
 
+  const std::vector<Eigen::MatrixXd> candidates = seeds(request, N);
+  if (request.init) result.seed_cost = problem.cost(candidates.front(), nullptr);
+  // A budgeted replan hands out its first post-checked step that lowers the seed's cost once
+  // the budget has run out, and goes on optimising.
+  SqpStepObserver observer;
+  if (request.init && request.budget_ms > 0.0) {
+    observer = [&](const Eigen::MatrixXd& w, double cost) {
+      const double elapsed = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
+      if (!std::isnan(result.early_ms) || elapsed < request.budget_ms || !(cost < result.seed_cost)) return;
+      Eigen::MatrixXd polished = w;
+      polishGoal(problem, polished);
+      PlanResult early;
+      describe(polished, postCheck(polished, request), request, problem, early);
+      if (!early.check.passed || !(early.cost < result.seed_cost)) return;
+      early.status = PlanStatus::kBudgetReached;
+      early.message = "budget of " + std::to_string(request.budget_ms) + " ms reached; optimising on";
+      early.usable = true;
+      early.seed_cost = result.seed_cost;
+      early.time_ms = elapsed;
+      result.early_ms = elapsed;
+      result.early_cost = early.cost;
+      if (early_plan) early_plan(early);
+    };
+  }
+
   bool have = false;
-  for (const Eigen::MatrixXd& seed : seeds(request, N)) {
+  for (const Eigen::MatrixXd& seed : candidates) {
     ++result.inits_tried;
+    const bool warm = request.init && result.inits_tried == 1;
     // A caller's seed (a replan) is usually near a local optimum: start with a smaller box.
-    const double trust = request.init && result.inits_tried == 1 ? options_.warm_trust_box : options_.trust_box;
-    OptimizerOutcome outcome = options_.mode == PlannerMode::kSqp ? optimizeSqp(problem, seed, *qp_solver_, trust)
-                                                                  : optimizeNlp(problem, seed, *nlp_solver_);
+    const double trust = warm ? options_.warm_trust_box : options_.trust_box;
+    OptimizerOutcome outcome = options_.mode == PlannerMode::kSqp
+                                   ? optimizeSqp(problem, seed, *qp_solver_, trust, warm ? observer : SqpStepObserver{})
+                                   : optimizeNlp(problem, seed, *nlp_solver_);
     if (polishGoal(problem, outcome.waypoints)) outcome.max_violation = maxViolation(problem, outcome.waypoints);
     result.iterations += outcome.iterations;
     result.subproblems += outcome.subproblems;
@@ -302,8 +352,8 @@ PlanResult Planner::plan(const PlanRequest& request) {
       have = true;
       result.check = check;
       result.trajectory.waypoints = outcome.waypoints;
-      result.cost = problem.cost(outcome.waypoints, nullptr);
       result.max_violation = outcome.max_violation;
+      result.stop = outcome.stop;
       result.status = outcome.status == OptimizerStatus::kConverged      ? PlanStatus::kConverged
                       : outcome.status == OptimizerStatus::kIterationLimit ? PlanStatus::kIterationLimit
                                                                            : PlanStatus::kInfeasible;
@@ -311,22 +361,17 @@ PlanResult Planner::plan(const PlanRequest& request) {
     }
     if (check.passed) break;
   }
+  describe(Eigen::MatrixXd(result.trajectory.waypoints), result.check, request, problem, result);
   result.usable = result.check.passed && result.status != PlanStatus::kInfeasible;
   if (!result.check.passed) {
     if (result.status == PlanStatus::kConverged) result.status = PlanStatus::kInfeasible;
     result.message += "; post-check failed: " + result.check.problem;
   }
-  result.trajectory.joint_names = task_.robot->movableJointNames();
-  result.trajectory.times.resize(N);
-  for (int t = 0; t < N; ++t) result.trajectory.times[t] = std::min(t * request.spacing, request.duration);
-  result.trajectory.times[N - 1] = std::max(request.duration, result.trajectory.times[N - 2] + 1e-9);
-  result.min_clearance = std::min(result.check.scene_clearance, result.check.self_clearance);
-  result.features = all.evaluate(result.trajectory.waypoints);
   return finish();
 }
 
 PlanResult Planner::replan(const Trajectory& previous, double now, const Eigen::VectorXd& q_now,
-                           const Eigen::VectorXd& theta) {
+                           const Eigen::VectorXd& theta, const EarlyPlan& early) {
   PlanRequest request = defaultRequest();
   request.start = q_now;
   request.theta = theta;
@@ -339,7 +384,8 @@ PlanResult Planner::replan(const Trajectory& previous, double now, const Eigen::
   for (int t = 0; t < N; ++t) seed.row(t) = previous.positionAt(now + std::min(t * request.spacing, request.duration)).transpose();
   seed.row(0) = q_now.transpose();
   request.init = seed;
-  return plan(request);
+  request.budget_ms = options_.replan_budget_ms;
+  return plan(request, early);
 }
 
 }  // namespace phri

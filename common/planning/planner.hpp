@@ -6,6 +6,8 @@
 /// only after an independent post-check.
 
 #include <Eigen/Core>
+#include <functional>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -21,7 +23,8 @@ enum class PlanStatus {
   kInfeasible,       ///< constraints could not be met (e.g. unreachable goal, goal in collision)
   kIterationLimit,   ///< optimiser stopped on its iteration limit
   kBadInput,         ///< request inconsistent with the task (sizes, non-finite, limits)
-  kStartInCollision  ///< the start is in collision or inside the safety margin
+  kStartInCollision,  ///< the start is in collision or inside the safety margin
+  kBudgetReached     ///< a budgeted replan's early plan (post-checked); optimisation went on
 };
 std::string statusName(PlanStatus status);
 
@@ -32,6 +35,9 @@ struct PlanRequest {
   double spacing = 0.5;           ///< s between waypoints
   Eigen::VectorXd theta;          ///< one weight per task feature, in the task's order
   std::optional<Eigen::MatrixXd> init;  ///< seed waypoints (rows), e.g. the previous plan
+  /// ms after which a replan from `init` hands out (Planner::EarlyPlan) the first plan that
+  /// passes the post-check and costs less than the seed, then goes on optimising; ≤ 0: none.
+  double budget_ms = 0.0;
 };
 
 /// Result of the independent check of a finished trajectory.
@@ -60,6 +66,12 @@ struct PlanResult {
   double min_clearance = 0.0;     ///< min(scene − margin, self − self margin) + margin: the smallest distance, m
   PostCheck check;
   Eigen::VectorXd features;       ///< Φ per task feature
+  /// The caller's seed (`init`, resampled) under the request's θ, as `cost`; NaN without one.
+  double seed_cost = std::numeric_limits<double>::quiet_NaN();
+  SqpStop stop = SqpStop::kIterationLimit;  ///< why the SQP of the returned plan stopped
+  /// A budgeted replan's early plan, when it handed one out: ms after the start, and its cost.
+  double early_ms = std::numeric_limits<double>::quiet_NaN();
+  double early_cost = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// Plans for one task (robot, scene, features). Holds the collision model and Ipopt
@@ -73,11 +85,17 @@ class Planner {
   /// The task's own request: its start, goal, timing, and θ = 1 for efficiency, 0 otherwise.
   PlanRequest defaultRequest() const;
 
-  PlanResult plan(const PlanRequest& request);
+  /// Receives a budgeted replan's early plan (usable, cheaper than the seed) while the planner
+  /// goes on optimising; what plan() returns afterwards may be better still.
+  using EarlyPlan = std::function<void(const PlanResult&)>;
+
+  PlanResult plan(const PlanRequest& request, const EarlyPlan& early = {});
   /// Replans from time `now` of `previous` at configuration `q_now` with new weights: the
   /// remaining part of `previous` (resampled at the request's spacing, first waypoint q_now)
-  /// is the seed; cold seeds follow only if it fails.
-  PlanResult replan(const Trajectory& previous, double now, const Eigen::VectorXd& q_now, const Eigen::VectorXd& theta);
+  /// is the seed; cold seeds follow only if it fails. The budget is the options'
+  /// replan_budget_ms.
+  PlanResult replan(const Trajectory& previous, double now, const Eigen::VectorXd& q_now, const Eigen::VectorXd& theta,
+                    const EarlyPlan& early = {});
 
   /// Independent check: finite, start and goal, joint and velocity limits, and collision-free
   /// with the margins along every segment by conservative advancement (a sub-step is never
@@ -91,6 +109,9 @@ class Planner {
   std::vector<Eigen::MatrixXd> seeds(const PlanRequest& request, int num_waypoints) const;
   /// Moves the last waypoint onto a position goal; true when it moved.
   bool polishGoal(TrajectoryProblem& problem, Eigen::MatrixXd& waypoints);
+  /// Fills `result`'s trajectory, post-check, cost, clearance and features for `waypoints`.
+  void describe(const Eigen::MatrixXd& waypoints, const PostCheck& check, const PlanRequest& request,
+                TrajectoryProblem& problem, PlanResult& result);
 
   Task task_;
   PlannerOptions options_;

@@ -243,19 +243,46 @@ PlannerNode::Result PlannerNode::planFrom(const ArmStatus& status, bool warm) {
     uniform.times = Eigen::VectorXd::LinSpaced(steps + 1, end - steps * h, end);
     uniform.waypoints.resize(steps + 1, old.dof());
     for (int k = 0; k <= steps; ++k) uniform.waypoints.row(k) = old.positionAt(uniform.times[k]).transpose();
-    plan = planner_->replan(uniform, t0, old.waypoints.row(k0).transpose(), theta_);
-    if (plan.usable) {
-      // prefix, then the new plan from t0 (its first waypoint is the old plan's waypoint k0)
-      const Trajectory& tail = plan.trajectory;
+    // prefix, then the new plan from t0 (its first waypoint is the old plan's waypoint k0)
+    const auto joined = [&](const Trajectory& tail) {
       const Eigen::Index n = prefix.numWaypoints(), m = tail.numWaypoints();
-      Trajectory joined;
-      joined.joint_names = tail.joint_names.empty() ? prefix.joint_names : tail.joint_names;
-      joined.times.resize(n + m);
-      joined.times << prefix.times, (tail.times.array() - tail.times[0] + (t0 - now)).matrix();
-      joined.waypoints.resize(n + m, old.dof());
-      joined.waypoints << prefix.waypoints, tail.waypoints;
-      plan.trajectory = joined;
+      Trajectory whole;
+      whole.joint_names = tail.joint_names.empty() ? prefix.joint_names : tail.joint_names;
+      whole.times.resize(n + m);
+      whole.times << prefix.times, (tail.times.array() - tail.times[0] + (t0 - now)).matrix();
+      whole.waypoints.resize(n + m, old.dof());
+      whole.waypoints << prefix.waypoints, tail.waypoints;
+      return whole;
+    };
+    std::optional<double> early_cost;
+    std::optional<std::string> early_save_error;
+    Planner::EarlyPlan early;
+    if (early_sink_) {
+      early = [&](const PlanResult& first) {
+        Result sent = adopt(status, joined(first.trajectory));
+        sent.result = first;
+        early_cost = first.cost;
+        early_sink_(sent);
+        early_save_error = save();  // after it is on its way: the file is for restarts
+      };
     }
+    const double kept_s = t0 - now;
+    plan = planner_->replan(uniform, t0, old.waypoints.row(k0).transpose(), theta_, early);
+    if (early_cost) {
+      result.result = plan;
+      result.save_error = early_save_error;
+      if (!plan.usable || !(plan.cost < *early_cost)) return result;
+      if (plan.time_ms > 500.0 * kept_s) {
+        result.dropped = "refined plan came " + std::to_string(plan.time_ms) + " ms after the replan began: too late to replace the early one";
+        return result;
+      }
+      result = adopt(status, joined(plan.trajectory));
+      result.result = plan;
+      result.save_error = save();
+      result.note = "refined the early plan: cost " + std::to_string(*early_cost) + " → " + std::to_string(plan.cost);
+      return result;
+    }
+    if (plan.usable) plan.trajectory = joined(plan.trajectory);
   } else {
     PlanRequest request = planner_->defaultRequest();
     request.start = status.q;
@@ -267,25 +294,35 @@ PlannerNode::Result PlannerNode::planFrom(const ArmStatus& status, bool warm) {
     result.dropped = "plan not usable (" + statusName(plan.status) + ": " + plan.message + "); keeping the current one";
     return result;
   }
+  Result adopted = adopt(status, plan.trajectory);
+  adopted.result = plan;
+  adopted.save_error = save();
+  return adopted;
+}
+
+PlannerNode::Result PlannerNode::adopt(const ArmStatus& status, const Trajectory& trajectory) {
+  Result result;
   TimedPlan timed;
   // Ids follow the arm's clock, so they keep increasing across planner restarts.
   timed.plan_id = std::max(status.utime, last_plan_id_ + 1);
   last_plan_id_ = timed.plan_id;
   timed.start_utime = status.utime;
-  timed.trajectory = plan.trajectory;
+  timed.trajectory = trajectory;
   current_ = timed;
   result.plan = timed;
   last_publish_utime_ = status.utime;
-  if (file_.enabled()) {
-    nlohmann::json json = {{"plan_id", timed.plan_id},
-                           {"start_utime", timed.start_utime},
-                           {"theta_seq", theta_seq_},
-                           {"theta", std::vector<double>(theta_.data(), theta_.data() + theta_.size())},
-                           {"trajectory", trajectoryToJson(timed.trajectory)}};
-    if (active_) json["task"] = toJson(*active_);
-    result.save_error = file_.save(json.dump() + "\n");
-  }
   return result;
+}
+
+std::optional<std::string> PlannerNode::save() {
+  if (!file_.enabled() || !current_) return std::nullopt;
+  nlohmann::json json = {{"plan_id", current_->plan_id},
+                         {"start_utime", current_->start_utime},
+                         {"theta_seq", theta_seq_},
+                         {"theta", std::vector<double>(theta_.data(), theta_.data() + theta_.size())},
+                         {"trajectory", trajectoryToJson(current_->trajectory)}};
+  if (active_) json["task"] = toJson(*active_);
+  return file_.save(json.dump() + "\n");
 }
 
 }  // namespace phri

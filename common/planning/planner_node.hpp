@@ -4,6 +4,7 @@
 /// replans from the current time and state, warm-started from the plan being tracked, whenever
 /// the learned θ̂ changes.
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -83,6 +84,12 @@ class PlannerNode {
   /// current task changes nothing; a task for another arm or naming a feature the workcell
   /// does not have is dropped.
   Result onTask(const TaskSwitch& task);
+  /// Where a budgeted replan's early plan goes (PlannerOptions::replan_budget_ms): called
+  /// during onTheta with a Result like the one onTheta returns, to publish at once. Without a
+  /// sink only the converged plan is published. The Result onTheta then returns holds a refined plan only
+  /// when it costs less than the early one and arrives within half of the kept stretch of plan
+  /// (replan_lookahead) in wall time; otherwise no plan.
+  void setEarlyPlanSink(std::function<void(const Result&)> sink) { early_sink_ = std::move(sink); }
   /// The task switched to last, if any.
   const std::optional<TaskSwitch>& activeTask() const { return active_; }
   /// The goal and timing being planned for: the configured task's, or the switched one's.
@@ -96,6 +103,10 @@ class PlannerNode {
 
  private:
   Result planFrom(const ArmStatus& status, bool warm);
+  /// Makes `trajectory` the current plan (id from the arm's clock).
+  Result adopt(const ArmStatus& status, const Trajectory& trajectory);
+  /// Saves the current plan and its θ̂ to the state file, if there is one; why not, if it failed.
+  std::optional<std::string> save();
   bool atGoal(const Eigen::VectorXd& q) const;
   static constexpr int64_t kRecoveryPeriodUs = 1'000'000;
   /// µs of arm time between copies of a plan the arm has not taken up (a lost TRAJECTORY);
@@ -128,6 +139,7 @@ class PlannerNode {
   int64_t last_recovery_utime_ = -1;
   int64_t last_publish_utime_ = -1;  // status utime of the last plan sent
   int64_t last_plan_id_ = -1;
+  std::function<void(const Result&)> early_sink_;
 };
 
 }  // namespace phri

@@ -34,10 +34,20 @@ struct PlannerOptions {
   /// from the clearance left (conservative advancement), which alone makes the check exact.
   double postcheck_length = 0.03;
   bool self_collision = true;
+  /// m: a collision row for every checked sub-step of a pair whose value is within this of the
+  /// pair's worst sub-step in the segment (0: the worst alone). With the worst alone the
+  /// constraint is a max over sub-steps: a step that leaves a pair's worst sub-step clear
+  /// pushes its neighbour (usually the next waypoint) into the buffer, which the model could
+  /// not see, and the ratio test rejects it however small the trust box (docs/benchmarks.md).
+  double substep_row_window = 1e9;
 
   // Objective: Σ θ_i Φ_i + efficiency_weight · Σ‖w_{t+1} − w_t‖² when the task lists no
   // efficiency feature (with one, its θ is the weight).
   double efficiency_weight = 1.0;
+  /// Weigh the features and the efficiency term as the time integrals they approximate, in
+  /// units of the task's waypoint spacing, so a plan at another spacing (another N for the
+  /// same duration) solves the same problem; at the task's spacing nothing changes.
+  bool spacing_invariant_cost = true;
 
   // TrajOpt's SQP (Algorithm 1): trust region and ℓ1 penalty.
   double trust_box = 0.1;          ///< initial trust region half-width, rad
@@ -73,6 +83,10 @@ struct PlannerOptions {
   int max_penalty_increases = 5;
   int max_sqp_iterations = 40;     ///< convexifications per penalty level
   double constraint_tolerance = 1e-4;  ///< max violation accepted at the end (m, rad)
+  /// ms a warm replan optimises before it hands out its first plan that passes the post-check
+  /// and costs less than the plan it replaces (Planner::EarlyPlan); it then goes on to
+  /// convergence. 0: no budget. Chosen from docs/benchmarks.md ("Replan budget").
+  double replan_budget_ms = 1.0;
 
   // Full-NLP mode.
   int nlp_max_iterations = 300;
@@ -105,7 +119,9 @@ struct PlannerOptions {
     v("substep_length", substep_length, positive());
     v("postcheck_length", postcheck_length, positive());
     v("self_collision", self_collision);
+    v("substep_row_window", substep_row_window, nonNegative());
     v("efficiency_weight", efficiency_weight, nonNegative());
+    v("spacing_invariant_cost", spacing_invariant_cost);
     v("trust_box", trust_box, positive());
     v("warm_trust_box", warm_trust_box, positive());
     v("min_trust_box", min_trust_box, positive());
@@ -124,6 +140,7 @@ struct PlannerOptions {
     v("max_penalty_increases", max_penalty_increases, nonNegative());
     v("max_sqp_iterations", max_sqp_iterations, atLeast(1));
     v("constraint_tolerance", constraint_tolerance, positive());
+    v("replan_budget_ms", replan_budget_ms, nonNegative());
     v("nlp_max_iterations", nlp_max_iterations, atLeast(1));
     v("nlp_limited_memory", nlp_limited_memory);
     v("nlp_check_distance", nlp_check_distance, positive());

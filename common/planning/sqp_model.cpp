@@ -99,4 +99,25 @@ void buildConvexModel(TrajectoryProblem& problem, const SqpIterate& at, double p
   }
 }
 
+double modelValue(const TrajectoryProblem& problem, const SqpIterate& at, double penalty, const SparseQp& qp,
+                  const Eigen::VectorXd& z) {
+  const int n = problem.numVariables(), dof = problem.dof(), N = problem.numWaypoints();
+  Eigen::VectorXd step = Eigen::VectorXd::Zero(qp.n);
+  step.head(n) = z.head(n);
+  double value = qp.value(step);  // gradient and efficiency terms: the slacks at zero cost nothing
+  std::vector<std::pair<int, double>> entries;
+  for (const CollisionTerm& term : at.terms) {
+    termRow(problem, term, entries);
+    double row = term.value;
+    for (const auto& [i, c] : entries) row += c * z[i];
+    value += penalty * std::max(0.0, row);
+  }
+  for (int r = 0; r < at.goal.size(); ++r) {
+    double row = at.goal[r];
+    for (int j = 0; j < dof; ++j) row += at.goal_jacobian(r, j) * z[problem.index(N - 1, j)];
+    value += penalty * std::abs(row);
+  }
+  return value;
+}
+
 }  // namespace phri

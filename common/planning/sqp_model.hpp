@@ -37,4 +37,11 @@ void evaluateIterate(TrajectoryProblem& problem, SqpIterate& it, bool with_gradi
 /// velocity rows and the far collision terms cannot bind.
 void buildConvexModel(TrajectoryProblem& problem, const SqpIterate& at, double penalty, double trust, SparseQp& qp);
 
+/// The convex model's value at the step z.head(numVariables()) with every hinge and goal slack
+/// at its exact optimum (an interior point leaves them a little above it, and summed over
+/// hundreds of rows that is as large as the improvements the SQP decides on). The model
+/// merit at the step is merit(at) + this − penalty · at.violation.
+double modelValue(const TrajectoryProblem& problem, const SqpIterate& at, double penalty, const SparseQp& qp,
+                  const Eigen::VectorXd& z);
+
 }  // namespace phri

@@ -29,7 +29,7 @@ double maxViolation(TrajectoryProblem& problem, const Eigen::MatrixXd& w, const 
 }
 
 OptimizerOutcome optimizeSqp(TrajectoryProblem& problem, const Eigen::MatrixXd& seed, IpoptSolver& qp_solver,
-                             double trust_box) {
+                             double trust_box, const SqpStepObserver& on_step) {
   const PlannerOptions& o = problem.options();
   const int n = problem.numVariables();
   OptimizerOutcome outcome;
@@ -48,9 +48,12 @@ OptimizerOutcome optimizeSqp(TrajectoryProblem& problem, const Eigen::MatrixXd& 
   SqpIterate trial;
   double penalty = o.initial_penalty;
   double trust = trust_box > 0.0 ? trust_box : o.trust_box;
+  const double initial_trust = trust;
   bool iteration_limit = false;
+  SqpStop stop = SqpStop::kIterationLimit;
   for (int level = 0; level <= o.max_penalty_increases; ++level) {
     iteration_limit = true;
+    stop = SqpStop::kIterationLimit;
     for (int iteration = 0; iteration < o.max_sqp_iterations; ++iteration) {
       const double merit = current.cost + penalty * current.violation;
       bool converged = false, accepted = false;
@@ -62,27 +65,37 @@ OptimizerOutcome optimizeSqp(TrajectoryProblem& problem, const Eigen::MatrixXd& 
         if (!solved.solved) {
           trust *= o.trust_shrink;
           converged = trust < o.min_trust_box;
+          if (converged) stop = SqpStop::kTrustCollapsed;
           continue;
         }
-        // The model merit at Δ is merit(x) + QP objective (hinge slacks at their optimum).
-        const double predicted = -qp.value(solved.x) + penalty * current.violation;
+        // The model merit at Δ is merit(x) + the model's value with its slacks at their optimum.
+        const double predicted = -modelValue(problem, current, penalty, qp, solved.x) + penalty * current.violation;
         if (predicted < o.min_approx_improve || predicted < o.min_approx_improve_frac * std::abs(merit)) {
           converged = true;
+          stop = trust >= initial_trust ? SqpStop::kModelStationary : SqpStop::kStalled;
           break;
         }
         // With gradients at once: they cost little next to the distances, and an accepted
         // trial (about half of them) needs them for the next model.
         trial.x = current.x + solved.x.head(n);
+        // On the current iterate's sub-step grid: a grid that moved with the step would judge
+        // it on configurations the model never saw (a longer segment gains a sub-step).
+        problem.freezeSubsteps(current.w, 1.0, 1);
         evaluateIterate(problem, trial, true);
+        problem.unfreezeSubsteps();
         const double actual = merit - (trial.cost + penalty * trial.violation);
         if (actual / predicted > o.improve_ratio_threshold) {
           std::swap(current, trial);
+          // The next model on the new iterate's own grid, if the step changed it.
+          if (!problem.sameSubsteps(trial.w, current.w)) evaluateIterate(problem, current, true);
           trust = std::min(trust * o.trust_expand, 10.0 * o.trust_box);
           accepted = true;
           ++outcome.iterations;
+          if (on_step) on_step(current.w, current.cost);
         } else {
           trust *= o.trust_shrink;
           converged = trust < o.min_trust_box;
+          if (converged) stop = SqpStop::kTrustCollapsed;
         }
       }
       if (converged) {
@@ -95,6 +108,7 @@ OptimizerOutcome optimizeSqp(TrajectoryProblem& problem, const Eigen::MatrixXd& 
     penalty *= o.penalty_scale;
     trust = std::max(trust, o.min_trust_box / o.trust_shrink * 1.5);  // as TrajOpt: room to move again
   }
+  outcome.stop = stop;
   outcome.waypoints = current.w;
   outcome.cost = current.cost;
   outcome.max_violation = maxViolation(problem, current.w, current.terms);

@@ -1,6 +1,7 @@
 #include <phri/planning/trajectory_problem.hpp>
 
 #include <cmath>
+#include <limits>
 #include <map>
 
 namespace phri {
@@ -141,6 +142,16 @@ void TrajectoryProblem::freezeSubsteps(const Eigen::MatrixXd& w, double factor, 
   }
 }
 
+bool TrajectoryProblem::sameSubsteps(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) const {
+  for (int t = 0; t + 1 < num_waypoints_; ++t) {
+    if (checker_.substeps(a.row(t).transpose(), a.row(t + 1).transpose(), options_.substep_length) !=
+        checker_.substeps(b.row(t).transpose(), b.row(t + 1).transpose(), options_.substep_length)) {
+      return false;
+    }
+  }
+  return true;
+}
+
 double TrajectoryProblem::margin(int pair) const {
   return checker_.pairs()[pair].self() ? options_.self_margin : options_.margin;
 }
@@ -148,10 +159,11 @@ double TrajectoryProblem::margin(int pair) const {
 void TrajectoryProblem::collisionTerms(const Eigen::MatrixXd& w, std::vector<CollisionTerm>& terms,
                                        bool with_gradients) {
   terms.clear();
-  std::map<int, size_t> worst;  // pair → index in terms, within one segment
+  std::map<int, double> worst;  // pair → its largest value within one segment
   Eigen::VectorXd q(dof_);
   for (int t = 0; t + 1 < num_waypoints_; ++t) {
     worst.clear();
+    const size_t first = terms.size();
     const Eigen::VectorXd q0 = w.row(t).transpose(), q1 = w.row(t + 1).transpose();
     const int substeps = frozen_substeps_.empty() ? checker_.substeps(q0, q1, options_.substep_length) : frozen_substeps_[t];
     for (int k = 1; k <= substeps; ++k) {
@@ -160,18 +172,24 @@ void TrajectoryProblem::collisionTerms(const Eigen::MatrixXd& w, std::vector<Col
       checker_.contacts(q, contacts_, with_gradients);
       for (Contact& contact : contacts_) {
         const double value = margin(contact.pair) + options_.margin_buffer - contact.distance;
-        const auto it = worst.find(contact.pair);
-        if (it != worst.end() && terms[it->second].value >= value) continue;
+        const auto [it, fresh] = worst.emplace(contact.pair, value);
+        if (!fresh) it->second = std::max(it->second, value);
         CollisionTerm term{t, s, contact.pair, value, {}};
         if (with_gradients) term.gradient = -contact.gradient;
-        if (it == worst.end()) {
-          worst.emplace(contact.pair, terms.size());
-          terms.push_back(std::move(term));
-        } else {
-          terms[it->second] = std::move(term);
-        }
+        terms.push_back(std::move(term));
       }
     }
+    // Keep the sub-steps within the window of their pair's worst in this segment (at a tie in
+    // a zero window, the first).
+    size_t kept = first;
+    for (size_t i = first; i < terms.size(); ++i) {
+      double& pair_worst = worst[terms[i].pair];
+      if (terms[i].value < pair_worst - options_.substep_row_window) continue;
+      if (options_.substep_row_window <= 0.0) pair_worst = std::numeric_limits<double>::infinity();
+      if (kept != i) terms[kept] = std::move(terms[i]);
+      ++kept;
+    }
+    terms.resize(kept);
   }
 }
 

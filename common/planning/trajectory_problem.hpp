@@ -26,7 +26,8 @@ struct PlanningGoal {
 };
 
 
-/// One linearised collision constraint: the worst checked sub-step of one pair in one segment.
+/// One linearised collision constraint: one checked sub-step of one pair in one segment (those
+/// within PlannerOptions::substep_row_window of the pair's worst there).
 struct CollisionTerm {
   int segment = 0;       ///< between waypoints segment and segment + 1
   double s = 0.0;        ///< sub-step fraction in (0, 1]
@@ -74,12 +75,15 @@ class TrajectoryProblem {
   /// unlike ½Σ r_k × g_k, they vanish only at R = G, not at half-turns.
   void goalResidual(const Eigen::MatrixXd& waypoints, Eigen::VectorXd& residual, Eigen::MatrixXd* jacobian);
 
-  /// Collision terms of every pair within check distance, the worst sub-step per segment.
+  /// Collision terms of every pair within check distance, at the sub-steps within
+  /// substep_row_window of the pair's worst in each segment.
   void collisionTerms(const Eigen::MatrixXd& waypoints, std::vector<CollisionTerm>& terms, bool with_gradients);
   /// Fixes the sub-step count of every segment (at `factor` × what `waypoints` need, at least
   /// `minimum`) so the collision terms are continuous in x; an empty call unfreezes them.
   void freezeSubsteps(const Eigen::MatrixXd& waypoints, double factor, int minimum);
   void unfreezeSubsteps() { frozen_substeps_.clear(); }
+  /// True when every segment of `a` and `b` has the same sub-step count.
+  bool sameSubsteps(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) const;
   /// The margin (without buffer) of a pair.
   double margin(int pair) const;
 

@@ -23,6 +23,8 @@ class PlannerService {
     lcm.subscribe(channel("ARM_STATUS"), &PlannerService::onStatus, this)->setQueueCapacity(200);
     lcm.subscribe(channel("THETA"), &PlannerService::onTheta, this)->setQueueCapacity(100);
     lcm.subscribe(channel("TASK"), &PlannerService::onTask, this)->setQueueCapacity(10);
+    // A budgeted replan's first good plan goes out at once; the converged one follows if better.
+    node_.setEarlyPlanSink([this](const PlannerNode::Result& early) { handle(channel("THETA"), early); });
   }
 
   int run() {
@@ -54,6 +56,12 @@ class PlannerService {
     service::publishCommand(lcm_, signer_.get(), channel("TRAJECTORY"), msg);
     if (!result.result) return;  // a plan sent again: its note said so
     const PlanResult& r = *result.result;
+    if (r.status == PlanStatus::kBudgetReached) {
+      spdlog::info("plan {} ({} waypoints, {:.1f} s) for θ̂ seq {}: the first checked plan cheaper than the last, "
+                   "after {:.1f} ms; optimising on", result.plan->plan_id, r.trajectory.numWaypoints(),
+                   r.trajectory.duration(), node_.lastThetaSeq(), r.time_ms);
+      return;
+    }
     spdlog::info("plan {} ({} waypoints, {:.1f} s) for θ̂ seq {}: {} in {:.0f} ms, {} Ipopt iterations, clearance {:.3f} m",
                  result.plan->plan_id, r.trajectory.numWaypoints(), r.trajectory.duration(), node_.lastThetaSeq(),
                  statusName(r.status), r.time_ms, r.ipopt_iterations, r.min_clearance);

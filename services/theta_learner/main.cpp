@@ -68,12 +68,13 @@ class ThetaLearnerService {
       if (result.dropped) publishTheta();  // the reset θ̂, though this push is not learned from
     }
     if (result.dropped) return loop_.drop(channel, *result.dropped);
+    // θ̂ out first: the planner waits on it, the log line does not.
+    if (result.changed) publishTheta();
     const auto& u = result.update;
     spdlog::info("interaction {}: θ̂ [{:.4f}] → [{:.4f}]", node_.state().interaction_seq,
                  fmt::join(u.before.data(), u.before.data() + u.before.size(), ", "),
                  fmt::join(u.after.data(), u.after.data() + u.after.size(), ", "));
     reportSave(result.save_error);
-    if (result.changed) publishTheta();
     if (result.verdict) publishVerdict(*result.verdict, msg->utime, msg->interaction_seq);
   }
 

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include <phri/config/planner_options_file.hpp>
@@ -203,6 +204,128 @@ TEST(Planner, WarmReplanAfterAThetaChangeStartsFromThePreviousPlan) {
   EXPECT_LT((warm.trajectory.waypoints.bottomRows<1>().transpose() - kGoal).norm(), 1e-6);
   EXPECT_EQ(warm.inits_tried, 1);
   EXPECT_LT(warm.ipopt_iterations, cold.ipopt_iterations);
+}
+
+/// The default task with three boxes over the table and a start and goal among them: a seeded
+/// problem of phri_bench_planner's set (seed 1, problem 0), whose cold plan ends pressed
+/// against the boxes with collision terms at margin + buffer.
+Task boxedTask() {
+  Task task = loadTask(test::defaultTask());
+  const auto box = [&](const char* name, Eigen::Vector3d half_extents, Eigen::Vector3d xyz, double yaw) {
+    SceneObject object;
+    object.name = name;
+    object.shape = SceneObject::Shape::kBox;
+    object.collision = true;
+    object.half_extents = half_extents;
+    object.pose.translation() = xyz;
+    object.pose.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    task.scene.objects.push_back(object);
+  };
+  box("box0", {0.099932836082569157, 0.038968711344061421, 0.14190688336417984},
+      {-0.53664909285669138, -0.12410312860486883, 0.018044488149084603}, 2.1040692404392956);
+  box("box1", {0.051929145916212262, 0.089241764284138853, 0.14226468872456161},
+      {-0.62373252886278441, -0.0678565274352807, 0.16227408143286817}, 1.6789108048911885);
+  box("box2", {0.060148899915886178, 0.062004336649368365, 0.13967544270689974},
+      {-0.35621621893010808, 0.33406708264670371, 0.36956389748263019}, 2.52193707547594);
+  task.start = vec({1.7487288640196188, 1.90470939615847, 0.57526608113260602, 3.5088690212096632, 2.6259098861567218,
+                    2.6108906111299381, 5.1081980606374717});
+  task.goal_joints = vec({2.2397273687951551, 1.262514169674982, 0.90014802066398247, 5.3987836937878333,
+                          3.6227854868010563, 4.5051755240688927, 3.9162598577982943});
+  return task;
+}
+
+TEST(Planner, AWarmReplanAfterAThetaChangeLowersTheCostUnderTheNewTheta) {
+  // With a row for the worst sub-step of each pair alone (window 0), this replan's steps were
+  // all rejected: each pushed the next sub-step of a pair, unseen by the model, into the
+  // buffer, and the planner returned the previous plan unchanged.
+  const Task task = boxedTask();
+  PlannerOptions worst_only;
+  worst_only.substep_row_window = 0.0;
+  worst_only.replan_budget_ms = 0.0;
+  Planner pressed(task, worst_only);
+  PlanRequest request = pressed.defaultRequest();
+  const int table = task.featureSet().find("table");
+  request.theta[table] = 0.1;
+  const PlanResult cold = pressed.plan(request);
+  ASSERT_TRUE(cold.usable) << cold.message;
+  Eigen::VectorXd theta = request.theta;
+  theta[table] += 0.1;
+  PlannerOptions every_substep = worst_only;
+  every_substep.substep_row_window = PlannerOptions().substep_row_window;
+  Planner planner(task, every_substep);
+  const PlanResult warm = planner.replan(cold.trajectory, 5.0, cold.trajectory.positionAt(5.0), theta);
+  ASSERT_TRUE(warm.usable) << warm.message;
+  EXPECT_GT(warm.iterations, 0);
+  EXPECT_LT(warm.cost, warm.seed_cost - 1e-4) << "the replan did not answer the correction";
+}
+
+TEST(Planner, ABudgetedReplanHandsOutACheckedCheaperPlanEarlyThenConverges) {
+  const Task task = boxedTask();
+  PlannerOptions options;
+  options.replan_budget_ms = 1e-6;  // hand out the first accepted step
+  Planner planner(task, options);
+  PlanRequest request = planner.defaultRequest();
+  const int table = task.featureSet().find("table");
+  request.theta[table] = 0.1;
+  const PlanResult cold = planner.plan(request);
+  ASSERT_TRUE(cold.usable) << cold.message;
+  EXPECT_TRUE(std::isnan(cold.early_ms)) << "cold plans have no budget";
+  Eigen::VectorXd theta = request.theta;
+  theta[table] += 0.1;
+  std::vector<PlanResult> early;
+  const PlanResult warm = planner.replan(cold.trajectory, 5.0, cold.trajectory.positionAt(5.0), theta,
+                                         [&](const PlanResult& plan) { early.push_back(plan); });
+  ASSERT_TRUE(warm.usable) << warm.message;
+  ASSERT_EQ(early.size(), 1u);
+  EXPECT_TRUE(early[0].usable);
+  EXPECT_TRUE(early[0].check.passed);
+  EXPECT_EQ(early[0].status, PlanStatus::kBudgetReached);
+  EXPECT_LT(early[0].cost, warm.seed_cost);
+  EXPECT_LE(warm.cost, early[0].cost);
+  EXPECT_EQ(warm.early_cost, early[0].cost);
+  EXPECT_LE(warm.early_ms, warm.time_ms);
+  EXPECT_LT((early[0].trajectory.waypoints.row(0) - warm.trajectory.waypoints.row(0)).norm(), 1e-12);
+
+  // Without a budget nothing is handed out early, and the plan is the same converged one.
+  options.replan_budget_ms = 0.0;
+  Planner unbudgeted(task, options);
+  early.clear();
+  const PlanResult plain = unbudgeted.replan(cold.trajectory, 5.0, cold.trajectory.positionAt(5.0), theta,
+                                             [&](const PlanResult& plan) { early.push_back(plan); });
+  EXPECT_TRUE(early.empty());
+  EXPECT_TRUE(std::isnan(plain.early_ms));
+  EXPECT_NEAR(plain.cost, warm.cost, 1e-9);
+}
+
+TEST(Planner, TheSameTaskAtAnotherSpacingHasTheSameOptimum) {
+  // Weighed as time integrals, the table term and the efficiency term keep their balance at any
+  // number of waypoints: the hand's mean height over the plan stays put from N = 21 to 81
+  // (within what the coarser piecewise-linear path can follow).
+  const Task task = loadTask(test::defaultTask());
+  const int table = task.featureSet().find("table");
+  const auto meanHeight = [&](bool invariant, double spacing) {
+    PlannerOptions options;
+    options.spacing_invariant_cost = invariant;
+    Planner planner(task, options);
+    PlanRequest request = planner.defaultRequest();
+    request.theta[table] = 0.3;
+    request.spacing = spacing;
+    const PlanResult result = planner.plan(request);
+    EXPECT_TRUE(result.usable) << result.message;
+    TrajectoryKinematics kinematics(*task.robot, task.frame);
+    double sum = 0.0;
+    const int samples = 200;
+    for (int k = 0; k <= samples; ++k) {
+      sum += kinematics.at(result.trajectory.positionAt(task.duration * k / samples), false).position.z();
+    }
+    return sum / (samples + 1);
+  };
+  const double coarse = meanHeight(true, 1.0), fine = meanHeight(true, 0.25);
+  EXPECT_NEAR(coarse, fine, 0.025);
+  // Summed per waypoint instead, the finer plan weighs the table 16 times as much against the
+  // efficiency term (measured: 12 cm lower against 1.5 cm).
+  const double coarse_summed = meanHeight(false, 1.0), fine_summed = meanHeight(false, 0.25);
+  EXPECT_GT(std::abs(coarse_summed - fine_summed), 4.0 * std::abs(coarse - fine));
 }
 
 TEST(Planner, FullNlpModePlansTheSameTask) {

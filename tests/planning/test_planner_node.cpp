@@ -109,6 +109,46 @@ TEST(PlannerNode, PlansAfterTheDelayAndReplansWarmOnThetaChanges) {
   EXPECT_TRUE(node.onTheta(learned).dropped);
 }
 
+TEST(PlannerNode, ABudgetedReplanSendsItsFirstGoodPlanAtOnceAndOnlyABetterOneAfter) {
+  const Task task = loadTask(test::defaultTask());
+  PlannerNodeOptions options = efficientAtOnce(task);
+  options.planner.replan_budget_ms = 1e-6;  // hand out the first accepted step
+  PlannerNode node(task, options);
+  std::vector<PlannerNode::Result> sent;
+  node.setEarlyPlanSink([&](const PlannerNode::Result& early) { sent.push_back(early); });
+  const auto first = node.onStatus(statusAt(10'000'000, task.start));
+  ASSERT_TRUE(first.plan);
+  EXPECT_TRUE(sent.empty()) << "a cold plan has no budget";
+  const int64_t now = first.plan->start_utime + 3'300'000;
+  const Eigen::VectorXd q_now = first.plan->trajectory.positionAt(3.3);
+  EXPECT_FALSE(node.onStatus(trackingAt(now, q_now, *first.plan)).plan);
+  ThetaState learned;
+  learned.seq = 1;
+  learned.features = {"table"};
+  learned.theta = Eigen::VectorXd::Constant(1, 1.0);
+  const auto replan = node.onTheta(learned);
+  ASSERT_EQ(sent.size(), 1u);
+  ASSERT_TRUE(sent[0].plan && sent[0].result);
+  const TimedPlan& early = *sent[0].plan;
+  EXPECT_EQ(sent[0].result->status, PlanStatus::kBudgetReached);
+  EXPECT_LT(sent[0].result->cost, sent[0].result->seed_cost);
+  EXPECT_GT(early.plan_id, first.plan->plan_id);
+  EXPECT_LT((early.trajectory.positionAt(0.0) - q_now).norm(), 1e-12);
+  EXPECT_LT((early.trajectory.positionAt(1.0) - first.plan->trajectory.positionAt(4.3)).norm(), 1e-9);  // head kept
+  expectWithinVelocityLimits(early.trajectory, *task.robot);
+  ASSERT_TRUE(replan.result);
+  if (replan.plan) {
+    // The converged plan follows only when it is cheaper, as a newer plan with the same head.
+    EXPECT_LT(replan.result->cost, sent[0].result->cost);
+    EXPECT_GT(replan.plan->plan_id, early.plan_id);
+    EXPECT_LT((replan.plan->trajectory.positionAt(1.0) - early.trajectory.positionAt(1.0)).norm(), 1e-9);
+    EXPECT_EQ(node.current()->plan_id, replan.plan->plan_id);
+  } else {
+    EXPECT_GE(replan.result->cost, sent[0].result->cost);
+    EXPECT_EQ(node.current()->plan_id, early.plan_id);
+  }
+}
+
 // The planner's state file: a plan saved is adopted by a restarted planner whose arm tracks it;
 // an unusable file is moved aside (not a crash loop) and a failed write keeps the old file.
 TEST(PlannerNode, StateFileFaultsNeverStopThePlanner) {

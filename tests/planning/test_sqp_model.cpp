@@ -53,5 +53,36 @@ TEST(SqpModel, PresolveLeavesTheQpSolutionUnchanged) {
   }
 }
 
+TEST(SqpModel, TheModelValueHasItsSlacksAtTheirOptimum) {
+  // At Δ = 0 the model is the merit's penalty on the violation; at an inexact interior-point
+  // solution, whose slacks sit above their optimum, it is below the QP objective.
+  test::TempDir dir;
+  const Task task = loadTask(writeTask(dir, kLowA, "goal: " + list(kLowB)));
+  CollisionChecker checker(*task.robot, task.scene, {0.08, 0.025, true});
+  PlannerOptions options;
+  PlanningGoal goal;
+  goal.joints = kLowB;
+  TrajectoryProblem problem(*task.robot, task.featureSet().subset({"table"}), Eigen::VectorXd::Constant(1, 0.5), 1.0,
+                            checker, task.frame, options, kLowA, goal, 11, 1.0);
+  SqpIterate at;
+  at.x = problem.variables(task.straightLine().waypoints);
+  evaluateIterate(problem, at, true);
+  ASSERT_GT(at.violation, 0.05);
+  const double penalty = 10.0;
+  SparseQp qp;
+  buildConvexModel(problem, at, penalty, 0.1, qp);
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(qp.n);
+  EXPECT_NEAR(modelValue(problem, at, penalty, qp, zero), penalty * at.violation, 1e-12);
+  IpoptSettings loose;
+  loose.tolerance = 1e-2;
+  loose.linear_solver = "ma27";
+  IpoptSolver solver(loose);
+  const IpoptOutcome solved = solver.solve(qp, zero);
+  ASSERT_TRUE(solved.solved) << solved.status;
+  const double exact = modelValue(problem, at, penalty, qp, solved.x);
+  EXPECT_LT(exact, qp.value(solved.x));
+  EXPECT_LT(exact, penalty * at.violation);
+}
+
 }  // namespace
 }  // namespace phri

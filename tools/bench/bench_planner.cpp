@@ -1,16 +1,22 @@
-// Planner benchmark (not a test): a seeded problem set in the JACO table scene with random box
-// obstacles and random start/goal pairs; cold plans, warm replans after a one-correction θ̂
+// Planner benchmark (not a test): a seeded problem set in the JACO table scene — random box
+// obstacles with random start/goal pairs, and obstacles (a box or a post) placed across the
+// straight path between start and goal; cold plans, warm replans after a one-correction θ̂
 // change, and the scaling of plan time with the number of waypoints. Figures go to
 // docs/benchmarks.md ("## Planner").
 //
-//   phri_bench_planner [--seed 1] [--problems 30] [--mode sqp|nlp] [--scaling] [--inits 3]
-//                      [--linear-solvers ma27,mumps] [--ipopt-timing off,on] [--qp-presolve on,off]
-// Every combination of the listed linear solvers, Ipopt timings and presolves is a variant; the variants
-// take turns on each problem, side by side in one run.
+//   phri_bench_planner [--seed 1] [--problems 30] [--across 0] [--mode sqp|nlp] [--scaling]
+//                      [--inits 3] [--linear-solvers ma27,mumps] [--ipopt-timing off,on]
+//                      [--qp-presolve on,off] [--spacing-invariant on,off]
+//                      [--budgets 0,2] [--substep-windows 0,0.01,all] [--stop-fractions 1e-3,3e-3]
+//                      [--warm-trust-boxes 0.02,0.05]
+// Every combination of the listed linear solvers, Ipopt timings, presolves, replan budgets (ms)
+// and sub-step row windows (m) is a variant; the variants take turns on each problem, side by side in one run.
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <functional>
 #include <fstream>
 #include <iostream>
 #include <random>
@@ -93,6 +99,53 @@ Problem makeProblem(const phri::Task& base, std::mt19937& rng) {
   }
 }
 
+/// Across-path problem: start and goal in the task's own scene with the hands at least 0.3 m
+/// apart, then one obstacle centred on the straight (joint-space) path's hand position at
+/// `fraction` of the way: a 10–14 cm box, or a 3 cm-radius post from the table up to 15 cm
+/// above the hand. Start and goal stay 5 cm clear of it.
+Problem makeAcrossProblem(const phri::Task& base, std::mt19937& rng, double fraction, bool post) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const auto uniform = [&](double a, double b) { return a + (b - a) * unit(rng); };
+  phri::TrajectoryKinematics kinematics(*base.robot, base.frame);
+  constexpr double kTableTop = -0.1016;
+  while (true) {
+    Problem p{base, {}, {}};
+    phri::CollisionChecker free_space(*p.task.robot, p.task.scene);
+    const auto clear = [&](phri::CollisionChecker& checker, const Eigen::VectorXd& q) {
+      const Eigen::Vector3d hand = kinematics.at(q, false).position;
+      const phri::Clearance c = checker.clearance(q);
+      return hand.z() > 0.0 && hand.z() < 0.6 && hand.x() < -0.1 && c.scene > 0.05 && c.self > 0.015;
+    };
+    const Eigen::VectorXd a = randomConfiguration(*p.task.robot, rng);
+    const Eigen::VectorXd b = randomConfiguration(*p.task.robot, rng);
+    if ((b - a).cwiseAbs().maxCoeff() > 3.0 || !clear(free_space, a) || !clear(free_space, b)) continue;
+    const Eigen::Vector3d hand_a = kinematics.at(a, false).position, hand_b = kinematics.at(b, false).position;
+    if ((hand_a - hand_b).norm() < 0.3) continue;
+    const Eigen::Vector3d centre = kinematics.at((1.0 - fraction) * a + fraction * b, false).position;
+    phri::SceneObject obstacle;
+    obstacle.collision = true;
+    if (post) {
+      obstacle.name = "post";
+      obstacle.shape = phri::SceneObject::Shape::kCylinder;
+      obstacle.radius = 0.03;
+      obstacle.length = centre.z() + 0.15 - kTableTop;
+      obstacle.pose.translation() = Eigen::Vector3d(centre.x(), centre.y(), kTableTop + 0.5 * obstacle.length);
+    } else {
+      obstacle.name = "box";
+      obstacle.shape = phri::SceneObject::Shape::kBox;
+      obstacle.half_extents = Eigen::Vector3d::Constant(uniform(0.05, 0.07));
+      obstacle.pose.translation() = centre;
+      obstacle.pose.linear() = Eigen::AngleAxisd(uniform(0.0, M_PI), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    }
+    p.task.scene.objects.push_back(obstacle);
+    phri::CollisionChecker checker(*p.task.robot, p.task.scene);
+    if (!clear(checker, a) || !clear(checker, b)) continue;
+    p.start = a, p.goal = b;
+    p.task.start = a, p.task.goal_joints = b;
+    return p;
+  }
+}
+
 /// CPU time of this thread, ms: on a shared machine it separates our work from waiting.
 double cpuMs() {
   timespec ts;
@@ -103,7 +156,10 @@ double cpuMs() {
 /// Plans of one kind (cold or warm) of one variant.
 struct Tally {
   std::vector<double> ms, cpu_ms;
+  std::vector<double> first_ms;     ///< warm: when the first plan was out (early, or the converged one)
+  std::vector<double> early_ratio;  ///< warm with an early plan: its cost / the converged plan's
   int tried = 0, usable = 0;
+  int lowered = 0, stationary = 0, early = 0;  ///< warm: cost below the seed's; model-stationary otherwise
   long ipopt = 0, qps = 0;
   void add(const PlanResult& result, double cpu) {
     ms.push_back(result.time_ms);
@@ -112,13 +168,30 @@ struct Tally {
     usable += result.usable;
     ipopt += result.ipopt_iterations;
     qps += result.subproblems;
+    if (std::isnan(result.seed_cost) || !result.usable) return;
+    first_ms.push_back(std::isnan(result.early_ms) ? result.time_ms : result.early_ms);
+    if (!std::isnan(result.early_ms)) {
+      ++early;
+      early_ratio.push_back(result.early_cost / result.cost);
+    }
+    if (result.cost < result.seed_cost) ++lowered;
+    else if (result.stop == phri::SqpStop::kModelStationary) ++stationary;
+  }
+  /// The warm replans' row: the first plan's latency, cost decrease and the budget's price.
+  void printWarmRow(const std::string& variant) const {
+    if (first_ms.empty()) return;
+    const int n = static_cast<int>(first_ms.size());
+    std::printf("| %s | %.1f | %.1f | %.1f | %d/%d | %d | %d | %d | %s |\n", variant.c_str(), percentile(first_ms, 0.5),
+                percentile(first_ms, 0.99), percentile(ms, 0.99), lowered, n, stationary, n - lowered - stationary,
+                early, early_ratio.empty() ? "–" : (std::to_string(percentile(early_ratio, 0.5)).substr(0, 6) + " / " +
+                                                  std::to_string(percentile(early_ratio, 0.95)).substr(0, 6)).c_str());
   }
   /// The benchmark's table row for `variant`, `kind` ("cold plan" or "warm replan").
   void printRow(const std::string& variant, const char* kind) const {
     if (tried == 0) return;
-    std::printf("| %s | %s | %d/%d (%.0f%%) | %.1f | %.1f | %.1f | %.1f | %.0f | %.1f |\n", variant.c_str(), kind, usable,
-                tried, 100.0 * usable / tried, percentile(ms, 0.5), percentile(ms, 0.95), percentile(cpu_ms, 0.5),
-                percentile(cpu_ms, 0.95), double(ipopt) / tried, double(qps) / tried);
+    std::printf("| %s | %s | %d/%d (%.1f%%) | %.1f | %.1f | %.1f | %.1f | %.1f | %.0f | %.1f |\n", variant.c_str(), kind,
+                usable, tried, 100.0 * usable / tried, percentile(ms, 0.5), percentile(ms, 0.95), percentile(ms, 0.99),
+                percentile(cpu_ms, 0.5), percentile(cpu_ms, 0.95), double(ipopt) / tried, double(qps) / tried);
   }
 };
 
@@ -126,15 +199,45 @@ struct Run {
   Tally cold, warm;
 };
 
-/// One configuration of the planner to compare: a linear solver and Ipopt's task timing.
+std::string fmtNumber(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", value);
+  return text;
+}
+
+/// One configuration of the planner to compare.
 struct Variant {
-  std::string linear_solver;
+  std::string name;  ///< the values of the options that vary, "default" when none does
+  phri::PlannerOptions options;
   bool ipopt_timing = false;
-  bool qp_presolve = true;
-  std::string name() const {
-    return linear_solver + ", Ipopt timing " + (ipopt_timing ? "on" : "off") + ", presolve " + (qp_presolve ? "on" : "off");
-  }
 };
+
+/// One option the command line lists values for: each value's label and how it sets a variant.
+struct Axis {
+  std::string option;
+  std::vector<std::pair<std::string, std::function<void(Variant&)>>> values;
+};
+
+/// Every combination of the axes' values, in order (the last axis varies fastest).
+std::vector<Variant> combine(const Variant& base, const std::vector<Axis>& axes) {
+  std::vector<Variant> variants{base};
+  for (const Axis& axis : axes) {
+    std::vector<Variant> next;
+    for (const Variant& v : variants) {
+      for (const auto& [label, apply] : axis.values) {
+        Variant w = v;
+        apply(w);
+        if (axis.values.size() > 1) w.name += (w.name.empty() ? "" : ", ") + axis.option + " " + label;
+        next.push_back(w);
+      }
+    }
+    variants = next;
+  }
+  for (Variant& v : variants) {
+    if (v.name.empty()) v.name = "default";
+  }
+  return variants;
+}
 
 bool straightLineCollides(const Problem& problem, double margin) {
   phri::CollisionChecker checker(*problem.task.robot, problem.task.scene);
@@ -167,9 +270,9 @@ void runProblem(const Problem& problem, int k, const phri::PlannerOptions& optio
   cpu = cpuMs();
   const PlanResult warm = planner.replan(cold.trajectory, 5.0, cold.trajectory.positionAt(5.0), theta);
   run.warm.add(warm, cpuMs() - cpu);
-  std::printf("problem %2d warm: %-16s %8.1f ms  %5ld ipopt it  %3d QPs  %2d steps  cost %.5f\n", k,
-              phri::statusName(warm.status).c_str(), warm.time_ms, warm.ipopt_iterations, warm.subproblems,
-              warm.iterations, warm.cost);
+  std::printf("problem %2d warm: %-16s %8.1f ms  %5ld ipopt it  %3d QPs  %2d steps  cost %.5f (seed %.5f)  early %.1f ms %.5f\n",
+              k, phri::statusName(warm.status).c_str(), warm.time_ms, warm.ipopt_iterations, warm.subproblems,
+              warm.iterations, warm.cost, warm.seed_cost, warm.early_ms, warm.early_cost);
 }
 
 std::vector<std::string> splitList(const std::string& text) {
@@ -189,71 +292,104 @@ std::vector<bool> onOffList(const std::string& text) {
 
 int main(int argc, char** argv) {
   unsigned seed = 1;
-  int problems = 30, inits = 3;
+  int problems = 30, across = 0, inits = 3;
   std::string mode = "sqp";
   bool scaling = false;
-  std::vector<std::string> solvers = {phri::PlannerOptions().linear_solver};
-  std::vector<bool> timings = {false}, presolves = {true};
+  std::vector<Axis> axes;
+  const auto onOffAxis = [&](const std::string& option, const std::string& list, std::function<void(Variant&, bool)> set) {
+    Axis axis{option, {}};
+    for (bool on : onOffList(list)) axis.values.push_back({on ? "on" : "off", [set, on](Variant& v) { set(v, on); }});
+    axes.push_back(axis);
+  };
+  const auto numberAxis = [&](const std::string& option, const std::string& list, const std::string& unit,
+                              std::function<void(Variant&, double)> set) {
+    Axis axis{option, {}};
+    for (const std::string& item : splitList(list)) {
+      const double value = item == "all" ? 1e9 : std::stod(item);
+      axis.values.push_back({item == "all" ? "all" : fmtNumber(value) + unit, [set, value](Variant& v) { set(v, value); }});
+    }
+    axes.push_back(axis);
+  };
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     const auto next = [&]() -> std::string { return i + 1 < argc ? argv[++i] : ""; };
     if (arg == "--seed") seed = static_cast<unsigned>(std::stoul(next()));
     else if (arg == "--problems") problems = std::stoi(next());
+    else if (arg == "--across") across = std::stoi(next());
     else if (arg == "--mode") mode = next();
     else if (arg == "--inits") inits = std::stoi(next());
     else if (arg == "--scaling") scaling = true;
-    else if (arg == "--linear-solvers") solvers = splitList(next());
-    else if (arg == "--ipopt-timing") timings = onOffList(next());
-    else if (arg == "--qp-presolve") presolves = onOffList(next());
-    else {
-      std::cerr << "usage: phri_bench_planner [--seed N] [--problems N] [--mode sqp|nlp] [--inits N] [--scaling]"
-                   " [--linear-solvers ma27,mumps] [--ipopt-timing off,on] [--qp-presolve on,off]\n";
+    else if (arg == "--linear-solvers") {
+      Axis axis{"linear solver", {}};
+      for (const std::string& solver : splitList(next())) {
+        axis.values.push_back({solver, [solver](Variant& v) { v.options.linear_solver = solver; }});
+      }
+      axes.push_back(axis);
+    } else if (arg == "--ipopt-timing") {
+      onOffAxis("Ipopt timing", next(), [](Variant& v, bool on) { v.ipopt_timing = on; });
+    } else if (arg == "--qp-presolve") {
+      onOffAxis("presolve", next(), [](Variant& v, bool on) { v.options.qp_presolve = on; });
+    } else if (arg == "--spacing-invariant") {
+      onOffAxis("spacing-invariant cost", next(), [](Variant& v, bool on) { v.options.spacing_invariant_cost = on; });
+
+    } else if (arg == "--budgets") {
+      numberAxis("budget", next(), " ms", [](Variant& v, double ms) { v.options.replan_budget_ms = ms; });
+
+    } else if (arg == "--warm-trust-boxes") {
+      numberAxis("warm trust box", next(), " rad", [](Variant& v, double box) { v.options.warm_trust_box = box; });
+    } else if (arg == "--stop-fractions") {
+      numberAxis("min_approx_improve_frac", next(), "", [](Variant& v, double f) { v.options.min_approx_improve_frac = f; });
+    } else if (arg == "--substep-windows") {
+      numberAxis("sub-step window", next(), " m", [](Variant& v, double m) { v.options.substep_row_window = m; });
+    } else {
+      std::cerr << "usage: phri_bench_planner [--seed N] [--problems N] [--across N] [--mode sqp|nlp] [--inits N]"
+                   " [--scaling] [--linear-solvers ma27,mumps] [--ipopt-timing off,on] [--qp-presolve on,off]"
+                   " [--spacing-invariant on,off] [--budgets 0,2]"
+                   " [--substep-windows 0,0.01,all] [--stop-fractions 1e-3,3e-3]"
+                   " [--warm-trust-boxes 0.02,0.05]\n";
       return 2;
     }
   }
-  std::vector<Variant> variants;
-  for (const std::string& solver : solvers) {
-    for (bool timing : timings) {
-      for (bool presolve : presolves) variants.push_back({solver, timing, presolve});
-    }
-  }
+  Variant base_variant;
+  base_variant.options.mode = phri::parseMode(mode, "--mode");
+  base_variant.options.num_inits = inits;
+  const std::vector<Variant> variants = combine(base_variant, axes);
   const phri::Task base = phri::loadTask(std::string(PHRI_SOURCE_DIR) + "/deploy/tasks/default.yaml");
-  phri::PlannerOptions options;
-  options.mode = phri::parseMode(mode, "--mode");
-  options.num_inits = inits;
   std::mt19937 rng(seed);
   std::vector<Problem> set;
   for (int k = 0; k < problems; ++k) set.push_back(makeProblem(base, rng));
+  // Across-path problems: box and post in turn, at 0.3, 0.5 and 0.7 of the way.
+  for (int k = 0; k < across; ++k) set.push_back(makeAcrossProblem(base, rng, 0.3 + 0.2 * (k % 3), (k / 3) % 2 == 1));
+  const int total = static_cast<int>(set.size());
   const int table = base.featureSet().find("table");
 
   // Variants take turns on each problem, so a slow spell of this shared machine hits all alike.
   std::vector<Run> runs(variants.size());
   int straight_in_collision = 0;
-  for (int k = 0; k < problems; ++k) {
-    straight_in_collision += straightLineCollides(set[k], options.margin);
+  for (int k = 0; k < total; ++k) {
+    straight_in_collision += straightLineCollides(set[k], base_variant.options.margin);
     for (size_t v = 0; v < variants.size(); ++v) {
-      options.linear_solver = variants[v].linear_solver;
-      options.qp_presolve = variants[v].qp_presolve;
       phri::setIpoptTimingStatistics(variants[v].ipopt_timing);
-      std::printf("[%s] ", variants[v].name().c_str());
-      runProblem(set[k], k, options, table, runs[v]);
+      std::printf("[%s] ", variants[v].name.c_str());
+      runProblem(set[k], k, variants[v].options, table, runs[v]);
     }
   }
-  // The scaling below runs with the first variant's settings.
-  options.qp_presolve = variants.front().qp_presolve;
-  phri::setIpoptTimingStatistics(variants.front().ipopt_timing);
-  std::printf("\nmode %s, seed %u, %d problems (%d with the straight line in collision), %d inits\n", mode.c_str(),
-              seed, problems, straight_in_collision, inits);
-  std::printf("| variant | | success | median ms | p95 ms | median CPU ms | p95 CPU ms | mean Ipopt iterations | mean QPs |\n"
-              "|---|---|---|---|---|---|---|---|---|\n");
+  std::printf("\nmode %s, seed %u, %d problems (%d random, %d across the path; %d with the straight line in collision), %d inits\n",
+              mode.c_str(), seed, total, problems, across, straight_in_collision, inits);
+  std::printf("| variant | | success | median ms | p95 ms | p99 ms | median CPU ms | p95 CPU ms | mean Ipopt iterations | mean QPs |\n"
+              "|---|---|---|---|---|---|---|---|---|---|\n");
   for (size_t v = 0; v < variants.size(); ++v) {
-    runs[v].cold.printRow(variants[v].name(), "cold plan");
-    runs[v].warm.printRow(variants[v].name(), "warm replan");
+    runs[v].cold.printRow(variants[v].name, "cold plan");
+    runs[v].warm.printRow(variants[v].name, "warm replan");
   }
+  std::printf("\nwarm replans: first plan out (the early one, or the converged one), cost under the new θ̂ against the seed's\n"
+              "| variant | first plan p50 ms | first plan p99 ms | converged p99 ms | cost below the seed's | not below, model stationary | not below, stuck | early plans | early cost / converged, median / p95 |\n"
+              "|---|---|---|---|---|---|---|---|---|\n");
+  for (size_t v = 0; v < variants.size(); ++v) runs[v].warm.printWarmRow(variants[v].name);
   if (variants.size() > 1) {
     std::printf("\nratio of median CPU ms to the first variant's (cold / warm):");
     for (size_t v = 1; v < variants.size(); ++v) {
-      std::printf(" %s %.2f / %.2f;", variants[v].name().c_str(),
+      std::printf(" %s %.2f / %.2f;", variants[v].name.c_str(),
                   percentile(runs[v].cold.cpu_ms, 0.5) / percentile(runs[0].cold.cpu_ms, 0.5),
                   percentile(runs[v].warm.cpu_ms, 0.5) / percentile(runs[0].warm.cpu_ms, 0.5));
     }
@@ -261,30 +397,33 @@ int main(int argc, char** argv) {
   }
 
   if (scaling) {
-    std::printf("\n| linear solver | waypoints N | median ms | median CPU ms | success | mean Ipopt iterations |\n"
-                "|---|---|---|---|---|---|\n");
-    const int count = std::min(problems, 10);
-    for (const std::string& solver : solvers) {
-    options.linear_solver = solver;
-    for (int N : {10, 20, 41, 80}) {
-      std::vector<double> ms, cpu_ms;
-      int ok = 0;
-      long ipopt = 0;
-      for (int k = 0; k < count; ++k) {
-        phri::Planner planner(set[k].task, options);
-        PlanRequest request = planner.defaultRequest();
-        request.theta[table] = 0.1;
-        request.spacing = request.duration / (N - 1);
-        const double cpu = cpuMs();
-        const PlanResult result = planner.plan(request);
-        cpu_ms.push_back(cpuMs() - cpu);
-        ms.push_back(result.time_ms);
-        ok += result.usable;
-        ipopt += result.ipopt_iterations;
+    // Cold plans of the first 10 problems at four spacings, the variants in turns.
+    const std::vector<int> sizes = {10, 20, 41, 80};
+    const int count = std::min(total, 10);
+    std::vector<std::vector<Tally>> tallies(variants.size(), std::vector<Tally>(sizes.size()));
+    for (int k = 0; k < count; ++k) {
+      for (size_t n = 0; n < sizes.size(); ++n) {
+        for (size_t v = 0; v < variants.size(); ++v) {
+          phri::setIpoptTimingStatistics(variants[v].ipopt_timing);
+          phri::Planner planner(set[k].task, variants[v].options);
+          PlanRequest request = planner.defaultRequest();
+          request.theta[table] = 0.1;
+          request.spacing = request.duration / (sizes[n] - 1);
+          const double cpu = cpuMs();
+          const PlanResult result = planner.plan(request);
+          tallies[v][n].add(result, cpuMs() - cpu);
+        }
       }
-      std::printf("| %s | %d | %.1f | %.1f | %d/%d | %.0f |\n", solver.c_str(), N, percentile(ms, 0.5),
-                  percentile(cpu_ms, 0.5), ok, count, double(ipopt) / count);
     }
+    std::printf("\n| variant | waypoints N | median ms | median CPU ms | success | mean Ipopt iterations | mean QPs | median ms / N = 10's |\n"
+                "|---|---|---|---|---|---|---|---|\n");
+    for (size_t v = 0; v < variants.size(); ++v) {
+      for (size_t n = 0; n < sizes.size(); ++n) {
+        const Tally& t = tallies[v][n];
+        std::printf("| %s | %d | %.1f | %.1f | %d/%d | %.0f | %.1f | %.1f |\n", variants[v].name.c_str(), sizes[n],
+                    percentile(t.ms, 0.5), percentile(t.cpu_ms, 0.5), t.usable, t.tried, double(t.ipopt) / t.tried,
+                    double(t.qps) / t.tried, percentile(t.ms, 0.5) / percentile(tallies[v][0].ms, 0.5));
+      }
     }
   }
   return 0;
