@@ -234,6 +234,17 @@ Task boxedTask() {
   return task;
 }
 
+/// `planner`'s cold plan of boxedTask() with θ_table 0.1, and the θ of one correction after it
+/// (θ_table + 0.1), for a replan at t = 5 s.
+PlanResult coldPlanBeforeACorrection(Planner& planner, const Task& task, Eigen::VectorXd& corrected) {
+  PlanRequest request = planner.defaultRequest();
+  const int table = task.featureSet().find("table");
+  request.theta[table] = 0.1;
+  corrected = request.theta;
+  corrected[table] += 0.1;
+  return planner.plan(request);
+}
+
 TEST(Planner, AWarmReplanAfterAThetaChangeLowersTheCostUnderTheNewTheta) {
   // With a row for the worst sub-step of each pair alone (window 0), this replan's steps were
   // all rejected: each pushed the next sub-step of a pair, unseen by the model, into the
@@ -243,13 +254,9 @@ TEST(Planner, AWarmReplanAfterAThetaChangeLowersTheCostUnderTheNewTheta) {
   worst_only.substep_row_window = 0.0;
   worst_only.replan_budget_ms = 0.0;
   Planner pressed(task, worst_only);
-  PlanRequest request = pressed.defaultRequest();
-  const int table = task.featureSet().find("table");
-  request.theta[table] = 0.1;
-  const PlanResult cold = pressed.plan(request);
+  Eigen::VectorXd theta;
+  const PlanResult cold = coldPlanBeforeACorrection(pressed, task, theta);
   ASSERT_TRUE(cold.usable) << cold.message;
-  Eigen::VectorXd theta = request.theta;
-  theta[table] += 0.1;
   PlannerOptions every_substep = worst_only;
   every_substep.substep_row_window = PlannerOptions().substep_row_window;
   Planner planner(task, every_substep);
@@ -264,14 +271,10 @@ TEST(Planner, ABudgetedReplanHandsOutACheckedCheaperPlanEarlyThenConverges) {
   PlannerOptions options;
   options.replan_budget_ms = 1e-6;  // hand out the first accepted step
   Planner planner(task, options);
-  PlanRequest request = planner.defaultRequest();
-  const int table = task.featureSet().find("table");
-  request.theta[table] = 0.1;
-  const PlanResult cold = planner.plan(request);
+  Eigen::VectorXd theta;
+  const PlanResult cold = coldPlanBeforeACorrection(planner, task, theta);
   ASSERT_TRUE(cold.usable) << cold.message;
   EXPECT_TRUE(std::isnan(cold.early_ms)) << "cold plans have no budget";
-  Eigen::VectorXd theta = request.theta;
-  theta[table] += 0.1;
   std::vector<PlanResult> early;
   const PlanResult warm = planner.replan(cold.trajectory, 5.0, cold.trajectory.positionAt(5.0), theta,
                                          [&](const PlanResult& plan) { early.push_back(plan); });

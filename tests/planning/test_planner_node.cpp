@@ -39,6 +39,15 @@ PlannerNodeOptions efficientAtOnce(const Task& task) {
   return options;
 }
 
+/// A THETA of the learner with θ_table = `value`.
+ThetaState tableTheta(int64_t seq, double value) {
+  ThetaState theta;
+  theta.seq = seq;
+  theta.features = {"table"};
+  theta.theta = Eigen::VectorXd::Constant(1, value);
+  return theta;
+}
+
 void expectWithinVelocityLimits(const Trajectory& t, const RobotModel& robot) {
   for (int k = 1; k < t.numWaypoints(); ++k) {
     const double dt = t.times[k] - t.times[k - 1];
@@ -122,11 +131,7 @@ TEST(PlannerNode, ABudgetedReplanSendsItsFirstGoodPlanAtOnceAndOnlyABetterOneAft
   const int64_t now = first.plan->start_utime + 3'300'000;
   const Eigen::VectorXd q_now = first.plan->trajectory.positionAt(3.3);
   EXPECT_FALSE(node.onStatus(trackingAt(now, q_now, *first.plan)).plan);
-  ThetaState learned;
-  learned.seq = 1;
-  learned.features = {"table"};
-  learned.theta = Eigen::VectorXd::Constant(1, 1.0);
-  const auto replan = node.onTheta(learned);
+  const auto replan = node.onTheta(tableTheta(1, 1.0));
   ASSERT_EQ(sent.size(), 1u);
   ASSERT_TRUE(sent[0].plan && sent[0].result);
   const TimedPlan& early = *sent[0].plan;
