@@ -65,7 +65,9 @@ echo "pushes $pushes, estimated $estimates, θ̂ updates $updates"
 final=$(grep -o "phri-theta-learner\] info interaction [0-9]*: θ̂ .* → \[[^]]*\]" "$log" | tail -1 | grep -o "→ \[[^]]*\]" | tr -d '→[] ')
 echo "θ_table → $final"
 awk "BEGIN{exit !($final > 0.05)}" || fail "θ_table ended at $final, not learned upward"
-# A lost TRAJECTORY is sent again until the arm takes it up: the arm ends on the planner's last plan.
+# A lost TRAJECTORY is sent again until the arm takes it up, or a newer plan replaces it (a
+# budgeted replan's early plan is followed by the converged one): the arm ends on the
+# planner's last plan.
 lost_plans=$(grep -c "lost a TRAJECTORY" "$log" || true)
 last_plan=$(grep -o "phri-planner\] info plan [0-9]* (" "$log" | tail -1 | grep -o "[0-9]*")
 grep -q "phri-arm-sim\] info tracking plan $last_plan " "$log" || fail "the arm never tracked the planner's last plan $last_plan"
@@ -76,7 +78,11 @@ if [[ $scenario == lost_plans ]]; then
     fail "the first TRAJECTORY was not the one lost (seed 7): the test shows nothing"
 fi
 if [[ $lost_plans -gt 0 ]]; then
-  [[ $resent -gt 0 ]] || grep -q "the arm was holding: replanned" "$log" || fail "a TRAJECTORY was lost and never sent again"
+  last_lost=$(grep -n "lost a TRAJECTORY" "$log" | tail -1 | cut -d: -f1)
+  superseded=$(tail -n +"$last_lost" "$log" | grep -c "phri-planner\] info plan [0-9]* (" || true)
+  echo "plans published after the last one lost: $superseded"
+  [[ $resent -gt 0 || $superseded -gt 0 ]] || grep -q "the arm was holding: replanned" "$log" ||
+    fail "a TRAJECTORY was lost and never sent again nor replaced by a newer plan"
 fi
 grep -q "plan [0-9]* done" "$log" || fail "no plan was completed"
 echo "lossy link ($scenario): ok"
