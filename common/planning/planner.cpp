@@ -230,18 +230,18 @@ PostCheck Planner::postCheck(const Eigen::MatrixXd& w, const PlanRequest& r) {
   return check;
 }
 
-void Planner::describe(const Eigen::MatrixXd& w, const PostCheck& check, const PlanRequest& request,
-                       TrajectoryProblem& problem, PlanResult& result) {
+void Planner::describe(Eigen::MatrixXd w, PostCheck check, const PlanRequest& request, TrajectoryProblem& problem,
+                       FeatureSet& all, PlanResult& result) {
   const int N = static_cast<int>(w.rows());
-  result.trajectory.waypoints = w;
   result.trajectory.joint_names = task_.robot->movableJointNames();
   result.trajectory.times.resize(N);
   for (int t = 0; t < N; ++t) result.trajectory.times[t] = std::min(t * request.spacing, request.duration);
   result.trajectory.times[N - 1] = std::max(request.duration, result.trajectory.times[N - 2] + 1e-9);
-  result.check = check;
+  result.check = std::move(check);
   result.cost = problem.cost(w, nullptr);
   result.min_clearance = std::min(result.check.scene_clearance, result.check.self_clearance);
-  result.features = task_.featureSet().evaluate(w);
+  result.features = all.evaluate(w);
+  result.trajectory.waypoints = std::move(w);
 }
 
 PlanResult Planner::plan(const PlanRequest& request, const EarlyPlan& early_plan) {
@@ -320,7 +320,8 @@ PlanResult Planner::plan(const PlanRequest& request, const EarlyPlan& early_plan
       Eigen::MatrixXd polished = w;
       polishGoal(problem, polished);
       PlanResult early;
-      describe(polished, postCheck(polished, request), request, problem, early);
+      PostCheck check = postCheck(polished, request);
+      describe(std::move(polished), std::move(check), request, problem, all, early);
       if (!early.check.passed || !(early.cost < result.seed_cost)) return;
       early.status = PlanStatus::kBudgetReached;
       early.message = "budget of " + std::to_string(request.budget_ms) + " ms reached; optimising on";
@@ -361,7 +362,7 @@ PlanResult Planner::plan(const PlanRequest& request, const EarlyPlan& early_plan
     }
     if (check.passed) break;
   }
-  describe(Eigen::MatrixXd(result.trajectory.waypoints), result.check, request, problem, result);
+  describe(result.trajectory.waypoints, result.check, request, problem, all, result);
   result.usable = result.check.passed && result.status != PlanStatus::kInfeasible;
   if (!result.check.passed) {
     if (result.status == PlanStatus::kConverged) result.status = PlanStatus::kInfeasible;

@@ -109,9 +109,10 @@ class Planner {
   std::vector<Eigen::MatrixXd> seeds(const PlanRequest& request, int num_waypoints) const;
   /// Moves the last waypoint onto a position goal; true when it moved.
   bool polishGoal(TrajectoryProblem& problem, Eigen::MatrixXd& waypoints);
-  /// Fills `result`'s trajectory, post-check, cost, clearance and features for `waypoints`.
-  void describe(const Eigen::MatrixXd& waypoints, const PostCheck& check, const PlanRequest& request,
-                TrajectoryProblem& problem, PlanResult& result);
+  /// Fills `result`'s trajectory, post-check, cost, clearance and features (of `all`, the
+  /// task's features) for `waypoints`.
+  void describe(Eigen::MatrixXd waypoints, PostCheck check, const PlanRequest& request, TrajectoryProblem& problem,
+                FeatureSet& all, PlanResult& result);
 
   Task task_;
   PlannerOptions options_;

@@ -259,8 +259,7 @@ PlannerNode::Result PlannerNode::planFrom(const ArmStatus& status, bool warm) {
     Planner::EarlyPlan early;
     if (early_sink_) {
       early = [&](const PlanResult& first) {
-        Result sent = adopt(status, joined(first.trajectory));
-        sent.result = first;
+        Result sent = adopt(status, joined(first.trajectory), first);
         early_cost = first.cost;
         early_sink_(sent);
         early_save_error = save();  // after it is on its way: the file is for restarts
@@ -276,8 +275,7 @@ PlannerNode::Result PlannerNode::planFrom(const ArmStatus& status, bool warm) {
         result.dropped = "refined plan came " + std::to_string(plan.time_ms) + " ms after the replan began: too late to replace the early one";
         return result;
       }
-      result = adopt(status, joined(plan.trajectory));
-      result.result = plan;
+      result = adopt(status, joined(plan.trajectory), plan);
       result.save_error = save();
       result.note = "refined the early plan: cost " + std::to_string(*early_cost) + " → " + std::to_string(plan.cost);
       return result;
@@ -294,14 +292,14 @@ PlannerNode::Result PlannerNode::planFrom(const ArmStatus& status, bool warm) {
     result.dropped = "plan not usable (" + statusName(plan.status) + ": " + plan.message + "); keeping the current one";
     return result;
   }
-  Result adopted = adopt(status, plan.trajectory);
-  adopted.result = plan;
+  Result adopted = adopt(status, plan.trajectory, plan);
   adopted.save_error = save();
   return adopted;
 }
 
-PlannerNode::Result PlannerNode::adopt(const ArmStatus& status, const Trajectory& trajectory) {
+PlannerNode::Result PlannerNode::adopt(const ArmStatus& status, const Trajectory& trajectory, const PlanResult& plan) {
   Result result;
+  result.result = plan;
   TimedPlan timed;
   // Ids follow the arm's clock, so they keep increasing across planner restarts.
   timed.plan_id = std::max(status.utime, last_plan_id_ + 1);

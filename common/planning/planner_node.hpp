@@ -103,8 +103,8 @@ class PlannerNode {
 
  private:
   Result planFrom(const ArmStatus& status, bool warm);
-  /// Makes `trajectory` the current plan (id from the arm's clock).
-  Result adopt(const ArmStatus& status, const Trajectory& trajectory);
+  /// Makes `trajectory` (planned as `plan` reports) the current plan, id from the arm's clock.
+  Result adopt(const ArmStatus& status, const Trajectory& trajectory, const PlanResult& plan);
   /// Saves the current plan and its θ̂ to the state file, if there is one; why not, if it failed.
   std::optional<std::string> save();
   bool atGoal(const Eigen::VectorXd& q) const;

@@ -181,10 +181,13 @@ struct Tally {
   void printWarmRow(const std::string& variant) const {
     if (first_ms.empty()) return;
     const int n = static_cast<int>(first_ms.size());
+    char ratio[48] = "–";
+    if (!early_ratio.empty()) {
+      std::snprintf(ratio, sizeof ratio, "%.4f / %.4f", percentile(early_ratio, 0.5), percentile(early_ratio, 0.95));
+    }
     std::printf("| %s | %.1f | %.1f | %.1f | %d/%d | %d | %d | %d | %s |\n", variant.c_str(), percentile(first_ms, 0.5),
                 percentile(first_ms, 0.99), percentile(ms, 0.99), lowered, n, stationary, n - lowered - stationary,
-                early, early_ratio.empty() ? "–" : (std::to_string(percentile(early_ratio, 0.5)).substr(0, 6) + " / " +
-                                                  std::to_string(percentile(early_ratio, 0.95)).substr(0, 6)).c_str());
+                early, ratio);
   }
   /// The benchmark's table row for `variant`, `kind` ("cold plan" or "warm replan").
   void printRow(const std::string& variant, const char* kind) const {
