@@ -153,7 +153,9 @@ PlannerNode::Result PlannerNode::onStatus(const ArmStatus& status) {
     // task from there. At most once a second, and never after an ESTOP: resuming after one is
     // the operator's decision (a new θ̂ or a restarted planner).
     last_recovery_utime_ = status.utime;
-    Result recovery = planFrom(status, false);
+    // The arm stays where it holds while the plan is made and sent: a cold plan may take
+    // longer (×2 in arm time at --speed 2) than the distance its first segment moves allows.
+    Result recovery = planFrom(status, false, options_.replan_lookahead);
     if (recovery.plan) recovery.note = "the arm was holding: replanned from where it is";
     return recovery;
   }
@@ -208,7 +210,7 @@ PlannerNode::Result PlannerNode::onTheta(const ThetaState& theta) {
   return planFrom(*status_, current_.has_value());
 }
 
-PlannerNode::Result PlannerNode::planFrom(const ArmStatus& status, bool warm) {
+PlannerNode::Result PlannerNode::planFrom(const ArmStatus& status, bool warm, double dwell) {
   Result result;
   PlanResult plan;
   Trajectory prefix;  // the kept part of the tracked plan, from now to the replan's start
@@ -286,6 +288,16 @@ PlannerNode::Result PlannerNode::planFrom(const ArmStatus& status, bool warm) {
     request.start = status.q;
     request.theta = theta_;
     plan = planner_->plan(request);
+    if (plan.usable && dwell > 0.0) {
+      Trajectory& t = plan.trajectory;
+      const Eigen::Index n = t.numWaypoints();
+      Eigen::MatrixXd waypoints(n + 1, t.dof());
+      waypoints << status.q.transpose(), t.waypoints;
+      Eigen::VectorXd times(n + 1);
+      times << 0.0, (t.times.array() + dwell).matrix();
+      t.waypoints = waypoints;
+      t.times = times;
+    }
   }
   result.result = plan;
   if (!plan.usable) {

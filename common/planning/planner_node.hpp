@@ -102,7 +102,8 @@ class PlannerNode {
   bool finished() const;
 
  private:
-  Result planFrom(const ArmStatus& status, bool warm);
+  /// A cold plan (warm false) starts with the arm still at status.q for `dwell` s of arm time.
+  Result planFrom(const ArmStatus& status, bool warm, double dwell = 0.0);
   /// Makes `trajectory` (planned as `plan` reports) the current plan, id from the arm's clock.
   Result adopt(const ArmStatus& status, const Trajectory& trajectory, const PlanResult& plan);
   /// Saves the current plan and its θ̂ to the state file, if there is one; why not, if it failed.

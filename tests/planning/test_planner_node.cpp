@@ -154,6 +154,29 @@ TEST(PlannerNode, ABudgetedReplanSendsItsFirstGoodPlanAtOnceAndOnlyABetterOneAft
   }
 }
 
+TEST(PlannerNode, APlanForAHoldingArmKeepsItStillWhileThePlanIsOnItsWay) {
+  const Task task = loadTask(test::defaultTask());
+  PlannerNodeOptions options = efficientAtOnce(task);
+  options.replan_lookahead = 1.0;
+  PlannerNode node(task, options);
+  const auto first = node.onStatus(statusAt(10'000'000, task.start));
+  ASSERT_TRUE(first.plan);
+  // The arm refused a plan or its watchdog fired: it holds 3.3 s into the plan.
+  ArmStatus holding = statusAt(first.plan->start_utime + 3'300'000, first.plan->trajectory.positionAt(3.3));
+  holding.mode = ArmMode::kHolding;
+  holding.plan_id = first.plan->plan_id;
+  const auto recovery = node.onStatus(holding);
+  ASSERT_TRUE(recovery.plan) << (recovery.dropped ? *recovery.dropped : "");
+  const Trajectory& t = recovery.plan->trajectory;
+  EXPECT_EQ(recovery.plan->start_utime, holding.utime);
+  for (const double at : {0.0, 0.5, 1.0}) {
+    EXPECT_LT((t.positionAt(at) - holding.q).norm(), 1e-12) << "moved " << at << " s after the status";
+  }
+  EXPECT_GT((t.positionAt(2.0) - holding.q).norm(), 1e-6) << "never left";
+  EXPECT_LT((t.waypoints.bottomRows(1).transpose() - *task.goal_joints).norm(), 1e-6);
+  expectWithinVelocityLimits(t, *task.robot);
+}
+
 // The planner's state file: a plan saved is adopted by a restarted planner whose arm tracks it;
 // an unusable file is moved aside (not a crash loop) and a failed write keeps the old file.
 TEST(PlannerNode, StateFileFaultsNeverStopThePlanner) {
