@@ -137,6 +137,26 @@ OnlineResult runOnlineExperiment(const ExperimentSetup& setup, const OnlineOptio
             }
           }
           run.accepted = record.accepted_feature;
+          for (size_t k = 0; k < record.pushes.size(); ++k) {
+            const LoopPush& push = record.pushes[k];
+            const PushEstimate& estimate = push.reports.front().estimate;
+            OnlinePush row;
+            row.participant = person.id;
+            row.task = task.number;
+            row.trial = trial;
+            row.method = method_name;
+            row.push = static_cast<int>(k) + 1;
+            if (!estimate.features.empty()) row.p_relevant = estimate.features.front().p_relevant;
+            row.p_sequential = push.p_sequential.size() ? push.p_sequential[0] : std::nan("");
+            if (push.verdict) {
+              row.alarm = push.verdict->alarm;
+              row.suggestion = push.verdict->suggestion;
+            }
+            for (const auto* group : {&estimate.features, &estimate.candidates}) {
+              for (const FeatureEstimate& f : *group) row.efficiency[f.name] = pushEfficiency(f, estimate.u_h_norm2).value_or(std::nan(""));
+            }
+            result.pushes.push_back(row);
+          }
           // The path through the weights of the features known from the start.
           std::vector<ThetaState> thetas = record.thetas;
           for (auto& t : thetas) t.theta.conservativeResize(static_cast<Eigen::Index>(1));

@@ -6,6 +6,7 @@
 /// posterior, RelevanceFilter)} × relevance {relevant, irrelevant}, over the paper's four tasks.
 
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -81,10 +82,24 @@ struct OnlineThetaStep {
   double theta = 0.0;  ///< the known feature's weight
 };
 
+/// One estimated push of a run: what the learner and the misspecification monitor saw.
+struct OnlinePush {
+  int participant = 0, task = 0, trial = 0;
+  std::string method;
+  int push = 0;                ///< 1-based within the run
+  double p_relevant = 0.0;     ///< P(r = 1 | β̂) of the known feature (0 unless converged)
+  double p_sequential = 0.0;   ///< the relevance filter's posterior after the push (NaN if not updated)
+  bool alarm = false;          ///< the monitor's verdict after the push
+  std::string suggestion;      ///< empty when the push was not counted
+  /// ρ = ‖u*_f‖² / ‖u_H‖² per feature, the known one and every candidate (NaN: not converged).
+  std::map<std::string, double> efficiency;
+};
+
 struct OnlineResult {
   std::vector<Participant> participants;
   std::vector<OnlineRun> runs;
   std::vector<OnlineThetaStep> theta_path;
+  std::vector<OnlinePush> pushes;
 };
 
 /// How a study method learns.

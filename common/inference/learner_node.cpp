@@ -180,7 +180,14 @@ bool ThetaLearnerNode::adopt(const ThetaState& heard) {
 }
 
 ThetaState ThetaLearnerNode::acceptFeature(const std::string& feature) {
-  learner_.addFeature(feature, 0.0);
+  // Accepting the feature confirms that the task's pushes so far were about it: they are
+  // learned as relevant ones (eq. 13 with P(r = 1) = 1 is eq. 14), from θ̂ = 0.
+  double theta = 0.0;
+  const auto gains = learner_.config().gains.find(feature);
+  if (gains != learner_.config().gains.end()) {
+    for (double delta_phi : monitor_.candidateChanges(feature)) theta = fixedUpdate(theta, delta_phi, gains->second).theta;
+  }
+  learner_.addFeature(feature, theta);
   state_.features = learner_.featureNames();
   state_.theta = learner_.theta();
   state_.p_relevant.conservativeResize(state_.theta.size());

@@ -77,8 +77,10 @@ class ThetaLearnerNode {
   const std::optional<std::string>& stateProblem() const { return file_.problem(); }
   const StateFile& stateFile() const { return file_; }
 
-  /// Adds `feature` to the hypothesis space with θ̂ = 0 (an accepted suggestion): persisted, so
-  /// a restarted learner keeps it; the monitor starts over for the new space. Returns the new
+  /// Adds `feature` to the hypothesis space (an accepted suggestion). Its θ̂ is learned from 0
+  /// over the task's pushes the monitor has counted, as relevant pushes (eq. 14 on their ΔΦ of
+  /// the feature): acceptance is the confirmation that they were about it. Persisted, so a
+  /// restarted learner keeps it; the monitor starts over for the new space. Returns the new
   /// state. Throws InputError if it is known already or has no learning gains.
   ThetaState acceptFeature(const std::string& feature);
 

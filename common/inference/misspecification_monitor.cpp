@@ -7,26 +7,10 @@
 namespace phri {
 namespace {
 
-/// ρ of one feature's estimate; nullopt when the solve says nothing (not converged, no push).
-/// A feature the push does not change (ΔΦ = 0) or cannot reach explains none of it: ρ = 0.
-std::optional<double> efficiency(const FeatureEstimate& f, double u_h_norm2) {
-  switch (f.status()) {
-    case CorrectionStatus::kConverged:
-      return std::clamp(f.u_star_norm2 / u_h_norm2, 0.0, 1.0);
-    case CorrectionStatus::kNoFeatureChange:
-    case CorrectionStatus::kUnreachable:
-      return 0.0;
-    case CorrectionStatus::kNotConverged:
-    case CorrectionStatus::kNoPush:
-      return std::nullopt;
-  }
-  return std::nullopt;
-}
-
 void accumulate(std::map<std::string, std::pair<double, int>>& sums, const std::vector<FeatureEstimate>& estimates,
                 double u_h_norm2) {
   for (const FeatureEstimate& f : estimates) {
-    if (const auto rho = efficiency(f, u_h_norm2)) {
+    if (const auto rho = pushEfficiency(f, u_h_norm2)) {
       auto& [sum, count] = sums[f.name];
       sum += *rho;
       ++count;
@@ -44,6 +28,20 @@ std::map<std::string, double> means(const std::map<std::string, std::pair<double
 
 }  // namespace
 
+std::optional<double> pushEfficiency(const FeatureEstimate& f, double u_h_norm2) {
+  switch (f.status()) {
+    case CorrectionStatus::kConverged:
+      return std::clamp(f.u_star_norm2 / u_h_norm2, 0.0, 1.0);
+    case CorrectionStatus::kNoFeatureChange:
+    case CorrectionStatus::kUnreachable:
+      return 0.0;
+    case CorrectionStatus::kNotConverged:
+    case CorrectionStatus::kNoPush:
+      return std::nullopt;
+  }
+  return std::nullopt;
+}
+
 MisspecificationMonitor::MisspecificationMonitor(MisspecificationOptions options) : options_(options) {
   schema::check(options_, "misspecification monitor");
 }
@@ -51,6 +49,7 @@ MisspecificationMonitor::MisspecificationMonitor(MisspecificationOptions options
 void MisspecificationMonitor::reset() {
   known_sums_.clear();
   candidate_sums_.clear();
+  candidate_changes_.clear();
   verdict_ = MisspecificationVerdict{};
 }
 
@@ -64,6 +63,9 @@ const MisspecificationVerdict& MisspecificationMonitor::update(const std::map<st
                          std::all_of(known_posteriors.begin(), known_posteriors.end(),
                                      [&](const auto& p) { return p.second < options_.alarm_below; });
   verdict_.pushes_below = all_below ? verdict_.pushes_below + 1 : 0;
+  for (const FeatureEstimate& f : candidates) {
+    if (pushEfficiency(f, u_h_norm2)) candidate_changes_[f.name].push_back(f.delta_phi);
+  }
   if (verdict_.evidence_pushes < options_.evidence_pushes) {
     accumulate(known_sums_, known, u_h_norm2);
     accumulate(candidate_sums_, candidates, u_h_norm2);
@@ -71,6 +73,11 @@ const MisspecificationVerdict& MisspecificationMonitor::update(const std::map<st
   }
   decide();
   return verdict_;
+}
+
+std::vector<double> MisspecificationMonitor::candidateChanges(const std::string& candidate) const {
+  const auto it = candidate_changes_.find(candidate);
+  return it == candidate_changes_.end() ? std::vector<double>{} : it->second;
 }
 
 void MisspecificationMonitor::decide() {

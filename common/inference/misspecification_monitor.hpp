@@ -34,6 +34,11 @@
 
 namespace phri {
 
+/// ρ = ‖u*_f‖² / ‖u_H‖² of one feature's estimate of a push; nullopt when the solve says
+/// nothing (not converged, no push). A feature the push does not change (ΔΦ = 0) or cannot
+/// reach explains none of it: ρ = 0.
+std::optional<double> pushEfficiency(const FeatureEstimate& f, double u_h_norm2);
+
 struct MisspecificationOptions {
   bool enabled = true;
   /// Chosen on the pilot's real pushes and the simulated study (docs/misspecification.md).
@@ -72,6 +77,9 @@ class MisspecificationMonitor {
                                         const std::vector<FeatureEstimate>& candidates);
 
   const MisspecificationVerdict& verdict() const { return verdict_; }
+  /// ΔΦ of `candidate` in each counted push of the task whose solve converged (or found no
+  /// change), in push order: what an accepted candidate is learned from (ThetaLearnerNode).
+  std::vector<double> candidateChanges(const std::string& candidate) const;
   const MisspecificationOptions& options() const { return options_; }
 
  private:
@@ -79,6 +87,7 @@ class MisspecificationMonitor {
 
   MisspecificationOptions options_;
   std::map<std::string, std::pair<double, int>> known_sums_, candidate_sums_;  // Σρ, pushes
+  std::map<std::string, std::vector<double>> candidate_changes_;                // ΔΦ per push
   MisspecificationVerdict verdict_;
 };
 

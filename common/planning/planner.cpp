@@ -1,5 +1,7 @@
 #include <phri/planning/planner.hpp>
 
+#include <fmt/format.h>
+
 #include <chrono>
 #include <cmath>
 #include <random>
@@ -102,8 +104,11 @@ std::string Planner::validate(const PlanRequest& r) const {
     const JointLimits& limits = robot.movableJoint(j).limits;
     if (!limits.has_position_limits) continue;
     const auto outside = [&](double v) { return v < limits.lower - 1e-9 || v > limits.upper + 1e-9; };
-    if (outside(r.start[j])) return "start joint " + std::to_string(j + 1) + " is outside its limits";
-    if (r.goal.joints && outside((*r.goal.joints)[j])) return "goal joint " + std::to_string(j + 1) + " is outside its limits";
+    const auto where = [&](const char* what, double v) {
+      return fmt::format("{} joint {} is {:.4f} rad, outside its limits [{:.4f}, {:.4f}]", what, j + 1, v, limits.lower, limits.upper);
+    };
+    if (outside(r.start[j])) return where("start", r.start[j]);
+    if (r.goal.joints && outside((*r.goal.joints)[j])) return where("goal", (*r.goal.joints)[j]);
   }
   if (r.init) {
     if (r.init->cols() != dof || r.init->rows() < 2 || !r.init->allFinite()) return "init must be finite waypoints of " + std::to_string(dof) + " joints";

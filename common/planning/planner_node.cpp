@@ -1,5 +1,6 @@
 #include <phri/planning/planner_node.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -210,6 +211,16 @@ PlannerNode::Result PlannerNode::onTheta(const ThetaState& theta) {
   return planFrom(*status_, current_.has_value());
 }
 
+Eigen::VectorXd PlannerNode::insideLimits(const Eigen::VectorXd& q) const {
+  Eigen::VectorXd inside = q;
+  const RobotModel& robot = *task_.robot;
+  for (int j = 0; j < robot.dof() && j < inside.size(); ++j) {
+    const JointLimits& limits = robot.movableJoint(j).limits;
+    if (limits.has_position_limits) inside[j] = std::clamp(inside[j], limits.lower, limits.upper);
+  }
+  return inside;
+}
+
 PlannerNode::Result PlannerNode::planFrom(const ArmStatus& status, bool warm, double dwell) {
   Result result;
   PlanResult plan;
@@ -285,14 +296,14 @@ PlannerNode::Result PlannerNode::planFrom(const ArmStatus& status, bool warm, do
     if (plan.usable) plan.trajectory = joined(plan.trajectory);
   } else {
     PlanRequest request = planner_->defaultRequest();
-    request.start = status.q;
+    request.start = insideLimits(status.q);
     request.theta = theta_;
     plan = planner_->plan(request);
     if (plan.usable && dwell > 0.0) {
       Trajectory& t = plan.trajectory;
       const Eigen::Index n = t.numWaypoints();
       Eigen::MatrixXd waypoints(n + 1, t.dof());
-      waypoints << status.q.transpose(), t.waypoints;
+      waypoints << request.start.transpose(), t.waypoints;
       Eigen::VectorXd times(n + 1);
       times << 0.0, (t.times.array() + dwell).matrix();
       t.waypoints = waypoints;

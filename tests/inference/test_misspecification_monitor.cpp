@@ -116,6 +116,23 @@ TEST_F(MonitorTest, ResetStartsATaskAfresh) {
   EXPECT_TRUE(monitor.verdict().candidate_evidence.empty());
 }
 
+TEST_F(MonitorTest, ItKeepsEachCountedPushsChangeOfEveryCandidateUntilTheTaskEnds) {
+  MisspecificationMonitor monitor;
+  RelevanceFilter filter(fx_.config.learner.relevance);
+  std::vector<double> expected;
+  for (double size : {6.0, 8.0}) {
+    const Eigen::VectorXd u = alongFeature("table", size);
+    const PushEstimate e = estimator_.estimate(fx_.plan, kPushTime, u);
+    expected.push_back(e.candidates[0].delta_phi);  // table, the first candidate
+    feed(monitor, filter, u);
+  }
+  ASSERT_LT(expected[0], 0.0);  // down the table's gradient: the hand lower
+  EXPECT_EQ(monitor.candidateChanges("table"), expected);
+  EXPECT_TRUE(monitor.candidateChanges("no_such_feature").empty());
+  monitor.reset();
+  EXPECT_TRUE(monitor.candidateChanges("table").empty());
+}
+
 TEST_F(MonitorTest, APushWithNothingConvergedChangesNothing) {
   MisspecificationMonitor monitor;
   RelevanceFilter filter(fx_.config.learner.relevance);
@@ -138,7 +155,7 @@ TEST(MisspecificationOptions, OutOfRangeOptionsAreRefusedByName) {
 }
 
 // In the θ-learner: the monitor follows the learner's task boundary, and an accepted feature
-// joins θ̂ at 0 and survives a restart.
+// joins θ̂ (at 0 when the task's pushes say nothing about it) and survives a restart.
 TEST(LearnerMonitor, TaskBoundaryResetsTheMonitorAndAcceptedFeaturesPersist) {
   test::TempDir dir;
   const std::string path = dir.path("theta.json");
@@ -172,6 +189,33 @@ TEST(LearnerMonitor, TaskBoundaryResetsTheMonitorAndAcceptedFeaturesPersist) {
   EXPECT_TRUE(restarted.resumed());
   EXPECT_EQ(restarted.state().features, (std::vector<std::string>{"table", "cup"}));
   EXPECT_EQ(restarted.learner().featureNames(), (std::vector<std::string>{"table", "cup"}));
+}
+
+// Accepting a feature confirms that the task's pushes were about it: its θ̂ is learned from
+// them at once (eq. 14 on their ΔΦ), not only from the pushes that come after.
+TEST(LearnerMonitor, AnAcceptedFeatureIsLearnedFromTheTasksPushesSoFar) {
+  LearnerConfig config = test::sequentialConfig();
+  ThetaLearnerNode node(ThetaLearner({"cup"}, Eigen::VectorXd::Zero(1), config), "");
+  const std::vector<double> table_changes = {-0.10, -0.05};
+  int64_t utime = 1000;
+  for (double change : table_changes) {
+    BetaReport r;
+    r.utime = r.interaction_seq = utime += 1000;
+    r.estimate.goal = test::kGoalA;
+    r.estimate.u_h_norm2 = 16.0;
+    r.estimate.features = {test::feature("cup", 0.0, -5.0, CorrectionStatus::kConverged)};
+    FeatureEstimate table = test::feature("table", change, 0.0, CorrectionStatus::kConverged);
+    table.u_star_norm2 = 12.0;
+    r.estimate.candidates = {table};
+    ASSERT_TRUE(node.onEstimate(r).verdict);
+  }
+  ASSERT_TRUE(node.monitor().verdict().alarm);
+  ASSERT_EQ(node.monitor().verdict().suggestion, "table");
+  const double alpha = config.gains.at("table").alpha;
+  const ThetaState accepted = node.acceptFeature("table");
+  ASSERT_EQ(accepted.features, (std::vector<std::string>{"cup", "table"}));
+  EXPECT_NEAR(accepted.theta[1], alpha * 0.15, 1e-12);  // both pushes lowered the hand: θ_table up
+  EXPECT_EQ(node.learner().theta()[1], accepted.theta[1]);
 }
 
 }  // namespace

@@ -177,6 +177,30 @@ TEST(PlannerNode, APlanForAHoldingArmKeepsItStillWhileThePlanIsOnItsWay) {
   expectWithinVelocityLimits(t, *task.robot);
 }
 
+// A person can push the arm a little past a position limit (its driver then holds there): the
+// plan from there starts at the nearest configuration inside the limits, which the driver
+// takes (it is within max_start_deviation), instead of no plan for as long as the arm is out.
+TEST(PlannerNode, AnArmPushedPastALimitGetsAPlanFromInsideTheLimits) {
+  const Task task = loadTask(test::defaultTask());
+  PlannerNode node(task, efficientAtOnce(task));
+  const auto first = node.onStatus(statusAt(10'000'000, task.start));
+  ASSERT_TRUE(first.plan);
+  ArmStatus holding = statusAt(first.plan->start_utime + 3'300'000, first.plan->trajectory.positionAt(3.3));
+  int joint = task.robot->dof() - 1;  // the wrist's: at its limits the arm is clear of the mount
+  while (!task.robot->movableJoint(joint).limits.has_position_limits) --joint;
+  const JointLimits& limits = task.robot->movableJoint(joint).limits;
+  holding.q[joint] = limits.upper + 0.007;
+  holding.mode = ArmMode::kHolding;
+  holding.plan_id = first.plan->plan_id;
+  const auto recovery = node.onStatus(holding);
+  ASSERT_TRUE(recovery.plan) << (recovery.dropped ? *recovery.dropped : "");
+  const Trajectory& t = recovery.plan->trajectory;
+  EXPECT_DOUBLE_EQ(t.waypoints(0, joint), limits.upper);
+  EXPECT_LE((t.waypoints.row(0).transpose() - holding.q).cwiseAbs().maxCoeff(), 0.007 + 1e-12);
+  EXPECT_LE(t.waypoints.col(joint).maxCoeff(), limits.upper);
+  EXPECT_LT((t.waypoints.bottomRows(1).transpose() - *task.goal_joints).norm(), 1e-6);
+}
+
 // The planner's state file: a plan saved is adopted by a restarted planner whose arm tracks it;
 // an unusable file is moved aside (not a crash loop) and a failed write keeps the old file.
 TEST(PlannerNode, StateFileFaultsNeverStopThePlanner) {

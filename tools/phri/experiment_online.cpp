@@ -1,9 +1,10 @@
 // phri experiment online: the paper's 2 × 2 within-subjects study with simulated people;
-// runs.csv, theta_path.csv, participants.csv, summary.json, plots and report.md.
+// runs.csv, theta_path.csv, pushes.csv, participants.csv, summary.json, plots and report.md.
 #include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <set>
 #include <nlohmann/json.hpp>
 
 #include <phri/experiment/online_experiment.hpp>
@@ -37,6 +38,25 @@ void writeCsvs(const OnlineResult& r, const std::string& dir) {
   for (const auto& s : r.theta_path) {
     path << s.participant << "," << s.task << "," << s.method << "," << s.trial << "," << s.step << "," << s.time << ","
          << s.theta << "\n";
+  }
+  std::ofstream pushes(dir + "/pushes.csv");
+  pushes.precision(17);
+  std::set<std::string> features;
+  for (const auto& p : r.pushes) {
+    for (const auto& [name, _] : p.efficiency) features.insert(name);
+  }
+  pushes << "participant,task,method,trial,push,p_relevant,p_sequential,alarm,suggestion";
+  for (const auto& name : features) pushes << ",rho_" << name;
+  pushes << "\n";
+  for (const auto& p : r.pushes) {
+    pushes << p.participant << "," << p.task << "," << p.method << "," << p.trial << "," << p.push << "," << p.p_relevant << ","
+           << p.p_sequential << "," << p.alarm << "," << (p.suggestion.empty() ? "none" : p.suggestion);
+    for (const auto& name : features) {
+      const auto it = p.efficiency.find(name);
+      pushes << ",";
+      if (it != p.efficiency.end()) pushes << it->second;
+    }
+    pushes << "\n";
   }
 }
 
