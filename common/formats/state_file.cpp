@@ -31,14 +31,23 @@ void StateFile::setAside(const std::string& why) {
   }
 }
 
-std::optional<std::string> StateFile::save(const std::string& text) {
-  if (!enabled()) return std::nullopt;
+std::optional<std::string> StateFile::save(const std::string& text, const std::function<void()>& meanwhile) {
+  if (!enabled()) {
+    if (meanwhile) meanwhile();
+    return std::nullopt;
+  }
+  bool ran = false;
+  const auto once = [&] {
+    ran = true;
+    meanwhile();
+  };
   try {
-    writeFileAtomically(path_, text);
+    writeFileAtomically(path_, text, meanwhile ? std::function<void()>(once) : std::function<void()>());
     write_error_.reset();
   } catch (const std::exception& e) {
-    write_error_ = std::string(e.what()) + "; the previous state file is kept";
+    write_error_ = std::string(e.what()) + (ran ? "" : "; the previous state file is kept");
   }
+  if (meanwhile && !ran) meanwhile();
   return write_error_;
 }
 

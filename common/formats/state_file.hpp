@@ -47,7 +47,10 @@ class StateFile {
 
   /// Writes `text` atomically (temporary file, fsync, rename). Never throws: on failure the
   /// previous file is untouched and the reason is returned (and kept in writeError()).
-  std::optional<std::string> save(const std::string& text);
+  /// `meanwhile` (if given) runs between the rename and the fsync (writeFileAtomically), also
+  /// when the write fails: for a state that must be on file before a message about it goes out,
+  /// without the fsync's time before it.
+  std::optional<std::string> save(const std::string& text, const std::function<void()>& meanwhile = {});
   /// Why the last save failed; nullopt once a save succeeded again.
   const std::optional<std::string>& writeError() const { return write_error_; }
 

@@ -78,7 +78,7 @@ nlohmann::json trajectoryToJson(const Trajectory& trajectory) {
   return json;
 }
 
-void writeFileAtomically(const std::string& path, const std::string& text) {
+void writeFileAtomically(const std::string& path, const std::string& text, const std::function<void()>& meanwhile) {
   const std::string temporary = path + ".tmp";
   const auto failed = [&](const std::string& what, int error) {
     // A partial temporary file would only hold the disk space a full disk lacks.
@@ -99,15 +99,32 @@ void writeFileAtomically(const std::string& path, const std::string& text) {
     }
     written += static_cast<size_t>(n);
   }
+  const auto sync = [&](const char* what) {
+    if (::fsync(fd) != 0 && errno != EINVAL) {
+      const int error = errno;
+      ::close(fd);
+      if (meanwhile) throw InputError(path, std::string(what) + " (" + std::strerror(error) + ")");
+      failed(what, error);
+    }
+  };
   // On disk before the rename: after a power cut the file is the old one or the new one, never
-  // a truncated new one.
-  if (::fsync(fd) != 0 && errno != EINVAL) {
+  // a truncated new one. With `meanwhile` the fsync follows it instead (see the header).
+  if (!meanwhile) sync("write failed");
+  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
     const int error = errno;
     ::close(fd);
-    failed("write failed", error);
+    failed("cannot replace file", error);
   }
-  if (::close(fd) != 0) failed("write failed", errno);
-  if (std::rename(temporary.c_str(), path.c_str()) != 0) failed("cannot replace file", errno);
+  if (meanwhile) {
+    try {
+      meanwhile();
+    } catch (...) {
+      ::close(fd);
+      throw;
+    }
+    sync("written, but not synced to disk");
+  }
+  if (::close(fd) != 0) throw InputError(path, std::string("write failed (") + std::strerror(errno) + ")");
 }
 
 void writeTrajectoryFile(const Trajectory& trajectory, const std::string& path) {

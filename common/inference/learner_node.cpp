@@ -302,7 +302,9 @@ ThetaLearnerNode::Result ThetaLearnerNode::onEstimate(const BetaReport& report) 
     result.changed = state_;
   }
   // Persist even without a change: a restart must not apply this interaction again.
-  result.save_error = file_.save(thetaStateText(state_));
+  std::function<void()> send;
+  if (result.changed && theta_sink_) send = [&] { theta_sink_(state_); };
+  result.save_error = file_.save(thetaStateText(state_), send);
   return result;
 }
 

@@ -19,6 +19,7 @@
 /// misspecification monitor to their priors; from then on estimates from before the task or on
 /// a plan to another goal are not learned from.
 
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
@@ -51,7 +52,8 @@ class ThetaLearnerNode {
   ThetaLearnerNode(ThetaLearner learner, std::string state_path);
 
   struct Result {
-    std::optional<ThetaState> changed;   ///< θ̂ after a change (persisted before it is returned)
+    /// θ̂ after a change: on file before it is returned, and before the θ̂ sink gets it.
+    std::optional<ThetaState> changed;
     std::optional<std::string> dropped;  ///< why the estimate was ignored; state untouched
     ThetaUpdate update;                  ///< per-feature detail when applied
     /// The misspecification monitor after this push (applied pushes with a converged feature).
@@ -65,6 +67,10 @@ class ThetaLearnerNode {
   /// One β-estimate: applied once, in utime order (a push is known by its utime: a restarted
   /// monitor counts seqs from 1 again); dropped unless it names exactly the learner's features.
   Result onEstimate(const BetaReport& report);
+  /// Where a changed θ̂ goes during onEstimate, once the state file holds it (a killed learner
+  /// never sends a θ̂ its restart would not know) and before the file's fsync (which guards
+  /// against a power cut, not against a kill): THETA goes out without waiting for the disk.
+  void setThetaSink(std::function<void(const ThetaState&)> sink) { theta_sink_ = std::move(sink); }
 
   /// A THETA heard on the bus (e.g. from this learner before a restart that lost its file):
   /// adopted when it is for the same features and newer (higher seq) than ours, with the
@@ -109,6 +115,7 @@ class ThetaLearnerNode {
   StateFile file_;
   ThetaState state_;
   bool resumed_ = false;
+  std::function<void(const ThetaState&)> theta_sink_;
 };
 
 }  // namespace phri

@@ -25,6 +25,8 @@ class ThetaLearnerService {
       : config_(config),
         lcm_(lcm),
         node_(ThetaLearner(config.known, config.initial_theta, config.inference.learner), config.state_file) {
+    // θ̂ out as soon as it is on file: the planner waits on it, the disk's fsync and the log do not.
+    node_.setThetaSink([this](const ThetaState&) { publishTheta(); });
     lcm.subscribe(config.channels("BETA_ESTIMATE"), &ThetaLearnerService::onEstimate, this)->setQueueCapacity(100);
     lcm.subscribe(config.channels("THETA"), &ThetaLearnerService::onTheta, this)->setQueueCapacity(100);
     lcm.subscribe(config.channels("ACCEPT_FEATURE"), &ThetaLearnerService::onAccept, this)->setQueueCapacity(10);
@@ -68,8 +70,6 @@ class ThetaLearnerService {
       if (result.dropped) publishTheta();  // the reset θ̂, though this push is not learned from
     }
     if (result.dropped) return loop_.drop(channel, *result.dropped);
-    // θ̂ out first: the planner waits on it, the log line does not.
-    if (result.changed) publishTheta();
     const auto& u = result.update;
     spdlog::info("interaction {}: θ̂ [{:.4f}] → [{:.4f}]", node_.state().interaction_seq,
                  fmt::join(u.before.data(), u.before.data() + u.before.size(), ", "),

@@ -57,6 +57,35 @@ TEST(ThetaLearnerNode, AppliesEachEstimateOncePersistsAndResumes) {
   EXPECT_TRUE(restarted.onEstimate(report).dropped);  // a restart does not learn twice
 }
 
+// THETA goes out through the sink once the file holds the new θ̂ (a learner killed right after
+// resumes what it sent), before the fsync; also when the write fails, and never for a push
+// that changed nothing.
+TEST(ThetaLearnerNode, TheThetaSinkGetsThetaOnceTheFileHoldsIt) {
+  Nodes n;
+  const BetaReport first = onePush(n);
+  test::TempDir dir;
+  const std::string path = dir.path("theta.json");
+  ThetaLearnerNode learner(ThetaLearner({"table", "cup"}, Eigen::VectorXd::Zero(2), n.config.learner), path);
+  std::vector<int64_t> sent, on_file;
+  learner.setThetaSink([&](const ThetaState& theta) {
+    sent.push_back(theta.seq);
+    on_file.push_back(loadThetaState(path).seq);
+  });
+  ASSERT_TRUE(learner.onEstimate(first).changed);
+  EXPECT_EQ(sent, (std::vector<int64_t>{1}));
+  EXPECT_EQ(on_file, (std::vector<int64_t>{1}));
+  EXPECT_TRUE(learner.onEstimate(first).dropped);  // the same push again: nothing sent
+  EXPECT_EQ(sent.size(), 1u);
+  std::filesystem::create_symlink("/dev/full", path + ".tmp");  // the next write fails
+  BetaReport second = first;
+  second.utime += 1'000'000;
+  second.interaction_seq += 1;
+  const auto result = learner.onEstimate(second);
+  ASSERT_TRUE(result.changed);
+  EXPECT_TRUE(result.save_error);
+  EXPECT_EQ(sent, (std::vector<int64_t>{1, 2}));  // θ̂ changed in memory: the planner still gets it
+}
+
 // A state file the learner cannot use must not stop it at every start (a crash loop under
 // phri-launch): it is moved aside, kept, and the learner starts from its initial θ̂.
 TEST(ThetaLearnerNode, AnUnusableStateFileIsSetAsideNotFatal) {

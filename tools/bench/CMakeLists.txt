@@ -2,7 +2,7 @@
 foreach(bench kinematics inference recorded sim)
   add_executable(phri_bench_${bench} bench_${bench}.cpp)
   target_link_libraries(phri_bench_${bench} PRIVATE phri::common phri_runtime benchmark::benchmark)
-  target_compile_definitions(phri_bench_${bench} PRIVATE PHRI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_compile_definitions(phri_bench_${bench} PRIVATE PHRI_SOURCE_DIR="${PROJECT_SOURCE_DIR}" PHRI_BINARY_DIR="${PROJECT_BINARY_DIR}")
 endforeach()
 add_executable(phri_bench_planner bench_planner.cpp)
 target_link_libraries(phri_bench_planner PRIVATE phri::common phri_runtime)

@@ -6,7 +6,11 @@
 //   build/tools/bench/phri_bench_inference --benchmark_repetitions=10 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
+#include <chrono>
+#include <cstdio>
+
 #include <phri/config/inference_config.hpp>
+#include <phri/inference/learner_node.hpp>
 #include <phri/inference/misspecification_monitor.hpp>
 #include <phri/inference/relevance_filter.hpp>
 #include <phri/inference/theta_learner.hpp>
@@ -90,6 +94,52 @@ void BM_PushWithCandidates(benchmark::State& state) {
   state.counters["candidates"] = static_cast<double>(estimator.candidateNames().size());
 }
 BENCHMARK(BM_PushWithCandidates)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+
+/// The θ-learner node's work for one push of a one-feature robot with four candidates: the
+/// adaptive update, the relevance filter, the monitor and the state file. Without a state file
+/// (0), with one in the build tree (1), and with one and a θ̂ sink as the service has (2):
+/// `to_theta_us` is the mean time from the estimate to θ̂ in the sink (the rest, the fsync,
+/// comes after it); without a sink θ̂ is out when onEstimate returns.
+void BM_LearnerNodePush(benchmark::State& state) {
+  const phri::InferenceConfig config = phri::loadInferenceConfig(PHRI_SOURCE_DIR "/deploy/config/inference.yaml");
+  const std::string path = state.range(0) >= 1 ? std::string(PHRI_BINARY_DIR "/bench_learner_state.json") : std::string();
+  phri::LearnerConfig learner = config.learner;
+  learner.relevance.mode = phri::RelevanceMode::kSequential;
+  phri::ThetaLearnerNode node(phri::ThetaLearner({"cup"}, Eigen::VectorXd::Zero(1), learner), path);
+  phri::BetaReport report;
+  report.estimate.goal = Eigen::VectorXd::Constant(7, 1.0);
+  report.estimate.u_h_norm2 = 64.0;
+  phri::FeatureEstimate cup;
+  cup.name = "cup";
+  cup.delta_phi = -0.01;
+  cup.u_star_norm2 = 20.0;
+  cup.log_likelihood_ratio = -0.3;
+  cup.p_relevant = 0.43;
+  cup.correction.status = phri::CorrectionStatus::kConverged;
+  report.estimate.features = {cup};
+  for (const char* name : {"table", "laptop", "human", "origin"}) {
+    phri::FeatureEstimate c = cup;
+    c.name = name;
+    report.estimate.candidates.push_back(c);
+  }
+  using Clock = std::chrono::steady_clock;
+  Clock::time_point start, sent;
+  if (state.range(0) == 2) node.setThetaSink([&](const phri::ThetaState&) { sent = Clock::now(); });
+  double to_theta = 0.0;
+  int64_t utime = 1'000'000;
+  for (auto _ : state) {
+    report.utime = report.interaction_seq = utime += 1000;
+    report.estimate.features[0].delta_phi = -report.estimate.features[0].delta_phi;  // θ̂ changes, never reaches its cap
+    start = Clock::now();
+    const bool changed = node.onEstimate(report).changed.has_value();
+    if (state.range(0) != 2) sent = Clock::now();
+    benchmark::DoNotOptimize(changed);
+    to_theta += std::chrono::duration<double, std::micro>(sent - start).count();
+  }
+  state.counters["to_theta_us"] = to_theta / static_cast<double>(state.iterations());
+  if (!path.empty()) std::remove(path.c_str());
+}
+BENCHMARK(BM_LearnerNodePush)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 
