@@ -1,6 +1,9 @@
 #include <phri/bus/lcm_inference.hpp>
 
+#include <fmt/format.h>
+
 #include <cmath>
+#include <map>
 
 #include <phri/util/error.hpp>
 
@@ -126,6 +129,43 @@ phri::misspecification_t toLcm(const MisspecificationVerdict& verdict, int64_t u
   }
   msg.num_known = static_cast<int32_t>(msg.known_names.size());
   return msg;
+}
+
+MisspecificationReport fromLcm(const phri::misspecification_t& msg, const std::string& channel) {
+  const std::string where = channel + " after interaction " + std::to_string(msg.interaction_seq);
+  const auto evidence = [&](int32_t count, const std::vector<std::string>& names, const std::vector<double>& values,
+                            const char* what) {
+    if (count < 0 || names.size() != static_cast<size_t>(count) || values.size() != static_cast<size_t>(count)) {
+      throw InputError(where, fmt::format("num_{} is {} for {} names and {} values", what, count, names.size(), values.size()));
+    }
+    std::map<std::string, double> out;
+    for (size_t i = 0; i < names.size(); ++i) {
+      if (names[i].empty()) throw InputError(where, fmt::format("{} {} has no name", what, i));
+      if (!(values[i] >= 0.0 && values[i] <= 1.0)) {
+        throw InputError(where, fmt::format("evidence of '{}' is {}, not in [0, 1]", names[i], values[i]));
+      }
+      if (!out.emplace(names[i], values[i]).second) throw InputError(where, fmt::format("'{}' is named twice", names[i]));
+    }
+    return out;
+  };
+  MisspecificationReport report;
+  report.utime = msg.utime;
+  report.interaction_seq = msg.interaction_seq;
+  MisspecificationVerdict& v = report.verdict;
+  v.alarm = msg.alarm;
+  if (msg.suggestion.empty()) throw InputError(where, "no suggestion (a candidate or \"unexplained\")");
+  v.suggestion = msg.suggestion;
+  if (msg.pushes < 0 || msg.pushes_below < 0 || msg.evidence_pushes < 0 || msg.pushes_below > msg.pushes ||
+      msg.evidence_pushes > msg.pushes) {
+    throw InputError(where, fmt::format("push counts {} / {} below / {} evidence are inconsistent", msg.pushes,
+                                        msg.pushes_below, msg.evidence_pushes));
+  }
+  v.pushes = msg.pushes;
+  v.pushes_below = msg.pushes_below;
+  v.evidence_pushes = msg.evidence_pushes;
+  v.candidate_evidence = evidence(msg.num_candidates, msg.candidate_names, msg.candidate_evidence, "candidates");
+  v.known_evidence = evidence(msg.num_known, msg.known_names, msg.known_evidence, "known");
+  return report;
 }
 
 phri::theta_t toLcm(const ThetaState& state) {

@@ -5,6 +5,7 @@
 #include <phri/arm_status_t.hpp>
 #include <phri/beta_estimate_t.hpp>
 #include <phri/interaction_t.hpp>
+#include <phri/misspecification_t.hpp>
 #include <phri/theta_t.hpp>
 #include <phri/trajectory_t.hpp>
 
@@ -35,7 +36,8 @@ RunLog readRunLog(const std::string& path, int dof, const Channels& channels) {
   if (!file.good()) throw InputError(path, "cannot be read as an LCM log");
   RunLog run;
   const std::string arm = channels("ARM_STATUS"), plan = channels("TRAJECTORY"), beta = channels("BETA_ESTIMATE"),
-                    theta = channels("THETA"), interaction = channels("INTERACTION");
+                    theta = channels("THETA"), interaction = channels("INTERACTION"),
+                    misspecification = channels("MISSPECIFICATION");
   while (const lcm::LogEvent* event = file.readNextEvent()) {
     const std::string& channel = event->channel;
     bool ok = true;
@@ -51,6 +53,8 @@ RunLog readRunLog(const std::string& path, int dof, const Channels& channels) {
       ok = decodeInto<interaction_t>(*event, [&](const interaction_t& m) {
         run.interactions.push_back(lcmio::fromLcm(m, dof, channel));
       });
+    } else if (channel == misspecification) {
+      ok = decodeInto<misspecification_t>(*event, [&](const misspecification_t& m) { run.verdicts.push_back(lcmio::fromLcm(m, channel)); });
     }
     if (!ok) ++run.undecodable;
   }

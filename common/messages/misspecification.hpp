@@ -3,6 +3,7 @@
 /// The MISSPECIFICATION message (lcmtypes/misspecification_t.lcm) as a plain value: the
 /// misspecification monitor's verdict after a push (inference/misspecification_monitor.hpp).
 
+#include <cstdint>
 #include <map>
 #include <string>
 
@@ -19,6 +20,13 @@ struct MisspecificationVerdict {
   int pushes_below = 0;       ///< consecutive pushes with every known posterior below alarm_below
   int evidence_pushes = 0;    ///< pushes the evidence is based on
   int pushes = 0;             ///< converged pushes of the task so far
+};
+
+/// A verdict as heard on MISSPECIFICATION: the push it follows and the verdict.
+struct MisspecificationReport {
+  int64_t utime = 0;            ///< utime of the β-estimate it follows, µs
+  int64_t interaction_seq = 0;  ///< that push's INTERACTION seq
+  MisspecificationVerdict verdict;
 };
 
 }  // namespace phri

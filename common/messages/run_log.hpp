@@ -7,6 +7,7 @@
 #include <phri/messages/arm.hpp>
 #include <phri/messages/beta_estimate.hpp>
 #include <phri/messages/interaction.hpp>
+#include <phri/messages/misspecification.hpp>
 #include <phri/messages/theta.hpp>
 
 namespace phri {
@@ -18,6 +19,7 @@ struct RunLog {
   std::vector<BetaReport> estimates; ///< BETA_ESTIMATE
   std::vector<ThetaState> thetas;    ///< THETA (republished ones included)
   std::vector<InteractionEvent> interactions;  ///< INTERACTION (every phase of every push)
+  std::vector<MisspecificationReport> verdicts;  ///< MISSPECIFICATION
   int undecodable = 0;               ///< messages on those channels that failed to decode or validate
 };
 

@@ -56,6 +56,7 @@ void ViewState::reset() {
   thetas_.clear();
   theta_seq_ = -1;
   health_.clear();
+  misspecification_ = nullptr;
 }
 
 template <class T>
@@ -175,6 +176,20 @@ ViewState::Frames ViewState::onHeartbeat(const ServiceHeartbeat& h) {
   return {{{"type", "health"}, {"health", entry}}};
 }
 
+ViewState::Frames ViewState::onMisspecification(const MisspecificationReport& report) {
+  const MisspecificationVerdict& v = report.verdict;
+  misspecification_ = {{"utime", report.utime},
+                       {"interaction_seq", report.interaction_seq},
+                       {"alarm", v.alarm},
+                       {"suggestion", v.suggestion},
+                       {"pushes", v.pushes},
+                       {"pushes_below", v.pushes_below},
+                       {"evidence_pushes", v.evidence_pushes},
+                       {"candidates", v.candidate_evidence},
+                       {"known", v.known_evidence}};
+  return {{{"type", "misspecification"}, {"misspecification", misspecification_}}};
+}
+
 json ViewState::snapshot() const {
   json pushes = json::array(), health = json::array();
   for (const auto& [seq, push] : pushes_) pushes.push_back(push.arrow);
@@ -190,6 +205,7 @@ json ViewState::snapshot() const {
           {"pushes", pushes},
           {"estimates", estimates_},
           {"thetas", thetas_},
+          {"misspecification", misspecification_},
           {"health", health}};
 }
 

@@ -3,7 +3,8 @@
 /// What phri-viz's page shows, kept from the decoded bus messages (no LCM here: the service
 /// decodes and validates with bus/'s fromLcm first) and sent to the page as JSON frames: the arm
 /// at its latest ARM_STATUS, the current plan and the executed path of the task's feature frame,
-/// one arrow per push, θ̂ over time, β̂ and P(r = 1) per push, and each service's HEARTBEAT.
+/// one arrow per push, θ̂ over time, β̂ and P(r = 1) per push, the misspecification monitor's
+/// latest verdict, and each service's HEARTBEAT.
 /// A page that connects gets snapshot(); after that the frames the on*() calls return.
 
 #include <nlohmann/json.hpp>
@@ -20,6 +21,7 @@
 #include <phri/messages/beta_estimate.hpp>
 #include <phri/messages/heartbeat.hpp>
 #include <phri/messages/interaction.hpp>
+#include <phri/messages/misspecification.hpp>
 #include <phri/messages/theta.hpp>
 #include <phri/task/task_file.hpp>
 #include <phri/util/schema.hpp>
@@ -62,6 +64,8 @@ class ViewState {
   /// A frame when θ̂'s seq is new (the learner republishes an unchanged θ̂).
   Frames onTheta(const ThetaState& theta);
   Frames onHeartbeat(const ServiceHeartbeat& heartbeat);
+  /// The θ-learner's latest verdict: alarm, suggestion and the evidence per feature.
+  Frames onMisspecification(const MisspecificationReport& report);
 
   /// True when an ARM_STATUS came after the last takeArmFrame().
   bool armPending() const { return arm_pending_; }
@@ -98,6 +102,7 @@ class ViewState {
   std::deque<nlohmann::json> estimates_, thetas_;
   int64_t theta_seq_ = -1;
   std::map<std::string, nlohmann::json> health_;
+  nlohmann::json misspecification_;
 };
 
 }  // namespace phri::viz

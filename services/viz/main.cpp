@@ -1,5 +1,6 @@
 // phri-viz: the running system in a web page. Subscribes to ARM_STATUS, TRAJECTORY, INTERACTION,
-// BETA_ESTIMATE, THETA and HEARTBEAT and serves the page (viz/web) and a WebSocket of JSON frames.
+// BETA_ESTIMATE, THETA, MISSPECIFICATION and HEARTBEAT and serves the page (viz/web) and a
+// WebSocket of JSON frames.
 // Logic: phri::viz::ViewState and WebServer; this file wires config and LCM. The LCM loop only
 // queues frames for the server's thread, so no page can hold it up.
 #include <lcm/lcm-cpp.hpp>
@@ -42,6 +43,7 @@ class VizService {
     subscribe<phri::interaction_t>("INTERACTION", [this](const auto& m, const std::string& c) { return state_.onInteraction(lcmio::fromLcm(m, dof_, c)); });
     subscribe<phri::beta_estimate_t>("BETA_ESTIMATE", [this](const auto& m, const std::string& c) { return state_.onBeta(lcmio::fromLcm(m, c)); });
     subscribe<phri::theta_t>("THETA", [this](const auto& m, const std::string& c) { return state_.onTheta(lcmio::fromLcm(m, c)); });
+    subscribe<phri::misspecification_t>("MISSPECIFICATION", [this](const auto& m, const std::string& c) { return state_.onMisspecification(lcmio::fromLcm(m, c)); });
     subscribe<phri::heartbeat_t>("HEARTBEAT", [this](const auto& m, const std::string& c) { return state_.onHeartbeat(lcmio::fromLcm(m, c)); });
   }
 

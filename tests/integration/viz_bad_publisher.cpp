@@ -103,6 +103,19 @@ int main(int argc, char** argv) {
   bad_theta.p_sequential[0] = 1.5;
   send("THETA", bad_theta);
 
+  phri::MisspecificationVerdict verdict;
+  verdict.suggestion = "table";
+  verdict.pushes = 1;
+  verdict.candidate_evidence = {{"table", 0.8}};
+  phri::misspecification_t m = phri::lcmio::toLcm(verdict, status.utime, 1'000'000);
+  m.candidate_evidence[0] = kNan;
+  send("MISSPECIFICATION", m);
+  m = phri::lcmio::toLcm(verdict, status.utime, 1'000'000);
+  m.candidate_names.push_back("table");  // LCM sends num_candidates entries: both arrays grow
+  m.candidate_evidence.push_back(0.1);
+  m.num_candidates = 2;
+  send("MISSPECIFICATION", m);
+
   phri::heartbeat_t h = phri::lcmio::makeHeartbeat(status.utime, "", phri::heartbeat_t::STATE_RUNNING, -1, "");
   send("HEARTBEAT", h);
   h.name = "phri-forged";

@@ -1,7 +1,7 @@
 // Test helper for tests/integration/viz_page.sh: what phri-viz's page must show after a log
 // has been played, read from the log with phri's own reader. Prints JSON: the last ARM_STATUS
-// (utime, q), the number of pushes (distinct INTERACTION seqs), the last THETA and the number
-// of θ̂ changes (THETAs with a new seq).
+// (utime, q), the number of pushes (distinct INTERACTION seqs), the last THETA, the number
+// of θ̂ changes (THETAs with a new seq) and the last MISSPECIFICATION verdict (null if none).
 //   viz_log_facts LOG DOF
 #include <cstdio>
 #include <cstdlib>
@@ -38,8 +38,15 @@ int main(int argc, char** argv) {
          {{"seq", theta.seq},
           {"features", theta.features},
           {"theta", std::vector<double>(theta.theta.data(), theta.theta.data() + theta.theta.size())}}},
+        {"last_verdict", nullptr},
         {"undecodable", log.undecodable}};
-    std::cout << out.dump() << "\n";
+    nlohmann::json facts = out;
+    if (!log.verdicts.empty()) {
+      const phri::MisspecificationVerdict& v = log.verdicts.back().verdict;
+      facts["last_verdict"] = {{"alarm", v.alarm}, {"suggestion", v.suggestion}, {"candidates", v.candidate_evidence},
+                               {"known", v.known_evidence}};
+    }
+    std::cout << facts.dump() << "\n";
   } catch (const phri::InputError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return 2;

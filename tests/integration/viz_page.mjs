@@ -76,6 +76,7 @@ try {
     resets: window.phriView.resets(),
     frames: window.phriView.frames(),
     software: window.phriView.softwareRendering(),
+    verdict: window.phriView.verdictShown(),
   }));
   console.log(`the page took ${shown.frames} frames, ${shown.snapshots} of them snapshots; WebGL ${shown.software ? 'on the CPU' : 'on a GPU'}`);
   check(shown.status?.utime === last.utime, `the page's arm is at the log's last ARM_STATUS (utime ${shown.status?.utime} vs ${last.utime})`);
@@ -89,6 +90,16 @@ try {
   theta.features.forEach((name, i) => {
     check(shown.theta[name] === theta.theta[i].toFixed(4), `θ̂ panel: ${name} = ${shown.theta[name]} (log's last THETA: ${theta.theta[i]})`);
   });
+  const verdict = facts.last_verdict;
+  if (verdict) {
+    check(shown.verdict.alarm === verdict.alarm && shown.verdict.line.includes(verdict.suggestion),
+      `misspecification panel: "${shown.verdict.line}" (log's last verdict: alarm ${verdict.alarm}, ${verdict.suggestion})`);
+    for (const [name, rho] of Object.entries({ ...verdict.known, ...verdict.candidates })) {
+      check(shown.verdict.evidence[name] === rho.toFixed(3), `evidence of ${name}: ${shown.verdict.evidence[name]} (log: ${rho})`);
+    }
+  } else {
+    check(false, 'the recorded run has a MISSPECIFICATION verdict to show');
+  }
   check(shown.resets >= 1, `the second play reset the view (${shown.resets} reset(s))`);
   check(shown.thetas === facts.theta_changes, `θ̂ history of ${shown.thetas} changes, the log's ${facts.theta_changes}: the run shown once`);
   check(shown.arrows === facts.pushes, `${shown.arrows} push arrows for ${facts.pushes} pushes in the log`);

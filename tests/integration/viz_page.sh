@@ -4,8 +4,8 @@
 # phri-viz serves the page, Debian's chromium (headless, driven by viz_page.mjs through
 # puppeteer-core) opens it, and lcm-logplayer plays the run twice: the second play starts at
 # older utimes, so the page must reset and show the run once. The page must show the last
-# ARM_STATUS with link 7 where phri fk puts it (1 mm), the last THETA in its θ̂ panel, one
-# arrow per push, and a canvas that is not blank; malformed messages sent during the second
+# ARM_STATUS with link 7 where phri fk puts it (1 mm), the last THETA in its θ̂ panel, the
+# last MISSPECIFICATION verdict in its panel, one arrow per push, and a canvas that is not blank; malformed messages sent during the second
 # play are each dropped with one warning line and change nothing. Screenshot: BUILD/tests/viz_page/page.png.
 # Usage: viz_page.sh BUILD SOURCE
 set -euo pipefail
@@ -56,6 +56,8 @@ INTERACTION|unknown phase 7
 BETA_ESTIMATE|non-finite or negative value
 THETA|θ̂ is not finite
 THETA|p_sequential of 'table' is not strictly inside
+MISSPECIFICATION|evidence of 'table' is nan
+MISSPECIFICATION|'table' is named twice
 HEARTBEAT|name has 0 characters
 HEARTBEAT|unknown state 9
 EXPECTED

@@ -174,6 +174,39 @@ TEST_F(VizViewState, HealthKeepsTheLatestBeatPerService) {
   EXPECT_EQ(state.snapshot()["health"][0]["state"], "stopping");
 }
 
+// The monitor's latest verdict goes to the page as it came (through LCM), is in the snapshot
+// for a page that connects later, and goes with the timeline on a reset.
+TEST_F(VizViewState, TheLatestMisspecificationVerdictIsShownUntilTheTimelineResets) {
+  EXPECT_TRUE(state.snapshot()["misspecification"].is_null());
+  MisspecificationVerdict verdict;
+  verdict.alarm = true;
+  verdict.suggestion = "table";
+  verdict.pushes = verdict.pushes_below = verdict.evidence_pushes = 2;
+  verdict.candidate_evidence = {{"table", 0.81}, {"human", 0.12}};
+  verdict.known_evidence = {{"cup", 0.04}};
+  const MisspecificationReport heard = lcmio::fromLcm(lcmio::toLcm(verdict, 5'000'000, 4), "MISSPECIFICATION");
+  const auto frames = state.onMisspecification(heard);
+  ASSERT_EQ(frames.size(), 1u);
+  const json& shown = frames[0]["misspecification"];
+  EXPECT_EQ(frames[0]["type"], "misspecification");
+  EXPECT_EQ(shown["alarm"], true);
+  EXPECT_EQ(shown["suggestion"], "table");
+  EXPECT_EQ(shown["interaction_seq"], 4);
+  EXPECT_EQ(shown["candidates"]["table"], 0.81);
+  EXPECT_EQ(shown["known"]["cup"], 0.04);
+  EXPECT_EQ(state.snapshot()["misspecification"], shown);
+  state.onArmStatus(at(10'000'000));
+  bool reset = false;  // an older timeline (a replay started again), once the gate follows it
+  for (int i = 0; i < 5 && !reset; ++i) {
+    try {
+      reset = !state.onArmStatus(at(1'000'000 + 10'000 * i)).empty();
+    } catch (const InputError&) {
+    }
+  }
+  ASSERT_TRUE(reset);
+  EXPECT_TRUE(state.snapshot()["misspecification"].is_null());
+}
+
 // phri-viz validates every message with bus/'s fromLcm before the state sees it: a bad one is
 // an InputError with one line (the service drops it and logs the line).
 TEST(VizInput, BadMessagesAreRefusedBeforeTheState) {
@@ -189,6 +222,29 @@ TEST(VizInput, BadMessagesAreRefusedBeforeTheState) {
   beat.state = phri::heartbeat_t::STATE_RUNNING;
   beat.utime = 5;
   EXPECT_EQ(lcmio::fromLcm(beat, "HEARTBEAT").state, ServiceHeartbeat::State::kRunning);
+
+  MisspecificationVerdict verdict;
+  verdict.suggestion = "table";
+  verdict.pushes = 1;
+  verdict.candidate_evidence = {{"table", 0.8}};
+  const phri::misspecification_t good = lcmio::toLcm(verdict, 10, 3);
+  phri::misspecification_t bad = good;
+  bad.candidate_evidence[0] = std::nan("");
+  test::expectInputError([&] { lcmio::fromLcm(bad, "MISSPECIFICATION"); }, "MISSPECIFICATION", "evidence of 'table' is nan");
+  bad = good;
+  bad.num_candidates = 3;
+  test::expectInputError([&] { lcmio::fromLcm(bad, "MISSPECIFICATION"); }, "MISSPECIFICATION", "num_candidates is 3");
+  bad = good;
+  bad.suggestion.clear();
+  test::expectInputError([&] { lcmio::fromLcm(bad, "MISSPECIFICATION"); }, "MISSPECIFICATION", "no suggestion");
+  bad = good;
+  bad.pushes_below = 2;
+  test::expectInputError([&] { lcmio::fromLcm(bad, "MISSPECIFICATION"); }, "MISSPECIFICATION", "inconsistent");
+  bad = good;
+  bad.candidate_names.push_back("table");
+  bad.candidate_evidence.push_back(0.1);
+  bad.num_candidates = 2;
+  test::expectInputError([&] { lcmio::fromLcm(bad, "MISSPECIFICATION"); }, "MISSPECIFICATION", "named twice");
 }
 
 }  // namespace

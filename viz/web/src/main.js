@@ -28,6 +28,7 @@ async function onSnapshot(s) {
   s.thetas.forEach((t) => panels.addTheta(t));
   s.estimates.forEach((e) => panels.addEstimate(e));
   s.health.forEach((h) => panels.setHealth(h));
+  panels.setVerdict(s.misspecification);
 }
 
 const handlers = {
@@ -39,6 +40,7 @@ const handlers = {
   theta: (f) => { panels.addTheta(f.theta); panels.drawPushes(); },
   estimate: (f) => panels.addEstimate(f.estimate),
   health: (f) => panels.setHealth(f.health),
+  misspecification: (f) => panels.setVerdict(f.misspecification),
 };
 
 function connect() {
@@ -67,4 +69,5 @@ window.phriView = {
   softwareRendering: () => view.software,
   thetaShown: () => panels.thetaShown(),
   thetaCount: () => panels.thetas.length,
+  verdictShown: () => panels.verdictShown(),
 };

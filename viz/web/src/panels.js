@@ -1,5 +1,6 @@
 // The side panels: θ̂ per feature (its latest values and a chart over arm time), β̂ and
-// P(r = 1) of every push with the sequential posterior THETA carries, and service health.
+// P(r = 1) of every push with the sequential posterior THETA carries, the misspecification
+// monitor's latest verdict (alarm, suggestion, evidence per feature), and service health.
 const COLORS = ['#1f6fd1', '#d1341f', '#2a9d3a', '#8a3ab9', '#c78a00', '#00838f', '#555'];
 const STALE_MS = 3000;  // a service not heard from for this long (at 1 Hz) is shown as stale
 
@@ -18,6 +19,8 @@ export class Panels {
     this.chart = doc.getElementById('theta-chart');
     this.pushTable = doc.querySelector('#pushes tbody');
     this.healthTable = doc.querySelector('#health tbody');
+    this.verdictLine = doc.getElementById('misspecification-verdict');
+    this.evidenceTable = doc.querySelector('#misspecification tbody');
     this.reset();
     setInterval(() => this.drawHealth(), 1000);
   }
@@ -26,6 +29,7 @@ export class Panels {
     this.thetas = [];
     this.estimates = new Map();  // interaction_seq → estimate
     this.health = new Map();     // name → {entry, seen}
+    this.verdict = null;         // the latest MISSPECIFICATION
     this.draw();
   }
 
@@ -37,6 +41,20 @@ export class Panels {
   addEstimate(estimate) {
     this.estimates.set(estimate.interaction_seq, estimate);
     this.drawPushes();
+  }
+
+  setVerdict(verdict) {
+    this.verdict = verdict;
+    this.drawVerdict();
+  }
+
+  /// The verdict as the panel shows it: {line, suggested, evidence: {feature: text}}.
+  verdictShown() {
+    const evidence = {};
+    for (const row of this.evidenceTable.rows) evidence[row.dataset.feature] = row.cells[2].textContent;
+    const suggested = this.evidenceTable.querySelector('tr.suggested');
+    return { line: this.verdictLine.textContent, alarm: this.verdictLine.classList.contains('alarm'),
+      suggested: suggested ? suggested.dataset.feature : null, evidence };
   }
 
   setHealth(entry) {
@@ -54,7 +72,34 @@ export class Panels {
   draw() {
     this.drawTheta();
     this.drawPushes();
+    this.drawVerdict();
     this.drawHealth();
+  }
+
+  drawVerdict() {
+    this.evidenceTable.replaceChildren();
+    const v = this.verdict;
+    this.verdictLine.classList.toggle('alarm', Boolean(v?.alarm));
+    if (!v) {
+      this.verdictLine.textContent = 'no push counted yet';
+      return;
+    }
+    const pushes = `${v.pushes} push${v.pushes === 1 ? '' : 'es'} of this task`;
+    this.verdictLine.textContent = v.alarm
+      ? `ALARM: no known feature explains the last ${v.pushes_below} push(es); ` +
+        (v.suggestion === 'unexplained' ? 'no candidate explains them' : `suggested: ${v.suggestion}`) + ` (${pushes})`
+      : `no alarm (${pushes}; suggestion if raised: ${v.suggestion})`;
+    const rows = [...Object.entries(v.known).map(([f, e]) => [f, 'known', e]),
+      ...Object.entries(v.candidates).map(([f, e]) => [f, 'candidate', e])];
+    rows.sort((a, b) => b[2] - a[2]);
+    for (const [feature, kind, evidence] of rows) {
+      const row = this.evidenceTable.insertRow();
+      row.dataset.feature = feature;
+      if (kind === 'candidate' && feature === v.suggestion) row.className = 'suggested';
+      cell(row, feature);
+      cell(row, kind);
+      cell(row, fmt(evidence, 3), 'num');
+    }
   }
 
   drawTheta() {
