@@ -8,6 +8,7 @@
 #include <phri/estop_t.hpp>
 #include <phri/feature_accept_t.hpp>
 #include <phri/heartbeat_t.hpp>
+#include <phri/misspecification_t.hpp>
 #include <phri/theta_t.hpp>
 
 #include <memory>
@@ -69,6 +70,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   }
   if (phri::theta_t m; decode(data, size, m)) {
     expectOnlyInputError([&] { lcmio::fromLcm(m, "THETA"); });
+  }
+  if (phri::misspecification_t m; decode(data, size, m)) {
+    expectOnlyInputError([&] { lcmio::fromLcm(m, "MISSPECIFICATION"); });
   }
   if (phri::task_t m; decode(data, size, m)) {
     expectOnlyInputError([&] { lcmio::fromLcm(m, kDof, "TASK"); });

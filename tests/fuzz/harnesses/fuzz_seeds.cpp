@@ -110,6 +110,13 @@ int main(int argc, char** argv) {
   theta.p_sequential = Eigen::Vector2d(0.5, 0.7);
   writeMessage(messages, "theta", lcmio::toLcm(theta));
   writeMessage(messages, "heartbeat", lcmio::makeHeartbeat(1000000, "phri-planner", heartbeat_t::STATE_RUNNING, 7, "tracking"));
+  MisspecificationVerdict verdict;
+  verdict.alarm = true;
+  verdict.suggestion = "cup";
+  verdict.pushes = verdict.pushes_below = verdict.evidence_pushes = 1;
+  verdict.candidate_evidence = {{"cup", 0.7}, {"human", 0.2}};
+  verdict.known_evidence = {{"table", 0.1}};
+  writeMessage(messages, "misspecification", lcmio::toLcm(verdict, 2000000, 1));
   feature_accept_t accept;
   accept.utime = 4000000;
   accept.name = "cup";
