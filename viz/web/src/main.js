@@ -8,7 +8,20 @@ const panels = new Panels(document);
 const status = document.getElementById('status');
 let frames = 0, snapshots = 0, resets = 0, sceneReady = null;
 
-function showStatus(text) {
+// The status line changes with every frame (the arm's clock); redrawn at most 4 times a second,
+// as each change makes the browser lay out and paint the page again.
+let statusShown = 0, statusPending = null, statusText = '';
+function showStatus(text, now = false) {
+  statusText = text;
+  const wait = 250 - (performance.now() - statusShown);
+  if (!now && wait > 0) {
+    // The latest state still shows once the frames pause (the end of a run, say).
+    statusPending ??= setTimeout(() => { statusPending = null; showStatus(statusText, true); }, wait);
+    return;
+  }
+  clearTimeout(statusPending);
+  statusPending = null;
+  statusShown = performance.now();
   const arm = view.arm;
   // The driver's clock (µs since the epoch; a replay shows the recorded run's times).
   const clock = arm ? new Date(arm.utime / 1000).toISOString().slice(11, 23) : '';
@@ -46,13 +59,13 @@ const handlers = {
 function connect() {
   const socket = new WebSocket(`${location.protocol === 'https:' ? 'wss' : 'ws'}://${location.host}/ws`);
   let chain = Promise.resolve();  // frames in order, after the snapshot's URDF has loaded
-  socket.onopen = () => showStatus('connected');
+  socket.onopen = () => showStatus('connected', true);
   socket.onmessage = (event) => {
     const frame = JSON.parse(event.data);
     chain = chain.then(() => handlers[frame.type]?.(frame)).then(() => { ++frames; showStatus('live'); })
-      .catch((e) => { console.error(e); showStatus(`error: ${e.message}`); });
+      .catch((e) => { console.error(e); showStatus(`error: ${e.message}`, true); });
   };
-  socket.onclose = () => { showStatus('disconnected, retrying'); setTimeout(connect, 1000); };
+  socket.onclose = () => { showStatus('disconnected, retrying', true); setTimeout(connect, 1000); };
 }
 connect();
 

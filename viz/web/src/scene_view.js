@@ -78,6 +78,8 @@ export class SceneView {
     this.lastRender = -Infinity;
     // preserveDrawingBuffer: the page test reads the canvas's pixels back.
     this.renderer = new THREE.WebGLRenderer({ canvas, antialias: !this.software, preserveDrawingBuffer: true });
+    // A CPU renderer's cost grows with the pixels it fills: half the resolution, a quarter of them.
+    this.renderer.setPixelRatio(this.software ? 0.5 : window.devicePixelRatio);
     this.renderer.setClearColor(0xf4f4f2);
     this.scene = new THREE.Scene();
     this.camera = new THREE.PerspectiveCamera(45, 1, 0.01, 50);
@@ -103,10 +105,12 @@ export class SceneView {
     this.jointNames = [];
     this.frameLink = null;
     this.arm = null;
-    this.dirty = true;
-    this.controls.addEventListener('change', () => { this.dirty = true; });
-    const loop = (now) => { this.render(now); requestAnimationFrame(loop); };
-    requestAnimationFrame(loop);
+    this.armPending = false;
+    // Drawn only after a change, at most once per frameMs: an idle page costs nothing.
+    this.frameRequested = false;
+    this.controls.addEventListener('change', () => this.invalidate());
+    new ResizeObserver(() => this.invalidate()).observe(canvas);
+    this.invalidate();
   }
 
   async setScene(scene) {
@@ -130,31 +134,35 @@ export class SceneView {
       this.world.add(robot);
     }
     if (this.arm) this.setArm(this.arm);
-    this.dirty = true;
+    this.invalidate();
   }
 
   setArm(arm) {
     this.arm = arm;
-    if (this.robot && arm) {
-      this.jointNames.forEach((name, i) => this.robot.setJointValue(name, arm.q[i]));
-    }
-    this.dirty = true;
+    this.armPending = true;  // posed when drawn: statuses come faster than frames are drawn
+    this.invalidate();
+  }
+
+  poseArm() {
+    if (!this.armPending || !this.robot) return;
+    this.armPending = false;
+    if (this.arm) this.jointNames.forEach((name, i) => this.robot.setJointValue(name, this.arm.q[i]));
   }
 
   setPlan(plan) {
     this.plan.set(plan ? plan.path : []);
-    this.dirty = true;
+    this.invalidate();
   }
 
   resetExecuted(points) {
     this.executed.set(points);
-    this.dirty = true;
+    this.invalidate();
   }
 
   appendExecuted(points) {
     if (!points.length) return;
     this.executed.append(points);
-    this.dirty = true;
+    this.invalidate();
   }
 
   setPush(push) {
@@ -168,12 +176,12 @@ export class SceneView {
       0xd1341f, 0.05, 0.03);
     arrow.name = `push-${push.seq}`;
     this.arrows.add(arrow);
-    this.dirty = true;
+    this.invalidate();
   }
 
   clearPushes() {
     this.arrows.clear();
-    this.dirty = true;
+    this.invalidate();
   }
 
   pushCount() { return this.arrows.children.length; }
@@ -183,24 +191,35 @@ export class SceneView {
   /// The feature-frame link's origin in phri's world frame, as three.js places it (m).
   linkPosition(name) {
     if (!this.robot || !this.robot.links[name]) return null;
+    this.poseArm();
     this.scene.updateMatrixWorld(true);
     const p = this.robot.links[name].getWorldPosition(new THREE.Vector3());
     this.world.worldToLocal(p);
     return [p.x, p.y, p.z];
   }
 
+  /// Something changed: draw it with the next frame the rate allows.
+  invalidate() {
+    this.dirty = true;
+    if (this.frameRequested) return;
+    this.frameRequested = true;
+    const wait = Math.max(0, this.lastRender + this.frameMs - performance.now());
+    setTimeout(() => requestAnimationFrame((now) => { this.frameRequested = false; this.render(now); }), wait);
+  }
+
   render(now) {
-    if (now - this.lastRender < this.frameMs) return;
     const w = this.canvas.clientWidth, h = this.canvas.clientHeight;
-    if (this.canvas.width !== w || this.canvas.height !== h) {
+    const ratio = this.renderer.getPixelRatio();
+    if (this.canvas.width !== Math.floor(w * ratio) || this.canvas.height !== Math.floor(h * ratio)) {
       this.renderer.setSize(w, h, false);
       this.camera.aspect = w / Math.max(1, h);
       this.camera.updateProjectionMatrix();
-      this.dirty = true;
+      this.dirty = true;  // a resized canvas is blank
     }
     if (!this.dirty) return;
     this.dirty = false;
     this.lastRender = now;
+    this.poseArm();
     this.renderer.render(this.scene, this.camera);
   }
 }
