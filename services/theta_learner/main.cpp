@@ -90,8 +90,8 @@ class ThetaLearnerService {
 
   bool alarmed_ = false;  // the last verdict's alarm: warn once when it is raised
 
-  /// An operator's `phri accept-feature`: the feature joins θ̂ at 0 (once: the copies of the
-  /// same request find it known and change nothing).
+  /// An operator's `phri accept-feature`: the feature joins θ̂, learned from the task's pushes
+  /// so far (once: the copies of the same request find it known and change nothing).
   void onAccept(const lcm::ReceiveBuffer*, const std::string& channel, const phri::feature_accept_t* msg) {
     const auto& known = node_.state().features;
     if (std::find(known.begin(), known.end(), msg->name) != known.end()) return;
