@@ -189,9 +189,7 @@ void ArmController::advance(int64_t now, const Eigen::VectorXd& q) {
   }
   // A set point never lies beyond a position limit (a hold where the arm was pushed past one).
   for (int j = 0; j < n; ++j) {
-    const JointLimits& limits = model_.movableJoint(j).limits;
-    if (!limits.has_position_limits) continue;
-    const double clamped = std::clamp(q_desired_[j], limits.lower, limits.upper);
+    const double clamped = model_.movableJoint(j).limits.clamp(q_desired_[j]);
     if (clamped != q_desired_[j]) {
       q_desired_[j] = clamped;
       limited_ |= kLimitedPosition;

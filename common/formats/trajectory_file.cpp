@@ -99,32 +99,35 @@ void writeFileAtomically(const std::string& path, const std::string& text, const
     }
     written += static_cast<size_t>(n);
   }
-  const auto sync = [&](const char* what) {
+  // After the rename the temporary file is gone, so `failed` removes nothing of it.
+  const auto syncAndClose = [&](const char* what) {
     if (::fsync(fd) != 0 && errno != EINVAL) {
       const int error = errno;
       ::close(fd);
-      if (meanwhile) throw InputError(path, std::string(what) + " (" + std::strerror(error) + ")");
       failed(what, error);
     }
+    if (::close(fd) != 0) failed("write failed", errno);
   };
-  // On disk before the rename: after a power cut the file is the old one or the new one, never
-  // a truncated new one. With `meanwhile` the fsync follows it instead (see the header).
-  if (!meanwhile) sync("write failed");
+  if (!meanwhile) {
+    // On disk before the rename: after a power cut the file is the old one or the new one,
+    // never a truncated new one.
+    syncAndClose("write failed");
+    if (std::rename(temporary.c_str(), path.c_str()) != 0) failed("cannot replace file", errno);
+    return;
+  }
+  // The new file in place first, `meanwhile`, then its fsync (see the header).
   if (std::rename(temporary.c_str(), path.c_str()) != 0) {
     const int error = errno;
     ::close(fd);
     failed("cannot replace file", error);
   }
-  if (meanwhile) {
-    try {
-      meanwhile();
-    } catch (...) {
-      ::close(fd);
-      throw;
-    }
-    sync("written, but not synced to disk");
+  try {
+    meanwhile();
+  } catch (...) {
+    ::close(fd);
+    throw;
   }
-  if (::close(fd) != 0) throw InputError(path, std::string("write failed (") + std::strerror(errno) + ")");
+  syncAndClose("written, but not synced to disk");
 }
 
 void writeTrajectoryFile(const Trajectory& trajectory, const std::string& path) {

@@ -148,9 +148,7 @@ std::vector<Eigen::MatrixXd> Planner::seeds(const PlanRequest& r, int N) const {
   while (static_cast<int>(result.size()) < std::max(options_.num_inits, r.init ? 2 : 1)) {
     Eigen::VectorXd mid = 0.5 * (r.start + end);
     for (int j = 0; j < robot.dof(); ++j) {
-      mid[j] += draw(rng);
-      const JointLimits& limits = robot.movableJoint(j).limits;
-      if (limits.has_position_limits) mid[j] = std::clamp(mid[j], limits.lower, limits.upper);
+      mid[j] = robot.movableJoint(j).limits.clamp(mid[j] + draw(rng));
     }
     Eigen::MatrixXd w(N, robot.dof());
     line(r.start, mid, 0, N / 2, w);

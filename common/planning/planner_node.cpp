@@ -211,16 +211,6 @@ PlannerNode::Result PlannerNode::onTheta(const ThetaState& theta) {
   return planFrom(*status_, current_.has_value());
 }
 
-Eigen::VectorXd PlannerNode::insideLimits(const Eigen::VectorXd& q) const {
-  Eigen::VectorXd inside = q;
-  const RobotModel& robot = *task_.robot;
-  for (int j = 0; j < robot.dof() && j < inside.size(); ++j) {
-    const JointLimits& limits = robot.movableJoint(j).limits;
-    if (limits.has_position_limits) inside[j] = std::clamp(inside[j], limits.lower, limits.upper);
-  }
-  return inside;
-}
-
 PlannerNode::Result PlannerNode::planFrom(const ArmStatus& status, bool warm, double dwell) {
   Result result;
   PlanResult plan;
@@ -296,7 +286,10 @@ PlannerNode::Result PlannerNode::planFrom(const ArmStatus& status, bool warm, do
     if (plan.usable) plan.trajectory = joined(plan.trajectory);
   } else {
     PlanRequest request = planner_->defaultRequest();
-    request.start = insideLimits(status.q);
+    // A person can push the arm a little past a position limit (its driver then holds at the
+    // limit): a plan from there starts inside them, which the driver takes within its
+    // max_start_deviation of the arm.
+    request.start = task_.robot->clampToPositionLimits(status.q);
     request.theta = theta_;
     plan = planner_->plan(request);
     if (plan.usable && dwell > 0.0) {

@@ -102,11 +102,8 @@ class PlannerNode {
   bool finished() const;
 
  private:
-  /// A cold plan (warm false) starts with the arm still at status.q for `dwell` s of arm time.
-  /// q moved into the position limits: a person can push the arm a little past one (its driver
-  /// then holds at the limit), and a plan from there must start inside them; the driver takes a
-  /// plan that starts within its max_start_deviation of the arm.
-  Eigen::VectorXd insideLimits(const Eigen::VectorXd& q) const;
+  /// A cold plan (warm false) starts from status.q moved inside the position limits, where the
+  /// arm stays for `dwell` s of arm time.
   Result planFrom(const ArmStatus& status, bool warm, double dwell = 0.0);
   /// Makes `trajectory` (planned as `plan` reports) the current plan, id from the arm's clock.
   Result adopt(const ArmStatus& status, const Trajectory& trajectory, const PlanResult& plan);

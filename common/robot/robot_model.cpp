@@ -209,6 +209,11 @@ std::vector<std::string> RobotModel::movableJointNames() const {
   return names;
 }
 
+Eigen::VectorXd RobotModel::clampToPositionLimits(Eigen::VectorXd q) const {
+  for (int j = 0; j < dof() && j < q.size(); ++j) q[j] = movableJoint(j).limits.clamp(q[j]);
+  return q;
+}
+
 int RobotModel::findLink(const std::string& name) const {
   for (int i = 0; i < numLinks(); ++i) {
     if (links_[i].name == name) return i;

@@ -4,6 +4,7 @@
 /// Pure description; kinematics lives in forward_kinematics.hpp (model/data split as in Pinocchio).
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,8 @@ struct JointLimits {
   double upper = 0.0;                ///< rad (m)
   double velocity = 0.0;             ///< rad/s (m/s); 0 when the URDF gives none
   double effort = 0.0;               ///< N·m (N); 0 when the URDF gives none
+  /// `position` moved inside [lower, upper]; unchanged for a joint without position limits.
+  double clamp(double position) const { return has_position_limits ? std::clamp(position, lower, upper) : position; }
 };
 
 /// A primitive collision shape attached to a link. Meshes are not supported.
@@ -80,6 +83,8 @@ class RobotModel {
   const Joint& movableJoint(int q_index) const { return joints_.at(movable_joints_.at(q_index)); }
   /// Names of the movable joints, in configuration order.
   std::vector<std::string> movableJointNames() const;
+  /// `q` with each joint moved inside its position limits (JointLimits::clamp).
+  Eigen::VectorXd clampToPositionLimits(Eigen::VectorXd q) const;
 
   /// Index of the link called `name`, or -1.
   int findLink(const std::string& name) const;

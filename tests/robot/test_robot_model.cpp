@@ -30,6 +30,20 @@ TEST(RobotModel, LoadsTheJacoChainWithItsLimits) {
   EXPECT_NEAR(total_mass, 0.468 + 0.748 + 2 * 0.845 + 0.676 + 2 * 0.463 + 0.99, 1e-12);
 }
 
+// Limited joints are moved inside their limits; continuous ones (odd joints) are left alone.
+TEST(RobotModel, ClampsAConfigurationIntoThePositionLimits) {
+  const RobotModel robot = RobotModel::fromUrdfFile(test::jacoUrdf());
+  Eigen::VectorXd q = Eigen::VectorXd::Constant(7, 3.0);
+  q[0] = 20.0;    // continuous
+  q[1] = 0.80;    // below 0.820
+  q[5] = 5.30;    // above joint 6's upper limit
+  const Eigen::VectorXd inside = robot.clampToPositionLimits(q);
+  EXPECT_EQ(inside[0], 20.0);
+  EXPECT_EQ(inside[1], robot.movableJoint(1).limits.lower);
+  EXPECT_EQ(inside[5], robot.movableJoint(5).limits.upper);
+  EXPECT_EQ(inside[2], 3.0);
+}
+
 TEST(RobotModel, LoadsANonJacoArmWithPrismaticAndFixedJoints) {
   const RobotModel robot = RobotModel::fromUrdfFile(test::planarUrdf());
   ASSERT_EQ(robot.dof(), 3);
