@@ -59,6 +59,12 @@ struct ArmControllerConfig {
   double watchdog_timeout = 3.0;
   /// Extra damping, as a multiple of `damping`, on speed above the URDF velocity limit.
   double velocity_brake = 2.0;
+  /// Overspeed stop: a measured joint speed above this multiple of its URDF velocity limit
+  /// latches the emergency stop, holding wherever the arm is while it is still that fast. Past
+  /// the governor and the brake, only an external torque beyond the motors' effort (a push the
+  /// arm cannot resist) or a fault moves a joint so fast; pulling it back to a set point far
+  /// away at full effort makes the effort-clamped impedance chatter. 0: off.
+  double overspeed_stop = 1.5;
   /// s > 0: compute the impedance as a stable PD for this control period (Tan, Liu & Turk,
   /// "Stable Proportional-Derivative Controllers", IEEE CG&A 2011), i.e. as if the spring and
   /// damper acted on the state at the end of the step. Needed in simulation: near the JACO's
@@ -78,7 +84,7 @@ void defaultGains(const RobotModel& model, Eigen::VectorXd& stiffness, Eigen::Ve
 ///
 ///   idle ──accepted plan──▶ tracking ──plan over──▶ idle (holding the last waypoint)
 ///     tracking ──rejected plan | watchdog──▶ holding (where the arm was)
-///     any ──ESTOP engage──▶ estop (latched; hold) ──release──▶ holding
+///     any ──ESTOP engage | overspeed──▶ estop (latched; hold) ──release──▶ holding
 ///
 /// With `control_period` > 0 the spring-damper torque p = K(q_d − q − Δt q̇) + D(q̇_d − q̇) is
 /// applied as p − Δt D q̈⁺ with q̈⁺ = (M + Δt D)⁻¹(p + τ_ext) (M from RNEA): the damper acts on
@@ -141,6 +147,8 @@ class ArmController {
  private:
   std::optional<std::string> checkPlan(const TimedPlan& plan, int64_t now, const Eigen::VectorXd& q) const;
   void hold(ArmMode mode, const Eigen::VectorXd& q, const std::string& why);
+  /// The overspeed stop (config_.overspeed_stop) for the measured state.
+  void checkOverspeed(const Eigen::VectorXd& q, const Eigen::VectorXd& dq);
   /// Mode transitions and the set point (q_desired_, dq_desired_, ddq_desired_) at `now`.
   void advance(int64_t now, const Eigen::VectorXd& q);
   void log(const std::string& message) const { if (log_) log_(message); }

@@ -111,6 +111,7 @@ LoopRecord ClosedLoop::run() {
       }
     }
     previous = status;
+    if (status.mode == ArmMode::kEstop && record.arm_stop.empty()) record.arm_stop = status.reason;
 
     handle(planner_->onStatus(status), record);
 

@@ -68,6 +68,8 @@ struct OnlineRun {
   std::string accepted;
   bool reached_goal = false;
   int plans = 0, plan_refusals = 0, replan_failures = 0;
+  /// The arm latched its emergency stop (the overspeed stop: a push beyond the effort limits).
+  bool arm_stopped = false;
   double sim_time = 0.0;
   double wall_time = 0.0;        ///< not in the CSV: it differs between identical runs
   double planning_time = 0.0;    ///< wall s in the planner; likewise

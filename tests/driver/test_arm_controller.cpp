@@ -6,6 +6,7 @@
 
 #include <phri/driver/arm_controller.hpp>
 #include <phri/task/task_file.hpp>
+#include <phri/util/error.hpp>
 #include "test_support.hpp"
 
 namespace phri {
@@ -149,14 +150,66 @@ TEST_F(ArmControllerTest, ClampsTorqueToTheEffortLimits) {
 
 TEST_F(ArmControllerTest, BrakesSpeedAboveTheVelocityLimit) {
   Eigen::VectorXd fast = Eigen::VectorXd::Zero(7), slow = Eigen::VectorXd::Zero(7);
-  fast[6] = 1.8;  // limit 0.838 rad/s
+  fast[6] = 1.2;  // limit 0.838 rad/s; below the overspeed stop's 1.5 ×
   slow[6] = 0.8;
   const double brake_fast = controller_.update(kNow, task_.start, fast)[6];
   const double brake_slow = controller_.update(kNow, task_.start, slow)[6];
   const double gravity = controller_.update(kNow, task_.start, Eigen::VectorXd::Zero(7))[6];
   const double d = controller_.config().damping[6];
   EXPECT_NEAR(brake_slow - gravity, -d * 0.8, 1e-3);
-  EXPECT_LT(brake_fast - gravity, -d * 1.8 - 0.5 * d);
+  EXPECT_LT(brake_fast - gravity, -d * 1.2 - 0.5 * d);
+  EXPECT_EQ(controller_.mode(), ArmMode::kIdle);
+}
+
+TEST_F(ArmControllerTest, AJointFarPastItsVelocityLimitLatchesTheEstopWhereTheArmIs) {
+  ASSERT_FALSE(controller_.offerPlan(plan(1), kNow, task_.start).has_value());
+  Eigen::VectorXd dq = Eigen::VectorXd::Zero(7);
+  dq[6] = -1.4 * 0.837758041;  // braked, not stopped
+  controller_.update(kNow + 10'000, task_.start, dq);
+  EXPECT_EQ(controller_.mode(), ArmMode::kTracking);
+
+  dq[6] = -15.7;  // a push beyond joint 7's 20 N·m effort spins the wrist
+  Eigen::VectorXd q = task_.start;
+  q[6] -= 0.1;
+  controller_.update(kNow + 20'000, q, dq);
+  EXPECT_EQ(controller_.mode(), ArmMode::kEstop);
+  EXPECT_NE(controller_.reason().find("overspeed, joint j2s7s300_joint_7 at -15.70 rad/s (limit 0.84"), std::string::npos)
+      << controller_.reason();
+  EXPECT_EQ(controller_.reason().find('\n'), std::string::npos);
+  expectRefused(plan(2), "emergency stop", ArmMode::kEstop);
+
+  // While still that fast it holds wherever the arm has got to, not where it was.
+  q[6] -= 0.2;
+  controller_.update(kNow + 30'000, q, dq);
+  EXPECT_DOUBLE_EQ(controller_.setpoint()[6], q[6]);
+  // Once slower it holds the last such place, until released.
+  const double stopped_at = q[6];
+  q[6] -= 0.05;
+  controller_.update(kNow + 40'000, q, Eigen::VectorXd::Zero(7));
+  EXPECT_DOUBLE_EQ(controller_.setpoint()[6], stopped_at);
+  controller_.setEstop(false, kNow + 50'000, q, "operator");
+  EXPECT_EQ(controller_.mode(), ArmMode::kHolding);
+}
+
+TEST(ArmControllerOverspeed, OffAtZeroAndRefusedWithinTheLimits) {
+  const Task task = loadTask(test::defaultTask());
+  ArmControllerConfig off;
+  off.overspeed_stop = 0.0;
+  ArmController controller(*task.robot, off);
+  controller.reset(kNow, task.start);
+  Eigen::VectorXd dq = Eigen::VectorXd::Zero(7);
+  dq[0] = 20.0;
+  controller.update(kNow, task.start, dq);
+  EXPECT_EQ(controller.mode(), ArmMode::kIdle);
+
+  ArmControllerConfig bad;
+  bad.overspeed_stop = 0.9;
+  try {
+    ArmController refused(*task.robot, bad);
+    FAIL() << "overspeed_stop 0.9 was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("overspeed_stop 0.9 is neither 0 (off) nor above 1"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

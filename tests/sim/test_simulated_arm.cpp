@@ -119,8 +119,45 @@ TEST_F(SimulatedArmTest, TracksACurvedPlanThroughAlignedAxisPoses) {
 
 TEST_F(SimulatedArmTest, ExplicitPdDivergesThereWhichIsWhyStablePdIsOn) {
   config_.stable_pd = false;
+  config_.control.overspeed_stop = 0.0;  // which would stop the diverging arm
   SimulatedArm arm(robot(), config_, kStart);
   EXPECT_GT(worstTrackingError(arm, curvedPlan(task_), kStart), 0.1);
+}
+
+// An arm thrown far past its velocity limits (as a push beyond the wrist's effort limits left
+// it in the simulated study) and then let go: the largest joint speed relative to its limit
+// after `settle` s, over three directions at 10 and 20 × the speed pattern's size.
+double worstSpeedAfterAThrow(const Task& task, const SimulatedArmConfig& config, double settle) {
+  const std::vector<std::vector<double>> directions = {
+      {0.3, -0.5, 0.7, 0.4, -0.6, 0.5, -1.0}, {-0.2, 0.4, 0.1, -0.6, 0.9, -0.3, 0.6}, {0, 0, 0, 0, 0.5, 0.8, -1.0}};
+  double worst = 0.0;
+  for (double scale : {10.0, 20.0}) {
+    for (const auto& direction : directions) {
+      SimulatedArm arm(*task.robot, config, kStart);
+      arm.physics().setState(task.start, scale * Eigen::Map<const Eigen::VectorXd>(direction.data(), 7));
+      const int64_t end = kStart + 3'000'000;
+      while (arm.utime() < end) {
+        arm.step();
+        if (arm.utime() < kStart + static_cast<int64_t>(settle * 1e6)) continue;
+        const Eigen::VectorXd dq = arm.physics().dq();
+        for (int j = 0; j < 7; ++j) worst = std::max(worst, std::abs(dq[j]) / task.robot->movableJoint(j).limits.velocity);
+      }
+    }
+  }
+  return worst;
+}
+
+TEST_F(SimulatedArmTest, AnArmThrownFarPastItsVelocityLimitsStopsAndStaysStopped) {
+  const double worst = worstSpeedAfterAThrow(task_, config_, 0.5);
+  std::printf("[ measured ] worst speed 0.5–3 s after a throw: %.3f × the limit\n", worst);
+  EXPECT_LT(worst, 1.0);
+}
+
+TEST_F(SimulatedArmTest, WithoutTheOverspeedStopTheEffortClampedImpedanceChattersAfterAThrow) {
+  // Shows the test above measures the stop: pulled back at full effort to where it was, the arm
+  // passes its limits again long after the throw.
+  config_.control.overspeed_stop = 0.0;
+  EXPECT_GT(worstSpeedAfterAThrow(task_, config_, 0.5), 1.5);
 }
 
 TEST_F(SimulatedArmTest, AnEndEffectorWrenchShowsUpAsJacobianTransposeWithinTheNoise) {

@@ -22,7 +22,7 @@ void writeCsvs(const OnlineResult& r, const std::string& dir) {
   runs.precision(17);
   runs << "participant,task,relevant,method,trial,interactions,interaction_time,path_length,theta_final,regret_features,"
           "regret_corrected,regret_cost,phi_table,phi_cup,ideal_phi_table,ideal_phi_cup,mean_p_relevant,reached_goal,plans,plan_refusals,"
-          "replan_failures,sim_time,mean_p_sequential,mean_p_sequential_later,first_alarm_push,suggestion,accepted\n";
+          "replan_failures,sim_time,mean_p_sequential,mean_p_sequential_later,first_alarm_push,suggestion,accepted,arm_stopped\n";
   for (const auto& x : r.runs) {
     runs << x.participant << "," << x.task << "," << x.relevant << "," << x.method << "," << x.trial << "," << x.interactions
          << "," << x.interaction_time << "," << x.path_length << "," << x.theta_final << "," << x.regret_features << ","
@@ -30,7 +30,7 @@ void writeCsvs(const OnlineResult& r, const std::string& dir) {
          << "," << x.mean_p_relevant << "," << x.reached_goal << "," << x.plans << "," << x.plan_refusals << ","
          << x.replan_failures << "," << x.sim_time << "," << x.mean_p_sequential << "," << x.mean_p_sequential_later << ","
          << x.first_alarm_push << "," << (x.suggestion.empty() ? "none" : x.suggestion) << ","
-         << (x.accepted.empty() ? "none" : x.accepted) << "\n";
+         << (x.accepted.empty() ? "none" : x.accepted) << "," << x.arm_stopped << "\n";
   }
   std::ofstream path(dir + "/theta_path.csv");
   path.precision(17);

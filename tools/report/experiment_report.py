@@ -310,8 +310,8 @@ def online(out):
           "Files: `runs.csv` (every run), `theta_path.csv` (every θ̂ step), `participants.csv`, `summary.json`.\n",
           "![regret](online_regret.png)\n", "![path](online_path.png)\n",
           "## Per task and method (means over runs)\n",
-          "| task | method | regret (table + cup) | regret (corrected feature) | regret (cost θ*ᵀΔΦ) | θ̂ path length | final θ̂ | interactions | interaction time s | mean P(r=1\\|β̂) | mean posterior | posterior from push 2 | reached goal |",
-          "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+          "| task | method | regret (table + cup) | regret (corrected feature) | regret (cost θ*ᵀΔΦ) | θ̂ path length | final θ̂ | interactions | interaction time s | mean P(r=1\\|β̂) | mean posterior | posterior from push 2 | reached goal | arm e-stopped |",
+          "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for t in tasks:
         for m in methods:
             sel = [r for r in runs if int(r["task"]) == t and r["method"] == m]
@@ -321,7 +321,7 @@ def online(out):
             md.append(f"| {t} | {m} | {mean('regret_features'):.3f} | {mean('regret_corrected'):.3f} | {mean('regret_cost'):.3f} | {mean('path_length'):.3f} | "
                       f"{mean('theta_final'):+.3f} | {mean('interactions'):.2f} | {mean('interaction_time'):.2f} | "
                       f"{mean('mean_p_relevant'):.3f} | {nanmean('mean_p_sequential'):.3f} | {nanmean('mean_p_sequential_later'):.3f} | "
-                      f"{sum(r['reached_goal'] == '1' for r in sel)}/{len(sel)} |")
+                      f"{sum(r['reached_goal'] == '1' for r in sel)}/{len(sel)} | {sum(r.get('arm_stopped') == '1' for r in sel)}/{len(sel)} |")
 
     verdicts = []
     have_both = any(t in (1, 3) for t in tasks) and any(t in (2, 4) for t in tasks)
