@@ -4,7 +4,9 @@
 # a private network namespace of its own (nothing leaves this machine), for a bounded time,
 # and prints each interaction as the estimator and learner log it. Records an LCM log.
 #   deploy/run-system.sh [--task 1|2|3|4] [--method adaptive|fixed|sequential] [--seconds 60] [--speed 1] [--log FILE]
-#                        [--bridge KEY=VALUE ...] [--service-log FILE] [--viz [--viz-port 8080]]
+#                        [--bridge KEY=VALUE ...] [--service-log FILE] [--viz [--viz-port 8080]] [--person-seed N]
+# --person-seed: the simulated person's seed (human_sim.yaml's seed, 1): another person of the
+# same population, other pushes.
 # --viz: phri-viz in the run's namespace too, and its page forwarded to this machine's
 # http://127.0.0.1:PORT/ (socat on the host, nsenter into the namespace per connection; docs/viz.md).
 # --bridge: run split over two LCM buses (deploy/config/stack_bridged.yaml: the arm and torque
@@ -20,7 +22,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bin=${PHRI_BUILD:-$PWD/build}
-task=1 method=adaptive seconds=60 log="" speed=1 service_log="" bridged=0 viz=0 viz_port=8080
+task=1 method=adaptive seconds=60 log="" speed=1 service_log="" bridged=0 viz=0 viz_port=8080 person_seed=
 bridge_sets=()
 while [[ $# -gt 0 ]]; do
   case $1 in
@@ -33,6 +35,7 @@ while [[ $# -gt 0 ]]; do
     --seconds) seconds=$2; shift 2 ;;
     --log) log=$2; shift 2 ;;
     --speed) speed=$2; shift 2 ;;
+    --person-seed) person_seed=$2; shift 2 ;;
     *) echo "run-system.sh: unknown option $1" >&2; exit 2 ;;
   esac
 done
@@ -47,9 +50,12 @@ esac
   { echo "run-system.sh: --method must be adaptive, fixed or sequential" >&2; exit 2; }
 [[ $speed =~ ^[0-9]+([.][0-9]+)?$ ]] && awk "BEGIN{exit !($speed >= 0.1 && $speed <= 8)}" ||
   { echo "run-system.sh: --speed must be a number from 0.1 to 8, got '$speed'" >&2; exit 2; }
+[[ -z $person_seed || $person_seed =~ ^[0-9]+$ ]] ||
+  { echo "run-system.sh: --person-seed must be a whole number, got '$person_seed'" >&2; exit 2; }
 if [[ "${PHRI_IN_NETNS:-}" != 1 ]]; then
   again=(--task "$task" --method "$method" --seconds "$seconds" --speed "$speed" --log "${log:-$PWD/phri-task$task-$method.lcmlog}")
   [[ -n $service_log ]] && again+=(--service-log "$service_log")
+  [[ -n $person_seed ]] && again+=(--person-seed "$person_seed")
   [[ $bridged == 1 ]] && again+=(--bridge none)
   for set in "${bridge_sets[@]}"; do [[ $set == --set ]] || again+=(--bridge "${set#phri-lcm-bridge:}"); done
   [[ $viz == 0 ]] && exec env PHRI_IN_NETNS=1 unshare -rn "$0" "${again[@]}"
@@ -101,6 +107,7 @@ sets=(
   --set "phri-planner:task=$task_file" --set "phri-planner:state_file=$work/planner.json"
   --set "phri-planner:replan_lookahead=$(scaled 1)"
 )
+[[ -n $person_seed ]] && sets+=(--set "phri-human-sim:seed=$person_seed")
 echo "task $task ($preset; the robot knows [$known]), $method learning, at most $seconds s, ${speed}× real time, log $log"
 echo "watch the bus: tools/phri-spy --pid $$"
 lcm-logger -f -q --lcm-url="$url" "$log" &

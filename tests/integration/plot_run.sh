@@ -1,7 +1,8 @@
 #!/bin/bash
 # phri plot-run on a recorded run: deploy/run-system.sh (task 1, at 4× real time, in its own
 # network namespace) records a run and its summary names the plots; each PNG must exist with
-# sane dimensions and size, and the series must hold the run's pushes, estimates and θ̂. Bad
+# sane dimensions and size, and the series must hold the run's pushes, estimates (with every
+# candidate's ρ), misspecification verdicts and θ̂. Bad
 # input is a one-line error with exit code 2. Usage: plot_run.sh BUILD SOURCE
 set -euo pipefail
 build=$1 source=$2
@@ -29,6 +30,14 @@ print(f"series: {len(run['pushes'])} pushes, {len(run['estimates'])} estimates, 
       f"{len(run['plans'])} plans, {len(run['torque']['t'])} torque samples")
 if not run["pushes"] or not run["estimates"] or len(run["theta"]) < 2 or len(run["plans"]) < 2:
     problems.append("a task-1 run has pushes, estimates, θ̂ changes and replans")
+# Task 1's robot knows table: every estimate has ρ of table and of the four candidates, each in
+# [0, 1] or null (a solve that said nothing); a misspecification verdict follows each counted push.
+for e in run["estimates"]:
+    rhos = [e["features"]["table"]["rho"]] + [c["rho"] for c in e["candidates"].values()]
+    if sorted(e["candidates"]) != ["cup", "human", "laptop", "origin"] or any(r is not None and not 0 <= r <= 1 for r in rhos):
+        problems.append(f"estimate {e['interaction_seq']}: candidates {e['candidates']}, table {e['features']['table']}")
+if not 1 <= len(run["misspecification"]) <= len(run["estimates"]) or any("suggestion" not in v for v in run["misspecification"]):
+    problems.append(f"{len(run['misspecification'])} verdicts for {len(run['estimates'])} estimates")
 if run["undecodable_messages"]:
     problems.append(f"{run['undecodable_messages']} undecodable messages")
 if problems:

@@ -11,6 +11,7 @@
 #include <phri/config/sim_config.hpp>
 #include <phri/driver/torque_monitor.hpp>
 #include <phri/features/trajectory_kinematics.hpp>
+#include <phri/inference/misspecification_monitor.hpp>
 #include <phri/task/task_file.hpp>
 #include <phri/util/data_paths.hpp>
 #include <phri/util/error.hpp>
@@ -37,13 +38,28 @@ nlohmann::json runSeries(const RunLog& run, const Task& task, const TorqueMonito
     thetas.push_back({{"t", sec(s.utime)}, {"features", s.features}, {"theta", vec(s.theta)}, {"seq", s.seq},
                       {"interaction_seq", s.interaction_seq}});
   }
+  // Per push: β̂ and P(r) of the known features, ρ = ‖u*‖²/‖u_H‖² of the known and the candidate
+  // features (the misspecification monitor's evidence), null where a solve said nothing.
   nlohmann::json estimates = nlohmann::json::array();
   for (const BetaReport& r : run.estimates) {
-    nlohmann::json features = nlohmann::json::object();
+    const auto rho = [&r](const FeatureEstimate& f) {
+      const auto value = pushEfficiency(f, r.estimate.u_h_norm2);
+      return value ? nlohmann::json(*value) : nlohmann::json();
+    };
+    nlohmann::json features = nlohmann::json::object(), candidates = nlohmann::json::object();
     for (const FeatureEstimate& f : r.estimate.features) {
-      features[f.name] = {{"beta", f.beta}, {"p_relevant", f.p_relevant}, {"status", toString(f.status())}};
+      features[f.name] = {{"beta", f.beta}, {"p_relevant", f.p_relevant}, {"status", toString(f.status())}, {"rho", rho(f)}};
     }
-    estimates.push_back({{"t", sec(r.utime)}, {"interaction_seq", r.interaction_seq}, {"features", features}});
+    for (const FeatureEstimate& f : r.estimate.candidates) candidates[f.name] = {{"rho", rho(f)}};
+    estimates.push_back({{"t", sec(r.utime)}, {"interaction_seq", r.interaction_seq}, {"features", features},
+                         {"candidates", candidates}});
+  }
+  // The misspecification monitor's verdict after each push (MISSPECIFICATION).
+  nlohmann::json verdicts = nlohmann::json::array();
+  for (const MisspecificationReport& m : run.verdicts) {
+    verdicts.push_back({{"t", sec(m.utime)}, {"interaction_seq", m.interaction_seq}, {"alarm", m.verdict.alarm},
+                        {"suggestion", m.verdict.suggestion}, {"candidate_evidence", m.verdict.candidate_evidence},
+                        {"known_evidence", m.verdict.known_evidence}, {"evidence_pushes", m.verdict.evidence_pushes}});
   }
   std::map<int64_t, nlohmann::json> pushes;  // by seq: start, end, where the feature frame was
   for (const InteractionEvent& e : run.interactions) {
@@ -98,6 +114,7 @@ nlohmann::json runSeries(const RunLog& run, const Task& task, const TorqueMonito
           {"duration", sec(run.arm.back().utime)},
           {"theta", thetas},
           {"estimates", estimates},
+          {"misspecification", verdicts},
           {"pushes", push_list},
           {"plans", plans},
           {"executed", {{"t", executed_t}, {"positions", executed}}},
