@@ -96,13 +96,23 @@ std::optional<std::string> ArmController::checkPlan(const TimedPlan& plan, int64
   if (-t > config_.max_start_delay) {
     return fmt::format("plan {}: starts {:.3f} s in the future, more than {:.3f} s", plan.plan_id, -t, config_.max_start_delay);
   }
-  const Eigen::VectorXd deviation = (traj.positionAt(t) - q).cwiseAbs();
+  const Eigen::VectorXd start = traj.positionAt(t);
+  const Eigen::VectorXd deviation = (start - q).cwiseAbs();
   Eigen::Index joint = 0;
-  if (deviation.maxCoeff(&joint) > config_.max_start_deviation) {
-    return fmt::format("plan {}: starts {:.4f} rad from the arm at joint {} (max {:.4f})", plan.plan_id,
-                       deviation[joint], joint + 1, config_.max_start_deviation);
+  if (deviation.maxCoeff(&joint) <= config_.max_start_deviation) return std::nullopt;
+  if (mode_ == ArmMode::kTracking && !plan_.finishedAt(now)) {
+    // A person pushing the compliant arm holds it off its set point, by more than the allowance
+    // at times; a plan that goes on from the tracked plan's set point changes the command by no
+    // more than one from the arm would.
+    const Eigen::VectorXd setpoint = model_.clampToPositionLimits(plan_.trajectory.positionAt(plan_.timeAt(now)));
+    Eigen::Index setpoint_joint = 0;
+    const double from_setpoint = (start - setpoint).cwiseAbs().maxCoeff(&setpoint_joint);
+    if (from_setpoint <= config_.max_start_deviation) return std::nullopt;
+    return fmt::format("plan {}: starts {:.4f} rad from the arm at joint {} and {:.4f} rad from the tracked plan at joint {} (max {:.4f})",
+                       plan.plan_id, deviation[joint], joint + 1, from_setpoint, setpoint_joint + 1, config_.max_start_deviation);
   }
-  return std::nullopt;
+  return fmt::format("plan {}: starts {:.4f} rad from the arm at joint {} (max {:.4f})", plan.plan_id,
+                     deviation[joint], joint + 1, config_.max_start_deviation);
 }
 
 std::optional<std::string> ArmController::offerPlan(const TimedPlan& plan, int64_t now, const Eigen::VectorXd& q) {

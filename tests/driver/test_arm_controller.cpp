@@ -90,6 +90,27 @@ TEST_F(ArmControllerTest, RefusesPlansThatStartAwayFromTheArm) {
   expectRefused(p, "from the arm");
 }
 
+TEST_F(ArmControllerTest, WhileAPushHoldsTheArmOffItsPlanAPlanGoingOnFromThePlanIsTaken) {
+  ASSERT_FALSE(controller_.offerPlan(plan(1), kNow, task_.start).has_value());
+  Eigen::VectorXd pushed = task_.start;
+  pushed[1] += 0.15;  // held 0.15 rad off the plan at joint 2 by a person
+  const int64_t later = kNow + 100'000;
+  controller_.update(later, pushed, Eigen::VectorXd::Zero(7));
+  TimedPlan from_plan = plan(2);  // the same motion, so it starts at the tracked set point
+  EXPECT_FALSE(controller_.offerPlan(from_plan, later, pushed).has_value());
+  EXPECT_EQ(controller_.mode(), ArmMode::kTracking);
+
+  TimedPlan neither = plan(3);
+  neither.trajectory.waypoints.col(1).array() -= 0.15;  // 0.30 from the arm, 0.15 from the plan
+  const auto reason = controller_.offerPlan(neither, later, pushed);
+  ASSERT_TRUE(reason.has_value());
+  EXPECT_NE(reason->find("from the arm at joint 2 and 0.15"), std::string::npos) << *reason;
+  EXPECT_NE(reason->find("from the tracked plan at joint 2"), std::string::npos) << *reason;
+  EXPECT_EQ(controller_.mode(), ArmMode::kHolding);
+  // Holding, only the arm counts: the plan that went on from the old set point is now refused.
+  EXPECT_TRUE(controller_.offerPlan(plan(4), later, pushed).has_value());
+}
+
 TEST_F(ArmControllerTest, RefusesPlansThatAreOverOrTooFarAhead) {
   TimedPlan p = plan(1);
   p.start_utime = kNow - 30'000'000;
@@ -189,6 +210,15 @@ TEST_F(ArmControllerTest, AJointFarPastItsVelocityLimitLatchesTheEstopWhereTheAr
   EXPECT_DOUBLE_EQ(controller_.setpoint()[6], stopped_at);
   controller_.setEstop(false, kNow + 50'000, q, "operator");
   EXPECT_EQ(controller_.mode(), ArmMode::kHolding);
+}
+
+TEST_F(ArmControllerTest, TheOverspeedStopActsInVelocityModeToo) {
+  Eigen::VectorXd dq = Eigen::VectorXd::Zero(7);
+  dq[0] = 2.0 * 0.6283185307;
+  const Eigen::VectorXd command = controller_.velocityCommand(kNow, task_.start, dq);
+  EXPECT_EQ(controller_.mode(), ArmMode::kEstop);
+  EXPECT_NE(controller_.reason().find("overspeed, joint j2s7s300_joint_1"), std::string::npos) << controller_.reason();
+  EXPECT_LT(command.cwiseAbs().maxCoeff(), 1e-9);  // held where it is
 }
 
 TEST(ArmControllerOverspeed, OffAtZeroAndRefusedWithinTheLimits) {
