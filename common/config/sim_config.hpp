@@ -87,6 +87,7 @@ struct ArmSimServiceConfig {
       s("watchdog_timeout", c.watchdog_timeout, nonNegative());
       s("velocity_brake", c.velocity_brake, nonNegative());
       s("overspeed_stop", c.overspeed_stop, nonNegative());
+      s("overspeed_time", c.overspeed_time, nonNegative());
       s("start_guard", c.start_guard, nonNegative());
       s("max_plan_age", c.max_plan_age, nonNegative());
       s("commander", commander, nonEmpty());

@@ -39,6 +39,9 @@ ArmController::ArmController(const RobotModel& model, ArmControllerConfig config
   if (!(config_.velocity_governor >= 0.0 && config_.velocity_governor <= 1.0)) {
     throw InputError("arm controller", fmt::format("velocity_governor {} is not in [0, 1]", config_.velocity_governor));
   }
+  if (!(config_.overspeed_time >= 0.0)) {
+    throw InputError("arm controller", fmt::format("overspeed_time {} is negative", config_.overspeed_time));
+  }
   if (!(config_.overspeed_stop == 0.0 || config_.overspeed_stop > 1.0)) {
     throw InputError("arm controller", fmt::format("overspeed_stop {} is neither 0 (off) nor above 1: it would stop "
                                                    "an arm moving within its velocity limits", config_.overspeed_stop));
@@ -51,6 +54,7 @@ void ArmController::reset(int64_t utime, const Eigen::VectorXd& q) {
   plan_ = TimedPlan{};
   last_alive_ = utime;
   started_ = utime;
+  overspeed_since_ = -1;
   reason_.clear();
   q_hold_ = q;
   q_desired_ = q;
@@ -176,20 +180,23 @@ void ArmController::hold(ArmMode mode, const Eigen::VectorXd& q, const std::stri
   log(fmt::format("{}; {} at the current position", why, toString(mode)));
 }
 
-void ArmController::checkOverspeed(const Eigen::VectorXd& q, const Eigen::VectorXd& dq) {
+void ArmController::checkOverspeed(int64_t now, const Eigen::VectorXd& q, const Eigen::VectorXd& dq) {
   if (config_.overspeed_stop <= 0.0 || dq.size() != model_.dof()) return;
   for (int j = 0; j < model_.dof(); ++j) {
     const double vmax = model_.movableJoint(j).limits.velocity;
     if (vmax <= 0.0 || !(std::abs(dq[j]) > config_.overspeed_stop * vmax)) continue;
+    if (overspeed_since_ < 0) overspeed_since_ = now;
+    if (1e-6 * static_cast<double>(now - overspeed_since_) < config_.overspeed_time - 1e-9) return;
     if (mode_ == ArmMode::kEstop) {
       q_hold_ = q;  // stop where it can, not pulled back at full effort to where it was
     } else {
       hold(ArmMode::kEstop, q,
-           fmt::format("emergency stop: overspeed, joint {} at {:.2f} rad/s (limit {:.2f}, stop above {:g} ×)",
-                       model_.movableJoint(j).name, dq[j], vmax, config_.overspeed_stop));
+           fmt::format("emergency stop: overspeed, joint {} at {:.2f} rad/s (limit {:.2f}, stop above {:g} × for {:g} s)",
+                       model_.movableJoint(j).name, dq[j], vmax, config_.overspeed_stop, config_.overspeed_time));
     }
     return;
   }
+  overspeed_since_ = -1;
 }
 
 void ArmController::advance(int64_t now, const Eigen::VectorXd& q) {
@@ -228,7 +235,7 @@ void ArmController::advance(int64_t now, const Eigen::VectorXd& q) {
 }
 
 Eigen::VectorXd ArmController::velocityCommand(int64_t now, const Eigen::VectorXd& q, const Eigen::VectorXd& dq) {
-  checkOverspeed(q, dq);
+  checkOverspeed(now, q, dq);
   advance(now, q);
   const int n = model_.dof();
   Eigen::VectorXd command = dq_desired_ + config_.velocity_gain * (q_desired_ - q);
@@ -253,7 +260,7 @@ Eigen::VectorXd ArmController::velocityCommand(int64_t now, const Eigen::VectorX
 Eigen::VectorXd ArmController::update(int64_t now, const Eigen::VectorXd& q, const Eigen::VectorXd& dq,
                                       const Eigen::VectorXd& external) {
   const int n = model_.dof();
-  checkOverspeed(q, dq);
+  checkOverspeed(now, q, dq);
   advance(now, q);
   const Eigen::VectorXd& dq_desired = dq_desired_;
   const Eigen::VectorXd& ddq_desired = ddq_desired_;

@@ -59,12 +59,15 @@ struct ArmControllerConfig {
   double watchdog_timeout = 3.0;
   /// Extra damping, as a multiple of `damping`, on speed above the URDF velocity limit.
   double velocity_brake = 2.0;
-  /// Overspeed stop: a measured joint speed above this multiple of its URDF velocity limit
-  /// latches the emergency stop, holding wherever the arm is while it is still that fast. Past
-  /// the governor and the brake, only an external torque beyond the motors' effort (a push the
-  /// arm cannot resist) or a fault moves a joint so fast; pulling it back to a set point far
-  /// away at full effort makes the effort-clamped impedance chatter. 0: off.
+  /// Overspeed stop: a joint measured above this multiple of its URDF velocity limit for
+  /// `overspeed_time` latches the emergency stop, holding wherever the arm is while it is still
+  /// that fast. Past the governor and the brake, only an external torque beyond the motors'
+  /// effort (a push the arm cannot resist) or a fault keeps a joint so fast; pulling it back to
+  /// a set point far away at full effort makes the effort-clamped impedance chatter. 0: off.
   double overspeed_stop = 1.5;
+  /// s a joint must stay above `overspeed_stop` × its limit: an arm let go far from its set
+  /// point passes it for 1–2 ms while the governor catches it (light simulated wrist links).
+  double overspeed_time = 0.01;
   /// s > 0: compute the impedance as a stable PD for this control period (Tan, Liu & Turk,
   /// "Stable Proportional-Derivative Controllers", IEEE CG&A 2011), i.e. as if the spring and
   /// damper acted on the state at the end of the step. Needed in simulation: near the JACO's
@@ -147,8 +150,8 @@ class ArmController {
  private:
   std::optional<std::string> checkPlan(const TimedPlan& plan, int64_t now, const Eigen::VectorXd& q) const;
   void hold(ArmMode mode, const Eigen::VectorXd& q, const std::string& why);
-  /// The overspeed stop (config_.overspeed_stop) for the measured state.
-  void checkOverspeed(const Eigen::VectorXd& q, const Eigen::VectorXd& dq);
+  /// The overspeed stop (config_.overspeed_stop) for the state measured at `now`.
+  void checkOverspeed(int64_t now, const Eigen::VectorXd& q, const Eigen::VectorXd& dq);
   /// Mode transitions and the set point (q_desired_, dq_desired_, ddq_desired_) at `now`.
   void advance(int64_t now, const Eigen::VectorXd& q);
   void log(const std::string& message) const { if (log_) log_(message); }
@@ -165,6 +168,7 @@ class ArmController {
   int64_t started_ = 0;
   int64_t refused_plan_id_ = -1;
   int32_t limited_ = 0;
+  int64_t overspeed_since_ = -1;  ///< utime since when a joint is over the overspeed stop, -1: none
   std::string reason_;
   Eigen::VectorXd q_hold_, q_desired_, dq_desired_, ddq_desired_;
 };

@@ -21,6 +21,7 @@ safety:
   velocity_governor: 0.999
   watchdog_timeout: 3.0
   overspeed_stop: 1.5
+  overspeed_time: 0.01
   start_guard: 0.5
   max_plan_age: 2.0
 # The driver is DriverCore (common/driver/driver_core.hpp) over a Kinova backend: these keys

@@ -193,7 +193,14 @@ TEST_F(ArmControllerTest, AJointFarPastItsVelocityLimitLatchesTheEstopWhereTheAr
   Eigen::VectorXd q = task_.start;
   q[6] -= 0.1;
   controller_.update(kNow + 20'000, q, dq);
-  EXPECT_EQ(controller_.mode(), ArmMode::kEstop);
+  controller_.update(kNow + 25'000, q, dq);
+  EXPECT_EQ(controller_.mode(), ArmMode::kTracking);  // a spike of 5 ms does not count
+  controller_.update(kNow + 26'000, q, Eigen::VectorXd::Zero(7));
+  controller_.update(kNow + 27'000, q, dq);
+  controller_.update(kNow + 36'000, q, dq);
+  EXPECT_EQ(controller_.mode(), ArmMode::kTracking);  // nor two of them with a slow step between
+  controller_.update(kNow + 37'000, q, dq);
+  EXPECT_EQ(controller_.mode(), ArmMode::kEstop);  // 10 ms above
   EXPECT_NE(controller_.reason().find("overspeed, joint j2s7s300_joint_7 at -15.70 rad/s (limit 0.84"), std::string::npos)
       << controller_.reason();
   EXPECT_EQ(controller_.reason().find('\n'), std::string::npos);
@@ -201,7 +208,7 @@ TEST_F(ArmControllerTest, AJointFarPastItsVelocityLimitLatchesTheEstopWhereTheAr
 
   // While still that fast it holds wherever the arm has got to, not where it was.
   q[6] -= 0.2;
-  controller_.update(kNow + 30'000, q, dq);
+  controller_.update(kNow + 38'000, q, dq);
   EXPECT_DOUBLE_EQ(controller_.setpoint()[6], q[6]);
   // Once slower it holds the last such place, until released.
   const double stopped_at = q[6];
@@ -215,7 +222,8 @@ TEST_F(ArmControllerTest, AJointFarPastItsVelocityLimitLatchesTheEstopWhereTheAr
 TEST_F(ArmControllerTest, TheOverspeedStopActsInVelocityModeToo) {
   Eigen::VectorXd dq = Eigen::VectorXd::Zero(7);
   dq[0] = 2.0 * 0.6283185307;
-  const Eigen::VectorXd command = controller_.velocityCommand(kNow, task_.start, dq);
+  controller_.velocityCommand(kNow, task_.start, dq);
+  const Eigen::VectorXd command = controller_.velocityCommand(kNow + 10'000, task_.start, dq);
   EXPECT_EQ(controller_.mode(), ArmMode::kEstop);
   EXPECT_NE(controller_.reason().find("overspeed, joint j2s7s300_joint_1"), std::string::npos) << controller_.reason();
   EXPECT_LT(command.cwiseAbs().maxCoeff(), 1e-9);  // held where it is

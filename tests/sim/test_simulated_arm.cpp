@@ -160,6 +160,23 @@ TEST_F(SimulatedArmTest, WithoutTheOverspeedStopTheEffortClampedImpedanceChatter
   EXPECT_GT(worstSpeedAfterAThrow(task_, config_, 0.5), 1.5);
 }
 
+TEST_F(SimulatedArmTest, AnArmLetGoFarFromItsSetPointReturnsWithoutAnEmergencyStop) {
+  // As when a person who held the compliant arm 0.3–0.6 rad off on every joint lets go at once:
+  // its first 1–2 ms pass 1.5 × the velocity limit, shorter than the stop's overspeed_time.
+  const std::vector<std::vector<double>> directions = {
+      {0.3, -0.5, 0.7, 0.4, -0.6, 0.5, -1.0}, {-0.2, 0.4, 0.1, -0.6, 0.9, -0.3, 0.6}, {1, 1, 1, 1, 1, 1, 1}};
+  for (double away : {0.3, 0.6}) {
+    for (const auto& direction : directions) {
+      SimulatedArm arm(robot(), config_, kStart);
+      const Eigen::VectorXd offset = away * Eigen::Map<const Eigen::VectorXd>(direction.data(), 7);
+      arm.physics().setState(robot().clampToPositionLimits(task_.start + offset), Eigen::VectorXd::Zero(7));
+      run(arm, 4.0);
+      EXPECT_EQ(arm.status().mode, ArmMode::kIdle) << away << ": " << arm.status().reason;
+      EXPECT_LT((arm.physics().q() - task_.start).cwiseAbs().maxCoeff(), 1e-3) << away;
+    }
+  }
+}
+
 TEST_F(SimulatedArmTest, AnEndEffectorWrenchShowsUpAsJacobianTransposeWithinTheNoise) {
   const double sigma = 0.05;
   config_.sensor_noise = Eigen::VectorXd::Constant(7, sigma);
