@@ -88,6 +88,8 @@ struct ArmSimServiceConfig {
       s("velocity_brake", c.velocity_brake, nonNegative());
       s("overspeed_stop", c.overspeed_stop, nonNegative());
       s("overspeed_time", c.overspeed_time, nonNegative());
+      s.require(c.overspeed_stop == 0.0 || c.overspeed_stop > 1.0, "overspeed_stop",
+                "must be 0 (off) or above 1 (× the velocity limit), or it stops an arm moving within its limits");
       s("start_guard", c.start_guard, nonNegative());
       s("max_plan_age", c.max_plan_age, nonNegative());
       s("commander", commander, nonEmpty());

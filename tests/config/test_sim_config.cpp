@@ -67,6 +67,8 @@ TEST(SimConfig, MalformedConfigsNameTheFileAndKey) {
   expectInputError([&] { loadArmSimConfig(dir.file("d.yaml", "robot: " + urdf + "\n" + q + "status_rate: 5000\n")); },
                    "d.yaml: status_rate", "physics_rate");
   expectInputError([&] { loadArmSimConfig(dir.file("e.yaml", "robot: " + urdf + "\n")); }, "e.yaml", "initial_q");
+  expectInputError([&] { loadArmSimConfig(dir.file("e2.yaml", "robot: " + urdf + "\n" + q + "safety: {overspeed_stop: 0.9}\n")); },
+                   "e2.yaml: safety.overspeed_stop", "above 1");
   expectInputError([&] { loadTorqueMonitorConfig(dir.file("f.yaml", "thresholds: [1, 2]\nrelease_fraction: 3\n")); },
                    "f.yaml", "release_fraction");
   expectInputError([&] { loadTorqueMonitorConfig(dir.file("g.yaml", "thresholds: [1, 2]\nbias: [1]\n")); }, "g.yaml: bias",
