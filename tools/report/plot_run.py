@@ -2,7 +2,8 @@
 """PNGs of one recorded run from the series `phri plot-run` writes (DIR/run.json).
 
 Usage: plot_run.py RUN_JSON OUT_DIR
-Writes theta.png (θ̂ over time, pushes marked), pushes.png (β̂ and P(r = 1 | β̂) per push),
+Writes theta.png (θ̂ over time, pushes marked), pushes.png (β̂ and P(r = 1 | β̂) per push, and the
+share ρ of each push every known and candidate feature explains, with the misspecification verdict),
 path.png (the feature frame's path planned and executed, top and side views, with the scene)
 and torque.png (the torque monitor's signal per joint with its thresholds).
 """
@@ -76,7 +77,7 @@ def plot_theta(run, path, colors):
 
 def plot_pushes(run, path, colors):
     estimates = run["estimates"]
-    fig, (ax_b, ax_p) = plt.subplots(2, 1, figsize=(10, 7), sharex=True)
+    fig, (ax_b, ax_p, ax_r) = plt.subplots(3, 1, figsize=(10, 10), sharex=True, height_ratios=[1, 1, 1.1])
     numbers = push_numbers(run)
     names = [n for n in colors if any(n in e["features"] for e in estimates)]
     width = 0.8 / max(1, len(names))
@@ -114,9 +115,10 @@ def plot_pushes(run, path, colors):
     ax_p.set_ylim(0, 1.15)
     ax_p.set_yticks(np.linspace(0, 1, 6))
     ax_p.set_ylabel(r"$P(r=1\mid\hat{\beta})$")
+    plot_explained(ax_r, run, x, colors)
     labels = [f"push {numbers.get(e['interaction_seq'], '?')}\nt = {e['t']:.1f} s" for e in estimates]
-    ax_p.set_xticks(x, labels)
-    ax_p.set_xlabel("push (BETA_ESTIMATE messages, at the push's peak sample)")
+    ax_r.set_xticks(x, labels)
+    ax_r.set_xlabel("push (BETA_ESTIMATE messages, at the push's peak sample)")
     for ax in (ax_b, ax_p):
         ax.grid(axis="x", visible=False)
         if names:
@@ -130,6 +132,43 @@ def plot_pushes(run, path, colors):
 
 def color_of(colors, name):
     return colors.get(name, "0.5")
+
+
+def plot_explained(ax, run, x, colors):
+    """ρ = ‖u*‖²/‖u_H‖² per push of the known (solid) and candidate (hatched) features, and the
+    misspecification verdict after the push (MISSPECIFICATION)."""
+    estimates = run["estimates"]
+    known = [n for n in colors if any(n in e["features"] for e in estimates)]
+    candidates = sorted({n for e in estimates for n in e.get("candidates", {})} - set(known))
+    spare = [c for c in COLORS if c not in colors.values()] or COLORS
+    palette = {n: spare[i % len(spare)] for i, n in enumerate(candidates)}
+    names = known + candidates
+    width = 0.8 / max(1, len(names))
+    for i, name in enumerate(names):
+        offset = (i - (len(names) - 1) / 2) * width
+        is_known = name in known
+        for j, e in enumerate(estimates):
+            f = (e["features"] if is_known else e.get("candidates", {})).get(name)
+            if f is None or f.get("rho") is None:
+                continue
+            ax.bar(x[j] + offset, f["rho"], width, color=color_of(colors, name) if is_known else palette[name],
+                   hatch=None if is_known else "//", edgecolor="white" if is_known else "0.2", lw=0.5,
+                   label=(r"$\rho_{\mathrm{%s}}$" % name + ("" if is_known else " (candidate)")) if j == 0 else None)
+    verdicts = {v["interaction_seq"]: v for v in run.get("misspecification", [])}
+    for j, e in enumerate(estimates):
+        v = verdicts.get(e["interaction_seq"])
+        if v is None:
+            continue
+        text = f"alarm: {v['suggestion']}" if v["alarm"] else "no alarm"
+        ax.annotate(text, (x[j], 1.02), ha="center", va="bottom", fontsize=9,
+                    color=PUSH if v["alarm"] else "0.3", fontweight="bold" if v["alarm"] else "normal")
+    ax.set_ylim(0, 1.5)  # room for the verdicts and a one-row legend above the bars
+    ax.set_yticks(np.linspace(0, 1, 6))
+    ax.set_ylabel(r"$\rho = \|u^*\|^2 / \|u_H\|^2$")
+    ax.set_title("Share of each push a feature explains (known: solid, candidates: hatched) and the misspecification verdict")
+    ax.grid(axis="x", visible=False)
+    if names:
+        ax.legend(loc="upper left", fontsize=8, ncol=len(names), columnspacing=1.0, handlelength=1.5)
 
 
 def hull(points):
