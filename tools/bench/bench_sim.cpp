@@ -48,10 +48,12 @@ void BM_BulletStep(benchmark::State& state) {
 BENCHMARK(BM_BulletStep);
 
 // A full step while tracking the 20 s plan, with status (and sensor noise) every 10th step as
-// the service publishes it; restarts the plan when it ends.
+// the service publishes it; restarts the plan when it ends. Argument: the driver's overspeed
+// stop off (0) or on (1, the default), side by side.
 void BM_SimulatedArmStep(benchmark::State& state) {
   phri::SimulatedArmConfig config;
   config.initial_q = task().start;
+  if (state.range(0) == 0) config.control.overspeed_stop = 0.0;
   config.sensor_noise = Eigen::VectorXd::Constant(7, 0.3);
   config.control.watchdog_timeout = 0.0;
   auto arm = std::make_unique<phri::SimulatedArm>(*task().robot, config, 0);
@@ -70,7 +72,7 @@ void BM_SimulatedArmStep(benchmark::State& state) {
   state.counters["rtf"] = benchmark::Counter(1e-3 * static_cast<double>(steps), benchmark::Counter::kIsRate);
 }
 // Wall time: lockstep speed is what a wall clock sees.
-BENCHMARK(BM_SimulatedArmStep)->UseRealTime();
+BENCHMARK(BM_SimulatedArmStep)->Arg(0)->Arg(1)->UseRealTime();
 
 // The simulated person watching one 20 s task at 100 Hz (every ARM_STATUS of a run, the
 // pushes included): argument 0 the wrench person, 1 the calibrated person (people.yaml). The
