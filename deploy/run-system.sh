@@ -144,7 +144,7 @@ echo "--- summary ($([[ $arrived == 1 ]] && echo "task finished" || echo "stoppe
 $bin/tools/phri/phri run-report --log "$log" --task "$task_file" --person "$cfg/human_sim.yaml" --person-set "preset=$preset" --text
 plots=${log%.lcmlog}-plots
 if $bin/tools/phri/phri plot-run --log "$log" --task "$task_file" --out "$plots" >/dev/null; then
-  echo "plots: $plots/theta.png (θ̂ over time), pushes.png (β̂ and P(r) per push), path.png (planned and executed path), torque.png (torque monitor)"
+  echo "plots: $plots/theta.png (θ̂ over time), pushes.png (β̂, P(r) and each feature's share ρ per push, the misspecification verdict), path.png (planned and executed path), torque.png (torque monitor)"
 else
   echo "plots: not made (phri plot-run failed)"
 fi
