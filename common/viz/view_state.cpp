@@ -94,6 +94,7 @@ json ViewState::armJson() const {
           {"seq", arm_->seq},
           {"q", vec(arm_->q)},
           {"mode", toString(arm_->mode)},
+          {"reason", arm_->reason},
           {"plan_id", arm_->plan_id},
           {"trajectory_time", arm_->trajectory_time}};
 }

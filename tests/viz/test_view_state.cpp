@@ -54,6 +54,16 @@ TEST_F(VizViewState, ArmFrameCarriesTheLatestStatusAndTheNewExecutedPoints) {
   EXPECT_EQ(state.snapshot()["executed"].size(), 3u);
 }
 
+TEST_F(VizViewState, TheArmFrameSaysWhyTheArmIsStopped) {
+  ArmStatus stopped = at(10'000);
+  stopped.mode = ArmMode::kEstop;
+  stopped.reason = "emergency stop: overspeed, joint j2s7s300_joint_7 at -15.70 rad/s (limit 0.84, stop above 1.5 × for 0.01 s)";
+  state.onArmStatus(stopped);
+  const json frame = state.takeArmFrame();
+  EXPECT_EQ(frame["arm"]["mode"], "estop");
+  EXPECT_EQ(frame["arm"]["reason"], stopped.reason);
+}
+
 TEST_F(VizViewState, ANewTimelineResetsEverythingAndABadUtimeIsRefused) {
   state.onArmStatus(at(50'000'000));
   state.onTheta(ThetaState{});

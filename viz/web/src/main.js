@@ -25,7 +25,9 @@ function showStatus(text, now = false) {
   const arm = view.arm;
   // The driver's clock (µs since the epoch; a replay shows the recorded run's times).
   const clock = arm ? new Date(arm.utime / 1000).toISOString().slice(11, 23) : '';
-  status.textContent = `${text}${arm ? ` · arm clock ${clock}, ${arm.mode}, plan ${arm.plan_id}` : ''}`;
+  // Why the arm holds or is stopped (a refusal, the watchdog, an e-stop or overspeed), as the driver says.
+  const why = arm && arm.reason && (arm.mode === 'holding' || arm.mode === 'estop') ? ` (${arm.reason})` : '';
+  status.textContent = `${text}${arm ? ` · arm clock ${clock}, ${arm.mode}${why}, plan ${arm.plan_id}` : ''}`;
 }
 
 async function onSnapshot(s) {
