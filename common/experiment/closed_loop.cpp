@@ -111,7 +111,7 @@ LoopRecord ClosedLoop::run() {
       }
     }
     previous = status;
-    if (status.mode == ArmMode::kEstop && record.arm_stop.empty()) record.arm_stop = status.reason;
+    record.arm_stopped |= status.mode == ArmMode::kEstop;
 
     handle(planner_->onStatus(status), record);
 

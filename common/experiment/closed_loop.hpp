@@ -72,7 +72,7 @@ struct LoopRecord {
   double planning_time = 0.0;               ///< s of wall clock inside the planner
   bool reached_goal = false;                ///< the task's goal time passed while tracking
   std::string accepted_feature;             ///< accepted from the monitor's suggestion, if any
-  std::string arm_stop;                     ///< why the arm latched its e-stop (overspeed), if it did
+  bool arm_stopped = false;                 ///< the arm latched its e-stop (the overspeed stop)
 };
 
 /// Lockstep composition of the system of Bobu et al. (2018), "Online Learning User Study":

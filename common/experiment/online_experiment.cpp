@@ -173,7 +173,7 @@ OnlineResult runOnlineExperiment(const ExperimentSetup& setup, const OnlineOptio
           run.plans = record.plans;
           run.plan_refusals = record.plan_refusals;
           run.replan_failures = record.replan_failures;
-          run.arm_stopped = !record.arm_stop.empty();
+          run.arm_stopped = record.arm_stopped;
           run.sim_time = record.sim_time;
           run.wall_time = record.wall_time;
           run.planning_time = record.planning_time;
