@@ -26,10 +26,10 @@ Eigen::VectorXd idealFeatures(const ExperimentSetup& setup, const Eigen::VectorX
 
 const std::vector<StudyTask>& studyTasks() {
   static const std::vector<StudyTask> tasks = {
-      {1, "table", "table_relevant", true},
-      {2, "cup", "table_irrelevant", false},
-      {3, "cup", "cup_relevant", true},
-      {4, "table", "cup_irrelevant", false},
+      {1, "table", "table_relevant", true, "table"},
+      {2, "cup", "table_irrelevant", false, "table"},
+      {3, "cup", "cup_relevant", true, "cup"},
+      {4, "table", "cup_irrelevant", false, "cup"},
   };
   return tasks;
 }
@@ -39,7 +39,10 @@ StudyMethod studyMethod(const std::string& name, const std::string& where) {
   if (name == "adaptive") return {LearningMethod::kAdaptive, RelevanceMode::kPerPush, false};
   if (name == "sequential") return {LearningMethod::kAdaptive, RelevanceMode::kSequential, false};
   if (name == "sequential+suggest") return {LearningMethod::kAdaptive, RelevanceMode::kSequential, true};
-  throw InputError(where, "unknown method '" + name + "' (fixed, adaptive, sequential, sequential+suggest)");
+  if (name == "adaptive+corrected") return {LearningMethod::kAdaptive, RelevanceMode::kPerPush, false, true};
+  if (name == "sequential+corrected") return {LearningMethod::kAdaptive, RelevanceMode::kSequential, false, true};
+  throw InputError(where, "unknown method '" + name +
+                              "' (fixed, adaptive, sequential, sequential+suggest, adaptive+corrected, sequential+corrected)");
 }
 
 OnlineResult runOnlineExperiment(const ExperimentSetup& setup, const OnlineOptions& options,
@@ -89,6 +92,7 @@ OnlineResult runOnlineExperiment(const ExperimentSetup& setup, const OnlineOptio
           const uint64_t trial_seed = mixSeed(person.seed, 100 + static_cast<uint64_t>(task.number), static_cast<uint64_t>(trial));
           ClosedLoopConfig loop;
           loop.estimators = {{task.known}};
+          if (method.knows_corrected && task.corrected != task.known) loop.estimators.front().push_back(task.corrected);
           loop.learn = true;
           loop.method = method.learning;
           loop.relevance_mode = method.relevance;

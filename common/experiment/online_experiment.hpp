@@ -24,6 +24,7 @@ struct StudyTask {
   std::string known;    ///< the robot's one learnable feature
   std::string preset;   ///< human_sim.yaml preset: θ* and acceptable cost of the person
   bool relevant = true; ///< the person corrects the feature the robot knows
+  std::string corrected;  ///< the feature the person corrects (== known when relevant)
 };
 
 /// Tasks 1–4: 1 knows table, corrects table; 2 knows cup, corrects table; 3 knows cup,
@@ -35,7 +36,8 @@ struct OnlineOptions {
   int trials = 2;        ///< the paper's two recorded rounds per task and method
   uint64_t seed = 1;
   std::vector<int> tasks = {1, 2, 3, 4};
-  /// Any of "fixed", "adaptive", "sequential", "sequential+suggest" (see studyMethod()).
+  /// Any of "fixed", "adaptive", "sequential", "sequential+suggest", "adaptive+corrected",
+  /// "sequential+corrected" (see studyMethod()).
   std::vector<std::string> methods = {"fixed", "adaptive", "sequential", "sequential+suggest"};
   ParticipantRanges ranges;
 };
@@ -111,9 +113,15 @@ struct StudyMethod {
   /// The robot accepts the misspecification monitor's suggestion when the alarm is raised
   /// (MisspecificationMonitor): the named feature joins θ̂ at 0 and is learned from then on.
   bool accept_suggestions = false;
+  /// The robot knows the corrected feature from the start besides its own, θ̂ at 0 as an
+  /// accepted feature's: what accepting the right suggestion at once, before the first push,
+  /// would give. A reference for sequential+suggest, not a method a robot could run.
+  bool knows_corrected = false;
 };
-/// fixed, adaptive (per push), sequential, or sequential+suggest (sequential, accepting the
-/// monitor's suggestions); throws InputError naming `where` otherwise.
+/// fixed, adaptive (per push), sequential, sequential+suggest (sequential, accepting the
+/// monitor's suggestions), or adaptive+corrected and sequential+corrected (adaptive and
+/// sequential, knowing the corrected feature from the start); throws InputError naming `where`
+/// otherwise.
 StudyMethod studyMethod(const std::string& name, const std::string& where);
 
 /// Runs participants × tasks × methods × trials, each a ClosedLoop from the task's initial θ̂

@@ -149,6 +149,36 @@ TEST(ExperimentCli, OnlineWritesConsistentReproducibleOutputs) {
   }
 }
 
+// The reference methods: the robot also knows the corrected feature from the start. On a relevant
+// task that is the robot it already was, so every run is the same; on an irrelevant one it learns
+// the feature the person corrects, and its path changes.
+TEST(ExperimentCli, KnowingTheCorrectedFeatureChangesOnlyTheIrrelevantTasks) {
+  test::TempDir dir;
+  const auto out = test::runCli("experiment online --participants 2 --trials 1 --tasks 1,2 --seed 5 --no-report "
+                                "--methods sequential,sequential+corrected --out " + dir.path("a"));
+  ASSERT_EQ(out.exit_code, 0) << out.err;
+  const auto runs = readCsv(dir.path("a/runs.csv"));
+  ASSERT_EQ(runs.size(), 2u * 2u * 2u);
+  std::map<std::string, std::map<std::string, std::string>> sequential;
+  for (const auto& r : runs) {
+    if (r.at("method") == "sequential") sequential[r.at("participant") + "/" + r.at("task")] = r;
+  }
+  int irrelevant_changed = 0;
+  for (const auto& r : runs) {
+    if (r.at("method") != "sequential+corrected") continue;
+    auto same = sequential.at(r.at("participant") + "/" + r.at("task"));
+    same["method"] = r.at("method");
+    if (r.at("task") == "1") {
+      EXPECT_EQ(r, same) << "participant " << r.at("participant");
+    } else {
+      irrelevant_changed += r.at("phi_table") != same.at("phi_table");
+      EXPECT_EQ(r.at("accepted"), "none");
+    }
+  }
+  EXPECT_GE(irrelevant_changed, 1);
+  test::expectOneLineError(test::runCli("experiment online --methods adaptive,oracle --out " + dir.path("x")), "--methods");
+}
+
 TEST(ExperimentCli, BadOptionsGiveOneLineErrors) {
   test::TempDir dir;
   test::expectOneLineError(test::runCli("experiment offline --participants 0 --out " + dir.path("x")), "--participants");

@@ -74,7 +74,8 @@ void addOnlineExperiment(CLI::App& experiment) {
   cmd->add_option("--tasks", *tasks, "the paper's tasks to run, e.g. 1,2 (default 1,2,3,4)");
   cmd->add_option("--methods", *methods, "learning methods to compare: fixed (eq. 14), adaptive (eq. 13, "
                                          "per-push relevance), sequential (the relevance filter), sequential+suggest (sequential, "
-                                         "accepting the misspecification monitor's suggestion) (default all four)");
+                                         "accepting the misspecification monitor's suggestion); references: adaptive+corrected, "
+                                         "sequential+corrected (knowing the corrected feature from the start) (default: the first four)");
   cmd->callback([o, tasks, methods] {
     const auto wall_start = std::chrono::steady_clock::now();
     OnlineOptions options;

@@ -24,10 +24,12 @@ from scipy import stats  # noqa: E402
 
 COLORS = {"irrelevant": "tab:blue", "relevant": "tab:orange", "fixed": "tab:gray", "adaptive": "tab:orange",
           "sequential": "tab:green", "sequential+suggest": "tab:purple"}
-METHOD_ORDER = ["fixed", "adaptive", "sequential", "sequential+suggest"]
+METHOD_ORDER = ["fixed", "adaptive", "sequential", "sequential+suggest", "adaptive+corrected", "sequential+corrected"]
 METHOD_TEXT = {"fixed": "fixed (eq. 14)", "adaptive": "adaptive (eq. 13, per-push P(r|β̂))",
                "sequential": "sequential (eq. 13, relevance-filter posterior)",
-               "sequential+suggest": "sequential+suggest (accepts the misspecification monitor's feature)"}
+               "sequential+suggest": "sequential+suggest (accepts the misspecification monitor's feature)",
+               "adaptive+corrected": "adaptive+corrected (reference: knows the corrected feature from the start)",
+               "sequential+corrected": "sequential+corrected (reference: knows the corrected feature from the start)"}
 CORRECTED = {1: "table", 2: "table", 3: "cup", 4: "cup"}  # what the person of each study task corrects
 NONINFERIORITY_MARGIN = 0.05  # H1: a method's relevant-task regret may exceed fixed's by at most 5 % of fixed's
 
