@@ -71,7 +71,8 @@ if [[ "${PHRI_IN_NETNS:-}" != 1 ]]; then
     sleep 0.02
   done
   join=(-t "$run" -n -U --preserve-credentials)
-  socat "TCP-LISTEN:$viz_port,bind=127.0.0.1,reuseaddr,fork" \
+  # At idle CPU priority, as phri-viz (viz.yaml's cpu_priority): the relay must not delay a replan.
+  chrt --idle 0 socat "TCP-LISTEN:$viz_port,bind=127.0.0.1,reuseaddr,fork" \
     "EXEC:nsenter ${join[*]} -- socat STDIO TCP\:127.0.0.1\:$viz_port" 2>/dev/null &
   forwarder=$!
   trap 'kill $forwarder 2>/dev/null || true' EXIT

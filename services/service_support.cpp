@@ -1,8 +1,34 @@
 #include "service_support.hpp"
 
+#include <sched.h>
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+
 #include <phri/bus/lcm_arm.hpp>
 
 namespace phri::service {
+
+bool runOnIdleCpu() {
+  sched_param idle{};
+  idle.sched_priority = 0;
+  // sched_setscheduler acts on one thread; the process may already have several (LCM, logging).
+  std::error_code ec;
+  for (const auto& task : std::filesystem::directory_iterator("/proc/self/task", ec)) {
+    const pid_t tid = static_cast<pid_t>(std::stol(task.path().filename().string()));
+    if (sched_setscheduler(tid, SCHED_IDLE, &idle) != 0) {
+      spdlog::warn("cpu_priority idle: the kernel refused SCHED_IDLE for thread {} ({}); running at normal priority", tid,
+                   std::strerror(errno));
+      return false;
+    }
+  }
+  if (ec) {
+    spdlog::warn("cpu_priority idle: cannot list /proc/self/task ({}); running at normal priority", ec.message());
+    return false;
+  }
+  return true;
+}
 
 DropLog::DropLog(std::function<void(const std::string&)> warn, Limits limits)
     : warn_(std::move(warn)), limits_(limits) {}

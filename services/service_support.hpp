@@ -42,6 +42,12 @@ inline void setUp(const std::string& name) {
   sigaction(SIGTERM, &action, nullptr);
 }
 
+/// Puts every thread of this process under SCHED_IDLE: it runs only on CPU time no other
+/// runnable process wants. For services off the control loop (phri-viz) on a machine they share
+/// with it. Threads started later inherit it. Returns false (errno's reason logged) if the
+/// kernel refused; the service then runs at its normal priority.
+bool runOnIdleCpu();
+
 /// For tests only: PHRI_TEST_CLOCK_OFFSET (s, e.g. 0.5 or -0.5) shifts this process's wall clock,
 /// as a host whose clock is off by that much (tests/integration/multi_host.sh runs the compute
 /// host so; docs/hardware.md, "Clocks"). Read once; unset or unparsable: 0.

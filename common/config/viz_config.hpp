@@ -23,6 +23,9 @@ struct VizServiceConfig {
   double arm_status_hz = 30.0;  ///< the issue's bound: ≤ 30 Hz to the page
   std::string web_root;         ///< the built page; empty: the build tree's, else the installed one
   std::string robot_urdf;       ///< the task's URDF file (the page loads it), from the task file
+  /// "idle": the whole service under SCHED_IDLE, so it takes only CPU the control loop leaves;
+  /// "normal": the scheduler's default.
+  std::string cpu_priority = "idle";
 
   template <class V>
   void visit(V& v) {
@@ -31,6 +34,7 @@ struct VizServiceConfig {
     server.visit(v);
     v("arm_status_hz", arm_status_hz, schema::positive() & schema::atMost(30));
     v.path("web_root", web_root);
+    v("cpu_priority", cpu_priority, schema::oneOf({"idle", "normal"}));
     v.section("view", view);
   }
 };

@@ -32,8 +32,8 @@ std::string webRoot(const VizServiceConfig& config) {
 
 class VizService {
  public:
-  VizService(const VizServiceConfig& config, lcm::LCM& lcm)
-      : config_(config), lcm_(lcm), dof_(config.task.robot->dof()), state_(config.task, "/robot.urdf", config.view),
+  VizService(const VizServiceConfig& config, lcm::LCM& lcm, bool on_idle_cpu)
+      : config_(config), lcm_(lcm), on_idle_cpu_(on_idle_cpu), dof_(config.task.robot->dof()), state_(config.task, "/robot.urdf", config.view),
         gate_(config.arm_status_hz), server_(config.server, webRoot(config), {{"/robot.urdf", config.robot_urdf}}) {
     if (!std::filesystem::is_regular_file(webRoot(config) + "/index.html")) {
       throw InputError(webRoot(config), "no index.html: build the page (cmake --build build --target phri-viz-web) or set web_root");
@@ -48,8 +48,8 @@ class VizService {
   }
 
   int run() {
-    spdlog::info("page at http://{}:{}/ ({} from {}), task {}", config_.server.bind_address, server_.port(), "page",
-                 webRoot(config_), config_.task.source);
+    spdlog::info("page at http://{}:{}/ ({} from {}), task {}, cpu priority {}", config_.server.bind_address, server_.port(),
+                 "page", webRoot(config_), config_.task.source, on_idle_cpu_ ? "idle (SCHED_IDLE)" : "normal");
     loop_.run(std::chrono::milliseconds(5), [this] { pump(); });
     const auto stats = server_.stats();
     spdlog::info("stopping: {} messages shown, {} dropped, {} page frames dropped", handled_, loop_.dropped(), stats.dropped);
@@ -91,6 +91,7 @@ class VizService {
 
   const VizServiceConfig& config_;
   lcm::LCM& lcm_;
+  bool on_idle_cpu_;
   int dof_;
   viz::ViewState state_;
   viz::RateGate gate_;
@@ -110,5 +111,9 @@ class VizService {
 int main(int argc, char** argv) {
   return phri::service::serviceMain<phri::VizServiceConfig>(
       argc, argv, phri::kName, "serves a 3-D web view of the running system (docs/viz.md)", "deploy/config/viz.yaml",
-      phri::loadVizConfig, [](phri::VizServiceConfig& config, lcm::LCM& lcm) { return phri::VizService(config, lcm).run(); });
+      phri::loadVizConfig, [](phri::VizServiceConfig& config, lcm::LCM& lcm) {
+        // Before the server's threads start, so that they inherit it.
+        const bool idle = config.cpu_priority == "idle" && phri::service::runOnIdleCpu();
+        return phri::VizService(config, lcm, idle).run();
+      });
 }
