@@ -130,7 +130,7 @@ else
 fi
 launcher=$!
 # One line per interaction and θ̂ change, as the services log them.
-tail -F -n +1 "$work/all.log" "$work/viz.log" 2>/dev/null | grep --line-buffered -E "phri-viz\] (info page|error)|phri-(beta-estimator|theta-learner)\] info (interaction|initial)|phri-theta-learner\] warning misspecification|phri-human-sim\] info push|watchdog|rejected" &
+tail -F -n +1 "$work/all.log" "$work/viz.log" 2>/dev/null | grep --line-buffered -E "phri-viz\] (info page|error)|phri-(beta-estimator|theta-learner)\] info (interaction|initial)|phri-theta-learner\] (warning|info) misspecification|phri-human-sim\] info push|watchdog|rejected" &
 # The task ends when the arm is at the goal and still; --seconds bounds the run either way.
 arrived=0
 $bin/tools/phri/phri wait-arrival --task "$task_file" --lcm-url "$url" --timeout "$seconds" >/dev/null && arrived=1

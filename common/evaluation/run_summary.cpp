@@ -60,6 +60,19 @@ RunSummary summariseRun(const RunLog& run, FeatureSet& features, const Eigen::Ve
   }
   s.theta_path_length = thetaPathLength(s.theta_path);
 
+  std::set<int64_t> verdict_seqs;
+  bool alarmed = false;
+  int last_pushes = 0;
+  for (const MisspecificationReport& report : run.verdicts) {
+    if (!verdict_seqs.insert(report.interaction_seq).second) continue;  // a copy of a verdict already seen
+    const MisspecificationVerdict& v = report.verdict;
+    if (v.pushes < last_pushes) alarmed = false;  // the monitor started over with a new task
+    last_pushes = v.pushes;
+    if (v.alarm && !alarmed) s.alarms.push_back({v.pushes, v.suggestion, std::nullopt});
+    if (!v.alarm && alarmed) s.alarms.back().cleared_at_push = v.pushes;
+    alarmed = v.alarm;
+  }
+
   s.first_plan_utime = run.plans.front().start_utime;
   ArrivalDetector arrival(goal, criteria);
   for (const ArmStatus& status : run.arm) {

@@ -36,6 +36,15 @@ struct Regret {
 Regret regret(const std::map<std::string, double>& theta_star, const std::vector<std::string>& names,
               const Eigen::VectorXd& phi_actual, const Eigen::VectorXd& phi_ideal);
 
+/// One misspecification alarm of a run, from MISSPECIFICATION: the push of its task that raised
+/// it, what the monitor suggested then, and the push that cleared it (none: it lasted to the
+/// task's end or the log's).
+struct AlarmEpisode {
+  int raised_at_push = 0;
+  std::string suggestion;
+  std::optional<int> cleared_at_push;
+};
+
 struct RunSummary {
   int interactions = 0;                        ///< distinct pushes the β-estimator estimated
   std::vector<std::string> learned_features;   ///< θ̂'s features
@@ -46,9 +55,11 @@ struct RunSummary {
   double duration = 0.0;                       ///< s from the first plan to arrival (or the last sample)
   Eigen::MatrixXd executed;                    ///< the arm's path at the task spacing
   Eigen::VectorXd phi_executed;                ///< Φ(ξ_actual) per feature of `features`
+  std::vector<AlarmEpisode> alarms;            ///< misspecification alarms, in order
 };
 
-/// Summarises `run`: θ̂ by THETA seq (republications ignored), interactions by seq, the arm's
+/// Summarises `run`: θ̂ by THETA seq (republications ignored), interactions by seq, the
+/// misspecification alarms (a verdict per push; a task boundary ends an alarm uncleared), the arm's
 /// path from the first plan's start to arrival at `goal` (at least `duration` s of it), Φ over
 /// `features`. Throws InputError naming `what` when the run has no plan or no arm samples.
 RunSummary summariseRun(const RunLog& run, FeatureSet& features, const Eigen::VectorXd& goal, double duration,

@@ -84,11 +84,14 @@ class ThetaLearnerService {
     if (verdict.alarm && !alarmed_) {
       spdlog::warn("misspecification: no known feature explains the last {} push(es); suggested feature: {}",
                    verdict.pushes_below, verdict.suggestion);
+    } else if (!verdict.alarm && alarmed_) {
+      spdlog::info("misspecification alarm cleared at push {} of the task: a known feature explains the pushes again",
+                   verdict.pushes);
     }
     alarmed_ = verdict.alarm;
   }
 
-  bool alarmed_ = false;  // the last verdict's alarm: warn once when it is raised
+  bool alarmed_ = false;  // the last verdict's alarm: warn once when it is raised, say when it clears
 
   /// An operator's `phri accept-feature`: the feature joins θ̂, learned from the task's pushes
   /// so far (once: the copies of the same request find it known and change nothing).

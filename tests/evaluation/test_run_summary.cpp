@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 
 #include <phri/evaluation/run_summary.hpp>
 #include <phri/task/task_file.hpp>
@@ -43,9 +44,9 @@ TEST(RunMetrics, RegretOverThePersonsFeatures) {
   EXPECT_THROW(regret({{"laptop", 1.0}}, names, actual, ideal), InputError);
 }
 
-TEST(RunSummary, ThetaPathSkipsRepublicationsAndPathEndsOnArrival) {
-  const Task task = loadTask(test::sourcePath("deploy/tasks/study.yaml"));
-  FeatureSet features = task.featureSet();
+/// A run of the task's straight line from 1 s on: 30 s at 10 Hz, moving over 20 s, then still
+/// at the goal.
+RunLog straightRun(const Task& task) {
   const Eigen::VectorXd start = task.start, goal = *task.goal_joints;
   RunLog run;
   TimedPlan plan;
@@ -53,10 +54,18 @@ TEST(RunSummary, ThetaPathSkipsRepublicationsAndPathEndsOnArrival) {
   plan.start_utime = 1'000'000;
   plan.trajectory = task.straightLine();
   run.plans.push_back(plan);
-  for (int k = 0; k <= 300; ++k) {  // 30 s at 10 Hz: moves over 20 s, then still at the goal
+  for (int k = 0; k <= 300; ++k) {
     const double s = std::clamp((k / 10.0 - 1.0) / 20.0, 0.0, 1.0);
     run.arm.push_back(sample(k * 100'000, start + s * (goal - start), s > 0.0 && s < 1.0 ? 0.1 : 0.0));
   }
+  return run;
+}
+
+TEST(RunSummary, ThetaPathSkipsRepublicationsAndPathEndsOnArrival) {
+  const Task task = loadTask(test::sourcePath("deploy/tasks/study.yaml"));
+  FeatureSet features = task.featureSet();
+  const Eigen::VectorXd goal = *task.goal_joints;
+  RunLog run = straightRun(task);
   ThetaState theta;
   theta.features = {"table"};
   for (const double value : {0.0, 0.0, 0.4, 0.4, 0.1}) {  // seq 0, 0 again, 1, 1 again, 2
@@ -79,6 +88,38 @@ TEST(RunSummary, ThetaPathSkipsRepublicationsAndPathEndsOnArrival) {
   EXPECT_NEAR(s.phi_executed[features.find("table")], features.evaluate(task.straightLine().waypoints)[features.find("table")],
               0.05 * std::abs(features.evaluate(task.straightLine().waypoints)[features.find("table")]));
   EXPECT_THROW(summariseRun(RunLog{}, features, goal, 20.0, 0.5, "empty.lcmlog"), InputError);
+}
+
+// The operator reads from the summary whether the robot thought it was being corrected for
+// something it cannot represent, and whether it changed its mind.
+TEST(RunSummary, MisspecificationAlarmsAreRaisedClearedAndEndedByANewTask) {
+  const Task task = loadTask(test::sourcePath("deploy/tasks/study.yaml"));
+  FeatureSet features = task.featureSet();
+  RunLog run = straightRun(task);
+  // (interaction seq, pushes of the task, alarm): raised at push 2, a copy of that verdict,
+  // cleared at push 3, raised again at push 4; a new task (push 1) ends it; raised at its push 2.
+  const std::vector<std::tuple<int, int, bool>> verdicts = {{1, 1, false}, {2, 2, true}, {2, 2, true}, {3, 3, false},
+                                                            {4, 4, true},  {5, 1, false}, {6, 2, true}};
+  for (const auto& [seq, pushes, alarm] : verdicts) {
+    MisspecificationReport report;
+    report.interaction_seq = seq;
+    report.verdict.pushes = pushes;
+    report.verdict.alarm = alarm;
+    report.verdict.suggestion = seq < 5 ? "human" : "table";
+    run.verdicts.push_back(report);
+  }
+  const RunSummary s = summariseRun(run, features, *task.goal_joints, task.duration, task.waypoint_spacing, "run");
+  ASSERT_EQ(s.alarms.size(), 3u);
+  EXPECT_EQ(s.alarms[0].raised_at_push, 2);
+  EXPECT_EQ(s.alarms[0].suggestion, "human");
+  EXPECT_EQ(s.alarms[0].cleared_at_push, std::optional<int>(3));
+  EXPECT_EQ(s.alarms[1].raised_at_push, 4);
+  EXPECT_FALSE(s.alarms[1].cleared_at_push.has_value());  // the task ended first
+  EXPECT_EQ(s.alarms[2].raised_at_push, 2);
+  EXPECT_EQ(s.alarms[2].suggestion, "table");
+  EXPECT_FALSE(s.alarms[2].cleared_at_push.has_value());
+  run.verdicts.clear();
+  EXPECT_TRUE(summariseRun(run, features, *task.goal_joints, task.duration, task.waypoint_spacing, "run").alarms.empty());
 }
 
 }  // namespace

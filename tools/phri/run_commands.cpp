@@ -143,6 +143,16 @@ void addRunReportCommand(CLI::App& app) {
       phi[names[i]] = summary.phi_executed[static_cast<int>(i)];
       phi_ideal[names[i]] = best.features[static_cast<int>(i)];
     }
+    nlohmann::json alarms = nlohmann::json::array();
+    std::vector<std::string> alarm_text;
+    for (const AlarmEpisode& a : summary.alarms) {
+      alarms.push_back({{"raised_at_push", a.raised_at_push},
+                        {"suggestion", a.suggestion},
+                        {"cleared_at_push", a.cleared_at_push ? nlohmann::json(*a.cleared_at_push) : nlohmann::json()}});
+      alarm_text.push_back(fmt::format("raised at push {} (suggested: {}), {}", a.raised_at_push, a.suggestion,
+                                       a.cleared_at_push ? fmt::format("cleared at push {}", *a.cleared_at_push)
+                                                         : std::string("not cleared")));
+    }
     nlohmann::json path = nlohmann::json::array();
     for (const auto& theta : summary.theta_path) path.push_back(std::vector<double>(theta.data(), theta.data() + theta.size()));
     const nlohmann::json out = {{"log", *log_path},
@@ -157,6 +167,7 @@ void addRunReportCommand(CLI::App& app) {
                                 {"regret_feature", r.feature},
                                 {"regret_feature_total", r.feature_total},
                                 {"regret_cost", r.cost},
+                                {"misspecification_alarms", alarms},
                                 {"undecodable_messages", run.undecodable}};
     if (!*text) {
       std::cout << out.dump(2) << std::endl;
@@ -170,7 +181,9 @@ void addRunReportCommand(CLI::App& app) {
                              summary.interactions, summary.arrival_utime ? "arrived at the goal" : "NOT at the goal",
                              summary.duration)
               << fmt::format("regret against θ* ({}): feature {:.4f}, cost {:.4f}\n", fmt::join(wishes, ", "), r.feature_total,
-                             r.cost);
+                             r.cost)
+              << (alarm_text.empty() ? std::string("no misspecification alarm\n")
+                                     : fmt::format("misspecification alarm: {}\n", fmt::join(alarm_text, "; ")));
   });
 }
 
