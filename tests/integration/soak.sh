@@ -75,6 +75,7 @@ for ((i = 1; i <= tasks; i++)); do
   file=$forward
   (( i % 2 == 0 )) && file=$back
   kills_before=$(wc -l <"$out/kills.csv")
+  log_before=$(wc -l <"$work/all.log")
   t0=$(date +%s.%N)
   timeout 120 lcm-logger -f -q --lcm-url="$url" "$work/task.lcmlog" >/dev/null 2>&1 &
   logger=$!
@@ -106,6 +107,10 @@ print(r["interactions"], r["theta_path"][-1][names.index("table")] if "table" in
   goal=forward; [[ $file == "$back" ]] && goal=back
   echo "$i,$goal,$started,$finished,$(awk "BEGIN{printf \"%.1f\", $(date +%s.%N) - $t0}"),$pushes,$theta,$within,$kills" | tee -a "$out/tasks.csv"
   [[ $within == 1 ]] || cp "$work/task.lcmlog" "$out/task$i-limits.lcmlog"
+  if [[ $finished == 0 ]]; then  # what the arm and the planner said meanwhile, for the failure's report
+    echo "--- task $i not finished: the arm's and the planner's last lines since it began"
+    tail -n +"$((log_before + 1))" "$work/all.log" | grep -E "phri-(arm-sim|planner)\]|phri-launch" | grep -v "dropped (" | tail -40 | cut -c1-240 || true
+  fi
 done
 kill -INT "$launcher" 2>/dev/null || true
 wait "$launcher" || true
