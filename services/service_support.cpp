@@ -18,8 +18,8 @@ bool runOnIdleCpu() {
   for (const auto& task : std::filesystem::directory_iterator("/proc/self/task", ec)) {
     const pid_t tid = static_cast<pid_t>(std::stol(task.path().filename().string()));
     if (sched_setscheduler(tid, SCHED_IDLE, &idle) != 0) {
-      spdlog::warn("cpu_priority idle: the kernel refused SCHED_IDLE for thread {} ({}); running at normal priority", tid,
-                   std::strerror(errno));
+      spdlog::warn("cpu_priority idle: the kernel refused SCHED_IDLE for thread {} ({}); it and the threads it starts "
+                   "run at normal priority", tid, std::strerror(errno));
       return false;
     }
   }

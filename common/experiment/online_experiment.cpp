@@ -26,10 +26,10 @@ Eigen::VectorXd idealFeatures(const ExperimentSetup& setup, const Eigen::VectorX
 
 const std::vector<StudyTask>& studyTasks() {
   static const std::vector<StudyTask> tasks = {
-      {1, "table", "table_relevant", true, "table"},
-      {2, "cup", "table_irrelevant", false, "table"},
-      {3, "cup", "cup_relevant", true, "cup"},
-      {4, "table", "cup_irrelevant", false, "cup"},
+      {1, "table", "table_relevant", "table"},
+      {2, "cup", "table_irrelevant", "table"},
+      {3, "cup", "cup_relevant", "cup"},
+      {4, "table", "cup_irrelevant", "cup"},
   };
   return tasks;
 }
@@ -92,7 +92,7 @@ OnlineResult runOnlineExperiment(const ExperimentSetup& setup, const OnlineOptio
           const uint64_t trial_seed = mixSeed(person.seed, 100 + static_cast<uint64_t>(task.number), static_cast<uint64_t>(trial));
           ClosedLoopConfig loop;
           loop.estimators = {{task.known}};
-          if (method.knows_corrected && task.corrected != task.known) loop.estimators.front().push_back(task.corrected);
+          if (method.knows_corrected && !task.relevant()) loop.estimators.front().push_back(task.corrected);
           loop.learn = true;
           loop.method = method.learning;
           loop.relevance_mode = method.relevance;
@@ -111,7 +111,7 @@ OnlineResult runOnlineExperiment(const ExperimentSetup& setup, const OnlineOptio
           OnlineRun run;
           run.participant = person.id;
           run.task = task.number;
-          run.relevant = task.relevant;
+          run.relevant = task.relevant();
           run.method = method_name;
           run.trial = trial;
           run.interactions = static_cast<int>(record.pushes.size());

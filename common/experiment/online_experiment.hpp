@@ -22,9 +22,10 @@ namespace phri {
 struct StudyTask {
   int number = 1;
   std::string known;    ///< the robot's one learnable feature
-  std::string preset;   ///< human_sim.yaml preset: θ* and acceptable cost of the person
-  bool relevant = true; ///< the person corrects the feature the robot knows
-  std::string corrected;  ///< the feature the person corrects (== known when relevant)
+  std::string preset;     ///< human_sim.yaml preset: θ* and acceptable cost of the person
+  std::string corrected;  ///< the feature the person corrects
+  /// The person corrects the feature the robot knows.
+  bool relevant() const { return corrected == known; }
 };
 
 /// Tasks 1–4: 1 knows table, corrects table; 2 knows cup, corrects table; 3 knows cup,

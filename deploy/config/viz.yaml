@@ -8,7 +8,7 @@ port: 8080
 arm_status_hz: 30     # ARM_STATUS to the page at most this often (≤ 30); the latest always gets out
 queue_frames: 256     # per page; a slow page loses its oldest frames and is sent a fresh snapshot
 # idle: phri-viz runs only on CPU time nothing else wants (SCHED_IDLE), so on a machine it shares
-# with the services it cannot delay a replan; normal: the scheduler's default.
+# with the services it yields to them; normal: the scheduler's default.
 cpu_priority: idle
 web_root: ""          # the built page; empty: the build tree's (build/viz/web/dist), else the installed one
 view:
