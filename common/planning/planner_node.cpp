@@ -156,7 +156,9 @@ PlannerNode::Result PlannerNode::onStatus(const ArmStatus& status) {
     last_recovery_utime_ = status.utime;
     // The arm stays where it holds while the plan is made and sent: a cold plan may take
     // longer (×2 in arm time at --speed 2) than the distance its first segment moves allows.
-    Result recovery = planFrom(status, false, options_.replan_lookahead);
+    // It plans the rest of the task at the pace of the plan it left, not the whole task again:
+    // a hold near the goal would otherwise take the task's full duration to finish.
+    Result recovery = planFrom(status, false, options_.replan_lookahead, recoveryDuration(status.q));
     if (recovery.plan) recovery.note = "the arm was holding: replanned from where it is";
     return recovery;
   }
@@ -173,6 +175,25 @@ PlannerNode::Result PlannerNode::onStatus(const ArmStatus& status) {
                   std::to_string(current_->plan_id) + " again (lost on the way?)";
   }
   return result;
+}
+
+double PlannerNode::recoveryDuration(const Eigen::VectorXd& q) const {
+  double rest = task_.duration;
+  if (current_) {
+    const Trajectory& plan = current_->trajectory;
+    Eigen::Index nearest = 0;
+    (plan.waypoints.rowwise() - q.transpose()).rowwise().squaredNorm().minCoeff(&nearest);
+    rest = plan.times[plan.numWaypoints() - 1] - plan.times[nearest];
+  }
+  if (task_.goal_joints) {
+    const RobotModel& robot = *task_.robot;
+    for (int j = 0; j < robot.dof(); ++j) {
+      const double velocity = robot.movableJoint(j).limits.velocity;
+      if (velocity > 0.0) rest = std::max(rest, std::abs((*task_.goal_joints)[j] - q[j]) / (0.5 * velocity));
+    }
+  }
+  const double h = task_.waypoint_spacing;
+  return std::clamp(h * std::ceil(rest / h - 1e-9), 2.0 * h, task_.duration);
 }
 
 bool PlannerNode::atGoal(const Eigen::VectorXd& q) const {
@@ -211,7 +232,7 @@ PlannerNode::Result PlannerNode::onTheta(const ThetaState& theta) {
   return planFrom(*status_, current_.has_value());
 }
 
-PlannerNode::Result PlannerNode::planFrom(const ArmStatus& status, bool warm, double dwell) {
+PlannerNode::Result PlannerNode::planFrom(const ArmStatus& status, bool warm, double dwell, double duration) {
   Result result;
   PlanResult plan;
   Trajectory prefix;  // the kept part of the tracked plan, from now to the replan's start
@@ -291,6 +312,7 @@ PlannerNode::Result PlannerNode::planFrom(const ArmStatus& status, bool warm, do
     // max_start_deviation of the arm.
     request.start = task_.robot->clampToPositionLimits(status.q);
     request.theta = theta_;
+    if (duration > 0.0) request.duration = duration;
     plan = planner_->plan(request);
     if (plan.usable && dwell > 0.0) {
       Trajectory& t = plan.trajectory;

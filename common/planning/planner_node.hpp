@@ -69,7 +69,7 @@ class PlannerNode {
   /// ARM_STATUS. Plans the task on the first status (plan ids are the status utimes, so they
   /// keep increasing across planner restarts). When the arm reports HOLDING away from the goal
   /// (it refused a plan, or its watchdog fired), plans the rest of the task from where it
-  /// holds, at most once a second — but not after it has seen an ESTOP. When the arm still
+  /// holds, in the time the tracked plan had left from there (recoveryDuration), at most once a second — but not after it has seen an ESTOP. When the arm still
   /// tracks an older plan than the current one (or none) a second after it was sent (the TRAJECTORY was
   /// lost), sends the current plan again (`plan` without `result`), at most once a second.
   Result onStatus(const ArmStatus& status);
@@ -103,8 +103,12 @@ class PlannerNode {
 
  private:
   /// A cold plan (warm false) starts from status.q moved inside the position limits, where the
-  /// arm stays for `dwell` s of arm time.
-  Result planFrom(const ArmStatus& status, bool warm, double dwell = 0.0);
+  /// arm stays for `dwell` s of arm time, and lasts `duration` s (≤ 0: the task's).
+  Result planFrom(const ArmStatus& status, bool warm, double dwell = 0.0, double duration = 0.0);
+  /// s the rest of the task takes from `q`, where the arm holds: the tracked plan's time left
+  /// from its waypoint nearest `q`, at least what half the joints' velocity limits need to
+  /// reach the goal, in whole waypoint spacings, at most the task's duration.
+  double recoveryDuration(const Eigen::VectorXd& q) const;
   /// Makes `trajectory` (planned as `plan` reports) the current plan, id from the arm's clock.
   Result adopt(const ArmStatus& status, const Trajectory& trajectory, const PlanResult& plan);
   /// Saves the current plan and its θ̂ to the state file, if there is one; why not, if it failed.

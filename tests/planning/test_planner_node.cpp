@@ -177,6 +177,35 @@ TEST(PlannerNode, APlanForAHoldingArmKeepsItStillWhileThePlanIsOnItsWay) {
   expectWithinVelocityLimits(t, *task.robot);
 }
 
+// A hold late in the task (an arm restarted 5 s before the goal) plans only the rest of it,
+// at the pace of the plan it left, not the task's whole duration again.
+TEST(PlannerNode, APlanForAHoldingArmTakesTheTimeTheTrackedPlanHadLeft) {
+  const Task task = loadTask(test::defaultTask());
+  PlannerNodeOptions options = efficientAtOnce(task);
+  options.replan_lookahead = 1.0;
+  for (const double held_at : {15.0, 10.0}) {
+    PlannerNode node(task, options);
+    const auto first = node.onStatus(statusAt(10'000'000, task.start));
+    ASSERT_TRUE(first.plan);
+    const Trajectory& tracked = first.plan->trajectory;
+    const double end = tracked.times[tracked.numWaypoints() - 1];
+    const int64_t held_utime = first.plan->start_utime + static_cast<int64_t>(held_at * 1e6);
+    const int64_t midway = (first.plan->start_utime + held_utime) / 2;  // the arm's clock moves in steps under 10 s
+    node.onStatus(trackingAt(midway, tracked.positionAt(held_at / 2), *first.plan));
+    ArmStatus holding = statusAt(held_utime, tracked.positionAt(held_at));
+    holding.mode = ArmMode::kHolding;
+    holding.plan_id = first.plan->plan_id;
+    const auto recovery = node.onStatus(holding);
+    ASSERT_TRUE(recovery.plan) << (recovery.dropped ? *recovery.dropped : "");
+    const Trajectory& t = recovery.plan->trajectory;
+    const double rest = end - held_at, took = t.times[t.numWaypoints() - 1] - options.replan_lookahead;
+    EXPECT_GE(took, rest - 1e-9) << "held " << held_at << " s in";
+    EXPECT_LE(took, rest + task.waypoint_spacing + 1e-9) << "held " << held_at << " s in";
+    EXPECT_LT((t.waypoints.bottomRows(1).transpose() - *task.goal_joints).norm(), 1e-6);
+    expectWithinVelocityLimits(t, *task.robot);
+  }
+}
+
 // A person can push the arm a little past a position limit (its driver then holds there): the
 // plan from there starts at the nearest configuration inside the limits, which the driver
 // takes (it is within max_start_deviation), instead of no plan for as long as the arm is out.
