@@ -43,7 +43,8 @@ std::string statusName(Ipopt::ApplicationReturnStatus status) {
 /// The TNLP Ipopt sees: forwards to an NlpProblem and keeps the final iterate.
 class Adapter : public Ipopt::TNLP {
  public:
-  Adapter(NlpProblem& problem, const Eigen::VectorXd& x0) : problem_(problem), x0_(x0) {
+  Adapter(NlpProblem& problem, const Eigen::VectorXd& x0, const IpoptDualStart* duals)
+      : problem_(problem), x0_(x0), duals_(duals) {
     problem_.bounds(xl_, xu_, gl_, gu_);
     problem_.jacobianStructure(jac_rows_, jac_cols_);
     problem_.hessianStructure(hess_rows_, hess_cols_);
@@ -62,11 +63,17 @@ class Adapter : public Ipopt::TNLP {
     for (Index i = 0; i < m; ++i) g_l[i] = gl_[i], g_u[i] = gu_[i];
     return true;
   }
-  bool get_starting_point(Index n, bool init_x, Number* x, bool init_z, Number*, Number*, Index, bool init_lambda,
-                          Number*) override {
-    if (init_z || init_lambda) return false;
+  bool get_starting_point(Index n, bool init_x, Number* x, bool init_z, Number* z_l, Number* z_u, Index m,
+                          bool init_lambda, Number* lambda) override {
+    if ((init_z || init_lambda) && duals_ == nullptr) return false;
     if (init_x) {
       for (Index i = 0; i < n; ++i) x[i] = x0_[i];
+    }
+    if (init_z) {
+      for (Index i = 0; i < n; ++i) z_l[i] = duals_->lower_bound_multipliers[i], z_u[i] = duals_->upper_bound_multipliers[i];
+    }
+    if (init_lambda) {
+      for (Index i = 0; i < m; ++i) lambda[i] = duals_->constraint_multipliers[i];
     }
     return true;
   }
@@ -99,20 +106,23 @@ class Adapter : public Ipopt::TNLP {
     }
     return true;
   }
-  void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number*, const Number*, Index m,
+  void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number* z_l, const Number* z_u, Index m,
                          const Number*, const Number* lambda, Number obj, const Ipopt::IpoptData*,
                          Ipopt::IpoptCalculatedQuantities*) override {
     x_ = Eigen::Map<const Eigen::VectorXd>(x, n);
+    z_l_ = Eigen::Map<const Eigen::VectorXd>(z_l, n);
+    z_u_ = Eigen::Map<const Eigen::VectorXd>(z_u, n);
     lambda_ = Eigen::Map<const Eigen::VectorXd>(lambda, m);
     objective_ = obj;
   }
 
-  Eigen::VectorXd x_, lambda_;
+  Eigen::VectorXd x_, z_l_, z_u_, lambda_;
   double objective_ = 0.0;
 
  private:
   NlpProblem& problem_;
   Eigen::VectorXd x0_, xl_, xu_, gl_, gu_;
+  const IpoptDualStart* duals_;
   std::vector<int> jac_rows_, jac_cols_, hess_rows_, hess_cols_;
 };
 
@@ -174,12 +184,25 @@ IpoptSolver::IpoptSolver(IpoptSettings settings) : settings_(std::move(settings)
 
 IpoptSolver::~IpoptSolver() = default;
 
-IpoptOutcome IpoptSolver::solve(NlpProblem& problem, const Eigen::VectorXd& x0) {
+IpoptOutcome IpoptSolver::solve(NlpProblem& problem, const Eigen::VectorXd& x0, const IpoptDualStart* duals) {
   Ipopt::OptionsList& options = *impl_->app->Options();
   options.SetStringValue("jac_c_constant", problem.linearConstraints() ? "yes" : "no");
   options.SetStringValue("jac_d_constant", problem.linearConstraints() ? "yes" : "no");
   options.SetStringValue("hessian_constant", problem.constantHessian() ? "yes" : "no");
-  Ipopt::SmartPtr<Adapter> adapter = new Adapter(problem, x0);
+  if (duals != nullptr) {
+    const auto n = static_cast<Eigen::Index>(problem.numVariables()), m = static_cast<Eigen::Index>(problem.numConstraints());
+    if (duals->lower_bound_multipliers.size() != n || duals->upper_bound_multipliers.size() != n ||
+        duals->constraint_multipliers.size() != m) {
+      throw InputError("Ipopt warm start", "multipliers sized for another problem");
+    }
+    for (const char* name : {"warm_start_bound_push", "warm_start_bound_frac", "warm_start_slack_bound_push",
+                             "warm_start_slack_bound_frac", "warm_start_mult_bound_push"}) {
+      options.SetNumericValue(name, duals->push);
+    }
+  }
+  options.SetStringValue("warm_start_init_point", duals != nullptr ? "yes" : "no");
+  options.SetNumericValue("mu_init", duals != nullptr && duals->mu_init > 0.0 ? duals->mu_init : settings_.mu_init);
+  Ipopt::SmartPtr<Adapter> adapter = new Adapter(problem, x0, duals);
   const Ipopt::ApplicationReturnStatus status = impl_->app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(Ipopt::GetRawPtr(adapter)));
   IpoptOutcome outcome;
   outcome.status = statusName(status);
@@ -188,6 +211,8 @@ IpoptOutcome IpoptSolver::solve(NlpProblem& problem, const Eigen::VectorXd& x0) 
   total_iterations_ += outcome.iterations;
   outcome.x = adapter->x_.size() == x0.size() ? adapter->x_ : x0;
   outcome.constraint_multipliers = adapter->lambda_;
+  outcome.lower_bound_multipliers = adapter->z_l_;
+  outcome.upper_bound_multipliers = adapter->z_u_;
   outcome.objective = adapter->objective_;
   return outcome;
 }

@@ -76,6 +76,17 @@ struct IpoptOutcome {
   double objective = 0.0;
   Eigen::VectorXd x;
   Eigen::VectorXd constraint_multipliers;
+  Eigen::VectorXd lower_bound_multipliers, upper_bound_multipliers;  ///< z_L, z_U ≥ 0
+};
+
+/// Multipliers to start a solve from (Ipopt's warm_start_init_point), e.g. those of a similar
+/// problem solved before; sizes as the problem's variables and constraints.
+struct IpoptDualStart {
+  Eigen::VectorXd lower_bound_multipliers, upper_bound_multipliers, constraint_multipliers;
+  /// How far Ipopt pushes the start and these multipliers inside their bounds (warm_start_*_push).
+  double push = 1e-4;
+  /// Barrier parameter at the start (a start near the optimum wants a small one); ≤ 0: the settings'.
+  double mu_init = 0.0;
 };
 
 /// Runs Ipopt on NlpProblems. Holds one IpoptApplication, so options are parsed once.
@@ -89,8 +100,9 @@ class IpoptSolver {
   const IpoptSettings& settings() const { return settings_; }
   /// The linear solver's library as Ipopt sees it (MUMPS, or phri's MA27 backend by name).
   const std::string& backend() const { return backend_; }
-  /// Solves from x0 (clipped into the bounds by Ipopt). Never throws for solver failures.
-  IpoptOutcome solve(NlpProblem& problem, const Eigen::VectorXd& x0);
+  /// Solves from x0 (clipped into the bounds by Ipopt), and from `duals` when given (a
+  /// primal-dual warm start). Never throws for solver failures.
+  IpoptOutcome solve(NlpProblem& problem, const Eigen::VectorXd& x0, const IpoptDualStart* duals = nullptr);
   /// Ipopt iterations over every solve() so far.
   long totalIterations() const { return total_iterations_; }
 

@@ -78,6 +78,12 @@ struct PlannerOptions {
   /// improvements the SQP decides on.
   bool qp_presolve = true;
   double qp_bound_push = 1e-4;
+  /// Start each QP after the SQP's first from the previous QP's multipliers (and, after a
+  /// rejected step, its step): Ipopt's warm_start_init_point. Chosen on seed 1 of
+  /// phri_bench_planner and checked on seeds 2 and 3 (docs/benchmarks.md, "QP warm start").
+  bool qp_warm_start = true;
+  double qp_warm_mu_init = 3e-5;     ///< barrier parameter of a warm-started QP
+  double qp_warm_bound_push = 3e-3;  ///< how far its start and multipliers are pushed inside
   double initial_penalty = 10.0;   ///< μ, ℓ1 penalty on constraint violation
   double penalty_scale = 10.0;
   int max_penalty_increases = 5;
@@ -135,6 +141,9 @@ struct PlannerOptions {
     v("qp_mu_init", qp_mu_init, positive());
     v("qp_presolve", qp_presolve);
     v("qp_bound_push", qp_bound_push, positive() & below(0.5));
+    v("qp_warm_start", qp_warm_start);
+    v("qp_warm_mu_init", qp_warm_mu_init, positive());
+    v("qp_warm_bound_push", qp_warm_bound_push, positive() & below(0.5));
     v("initial_penalty", initial_penalty, positive());
     v("penalty_scale", penalty_scale, above(1.0));
     v("max_penalty_increases", max_penalty_increases, nonNegative());

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 namespace phri {
 namespace {
@@ -27,7 +28,12 @@ void evaluateIterate(TrajectoryProblem& problem, SqpIterate& it, bool with_gradi
   for (const CollisionTerm& term : it.terms) it.violation += std::max(0.0, term.value);
 }
 
-void buildConvexModel(TrajectoryProblem& problem, const SqpIterate& at, double penalty, double trust, SparseQp& qp) {
+void buildConvexModel(TrajectoryProblem& problem, const SqpIterate& at, double penalty, double trust, SparseQp& qp,
+                      std::vector<ConvexModelRow>* rows) {
+  if (rows) rows->clear();
+  const auto describe = [&](ConvexModelRow row) {
+    if (rows) rows->push_back(row);
+  };
   const int n = problem.numVariables(), dof = problem.dof(), N = problem.numWaypoints();
   const int num_goal = static_cast<int>(at.goal.size());
   const bool presolve = problem.options().qp_presolve;
@@ -80,6 +86,7 @@ void buildConvexModel(TrajectoryProblem& problem, const SqpIterate& at, double p
         continue;  // cannot bind within the box
       }
       qp.addRow({{next, 1.0}, {here, -1.0}}, -max_step[j] - step, max_step[j] - step);
+      describe({ConvexModelRow::kVelocity, t, j});
     }
   }
   // value + ∂valueᵀ(Δ interpolated) ≤ t.
@@ -88,6 +95,7 @@ void buildConvexModel(TrajectoryProblem& problem, const SqpIterate& at, double p
     termRow(problem, term, entries);
     entries.push_back({n + slack, -1.0});
     qp.addRow(entries, -2e19, -term.value);
+    describe({ConvexModelRow::kCollision, term.segment, term.pair, term.s, n + slack});
   }
   // goal + J Δ_last = s⁺ − s⁻.
   for (int r = 0; r < num_goal; ++r) {
@@ -96,7 +104,35 @@ void buildConvexModel(TrajectoryProblem& problem, const SqpIterate& at, double p
     entries.push_back({n + num_terms + r, -1.0});
     entries.push_back({n + num_terms + num_goal + r, 1.0});
     qp.addRow(entries, -at.goal[r], -at.goal[r]);
+    describe({ConvexModelRow::kGoal, -1, r, 0.0, n + num_terms + r, n + num_terms + num_goal + r});
   }
+}
+
+IpoptDualStart dualStartFrom(const std::vector<ConvexModelRow>& previous_rows, const IpoptOutcome& previous,
+                             const std::vector<ConvexModelRow>& rows, const SparseQp& qp, int num_step_variables,
+                             bool same_iterate, double fresh, Eigen::VectorXd& x0) {
+  const int n = num_step_variables;
+  IpoptDualStart start;
+  start.lower_bound_multipliers = Eigen::VectorXd::Constant(qp.n, fresh);
+  start.upper_bound_multipliers = Eigen::VectorXd::Zero(qp.n);  // slacks have no upper bound
+  start.constraint_multipliers = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(rows.size()));
+  start.lower_bound_multipliers.head(n) = previous.lower_bound_multipliers.head(n);
+  start.upper_bound_multipliers.head(n) = previous.upper_bound_multipliers.head(n);
+  if (same_iterate) x0.head(n) = previous.x.head(n);
+  std::map<ConvexModelRow, int> before;
+  for (int i = 0; i < static_cast<int>(previous_rows.size()); ++i) before.emplace(previous_rows[i], i);
+  for (int i = 0; i < static_cast<int>(rows.size()); ++i) {
+    const auto found = before.find(rows[i]);
+    if (found == before.end()) continue;
+    const ConvexModelRow& old = previous_rows[found->second];
+    start.constraint_multipliers[i] = previous.constraint_multipliers[found->second];
+    for (const auto& [now, then] : {std::pair{rows[i].slack, old.slack}, std::pair{rows[i].slack_minus, old.slack_minus}}) {
+      if (now < 0 || then < 0) continue;
+      start.lower_bound_multipliers[now] = previous.lower_bound_multipliers[then];
+      if (same_iterate) x0[now] = previous.x[then];
+    }
+  }
+  return start;
 }
 
 double modelValue(const TrajectoryProblem& problem, const SqpIterate& at, double penalty, const SparseQp& qp,

@@ -5,6 +5,7 @@
 /// and goal constraints linearised, the constraints as ℓ1 penalties through slacks.
 
 #include <Eigen/Core>
+#include <tuple>
 #include <vector>
 
 #include <phri/planning/ipopt_solver.hpp>
@@ -28,14 +29,41 @@ struct SqpIterate {
 /// derivatives when `with_gradients`), and the violation.
 void evaluateIterate(TrajectoryProblem& problem, SqpIterate& it, bool with_gradients);
 
+/// What one row of a convex model stands for, so the next QP of the same SQP can start from
+/// this one's multipliers: a velocity row (segment t, item = joint j), a collision row
+/// (segment, item = pair, s = sub-step; its hinge slack the QP variable `slack`) or a goal row
+/// (item = its index; slacks s⁺ `slack` and s⁻ `slack_minus`).
+struct ConvexModelRow {
+  enum Kind { kVelocity, kCollision, kGoal };
+  Kind kind = kVelocity;
+  int segment = -1;
+  int item = 0;
+  double s = 0.0;
+  int slack = -1, slack_minus = -1;
+  bool operator<(const ConvexModelRow& other) const {
+    return std::tie(kind, segment, item, s) < std::tie(other.kind, other.segment, other.item, other.s);
+  }
+};
+
 /// The convex model at `at` as a QP in (Δ, t, s⁺, s⁻): Δ the step within the trust box (and
 /// the joint limits), t ≥ 0 the hinge slacks of the collision terms, s± ≥ 0 the split goal
 /// residuals, each slack costing `penalty`. Its objective plus merit(at) is the model merit.
 /// With qp_presolve, rows that no Δ in the trust box can make active are left out (exact: the
 /// QP's solution is the same), as are their slacks: each row costs Ipopt a slack, two
 /// multipliers and fill in its KKT matrix, and within a trust box of a few centimetres most
-/// velocity rows and the far collision terms cannot bind.
-void buildConvexModel(TrajectoryProblem& problem, const SqpIterate& at, double penalty, double trust, SparseQp& qp);
+/// velocity rows and the far collision terms cannot bind. `rows`, when given, gets what each
+/// row stands for.
+void buildConvexModel(TrajectoryProblem& problem, const SqpIterate& at, double penalty, double trust, SparseQp& qp,
+                      std::vector<ConvexModelRow>* rows = nullptr);
+
+/// A primal-dual start for `qp` (laid out as `rows`) from the solved QP before it in the same
+/// SQP (`previous`, laid out as `previous_rows`): the step's bound multipliers as they were,
+/// each row and slack that stands for the same thing as before its multiplier, new ones 0 (rows)
+/// or `fresh` (slack bounds). `x0` gets the previous step and slacks when the model is at the
+/// same iterate (a rejected step: the same model in a smaller box), else stays as it is.
+IpoptDualStart dualStartFrom(const std::vector<ConvexModelRow>& previous_rows, const IpoptOutcome& previous,
+                             const std::vector<ConvexModelRow>& rows, const SparseQp& qp, int num_step_variables,
+                             bool same_iterate, double fresh, Eigen::VectorXd& x0);
 
 /// The convex model's value at the step z.head(numVariables()) with every hinge and goal slack
 /// at its exact optimum (an interior point leaves them a little above it, and summed over

@@ -1,6 +1,7 @@
 // TrajOpt's sequential convex optimisation (Schulman et al., IJRR 2014, Algorithm 1).
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include <phri/planning/optimizers.hpp>
 #include <phri/planning/sqp_model.hpp>
@@ -45,6 +46,9 @@ OptimizerOutcome optimizeSqp(TrajectoryProblem& problem, const Eigen::MatrixXd& 
   evaluateIterate(problem, current, true);
 
   SparseQp qp;
+  std::vector<ConvexModelRow> rows, previous_rows;
+  IpoptOutcome previous;  // the last solved QP, for a warm start of the next
+  bool moved = true;      // the iterate changed since `previous` was solved
   SqpIterate trial;
   double penalty = o.initial_penalty;
   double trust = trust_box > 0.0 ? trust_box : o.trust_box;
@@ -58,10 +62,21 @@ OptimizerOutcome optimizeSqp(TrajectoryProblem& problem, const Eigen::MatrixXd& 
       const double merit = current.cost + penalty * current.violation;
       bool converged = false, accepted = false;
       while (!accepted && !converged) {
-        buildConvexModel(problem, current, penalty, trust, qp);
+        buildConvexModel(problem, current, penalty, trust, qp, &rows);
         Eigen::VectorXd z0 = Eigen::VectorXd::Zero(qp.n);
-        const IpoptOutcome solved = qp_solver.solve(qp, z0);
+        std::optional<IpoptDualStart> duals;
+        if (o.qp_warm_start && previous.solved) {
+          duals = dualStartFrom(previous_rows, previous, rows, qp, n, !moved, 1.0, z0);
+          duals->push = o.qp_warm_bound_push;
+          duals->mu_init = o.qp_warm_mu_init;
+        }
+        IpoptOutcome solved = qp_solver.solve(qp, z0, duals ? &*duals : nullptr);
         ++outcome.subproblems;
+        moved = false;
+        if (o.qp_warm_start) {
+          previous = solved;
+          std::swap(previous_rows, rows);
+        }
         if (!solved.solved) {
           trust *= o.trust_shrink;
           converged = trust < o.min_trust_box;
@@ -86,6 +101,7 @@ OptimizerOutcome optimizeSqp(TrajectoryProblem& problem, const Eigen::MatrixXd& 
         const double actual = merit - (trial.cost + penalty * trial.violation);
         if (actual / predicted > o.improve_ratio_threshold) {
           std::swap(current, trial);
+          moved = true;
           // The next model on the new iterate's own grid, if the step changed it.
           if (!problem.sameSubsteps(trial.w, current.w)) evaluateIterate(problem, current, true);
           trust = std::min(trust * o.trust_expand, 10.0 * o.trust_box);

@@ -53,6 +53,60 @@ TEST(SqpModel, PresolveLeavesTheQpSolutionUnchanged) {
   }
 }
 
+// After an accepted step the SQP models the problem at the new iterate: most rows stand for
+// the same constraints as before. Started from the previous model's solution (rows matched by
+// what they stand for), the new model reaches as good a step as from a cold start, in fewer
+// interior-point iterations.
+TEST(SqpModel, TheModelAfterAStepStartedFromThePreviousSolutionReachesAsGoodAStepSooner) {
+  test::TempDir dir;
+  const Task task = loadTask(writeTask(dir, kLowA, "goal: " + list(kLowB)));
+  CollisionChecker checker(*task.robot, task.scene, {0.08, 0.025, true});
+  PlannerOptions options;
+  PlanningGoal goal;
+  goal.joints = kLowB;
+  TrajectoryProblem problem(*task.robot, task.featureSet().subset({"table"}), Eigen::VectorXd::Constant(1, 0.5), 1.0,
+                            checker, task.frame, options, kLowA, goal, 11, 1.0);
+  IpoptSettings settings;
+  settings.tolerance = options.qp_tolerance;
+  settings.mu_init = options.qp_mu_init;
+  settings.bound_push = options.qp_bound_push;
+  settings.least_squares_multipliers = false;
+  settings.linear_solver = "ma27";
+  IpoptSolver solver(settings);
+  const double penalty = 10.0, trust = 0.1;
+  const int n = problem.numVariables();
+  SqpIterate at;
+  at.x = problem.variables(task.straightLine().waypoints);
+  evaluateIterate(problem, at, true);
+  SparseQp qp;
+  std::vector<ConvexModelRow> rows, previous_rows;
+  buildConvexModel(problem, at, penalty, trust, qp, &previous_rows);
+  ASSERT_EQ(previous_rows.size(), static_cast<size_t>(qp.numConstraints()));
+  IpoptOutcome previous = solver.solve(qp, Eigen::VectorXd::Zero(qp.n));
+  ASSERT_TRUE(previous.solved) << previous.status;
+  long cold_iterations = 0, warm_iterations = 0;
+  for (int step = 0; step < 4; ++step) {  // the SQP's next steps, each model solved both ways
+    at.x += previous.x.head(n);
+    evaluateIterate(problem, at, true);
+    buildConvexModel(problem, at, penalty, trust, qp, &rows);
+    const IpoptOutcome cold = solver.solve(qp, Eigen::VectorXd::Zero(qp.n));
+    Eigen::VectorXd x0 = Eigen::VectorXd::Zero(qp.n);
+    IpoptDualStart duals = dualStartFrom(previous_rows, previous, rows, qp, n, false, 1.0, x0);
+    EXPECT_EQ(x0, Eigen::VectorXd::Zero(qp.n)) << "a model at a new iterate starts its step at 0";
+    duals.push = options.qp_warm_bound_push;
+    duals.mu_init = options.qp_warm_mu_init;
+    const IpoptOutcome warm = solver.solve(qp, x0, &duals);
+    ASSERT_TRUE(cold.solved && warm.solved) << cold.status << " / " << warm.status;
+    const double cold_value = modelValue(problem, at, penalty, qp, cold.x), warm_value = modelValue(problem, at, penalty, qp, warm.x);
+    EXPECT_LT(warm_value, cold_value + 1e-3 * std::abs(cold_value) + 1e-4) << "step " << step;
+    cold_iterations += cold.iterations;
+    warm_iterations += warm.iterations;
+    previous = warm;
+    std::swap(previous_rows, rows);
+  }
+  EXPECT_LT(warm_iterations, cold_iterations);
+}
+
 TEST(SqpModel, TheModelValueHasItsSlacksAtTheirOptimum) {
   // At Δ = 0 the model is the merit's penalty on the violation; at an inexact interior-point
   // solution, whose slacks sit above their optimum, it is below the QP objective.

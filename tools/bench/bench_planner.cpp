@@ -6,10 +6,10 @@
 //
 //   phri_bench_planner [--seed 1] [--problems 30] [--across 0] [--mode sqp|nlp] [--scaling]
 //                      [--inits 3] [--linear-solvers ma27,mumps] [--ipopt-timing off,on]
-//                      [--qp-presolve on,off] [--spacing-invariant on,off]
+//                      [--qp-presolve on,off] [--qp-warm-start off,on] [--spacing-invariant on,off]
 //                      [--budgets 0,2] [--substep-windows 0,0.01,all] [--stop-fractions 1e-3,3e-3]
 //                      [--warm-trust-boxes 0.02,0.05]
-// Every combination of the listed linear solvers, Ipopt timings, presolves, replan budgets (ms)
+// Every combination of the listed linear solvers, Ipopt timings, presolves, QP warm starts, replan budgets (ms)
 // and sub-step row windows (m) is a variant; the variants take turns on each problem, side by side in one run.
 #include <algorithm>
 #include <cmath>
@@ -332,6 +332,8 @@ int main(int argc, char** argv) {
       onOffAxis("Ipopt timing", next(), [](Variant& v, bool on) { v.ipopt_timing = on; });
     } else if (arg == "--qp-presolve") {
       onOffAxis("presolve", next(), [](Variant& v, bool on) { v.options.qp_presolve = on; });
+    } else if (arg == "--qp-warm-start") {
+      onOffAxis("QP warm start", next(), [](Variant& v, bool on) { v.options.qp_warm_start = on; });
     } else if (arg == "--spacing-invariant") {
       onOffAxis("spacing-invariant cost", next(), [](Variant& v, bool on) { v.options.spacing_invariant_cost = on; });
 
@@ -347,6 +349,7 @@ int main(int argc, char** argv) {
     } else {
       std::cerr << "usage: phri_bench_planner [--seed N] [--problems N] [--across N] [--mode sqp|nlp] [--inits N]"
                    " [--scaling] [--linear-solvers ma27,mumps] [--ipopt-timing off,on] [--qp-presolve on,off]"
+                   " [--qp-warm-start off,on]"
                    " [--spacing-invariant on,off] [--budgets 0,2]"
                    " [--substep-windows 0,0.01,all] [--stop-fractions 1e-3,3e-3]"
                    " [--warm-trust-boxes 0.02,0.05]\n";
