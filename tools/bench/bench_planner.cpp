@@ -8,7 +8,7 @@
 //                      [--inits 3] [--linear-solvers ma27,mumps] [--ipopt-timing off,on]
 //                      [--qp-presolve on,off] [--qp-warm-start off,on] [--spacing-invariant on,off]
 //                      [--budgets 0,2] [--substep-windows 0,0.01,all] [--stop-fractions 1e-3,3e-3]
-//                      [--warm-trust-boxes 0.02,0.05]
+//                      [--trust-boxes 0.1,0.2] [--warm-trust-boxes 0.02,0.05]
 // Every combination of the listed linear solvers, Ipopt timings, presolves, QP warm starts, replan budgets (ms)
 // and sub-step row windows (m) is a variant; the variants take turns on each problem, side by side in one run.
 #include <algorithm>
@@ -263,9 +263,9 @@ void runProblem(const Problem& problem, int k, const phri::PlannerOptions& optio
   double cpu = cpuMs();
   const PlanResult cold = planner.plan(request);
   run.cold.add(cold, cpuMs() - cpu);
-  std::printf("problem %2d cold: %-16s %8.1f ms  %5ld ipopt it  %3d QPs  %d inits  clearance %.3f  cost %.5f\n", k,
+  std::printf("problem %2d cold: %-16s %8.1f ms  %5ld ipopt it  %3d QPs  %2d steps  %d inits  clearance %.3f  cost %.5f\n", k,
               phri::statusName(cold.status).c_str(), cold.time_ms, cold.ipopt_iterations, cold.subproblems,
-              cold.inits_tried, cold.min_clearance, cold.cost);
+              cold.iterations, cold.inits_tried, cold.min_clearance, cold.cost);
   if (!cold.usable) return;
   // One correction at t = 5 s raises θ_table by 0.1; replan from the arm's state then.
   Eigen::VectorXd theta = request.theta;
@@ -340,6 +340,8 @@ int main(int argc, char** argv) {
     } else if (arg == "--budgets") {
       numberAxis("budget", next(), " ms", [](Variant& v, double ms) { v.options.replan_budget_ms = ms; });
 
+    } else if (arg == "--trust-boxes") {
+      numberAxis("trust box", next(), " rad", [](Variant& v, double box) { v.options.trust_box = box; });
     } else if (arg == "--warm-trust-boxes") {
       numberAxis("warm trust box", next(), " rad", [](Variant& v, double box) { v.options.warm_trust_box = box; });
     } else if (arg == "--stop-fractions") {
@@ -352,7 +354,7 @@ int main(int argc, char** argv) {
                    " [--qp-warm-start off,on]"
                    " [--spacing-invariant on,off] [--budgets 0,2]"
                    " [--substep-windows 0,0.01,all] [--stop-fractions 1e-3,3e-3]"
-                   " [--warm-trust-boxes 0.02,0.05]\n";
+                   " [--trust-boxes 0.1,0.2] [--warm-trust-boxes 0.02,0.05]\n";
       return 2;
     }
   }
