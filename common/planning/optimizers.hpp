@@ -33,6 +33,9 @@ struct OptimizerOutcome {
   SqpStop stop = SqpStop::kIterationLimit;  ///< SQP only
 };
 
+/// The Ipopt settings of the SQP's QP solver, from the planner options (qp_*, linear_solver).
+IpoptSettings sqpQpSettings(const PlannerOptions& options);
+
 /// Called by the SQP after every accepted step with the new waypoints and their objective
 /// (without the penalty): a budgeted replan hands the first good one out early.
 using SqpStepObserver = std::function<void(const Eigen::MatrixXd& waypoints, double cost)>;

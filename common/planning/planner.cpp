@@ -24,18 +24,6 @@ std::string statusName(PlanStatus status) {
 
 namespace {
 
-IpoptSettings qpSettings(const PlannerOptions& o) {
-  IpoptSettings s;
-  s.tolerance = o.qp_tolerance;
-  s.constraint_tolerance = 1e-8;
-  s.max_iterations = 100;
-  s.mu_init = o.qp_mu_init;
-  s.bound_push = o.qp_bound_push;
-  s.least_squares_multipliers = false;
-  s.linear_solver = o.linear_solver;
-  return s;
-}
-
 IpoptSettings nlpSettings(const PlannerOptions& o) {
   IpoptSettings s;
   s.tolerance = 1e-6;
@@ -61,7 +49,7 @@ Planner::Planner(const Task& task, PlannerOptions options)
     : task_(task),
       options_(options),
       checker_(std::make_unique<CollisionChecker>(*task.robot, task.scene, collisionOptions(options))),
-      qp_solver_(std::make_unique<IpoptSolver>(qpSettings(options))),
+      qp_solver_(std::make_unique<IpoptSolver>(sqpQpSettings(options))),
       nlp_solver_(std::make_unique<IpoptSolver>(nlpSettings(options))) {}
 
 Planner::~Planner() = default;

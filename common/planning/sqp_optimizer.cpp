@@ -29,6 +29,18 @@ double maxViolation(TrajectoryProblem& problem, const Eigen::MatrixXd& w, const 
   return worst;
 }
 
+IpoptSettings sqpQpSettings(const PlannerOptions& o) {
+  IpoptSettings s;
+  s.tolerance = o.qp_tolerance;
+  s.constraint_tolerance = 1e-8;
+  s.max_iterations = 100;
+  s.mu_init = o.qp_mu_init;
+  s.bound_push = o.qp_bound_push;
+  s.least_squares_multipliers = false;
+  s.linear_solver = o.linear_solver;
+  return s;
+}
+
 OptimizerOutcome optimizeSqp(TrajectoryProblem& problem, const Eigen::MatrixXd& seed, IpoptSolver& qp_solver,
                              double trust_box, const SqpStepObserver& on_step) {
   const PlannerOptions& o = problem.options();

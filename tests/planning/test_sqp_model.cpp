@@ -17,23 +17,35 @@ using test::kLowB;
 using test::list;
 using test::writeTask;
 
-TEST(SqpModel, PresolveLeavesTheQpSolutionUnchanged) {
-  // The straight line through the table: violated and far collision terms, velocity rows.
+/// The table feature's problem at 11 waypoints from kLowA to kLowB, and its straight line
+/// through the table (violated collision terms, far ones, velocity rows).
+struct TableLineProblem {
   test::TempDir dir;
-  const Task task = loadTask(writeTask(dir, kLowA, "goal: " + list(kLowB)));
-  CollisionChecker checker(*task.robot, task.scene, {0.08, 0.025, true});
-  PlannerOptions with, without;
-  without.qp_presolve = false;
-  PlanningGoal goal;
-  goal.joints = kLowB;
-  const auto problemWith = [&](const PlannerOptions& options) {
+  Task task = loadTask(writeTask(dir, kLowA, "goal: " + list(kLowB)));
+  CollisionChecker checker{*task.robot, task.scene, {0.08, 0.025, true}};
+  PlannerOptions options;
+
+  TrajectoryProblem problem() { return problem(options); }
+  TrajectoryProblem problem(const PlannerOptions& with) {
+    PlanningGoal goal;
+    goal.joints = kLowB;
     return TrajectoryProblem(*task.robot, task.featureSet().subset({"table"}), Eigen::VectorXd::Constant(1, 0.5), 1.0,
-                             checker, task.frame, options, kLowA, goal, 11, 1.0);
-  };
-  TrajectoryProblem presolved = problemWith(with), full = problemWith(without);
-  SqpIterate at;
-  at.x = full.variables(task.straightLine().waypoints);
-  evaluateIterate(full, at, true);
+                             checker, task.frame, with, kLowA, goal, 11, 1.0);
+  }
+  SqpIterate straightLine(TrajectoryProblem& problem) {
+    SqpIterate at;
+    at.x = problem.variables(task.straightLine().waypoints);
+    evaluateIterate(problem, at, true);
+    return at;
+  }
+};
+
+TEST(SqpModel, PresolveLeavesTheQpSolutionUnchanged) {
+  TableLineProblem fixture;
+  PlannerOptions without = fixture.options;
+  without.qp_presolve = false;
+  TrajectoryProblem presolved = fixture.problem(), full = fixture.problem(without);
+  SqpIterate at = fixture.straightLine(full);
   ASSERT_GT(at.violation, 0.05);
   IpoptSettings tight;
   tight.tolerance = tight.constraint_tolerance = 1e-10;
@@ -58,26 +70,13 @@ TEST(SqpModel, PresolveLeavesTheQpSolutionUnchanged) {
 // what they stand for), the new model reaches as good a step as from a cold start, in fewer
 // interior-point iterations.
 TEST(SqpModel, TheModelAfterAStepStartedFromThePreviousSolutionReachesAsGoodAStepSooner) {
-  test::TempDir dir;
-  const Task task = loadTask(writeTask(dir, kLowA, "goal: " + list(kLowB)));
-  CollisionChecker checker(*task.robot, task.scene, {0.08, 0.025, true});
-  PlannerOptions options;
-  PlanningGoal goal;
-  goal.joints = kLowB;
-  TrajectoryProblem problem(*task.robot, task.featureSet().subset({"table"}), Eigen::VectorXd::Constant(1, 0.5), 1.0,
-                            checker, task.frame, options, kLowA, goal, 11, 1.0);
-  IpoptSettings settings;
-  settings.tolerance = options.qp_tolerance;
-  settings.mu_init = options.qp_mu_init;
-  settings.bound_push = options.qp_bound_push;
-  settings.least_squares_multipliers = false;
-  settings.linear_solver = "ma27";
-  IpoptSolver solver(settings);
+  TableLineProblem fixture;
+  const PlannerOptions& options = fixture.options;
+  TrajectoryProblem problem = fixture.problem();
+  IpoptSolver solver(sqpQpSettings(options));
   const double penalty = 10.0, trust = 0.1;
   const int n = problem.numVariables();
-  SqpIterate at;
-  at.x = problem.variables(task.straightLine().waypoints);
-  evaluateIterate(problem, at, true);
+  SqpIterate at = fixture.straightLine(problem);
   SparseQp qp;
   std::vector<ConvexModelRow> rows, previous_rows;
   buildConvexModel(problem, at, penalty, trust, qp, &previous_rows);
@@ -110,17 +109,9 @@ TEST(SqpModel, TheModelAfterAStepStartedFromThePreviousSolutionReachesAsGoodASte
 TEST(SqpModel, TheModelValueHasItsSlacksAtTheirOptimum) {
   // At Δ = 0 the model is the merit's penalty on the violation; at an inexact interior-point
   // solution, whose slacks sit above their optimum, it is below the QP objective.
-  test::TempDir dir;
-  const Task task = loadTask(writeTask(dir, kLowA, "goal: " + list(kLowB)));
-  CollisionChecker checker(*task.robot, task.scene, {0.08, 0.025, true});
-  PlannerOptions options;
-  PlanningGoal goal;
-  goal.joints = kLowB;
-  TrajectoryProblem problem(*task.robot, task.featureSet().subset({"table"}), Eigen::VectorXd::Constant(1, 0.5), 1.0,
-                            checker, task.frame, options, kLowA, goal, 11, 1.0);
-  SqpIterate at;
-  at.x = problem.variables(task.straightLine().waypoints);
-  evaluateIterate(problem, at, true);
+  TableLineProblem fixture;
+  TrajectoryProblem problem = fixture.problem();
+  SqpIterate at = fixture.straightLine(problem);
   ASSERT_GT(at.violation, 0.05);
   const double penalty = 10.0;
   SparseQp qp;
