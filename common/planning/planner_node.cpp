@@ -193,7 +193,8 @@ double PlannerNode::recoveryDuration(const Eigen::VectorXd& q) const {
     }
   }
   const double h = task_.waypoint_spacing;
-  return std::clamp(h * std::ceil(rest / h - 1e-9), 2.0 * h, task_.duration);
+  // Not std::clamp: a task may last less than two spacings.
+  return std::min(std::max(h * std::ceil(rest / h - 1e-9), 2.0 * h), task_.duration);
 }
 
 bool PlannerNode::atGoal(const Eigen::VectorXd& q) const {
