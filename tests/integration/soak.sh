@@ -38,6 +38,8 @@ budget=$((tasks * 40 + 60))  # wall s: a task takes about 25 s of arm time
 # The simulated arm keeps its rest state, so a killed simulator comes back with the arm where it
 # was and its clock going on, as a real arm and driver would (sim/arm_rest.hpp).
 study_sets "$work" "$forward" table_relevant table
+# The log exists before the launcher's redirection opens it: the first task counts its lines.
+: >"$work/all.log"
 timeout $((budget + 20)) "$build/tools/launch/phri-launch" --stack "$source/deploy/config/stack_sim.yaml" --lcm-url "$url" \
   "${study_sets[@]}" --set "phri-arm-sim:state_file=$work/arm.json" --set "phri-arm-sim:time_scale=$speed" \
   --set "phri-arm-sim:safety.watchdog_timeout=$(scaled 3)" --set "phri-planner:replan_lookahead=$(scaled 1)" \
