@@ -69,9 +69,10 @@ class PlannerNode {
   /// ARM_STATUS. Plans the task on the first status (plan ids are the status utimes, so they
   /// keep increasing across planner restarts). When the arm reports HOLDING away from the goal
   /// (it refused a plan, or its watchdog fired), plans the rest of the task from where it
-  /// holds, in the time the tracked plan had left from there (recoveryDuration), at most once a second — but not after it has seen an ESTOP. When the arm still
-  /// tracks an older plan than the current one (or none) a second after it was sent (the TRAJECTORY was
-  /// lost), sends the current plan again (`plan` without `result`), at most once a second.
+  /// holds, in the time the tracked plan had left from there (recoveryDuration), at most once
+  /// a second — but not after it has seen an ESTOP. When the arm still tracks an older plan
+  /// than the current one (or none) a second after it was sent (the TRAJECTORY was lost),
+  /// sends the current plan again (`plan` without `result`), at most once a second.
   Result onStatus(const ArmStatus& status);
   /// THETA. On a θ̂ newer than the last one used, replans from the latest status. After a
   /// TASK, a THETA older than the task (utime below the task's: the previous task's θ̂) is

@@ -74,7 +74,7 @@ OptimizerOutcome optimizeSqp(TrajectoryProblem& problem, const Eigen::MatrixXd& 
       const double merit = current.cost + penalty * current.violation;
       bool converged = false, accepted = false;
       while (!accepted && !converged) {
-        buildConvexModel(problem, current, penalty, trust, qp, &rows);
+        buildConvexModel(problem, current, penalty, trust, qp, o.qp_warm_start ? &rows : nullptr);
         Eigen::VectorXd z0 = Eigen::VectorXd::Zero(qp.n);
         std::optional<IpoptDualStart> duals;
         if (o.qp_warm_start && previous.solved) {
