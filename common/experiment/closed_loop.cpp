@@ -45,7 +45,8 @@ ClosedLoop::ClosedLoop(const ExperimentSetup& setup, ClosedLoopConfig config)
   learner.method = config_.method;
   if (config_.relevance_mode) learner.relevance.mode = *config_.relevance_mode;
   const std::vector<std::string>& known = estimators_.front().estimator().featureNames();
-  learner_ = std::make_unique<ThetaLearnerNode>(ThetaLearner(known, initialTheta(setup_, known), learner), "");
+  learner_ = std::make_unique<ThetaLearnerNode>(ThetaLearner(known, initialTheta(setup_, known), learner), "",
+                                                setup_.inference.relevance.chance_efficiency);
   // The planner starts from planner.yaml's weights with the learner's initial θ̂ on top (the
   // learner republishes it within a second of starting, before the planner's start delay).
   PlannerNodeOptions planner = setup_.planner;

@@ -8,6 +8,7 @@
 
 #include <phri/experiment/closed_loop.hpp>
 #include <phri/inference/beta.hpp>
+#include <phri/inference/misspecification_monitor.hpp>
 #include <phri/util/error.hpp>
 
 namespace phri {
@@ -38,6 +39,7 @@ OfflineResult runOfflineExperiment(const ExperimentSetup& setup, const OfflineOp
   const int dof = setup.task.robot->dof();
   const int total = options.participants * static_cast<int>(conditions.size()) * options.trials;
   int done = 0;
+  int pushes_scored = 0;  // over every trial: the efficiencies' push index
   for (const Participant& person : result.participants) {
     for (size_t f = 0; f < conditions.size(); ++f) {
       const std::string& corrected = conditions[f];
@@ -47,6 +49,7 @@ OfflineResult runOfflineExperiment(const ExperimentSetup& setup, const OfflineOp
         const double end = corrected == "human" ? options.human_window_end : options.window_end;
         ClosedLoopConfig loop;
         loop.estimators = spaces;
+        loop.suggest = true;  // the other task features' ρ too, for the chance efficiencies
         loop.learn = false;
         // Asked to correct this feature once: they push at the first moment they choose to look
         // (acceptable cost 0: any table height, tilt or closeness is worth correcting).
@@ -89,6 +92,15 @@ OfflineResult runOfflineExperiment(const ExperimentSetup& setup, const OfflineOp
         }
         for (size_t k = 0; k < record.pushes.size(); ++k) {
           const LoopPush& push = record.pushes[k];
+          const PushEstimate& first_space = push.reports.front().estimate;  // its known features and candidates: all
+          for (const auto* estimates : {&first_space.features, &first_space.candidates}) {
+            for (const FeatureEstimate& e : *estimates) {
+              if (const auto rho = pushEfficiency(e, first_space.u_h_norm2)) {
+                result.efficiencies.push_back({pushes_scored, e.name, corrected, *rho});
+              }
+            }
+          }
+          ++pushes_scored;
           for (size_t s = 0; s < spaces.size(); ++s) {
             for (const FeatureEstimate& e : push.reports[s].estimate.features) {
               OfflineSample sample;
@@ -143,6 +155,7 @@ OfflineResult runOfflineExperiment(const ExperimentSetup& setup, const OfflineOp
   }
   const std::string fallback = result.model.features.count("table") ? "table" : options.features.front();
   result.model.fallback = result.model.features.at(fallback);
+  result.model.chance_efficiency.rates = fitChanceEfficiency(result.efficiencies, "offline experiment");
   return result;
 }
 

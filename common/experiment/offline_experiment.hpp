@@ -10,6 +10,7 @@
 
 #include <phri/experiment/experiment_setup.hpp>
 #include <phri/experiment/participant.hpp>
+#include <phri/inference/relevance_fit.hpp>
 #include <phri/inference/relevance_model.hpp>
 
 namespace phri {
@@ -70,7 +71,10 @@ struct OfflineResult {
   std::vector<Participant> participants;
   std::vector<OfflineTrial> trials;
   std::vector<OfflineSample> samples;
-  RelevanceModel model;       ///< χ² fits of P(β̂ | r) to these samples
+  /// Every scored push's ρ for every learnable task feature (the first hypothesis space's known
+  /// features and candidates), for fitChanceEfficiency.
+  std::vector<EfficiencySample> efficiencies;
+  RelevanceModel model;       ///< χ² fits of P(β̂ | r) to these samples, and the chance efficiencies
   struct Fit {
     std::string feature;
     bool relevant = false;

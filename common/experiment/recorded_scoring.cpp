@@ -83,7 +83,8 @@ std::vector<ScoredFeature> scoreRecordedPushes(const RecordedPushFile& data, con
 }
 
 RecordedSuggestions suggestForRecordedRuns(const RecordedPushFile& data, const Task& task, const InferenceConfig& config,
-                                           const std::vector<ScoredFeature>& rows, const MisspecificationOptions& options) {
+                                           const std::vector<ScoredFeature>& rows, const MisspecificationOptions& options,
+                                           bool hold_out_participant) {
   const FeatureSet all = task.featureSet();
   const TrajectoryDeformation deformation(task.deformation_window, task.deformation_mu);
   RecordedSuggestions out;
@@ -110,8 +111,20 @@ RecordedSuggestions suggestForRecordedRuns(const RecordedPushFile& data, const T
   // The known features' rows of each push, runs in order, pushes in index order.
   std::map<std::pair<int, std::string>, std::map<int, std::vector<const ScoredFeature*>>> runs;
   for (const ScoredFeature& row : rows) runs[{row.participant, row.run}][row.push].push_back(&row);
+  std::map<int, ChanceEfficiency> held_out;  // by participant
+  if (hold_out_participant) {
+    const std::vector<EfficiencySample> all_pushes = recordedEfficiencies(rows, out);
+    for (const auto& [key, _] : runs) {
+      if (held_out.count(key.first)) continue;
+      std::vector<EfficiencySample> others;
+      for (const EfficiencySample& s : all_pushes) {
+        if (push_of.at(s.push)->participant != key.first) others.push_back(s);
+      }
+      held_out[key.first].rates = fitChanceEfficiency(others, "recorded pushes without participant " + std::to_string(key.first));
+    }
+  }
   for (const auto& [key, pushes] : runs) {
-    MisspecificationMonitor monitor(options);
+    MisspecificationMonitor monitor(options, hold_out_participant ? held_out.at(key.first) : config.relevance.chance_efficiency);
     RunSuggestion run;
     run.participant = key.first;
     run.run = key.second;
@@ -138,6 +151,25 @@ RecordedSuggestions suggestForRecordedRuns(const RecordedPushFile& data, const T
     }
     run.verdict = monitor.verdict();
     out.runs.push_back(std::move(run));
+  }
+  return out;
+}
+
+std::vector<EfficiencySample> recordedEfficiencies(const std::vector<ScoredFeature>& rows, const RecordedSuggestions& suggestions) {
+  std::vector<EfficiencySample> out;
+  std::map<int, std::string> corrected_of;
+  for (const ScoredFeature& row : rows) {
+    corrected_of[row.push] = row.corrected;
+    FeatureEstimate f;
+    f.name = row.feature;
+    f.u_star_norm2 = row.u_star_norm2;
+    f.correction.status = row.status;
+    if (const auto rho = pushEfficiency(f, row.u_h_norm2)) out.push_back({row.push, row.feature, row.corrected, *rho});
+  }
+  for (const CandidateEvidence& c : suggestions.candidates) {
+    if (c.status == CorrectionStatus::kNotConverged || c.status == CorrectionStatus::kNoPush) continue;
+    const auto corrected = corrected_of.find(c.push);
+    if (corrected != corrected_of.end()) out.push_back({c.push, c.feature, corrected->second, c.rho});
   }
   return out;
 }

@@ -8,6 +8,7 @@
 
 #include <phri/config/inference_config.hpp>
 #include <phri/inference/misspecification_monitor.hpp>
+#include <phri/inference/relevance_fit.hpp>
 #include <phri/formats/recorded_pushes.hpp>
 #include <phri/task/task_file.hpp>
 
@@ -74,8 +75,17 @@ struct RecordedSuggestions {
 /// Runs the misspecification monitor over every recorded run: candidates are the task's
 /// learnable features that the record's robot did not know, estimated with the same
 /// estimator options as `rows` (scoreRecordedPushes of the same data, task and config); the
-/// known features' posteriors are the rows' sequential ones.
+/// known features' posteriors are the rows' sequential ones. The chance efficiencies are the
+/// relevance model's, or with `hold_out_participant` fitted for each participant on the other
+/// participants' pushes (fitChanceEfficiency): what a model fitted without that person would
+/// name, the estimate for people the model has not seen.
 RecordedSuggestions suggestForRecordedRuns(const RecordedPushFile& data, const Task& task, const InferenceConfig& config,
-                                           const std::vector<ScoredFeature>& rows, const MisspecificationOptions& options);
+                                           const std::vector<ScoredFeature>& rows, const MisspecificationOptions& options,
+                                           bool hold_out_participant = false);
+
+/// Every scored push's efficiency ρ for every feature, known (`rows`) and candidate
+/// (`suggestions`), with what the person corrected: the samples of fitChanceEfficiency.
+/// Pushes whose u* did not converge for a feature are left out for it.
+std::vector<EfficiencySample> recordedEfficiencies(const std::vector<ScoredFeature>& rows, const RecordedSuggestions& suggestions);
 
 }  // namespace phri

@@ -103,10 +103,10 @@ ThetaState loadThetaState(const std::string& path) {
   }
 }
 
-ThetaLearnerNode::ThetaLearnerNode(ThetaLearner learner, std::string state_path)
+ThetaLearnerNode::ThetaLearnerNode(ThetaLearner learner, std::string state_path, ChanceEfficiency chance)
     : learner_(std::move(learner)),
       configured_(learner_),
-      monitor_(learner_.config().misspecification),
+      monitor_(learner_.config().misspecification, std::move(chance)),
       file_(std::move(state_path)) {
   state_.features = learner_.featureNames();
   state_.theta = learner_.theta();

@@ -48,8 +48,9 @@ class ThetaLearnerNode {
   /// it cannot use (truncated, empty, malformed, for other features, unreadable) is moved aside
   /// (StateFile) and the learner starts from `initial`; stateProblem() says so, and a newer θ̂
   /// heard on THETA is then adopted (adopt). Never throws for the file: a bad file must not
-  /// stop the learner at every start.
-  ThetaLearnerNode(ThetaLearner learner, std::string state_path);
+  /// stop the learner at every start. `chance`: the relevance model's chance efficiencies, for
+  /// the misspecification monitor's suggestion.
+  ThetaLearnerNode(ThetaLearner learner, std::string state_path, ChanceEfficiency chance = {});
 
   struct Result {
     /// θ̂ after a change: on file before it is returned, and before the θ̂ sink gets it.

@@ -1,6 +1,7 @@
 #include <phri/inference/misspecification_monitor.hpp>
 
 #include <algorithm>
+#include <utility>
 
 #include <phri/util/error.hpp>
 
@@ -42,7 +43,8 @@ std::optional<double> pushEfficiency(const FeatureEstimate& f, double u_h_norm2)
   return std::nullopt;
 }
 
-MisspecificationMonitor::MisspecificationMonitor(MisspecificationOptions options) : options_(options) {
+MisspecificationMonitor::MisspecificationMonitor(MisspecificationOptions options, ChanceEfficiency chance)
+    : options_(options), chance_(std::move(chance)) {
   schema::check(options_, "misspecification monitor");
 }
 
@@ -84,13 +86,17 @@ void MisspecificationMonitor::decide() {
   verdict_.alarm = options_.enabled && verdict_.pushes_below >= options_.alarm_after;
   verdict_.candidate_evidence = means(candidate_sums_);
   verdict_.known_evidence = means(known_sums_);
+  const auto above_chance = [&](const std::string& feature, double rho) { return rho / chance_.of(feature); };
   double best_known = 0.0;
-  for (const auto& [_, rho] : verdict_.known_evidence) best_known = std::max(best_known, rho);
-  const auto best = std::max_element(verdict_.candidate_evidence.begin(), verdict_.candidate_evidence.end(),
-                                     [](const auto& a, const auto& b) { return a.second < b.second; });
-  const bool explains = best != verdict_.candidate_evidence.end() && best->second >= options_.explain_min &&
-                        best->second > best_known;
-  verdict_.suggestion = explains ? best->first : kUnexplained;
+  for (const auto& [name, rho] : verdict_.known_evidence) best_known = std::max(best_known, above_chance(name, rho));
+  verdict_.suggestion = kUnexplained;
+  double best = best_known;
+  for (const auto& [name, rho] : verdict_.candidate_evidence) {
+    if (rho >= options_.explain_min && above_chance(name, rho) > best) {
+      best = above_chance(name, rho);
+      verdict_.suggestion = name;
+    }
+  }
 }
 
 }  // namespace phri

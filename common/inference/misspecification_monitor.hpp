@@ -16,10 +16,16 @@
 ///  - Alarm: the relevance posterior P(r_i = 1 | β̂_1..β̂_t) (RelevanceFilter) of every known
 ///    feature i has been below `alarm_below` for the last `alarm_after` converged pushes of
 ///    the task.
-///  - Suggestion: the candidate with the largest mean ρ over the task's first `evidence_pushes`
-///    converged pushes; "unexplained" when that mean is below `explain_min`, or not above the
-///    best known feature's mean ρ over the same pushes (a candidate must explain the pushes
-///    better than what the robot already knows).
+///  - Suggestion: of the candidates whose mean ρ over the task's first `evidence_pushes`
+///    converged pushes is at least `explain_min`, the one whose mean is the most above its
+///    chance efficiency c_f (the mean ρ_f of pushes about other features that changed f, fitted with the
+///    relevance model: ChanceEfficiency), by the ratio ρ̄_f / c_f; "unexplained" when there is
+///    none, or its ratio is not above every known feature's (a candidate must explain the
+///    pushes better than what the robot already knows). Without c_f (a model that has none,
+///    c = 1) this is the largest mean ρ. Why the ratio: a feature whose gradient lies along the
+///    directions people push in anyway (on the JACO, the distance from the base) takes a large
+///    share of every push; on the pilot's real pushes the raw ρ named it in 14 of 36 table
+///    corrections.
 /// Both are re-evaluated after every push, so the suggestion can change while the alarm stands.
 /// docs/misspecification.md has the thresholds' derivation from the pilot pushes.
 
@@ -29,6 +35,7 @@
 #include <vector>
 
 #include <phri/messages/beta_estimate.hpp>
+#include <phri/inference/relevance_model.hpp>
 #include <phri/messages/misspecification.hpp>
 #include <phri/util/schema.hpp>
 
@@ -62,8 +69,9 @@ class MisspecificationMonitor {
  public:
   static constexpr const char* kUnexplained = "unexplained";
 
+  /// `chance`: the chance efficiency of each feature (RelevanceModel::chance_efficiency).
   /// Throws InputError naming the option when one is out of range.
-  explicit MisspecificationMonitor(MisspecificationOptions options = {});
+  explicit MisspecificationMonitor(MisspecificationOptions options = {}, ChanceEfficiency chance = {});
 
   /// A new task: no pushes, no alarm.
   void reset();
@@ -86,6 +94,7 @@ class MisspecificationMonitor {
   void decide();
 
   MisspecificationOptions options_;
+  ChanceEfficiency chance_;
   std::map<std::string, std::pair<double, int>> known_sums_, candidate_sums_;  // Σρ, pushes
   std::map<std::string, std::vector<double>> candidate_changes_;                // ΔΦ per push
   MisspecificationVerdict verdict_;

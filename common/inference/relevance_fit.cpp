@@ -66,4 +66,29 @@ RelevanceFitResult fitRelevance(const std::vector<RelevanceSample>& samples, con
   return result;
 }
 
+std::map<std::string, double> fitChanceEfficiency(const std::vector<EfficiencySample>& samples, const std::string& source,
+                                                  int min_samples) {
+  std::map<std::string, std::pair<double, int>> sums;  // Σρ, pushes about another feature
+  for (const EfficiencySample& s : samples) {
+    if (!(s.rho >= 0.0 && s.rho <= 1.0)) {
+      throw InputError(source, "a push efficiency of '" + s.feature + "' is " + std::to_string(s.rho) + ", outside [0, 1]");
+    }
+    auto& [sum, count] = sums[s.feature];
+    if (s.corrected == s.feature || s.corrected == "accident" || s.rho == 0.0) continue;
+    sum += s.rho;
+    ++count;
+  }
+  std::map<std::string, double> chance;
+  for (const auto& [feature, sum_count] : sums) {
+    const auto [sum, count] = sum_count;
+    if (count < min_samples) {
+      throw InputError(source, "feature '" + feature + "' changed in " + std::to_string(count) +
+                                   " pushes about another feature, fewer than the " + std::to_string(min_samples) +
+                                   " a chance efficiency needs");
+    }
+    chance[feature] = sum / count;
+  }
+  return chance;
+}
+
 }  // namespace phri

@@ -3,6 +3,7 @@
 /// Maximum-likelihood χ² fits of P(β̂ | r) per feature, and per hypothesis-space size K where
 /// there are enough samples (RelevanceModel::by_k), from labelled β̂ samples.
 
+#include <map>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -37,5 +38,22 @@ struct RelevanceFitResult {
 /// Throws InputError naming `options.source` when a feature lacks 2 samples of either r, or a
 /// sample is not positive.
 RelevanceFitResult fitRelevance(const std::vector<RelevanceSample>& samples, const RelevanceFitOptions& options);
+
+/// One push's efficiency ρ_f = ‖u*_f‖² / ‖u_H‖² for one feature f, known or candidate.
+struct EfficiencySample {
+  int push = 0;           ///< which push, for the reader (not used by the fit)
+  std::string feature;
+  std::string corrected;  ///< what the person was correcting in that push ("accident" for a bump)
+  double rho = 0.0;       ///< in [0, 1]
+};
+
+/// ChanceEfficiency::rates: per feature, the mean ρ of the pushes that corrected another
+/// feature and changed this one. Left out: accidents (a bump is about nothing, and large bumps
+/// align with every feature more than corrections do), and pushes with ρ = 0 (the feature did
+/// not change: a feature with a small support, as the laptop's, would otherwise get a chance
+/// near 0 and be named for any push that reaches it). Throws InputError naming `source` for a
+/// ρ outside [0, 1] or a feature with fewer than `min_samples` such pushes.
+std::map<std::string, double> fitChanceEfficiency(const std::vector<EfficiencySample>& samples, const std::string& source,
+                                                  int min_samples = 20);
 
 }  // namespace phri

@@ -1,5 +1,6 @@
 #include <phri/inference/relevance_model.hpp>
 
+#include <algorithm>
 #include <cfloat>
 #include <cmath>
 #include <sstream>
@@ -76,6 +77,18 @@ RelevanceModel RelevanceModel::load(const std::string& path) {
       }
     }
   }
+  if (root.has("chance_efficiency")) {
+    const YamlContext chance = root.child("chance_efficiency");
+    if (!chance.node.IsMap()) throw InputError(chance.where, "expected a mapping of feature names to push efficiencies");
+    for (const auto& entry : chance.node) {
+      const std::string name = entry.first.as<std::string>();
+      const double rate = readDouble(chance, name);
+      if (!(rate > 0.0 && rate <= 1.0)) {
+        throw InputError(chance.child(name).where, "must be a push efficiency in (0, 1], got " + std::to_string(rate));
+      }
+      model.chance_efficiency.rates[name] = rate;
+    }
+  }
   if (root.has("fitted_on")) {
     YAML::Emitter flow;
     flow << YAML::Flow << root.node["fitted_on"];
@@ -113,6 +126,8 @@ void RelevanceModel::save(const std::string& path, const std::string& comment) c
       writeChiSquared(out, "    irrelevant", f.irrelevant);
     }
   }
+  if (!chance_efficiency.rates.empty()) out << "chance_efficiency:\n";
+  for (const auto& [name, rate] : chance_efficiency.rates) out << "  " << name << ": " << rate << "\n";
   if (!fitted_on.empty()) out << "fitted_on: " << fitted_on << "\n";
   writeFileAtomically(path, out.str());
 }
@@ -150,6 +165,13 @@ double RelevanceModel::logLikelihoodRatio(const std::string& feature, double bet
 
 double RelevanceModel::probabilityRelevant(const std::string& feature, double beta, int k) const {
   return logistic(logLikelihoodRatio(feature, beta, k) + logit(prior_relevant));
+}
+
+double ChanceEfficiency::of(const std::string& feature) const {
+  if (const auto it = rates.find(feature); it != rates.end()) return it->second;
+  double largest = 0.0;
+  for (const auto& [name, rate] : rates) largest = std::max(largest, rate);
+  return largest > 0.0 ? largest : 1.0;
 }
 
 }  // namespace phri

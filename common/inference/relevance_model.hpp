@@ -23,6 +23,18 @@ struct FeatureRelevance {
   ChiSquared irrelevant;  ///< P(β̂ | r = 0)
 };
 
+/// Per feature f, the mean push efficiency ρ_f = ‖u*_f‖² / ‖u_H‖² of the pushes that were about
+/// another feature and changed f: how much of a push f explains by chance, because its gradient
+/// lies along the directions people push in anyway (fitChanceEfficiency). The
+/// misspecification monitor names the candidate whose ρ is the most above its chance
+/// (docs/misspecification.md).
+struct ChanceEfficiency {
+  std::map<std::string, double> rates;  ///< each in (0, 1]
+  /// The rate of `feature`; for a feature without one the largest rate (no feature is favoured
+  /// for lack of data), and 1 when there are none (ρ is then compared as it is).
+  double of(const std::string& feature) const;
+};
+
 class RelevanceModel {
  public:
   /// Loads a model file:
@@ -31,6 +43,7 @@ class RelevanceModel {
   ///   features: {table: {relevant: {df, scale}, irrelevant: {df, scale}}, ...}
   ///   default: {relevant: {...}, irrelevant: {...}}   # optional, for features not listed
   ///   by_k: {table: {1: {relevant: {...}, irrelevant: {...}}, 2: ...}, ...}  # optional, per K
+  ///   chance_efficiency: {table: 0.14, ...}  # optional, see chance_efficiency below
   ///   fitted_on: {...}           # optional provenance (samples, counts), kept verbatim
   /// Files without by_k (older ones) load as pooled fits.
   static RelevanceModel load(const std::string& path);
@@ -53,6 +66,8 @@ class RelevanceModel {
   std::optional<FeatureRelevance> fallback;
   /// Fits per feature and hypothesis-space size K, used instead of the pooled one for that K.
   std::map<std::string, std::map<int, FeatureRelevance>> by_k;
+  /// Fitted on the same people as the χ² fits.
+  ChanceEfficiency chance_efficiency;
   /// What the fits were made from, as a one-line YAML flow mapping ("" when unknown).
   std::string fitted_on;
 

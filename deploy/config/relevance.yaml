@@ -1,12 +1,14 @@
 # P(β̂ | r) per feature: maximum-likelihood χ²(df, loc = 0, scale) fits, the authors' β̂ variant.
 # Source: the 554 real pushes of the authors' pilot study (shared/data/authors-pilot, not shipped),
 # re-scored by phri's own estimator with converged u*_H (813 rows with β̂ > 0), fitted with
-#   phri score-recorded --data pushes.json --out scored
-#   phri fit-relevance --samples scored/samples_authors.csv --default table --out deploy/config/relevance.yaml
+#   phri score-recorded --data pushes.json --out scored --suggest
+#   phri fit-relevance --samples scored/samples_authors.csv --efficiencies scored/efficiencies.csv --default table --out deploy/config/relevance.yaml
 # `features`: pooled over hypothesis-space sizes K = 1, 2, 3; `by_k`: per K where both classes
 # have at least 20 samples (fitted_on has the counts); other K use the pooled fit.
 # See docs/results.md "Real people". The laptop and origin features were not in that study and
-# use the table's fits (default). The authors' own fits (to their unconverged β̂) were:
+# use the table's fits (default); every feature has its own chance_efficiency (the mean push
+# efficiency of the pushes about other features that changed it: docs/misspecification.md).
+# The authors' own fits (to their unconverged β̂) were:
 #   table r=0 (1.837, 0.1506) r=1 (2.8, 0.4213); cup r=0 (1.6745, 0.05) r=1 (2.817, 0.3);
 #   human r=0 (2.147, 0.2277) r=1 (5.046, 0.25).
 variant: authors
@@ -44,4 +46,10 @@ by_k:
     2:
         relevant: {df: 1.369185446722776, scale: 2.7410045438335793}
         irrelevant: {df: 0.42286899297980152, scale: 7.5811778723477845}
+chance_efficiency:
+  cup: 0.047365820749566134
+  human: 0.27126274738945283
+  laptop: 0.27162153835048847
+  origin: 0.2432249640669247
+  table: 0.13825751467918973
 fitted_on: {"counts_irrelevant_relevant":{"cup":{"1":[82,45],"2":[85,34],"3":[37,12],"all":[204,91]},"human":{"1":[39,12],"2":[70,24],"3":[36,12],"all":[145,48]},"table":{"1":[108,46],"2":[90,32],"3":[37,12],"all":[235,90]}},"min_samples_per_k":20,"samples":"scored14/samples_authors.csv","variant":"authors"}

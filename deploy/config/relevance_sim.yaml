@@ -1,11 +1,12 @@
 # P(β̂ | r) per feature: maximum-likelihood χ²(df, loc = 0, scale) fits, β̂ variant `authors` (inference.yaml's beta.variant).
 # Source: the calibrated simulated people (human_sim.yaml person_model: calibrated, people.yaml), made with
 #   phri experiment offline --participants 12 --trials 3 --seed 1 --out offline
-#   phri fit-relevance --samples offline/samples.csv --default table --out deploy/config/relevance_sim.yaml
+#   phri fit-relevance --samples offline/samples.csv --efficiencies offline/efficiencies.csv --default table --out deploy/config/relevance_sim.yaml
 # on the task study.yaml (docs/results.md, "Offline β̂ experiment"). `features`: pooled over the
 # hypothesis-space sizes K; `by_k`: per K where both classes have at least 20 samples (the K
 # column is samples.csv's known_count; fitted_on has the counts). Features not in the
-# experiment use the table's pooled fits (default).
+# experiment use the table's pooled fits (default). chance_efficiency: per task feature, the mean
+# push efficiency of the pushes about other features that changed it (docs/misspecification.md).
 variant: authors
 prior_relevant: 0.5
 monotone_in_beta: true
@@ -53,4 +54,10 @@ by_k:
     3:
         relevant: {df: 0.94305443316506421, scale: 11.411946760971029}
         irrelevant: {df: 0.67154313984062286, scale: 2.2304158245431061}
+chance_efficiency:
+  cup: 0.046570622333575944
+  human: 0.27396363889516079
+  laptop: 0.42327438082676583
+  origin: 0.23027604971839311
+  table: 0.15109412773415856
 fitted_on: {"counts_irrelevant_relevant":{"cup":{"1":[242,71],"2":[484,142],"3":[242,71],"all":[968,284]},"human":{"1":[227,84],"2":[454,168],"3":[227,84],"all":[908,336]},"table":{"1":[221,92],"2":[442,184],"3":[221,92],"all":[884,368]}},"min_samples_per_k":20,"samples":"offline/samples.csv","variant":"authors"}

@@ -24,7 +24,8 @@ class ThetaLearnerService {
   ThetaLearnerService(const ThetaLearnerServiceConfig& config, lcm::LCM& lcm)
       : config_(config),
         lcm_(lcm),
-        node_(ThetaLearner(config.known, config.initial_theta, config.inference.learner), config.state_file) {
+        node_(ThetaLearner(config.known, config.initial_theta, config.inference.learner), config.state_file,
+              config.inference.relevance.chance_efficiency) {
     // θ̂ out as soon as it is on file: the planner waits on it, the disk's fsync and the log do not.
     node_.setThetaSink([this](const ThetaState&) { publishTheta(); });
     lcm.subscribe(config.channels("BETA_ESTIMATE"), &ThetaLearnerService::onEstimate, this)->setQueueCapacity(100);

@@ -105,6 +105,45 @@ TEST_F(MonitorTest, ACandidateMustExplainThePushesBetterThanTheKnownFeature) {
   EXPECT_GT(monitor.verdict().known_evidence.at("cup"), 0.99);
 }
 
+// In the fixture's posture the table's and the origin's gradients are nearly parallel (lowering
+// the hand also brings it nearer the base): a push along both gives each a share near 1, the
+// origin's the larger. The origin takes a large share of pushes about anything (chance 0.5
+// here; the pilot's: origin 0.24, table 0.14), so against each feature's chance the table is
+// named.
+TEST_F(MonitorTest, TheCandidateNamedIsTheOneMostAboveItsChanceNotTheLargestShare) {
+  const Eigen::VectorXd u = 8.0 * (0.3 * alongFeature("table", 1.0) + alongFeature("origin", 1.0)).normalized();
+  ChanceEfficiency chance;
+  chance.rates = {{"table", 0.1}, {"origin", 0.5}, {"human", 0.3}, {"laptop", 0.3}};
+  MisspecificationMonitor raw, against_chance(MisspecificationOptions{}, chance);
+  RelevanceFilter filter_raw(fx_.config.learner.relevance), filter_chance(fx_.config.learner.relevance);
+  const MisspecificationVerdict& by_share = feed(raw, filter_raw, u);
+  ASSERT_GT(by_share.candidate_evidence.at("origin"), by_share.candidate_evidence.at("table"));
+  ASSERT_GE(by_share.candidate_evidence.at("table"), MisspecificationOptions{}.explain_min);
+  EXPECT_EQ(by_share.suggestion, "origin");
+  const MisspecificationVerdict& by_chance = feed(against_chance, filter_chance, u);
+  EXPECT_EQ(by_chance.suggestion, "table");
+  // The evidence reported stays the share of the push, whatever the chance.
+  EXPECT_EQ(by_chance.candidate_evidence, by_share.candidate_evidence);
+}
+
+TEST_F(MonitorTest, ACandidateBelowExplainMinIsNotNamedHoweverLowItsChance) {
+  // Random pushes leave every candidate a small share; a tiny chance must not turn one into a
+  // suggestion (the laptop's, fitted over every push, would be near 0: it rarely changes).
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  ChanceEfficiency chance;
+  chance.rates = {{"table", 1e-3}, {"origin", 1e-3}, {"human", 1e-3}, {"laptop", 1e-3}, {"cup", 0.5}};
+  MisspecificationMonitor monitor(MisspecificationOptions{}, chance);
+  RelevanceFilter filter(fx_.config.learner.relevance);
+  for (int i = 0; i < 3; ++i) {
+    Eigen::VectorXd u(7);
+    for (int j = 0; j < 7; ++j) u[j] = normal(rng);
+    feed(monitor, filter, 8.0 * u.normalized());
+  }
+  for (const auto& [name, rho] : monitor.verdict().candidate_evidence) ASSERT_LT(rho, 0.3) << name;
+  EXPECT_EQ(monitor.verdict().suggestion, MisspecificationMonitor::kUnexplained);
+}
+
 TEST_F(MonitorTest, ResetStartsATaskAfresh) {
   MisspecificationMonitor monitor;
   RelevanceFilter filter(fx_.config.learner.relevance);

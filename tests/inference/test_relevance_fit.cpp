@@ -55,5 +55,43 @@ TEST(RelevanceFit, FitsPerKWithAFallbackAndTheFileRecordsItAndRoundTrips) {
   EXPECT_THROW(fitRelevance(samples, o), InputError);  // cup has no irrelevant samples
 }
 
+// A feature's chance efficiency: how much of the pushes about other features it explains.
+TEST(ChanceEfficiency, IsTheMeanShareOfPushesAboutOtherFeaturesThatChangedIt) {
+  std::vector<EfficiencySample> samples;
+  for (int i = 0; i < 40; ++i) {
+    samples.push_back({i, "origin", "table", 0.2 + 0.02 * (i % 2)});  // about another feature: counts
+    samples.push_back({i, "origin", "origin", 0.9});                   // about itself: left out
+    samples.push_back({i, "origin", "accident", 0.95});                // a bump: left out
+    samples.push_back({i, "laptop", "cup", i % 2 == 0 ? 0.0 : 0.4});   // not changed half the time
+  }
+  const std::map<std::string, double> chance = fitChanceEfficiency(samples, "efficiencies.csv");
+  EXPECT_NEAR(chance.at("origin"), 0.21, 1e-12);
+  EXPECT_NEAR(chance.at("laptop"), 0.4, 1e-12);  // the pushes that did not change it say nothing
+
+  // In the model file, and what a feature without its own rate gets.
+  test::TempDir dir;
+  RelevanceModel m;
+  m.features["table"] = {{2.0, 1.0}, {1.0, 0.1}};
+  m.chance_efficiency.rates = chance;
+  m.save(dir.path("model.yaml"), "test");
+  const RelevanceModel back = RelevanceModel::load(dir.path("model.yaml"));
+  EXPECT_EQ(back.chance_efficiency.rates, chance);
+  EXPECT_EQ(back.chance_efficiency.of("human"), chance.at("laptop"));  // no rate: the largest, so it is not favoured
+  EXPECT_EQ(RelevanceModel{}.chance_efficiency.of("human"), 1.0);  // none at all: ρ as it is
+
+  // Refused, naming the input.
+  samples.push_back({0, "cup", "table", 1.5});
+  EXPECT_NE(test::errorOf([&] { fitChanceEfficiency(samples, "efficiencies.csv"); }).find("outside [0, 1]"), std::string::npos);
+  samples.back().rho = 0.3;  // cup: one push about another feature, too few
+  EXPECT_NE(test::errorOf([&] { fitChanceEfficiency(samples, "efficiencies.csv"); }).find("'cup' changed in 1"), std::string::npos);
+  const std::string table = "variant: authors\nfeatures:\n  table:\n    relevant: {df: 2, scale: 1}\n    irrelevant: {df: 1, scale: 0.1}\n";
+  for (const char* bad : {"chance_efficiency:\n  table: 0\n", "chance_efficiency:\n  table: 1.5\n", "chance_efficiency:\n  table: .nan\n",
+                          "chance_efficiency: 0.2\n"}) {
+    const std::string path = dir.file("bad.yaml", table + bad);
+    const std::string error = test::errorOf([&] { RelevanceModel::load(path); });
+    EXPECT_NE(error.find("chance_efficiency"), std::string::npos) << bad << ": " << error;
+  }
+}
+
 }  // namespace
 }  // namespace phri

@@ -98,6 +98,30 @@ TEST(FitRelevanceCli, BadRowsAreNamedByLine) {
   test::expectOneLineError(test::runCli("fit-relevance --samples /nonexistent.csv"), "/nonexistent.csv: cannot open");
 }
 
+TEST(FitRelevanceCli, EfficienciesGiveEachFeatureItsChanceEfficiencyAndBadRowsAreNamed) {
+  test::TempDir dir;
+  std::ostringstream samples, efficiencies;
+  samples << "feature,relevant,beta\n";
+  for (int i = 0; i < 20; ++i) samples << "table,1," << 1.0 + 0.1 * i << "\ntable,0," << 0.05 + 0.01 * i << "\n";
+  efficiencies << "push,feature,corrected,rho\n";
+  for (int i = 0; i < 20; ++i) efficiencies << i << ",table,cup,0.1\n" << i << ",table,table,0.9\n" << i << ",origin,cup,0.3\n";
+  const std::string samples_path = dir.file("s.csv", samples.str());
+  const std::string model_path = dir.path("model.yaml");
+  const auto result = test::runCli("fit-relevance --samples " + samples_path + " --efficiencies " +
+                                   dir.file("e.csv", efficiencies.str()) + " --out " + model_path);
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  const RelevanceModel model = RelevanceModel::load(model_path);
+  EXPECT_NEAR(model.chance_efficiency.of("table"), 0.1, 1e-12);  // its own pushes left out
+  EXPECT_NEAR(model.chance_efficiency.of("origin"), 0.3, 1e-12);
+  const auto fit = [&](const std::string& csv) {
+    return test::runCli("fit-relevance --samples " + samples_path + " --efficiencies " + dir.file("bad.csv", csv));
+  };
+  test::expectOneLineError(fit("push,feature,corrected,rho\n0,table,cup,1.2\n"), "bad.csv:2: rho must be in [0, 1]");
+  test::expectOneLineError(fit("push,feature,corrected,rho\n0,table,cup\n"), "bad.csv:2: has 3 columns");
+  test::expectOneLineError(fit("push,feature,rho\n"), "bad.csv:1: header must name the columns feature, corrected and rho");
+  test::expectOneLineError(fit("push,feature,corrected,rho\n0,table,cup,0.2\n"), "'table' changed in 1 pushes");
+}
+
 }  // namespace
 }  // namespace phri
 

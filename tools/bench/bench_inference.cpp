@@ -83,7 +83,7 @@ void BM_PushWithCandidates(benchmark::State& state) {
                                 config.relevance, config.estimator);
   const bool candidates = state.range(0) == 1;
   if (candidates) estimator.setCandidates(all);
-  phri::MisspecificationMonitor monitor(config.learner.misspecification);
+  phri::MisspecificationMonitor monitor(config.learner.misspecification, config.relevance.chance_efficiency);
   Eigen::VectorXd u_h(7);
   u_h << 4.0, -6.0, 2.0, 3.0, -1.0, 0.8, 0.4;
   for (auto _ : state) {

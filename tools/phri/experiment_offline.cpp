@@ -35,6 +35,7 @@ void writeCsvs(const OfflineResult& r, const std::string& dir) {
             << s.feature << "," << s.relevant << "," << s.delta_phi << "," << s.u_h_norm2 << "," << s.u_star_norm2 << ","
             << s.beta << "," << p << "," << s.status << "\n";
   }
+  writeEfficiencies(r.efficiencies, dir + "/efficiencies.csv");
 }
 
 /// ROC AUC of β̂ and of P(r = 1 | β̂) (the fitted model, in sample) per feature and overall.

@@ -67,6 +67,13 @@ void writeParticipantsCsv(const std::vector<Participant>& participants, const st
   }
 }
 
+void writeEfficiencies(const std::vector<EfficiencySample>& samples, const std::string& path) {
+  std::ofstream out(path);
+  out.precision(17);
+  out << "push,feature,corrected,rho\n";
+  for (const EfficiencySample& s : samples) out << s.push << "," << s.feature << "," << s.corrected << "," << s.rho << "\n";
+}
+
 void runExperimentReport(const std::string& kind, const std::string& dir) {
   if (!runReportScript("experiment_report.py", kind + " '" + dir + "'")) {
     throw std::runtime_error("experiment_report.py could not write " + dir + "/report.md");

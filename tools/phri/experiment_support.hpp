@@ -12,6 +12,7 @@
 #include <phri/experiment/experiment_setup.hpp>
 #include <phri/experiment/offline_experiment.hpp>
 #include <phri/experiment/participant.hpp>
+#include <phri/inference/relevance_fit.hpp>
 
 namespace phri::cli {
 
@@ -61,6 +62,10 @@ class ProgressBar {
 
 /// DIR/participants.csv: one row per simulated participant and their traits.
 void writeParticipantsCsv(const std::vector<Participant>& participants, const std::string& dir);
+
+/// `path` (efficiencies.csv): push,feature,corrected,rho per row, the input of
+/// fit-relevance --efficiencies.
+void writeEfficiencies(const std::vector<EfficiencySample>& samples, const std::string& path);
 
 /// Runs tools/report/experiment_report.py for DIR (offline|online); throws std::runtime_error
 /// when it fails, since report.md is one of the experiment's outputs.

@@ -1,4 +1,5 @@
 // phri infer, phri fit-relevance.
+#include <algorithm>
 #include <fstream>
 #include <iostream>
 #include <map>
@@ -20,6 +21,73 @@ nlohmann::json thetaJson(const std::vector<std::string>& names, const Eigen::Vec
   nlohmann::json out = nlohmann::json::object();
   for (size_t i = 0; i < names.size(); ++i) out[names[i]] = theta[i];
   return out;
+}
+
+/// A comma-separated file with a header line (no quoting: phri's own CSVs have none in these
+/// columns). Every row has as many cells as the header; blank lines are skipped.
+struct CsvFile {
+  struct Row {
+    std::string where;  ///< "path:line"
+    std::vector<std::string> cells;
+  };
+  std::vector<std::string> header;
+  std::vector<Row> rows;
+  /// Index of the column named `name`, -1 if there is none.
+  int column(const std::string& name) const {
+    const auto it = std::find(header.begin(), header.end(), name);
+    return it == header.end() ? -1 : static_cast<int>(it - header.begin());
+  }
+};
+
+std::vector<std::string> splitCells(const std::string& line) {
+  std::vector<std::string> cells;
+  std::stringstream row(line);
+  for (std::string cell; std::getline(row, cell, ',');) {
+    cell.erase(0, cell.find_first_not_of(" \t"));
+    cell.erase(cell.find_last_not_of(" \r\t") + 1);
+    cells.push_back(cell);
+  }
+  if (!line.empty() && line.back() == ',') cells.emplace_back();
+  return cells;
+}
+
+CsvFile readCsv(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path, "cannot open the file");
+  CsvFile file;
+  std::string line;
+  if (!std::getline(in, line)) throw InputError(path, "is empty (expected a header line)");
+  file.header = splitCells(line);
+  for (int number = 2; std::getline(in, line); ++number) {
+    if (line.find_first_not_of(" \r\t") == std::string::npos) continue;
+    CsvFile::Row row{path + ":" + std::to_string(number), splitCells(line)};
+    if (row.cells.size() != file.header.size()) {
+      throw InputError(row.where, "has " + std::to_string(row.cells.size()) + " columns, the header " +
+                                      std::to_string(file.header.size()));
+    }
+    file.rows.push_back(std::move(row));
+  }
+  return file;
+}
+
+/// efficiencies.csv: feature, corrected, rho per (push, feature).
+std::vector<EfficiencySample> readEfficiencies(const std::string& path) {
+  const CsvFile file = readCsv(path);
+  const int col_feature = file.column("feature"), col_corrected = file.column("corrected"), col_rho = file.column("rho");
+  if (col_feature < 0 || col_corrected < 0 || col_rho < 0) {
+    throw InputError(path + ":1", "header must name the columns feature, corrected and rho");
+  }
+  std::vector<EfficiencySample> samples;
+  for (const CsvFile::Row& row : file.rows) {
+    EfficiencySample sample;
+    sample.feature = row.cells[col_feature];
+    sample.corrected = row.cells[col_corrected];
+    if (sample.feature.empty()) throw InputError(row.where, "empty feature name");
+    sample.rho = parseNumberList(row.cells[col_rho], row.where + ": rho")[0];
+    if (!(sample.rho >= 0.0 && sample.rho <= 1.0)) throw InputError(row.where, "rho must be in [0, 1], got " + row.cells[col_rho]);
+    samples.push_back(sample);
+  }
+  return samples;
 }
 
 }  // namespace
@@ -83,6 +151,7 @@ void addFitRelevanceCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand("fit-relevance", "maximum-likelihood χ² fits of P(β̂ | r) per feature (and per hypothesis-space "
                                                   "size K) from labelled samples");
   auto samples_path = std::make_shared<std::string>();
+  auto efficiencies_path = std::make_shared<std::string>();
   auto out_path = std::make_shared<std::string>();
   auto variant_text = std::make_shared<std::string>("authors");
   auto default_feature = std::make_shared<std::string>();
@@ -90,6 +159,9 @@ void addFitRelevanceCommand(CLI::App& app) {
   cmd->add_option("--samples", *samples_path,
                   "CSV with columns feature,relevant,beta and optionally k (or known_count: the hypothesis-space size K) "
                   "and status (rows not 'converged' are skipped)")->required();
+  cmd->add_option("--efficiencies", *efficiencies_path,
+                  "CSV with columns feature,corrected,rho (efficiencies.csv of score-recorded or experiment offline): also "
+                  "fit each feature's chance efficiency, the mean rho of the pushes about other features that changed it");
   cmd->add_option("--out", *out_path, "relevance model YAML to write");
   cmd->add_option("--variant", *variant_text, "the β̂ variant the samples were computed with (authors, paper)");
   cmd->add_option("--default", *default_feature, "also write this feature's fits as the default for features without their own");
@@ -97,50 +169,28 @@ void addFitRelevanceCommand(CLI::App& app) {
                   "samples of each r a (feature, K) needs for fits of its own; fewer: that K uses the feature's pooled fit (default 20)");
   cmd->callback([=] {
     const BetaVariant variant = parseBetaVariant(*variant_text, "--variant");
-    std::ifstream file(*samples_path);
-    if (!file) throw InputError(*samples_path, "cannot open samples file");
-    std::string line;
-    if (!std::getline(file, line)) throw InputError(*samples_path, "is empty (expected a header feature,relevant,beta)");
-    const std::vector<std::string> header = parseNameList(line);
-    int col_feature = -1, col_relevant = -1, col_beta = -1, col_k = -1, col_status = -1;
-    for (size_t i = 0; i < header.size(); ++i) {
-      std::string h = header[i];
-      h.erase(h.find_last_not_of(" \r\t") + 1);
-      if (h == "feature") col_feature = static_cast<int>(i);
-      if (h == "relevant") col_relevant = static_cast<int>(i);
-      if (h == "beta") col_beta = static_cast<int>(i);
-      if (h == "k" || (h == "known_count" && col_k < 0)) col_k = static_cast<int>(i);
-      if (h == "status") col_status = static_cast<int>(i);
-    }
+    const CsvFile file = readCsv(*samples_path);
+    const int col_feature = file.column("feature"), col_relevant = file.column("relevant"), col_beta = file.column("beta");
+    const int col_k = file.column("k") >= 0 ? file.column("k") : file.column("known_count");
+    const int col_status = file.column("status");
     if (col_feature < 0 || col_relevant < 0 || col_beta < 0) {
       throw InputError(*samples_path + ":1", "header must name the columns feature, relevant and beta");
     }
     std::vector<RelevanceSample> samples;
-    for (int number = 2; std::getline(file, line); ++number) {
-      if (line.find_first_not_of(" \r\t") == std::string::npos) continue;
-      const std::string where = *samples_path + ":" + std::to_string(number);
-      std::vector<std::string> cells;
-      std::stringstream row(line);
-      for (std::string cell; std::getline(row, cell, ',');) {
-        cell.erase(0, cell.find_first_not_of(" \t"));
-        cell.erase(cell.find_last_not_of(" \r\t") + 1);
-        cells.push_back(cell);
-      }
-      if (cells.size() != header.size()) {
-        throw InputError(where, "has " + std::to_string(cells.size()) + " columns, the header " + std::to_string(header.size()));
-      }
+    for (const CsvFile::Row& row : file.rows) {
+      const std::vector<std::string>& cells = row.cells;
       if (col_status >= 0 && cells[col_status] != "converged") continue;
       RelevanceSample sample;
       const std::string& relevant = cells[col_relevant];
-      if (relevant != "0" && relevant != "1") throw InputError(where, "relevant must be 0 or 1, got '" + relevant + "'");
+      if (relevant != "0" && relevant != "1") throw InputError(row.where, "relevant must be 0 or 1, got '" + relevant + "'");
       sample.relevant = relevant == "1";
-      sample.beta = parseNumberList(cells[col_beta], where + ": beta")[0];
-      if (!(sample.beta > 0.0)) throw InputError(where, "beta must be positive for a χ² fit, got " + cells[col_beta]);
+      sample.beta = parseNumberList(cells[col_beta], row.where + ": beta")[0];
+      if (!(sample.beta > 0.0)) throw InputError(row.where, "beta must be positive for a χ² fit, got " + cells[col_beta]);
       sample.feature = cells[col_feature];
-      if (sample.feature.empty()) throw InputError(where, "empty feature name");
+      if (sample.feature.empty()) throw InputError(row.where, "empty feature name");
       if (col_k >= 0) {
-        const double k = parseNumberList(cells[col_k], where + ": k")[0];
-        if (!(k >= 1.0) || k != static_cast<int>(k)) throw InputError(where, "k must be a positive integer, got " + cells[col_k]);
+        const double k = parseNumberList(cells[col_k], row.where + ": k")[0];
+        if (!(k >= 1.0) || k != static_cast<int>(k)) throw InputError(row.where, "k must be a positive integer, got " + cells[col_k]);
         sample.k = static_cast<int>(k);
       }
       samples.push_back(sample);
@@ -156,9 +206,16 @@ void addFitRelevanceCommand(CLI::App& app) {
       if (it == fit.model.features.end()) throw InputError("--default", "no samples of feature '" + *default_feature + "'");
       fit.model.fallback = it->second;
     }
+    std::string chance_note;
+    if (!efficiencies_path->empty()) {
+      fit.model.chance_efficiency.rates = fitChanceEfficiency(readEfficiencies(*efficiencies_path), *efficiencies_path);
+      fit.report["chance_efficiency"] = fit.model.chance_efficiency.rates;
+      chance_note = "\nchance_efficiency: mean push efficiency of the pushes about other features that changed it, from " + *efficiencies_path + ".";
+    }
     if (!out_path->empty()) {
       fit.model.save(*out_path, "P(β̂ | r): maximum-likelihood χ² fits (loc 0) by `phri fit-relevance`\nfrom " +
-                                    *samples_path + ", β̂ variant " + toString(variant) + "; by_k: fits per hypothesis-space size K.");
+                                    *samples_path + ", β̂ variant " + toString(variant) + "; by_k: fits per hypothesis-space size K." +
+                                    chance_note);
     }
     std::cout << nlohmann::json{{"variant", toString(variant)}, {"fits", fit.report}}.dump(2) << "\n";
   });

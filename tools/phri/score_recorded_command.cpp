@@ -19,6 +19,7 @@
 #include <phri/util/data_paths.hpp>
 #include <phri/util/error.hpp>
 #include "commands.hpp"
+#include "experiment_support.hpp"
 #include "report_writer.hpp"
 
 namespace phri::cli {
@@ -125,6 +126,7 @@ void addScoreRecordedCommand(CLI::App& app) {
   struct Options {
     std::string data, variant = "authors", relevance, out, task, config;
     bool suggest = false;
+    bool chance_held_out = false;
   };
   auto o = std::make_shared<Options>();
   cmd->add_option("--data", o->data, "recorded pushes JSON")->required();
@@ -134,7 +136,11 @@ void addScoreRecordedCommand(CLI::App& app) {
   cmd->add_option("--task", o->task, "task YAML (default: the shipped default task)");
   cmd->add_option("--config", o->config, "inference config YAML (default: the shipped one)");
   cmd->add_flag("--suggest", o->suggest,
-                "also run the misspecification monitor over every run: DIR/suggestions.csv, DIR/candidates.csv");
+                "also run the misspecification monitor over every run: DIR/suggestions.csv, DIR/candidates.csv, and "
+                "DIR/efficiencies.csv (every feature's rho per push, for fit-relevance --efficiencies)");
+  cmd->add_flag("--chance-held-out", o->chance_held_out,
+                "with --suggest: each participant's chance efficiencies fitted on the other participants' pushes "
+                "(leave-one-participant-out), instead of the relevance model's");
   cmd->callback([o] {
     const Task task = loadTask(o->task.empty() ? dataPath("tasks/default.yaml") : o->task);
     InferenceConfig config = loadInferenceConfig(o->config.empty() ? defaultInferenceConfigPath() : o->config);
@@ -264,8 +270,12 @@ void addScoreRecordedCommand(CLI::App& app) {
                         {"prior", filter.prior},
                         {"switch_probability", filter.switch_probability}}},
     };
-    if (o->suggest) summary["misspecification"] = writeSuggestions(suggestForRecordedRuns(data, task, config, rows, config.learner.misspecification),
-                                                                   config.learner.misspecification, o->out);
+    if (o->suggest) {
+      const RecordedSuggestions suggestions =
+          suggestForRecordedRuns(data, task, config, rows, config.learner.misspecification, o->chance_held_out);
+      summary["misspecification"] = writeSuggestions(suggestions, config.learner.misspecification, o->out);
+      writeEfficiencies(recordedEfficiencies(rows, suggestions), o->out + "/efficiencies.csv");
+    }
     std::ofstream(o->out + "/summary.json") << summary.dump(2) << "\n";
     writeScoreReport(o->out, summary);
     std::cout << summary.dump(2) << "\n";
