@@ -118,14 +118,20 @@ phri::misspecification_t toLcm(const MisspecificationVerdict& verdict, int64_t u
   msg.pushes = verdict.pushes;
   msg.pushes_below = verdict.pushes_below;
   msg.evidence_pushes = verdict.evidence_pushes;
+  const auto chance = [&](const std::string& name) {
+    const auto it = verdict.chance.find(name);
+    return it == verdict.chance.end() ? 1.0 : it->second;
+  };
   for (const auto& [name, rho] : verdict.candidate_evidence) {
     msg.candidate_names.push_back(name);
     msg.candidate_evidence.push_back(rho);
+    msg.candidate_chance.push_back(chance(name));
   }
   msg.num_candidates = static_cast<int32_t>(msg.candidate_names.size());
   for (const auto& [name, rho] : verdict.known_evidence) {
     msg.known_names.push_back(name);
     msg.known_evidence.push_back(rho);
+    msg.known_chance.push_back(chance(name));
   }
   msg.num_known = static_cast<int32_t>(msg.known_names.size());
   return msg;
@@ -133,10 +139,14 @@ phri::misspecification_t toLcm(const MisspecificationVerdict& verdict, int64_t u
 
 MisspecificationReport fromLcm(const phri::misspecification_t& msg, const std::string& channel) {
   const std::string where = channel + " after interaction " + std::to_string(msg.interaction_seq);
+  MisspecificationReport report;
+  MisspecificationVerdict& v = report.verdict;
   const auto evidence = [&](int32_t count, const std::vector<std::string>& names, const std::vector<double>& values,
-                            const char* what) {
-    if (count < 0 || names.size() != static_cast<size_t>(count) || values.size() != static_cast<size_t>(count)) {
-      throw InputError(where, fmt::format("num_{} is {} for {} names and {} values", what, count, names.size(), values.size()));
+                            const std::vector<double>& chances, const char* what) {
+    if (count < 0 || names.size() != static_cast<size_t>(count) || values.size() != static_cast<size_t>(count) ||
+        chances.size() != static_cast<size_t>(count)) {
+      throw InputError(where, fmt::format("num_{} is {} for {} names, {} values and {} chances", what, count, names.size(),
+                                          values.size(), chances.size()));
     }
     std::map<std::string, double> out;
     for (size_t i = 0; i < names.size(); ++i) {
@@ -144,14 +154,17 @@ MisspecificationReport fromLcm(const phri::misspecification_t& msg, const std::s
       if (!(values[i] >= 0.0 && values[i] <= 1.0)) {
         throw InputError(where, fmt::format("evidence of '{}' is {}, not in [0, 1]", names[i], values[i]));
       }
-      if (!out.emplace(names[i], values[i]).second) throw InputError(where, fmt::format("'{}' is named twice", names[i]));
+      if (!(chances[i] > 0.0 && chances[i] <= 1.0)) {
+        throw InputError(where, fmt::format("chance efficiency of '{}' is {}, not in (0, 1]", names[i], chances[i]));
+      }
+      if (!out.emplace(names[i], values[i]).second || !v.chance.emplace(names[i], chances[i]).second) {
+        throw InputError(where, fmt::format("'{}' is named twice", names[i]));
+      }
     }
     return out;
   };
-  MisspecificationReport report;
   report.utime = msg.utime;
   report.interaction_seq = msg.interaction_seq;
-  MisspecificationVerdict& v = report.verdict;
   v.alarm = msg.alarm;
   if (msg.suggestion.empty()) throw InputError(where, "no suggestion (a candidate or \"unexplained\")");
   v.suggestion = msg.suggestion;
@@ -163,8 +176,8 @@ MisspecificationReport fromLcm(const phri::misspecification_t& msg, const std::s
   v.pushes = msg.pushes;
   v.pushes_below = msg.pushes_below;
   v.evidence_pushes = msg.evidence_pushes;
-  v.candidate_evidence = evidence(msg.num_candidates, msg.candidate_names, msg.candidate_evidence, "candidates");
-  v.known_evidence = evidence(msg.num_known, msg.known_names, msg.known_evidence, "known");
+  v.candidate_evidence = evidence(msg.num_candidates, msg.candidate_names, msg.candidate_evidence, msg.candidate_chance, "candidates");
+  v.known_evidence = evidence(msg.num_known, msg.known_names, msg.known_evidence, msg.known_chance, "known");
   return report;
 }
 

@@ -155,7 +155,8 @@ OfflineResult runOfflineExperiment(const ExperimentSetup& setup, const OfflineOp
   }
   const std::string fallback = result.model.features.count("table") ? "table" : options.features.front();
   result.model.fallback = result.model.features.at(fallback);
-  result.model.chance_efficiency.rates = fitChanceEfficiency(result.efficiencies, "offline experiment");
+  // A small experiment leaves some features without a rate (they fall back to the largest).
+  result.model.chance_efficiency.rates = fitChanceEfficiency(result.efficiencies, "offline experiment", 20, true);
   return result;
 }
 

@@ -86,7 +86,11 @@ void MisspecificationMonitor::decide() {
   verdict_.alarm = options_.enabled && verdict_.pushes_below >= options_.alarm_after;
   verdict_.candidate_evidence = means(candidate_sums_);
   verdict_.known_evidence = means(known_sums_);
-  const auto above_chance = [&](const std::string& feature, double rho) { return rho / chance_.of(feature); };
+  verdict_.chance.clear();
+  for (const auto* evidence : {&verdict_.candidate_evidence, &verdict_.known_evidence}) {
+    for (const auto& [name, _] : *evidence) verdict_.chance[name] = chance_.of(name);
+  }
+  const auto above_chance = [&](const std::string& feature, double rho) { return rho / verdict_.chance.at(feature); };
   double best_known = 0.0;
   for (const auto& [name, rho] : verdict_.known_evidence) best_known = std::max(best_known, above_chance(name, rho));
   verdict_.suggestion = kUnexplained;

@@ -67,7 +67,7 @@ RelevanceFitResult fitRelevance(const std::vector<RelevanceSample>& samples, con
 }
 
 std::map<std::string, double> fitChanceEfficiency(const std::vector<EfficiencySample>& samples, const std::string& source,
-                                                  int min_samples) {
+                                                  int min_samples, bool skip_sparse) {
   std::map<std::string, std::pair<double, int>> sums;  // Σρ, pushes about another feature
   for (const EfficiencySample& s : samples) {
     if (!(s.rho >= 0.0 && s.rho <= 1.0)) {
@@ -82,6 +82,7 @@ std::map<std::string, double> fitChanceEfficiency(const std::vector<EfficiencySa
   for (const auto& [feature, sum_count] : sums) {
     const auto [sum, count] = sum_count;
     if (count < min_samples) {
+      if (skip_sparse) continue;
       throw InputError(source, "feature '" + feature + "' changed in " + std::to_string(count) +
                                    " pushes about another feature, fewer than the " + std::to_string(min_samples) +
                                    " a chance efficiency needs");

@@ -52,8 +52,9 @@ struct EfficiencySample {
 /// align with every feature more than corrections do), and pushes with ρ = 0 (the feature did
 /// not change: a feature with a small support, as the laptop's, would otherwise get a chance
 /// near 0 and be named for any push that reaches it). Throws InputError naming `source` for a
-/// ρ outside [0, 1] or a feature with fewer than `min_samples` such pushes.
+/// ρ outside [0, 1], and for a feature with fewer than `min_samples` such pushes unless
+/// `skip_sparse` (then that feature has no rate and ChanceEfficiency::of falls back).
 std::map<std::string, double> fitChanceEfficiency(const std::vector<EfficiencySample>& samples, const std::string& source,
-                                                  int min_samples = 20);
+                                                  int min_samples = 20, bool skip_sparse = false);
 
 }  // namespace phri

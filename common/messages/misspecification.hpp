@@ -17,6 +17,9 @@ struct MisspecificationVerdict {
   std::string suggestion;
   std::map<std::string, double> candidate_evidence;  ///< mean ρ per candidate over the evidence pushes
   std::map<std::string, double> known_evidence;      ///< mean ρ per known feature, same pushes
+  /// Chance efficiency (ChanceEfficiency::of) of every feature in the two maps above: the
+  /// suggestion is the candidate with the largest evidence / chance.
+  std::map<std::string, double> chance;
   int pushes_below = 0;       ///< consecutive pushes with every known posterior below alarm_below
   int evidence_pushes = 0;    ///< pushes the evidence is based on
   int pushes = 0;             ///< converged pushes of the task so far

@@ -187,7 +187,8 @@ ViewState::Frames ViewState::onMisspecification(const MisspecificationReport& re
                        {"pushes_below", v.pushes_below},
                        {"evidence_pushes", v.evidence_pushes},
                        {"candidates", v.candidate_evidence},
-                       {"known", v.known_evidence}};
+                       {"known", v.known_evidence},
+                       {"chance", v.chance}};
   return {{{"type", "misspecification"}, {"misspecification", misspecification_}}};
 }
 

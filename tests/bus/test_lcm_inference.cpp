@@ -95,13 +95,19 @@ TEST(LcmInference, CandidatesRoundTripAndBadOnesAreRefused) {
   verdict.suggestion = "human";
   verdict.candidate_evidence = {{"human", 0.8}, {"table", 0.1}};
   verdict.known_evidence = {{"cup", 0.05}};
+  verdict.chance = {{"human", 0.27}, {"table", 0.14}, {"cup", 0.047}};
   const phri::misspecification_t msg = lcmio::toLcm(verdict, 10, 3);
   EXPECT_TRUE(msg.alarm);
   EXPECT_EQ(msg.num_candidates, 2);
   EXPECT_EQ(msg.candidate_names, (std::vector<std::string>{"human", "table"}));
   EXPECT_EQ(msg.candidate_evidence, (std::vector<double>{0.8, 0.1}));
+  EXPECT_EQ(msg.candidate_chance, (std::vector<double>{0.27, 0.14}));
   EXPECT_EQ(msg.num_known, 1);
+  EXPECT_EQ(msg.known_chance, (std::vector<double>{0.047}));
   EXPECT_EQ(msg.interaction_seq, 3);
+  const MisspecificationReport heard = lcmio::fromLcm(msg, "MISSPECIFICATION");
+  EXPECT_EQ(heard.verdict.chance, verdict.chance);
+  EXPECT_EQ(heard.verdict.candidate_evidence, verdict.candidate_evidence);
 }
 
 TEST(ThetaLearnerRelevance, ThetaAndEstimatesCarryBothNumbersThroughLcm) {

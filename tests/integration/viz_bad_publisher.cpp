@@ -111,8 +111,9 @@ int main(int argc, char** argv) {
   m.candidate_evidence[0] = kNan;
   send("MISSPECIFICATION", m);
   m = phri::lcmio::toLcm(verdict, status.utime, 1'000'000);
-  m.candidate_names.push_back("table");  // LCM sends num_candidates entries: both arrays grow
+  m.candidate_names.push_back("table");  // LCM sends num_candidates entries: the arrays grow
   m.candidate_evidence.push_back(0.1);
+  m.candidate_chance.push_back(1.0);
   m.num_candidates = 2;
   send("MISSPECIFICATION", m);
 

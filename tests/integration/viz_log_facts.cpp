@@ -44,7 +44,7 @@ int main(int argc, char** argv) {
     if (!log.verdicts.empty()) {
       const phri::MisspecificationVerdict& v = log.verdicts.back().verdict;
       facts["last_verdict"] = {{"alarm", v.alarm}, {"suggestion", v.suggestion}, {"candidates", v.candidate_evidence},
-                               {"known", v.known_evidence}};
+                               {"known", v.known_evidence}, {"chance", v.chance}};
     }
     std::cout << facts.dump() << "\n";
   } catch (const phri::InputError& e) {

@@ -96,6 +96,8 @@ try {
       `misspecification panel: "${shown.verdict.line}" (log's last verdict: alarm ${verdict.alarm}, ${verdict.suggestion})`);
     for (const [name, rho] of Object.entries({ ...verdict.known, ...verdict.candidates })) {
       check(shown.verdict.evidence[name] === rho.toFixed(3), `evidence of ${name}: ${shown.verdict.evidence[name]} (log: ${rho})`);
+      const ratio = (rho / verdict.chance[name]).toFixed(2);
+      check(shown.verdict.above_chance[name] === ratio, `× chance of ${name}: ${shown.verdict.above_chance[name]} (log: ${ratio})`);
     }
   } else {
     check(false, 'the recorded run has a MISSPECIFICATION verdict to show');

@@ -194,6 +194,7 @@ TEST_F(VizViewState, TheLatestMisspecificationVerdictIsShownUntilTheTimelineRese
   verdict.pushes = verdict.pushes_below = verdict.evidence_pushes = 2;
   verdict.candidate_evidence = {{"table", 0.81}, {"human", 0.12}};
   verdict.known_evidence = {{"cup", 0.04}};
+  verdict.chance = {{"table", 0.14}, {"human", 0.27}, {"cup", 0.047}};
   const MisspecificationReport heard = lcmio::fromLcm(lcmio::toLcm(verdict, 5'000'000, 4), "MISSPECIFICATION");
   const auto frames = state.onMisspecification(heard);
   ASSERT_EQ(frames.size(), 1u);
@@ -204,6 +205,7 @@ TEST_F(VizViewState, TheLatestMisspecificationVerdictIsShownUntilTheTimelineRese
   EXPECT_EQ(shown["interaction_seq"], 4);
   EXPECT_EQ(shown["candidates"]["table"], 0.81);
   EXPECT_EQ(shown["known"]["cup"], 0.04);
+  EXPECT_EQ(shown["chance"]["human"], 0.27);  // the page weighs each evidence against it
   EXPECT_EQ(state.snapshot()["misspecification"], shown);
   state.onArmStatus(at(10'000'000));
   bool reset = false;  // an older timeline (a replay started again), once the gate follows it
@@ -242,6 +244,10 @@ TEST(VizInput, BadMessagesAreRefusedBeforeTheState) {
   bad.candidate_evidence[0] = std::nan("");
   test::expectInputError([&] { lcmio::fromLcm(bad, "MISSPECIFICATION"); }, "MISSPECIFICATION", "evidence of 'table' is nan");
   bad = good;
+  bad.candidate_chance[0] = 0.0;
+  test::expectInputError([&] { lcmio::fromLcm(bad, "MISSPECIFICATION"); }, "MISSPECIFICATION",
+                         "chance efficiency of 'table' is 0, not in (0, 1]");
+  bad = good;
   bad.num_candidates = 3;
   test::expectInputError([&] { lcmio::fromLcm(bad, "MISSPECIFICATION"); }, "MISSPECIFICATION", "num_candidates is 3");
   bad = good;
@@ -253,6 +259,7 @@ TEST(VizInput, BadMessagesAreRefusedBeforeTheState) {
   bad = good;
   bad.candidate_names.push_back("table");
   bad.candidate_evidence.push_back(0.1);
+  bad.candidate_chance.push_back(1.0);
   bad.num_candidates = 2;
   test::expectInputError([&] { lcmio::fromLcm(bad, "MISSPECIFICATION"); }, "MISSPECIFICATION", "named twice");
 }

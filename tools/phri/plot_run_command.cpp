@@ -59,7 +59,8 @@ nlohmann::json runSeries(const RunLog& run, const Task& task, const TorqueMonito
   for (const MisspecificationReport& m : run.verdicts) {
     verdicts.push_back({{"t", sec(m.utime)}, {"interaction_seq", m.interaction_seq}, {"alarm", m.verdict.alarm},
                         {"suggestion", m.verdict.suggestion}, {"candidate_evidence", m.verdict.candidate_evidence},
-                        {"known_evidence", m.verdict.known_evidence}, {"evidence_pushes", m.verdict.evidence_pushes}});
+                        {"known_evidence", m.verdict.known_evidence}, {"chance", m.verdict.chance},
+                        {"evidence_pushes", m.verdict.evidence_pushes}});
   }
   std::map<int64_t, nlohmann::json> pushes;  // by seq: start, end, where the feature frame was
   for (const InteractionEvent& e : run.interactions) {

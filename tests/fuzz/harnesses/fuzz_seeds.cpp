@@ -116,6 +116,7 @@ int main(int argc, char** argv) {
   verdict.pushes = verdict.pushes_below = verdict.evidence_pushes = 1;
   verdict.candidate_evidence = {{"cup", 0.7}, {"human", 0.2}};
   verdict.known_evidence = {{"table", 0.1}};
+  verdict.chance = {{"cup", 0.05}, {"human", 0.27}, {"table", 0.14}};
   writeMessage(messages, "misspecification", lcmio::toLcm(verdict, 2000000, 1));
   feature_accept_t accept;
   accept.utime = 4000000;

@@ -48,13 +48,17 @@ export class Panels {
     this.drawVerdict();
   }
 
-  /// The verdict as the panel shows it: {line, suggested, evidence: {feature: text}}.
+  /// The verdict as the panel shows it: {line, suggested, evidence: {feature: text},
+  /// above_chance: {feature: text}}.
   verdictShown() {
-    const evidence = {};
-    for (const row of this.evidenceTable.rows) evidence[row.dataset.feature] = row.cells[2].textContent;
+    const evidence = {}, aboveChance = {};
+    for (const row of this.evidenceTable.rows) {
+      evidence[row.dataset.feature] = row.cells[2].textContent;
+      aboveChance[row.dataset.feature] = row.cells[3].textContent;
+    }
     const suggested = this.evidenceTable.querySelector('tr.suggested');
     return { line: this.verdictLine.textContent, alarm: this.verdictLine.classList.contains('alarm'),
-      suggested: suggested ? suggested.dataset.feature : null, evidence };
+      suggested: suggested ? suggested.dataset.feature : null, evidence, above_chance: aboveChance };
   }
 
   setHealth(entry) {
@@ -89,16 +93,20 @@ export class Panels {
       ? `ALARM: no known feature explains the last ${v.pushes_below} push(es); ` +
         (v.suggestion === 'unexplained' ? 'no candidate explains them' : `suggested: ${v.suggestion}`) + ` (${pushes})`
       : `no alarm (${pushes}; suggestion if raised: ${v.suggestion})`;
-    const rows = [...Object.entries(v.known).map(([f, e]) => [f, 'known', e]),
-      ...Object.entries(v.candidates).map(([f, e]) => [f, 'candidate', e])];
-    rows.sort((a, b) => b[2] - a[2]);
-    for (const [feature, kind, evidence] of rows) {
+    // Ranked as the monitor ranks them: each share of the pushes over the share the feature takes
+    // of any push by chance (1 when the relevance model has no chance efficiencies).
+    const aboveChance = (f, e) => e / ((v.chance ?? {})[f] ?? 1);
+    const rows = [...Object.entries(v.known).map(([f, e]) => [f, 'known', e, aboveChance(f, e)]),
+      ...Object.entries(v.candidates).map(([f, e]) => [f, 'candidate', e, aboveChance(f, e)])];
+    rows.sort((a, b) => b[3] - a[3]);
+    for (const [feature, kind, evidence, ratio] of rows) {
       const row = this.evidenceTable.insertRow();
       row.dataset.feature = feature;
       if (kind === 'candidate' && feature === v.suggestion) row.className = 'suggested';
       cell(row, feature);
       cell(row, kind);
       cell(row, fmt(evidence, 3), 'num');
+      cell(row, fmt(ratio, 2), 'num');
     }
   }
 
