@@ -83,8 +83,14 @@ class ThetaLearnerService {
     const phri::misspecification_t out = lcmio::toLcm(verdict, utime, interaction_seq);
     lcm_.publish(config_.channels("MISSPECIFICATION"), &out);
     if (verdict.alarm && !alarmed_) {
-      spdlog::warn("misspecification: no known feature explains the last {} push(es); suggested feature: {}",
-                   verdict.pushes_below, verdict.suggestion);
+      const auto evidence = verdict.candidate_evidence.find(verdict.suggestion);
+      const std::string why = evidence == verdict.candidate_evidence.end()
+                                  ? std::string()
+                                  : fmt::format(" ({:.2f} of the pushes, {:.1f} × its chance {:.2f})", evidence->second,
+                                                evidence->second / verdict.chance.at(verdict.suggestion),
+                                                verdict.chance.at(verdict.suggestion));
+      spdlog::warn("misspecification: no known feature explains the last {} push(es); suggested feature: {}{}",
+                   verdict.pushes_below, verdict.suggestion, why);
     } else if (!verdict.alarm && alarmed_) {
       spdlog::info("misspecification alarm cleared at push {} of the task: a known feature explains the pushes again",
                    verdict.pushes);
