@@ -158,6 +158,10 @@ void bindInference(py::module_& m) {
                                return d;
                              },
                              "pooled fits per feature: {relevant: (df, scale), irrelevant: (df, scale)}")
+      .def_property_readonly(
+          "chance_efficiency", [](const RelevanceModel& r) { return r.chance_efficiency.rates; },
+          "per feature, the mean share ‖u*‖²/‖u_H‖² of pushes about other features that changed it "
+          "(docs/misspecification.md); empty when the file has none")
       .def(
           "probability_relevant",
           [](const RelevanceModel& r, const std::string& feature, const py::array_t<double, py::array::c_style | py::array::forcecast>& beta,

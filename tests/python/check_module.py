@@ -3,6 +3,7 @@
 Usage: check_module.py PREFIX TASK TRAJECTORY PUSH_TIME PUSH INFER_JSON ROBOT Q FK_JSON
 """
 import json
+import os
 import sys
 
 import numpy as np
@@ -93,6 +94,10 @@ if not (p[0] < 0.5 < p[1]):
     problems.append(f"the fitted model does not separate β̂ = 0.05 (P = {p[0]}) from β̂ = 20 (P = {p[1]})")
 if report["table"]["relevant"]["samples"] != 60:
     problems.append(f"fit report: {report['table']['relevant']}")
+shipped = phri.RelevanceModel.load(os.path.join(os.environ["PHRI_DATA_DIR"], "config/relevance.yaml"))  # the install tree's
+chance = shipped.chance_efficiency
+if not (set(chance) >= {"table", "cup", "human"} and all(0.0 < c <= 1.0 for c in chance.values())):
+    problems.append(f"the shipped model's chance efficiencies: {chance}")
 
 if problems:
     print("FAIL:\n  " + "\n  ".join(problems))
