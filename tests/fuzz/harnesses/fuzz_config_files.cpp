@@ -1,4 +1,4 @@
-// Every service's config file and phri-launch's stack file (common/config/): each input is
+// Every service's config file, the relevance model file and phri-launch's stack file (common/config/): each input is
 // written to a file beside the shipped configs (so the files it names resolve as theirs do)
 // and loaded by every reader in turn, then with a `--set KEY=VALUE` override taken from its
 // first line over the shipped planner config. Bad input may only end in an InputError.
@@ -22,6 +22,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   expectOnlyInputError([&] { phri::loadBetaEstimatorServiceConfig(path); });
   expectOnlyInputError([&] { phri::loadThetaLearnerServiceConfig(path); });
   expectOnlyInputError([&] { phri::loadInferenceConfig(path); });
+  expectOnlyInputError([&] { phri::RelevanceModel::load(path); });  // the model file inference.yaml names
   expectOnlyInputError([&] { phri::loadBridgeServiceConfig(path); });
   expectOnlyInputError([&] { phri::loadPeople(path); });
   expectOnlyInputError([&] { phri::loadStack(path); });
