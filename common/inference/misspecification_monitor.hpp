@@ -17,15 +17,15 @@
 ///    feature i has been below `alarm_below` for the last `alarm_after` converged pushes of
 ///    the task.
 ///  - Suggestion: of the candidates whose mean ρ over the task's first `evidence_pushes`
-///    converged pushes is at least `explain_min`, the one whose mean is the most above its
-///    chance efficiency c_f (the mean ρ_f of pushes about other features that changed f, fitted with the
-///    relevance model: ChanceEfficiency), by the ratio ρ̄_f / c_f; "unexplained" when there is
-///    none, or its ratio is not above every known feature's (a candidate must explain the
-///    pushes better than what the robot already knows). Without c_f (a model that has none,
-///    c = 1) this is the largest mean ρ. Why the ratio: a feature whose gradient lies along the
-///    directions people push in anyway (on the JACO, the distance from the base) takes a large
-///    share of every push; on the pilot's real pushes the raw ρ named it in 14 of 36 table
-///    corrections.
+///    converged pushes is at least `explain_min`, the one with the largest ratio ρ̄_f / c_f to
+///    its chance efficiency c_f (the mean ρ_f of pushes about other features that changed f,
+///    fitted with the relevance model: ChanceEfficiency); "unexplained" when there is none, or
+///    its ratio is not above every known feature's (a candidate must explain the pushes better
+///    than what the robot already knows). Without c_f (a model that has none, c = 1) this is
+///    the largest mean ρ. Why the ratio: a feature whose gradient lies along the directions
+///    people push in anyway (on the JACO, the distance from the base) takes a large share of
+///    every push; on the pilot's real pushes the largest ρ̄ named it in 9 of 36 table
+///    corrections, the ratio in none.
 /// Both are re-evaluated after every push, so the suggestion can change while the alarm stands.
 /// docs/misspecification.md has the thresholds' derivation from the pilot pushes.
 
