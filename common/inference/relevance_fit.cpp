@@ -89,6 +89,9 @@ std::map<std::string, double> fitChanceEfficiency(const std::vector<EfficiencySa
     }
     chance[feature] = sum / count;
   }
+  if (chance.empty() && !skip_sparse) {
+    throw InputError(source, "has no pushes: no chance efficiency to fit");
+  }
   return chance;
 }
 

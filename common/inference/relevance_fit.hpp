@@ -53,7 +53,8 @@ struct EfficiencySample {
 /// not change: a feature with a small support, as the laptop's, would otherwise get a chance
 /// near 0 and be named for any push that reaches it). Throws InputError naming `source` for a
 /// ρ outside [0, 1], and for a feature with fewer than `min_samples` such pushes unless
-/// `skip_sparse` (then that feature has no rate and ChanceEfficiency::of falls back).
+/// `skip_sparse` (then that feature has no rate and ChanceEfficiency::of falls back), and for
+/// no samples at all.
 std::map<std::string, double> fitChanceEfficiency(const std::vector<EfficiencySample>& samples, const std::string& source,
                                                   int min_samples = 20, bool skip_sparse = false);
 

@@ -85,6 +85,8 @@ TEST(ChanceEfficiency, IsTheMeanShareOfPushesAboutOtherFeaturesThatChangedIt) {
   samples.back().rho = 0.3;  // cup: one push about another feature, too few
   EXPECT_NE(test::errorOf([&] { fitChanceEfficiency(samples, "efficiencies.csv"); }).find("'cup' changed in 1"), std::string::npos);
   EXPECT_EQ(fitChanceEfficiency(samples, "efficiencies.csv", 20, true).count("cup"), 0u);  // skipped, the rest fitted
+  EXPECT_NE(test::errorOf([&] { fitChanceEfficiency({}, "efficiencies.csv"); }).find("no chance efficiency to fit"),
+            std::string::npos);
   const std::string table = "variant: authors\nfeatures:\n  table:\n    relevant: {df: 2, scale: 1}\n    irrelevant: {df: 1, scale: 0.1}\n";
   for (const char* bad : {"chance_efficiency:\n  table: 0\n", "chance_efficiency:\n  table: 1.5\n", "chance_efficiency:\n  table: .nan\n",
                           "chance_efficiency: 0.2\n"}) {

@@ -120,6 +120,46 @@ TEST(ScoreRecorded, OneFeatureRunsAreSummarisedFromTheirSecondPush) {
   EXPECT_NEAR(table["mean_p_sequential"].get<double>(), 0.5 * (sequential[0] + sequential[1]), 1e-12);
 }
 
+// --suggest: the monitor over every run, its files, and the report's section on it.
+TEST(ScoreRecorded, SuggestWritesEachRunsVerdictEveryFeaturesShareAndTheReportsAlarmSection) {
+  const Task task = loadTask(test::defaultTask());
+  Eigen::VectorXd u(7);
+  u << 4.0, -5.0, 2.0, 1.0, -0.5, 0.3, 0.1;
+  json relevant = record(task, u, 9, {"table"}, "table"), irrelevant = record(task, u, 9, {"coffee"}, "table");
+  relevant["run"] = "knows_table";
+  irrelevant["run"] = "knows_cup";
+  irrelevant["participant"] = 1;
+  test::TempDir dir;
+  const std::string data = dir.file("pushes.json", json{{"pushes", {relevant, irrelevant}}}.dump());
+  const std::string out = dir.path("scored");
+  const auto result = test::runCli("score-recorded --data " + data + " --out " + out + " --suggest");
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  const auto lines = [](const std::string& path) {
+    std::ifstream in(path);
+    std::vector<std::string> all;
+    for (std::string line; std::getline(in, line);) all.push_back(line);
+    return all;
+  };
+  const std::vector<std::string> suggestions = lines(out + "/suggestions.csv");
+  ASSERT_EQ(suggestions.size(), 3u);  // header and one row per run
+  EXPECT_EQ(suggestions[0], "participant,run,known,corrected,pushes_used,alarm,suggested,evidence,first_alarm_push");
+  // Every learnable task feature's share of each push: the known one and the four candidates.
+  const std::vector<std::string> efficiencies = lines(out + "/efficiencies.csv");
+  ASSERT_EQ(efficiencies.size(), 11u) << efficiencies.size();
+  EXPECT_EQ(efficiencies[0], "push,feature,corrected,rho");
+  const json summary = json::parse(result.out)["misspecification"];
+  EXPECT_EQ(summary["relevant_runs"], 1);
+  EXPECT_EQ(summary["irrelevant"]["table"]["runs"], 1);
+  EXPECT_NEAR(summary["chance_efficiency"]["origin"].get<double>(), 0.243, 1e-3);  // the shipped model's
+  std::ifstream report(out + "/report.md");
+  const std::string text((std::istreambuf_iterator<char>(report)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("## Misspecification alarm"), std::string::npos);
+  EXPECT_NE(text.find("False alarms on runs whose correction was relevant: "), std::string::npos);
+  // One push of the other participant is too few to fit each participant's chance efficiencies on.
+  test::expectOneLineError(test::runCli("score-recorded --data " + data + " --out " + out + " --suggest --chance-held-out"),
+                           "a chance efficiency needs");
+}
+
 TEST(ScoreRecorded, NotAPushFileIsAOneLineError) {
   test::TempDir dir;
   const auto result = test::runCli("score-recorded --data " + dir.file("x.json", "{\"runs\": []}") + " --out " + dir.path("o"));

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <set>
 #include <sstream>
 
 #include <phri/formats/trajectory_file.hpp>
@@ -43,6 +44,54 @@ bool runReportScript(const std::string& name, const std::string& arguments) {
   }
   return true;
 }
+
+namespace {
+
+/// score-recorded --suggest: the alarm's false-alarm rate, its rate per corrected feature and
+/// the confusion table of what it named (the summary's "misspecification").
+void writeMisspecificationSection(std::ostringstream& md, const nlohmann::json& m) {
+  const auto& o = m["options"];
+  md << "## Misspecification alarm\n\n"
+     << "The monitor over each run (docs/misspecification.md): alarm when every known feature's posterior stays below "
+     << o["alarm_below"] << " for " << o["alarm_after"] << " push(es); the suggestion is the candidate whose mean share of "
+     << "the first " << o["evidence_pushes"] << " pushes (at least " << o["explain_min"] << ") is the most above its chance "
+     << "efficiency. Chance efficiencies: ";
+  if (m["chance_efficiency"].is_string()) {
+    md << m["chance_efficiency"].get<std::string>();
+  } else if (m["chance_efficiency"].empty()) {
+    md << "none in the model (the largest share is named)";
+  } else {
+    std::string sep;
+    for (const auto& [feature, rate] : m["chance_efficiency"].items()) {
+      md << sep << feature << " " << fixed(rate.get<double>(), 3);
+      sep = ", ";
+    }
+  }
+  const int relevant = m["relevant_runs"].get<int>(), false_alarms = m["false_alarms"].get<int>();
+  md << ".\n\nFalse alarms on runs whose correction was relevant: " << false_alarms << " of " << relevant;
+  if (relevant > 0) md << " (" << fixed(100.0 * false_alarms / relevant, 1) << " %)";
+  md << ".\n\n| corrected (not known) | runs | alarms | within 3 pushes |\n|---|---|---|---|\n";
+  for (const auto& [corrected, c] : m["irrelevant"].items()) {
+    md << "| " << corrected << " | " << c["runs"] << " | " << c["alarms"] << " | " << c["alarms_within_3"] << " |\n";
+  }
+  std::set<std::string> named;
+  for (const auto& [_, row] : m["confusion_alarmed"].items()) {
+    for (const auto& [suggested, __] : row.items()) named.insert(suggested);
+  }
+  md << "\nWhat the alarmed runs named (rows: what the person corrected):\n\n| corrected |";
+  for (const auto& n : named) md << " " << n << " |";
+  md << "\n|---|";
+  for (size_t i = 0; i < named.size(); ++i) md << "---|";
+  md << "\n";
+  for (const auto& [corrected, row] : m["confusion_alarmed"].items()) {
+    md << "| " << corrected << " |";
+    for (const auto& n : named) md << " " << (row.contains(n) ? std::to_string(row[n].get<int>()) : std::string("–")) << " |";
+    md << "\n";
+  }
+  md << "\n";
+}
+
+}  // namespace
 
 void writeScoreReport(const std::string& dir, const nlohmann::json& s) {
   const bool plots = runReportScript("plot_scores.py", "'" + dir + "'");
@@ -97,6 +146,7 @@ void writeScoreReport(const std::string& dir, const nlohmann::json& s) {
       md << "\n";
     }
   }
+  if (s.contains("misspecification")) writeMisspecificationSection(md, s["misspecification"]);
   if (plots) {
     md << "## Plots\n\n"
        << "![per-push vs sequential ROC](roc_sequential.png)\n\n"

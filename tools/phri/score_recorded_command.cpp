@@ -274,6 +274,9 @@ void addScoreRecordedCommand(CLI::App& app) {
       const RecordedSuggestions suggestions =
           suggestForRecordedRuns(data, task, config, rows, config.learner.misspecification, o->chance_held_out);
       summary["misspecification"] = writeSuggestions(suggestions, config.learner.misspecification, o->out);
+      summary["misspecification"]["chance_efficiency"] =
+          o->chance_held_out ? nlohmann::json("each participant's, fitted on the other participants' pushes")
+                             : nlohmann::json(config.relevance.chance_efficiency.rates);
       writeEfficiencies(recordedEfficiencies(rows, suggestions), o->out + "/efficiencies.csv");
     }
     std::ofstream(o->out + "/summary.json") << summary.dump(2) << "\n";
