@@ -18,6 +18,15 @@ Trajectory recordedPlan(const RecordedPush& push, const Task& task) {
   return plan;
 }
 
+/// A scored row as the monitor sees a known feature's estimate: its ‖u*‖² and solver outcome.
+FeatureEstimate scoredEstimate(const ScoredFeature& row) {
+  FeatureEstimate f;
+  f.name = row.feature;
+  f.u_star_norm2 = row.u_star_norm2;
+  f.correction.status = row.status;
+  return f;
+}
+
 }  // namespace
 
 std::vector<ScoredFeature> scoreRecordedPushes(const RecordedPushFile& data, const Task& task,
@@ -91,6 +100,7 @@ RecordedSuggestions suggestForRecordedRuns(const RecordedPushFile& data, const T
   std::map<std::vector<std::string>, BetaEstimator> estimators;  // candidates, per hypothesis space
   std::map<int, std::vector<FeatureEstimate>> candidates_of;      // by push
   std::map<int, const RecordedPush*> push_of;
+  std::vector<EfficiencySample> candidate_efficiencies;
   for (const RecordedPush& push : data.pushes) {
     push_of[push.index] = &push;
     auto it = estimators.find(push.known);
@@ -105,19 +115,28 @@ RecordedSuggestions suggestForRecordedRuns(const RecordedPushFile& data, const T
     const PushEstimate estimate = it->second.estimateWithWindow(plan, push.window_start, push.u_h);
     for (const FeatureEstimate& f : estimate.features) {
       out.candidates.push_back({push.index, f.name, f.status(), f.usable() ? f.u_star_norm2 / estimate.u_h_norm2 : 0.0});
+      if (const auto rho = pushEfficiency(f, estimate.u_h_norm2)) {
+        candidate_efficiencies.push_back({push.index, f.name, push.corrected, *rho});
+      }
     }
     candidates_of[push.index] = estimate.features;
   }
+  // Every feature's share of every push: the known ones' (rows) first, then the candidates'.
+  for (const ScoredFeature& row : rows) {
+    if (const auto rho = pushEfficiency(scoredEstimate(row), row.u_h_norm2)) {
+      out.efficiencies.push_back({row.push, row.feature, row.corrected, *rho});
+    }
+  }
+  out.efficiencies.insert(out.efficiencies.end(), candidate_efficiencies.begin(), candidate_efficiencies.end());
   // The known features' rows of each push, runs in order, pushes in index order.
   std::map<std::pair<int, std::string>, std::map<int, std::vector<const ScoredFeature*>>> runs;
   for (const ScoredFeature& row : rows) runs[{row.participant, row.run}][row.push].push_back(&row);
   std::map<int, ChanceEfficiency> held_out;  // by participant
   if (hold_out_participant) {
-    const std::vector<EfficiencySample> all_pushes = recordedEfficiencies(rows, out);
     for (const auto& [key, _] : runs) {
       if (held_out.count(key.first)) continue;
       std::vector<EfficiencySample> others;
-      for (const EfficiencySample& s : all_pushes) {
+      for (const EfficiencySample& s : out.efficiencies) {
         if (push_of.at(s.push)->participant != key.first) others.push_back(s);
       }
       held_out[key.first].rates = fitChanceEfficiency(others, "recorded pushes without participant " + std::to_string(key.first));
@@ -137,11 +156,7 @@ RecordedSuggestions suggestForRecordedRuns(const RecordedPushFile& data, const T
       double u_h_norm2 = 0.0;
       for (const ScoredFeature* row : features) {
         posteriors[row->feature] = row->p_relevant_sequential;
-        FeatureEstimate f;
-        f.name = row->feature;
-        f.u_star_norm2 = row->u_star_norm2;
-        f.correction.status = row->status;
-        known.push_back(f);
+        known.push_back(scoredEstimate(*row));
         u_h_norm2 = row->u_h_norm2;
       }
       ++run.pushes;
@@ -151,25 +166,6 @@ RecordedSuggestions suggestForRecordedRuns(const RecordedPushFile& data, const T
     }
     run.verdict = monitor.verdict();
     out.runs.push_back(std::move(run));
-  }
-  return out;
-}
-
-std::vector<EfficiencySample> recordedEfficiencies(const std::vector<ScoredFeature>& rows, const RecordedSuggestions& suggestions) {
-  std::vector<EfficiencySample> out;
-  std::map<int, std::string> corrected_of;
-  for (const ScoredFeature& row : rows) {
-    corrected_of[row.push] = row.corrected;
-    FeatureEstimate f;
-    f.name = row.feature;
-    f.u_star_norm2 = row.u_star_norm2;
-    f.correction.status = row.status;
-    if (const auto rho = pushEfficiency(f, row.u_h_norm2)) out.push_back({row.push, row.feature, row.corrected, *rho});
-  }
-  for (const CandidateEvidence& c : suggestions.candidates) {
-    if (c.status == CorrectionStatus::kNotConverged || c.status == CorrectionStatus::kNoPush) continue;
-    const auto corrected = corrected_of.find(c.push);
-    if (corrected != corrected_of.end()) out.push_back({c.push, c.feature, corrected->second, c.rho});
   }
   return out;
 }

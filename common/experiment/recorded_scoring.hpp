@@ -70,6 +70,10 @@ struct RunSuggestion {
 struct RecordedSuggestions {
   std::vector<CandidateEvidence> candidates;  ///< per push and candidate, file order
   std::vector<RunSuggestion> runs;            ///< per run, in (participant, run) order
+  /// Every push's efficiency ρ (pushEfficiency) for every feature, known and candidate, with
+  /// what the person corrected: fitChanceEfficiency's samples. A feature whose u* did not
+  /// converge in a push is left out for it.
+  std::vector<EfficiencySample> efficiencies;
 };
 
 /// Runs the misspecification monitor over every recorded run: candidates are the task's
@@ -82,10 +86,5 @@ struct RecordedSuggestions {
 RecordedSuggestions suggestForRecordedRuns(const RecordedPushFile& data, const Task& task, const InferenceConfig& config,
                                            const std::vector<ScoredFeature>& rows, const MisspecificationOptions& options,
                                            bool hold_out_participant = false);
-
-/// Every scored push's efficiency ρ for every feature, known (`rows`) and candidate
-/// (`suggestions`), with what the person corrected: the samples of fitChanceEfficiency.
-/// Pushes whose u* did not converge for a feature are left out for it.
-std::vector<EfficiencySample> recordedEfficiencies(const std::vector<ScoredFeature>& rows, const RecordedSuggestions& suggestions);
 
 }  // namespace phri

@@ -96,8 +96,9 @@ void MisspecificationMonitor::decide() {
   verdict_.suggestion = kUnexplained;
   double best = best_known;
   for (const auto& [name, rho] : verdict_.candidate_evidence) {
-    if (rho >= options_.explain_min && above_chance(name, rho) > best) {
-      best = above_chance(name, rho);
+    const double ratio = above_chance(name, rho);
+    if (rho >= options_.explain_min && ratio > best) {
+      best = ratio;
       verdict_.suggestion = name;
     }
   }

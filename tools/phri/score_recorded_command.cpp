@@ -277,7 +277,7 @@ void addScoreRecordedCommand(CLI::App& app) {
       summary["misspecification"]["chance_efficiency"] =
           o->chance_held_out ? nlohmann::json("each participant's, fitted on the other participants' pushes")
                              : nlohmann::json(config.relevance.chance_efficiency.rates);
-      writeEfficiencies(recordedEfficiencies(rows, suggestions), o->out + "/efficiencies.csv");
+      writeEfficiencies(suggestions.efficiencies, o->out + "/efficiencies.csv");
     }
     std::ofstream(o->out + "/summary.json") << summary.dump(2) << "\n";
     writeScoreReport(o->out, summary);
