@@ -9,8 +9,10 @@
 //                      [--qp-presolve on,off] [--qp-warm-start off,on] [--spacing-invariant on,off]
 //                      [--budgets 0,2] [--substep-windows 0,0.01,all] [--stop-fractions 1e-3,3e-3]
 //                      [--trust-boxes 0.1,0.2] [--warm-trust-boxes 0.02,0.05]
-// Every combination of the listed linear solvers, Ipopt timings, presolves, QP warm starts, replan budgets (ms)
-// and sub-step row windows (m) is a variant; the variants take turns on each problem, side by side in one run.
+//                      [--trust-expands 1.5,2] [--trust-shrinks 0.1,0.3] [--check-distances 0.08,0.15]
+// Every combination of the listed values (linear solvers, Ipopt timings, presolves, QP warm
+// starts, replan budgets in ms, sub-step row windows in m, trust-region and check-distance
+// settings) is a variant; the variants take turns on each problem, side by side in one run.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -344,6 +346,12 @@ int main(int argc, char** argv) {
       numberAxis("trust box", next(), " rad", [](Variant& v, double box) { v.options.trust_box = box; });
     } else if (arg == "--warm-trust-boxes") {
       numberAxis("warm trust box", next(), " rad", [](Variant& v, double box) { v.options.warm_trust_box = box; });
+    } else if (arg == "--trust-expands") {
+      numberAxis("trust expand", next(), "", [](Variant& v, double f) { v.options.trust_expand = f; });
+    } else if (arg == "--check-distances") {
+      numberAxis("check distance", next(), " m", [](Variant& v, double m) { v.options.check_distance = m; });
+    } else if (arg == "--trust-shrinks") {
+      numberAxis("trust shrink", next(), "", [](Variant& v, double f) { v.options.trust_shrink = f; });
     } else if (arg == "--stop-fractions") {
       numberAxis("min_approx_improve_frac", next(), "", [](Variant& v, double f) { v.options.min_approx_improve_frac = f; });
     } else if (arg == "--substep-windows") {
@@ -354,7 +362,8 @@ int main(int argc, char** argv) {
                    " [--qp-warm-start off,on]"
                    " [--spacing-invariant on,off] [--budgets 0,2]"
                    " [--substep-windows 0,0.01,all] [--stop-fractions 1e-3,3e-3]"
-                   " [--trust-boxes 0.1,0.2] [--warm-trust-boxes 0.02,0.05]\n";
+                   " [--trust-boxes 0.1,0.2] [--warm-trust-boxes 0.02,0.05]"
+                   " [--trust-expands 1.5,2] [--trust-shrinks 0.1,0.3] [--check-distances 0.08,0.15]\n";
       return 2;
     }
   }
