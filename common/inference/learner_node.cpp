@@ -39,6 +39,27 @@ Eigen::VectorXd readProbabilities(const nlohmann::json& json, const char* key, s
   return out;
 }
 
+nlohmann::json toJson(const MisspecificationEvidence& e) {
+  return {{"pushes", e.pushes},
+          {"pushes_below", e.pushes_below},
+          {"evidence_pushes", e.evidence_pushes},
+          {"known_sums", e.known_sums},
+          {"candidate_sums", e.candidate_sums},
+          {"candidate_changes", e.candidate_changes}};
+}
+
+/// Its shape only: MisspecificationMonitor::restore checks that it could have come from a monitor.
+MisspecificationEvidence evidenceFromJson(const nlohmann::json& json) {
+  MisspecificationEvidence e;
+  e.pushes = json.at("pushes").get<int>();
+  e.pushes_below = json.at("pushes_below").get<int>();
+  e.evidence_pushes = json.at("evidence_pushes").get<int>();
+  e.known_sums = json.at("known_sums").get<decltype(e.known_sums)>();
+  e.candidate_sums = json.at("candidate_sums").get<decltype(e.candidate_sums)>();
+  e.candidate_changes = json.at("candidate_changes").get<decltype(e.candidate_changes)>();
+  return e;
+}
+
 }  // namespace
 
 std::string thetaStateText(const ThetaState& state) {
@@ -54,7 +75,8 @@ std::string thetaStateText(const ThetaState& state) {
                                {"task_goal", toVector(state.task_goal)},
                                {"task_id", state.task_id},
                                {"task_utime", state.task_utime},
-                               {"pending_task", state.pending_task ? toJson(*state.pending_task) : nlohmann::json()}};
+                               {"pending_task", state.pending_task ? toJson(*state.pending_task) : nlohmann::json()},
+                               {"misspecification", toJson(state.misspecification)}};
   return json.dump(1) + "\n";
 }
 
@@ -97,6 +119,7 @@ ThetaState loadThetaState(const std::string& path) {
       const int dof = pending.contains("goal_joints") ? static_cast<int>(pending.at("goal_joints").size()) : 0;
       state.pending_task = taskSwitchFromJson(pending, dof, path + ": pending_task");
     }
+    if (json.contains("misspecification")) state.misspecification = evidenceFromJson(json.at("misspecification"));
     return state;
   } catch (const nlohmann::json::exception& e) {
     throw InputError(path, std::string("malformed θ̂ state (") + e.what() + ")");
@@ -116,6 +139,7 @@ ThetaLearnerNode::ThetaLearnerNode(ThetaLearner learner, std::string state_path,
   syncRelevance();
   const std::optional<ThetaState> saved = file_.load<ThetaState>([&](const std::string& path) {
     ThetaState s = loadThetaState(path);
+    MisspecificationMonitor(monitor_).restore(s.misspecification, path);  // or the file is not used
     if (s.task_id >= 0) {  // a switched task's features (onTask), whatever was configured
       ThetaLearner trial(s.features, s.theta, learner_.config());
       trial.filter().restore(s.relevance_log_odds, path);
@@ -138,6 +162,7 @@ ThetaLearnerNode::ThetaLearnerNode(ThetaLearner learner, std::string state_path,
     for (size_t i = learner_.featureNames().size(); i < saved->features.size(); ++i) learner_.addFeature(saved->features[i], 0.0);
     learner_.setTheta(saved->theta);
     learner_.filter().restore(saved->relevance_log_odds, file_.path());
+    monitor_.restore(saved->misspecification, file_.path());
     state_ = *saved;
     state_.method = learner_.config().method;
     state_.relevance_mode = learner_.config().relevance.mode;
@@ -172,6 +197,7 @@ bool ThetaLearnerNode::adopt(const ThetaState& heard) {
   state_.task_id = mine.task_id;
   state_.task_utime = mine.task_utime;
   state_.pending_task = mine.pending_task;
+  state_.misspecification = mine.misspecification;
   state_.relevance_mode = learner_.config().relevance.mode;
   if (state_.p_relevant.size() != state_.theta.size()) state_.p_relevant = Eigen::VectorXd::Constant(state_.theta.size(), std::nan(""));
   syncRelevance();
@@ -195,6 +221,7 @@ ThetaState ThetaLearnerNode::acceptFeature(const std::string& feature) {
   ++state_.seq;
   syncRelevance();
   monitor_.reset();
+  state_.misspecification = monitor_.evidence();
   file_.save(thetaStateText(state_));
   return state_;
 }
@@ -237,6 +264,7 @@ void ThetaLearnerNode::startTask(const TaskSwitch& task) {
   state_.pending_task.reset();
   syncRelevance();
   monitor_.reset();
+  state_.misspecification = monitor_.evidence();
 }
 
 ThetaLearnerNode::Result ThetaLearnerNode::onEstimate(const BetaReport& report) {
@@ -294,6 +322,7 @@ ThetaLearnerNode::Result ThetaLearnerNode::onEstimate(const BetaReport& report) 
   const MisspecificationVerdict& verdict =
       monitor_.update(posteriors, report.estimate.u_h_norm2, report.estimate.features, report.estimate.candidates);
   if (verdict.pushes > counted) result.verdict = verdict;
+  state_.misspecification = monitor_.evidence();
   state_.interaction_seq = report.interaction_seq;
   state_.utime = report.utime;
   if (result.update.changed()) {

@@ -1,6 +1,7 @@
 #include <phri/inference/misspecification_monitor.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <utility>
 
 #include <phri/util/error.hpp>
@@ -49,10 +50,32 @@ MisspecificationMonitor::MisspecificationMonitor(MisspecificationOptions options
 }
 
 void MisspecificationMonitor::reset() {
-  known_sums_.clear();
-  candidate_sums_.clear();
-  candidate_changes_.clear();
+  evidence_ = MisspecificationEvidence{};
   verdict_ = MisspecificationVerdict{};
+}
+
+void MisspecificationMonitor::restore(MisspecificationEvidence evidence, const std::string& where) {
+  const MisspecificationEvidence& e = evidence;
+  const auto fail = [&](const std::string& what) { throw InputError(where, "misspecification evidence: " + what); };
+  if (e.pushes < 0 || e.pushes_below < 0 || e.evidence_pushes < 0) fail("a negative push count");
+  if (e.pushes_below > e.pushes || e.evidence_pushes > e.pushes) {
+    fail("more pushes below the threshold or as evidence than pushes counted");
+  }
+  for (const auto* sums : {&e.known_sums, &e.candidate_sums}) {
+    for (const auto& [name, s] : *sums) {
+      if (s.second < 1 || s.second > e.evidence_pushes) fail("'" + name + "' summed over more pushes than the evidence's, or none");
+      if (!(s.first >= 0.0 && s.first <= s.second)) fail("'" + name + "' has a share outside [0, 1] per push");
+    }
+  }
+  for (const auto& [name, changes] : e.candidate_changes) {
+    if (static_cast<int>(changes.size()) > e.pushes) fail("'" + name + "' has more changes than pushes counted");
+    for (double change : changes) {
+      if (!std::isfinite(change)) fail("'" + name + "' has a non-finite ΔΦ");
+    }
+  }
+  evidence_ = std::move(evidence);
+  verdict_ = MisspecificationVerdict{};
+  if (evidence_.pushes > 0) decide();
 }
 
 const MisspecificationVerdict& MisspecificationMonitor::update(const std::map<std::string, double>& known_posteriors,
@@ -60,32 +83,36 @@ const MisspecificationVerdict& MisspecificationMonitor::update(const std::map<st
                                                                const std::vector<FeatureEstimate>& candidates) {
   const bool counted = u_h_norm2 > 0.0 && std::any_of(known.begin(), known.end(), [](const FeatureEstimate& f) { return f.usable(); });
   if (!counted) return verdict_;
-  ++verdict_.pushes;
+  MisspecificationEvidence& e = evidence_;
+  ++e.pushes;
   const bool all_below = !known_posteriors.empty() &&
                          std::all_of(known_posteriors.begin(), known_posteriors.end(),
                                      [&](const auto& p) { return p.second < options_.alarm_below; });
-  verdict_.pushes_below = all_below ? verdict_.pushes_below + 1 : 0;
+  e.pushes_below = all_below ? e.pushes_below + 1 : 0;
   for (const FeatureEstimate& f : candidates) {
-    if (pushEfficiency(f, u_h_norm2)) candidate_changes_[f.name].push_back(f.delta_phi);
+    if (pushEfficiency(f, u_h_norm2)) e.candidate_changes[f.name].push_back(f.delta_phi);
   }
-  if (verdict_.evidence_pushes < options_.evidence_pushes) {
-    accumulate(known_sums_, known, u_h_norm2);
-    accumulate(candidate_sums_, candidates, u_h_norm2);
-    ++verdict_.evidence_pushes;
+  if (e.evidence_pushes < options_.evidence_pushes) {
+    accumulate(e.known_sums, known, u_h_norm2);
+    accumulate(e.candidate_sums, candidates, u_h_norm2);
+    ++e.evidence_pushes;
   }
   decide();
   return verdict_;
 }
 
 std::vector<double> MisspecificationMonitor::candidateChanges(const std::string& candidate) const {
-  const auto it = candidate_changes_.find(candidate);
-  return it == candidate_changes_.end() ? std::vector<double>{} : it->second;
+  const auto it = evidence_.candidate_changes.find(candidate);
+  return it == evidence_.candidate_changes.end() ? std::vector<double>{} : it->second;
 }
 
 void MisspecificationMonitor::decide() {
+  verdict_.pushes = evidence_.pushes;
+  verdict_.pushes_below = evidence_.pushes_below;
+  verdict_.evidence_pushes = evidence_.evidence_pushes;
   verdict_.alarm = options_.enabled && verdict_.pushes_below >= options_.alarm_after;
-  verdict_.candidate_evidence = means(candidate_sums_);
-  verdict_.known_evidence = means(known_sums_);
+  verdict_.candidate_evidence = means(evidence_.candidate_sums);
+  verdict_.known_evidence = means(evidence_.known_sums);
   verdict_.chance.clear();
   for (const auto* evidence : {&verdict_.candidate_evidence, &verdict_.known_evidence}) {
     for (const auto& [name, _] : *evidence) verdict_.chance[name] = chance_.of(name);

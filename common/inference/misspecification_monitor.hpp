@@ -90,13 +90,19 @@ class MisspecificationMonitor {
   std::vector<double> candidateChanges(const std::string& candidate) const;
   const MisspecificationOptions& options() const { return options_; }
 
+  /// The task's evidence so far, to persist; restore() resumes it and the verdict it gives.
+  const MisspecificationEvidence& evidence() const { return evidence_; }
+  /// Throws InputError naming `where` and what is wrong when `evidence` cannot have come from a
+  /// monitor (a count out of order, a share outside [0, 1] per push, a non-finite ΔΦ); the
+  /// monitor is then unchanged.
+  void restore(MisspecificationEvidence evidence, const std::string& where);
+
  private:
   void decide();
 
   MisspecificationOptions options_;
   ChanceEfficiency chance_;
-  std::map<std::string, std::pair<double, int>> known_sums_, candidate_sums_;  // Σρ, pushes
-  std::map<std::string, std::vector<double>> candidate_changes_;                // ΔΦ per push
+  MisspecificationEvidence evidence_;
   MisspecificationVerdict verdict_;
 };
 

@@ -6,8 +6,23 @@
 #include <cstdint>
 #include <map>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace phri {
+
+/// What the monitor has gathered within the task (MisspecificationMonitor::evidence): the
+/// θ-learner persists it with θ̂, so a restarted learner judges the task's pushes as one that
+/// kept running would. Not published.
+struct MisspecificationEvidence {
+  /// Σρ and the pushes summed, per feature, over the task's evidence pushes.
+  std::map<std::string, std::pair<double, int>> known_sums, candidate_sums;
+  /// ΔΦ of each candidate in every counted push of the task, in push order.
+  std::map<std::string, std::vector<double>> candidate_changes;
+  int pushes = 0;           ///< converged pushes of the task so far
+  int pushes_below = 0;     ///< the last of them in a row with every known posterior below alarm_below
+  int evidence_pushes = 0;  ///< pushes summed in the sums above
+};
 
 /// The monitor's verdict after a push.
 struct MisspecificationVerdict {

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include <phri/messages/misspecification.hpp>
 #include <phri/messages/task_switch.hpp>
 
 namespace phri {
@@ -51,6 +52,9 @@ struct ThetaState {
   /// A TASK heard and not yet started: it starts at the first push on a plan to its goal
   /// (ThetaLearnerNode::onTask). Persisted, not published.
   std::optional<TaskSwitch> pending_task;
+  /// The misspecification monitor's evidence within the task (empty: none yet, or an old state
+  /// file). Persisted, not published.
+  MisspecificationEvidence misspecification;
 };
 
 }  // namespace phri

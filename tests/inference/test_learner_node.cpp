@@ -106,6 +106,10 @@ TEST(ThetaLearnerNode, AnUnusableStateFileIsSetAsideNotFatal) {
       {"other features", R"({"utime": 5, "seq": 2, "interaction_seq": 3, "features": ["cup"], "theta": [0.25], "method": "adaptive"})"},
       {"bad relevance", R"({"utime": 5, "seq": 2, "interaction_seq": 3, "features": ["table", "cup"], "theta": [0.1, 0.2],
                             "method": "adaptive", "p_sequential": [1.5, 0.5]})"},
+      {"bad misspecification evidence", R"({"utime": 5, "seq": 2, "interaction_seq": 3, "features": ["table", "cup"],
+                            "theta": [0.1, 0.2], "method": "adaptive", "misspecification": {"pushes": 1,
+                            "pushes_below": 4, "evidence_pushes": 1, "known_sums": {}, "candidate_sums": {},
+                            "candidate_changes": {}}})"},
   };
   for (const auto& [what, text] : cases) {
     SCOPED_TRACE(what);

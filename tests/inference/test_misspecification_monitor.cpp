@@ -3,6 +3,8 @@
 // gradients through the production estimator.
 #include <gtest/gtest.h>
 
+#include <functional>
+#include <optional>
 #include <random>
 
 #include <phri/inference/learner_node.hpp>
@@ -184,6 +186,66 @@ TEST_F(MonitorTest, APushWithNothingConvergedChangesNothing) {
   EXPECT_EQ(monitor.verdict().pushes_below, before.pushes_below);
 }
 
+void expectSameVerdict(const MisspecificationVerdict& a, const MisspecificationVerdict& b) {
+  EXPECT_EQ(a.alarm, b.alarm);
+  EXPECT_EQ(a.suggestion, b.suggestion);
+  EXPECT_EQ(a.candidate_evidence, b.candidate_evidence);
+  EXPECT_EQ(a.known_evidence, b.known_evidence);
+  EXPECT_EQ(a.chance, b.chance);
+  EXPECT_EQ(a.pushes, b.pushes);
+  EXPECT_EQ(a.pushes_below, b.pushes_below);
+  EXPECT_EQ(a.evidence_pushes, b.evidence_pushes);
+}
+
+// What a restarted θ-learner resumes: the same verdict now, and the same after the next push.
+TEST_F(MonitorTest, RestoredEvidenceGivesTheSameVerdictNowAndAfterTheNextPush) {
+  MisspecificationOptions options;
+  options.alarm_after = 3;
+  MisspecificationMonitor running(options);
+  RelevanceFilter filter(fx_.config.learner.relevance);
+  feed(running, filter, alongFeature("table", 8.0));
+  feed(running, filter, alongFeature("table", 9.0));
+  ASSERT_FALSE(running.verdict().alarm);
+
+  MisspecificationMonitor restarted(options);
+  restarted.restore(running.evidence(), "theta.json");
+  expectSameVerdict(restarted.verdict(), running.verdict());
+  EXPECT_EQ(restarted.candidateChanges("table"), running.candidateChanges("table"));
+  RelevanceFilter filter_copy = filter;
+  feed(running, filter, alongFeature("table", 10.0));
+  feed(restarted, filter_copy, alongFeature("table", 10.0));
+  ASSERT_TRUE(running.verdict().alarm);  // the third push in a row: counted across the restart
+  expectSameVerdict(restarted.verdict(), running.verdict());
+
+  MisspecificationMonitor fresh(options);
+  fresh.restore(MisspecificationEvidence{}, "theta.json");
+  expectSameVerdict(fresh.verdict(), MisspecificationVerdict{});  // nothing yet: no suggestion either
+}
+
+TEST_F(MonitorTest, EvidenceNoMonitorCouldHaveGatheredIsRefusedByWhatIsWrong) {
+  MisspecificationMonitor monitor;
+  RelevanceFilter filter(fx_.config.learner.relevance);
+  feed(monitor, filter, alongFeature("table"));
+  const MisspecificationVerdict before = monitor.verdict();
+  const MisspecificationEvidence good = monitor.evidence();
+  const auto refused = [&](const std::string& what, const std::function<void(MisspecificationEvidence&)>& spoil) {
+    SCOPED_TRACE(what);
+    MisspecificationEvidence bad = good;
+    spoil(bad);
+    const std::string error = test::errorOf([&] { monitor.restore(bad, "theta.json"); });
+    EXPECT_NE(error.find("theta.json"), std::string::npos) << error;
+    EXPECT_NE(error.find(what), std::string::npos) << error;
+    expectSameVerdict(monitor.verdict(), before);  // unchanged
+  };
+  refused("negative push count", [](auto& e) { e.pushes = -1; });
+  refused("more pushes below the threshold", [](auto& e) { e.pushes_below = e.pushes + 1; });
+  refused("'table' summed over more pushes", [](auto& e) { e.candidate_sums["table"].second = e.evidence_pushes + 1; });
+  refused("'cup' has a share outside [0, 1]", [](auto& e) { e.known_sums["cup"].first = 1.5; });
+  refused("'table' has a share outside [0, 1]", [](auto& e) { e.candidate_sums["table"].first = std::nan(""); });
+  refused("'table' has a non-finite ΔΦ", [](auto& e) { e.candidate_changes["table"][0] = INFINITY; });
+  refused("'laptop' has more changes", [](auto& e) { e.candidate_changes["laptop"] = {0.0, 0.0}; });
+}
+
 TEST(MisspecificationOptions, OutOfRangeOptionsAreRefusedByName) {
   MisspecificationOptions options;
   options.alarm_after = 0;
@@ -228,6 +290,47 @@ TEST(LearnerMonitor, TaskBoundaryResetsTheMonitorAndAcceptedFeaturesPersist) {
   EXPECT_TRUE(restarted.resumed());
   EXPECT_EQ(restarted.state().features, (std::vector<std::string>{"table", "cup"}));
   EXPECT_EQ(restarted.learner().featureNames(), (std::vector<std::string>{"table", "cup"}));
+}
+
+// The θ-learner killed between two pushes of a task: restarted from its state file, it names
+// the same feature after the task's next push as one that kept running, and an accepted
+// feature is learned from the pushes before the restart too.
+TEST(LearnerMonitor, ARestartedLearnerJudgesTheTasksPushesAsOneThatKeptRunning) {
+  test::TempDir dir;
+  const std::string path = dir.path("theta.json");
+  LearnerConfig config = test::sequentialConfig();
+  config.misspecification.alarm_after = 2;
+  const auto push = [](int64_t utime, double table_change) {
+    BetaReport r;
+    r.utime = r.interaction_seq = utime;
+    r.estimate.goal = test::kGoalA;
+    r.estimate.u_h_norm2 = 16.0;
+    r.estimate.features = {test::feature("cup", 0.0, -5.0, CorrectionStatus::kConverged)};
+    FeatureEstimate table = test::feature("table", table_change, 0.0, CorrectionStatus::kConverged);
+    table.u_star_norm2 = 12.0;
+    r.estimate.candidates = {table};
+    return r;
+  };
+  ThetaLearnerNode running(ThetaLearner({"cup"}, Eigen::VectorXd::Zero(1), config), "");
+  std::optional<MisspecificationVerdict> before_restart;
+  {
+    ThetaLearnerNode killed(ThetaLearner({"cup"}, Eigen::VectorXd::Zero(1), config), path);
+    running.onEstimate(push(1000, -0.10));
+    before_restart = killed.onEstimate(push(1000, -0.10)).verdict;
+  }
+  ASSERT_TRUE(before_restart);
+  EXPECT_FALSE(before_restart->alarm);  // one push below: alarm_after is 2
+  ThetaLearnerNode restarted(ThetaLearner({"cup"}, Eigen::VectorXd::Zero(1), config), path);
+  ASSERT_TRUE(restarted.resumed());
+  expectSameVerdict(restarted.monitor().verdict(), *before_restart);
+  const auto kept_running = running.onEstimate(push(2000, -0.05)).verdict;
+  const auto after_restart = restarted.onEstimate(push(2000, -0.05)).verdict;
+  ASSERT_TRUE(kept_running && after_restart);
+  EXPECT_TRUE(after_restart->alarm);
+  EXPECT_EQ(after_restart->suggestion, "table");
+  expectSameVerdict(*after_restart, *kept_running);
+  EXPECT_EQ(restarted.acceptFeature("table").theta, running.acceptFeature("table").theta);
+  EXPECT_GT(restarted.state().theta[1], 0.0);  // both pushes lowered the hand, one before the restart
 }
 
 // Accepting a feature confirms that the task's pushes were about it: its θ̂ is learned from

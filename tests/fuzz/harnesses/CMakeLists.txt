@@ -16,7 +16,7 @@ phri_add_fuzzer(config_files phri_config phri_formats)
 phri_add_fuzzer(urdf phri_robot)
 phri_add_fuzzer(trajectory_file phri_formats)
 phri_add_fuzzer(recorded_pushes phri_formats)
-phri_add_fuzzer(state_files phri_inference phri_planning phri_formats)
+phri_add_fuzzer(state_files phri_config phri_inference phri_planning phri_formats)
 
 # The seeds that are not repository files (encoded messages, written JSON): run_fuzzer.sh runs it.
 add_executable(fuzz_seeds fuzz_seeds.cpp)
