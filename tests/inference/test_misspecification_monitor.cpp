@@ -292,6 +292,20 @@ TEST(LearnerMonitor, TaskBoundaryResetsTheMonitorAndAcceptedFeaturesPersist) {
   EXPECT_EQ(restarted.learner().featureNames(), (std::vector<std::string>{"table", "cup"}));
 }
 
+/// A push the known cup cannot explain (log-likelihood ratio −5) that moved the table
+/// feature by `table_change`, at ρ_table = 0.75.
+BetaReport tablePushOnACupRobot(int64_t utime, double table_change) {
+  BetaReport r;
+  r.utime = r.interaction_seq = utime;
+  r.estimate.goal = test::kGoalA;
+  r.estimate.u_h_norm2 = 16.0;
+  r.estimate.features = {test::feature("cup", 0.0, -5.0, CorrectionStatus::kConverged)};
+  FeatureEstimate table = test::feature("table", table_change, 0.0, CorrectionStatus::kConverged);
+  table.u_star_norm2 = 12.0;
+  r.estimate.candidates = {table};
+  return r;
+}
+
 // The θ-learner killed between two pushes of a task: restarted from its state file, it names
 // the same feature after the task's next push as one that kept running, and an accepted
 // feature is learned from the pushes before the restart too.
@@ -300,17 +314,7 @@ TEST(LearnerMonitor, ARestartedLearnerJudgesTheTasksPushesAsOneThatKeptRunning) 
   const std::string path = dir.path("theta.json");
   LearnerConfig config = test::sequentialConfig();
   config.misspecification.alarm_after = 2;
-  const auto push = [](int64_t utime, double table_change) {
-    BetaReport r;
-    r.utime = r.interaction_seq = utime;
-    r.estimate.goal = test::kGoalA;
-    r.estimate.u_h_norm2 = 16.0;
-    r.estimate.features = {test::feature("cup", 0.0, -5.0, CorrectionStatus::kConverged)};
-    FeatureEstimate table = test::feature("table", table_change, 0.0, CorrectionStatus::kConverged);
-    table.u_star_norm2 = 12.0;
-    r.estimate.candidates = {table};
-    return r;
-  };
+  const auto push = tablePushOnACupRobot;
   ThetaLearnerNode running(ThetaLearner({"cup"}, Eigen::VectorXd::Zero(1), config), "");
   std::optional<MisspecificationVerdict> before_restart;
   {
@@ -340,17 +344,7 @@ TEST(LearnerMonitor, AnAcceptedFeatureIsLearnedFromTheTasksPushesSoFar) {
   ThetaLearnerNode node(ThetaLearner({"cup"}, Eigen::VectorXd::Zero(1), config), "");
   const std::vector<double> table_changes = {-0.10, -0.05};
   int64_t utime = 1000;
-  for (double change : table_changes) {
-    BetaReport r;
-    r.utime = r.interaction_seq = utime += 1000;
-    r.estimate.goal = test::kGoalA;
-    r.estimate.u_h_norm2 = 16.0;
-    r.estimate.features = {test::feature("cup", 0.0, -5.0, CorrectionStatus::kConverged)};
-    FeatureEstimate table = test::feature("table", change, 0.0, CorrectionStatus::kConverged);
-    table.u_star_norm2 = 12.0;
-    r.estimate.candidates = {table};
-    ASSERT_TRUE(node.onEstimate(r).verdict);
-  }
+  for (double change : table_changes) ASSERT_TRUE(node.onEstimate(tablePushOnACupRobot(utime += 1000, change)).verdict);
   ASSERT_TRUE(node.monitor().verdict().alarm);
   ASSERT_EQ(node.monitor().verdict().suggestion, "table");
   const double alpha = config.gains.at("table").alpha;
