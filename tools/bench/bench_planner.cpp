@@ -293,6 +293,32 @@ std::vector<bool> onOffList(const std::string& text) {
   return values;
 }
 
+/// The planner options a variant axis can take numbers for: flag, label in the tables, unit.
+struct NumberOption {
+  const char* flag;
+  const char* label;
+  const char* unit;
+  double phri::PlannerOptions::*member;
+};
+
+const NumberOption* numberOption(const std::string& flag) {
+  using O = phri::PlannerOptions;
+  static const NumberOption options[] = {
+      {"--budgets", "budget", " ms", &O::replan_budget_ms},
+      {"--trust-boxes", "trust box", " rad", &O::trust_box},
+      {"--warm-trust-boxes", "warm trust box", " rad", &O::warm_trust_box},
+      {"--trust-expands", "trust expand", "", &O::trust_expand},
+      {"--trust-shrinks", "trust shrink", "", &O::trust_shrink},
+      {"--check-distances", "check distance", " m", &O::check_distance},
+      {"--stop-fractions", "min_approx_improve_frac", "", &O::min_approx_improve_frac},
+      {"--substep-windows", "sub-step window", " m", &O::substep_row_window},
+  };
+  for (const NumberOption& option : options) {
+    if (flag == option.flag) return &option;
+  }
+  return nullptr;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -339,23 +365,9 @@ int main(int argc, char** argv) {
     } else if (arg == "--spacing-invariant") {
       onOffAxis("spacing-invariant cost", next(), [](Variant& v, bool on) { v.options.spacing_invariant_cost = on; });
 
-    } else if (arg == "--budgets") {
-      numberAxis("budget", next(), " ms", [](Variant& v, double ms) { v.options.replan_budget_ms = ms; });
-
-    } else if (arg == "--trust-boxes") {
-      numberAxis("trust box", next(), " rad", [](Variant& v, double box) { v.options.trust_box = box; });
-    } else if (arg == "--warm-trust-boxes") {
-      numberAxis("warm trust box", next(), " rad", [](Variant& v, double box) { v.options.warm_trust_box = box; });
-    } else if (arg == "--trust-expands") {
-      numberAxis("trust expand", next(), "", [](Variant& v, double f) { v.options.trust_expand = f; });
-    } else if (arg == "--check-distances") {
-      numberAxis("check distance", next(), " m", [](Variant& v, double m) { v.options.check_distance = m; });
-    } else if (arg == "--trust-shrinks") {
-      numberAxis("trust shrink", next(), "", [](Variant& v, double f) { v.options.trust_shrink = f; });
-    } else if (arg == "--stop-fractions") {
-      numberAxis("min_approx_improve_frac", next(), "", [](Variant& v, double f) { v.options.min_approx_improve_frac = f; });
-    } else if (arg == "--substep-windows") {
-      numberAxis("sub-step window", next(), " m", [](Variant& v, double m) { v.options.substep_row_window = m; });
+    } else if (const NumberOption* option = numberOption(arg)) {
+      numberAxis(option->label, next(), option->unit,
+                 [member = option->member](Variant& v, double value) { v.options.*member = value; });
     } else {
       std::cerr << "usage: phri_bench_planner [--seed N] [--problems N] [--across N] [--mode sqp|nlp] [--inits N]"
                    " [--scaling] [--linear-solvers ma27,mumps] [--ipopt-timing off,on] [--qp-presolve on,off]"
