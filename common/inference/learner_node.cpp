@@ -45,7 +45,7 @@ nlohmann::json toJson(const MisspecificationEvidence& e) {
           {"evidence_pushes", e.evidence_pushes},
           {"known_sums", e.known_sums},
           {"candidate_sums", e.candidate_sums},
-          {"candidate_changes", e.candidate_changes}};
+          {"candidate_theta", e.candidate_theta}};
 }
 
 /// Its shape only: MisspecificationMonitor::restore checks that it could have come from a monitor.
@@ -56,7 +56,7 @@ MisspecificationEvidence evidenceFromJson(const nlohmann::json& json) {
   e.evidence_pushes = json.at("evidence_pushes").get<int>();
   e.known_sums = json.at("known_sums").get<decltype(e.known_sums)>();
   e.candidate_sums = json.at("candidate_sums").get<decltype(e.candidate_sums)>();
-  e.candidate_changes = json.at("candidate_changes").get<decltype(e.candidate_changes)>();
+  e.candidate_theta = json.at("candidate_theta").get<decltype(e.candidate_theta)>();
   return e;
 }
 
@@ -129,7 +129,7 @@ ThetaState loadThetaState(const std::string& path) {
 ThetaLearnerNode::ThetaLearnerNode(ThetaLearner learner, std::string state_path, ChanceEfficiency chance)
     : learner_(std::move(learner)),
       configured_(learner_),
-      monitor_(learner_.config().misspecification, std::move(chance)),
+      monitor_(learner_.config().misspecification, std::move(chance), learner_.config().gains),
       file_(std::move(state_path)) {
   state_.features = learner_.featureNames();
   state_.theta = learner_.theta();
@@ -171,6 +171,11 @@ ThetaLearnerNode::ThetaLearnerNode(ThetaLearner learner, std::string state_path,
   }
 }
 
+std::optional<std::string> ThetaLearnerNode::persist(const std::function<void()>& meanwhile) {
+  // Without a file the text would be thrown away: in-process experiments run many pushes.
+  return file_.save(file_.enabled() ? thetaStateText(state_) : std::string(), meanwhile);
+}
+
 void ThetaLearnerNode::syncRelevance() {
   state_.relevance_log_odds = learner_.filter().logOdds();
   state_.p_sequential.resize(static_cast<Eigen::Index>(state_.features.size()));
@@ -201,19 +206,14 @@ bool ThetaLearnerNode::adopt(const ThetaState& heard) {
   state_.relevance_mode = learner_.config().relevance.mode;
   if (state_.p_relevant.size() != state_.theta.size()) state_.p_relevant = Eigen::VectorXd::Constant(state_.theta.size(), std::nan(""));
   syncRelevance();
-  file_.save(thetaStateText(state_));
+  persist();
   return true;
 }
 
 ThetaState ThetaLearnerNode::acceptFeature(const std::string& feature) {
   // Accepting the feature confirms that the task's pushes so far were about it: they are
   // learned as relevant ones (eq. 13 with P(r = 1) = 1 is eq. 14), from θ̂ = 0.
-  double theta = 0.0;
-  const auto gains = learner_.config().gains.find(feature);
-  if (gains != learner_.config().gains.end()) {
-    for (double delta_phi : monitor_.candidateChanges(feature)) theta = fixedUpdate(theta, delta_phi, gains->second).theta;
-  }
-  learner_.addFeature(feature, theta);
+  learner_.addFeature(feature, monitor_.thetaIfAccepted(feature));
   state_.features = learner_.featureNames();
   state_.theta = learner_.theta();
   state_.p_relevant.conservativeResize(state_.theta.size());
@@ -222,7 +222,7 @@ ThetaState ThetaLearnerNode::acceptFeature(const std::string& feature) {
   syncRelevance();
   monitor_.reset();
   state_.misspecification = monitor_.evidence();
-  file_.save(thetaStateText(state_));
+  persist();
   return state_;
 }
 
@@ -238,7 +238,7 @@ bool ThetaLearnerNode::onTask(const TaskSwitch& task) {
   if (task.task_id <= state_.task_id || (state_.pending_task && state_.pending_task->task_id == task.task_id)) return false;
   if (!task.known.empty()) ThetaLearner(task.known, task.initial_theta, learner_.config());  // throws without gains
   state_.pending_task = task;
-  file_.save(thetaStateText(state_));
+  persist();
   return true;
 }
 
@@ -273,7 +273,7 @@ ThetaLearnerNode::Result ThetaLearnerNode::onEstimate(const BetaReport& report) 
   if (state_.pending_task && startsPendingTask(report)) {
     startTask(*state_.pending_task);
     result.started_task = state_.task_id;
-    result.save_error = file_.save(thetaStateText(state_));  // also when this push is dropped below
+    result.save_error = persist();  // also when this push is dropped below
   }
   if (state_.task_id >= 0) {
     if (report.utime <= state_.task_utime) {
@@ -333,7 +333,7 @@ ThetaLearnerNode::Result ThetaLearnerNode::onEstimate(const BetaReport& report) 
   // Persist even without a change: a restart must not apply this interaction again.
   std::function<void()> send;
   if (result.changed && theta_sink_) send = [&] { theta_sink_(state_); };
-  result.save_error = file_.save(thetaStateText(state_), send);
+  result.save_error = persist(send);
   return result;
 }
 

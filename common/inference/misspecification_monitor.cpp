@@ -44,8 +44,9 @@ std::optional<double> pushEfficiency(const FeatureEstimate& f, double u_h_norm2)
   return std::nullopt;
 }
 
-MisspecificationMonitor::MisspecificationMonitor(MisspecificationOptions options, ChanceEfficiency chance)
-    : options_(options), chance_(std::move(chance)) {
+MisspecificationMonitor::MisspecificationMonitor(MisspecificationOptions options, ChanceEfficiency chance,
+                                                 std::map<std::string, LearningGains> gains)
+    : options_(options), chance_(std::move(chance)), gains_(std::move(gains)) {
   schema::check(options_, "misspecification monitor");
 }
 
@@ -67,11 +68,11 @@ void MisspecificationMonitor::restore(MisspecificationEvidence evidence, const s
       if (!(s.first >= 0.0 && s.first <= s.second)) fail("'" + name + "' has a share outside [0, 1] per push");
     }
   }
-  for (const auto& [name, changes] : e.candidate_changes) {
-    if (static_cast<int>(changes.size()) > e.pushes) fail("'" + name + "' has more changes than pushes counted");
-    for (double change : changes) {
-      if (!std::isfinite(change)) fail("'" + name + "' has a non-finite ΔΦ");
-    }
+  for (const auto& [name, theta] : e.candidate_theta) {
+    if (!std::isfinite(theta)) fail("'" + name + "' has a non-finite θ");
+    const auto gains = gains_.find(name);
+    if (gains == gains_.end()) fail("'" + name + "' has a θ but no learning gains");
+    if (std::abs(theta) > gains->second.cap) fail("'" + name + "' has a θ beyond its cap");
   }
   evidence_ = std::move(evidence);
   verdict_ = MisspecificationVerdict{};
@@ -90,7 +91,10 @@ const MisspecificationVerdict& MisspecificationMonitor::update(const std::map<st
                                      [&](const auto& p) { return p.second < options_.alarm_below; });
   e.pushes_below = all_below ? e.pushes_below + 1 : 0;
   for (const FeatureEstimate& f : candidates) {
-    if (pushEfficiency(f, u_h_norm2)) e.candidate_changes[f.name].push_back(f.delta_phi);
+    const auto gains = gains_.find(f.name);
+    if (gains == gains_.end() || !pushEfficiency(f, u_h_norm2)) continue;
+    double& theta = e.candidate_theta[f.name];
+    theta = fixedUpdate(theta, f.delta_phi, gains->second).theta;
   }
   if (e.evidence_pushes < options_.evidence_pushes) {
     accumulate(e.known_sums, known, u_h_norm2);
@@ -101,9 +105,9 @@ const MisspecificationVerdict& MisspecificationMonitor::update(const std::map<st
   return verdict_;
 }
 
-std::vector<double> MisspecificationMonitor::candidateChanges(const std::string& candidate) const {
-  const auto it = evidence_.candidate_changes.find(candidate);
-  return it == evidence_.candidate_changes.end() ? std::vector<double>{} : it->second;
+double MisspecificationMonitor::thetaIfAccepted(const std::string& candidate) const {
+  const auto it = evidence_.candidate_theta.find(candidate);
+  return it == evidence_.candidate_theta.end() ? 0.0 : it->second;
 }
 
 void MisspecificationMonitor::decide() {

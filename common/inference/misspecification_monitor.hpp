@@ -36,6 +36,7 @@
 
 #include <phri/messages/beta_estimate.hpp>
 #include <phri/inference/relevance_model.hpp>
+#include <phri/inference/theta_update.hpp>
 #include <phri/messages/misspecification.hpp>
 #include <phri/util/schema.hpp>
 
@@ -69,9 +70,11 @@ class MisspecificationMonitor {
  public:
   static constexpr const char* kUnexplained = "unexplained";
 
-  /// `chance`: the chance efficiency of each feature (RelevanceModel::chance_efficiency).
+  /// `chance`: the chance efficiency of each feature (RelevanceModel::chance_efficiency);
+  /// `gains`: the learning gains of the candidates that can be accepted (thetaIfAccepted).
   /// Throws InputError naming the option when one is out of range.
-  explicit MisspecificationMonitor(MisspecificationOptions options = {}, ChanceEfficiency chance = {});
+  explicit MisspecificationMonitor(MisspecificationOptions options = {}, ChanceEfficiency chance = {},
+                                   std::map<std::string, LearningGains> gains = {});
 
   /// A new task: no pushes, no alarm.
   void reset();
@@ -85,16 +88,17 @@ class MisspecificationMonitor {
                                         const std::vector<FeatureEstimate>& candidates);
 
   const MisspecificationVerdict& verdict() const { return verdict_; }
-  /// ΔΦ of `candidate` in each counted push of the task whose solve converged (or found no
-  /// change), in push order: what an accepted candidate is learned from (ThetaLearnerNode).
-  std::vector<double> candidateChanges(const std::string& candidate) const;
+  /// θ of `candidate` learned from 0 by eq. 14 (fixedUpdate, with its gains) over the ΔΦ of
+  /// each counted push of the task whose solve converged or found no change, in push order:
+  /// where an accepted candidate starts (ThetaLearnerNode). 0 without gains or pushes.
+  double thetaIfAccepted(const std::string& candidate) const;
   const MisspecificationOptions& options() const { return options_; }
 
   /// The task's evidence so far, to persist; restore() resumes it and the verdict it gives.
   const MisspecificationEvidence& evidence() const { return evidence_; }
   /// Throws InputError naming `where` and what is wrong when `evidence` cannot have come from a
-  /// monitor (a count out of order, a share outside [0, 1] per push, a non-finite ΔΦ); the
-  /// monitor is then unchanged.
+  /// monitor (a count out of order, a share outside [0, 1] per push, a θ that is not finite or
+  /// beyond its gains' cap); the monitor is then unchanged.
   void restore(MisspecificationEvidence evidence, const std::string& where);
 
  private:
@@ -102,6 +106,7 @@ class MisspecificationMonitor {
 
   MisspecificationOptions options_;
   ChanceEfficiency chance_;
+  std::map<std::string, LearningGains> gains_;
   MisspecificationEvidence evidence_;
   MisspecificationVerdict verdict_;
 };

@@ -7,7 +7,6 @@
 #include <map>
 #include <string>
 #include <utility>
-#include <vector>
 
 namespace phri {
 
@@ -17,8 +16,11 @@ namespace phri {
 struct MisspecificationEvidence {
   /// Σρ and the pushes summed, per feature, over the task's evidence pushes.
   std::map<std::string, std::pair<double, int>> known_sums, candidate_sums;
-  /// ΔΦ of each candidate in every counted push of the task, in push order.
-  std::map<std::string, std::vector<double>> candidate_changes;
+  /// θ of each candidate that has learning gains, learned from 0 by eq. 14 over the task's
+  /// counted pushes as if it had been known and every push relevant: where an accepted
+  /// candidate starts (ThetaLearnerNode::acceptFeature). One number per candidate, however
+  /// long the task.
+  std::map<std::string, double> candidate_theta;
   int pushes = 0;           ///< converged pushes of the task so far
   int pushes_below = 0;     ///< the last of them in a row with every known posterior below alarm_below
   int evidence_pushes = 0;  ///< pushes summed in the sums above

@@ -109,7 +109,7 @@ TEST(ThetaLearnerNode, AnUnusableStateFileIsSetAsideNotFatal) {
       {"bad misspecification evidence", R"({"utime": 5, "seq": 2, "interaction_seq": 3, "features": ["table", "cup"],
                             "theta": [0.1, 0.2], "method": "adaptive", "misspecification": {"pushes": 1,
                             "pushes_below": 4, "evidence_pushes": 1, "known_sums": {}, "candidate_sums": {},
-                            "candidate_changes": {}}})"},
+                            "candidate_theta": {}}})"},
   };
   for (const auto& [what, text] : cases) {
     SCOPED_TRACE(what);

@@ -157,28 +157,40 @@ TEST_F(MonitorTest, ResetStartsATaskAfresh) {
   EXPECT_TRUE(monitor.verdict().candidate_evidence.empty());
 }
 
-TEST_F(MonitorTest, ItKeepsEachCountedPushsChangeOfEveryCandidateUntilTheTaskEnds) {
-  MisspecificationMonitor monitor;
-  RelevanceFilter filter(fx_.config.learner.relevance);
-  std::vector<double> expected;
+// Eq. 14 over the task's pushes, each clipped to the cap as the learner's own updates are.
+TEST_F(MonitorTest, ItLearnsEachCandidateWithGainsFromTheTasksPushesUntilTheTaskEnds) {
+  LearningGains table;
+  table.alpha = 0.5;
+  table.cap = 10.0;
+  LearningGains capped = table;
+  capped.cap = 1e-3;
+  MisspecificationMonitor monitor(MisspecificationOptions{}, ChanceEfficiency{}, {{"table", table}});
+  MisspecificationMonitor clipped(MisspecificationOptions{}, ChanceEfficiency{}, {{"table", capped}});
+  RelevanceFilter filter(fx_.config.learner.relevance), filter_clipped(fx_.config.learner.relevance);
+  double sum = 0.0;
   for (double size : {6.0, 8.0}) {
     const Eigen::VectorXd u = alongFeature("table", size);
     const PushEstimate e = estimator_.estimate(fx_.plan, kPushTime, u);
-    expected.push_back(e.candidates[0].delta_phi);  // table, the first candidate
+    ASSERT_LT(e.candidates[0].delta_phi, 0.0);  // table, the first candidate: down its gradient, the hand lower
+    sum += e.candidates[0].delta_phi;
     feed(monitor, filter, u);
+    feed(clipped, filter_clipped, u);
   }
-  ASSERT_LT(expected[0], 0.0);  // down the table's gradient: the hand lower
-  EXPECT_EQ(monitor.candidateChanges("table"), expected);
-  EXPECT_TRUE(monitor.candidateChanges("no_such_feature").empty());
+  EXPECT_NEAR(monitor.thetaIfAccepted("table"), -table.alpha * sum, 1e-12);  // θ_table up
+  EXPECT_GT(-table.alpha * sum, 2 * capped.cap);
+  EXPECT_EQ(clipped.thetaIfAccepted("table"), capped.cap);
+  EXPECT_EQ(monitor.thetaIfAccepted("laptop"), 0.0);  // no gains: not learnable
+  EXPECT_EQ(monitor.thetaIfAccepted("no_such_feature"), 0.0);
   monitor.reset();
-  EXPECT_TRUE(monitor.candidateChanges("table").empty());
+  EXPECT_EQ(monitor.thetaIfAccepted("table"), 0.0);
 }
 
 TEST_F(MonitorTest, APushWithNothingConvergedChangesNothing) {
-  MisspecificationMonitor monitor;
+  MisspecificationMonitor monitor(MisspecificationOptions{}, ChanceEfficiency{}, fx_.config.learner.gains);
   RelevanceFilter filter(fx_.config.learner.relevance);
   feed(monitor, filter, alongFeature("table"));
   const MisspecificationVerdict before = monitor.verdict();
+  const double table_cap = fx_.config.learner.gains.at("table").cap;
   // Too late in the plan to deform: no feature converges.
   const PushEstimate late = estimator_.estimate(fx_.plan, 19.5, alongFeature("table"));
   monitor.update({{"cup", 0.1}}, late.u_h_norm2, late.features, late.candidates);
@@ -201,16 +213,17 @@ void expectSameVerdict(const MisspecificationVerdict& a, const MisspecificationV
 TEST_F(MonitorTest, RestoredEvidenceGivesTheSameVerdictNowAndAfterTheNextPush) {
   MisspecificationOptions options;
   options.alarm_after = 3;
-  MisspecificationMonitor running(options);
+  MisspecificationMonitor running(options, ChanceEfficiency{}, fx_.config.learner.gains);
   RelevanceFilter filter(fx_.config.learner.relevance);
   feed(running, filter, alongFeature("table", 8.0));
   feed(running, filter, alongFeature("table", 9.0));
   ASSERT_FALSE(running.verdict().alarm);
 
-  MisspecificationMonitor restarted(options);
+  MisspecificationMonitor restarted(options, ChanceEfficiency{}, fx_.config.learner.gains);
   restarted.restore(running.evidence(), "theta.json");
   expectSameVerdict(restarted.verdict(), running.verdict());
-  EXPECT_EQ(restarted.candidateChanges("table"), running.candidateChanges("table"));
+  ASSERT_GT(running.thetaIfAccepted("table"), 0.0);
+  EXPECT_EQ(restarted.thetaIfAccepted("table"), running.thetaIfAccepted("table"));
   RelevanceFilter filter_copy = filter;
   feed(running, filter, alongFeature("table", 10.0));
   feed(restarted, filter_copy, alongFeature("table", 10.0));
@@ -223,10 +236,11 @@ TEST_F(MonitorTest, RestoredEvidenceGivesTheSameVerdictNowAndAfterTheNextPush) {
 }
 
 TEST_F(MonitorTest, EvidenceNoMonitorCouldHaveGatheredIsRefusedByWhatIsWrong) {
-  MisspecificationMonitor monitor;
+  MisspecificationMonitor monitor(MisspecificationOptions{}, ChanceEfficiency{}, fx_.config.learner.gains);
   RelevanceFilter filter(fx_.config.learner.relevance);
   feed(monitor, filter, alongFeature("table"));
   const MisspecificationVerdict before = monitor.verdict();
+  const double table_cap = fx_.config.learner.gains.at("table").cap;
   const MisspecificationEvidence good = monitor.evidence();
   const auto refused = [&](const std::string& what, const std::function<void(MisspecificationEvidence&)>& spoil) {
     SCOPED_TRACE(what);
@@ -242,8 +256,9 @@ TEST_F(MonitorTest, EvidenceNoMonitorCouldHaveGatheredIsRefusedByWhatIsWrong) {
   refused("'table' summed over more pushes", [](auto& e) { e.candidate_sums["table"].second = e.evidence_pushes + 1; });
   refused("'cup' has a share outside [0, 1]", [](auto& e) { e.known_sums["cup"].first = 1.5; });
   refused("'table' has a share outside [0, 1]", [](auto& e) { e.candidate_sums["table"].first = std::nan(""); });
-  refused("'table' has a non-finite ΔΦ", [](auto& e) { e.candidate_changes["table"][0] = INFINITY; });
-  refused("'laptop' has more changes", [](auto& e) { e.candidate_changes["laptop"] = {0.0, 0.0}; });
+  refused("'table' has a non-finite θ", [](auto& e) { e.candidate_theta["table"] = INFINITY; });
+  refused("'table' has a θ beyond its cap", [&](auto& e) { e.candidate_theta["table"] = 1.5 * table_cap; });
+  refused("'chair' has a θ but no learning gains", [](auto& e) { e.candidate_theta["chair"] = 0.1; });
 }
 
 TEST(MisspecificationOptions, OutOfRangeOptionsAreRefusedByName) {

@@ -141,7 +141,7 @@ int main(int argc, char** argv) {
   theta.misspecification.pushes = theta.misspecification.pushes_below = theta.misspecification.evidence_pushes = 1;
   theta.misspecification.known_sums = {{"table", {0.1, 1}}};
   theta.misspecification.candidate_sums = {{"cup", {0.7, 1}}, {"human", {0.2, 1}}};
-  theta.misspecification.candidate_changes = {{"cup", {-0.02}}, {"human", {0.01}}};
+  theta.misspecification.candidate_theta = {{"cup", 0.02}, {"human", -0.01}};
   writeText(out / "state_files" / "theta.json", thetaStateText(theta));
   const nlohmann::json planner_state = {{"plan_id", 7}, {"start_utime", 1000000}, {"trajectory", trajectoryToJson(line)},
                                         {"theta", std::vector<double>(task.features.size(), 1.0)}, {"theta_seq", 2}};
