@@ -29,6 +29,9 @@ sleep 0.5
 grep -q "phri-theta-learner\] info accepted feature table" "$work/all.log" || fail "the learner did not accept table"
 grep -q "phri-beta-estimator\] info estimating β̂ for \[.*table.*\] from now on" "$work/all.log" || fail "the estimator did not follow THETA"
 grep -q "phri-theta-learner\] info resumed θ̂ \[cup, table\]" "$work/all.log" || fail "the restarted learner lost the accepted feature"
+# Pushes came between the acceptance (~3 s) and the kill (~9 s; they come every ~3 s from ~4 s).
+grep -q "phri-theta-learner\] info resumed the misspecification monitor's evidence over [1-9] push" "$work/all.log" ||
+  fail "the restarted learner did not resume the monitor's evidence of the task's pushes"
 # θ_table is learned from the pushes after the acceptance: some θ̂ [cup, table] update moves it up.
 updates=$(grep -o "phri-theta-learner\] info interaction [0-9]*: θ̂ \[[^]]*, [^]]*\] → \[[^]]*\]" "$work/all.log" || true)
 [[ -n "$updates" ]] || fail "no push was learned after table was accepted"
