@@ -186,11 +186,10 @@ TEST_F(MonitorTest, ItLearnsEachCandidateWithGainsFromTheTasksPushesUntilTheTask
 }
 
 TEST_F(MonitorTest, APushWithNothingConvergedChangesNothing) {
-  MisspecificationMonitor monitor(MisspecificationOptions{}, ChanceEfficiency{}, fx_.config.learner.gains);
+  MisspecificationMonitor monitor;
   RelevanceFilter filter(fx_.config.learner.relevance);
   feed(monitor, filter, alongFeature("table"));
   const MisspecificationVerdict before = monitor.verdict();
-  const double table_cap = fx_.config.learner.gains.at("table").cap;
   // Too late in the plan to deform: no feature converges.
   const PushEstimate late = estimator_.estimate(fx_.plan, 19.5, alongFeature("table"));
   monitor.update({{"cup", 0.1}}, late.u_h_norm2, late.features, late.candidates);
