@@ -139,7 +139,6 @@ ThetaLearnerNode::ThetaLearnerNode(ThetaLearner learner, std::string state_path,
   syncRelevance();
   const std::optional<ThetaState> saved = file_.load<ThetaState>([&](const std::string& path) {
     ThetaState s = loadThetaState(path);
-    MisspecificationMonitor(monitor_).restore(s.misspecification, path);  // or the file is not used
     if (s.task_id >= 0) {  // a switched task's features (onTask), whatever was configured
       ThetaLearner trial(s.features, s.theta, learner_.config());
       trial.filter().restore(s.relevance_log_odds, path);
@@ -162,8 +161,14 @@ ThetaLearnerNode::ThetaLearnerNode(ThetaLearner learner, std::string state_path,
     for (size_t i = learner_.featureNames().size(); i < saved->features.size(); ++i) learner_.addFeature(saved->features[i], 0.0);
     learner_.setTheta(saved->theta);
     learner_.filter().restore(saved->relevance_log_odds, file_.path());
-    monitor_.restore(saved->misspecification, file_.path());
     state_ = *saved;
+    try {
+      monitor_.restore(saved->misspecification, file_.path());
+    } catch (const InputError& e) {
+      // θ̂ is worth more than the monitor's evidence, which may be at odds with changed gains.
+      evidence_problem_ = std::string(e.what()) + "; the monitor gathers the task's evidence afresh";
+      state_.misspecification = monitor_.evidence();
+    }
     state_.method = learner_.config().method;
     state_.relevance_mode = learner_.config().relevance.mode;
     syncRelevance();

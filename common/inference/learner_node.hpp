@@ -83,6 +83,9 @@ class ThetaLearnerNode {
   /// when the file was fine or absent.
   const std::optional<std::string>& stateProblem() const { return file_.problem(); }
   const StateFile& stateFile() const { return file_; }
+  /// The one line about misspecification evidence in a resumed state file that the monitor
+  /// could not take (MisspecificationMonitor::restore): θ̂ is resumed, the evidence is not.
+  const std::optional<std::string>& evidenceProblem() const { return evidence_problem_; }
 
   /// Adds `feature` to the hypothesis space (an accepted suggestion). Its θ̂ is learned from 0
   /// over the task's pushes the monitor has counted, as relevant pushes (eq. 14 on their ΔΦ of
@@ -118,6 +121,7 @@ class ThetaLearnerNode {
   StateFile file_;
   ThetaState state_;
   bool resumed_ = false;
+  std::optional<std::string> evidence_problem_;
   std::function<void(const ThetaState&)> theta_sink_;
 };
 

@@ -45,6 +45,7 @@ class ThetaLearnerService {
     spdlog::info("{} θ̂ [{}] = [{:.4f}] ({}), seq {}", node_.resumed() ? "resumed" : "initial", fmt::join(node_.state().features, ", "),
                  fmt::join(node_.state().theta.data(), node_.state().theta.data() + node_.state().theta.size(), ", "),
                  toString(node_.state().method), node_.state().seq);
+    if (const auto& problem = node_.evidenceProblem()) spdlog::warn("{}", *problem);
     if (const MisspecificationVerdict& v = node_.monitor().verdict(); v.pushes > 0) {
       spdlog::info("resumed the misspecification monitor's evidence over {} push(es) of the task (alarm {}, suggested: {})",
                    v.pushes, v.alarm ? "raised" : "not raised", v.suggestion);

@@ -106,10 +106,6 @@ TEST(ThetaLearnerNode, AnUnusableStateFileIsSetAsideNotFatal) {
       {"other features", R"({"utime": 5, "seq": 2, "interaction_seq": 3, "features": ["cup"], "theta": [0.25], "method": "adaptive"})"},
       {"bad relevance", R"({"utime": 5, "seq": 2, "interaction_seq": 3, "features": ["table", "cup"], "theta": [0.1, 0.2],
                             "method": "adaptive", "p_sequential": [1.5, 0.5]})"},
-      {"bad misspecification evidence", R"({"utime": 5, "seq": 2, "interaction_seq": 3, "features": ["table", "cup"],
-                            "theta": [0.1, 0.2], "method": "adaptive", "misspecification": {"pushes": 1,
-                            "pushes_below": 4, "evidence_pushes": 1, "known_sums": {}, "candidate_sums": {},
-                            "candidate_theta": {}}})"},
   };
   for (const auto& [what, text] : cases) {
     SCOPED_TRACE(what);
@@ -142,6 +138,28 @@ TEST(ThetaLearnerNode, AnUnusableStateFileIsSetAsideNotFatal) {
   ThetaLearnerNode learner(ThetaLearner({"table", "cup"}, Eigen::VectorXd::Zero(2), n.config.learner), path);
   ASSERT_TRUE(learner.stateProblem());
   EXPECT_TRUE(std::filesystem::is_directory(learner.stateFile().setAsidePath()));
+}
+
+// Misspecification evidence the monitor cannot take (here: more pushes below the threshold than
+// pushes) costs the evidence, not θ̂: the learner resumes θ̂ and says why the evidence went.
+TEST(ThetaLearnerNode, EvidenceTheMonitorCannotTakeIsDroppedAndThetaResumed) {
+  Nodes n;
+  test::TempDir dir;
+  const std::string path = dir.file("theta.json", R"({"utime": 5, "seq": 2, "interaction_seq": 3, "features": ["table", "cup"],
+      "theta": [0.1, 0.2], "method": "adaptive", "misspecification": {"pushes": 1, "pushes_below": 4,
+      "evidence_pushes": 1, "known_sums": {}, "candidate_sums": {}, "candidate_theta": {}}})");
+  ThetaLearnerNode learner(ThetaLearner({"table", "cup"}, Eigen::VectorXd::Zero(2), n.config.learner), path);
+  EXPECT_TRUE(learner.resumed());
+  EXPECT_FALSE(learner.stateProblem());
+  EXPECT_EQ(learner.state().theta, Eigen::Vector2d(0.1, 0.2));
+  EXPECT_EQ(learner.state().seq, 2);
+  ASSERT_TRUE(learner.evidenceProblem());
+  const std::string& problem = *learner.evidenceProblem();
+  EXPECT_NE(problem.find(path), std::string::npos) << problem;
+  EXPECT_NE(problem.find("more pushes below the threshold"), std::string::npos) << problem;
+  EXPECT_EQ(problem.find('\n'), std::string::npos);
+  EXPECT_EQ(learner.monitor().verdict().pushes, 0);
+  EXPECT_EQ(learner.state().misspecification.pushes, 0);  // the next save holds the fresh evidence
 }
 
 // After an unusable file, θ̂ comes from the bus when a newer one is heard there.
