@@ -177,6 +177,7 @@ ThetaLearnerNode::ThetaLearnerNode(ThetaLearner learner, std::string state_path,
 }
 
 std::optional<std::string> ThetaLearnerNode::persist(const std::function<void()>& meanwhile) {
+  state_.misspecification = monitor_.evidence();  // the monitor's, whatever changed it since
   // Without a file the text would be thrown away: in-process experiments run many pushes.
   return file_.save(file_.enabled() ? thetaStateText(state_) : std::string(), meanwhile);
 }
@@ -207,7 +208,6 @@ bool ThetaLearnerNode::adopt(const ThetaState& heard) {
   state_.task_id = mine.task_id;
   state_.task_utime = mine.task_utime;
   state_.pending_task = mine.pending_task;
-  state_.misspecification = mine.misspecification;
   state_.relevance_mode = learner_.config().relevance.mode;
   if (state_.p_relevant.size() != state_.theta.size()) state_.p_relevant = Eigen::VectorXd::Constant(state_.theta.size(), std::nan(""));
   syncRelevance();
@@ -226,7 +226,6 @@ ThetaState ThetaLearnerNode::acceptFeature(const std::string& feature) {
   ++state_.seq;
   syncRelevance();
   monitor_.reset();
-  state_.misspecification = monitor_.evidence();
   persist();
   return state_;
 }
@@ -269,7 +268,6 @@ void ThetaLearnerNode::startTask(const TaskSwitch& task) {
   state_.pending_task.reset();
   syncRelevance();
   monitor_.reset();
-  state_.misspecification = monitor_.evidence();
 }
 
 ThetaLearnerNode::Result ThetaLearnerNode::onEstimate(const BetaReport& report) {
@@ -327,7 +325,6 @@ ThetaLearnerNode::Result ThetaLearnerNode::onEstimate(const BetaReport& report) 
   const MisspecificationVerdict& verdict =
       monitor_.update(posteriors, report.estimate.u_h_norm2, report.estimate.features, report.estimate.candidates);
   if (verdict.pushes > counted) result.verdict = verdict;
-  state_.misspecification = monitor_.evidence();
   state_.interaction_seq = report.interaction_seq;
   state_.utime = report.utime;
   if (result.update.changed()) {

@@ -109,7 +109,8 @@ class ThetaLearnerNode {
 
  private:
   void syncRelevance();  // state_'s filter fields from learner_'s filter
-  /// state_ to the state file (StateFile::save; `meanwhile` between its rename and fsync).
+  /// state_, with the monitor's evidence as it is now, to the state file (StateFile::save;
+  /// `meanwhile` between its rename and fsync).
   std::optional<std::string> persist(const std::function<void()>& meanwhile = {});
   /// Whether the push `report` starts the pending task (is on a plan to its goal).
   bool startsPendingTask(const BetaReport& report) const;

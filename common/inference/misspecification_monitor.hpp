@@ -97,8 +97,8 @@ class MisspecificationMonitor {
   /// The task's evidence so far, to persist; restore() resumes it and the verdict it gives.
   const MisspecificationEvidence& evidence() const { return evidence_; }
   /// Throws InputError naming `where` and what is wrong when `evidence` cannot have come from a
-  /// monitor (a count out of order, a share outside [0, 1] per push, a θ that is not finite or
-  /// beyond its gains' cap); the monitor is then unchanged.
+  /// monitor with these gains (a count out of order, a share outside [0, 1] per push, a θ that
+  /// is not finite, beyond its gains' cap or without gains); the monitor is then unchanged.
   void restore(MisspecificationEvidence evidence, const std::string& where);
 
  private:
