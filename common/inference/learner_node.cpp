@@ -42,6 +42,7 @@ Eigen::VectorXd readProbabilities(const nlohmann::json& json, const char* key, s
 nlohmann::json toJson(const MisspecificationEvidence& e) {
   return {{"pushes", e.pushes},
           {"pushes_below", e.pushes_below},
+          {"pushes_in_doubt", e.pushes_in_doubt},
           {"evidence_pushes", e.evidence_pushes},
           {"known_sums", e.known_sums},
           {"candidate_sums", e.candidate_sums},
@@ -53,6 +54,8 @@ MisspecificationEvidence evidenceFromJson(const nlohmann::json& json) {
   MisspecificationEvidence e;
   e.pushes = json.at("pushes").get<int>();
   e.pushes_below = json.at("pushes_below").get<int>();
+  // Files written before the alarm had its second clause: every push below alarm_below was in doubt too.
+  e.pushes_in_doubt = json.value("pushes_in_doubt", e.pushes_below);
   e.evidence_pushes = json.at("evidence_pushes").get<int>();
   e.known_sums = json.at("known_sums").get<decltype(e.known_sums)>();
   e.candidate_sums = json.at("candidate_sums").get<decltype(e.candidate_sums)>();

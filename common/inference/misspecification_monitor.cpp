@@ -58,8 +58,8 @@ void MisspecificationMonitor::reset() {
 void MisspecificationMonitor::restore(MisspecificationEvidence evidence, const std::string& where) {
   const MisspecificationEvidence& e = evidence;
   const auto fail = [&](const std::string& what) { throw InputError(where, "misspecification evidence: " + what); };
-  if (e.pushes < 0 || e.pushes_below < 0 || e.evidence_pushes < 0) fail("a negative push count");
-  if (e.pushes_below > e.pushes || e.evidence_pushes > e.pushes) {
+  if (e.pushes < 0 || e.pushes_below < 0 || e.pushes_in_doubt < 0 || e.evidence_pushes < 0) fail("a negative push count");
+  if (e.pushes_below > e.pushes || e.pushes_in_doubt > e.pushes || e.evidence_pushes > e.pushes) {
     fail("more pushes below the threshold or as evidence than pushes counted");
   }
   for (const auto* sums : {&e.known_sums, &e.candidate_sums}) {
@@ -86,10 +86,12 @@ const MisspecificationVerdict& MisspecificationMonitor::update(const std::map<st
   if (!counted) return verdict_;
   MisspecificationEvidence& e = evidence_;
   ++e.pushes;
-  const bool all_below = !known_posteriors.empty() &&
-                         std::all_of(known_posteriors.begin(), known_posteriors.end(),
-                                     [&](const auto& p) { return p.second < options_.alarm_below; });
-  e.pushes_below = all_below ? e.pushes_below + 1 : 0;
+  const auto all_below = [&](double threshold) {
+    return !known_posteriors.empty() && std::all_of(known_posteriors.begin(), known_posteriors.end(),
+                                                    [&](const auto& p) { return p.second < threshold; });
+  };
+  e.pushes_below = all_below(options_.alarm_below) ? e.pushes_below + 1 : 0;
+  e.pushes_in_doubt = all_below(options_.alarm_below_if_explained) ? e.pushes_in_doubt + 1 : 0;
   for (const FeatureEstimate& f : candidates) {
     const auto gains = gains_.find(f.name);
     if (gains == gains_.end() || !pushEfficiency(f, u_h_norm2)) continue;
@@ -112,9 +114,7 @@ double MisspecificationMonitor::thetaIfAccepted(const std::string& candidate) co
 
 void MisspecificationMonitor::decide() {
   verdict_.pushes = evidence_.pushes;
-  verdict_.pushes_below = evidence_.pushes_below;
   verdict_.evidence_pushes = evidence_.evidence_pushes;
-  verdict_.alarm = options_.enabled && verdict_.pushes_below >= options_.alarm_after;
   verdict_.candidate_evidence = means(evidence_.candidate_sums);
   verdict_.known_evidence = means(evidence_.known_sums);
   verdict_.chance.clear();
@@ -133,6 +133,10 @@ void MisspecificationMonitor::decide() {
       verdict_.suggestion = name;
     }
   }
+  const bool explained = verdict_.suggestion != kUnexplained;
+  verdict_.pushes_below = explained ? std::max(evidence_.pushes_in_doubt, evidence_.pushes_below) : evidence_.pushes_below;
+  verdict_.alarm = options_.enabled && (evidence_.pushes_below >= options_.alarm_after ||
+                                        (explained && evidence_.pushes_in_doubt >= options_.alarm_after));
 }
 
 }  // namespace phri

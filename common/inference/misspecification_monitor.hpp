@@ -15,7 +15,12 @@
 /// size K (β̂ does, through its factor K), so known and candidate features compare on one scale.
 ///  - Alarm: the relevance posterior P(r_i = 1 | β̂_1..β̂_t) (RelevanceFilter) of every known
 ///    feature i has been below `alarm_below` for the last `alarm_after` converged pushes of
-///    the task.
+///    the task (nothing the robot knows explains them); or below `alarm_below_if_explained`
+///    for as many pushes while a candidate is suggested (the known features are in doubt and
+///    the library has a better explanation: a comparison of hypothesis spaces, not of one
+///    feature against noise). On the pilot's real pushes the second clause detects 35 instead
+///    of 23 of 36 table corrections and 32 instead of 23 of 36 cup corrections, with the same
+///    false alarms (docs/misspecification.md).
 ///  - Suggestion: of the candidates whose mean ρ over the task's first `evidence_pushes`
 ///    converged pushes is at least `explain_min`, the one with the largest ratio ρ̄_f / c_f to
 ///    its chance efficiency c_f (the mean ρ_f of pushes about other features that changed f,
@@ -51,6 +56,9 @@ struct MisspecificationOptions {
   bool enabled = true;
   /// Chosen on the pilot's real pushes and the simulated study (docs/misspecification.md).
   double alarm_below = 0.3;   ///< known posteriors below this count toward the alarm
+  /// Known posteriors below this count toward the alarm while a candidate is suggested; 0 turns
+  /// that clause off.
+  double alarm_below_if_explained = 0.7;
   int alarm_after = 1;        ///< consecutive such pushes of a task that raise it
   int evidence_pushes = 3;    ///< the task's first pushes whose ρ names the candidate
   double explain_min = 0.3;   ///< mean ρ a candidate needs to be named
@@ -60,6 +68,7 @@ struct MisspecificationOptions {
     using namespace schema;
     v("enabled", enabled);
     v("alarm_below", alarm_below, above(0.0) & atMost(1.0));
+    v("alarm_below_if_explained", alarm_below_if_explained, nonNegative() & atMost(1.0));
     v("alarm_after", alarm_after, atLeast(1));
     v("evidence_pushes", evidence_pushes, atLeast(1));
     v("explain_min", explain_min, nonNegative() & atMost(1.0));

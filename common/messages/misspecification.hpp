@@ -23,6 +23,7 @@ struct MisspecificationEvidence {
   std::map<std::string, double> candidate_theta;
   int pushes = 0;           ///< converged pushes of the task so far
   int pushes_below = 0;     ///< the last of them in a row with every known posterior below alarm_below
+  int pushes_in_doubt = 0;  ///< the same, below alarm_below_if_explained
   int evidence_pushes = 0;  ///< pushes summed in the sums above
 };
 
@@ -37,7 +38,9 @@ struct MisspecificationVerdict {
   /// Chance efficiency (ChanceEfficiency::of) of every feature in the two maps above: the
   /// suggestion is the candidate with the largest evidence / chance.
   std::map<std::string, double> chance;
-  int pushes_below = 0;       ///< consecutive pushes with every known posterior below alarm_below
+  /// Consecutive pushes with every known posterior below the alarm's threshold: alarm_below_if_explained
+  /// while a candidate is suggested, alarm_below otherwise (MisspecificationOptions).
+  int pushes_below = 0;
   int evidence_pushes = 0;    ///< pushes the evidence is based on
   int pushes = 0;             ///< converged pushes of the task so far
 };

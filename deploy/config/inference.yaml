@@ -18,13 +18,15 @@ relevance:
   prior: 0.5
   switch_probability: 0.05
 
-# The misspecification alarm (docs/misspecification.md): raised once every known feature's
-# relevance posterior has been below alarm_below for alarm_after pushes of a task; it names the
-# candidate feature with the largest mean push efficiency ‖u*‖²/‖u_H‖² over the task's first
-# evidence_pushes pushes, or "unexplained" below explain_min.
+# The misspecification alarm (docs/misspecification.md): it names the candidate feature whose
+# mean push efficiency ‖u*‖²/‖u_H‖² over the task's first evidence_pushes pushes (at least
+# explain_min) is the most above its chance and above every known feature's, or "unexplained".
+# It is raised once every known feature's relevance posterior has been below alarm_below for
+# alarm_after pushes of a task, or below alarm_below_if_explained while a candidate is named.
 misspecification:
   enabled: true
   alarm_below: 0.3
+  alarm_below_if_explained: 0.7
   alarm_after: 1
   evidence_pushes: 3
   explain_min: 0.3

@@ -94,8 +94,14 @@ class ThetaLearnerService {
                                   : fmt::format(" ({:.2f} of the pushes, {:.1f} × its chance {:.2f})", evidence->second,
                                                 evidence->second / verdict.chance.at(verdict.suggestion),
                                                 verdict.chance.at(verdict.suggestion));
-      spdlog::warn("misspecification: no known feature explains the last {} push(es); suggested feature: {}{}",
-                   verdict.pushes_below, verdict.suggestion, why);
+      if (verdict.suggestion == MisspecificationMonitor::kUnexplained) {
+        spdlog::warn("misspecification: no known feature explains the last {} push(es), and no candidate does",
+                     verdict.pushes_below);
+      } else {
+        spdlog::warn("misspecification: a candidate explains the last {} push(es) better than every known feature; "
+                     "suggested feature: {}{}",
+                     verdict.pushes_below, verdict.suggestion, why);
+      }
     } else if (!verdict.alarm && alarmed_) {
       spdlog::info("misspecification alarm cleared at push {} of the task: a known feature explains the pushes again",
                    verdict.pushes);

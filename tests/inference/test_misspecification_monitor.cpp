@@ -84,6 +84,47 @@ TEST_F(MonitorTest, PushesOnAnUnknownFeatureRaiseTheAlarmAfterTheConfiguredPushe
   EXPECT_EQ(v.evidence_pushes, 3);
 }
 
+// The second clause of the alarm: a known feature whose posterior is in doubt (between
+// alarm_below and alarm_below_if_explained) raises it only while a candidate explains the pushes
+// better; a push the known feature explains, or that nothing explains, does not.
+TEST_F(MonitorTest, AKnownFeatureInDoubtRaisesTheAlarmOnlyWhenACandidateExplainsThePushesBetter) {
+  const auto pushWithCupPosterior = [&](MisspecificationMonitor& monitor, const Eigen::VectorXd& u, double posterior) {
+    const PushEstimate e = estimator_.estimate(fx_.plan, kPushTime, u);
+    return monitor.update({{"cup", posterior}}, e.u_h_norm2, e.features, e.candidates);
+  };
+  const MisspecificationOptions defaults;
+  ASSERT_LT(defaults.alarm_below, 0.5);
+  ASSERT_GT(defaults.alarm_below_if_explained, 0.5);
+
+  MisspecificationMonitor on_table(defaults);
+  const MisspecificationVerdict table = pushWithCupPosterior(on_table, alongFeature("table"), 0.5);
+  EXPECT_TRUE(table.alarm);
+  EXPECT_EQ(table.suggestion, "table");
+  EXPECT_EQ(table.pushes_below, 1);
+  // The cup's posterior back above the clause's threshold clears it.
+  EXPECT_FALSE(pushWithCupPosterior(on_table, alongFeature("table"), 0.8).alarm);
+
+  MisspecificationMonitor on_cup(defaults);
+  EXPECT_FALSE(pushWithCupPosterior(on_cup, alongFeature("cup"), 0.5).alarm);
+
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  Eigen::VectorXd random(7);
+  for (int j = 0; j < 7; ++j) random[j] = normal(rng);
+  MisspecificationMonitor on_random(defaults);
+  const MisspecificationVerdict unexplained = pushWithCupPosterior(on_random, 8.0 * random.normalized(), 0.5);
+  ASSERT_EQ(unexplained.suggestion, MisspecificationMonitor::kUnexplained);
+  EXPECT_FALSE(unexplained.alarm);
+
+  MisspecificationOptions without_clause = defaults;
+  without_clause.alarm_below_if_explained = 0.0;
+  MisspecificationMonitor off(without_clause);
+  const MisspecificationVerdict table_off = pushWithCupPosterior(off, alongFeature("table"), 0.5);
+  EXPECT_EQ(table_off.suggestion, "table");
+  EXPECT_FALSE(table_off.alarm);
+  EXPECT_TRUE(pushWithCupPosterior(off, alongFeature("table"), 0.2).alarm);  // the first clause still holds
+}
+
 TEST_F(MonitorTest, RandomDirectionPushesAreUnexplained) {
   std::mt19937_64 rng(7);
   std::normal_distribution<double> normal(0.0, 1.0);
@@ -252,6 +293,7 @@ TEST_F(MonitorTest, EvidenceNoMonitorCouldHaveGatheredIsRefusedByWhatIsWrong) {
   };
   refused("negative push count", [](auto& e) { e.pushes = -1; });
   refused("more pushes below the threshold", [](auto& e) { e.pushes_below = e.pushes + 1; });
+  refused("more pushes below the threshold", [](auto& e) { e.pushes_in_doubt = e.pushes + 1; });
   refused("'table' summed over more pushes", [](auto& e) { e.candidate_sums["table"].second = e.evidence_pushes + 1; });
   refused("'cup' has a share outside [0, 1]", [](auto& e) { e.known_sums["cup"].first = 1.5; });
   refused("'table' has a share outside [0, 1]", [](auto& e) { e.candidate_sums["table"].first = std::nan(""); });

@@ -90,8 +90,10 @@ export class Panels {
     }
     const pushes = `${v.pushes} push${v.pushes === 1 ? '' : 'es'} of this task`;
     this.verdictLine.textContent = v.alarm
-      ? `ALARM: no known feature explains the last ${v.pushes_below} push(es); ` +
-        (v.suggestion === 'unexplained' ? 'no candidate explains them' : `suggested: ${v.suggestion}`) + ` (${pushes})`
+      ? (v.suggestion === 'unexplained'
+        ? `ALARM: no known feature explains the last ${v.pushes_below} push(es), and no candidate does`
+        : `ALARM: a candidate explains the last ${v.pushes_below} push(es) better than every known feature; ` +
+          `suggested: ${v.suggestion}`) + ` (${pushes})`
       : `no alarm (${pushes}; suggestion if raised: ${v.suggestion})`;
     // Ranked as the monitor ranks them: each share of the pushes over the share the feature takes
     // of any push by chance (1 when the relevance model has no chance efficiencies).
