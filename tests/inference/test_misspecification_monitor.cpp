@@ -7,6 +7,8 @@
 #include <optional>
 #include <random>
 
+#include <nlohmann/json.hpp>
+
 #include <phri/inference/learner_node.hpp>
 #include <phri/inference/misspecification_monitor.hpp>
 #include <phri/inference/windowed_feature.hpp>
@@ -309,6 +311,9 @@ TEST(MisspecificationOptions, OutOfRangeOptionsAreRefusedByName) {
   options = {};
   options.explain_min = 1.5;
   EXPECT_NE(test::errorOf([&] { MisspecificationMonitor m(options); }).find("explain_min"), std::string::npos);
+  options = {};
+  options.alarm_below_if_explained = -0.1;
+  EXPECT_NE(test::errorOf([&] { MisspecificationMonitor m(options); }).find("alarm_below_if_explained"), std::string::npos);
 }
 
 // In the θ-learner: the monitor follows the learner's task boundary, and an accepted feature
@@ -391,6 +396,31 @@ TEST(LearnerMonitor, ARestartedLearnerJudgesTheTasksPushesAsOneThatKeptRunning) 
   expectSameVerdict(*after_restart, *kept_running);
   EXPECT_EQ(restarted.acceptFeature("table").theta, running.acceptFeature("table").theta);
   EXPECT_GT(restarted.state().theta[1], 0.0);  // both pushes lowered the hand, one before the restart
+}
+
+// A state file written before the alarm had its second clause has no count of pushes in doubt;
+// every push it counted below alarm_below was in doubt too, so it resumes with that count.
+TEST(LearnerMonitor, AStateFileWithoutPushesInDoubtResumesWithItsPushesBelow) {
+  test::TempDir dir;
+  const std::string path = dir.path("theta.json");
+  LearnerConfig config = test::sequentialConfig();
+  config.misspecification.alarm_after = 3;
+  std::optional<MisspecificationVerdict> saved;
+  {
+    ThetaLearnerNode killed(ThetaLearner({"cup"}, Eigen::VectorXd::Zero(1), config), path);
+    killed.onEstimate(tablePushOnACupRobot(1000, -0.10));
+    saved = killed.onEstimate(tablePushOnACupRobot(2000, -0.10)).verdict;
+  }
+  ASSERT_TRUE(saved);
+  nlohmann::json file = nlohmann::json::parse(test::readFile(path));
+  const int below = file["misspecification"]["pushes_below"].get<int>();
+  ASSERT_GT(below, 0);
+  ASSERT_EQ(file["misspecification"].erase("pushes_in_doubt"), 1u);
+  dir.file("theta.json", file.dump());
+  ThetaLearnerNode restarted(ThetaLearner({"cup"}, Eigen::VectorXd::Zero(1), config), path);
+  ASSERT_TRUE(restarted.resumed());
+  EXPECT_EQ(restarted.monitor().evidence().pushes_in_doubt, below);
+  expectSameVerdict(restarted.monitor().verdict(), *saved);
 }
 
 // Accepting a feature confirms that the task's pushes were about it: its θ̂ is learned from
