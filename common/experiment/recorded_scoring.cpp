@@ -27,6 +27,30 @@ FeatureEstimate scoredEstimate(const ScoredFeature& row) {
   return f;
 }
 
+/// Each row's sequential posterior: one filter per (participant, run), pushes in index order.
+void applySequentialRelevance(std::vector<ScoredFeature>& rows, const RelevanceFilterOptions& options) {
+  std::vector<size_t> order(rows.size());
+  std::iota(order.begin(), order.end(), size_t{0});
+  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) {
+    return std::tie(rows[a].participant, rows[a].run, rows[a].push) < std::tie(rows[b].participant, rows[b].run, rows[b].push);
+  });
+  std::map<std::pair<int, std::string>, RelevanceFilter> filters;
+  std::map<std::pair<int, std::string>, std::pair<int, int>> seen;  // run → (last push, pushes before it)
+  for (size_t i : order) {
+    ScoredFeature& row = rows[i];
+    auto [place, fresh] = seen.try_emplace({row.participant, row.run}, row.push, 0);
+    if (!fresh && place->second.first != row.push) place->second = {row.push, place->second.second + 1};
+    row.run_position = place->second.second;
+    auto it = filters.try_emplace({row.participant, row.run}, options).first;
+    row.p_relevant_sequential = row.status == CorrectionStatus::kConverged ? it->second.update(row.feature, row.log_likelihood_ratio)
+                                                                           : it->second.posterior(row.feature);
+  }
+}
+
+double betaOf(const ScoredFeature& row, BetaVariant variant) {
+  return variant == BetaVariant::kAuthors ? row.beta_authors : row.beta_paper;
+}
+
 }  // namespace
 
 std::vector<ScoredFeature> scoreRecordedPushes(const RecordedPushFile& data, const Task& task,
@@ -71,24 +95,39 @@ std::vector<ScoredFeature> scoreRecordedPushes(const RecordedPushFile& data, con
       rows.push_back(row);
     }
   }
-  // Sequential relevance: one filter per (participant, run), pushes in index order.
-  std::vector<size_t> order(rows.size());
-  std::iota(order.begin(), order.end(), size_t{0});
-  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) {
-    return std::tie(rows[a].participant, rows[a].run, rows[a].push) < std::tie(rows[b].participant, rows[b].run, rows[b].push);
-  });
-  std::map<std::pair<int, std::string>, RelevanceFilter> filters;
-  std::map<std::pair<int, std::string>, std::pair<int, int>> seen;  // run → (last push, pushes before it)
-  for (size_t i : order) {
-    ScoredFeature& row = rows[i];
-    auto [place, fresh] = seen.try_emplace({row.participant, row.run}, row.push, 0);
-    if (!fresh && place->second.first != row.push) place->second = {row.push, place->second.second + 1};
-    row.run_position = place->second.second;
-    auto it = filters.try_emplace({row.participant, row.run}, config.learner.relevance).first;
-    row.p_relevant_sequential = row.status == CorrectionStatus::kConverged ? it->second.update(row.feature, row.log_likelihood_ratio)
-                                                                           : it->second.posterior(row.feature);
-  }
+  applySequentialRelevance(rows, config.learner.relevance);
   return rows;
+}
+
+std::vector<ScoredFeature> rescoreHeldOut(const std::vector<ScoredFeature>& rows, const InferenceConfig& config,
+                                          RelevanceFitOptions fit) {
+  const BetaVariant variant = config.estimator.variant;  // the β̂ the rows' P(r | β̂) was computed with
+  fit.variant = variant;
+  std::map<int, RelevanceModel> models;  // by held-out participant
+  for (const ScoredFeature& row : rows) models.emplace(row.participant, RelevanceModel{});
+  for (auto& [participant, model] : models) {
+    std::vector<RelevanceSample> samples;
+    for (const ScoredFeature& row : rows) {
+      const double beta = betaOf(row, variant);
+      if (row.participant == participant || row.status != CorrectionStatus::kConverged || !(beta > 0.0)) continue;
+      samples.push_back({row.feature, row.relevant, beta, row.known_count});
+    }
+    fit.source = "recorded pushes without participant " + std::to_string(participant);
+    model = fitRelevance(samples, fit).model;
+    model.prior_relevant = config.relevance.prior_relevant;
+    model.monotone_in_beta = config.relevance.monotone_in_beta;
+    model.fallback = config.relevance.fallback;
+  }
+  std::vector<ScoredFeature> out = rows;
+  for (ScoredFeature& row : out) {
+    if (row.status != CorrectionStatus::kConverged) continue;
+    const RelevanceModel& model = models.at(row.participant);
+    const double beta = betaOf(row, variant);
+    row.log_likelihood_ratio = model.logLikelihoodRatio(row.feature, beta, row.known_count);
+    row.p_relevant = model.probabilityRelevant(row.feature, beta, row.known_count);
+  }
+  applySequentialRelevance(out, config.learner.relevance);
+  return out;
 }
 
 RecordedSuggestions suggestForRecordedRuns(const RecordedPushFile& data, const Task& task, const InferenceConfig& config,

@@ -48,6 +48,14 @@ struct ScoredFeature {
 std::vector<ScoredFeature> scoreRecordedPushes(const RecordedPushFile& data, const Task& task,
                                                const InferenceConfig& config);
 
+/// `rows` (scoreRecordedPushes) with each participant's P(r | β̂), log-likelihood ratio and
+/// sequential posterior recomputed from a relevance model fitted on the other participants'
+/// converged rows (leave-one-participant-out, fitRelevance with `fit`; the β̂ variant is the
+/// estimator's): what the model gives a person it has not seen. The config's prior, default
+/// fit and monotone hold are kept. Throws InputError when the others' rows cannot be fitted.
+std::vector<ScoredFeature> rescoreHeldOut(const std::vector<ScoredFeature>& rows, const InferenceConfig& config,
+                                          RelevanceFitOptions fit = {});
+
 /// One recorded push's efficiency ρ = ‖u*_f‖²/‖u_H‖² for a feature the robot did not know.
 struct CandidateEvidence {
   int push = 0;                  ///< the record's index in the file

@@ -167,5 +167,12 @@ TEST(ScoreRecorded, NotAPushFileIsAOneLineError) {
   EXPECT_NE(result.err.find("expected an object with a list 'pushes'"), std::string::npos) << result.err;
 }
 
+TEST(ScoreRecorded, HeldOutWithoutSuggestIsAOneLineErrorNamingTheFlag) {
+  test::TempDir dir;
+  const auto result = test::runCli("score-recorded --data " + dir.file("x.json", "{\"pushes\": []}") + " --out " +
+                                   dir.path("o") + " --held-out");
+  test::expectOneLineError(result, "--held-out");
+}
+
 }  // namespace
 }  // namespace phri

@@ -68,6 +68,7 @@ void writeMisspecificationSection(std::ostringstream& md, const nlohmann::json& 
       sep = ", ";
     }
   }
+  if (m.contains("relevance_model")) md << ". Relevance model: " << m["relevance_model"].get<std::string>();
   const int relevant = m["relevant_runs"].get<int>(), false_alarms = m["false_alarms"].get<int>();
   md << ".\n\nFalse alarms on runs whose correction was relevant: " << false_alarms << " of " << relevant;
   if (relevant > 0) md << " (" << fixed(100.0 * false_alarms / relevant, 1) << " %)";

@@ -128,6 +128,7 @@ void addScoreRecordedCommand(CLI::App& app) {
     std::string data, variant = "authors", relevance, out, task, config;
     bool suggest = false;
     bool chance_held_out = false;
+    bool held_out = false;
   };
   auto o = std::make_shared<Options>();
   cmd->add_option("--data", o->data, "recorded pushes JSON")->required();
@@ -142,7 +143,11 @@ void addScoreRecordedCommand(CLI::App& app) {
   cmd->add_flag("--chance-held-out", o->chance_held_out,
                 "with --suggest: each participant's chance efficiencies fitted on the other participants' pushes "
                 "(leave-one-participant-out), instead of the relevance model's");
+  cmd->add_flag("--held-out", o->held_out,
+                "with --suggest: each participant's relevance model (fit-relevance's fits, min 20 samples per K) and "
+                "chance efficiencies fitted on the other participants' pushes, for the alarm; implies --chance-held-out");
   cmd->callback([o] {
+    if (o->held_out && !o->suggest) throw InputError("--held-out", "needs --suggest (it holds out the alarm's models)");
     const Task task = loadTask(o->task.empty() ? dataPath("tasks/default.yaml") : o->task);
     InferenceConfig config = loadInferenceConfig(o->config.empty() ? defaultInferenceConfigPath() : o->config);
     config.estimator.variant = parseBetaVariant(o->variant, "--variant");
@@ -272,12 +277,16 @@ void addScoreRecordedCommand(CLI::App& app) {
                         {"switch_probability", filter.switch_probability}}},
     };
     if (o->suggest) {
+      const bool chance_held_out = o->chance_held_out || o->held_out;
       const RecordedSuggestions suggestions =
-          suggestForRecordedRuns(data, task, config, rows, config.learner.misspecification, o->chance_held_out);
+          suggestForRecordedRuns(data, task, config, o->held_out ? rescoreHeldOut(rows, config) : rows,
+                                 config.learner.misspecification, chance_held_out);
       summary["misspecification"] = writeSuggestions(suggestions, config.learner.misspecification, o->out);
       summary["misspecification"]["chance_efficiency"] =
-          o->chance_held_out ? nlohmann::json("each participant's, fitted on the other participants' pushes")
-                             : nlohmann::json(config.relevance.chance_efficiency.rates);
+          chance_held_out ? nlohmann::json("each participant's, fitted on the other participants' pushes")
+                          : nlohmann::json(config.relevance.chance_efficiency.rates);
+      summary["misspecification"]["relevance_model"] =
+          o->held_out ? "each participant's, fitted on the other participants' pushes" : "the inference config's";
       writeEfficiencies(suggestions.efficiencies, o->out + "/efficiencies.csv");
     }
     std::ofstream(o->out + "/summary.json") << summary.dump(2) << "\n";
