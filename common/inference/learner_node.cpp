@@ -46,7 +46,8 @@ nlohmann::json toJson(const MisspecificationEvidence& e) {
           {"evidence_pushes", e.evidence_pushes},
           {"known_sums", e.known_sums},
           {"candidate_sums", e.candidate_sums},
-          {"candidate_theta", e.candidate_theta}};
+          {"candidate_theta", e.candidate_theta},
+          {"known_theta_before", e.known_theta_before}};
 }
 
 /// Its shape only: MisspecificationMonitor::restore checks that it could have come from a monitor.
@@ -60,6 +61,8 @@ MisspecificationEvidence evidenceFromJson(const nlohmann::json& json) {
   e.known_sums = json.at("known_sums").get<decltype(e.known_sums)>();
   e.candidate_sums = json.at("candidate_sums").get<decltype(e.candidate_sums)>();
   e.candidate_theta = json.at("candidate_theta").get<decltype(e.candidate_theta)>();
+  // Files written before acceptance undid the known features' learning: nothing to undo.
+  e.known_theta_before = json.value("known_theta_before", decltype(e.known_theta_before){});
   return e;
 }
 
@@ -220,7 +223,14 @@ bool ThetaLearnerNode::adopt(const ThetaState& heard) {
 
 ThetaState ThetaLearnerNode::acceptFeature(const std::string& feature) {
   // Accepting the feature confirms that the task's pushes so far were about it: they are
-  // learned as relevant ones (eq. 13 with P(r = 1) = 1 is eq. 14), from θ̂ = 0.
+  // learned as relevant ones (eq. 13 with P(r = 1) = 1 is eq. 14), from θ̂ = 0, and as
+  // irrelevant ones (P(r = 1) = 0: no update) by the features the robot knew, whose θ̂ goes
+  // back to where the task's first push found it.
+  Eigen::VectorXd theta = learner_.theta();
+  for (size_t i = 0; i < state_.features.size(); ++i) {
+    if (const auto before = monitor_.knownThetaBeforeTask(state_.features[i])) theta[static_cast<Eigen::Index>(i)] = *before;
+  }
+  learner_.setTheta(theta);
   learner_.addFeature(feature, monitor_.thetaIfAccepted(feature));
   state_.features = learner_.featureNames();
   state_.theta = learner_.theta();
@@ -319,6 +329,8 @@ ThetaLearnerNode::Result ThetaLearnerNode::onEstimate(const BetaReport& report) 
     }
     state_.task_goal = goal;
   }
+  std::map<std::string, double> theta_before;
+  for (size_t i = 0; i < state_.features.size(); ++i) theta_before[state_.features[i]] = learner_.theta()[static_cast<Eigen::Index>(i)];
   result.update = learner_.update(report.estimate);
   state_.p_relevant = result.update.p_relevant;
   syncRelevance();
@@ -326,7 +338,7 @@ ThetaLearnerNode::Result ThetaLearnerNode::onEstimate(const BetaReport& report) 
   for (const std::string& name : state_.features) posteriors[name] = learner_.filter().posterior(name);
   const int counted = monitor_.verdict().pushes;
   const MisspecificationVerdict& verdict =
-      monitor_.update(posteriors, report.estimate.u_h_norm2, report.estimate.features, report.estimate.candidates);
+      monitor_.update(posteriors, report.estimate.u_h_norm2, report.estimate.features, report.estimate.candidates, theta_before);
   if (verdict.pushes > counted) result.verdict = verdict;
   state_.interaction_seq = report.interaction_seq;
   state_.utime = report.utime;

@@ -89,7 +89,9 @@ class ThetaLearnerNode {
 
   /// Adds `feature` to the hypothesis space (an accepted suggestion). Its θ̂ is learned from 0
   /// over the task's pushes the monitor has counted, as relevant pushes (eq. 14 on their ΔΦ of
-  /// the feature): acceptance is the confirmation that they were about it. Persisted, so a
+  /// the feature): acceptance is the confirmation that they were about it. So they were not
+  /// about the features the robot knew: their θ̂ goes back to its value before the task's first
+  /// counted push (what eq. 13 gives those pushes with P(r = 1) = 0). Persisted, so a
   /// restarted learner keeps it; the monitor starts over for the new space. Returns the new
   /// state. Throws InputError if it is known already or has no learning gains.
   ThetaState acceptFeature(const std::string& feature);

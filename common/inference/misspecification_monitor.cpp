@@ -74,6 +74,10 @@ void MisspecificationMonitor::restore(MisspecificationEvidence evidence, const s
     if (gains == gains_.end()) fail("'" + name + "' has a θ but no learning gains");
     if (std::abs(theta) > gains->second.cap) fail("'" + name + "' has a θ beyond its cap");
   }
+  if (e.pushes == 0 && !e.known_theta_before.empty()) fail("a known θ̂ before the task's pushes, and no push");
+  for (const auto& [name, theta] : e.known_theta_before) {
+    if (!std::isfinite(theta)) fail("'" + name + "' has a non-finite θ̂ before the task");
+  }
   evidence_ = std::move(evidence);
   verdict_ = MisspecificationVerdict{};
   if (evidence_.pushes > 0) decide();
@@ -81,10 +85,12 @@ void MisspecificationMonitor::restore(MisspecificationEvidence evidence, const s
 
 const MisspecificationVerdict& MisspecificationMonitor::update(const std::map<std::string, double>& known_posteriors,
                                                                double u_h_norm2, const std::vector<FeatureEstimate>& known,
-                                                               const std::vector<FeatureEstimate>& candidates) {
+                                                               const std::vector<FeatureEstimate>& candidates,
+                                                               const std::map<std::string, double>& known_theta_before) {
   const bool counted = u_h_norm2 > 0.0 && std::any_of(known.begin(), known.end(), [](const FeatureEstimate& f) { return f.usable(); });
   if (!counted) return verdict_;
   MisspecificationEvidence& e = evidence_;
+  if (e.pushes == 0) e.known_theta_before = known_theta_before;
   ++e.pushes;
   const auto all_below = [&](double threshold) {
     return !known_posteriors.empty() && std::all_of(known_posteriors.begin(), known_posteriors.end(),
@@ -110,6 +116,12 @@ const MisspecificationVerdict& MisspecificationMonitor::update(const std::map<st
 double MisspecificationMonitor::thetaIfAccepted(const std::string& candidate) const {
   const auto it = evidence_.candidate_theta.find(candidate);
   return it == evidence_.candidate_theta.end() ? 0.0 : it->second;
+}
+
+std::optional<double> MisspecificationMonitor::knownThetaBeforeTask(const std::string& known) const {
+  const auto it = evidence_.known_theta_before.find(known);
+  if (it == evidence_.known_theta_before.end()) return std::nullopt;
+  return it->second;
 }
 
 void MisspecificationMonitor::decide() {

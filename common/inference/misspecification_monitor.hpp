@@ -90,24 +90,31 @@ class MisspecificationMonitor {
 
   /// One push. `known_posteriors`: P(r_i = 1 | the task's pushes) of every known feature after
   /// this push; `known` and `candidates`: the push's estimates for the known and the candidate
-  /// features (only converged ones count). A push in which no known feature converged is not
-  /// counted (like the relevance filter, it leaves the state as it was).
+  /// features (only converged ones count); `known_theta_before`: θ̂ of the known features
+  /// before this push's update (kept from the task's first counted push: knownThetaBeforeTask).
+  /// A push in which no known feature converged is not counted (like the relevance filter, it
+  /// leaves the state as it was).
   const MisspecificationVerdict& update(const std::map<std::string, double>& known_posteriors, double u_h_norm2,
                                         const std::vector<FeatureEstimate>& known,
-                                        const std::vector<FeatureEstimate>& candidates);
+                                        const std::vector<FeatureEstimate>& candidates,
+                                        const std::map<std::string, double>& known_theta_before = {});
 
   const MisspecificationVerdict& verdict() const { return verdict_; }
   /// θ of `candidate` learned from 0 by eq. 14 (fixedUpdate, with its gains) over the ΔΦ of
   /// each counted push of the task whose solve converged or found no change, in push order:
   /// where an accepted candidate starts (ThetaLearnerNode). 0 without gains or pushes.
   double thetaIfAccepted(const std::string& candidate) const;
+  /// θ̂ of the known feature before the task's first counted push; nullopt when the task has
+  /// none yet or the caller gave none.
+  std::optional<double> knownThetaBeforeTask(const std::string& known) const;
   const MisspecificationOptions& options() const { return options_; }
 
   /// The task's evidence so far, to persist; restore() resumes it and the verdict it gives.
   const MisspecificationEvidence& evidence() const { return evidence_; }
   /// Throws InputError naming `where` and what is wrong when `evidence` cannot have come from a
   /// monitor with these gains (a count out of order, a share outside [0, 1] per push, a θ that
-  /// is not finite, beyond its gains' cap or without gains); the monitor is then unchanged.
+  /// is not finite, beyond its gains' cap or without gains, a known θ̂ before any push or not
+  /// finite); the monitor is then unchanged.
   void restore(MisspecificationEvidence evidence, const std::string& where);
 
  private:

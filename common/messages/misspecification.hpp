@@ -21,6 +21,9 @@ struct MisspecificationEvidence {
   /// candidate starts (ThetaLearnerNode::acceptFeature). One number per candidate, however
   /// long the task.
   std::map<std::string, double> candidate_theta;
+  /// θ̂ of each known feature before the task's first counted push: where accepting a candidate
+  /// puts it back (ThetaLearnerNode::acceptFeature), the task's pushes being the candidate's.
+  std::map<std::string, double> known_theta_before;
   int pushes = 0;           ///< converged pushes of the task so far
   int pushes_below = 0;     ///< the last of them in a row with every known posterior below alarm_below
   int pushes_in_doubt = 0;  ///< the same, below alarm_below_if_explained

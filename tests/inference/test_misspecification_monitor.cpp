@@ -302,6 +302,11 @@ TEST_F(MonitorTest, EvidenceNoMonitorCouldHaveGatheredIsRefusedByWhatIsWrong) {
   refused("'table' has a non-finite θ", [](auto& e) { e.candidate_theta["table"] = INFINITY; });
   refused("'table' has a θ beyond its cap", [&](auto& e) { e.candidate_theta["table"] = 1.5 * table_cap; });
   refused("'chair' has a θ but no learning gains", [](auto& e) { e.candidate_theta["chair"] = 0.1; });
+  refused("'cup' has a non-finite θ̂ before the task", [](auto& e) { e.known_theta_before["cup"] = std::nan(""); });
+  refused("a known θ̂ before the task's pushes, and no push", [](auto& e) {
+    e = MisspecificationEvidence{};
+    e.known_theta_before["cup"] = 0.1;
+  });
 }
 
 TEST(MisspecificationOptions, OutOfRangeOptionsAreRefusedByName) {
@@ -438,6 +443,44 @@ TEST(LearnerMonitor, AnAcceptedFeatureIsLearnedFromTheTasksPushesSoFar) {
   ASSERT_EQ(accepted.features, (std::vector<std::string>{"cup", "table"}));
   EXPECT_NEAR(accepted.theta[1], alpha * 0.15, 1e-12);  // both pushes lowered the hand: θ_table up
   EXPECT_EQ(node.learner().theta()[1], accepted.theta[1]);
+}
+
+// The same confirmation says the pushes were not about the features the robot knew: what they
+// taught the cup is undone, here and in a learner restarted between the pushes.
+TEST(LearnerMonitor, AcceptingAFeatureUndoesWhatTheTasksPushesTaughtTheKnownFeatures) {
+  test::TempDir dir;
+  const std::string path = dir.path("theta.json");
+  const LearnerConfig config = test::sequentialConfig();
+  const Eigen::VectorXd initial = Eigen::VectorXd::Constant(1, 0.2);
+  const auto push = [](int64_t utime) {
+    BetaReport r = tablePushOnACupRobot(utime, -0.10);
+    r.estimate.features = {test::feature("cup", 0.3, -1.0, CorrectionStatus::kConverged)};  // moves the cup too
+    return r;
+  };
+  ThetaLearnerNode running(ThetaLearner({"cup"}, initial, config), "");
+  {
+    ThetaLearnerNode killed(ThetaLearner({"cup"}, initial, config), path);
+    running.onEstimate(push(1000));
+    killed.onEstimate(push(1000));
+  }
+  ThetaLearnerNode restarted(ThetaLearner({"cup"}, initial, config), path);
+  ASSERT_TRUE(restarted.resumed());
+  for (ThetaLearnerNode* node : {&running, &restarted}) {
+    node->onEstimate(push(2000));
+    ASSERT_NE(node->learner().theta()[0], 0.2);  // the cup learned from the table pushes
+    ASSERT_TRUE(node->monitor().verdict().alarm);
+    ASSERT_EQ(node->monitor().verdict().suggestion, "table");
+    const ThetaState accepted = node->acceptFeature("table");
+    EXPECT_EQ(accepted.theta[0], 0.2);  // back to where the task's first push found it
+    EXPECT_NEAR(accepted.theta[1], config.gains.at("table").alpha * 0.2, 1e-12);
+  }
+  // From the next push on, every feature learns again (the estimator now reports both).
+  BetaReport next_push = push(3000);
+  next_push.estimate.features.push_back(next_push.estimate.candidates.front());
+  next_push.estimate.candidates.clear();
+  const ThetaLearnerNode::Result next = running.onEstimate(next_push);
+  ASSERT_TRUE(next.changed);
+  EXPECT_NE(next.changed->theta[0], 0.2);
 }
 
 }  // namespace
