@@ -112,19 +112,25 @@ class ThetaLearnerService {
   bool alarmed_ = false;  // the last verdict's alarm: warn once when it is raised, say when it clears
 
   /// An operator's `phri accept-feature`: the feature joins θ̂, learned from the task's pushes
-  /// so far (once: the copies of the same request find it known and change nothing).
+  /// so far, and the features known before forget them (once: the copies of the same request
+  /// find it known and change nothing).
   void onAccept(const lcm::ReceiveBuffer*, const std::string& channel, const phri::feature_accept_t* msg) {
     const auto& known = node_.state().features;
     if (std::find(known.begin(), known.end(), msg->name) != known.end()) return;
+    const int task_pushes = node_.monitor().verdict().pushes;
     try {
       node_.acceptFeature(msg->name);
     } catch (const InputError& e) {
       return loop_.drop(channel, e.what());
     }
-    spdlog::info("accepted feature {} from {}: θ̂ [{}] = [{:.4f}], seq {}", msg->name, msg->source,
+    const std::string learned =
+        task_pushes > 0 ? fmt::format(" (learned from the task's {} push(es), which the features known before no longer learn from)",
+                                      task_pushes)
+                        : std::string();
+    spdlog::info("accepted feature {} from {}: θ̂ [{}] = [{:.4f}], seq {}{}", msg->name, msg->source,
                  fmt::join(node_.state().features, ", "),
                  fmt::join(node_.state().theta.data(), node_.state().theta.data() + node_.state().theta.size(), ", "),
-                 node_.state().seq);
+                 node_.state().seq, learned);
     reportSave(node_.stateFile().writeError());
     publishTheta();
   }

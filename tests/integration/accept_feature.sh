@@ -4,6 +4,8 @@
 # table` adds table to the hypothesis space, THETA names it, the β-estimator follows, θ_table is
 # learned from the next pushes, and a θ-learner killed with kill -9 resumes with table. In a
 # private network namespace it creates. Usage: accept_feature.sh BUILD SOURCE
+# PHRI_ACCEPT_AT (s, default 3: before the first push) runs the acceptance later, e.g. 5.5: after
+# the first push, whose learning then moves from cup to table.
 set -euo pipefail
 build=$1 source=$2
 source "$(dirname "$0")/netns.sh"
@@ -18,7 +20,7 @@ timeout 60 "$build/tools/launch/phri-launch" --stack "$source/deploy/config/stac
   --run-for 28 >/dev/null 2>"$work/all.log" &
 launcher=$!
 fail() { echo "FAIL: $*"; cat "$work/all.log"; exit 1; }
-sleep 3
+sleep "${PHRI_ACCEPT_AT:-3}"
 "$build/tools/phri/phri" accept-feature table --lcm-url "$url" --timeout 5 >"$work/accept.json" || fail "accept-feature was not confirmed"
 grep -q '"features":\["cup","table"\]' "$work/accept.json" || fail "THETA does not name [cup, table]: $(cat "$work/accept.json")"
 sleep 6
@@ -35,6 +37,7 @@ grep -q "phri-theta-learner\] info resumed the misspecification monitor's eviden
 # θ_table is learned from the pushes after the acceptance: some θ̂ [cup, table] update moves it up.
 updates=$(grep -o "phri-theta-learner\] info interaction [0-9]*: θ̂ \[[^]]*, [^]]*\] → \[[^]]*\]" "$work/all.log" || true)
 [[ -n "$updates" ]] || fail "no push was learned after table was accepted"
+grep -o "phri-theta-learner\] info accepted feature table.*" "$work/all.log"
 echo "$updates"
 python3 - "$updates" <<'PY' || fail "θ_table was not learned upward"
 import re, sys
