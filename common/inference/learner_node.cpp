@@ -226,12 +226,12 @@ ThetaState ThetaLearnerNode::acceptFeature(const std::string& feature) {
   // learned as relevant ones (eq. 13 with P(r = 1) = 1 is eq. 14), from θ̂ = 0, and as
   // irrelevant ones (P(r = 1) = 0: no update) by the features the robot knew, whose θ̂ goes
   // back to where the task's first push found it.
+  learner_.addFeature(feature, monitor_.thetaIfAccepted(feature));  // throws, changing nothing, if it cannot join
   Eigen::VectorXd theta = learner_.theta();
   for (size_t i = 0; i < state_.features.size(); ++i) {
     if (const auto before = monitor_.knownThetaBeforeTask(state_.features[i])) theta[static_cast<Eigen::Index>(i)] = *before;
   }
   learner_.setTheta(theta);
-  learner_.addFeature(feature, monitor_.thetaIfAccepted(feature));
   state_.features = learner_.featureNames();
   state_.theta = learner_.theta();
   state_.p_relevant.conservativeResize(state_.theta.size());

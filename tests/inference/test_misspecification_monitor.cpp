@@ -470,6 +470,10 @@ TEST(LearnerMonitor, AcceptingAFeatureUndoesWhatTheTasksPushesTaughtTheKnownFeat
     ASSERT_NE(node->learner().theta()[0], 0.2);  // the cup learned from the table pushes
     ASSERT_TRUE(node->monitor().verdict().alarm);
     ASSERT_EQ(node->monitor().verdict().suggestion, "table");
+    const Eigen::VectorXd learned = node->learner().theta();
+    EXPECT_THROW(node->acceptFeature("chair"), InputError);  // no gains: refused, and nothing undone
+    EXPECT_EQ(node->learner().theta(), learned);
+    EXPECT_EQ(node->state().theta, learned);
     const ThetaState accepted = node->acceptFeature("table");
     EXPECT_EQ(accepted.theta[0], 0.2);  // back to where the task's first push found it
     EXPECT_NEAR(accepted.theta[1], config.gains.at("table").alpha * 0.2, 1e-12);
