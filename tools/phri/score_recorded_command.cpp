@@ -137,7 +137,7 @@ void addScoreRecordedCommand(CLI::App& app) {
   cmd->add_option("--out", o->out, "output directory")->required();
   cmd->add_option("--task", o->task, "task YAML (default: the shipped default task)");
   cmd->add_option("--config", o->config, "inference config YAML (default: the shipped one)");
-  cmd->add_flag("--suggest", o->suggest,
+  auto* suggest = cmd->add_flag("--suggest", o->suggest,
                 "also run the misspecification monitor over every run: DIR/suggestions.csv, DIR/candidates.csv, and "
                 "DIR/efficiencies.csv (every feature's rho per push, for fit-relevance --efficiencies)");
   cmd->add_flag("--chance-held-out", o->chance_held_out,
@@ -145,9 +145,9 @@ void addScoreRecordedCommand(CLI::App& app) {
                 "(leave-one-participant-out), instead of the relevance model's");
   cmd->add_flag("--held-out", o->held_out,
                 "with --suggest: each participant's relevance model (fit-relevance's fits, min 20 samples per K) and "
-                "chance efficiencies fitted on the other participants' pushes, for the alarm; implies --chance-held-out");
+                "chance efficiencies fitted on the other participants' pushes, for the alarm; implies --chance-held-out")
+      ->needs(suggest);
   cmd->callback([o] {
-    if (o->held_out && !o->suggest) throw InputError("--held-out", "needs --suggest (it holds out the alarm's models)");
     const Task task = loadTask(o->task.empty() ? dataPath("tasks/default.yaml") : o->task);
     InferenceConfig config = loadInferenceConfig(o->config.empty() ? defaultInferenceConfigPath() : o->config);
     config.estimator.variant = parseBetaVariant(o->variant, "--variant");
