@@ -329,14 +329,17 @@ ThetaLearnerNode::Result ThetaLearnerNode::onEstimate(const BetaReport& report) 
     }
     state_.task_goal = goal;
   }
+  // θ̂ before the push: the monitor keeps it from the task's first counted push only (acceptFeature).
+  const int counted = monitor_.verdict().pushes;
   std::map<std::string, double> theta_before;
-  for (size_t i = 0; i < state_.features.size(); ++i) theta_before[state_.features[i]] = learner_.theta()[static_cast<Eigen::Index>(i)];
+  if (counted == 0) {
+    for (size_t i = 0; i < state_.features.size(); ++i) theta_before[state_.features[i]] = learner_.theta()[static_cast<Eigen::Index>(i)];
+  }
   result.update = learner_.update(report.estimate);
   state_.p_relevant = result.update.p_relevant;
   syncRelevance();
   std::map<std::string, double> posteriors;
   for (const std::string& name : state_.features) posteriors[name] = learner_.filter().posterior(name);
-  const int counted = monitor_.verdict().pushes;
   const MisspecificationVerdict& verdict =
       monitor_.update(posteriors, report.estimate.u_h_norm2, report.estimate.features, report.estimate.candidates, theta_before);
   if (verdict.pushes > counted) result.verdict = verdict;
