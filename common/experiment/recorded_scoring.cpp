@@ -47,10 +47,6 @@ void applySequentialRelevance(std::vector<ScoredFeature>& rows, const RelevanceF
   }
 }
 
-double betaOf(const ScoredFeature& row, BetaVariant variant) {
-  return variant == BetaVariant::kAuthors ? row.beta_authors : row.beta_paper;
-}
-
 }  // namespace
 
 std::vector<ScoredFeature> scoreRecordedPushes(const RecordedPushFile& data, const Task& task,
@@ -108,7 +104,7 @@ std::vector<ScoredFeature> rescoreHeldOut(const std::vector<ScoredFeature>& rows
   for (auto& [participant, model] : models) {
     std::vector<RelevanceSample> samples;
     for (const ScoredFeature& row : rows) {
-      const double beta = betaOf(row, variant);
+      const double beta = row.beta(variant);
       if (row.participant == participant || row.status != CorrectionStatus::kConverged || !(beta > 0.0)) continue;
       samples.push_back({row.feature, row.relevant, beta, row.known_count});
     }
@@ -122,7 +118,7 @@ std::vector<ScoredFeature> rescoreHeldOut(const std::vector<ScoredFeature>& rows
   for (ScoredFeature& row : out) {
     if (row.status != CorrectionStatus::kConverged) continue;
     const RelevanceModel& model = models.at(row.participant);
-    const double beta = betaOf(row, variant);
+    const double beta = row.beta(variant);
     row.log_likelihood_ratio = model.logLikelihoodRatio(row.feature, beta, row.known_count);
     row.p_relevant = model.probabilityRelevant(row.feature, beta, row.known_count);
   }

@@ -28,6 +28,8 @@ struct ScoredFeature {
   double u_star_norm2 = 0.0;
   double beta_authors = 0.0;     ///< ours, authors' formula
   double beta_paper = 0.0;       ///< ours, eq. 8
+  /// Ours, in `variant`: beta_authors or beta_paper.
+  double beta(BetaVariant variant) const { return variant == BetaVariant::kAuthors ? beta_authors : beta_paper; }
   double authors_beta = 0.0;     ///< theirs, as logged
   double authors_weight = 0.0;   ///< their solved relevance weight w_i
   double p_relevant = 0.0;       ///< P(r = 1 | β̂) of the configured variant and model

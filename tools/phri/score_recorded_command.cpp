@@ -43,7 +43,7 @@ double quantile(std::vector<double> values, double q) {
 RelevanceModel fitInSample(const std::vector<ScoredFeature>& rows, BetaVariant variant) {
   std::map<std::string, std::vector<double>> samples[2];
   for (const auto& row : rows) {
-    const double beta = variant == BetaVariant::kAuthors ? row.beta_authors : row.beta_paper;
+    const double beta = row.beta(variant);
     if (beta > 0.0) samples[row.relevant][row.feature].push_back(beta);
   }
   RelevanceModel model;
@@ -58,7 +58,7 @@ RelevanceModel fitInSample(const std::vector<ScoredFeature>& rows, BetaVariant v
 
 double posterior(const RelevanceModel& model, const ScoredFeature& row, BetaVariant variant) {
   if (!model.features.count(row.feature)) return std::nan("");
-  return model.probabilityRelevant(row.feature, variant == BetaVariant::kAuthors ? row.beta_authors : row.beta_paper);
+  return model.probabilityRelevant(row.feature, row.beta(variant));
 }
 
 void writeSamples(const std::vector<ScoredFeature>& rows, BetaVariant variant, const std::string& path) {
@@ -66,7 +66,7 @@ void writeSamples(const std::vector<ScoredFeature>& rows, BetaVariant variant, c
   out.precision(17);
   out << "feature,relevant,beta,k\n";
   for (const auto& row : rows) {
-    const double beta = variant == BetaVariant::kAuthors ? row.beta_authors : row.beta_paper;
+    const double beta = row.beta(variant);
     if (beta > 0.0) out << row.feature << "," << row.relevant << "," << beta << "," << row.known_count << "\n";
   }
 }
