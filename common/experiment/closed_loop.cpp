@@ -59,7 +59,7 @@ ClosedLoop::~ClosedLoop() = default;
 void ClosedLoop::accept(const std::string& feature, LoopRecord& record) {
   const ThetaState state = learner_->acceptFeature(feature);
   estimators_.front().followHypothesisSpace(state.features, setup_.task.featureSet());
-  record.accepted_feature = feature;
+  record.accepted_features.push_back(feature);
   record.thetas.push_back(state);
   handle(planner_->onTheta(state), record);
 }
@@ -137,7 +137,7 @@ LoopRecord ClosedLoop::run() {
             record.thetas.push_back(*learned.changed);
             handle(planner_->onTheta(*learned.changed), record);
           }
-          if (config_.accept_suggestions && record.accepted_feature.empty() && learned.verdict && learned.verdict->alarm &&
+          if (config_.accept_suggestions && learned.verdict && learned.verdict->alarm &&
               learned.verdict->suggestion != MisspecificationMonitor::kUnexplained) {
             accept(learned.verdict->suggestion, record);
           }

@@ -29,8 +29,9 @@ struct ClosedLoopConfig {
   /// Which P(r = 1) drives the adaptive update (inference.yaml's relevance.mode by default).
   std::optional<RelevanceMode> relevance_mode;
   /// Estimate the task's other learnable features as candidates and record the θ-learner's
-  /// misspecification verdicts; with accept_suggestions the robot accepts the suggestion when
-  /// the alarm is raised (once per run): the feature joins θ̂, the estimator and the planner.
+  /// misspecification verdicts; with accept_suggestions the robot accepts the suggestion
+  /// whenever an alarm names one, as an operator following the alarm would: the feature joins
+  /// θ̂, the estimator and the planner, and a later alarm over the grown space may add another.
   bool suggest = false;
   bool accept_suggestions = false;
   SimulatedHumanConfig human;
@@ -71,7 +72,7 @@ struct LoopRecord {
   double wall_time = 0.0;                   ///< s of wall clock
   double planning_time = 0.0;               ///< s of wall clock inside the planner
   bool reached_goal = false;                ///< the task's goal time passed while tracking
-  std::string accepted_feature;             ///< accepted from the monitor's suggestion, if any
+  std::vector<std::string> accepted_features;  ///< accepted from the monitor's suggestions, in order
   bool arm_stopped = false;                 ///< the arm latched its e-stop (the overspeed stop)
 };
 

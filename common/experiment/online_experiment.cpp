@@ -3,6 +3,9 @@
 #include <cmath>
 #include <map>
 
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
 #include <phri/evaluation/run_summary.hpp>
 #include <phri/experiment/closed_loop.hpp>
 #include <phri/experiment/metrics.hpp>
@@ -140,7 +143,7 @@ OnlineResult runOnlineExperiment(const ExperimentSetup& setup, const OnlineOptio
               run.suggestion = verdict->suggestion;
             }
           }
-          run.accepted = record.accepted_feature;
+          run.accepted = fmt::format("{}", fmt::join(record.accepted_features, "+"));
           for (size_t k = 0; k < record.pushes.size(); ++k) {
             const LoopPush& push = record.pushes[k];
             const PushEstimate& estimate = push.reports.front().estimate;

@@ -64,8 +64,8 @@ struct OnlineRun {
   /// second push on (NaN without such pushes). The filter runs for every method.
   double mean_p_sequential = 0.0, mean_p_sequential_later = 0.0;
   /// The misspecification monitor (it runs for every method): the push that first raised the
-  /// alarm (1-based, 0 if none), what it suggested then, and the feature the robot accepted
-  /// (sequential+suggest only; empty if none).
+  /// alarm (1-based, 0 if none), what it suggested then, and the features the robot accepted,
+  /// in order and joined by '+' (sequential+suggest only; empty if none).
   int first_alarm_push = 0;
   std::string suggestion;
   std::string accepted;
@@ -111,8 +111,8 @@ struct OnlineResult {
 struct StudyMethod {
   LearningMethod learning = LearningMethod::kAdaptive;
   RelevanceMode relevance = RelevanceMode::kPerPush;
-  /// The robot accepts the misspecification monitor's suggestion when the alarm is raised
-  /// (MisspecificationMonitor): the named feature joins θ̂ at 0 and is learned from then on.
+  /// The robot accepts the misspecification monitor's suggestion whenever an alarm names one
+  /// (MisspecificationMonitor): the named feature joins θ̂, learned from the task's pushes.
   bool accept_suggestions = false;
   /// The robot knows the corrected feature from the start besides its own, θ̂ at 0 as an
   /// accepted feature's: what accepting the right suggestion at once, before the first push,

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -104,11 +105,18 @@ TEST(ExperimentCli, OnlineWritesConsistentReproducibleOutputs) {
   const auto runs = readCsv(dir.path("a/runs.csv"));
   ASSERT_EQ(runs.size(), 2u * 2u * 4u * 1u);  // participants × tasks × methods (fixed, adaptive, sequential, +suggest) × trials
   for (const auto& r : runs) {
-    // Only sequential+suggest accepts a feature, and only one the alarm suggested.
+    // Only sequential+suggest accepts features, each a candidate an alarm named, none twice;
+    // the first is the first alarm's when that alarm named one.
     if (r.at("accepted") != "none") {
       EXPECT_EQ(r.at("method"), "sequential+suggest");
-      EXPECT_EQ(r.at("accepted"), r.at("suggestion"));
       EXPECT_GT(std::stoi(r.at("first_alarm_push")), 0);
+      std::vector<std::string> accepted;
+      std::stringstream in(r.at("accepted"));
+      for (std::string feature; std::getline(in, feature, '+');) accepted.push_back(feature);
+      ASSERT_FALSE(accepted.empty());
+      EXPECT_EQ(std::set<std::string>(accepted.begin(), accepted.end()).size(), accepted.size()) << r.at("accepted");
+      for (const auto& f : accepted) EXPECT_TRUE(f == "table" || f == "cup" || f == "human" || f == "laptop" || f == "origin") << f;
+      if (r.at("suggestion") != "unexplained") EXPECT_EQ(accepted.front(), r.at("suggestion"));
     }
     EXPECT_EQ(r.at("suggestion") == "none", r.at("first_alarm_push") == "0");
   }

@@ -167,11 +167,14 @@ TEST(ScoreRecorded, NotAPushFileIsAOneLineError) {
   EXPECT_NE(result.err.find("expected an object with a list 'pushes'"), std::string::npos) << result.err;
 }
 
+// Both flags only change the alarm's models; without --suggest there is no alarm to change.
 TEST(ScoreRecorded, HeldOutWithoutSuggestIsAOneLineErrorNamingTheFlag) {
   test::TempDir dir;
-  const auto result = test::runCli("score-recorded --data " + dir.file("x.json", "{\"pushes\": []}") + " --out " +
-                                   dir.path("o") + " --held-out");
-  test::expectOneLineError(result, "--held-out");
+  const std::string data = dir.file("x.json", "{\"pushes\": []}");
+  for (const std::string flag : {"--held-out", "--chance-held-out"}) {
+    const auto result = test::runCli("score-recorded --data " + data + " --out " + dir.path("o") + " " + flag);
+    test::expectOneLineError(result, flag + " requires --suggest");
+  }
 }
 
 }  // namespace

@@ -142,7 +142,8 @@ void addScoreRecordedCommand(CLI::App& app) {
                 "DIR/efficiencies.csv (every feature's rho per push, for fit-relevance --efficiencies)");
   cmd->add_flag("--chance-held-out", o->chance_held_out,
                 "with --suggest: each participant's chance efficiencies fitted on the other participants' pushes "
-                "(leave-one-participant-out), instead of the relevance model's");
+                "(leave-one-participant-out), instead of the relevance model's")
+      ->needs(suggest);
   cmd->add_flag("--held-out", o->held_out,
                 "with --suggest: each participant's relevance model (fit-relevance's fits, min 20 samples per K) and "
                 "chance efficiencies fitted on the other participants' pushes, for the alarm; implies --chance-held-out")
