@@ -1,5 +1,7 @@
 #include <phri/bus/run_log_reader.hpp>
 
+#include <set>
+
 #include <lcm/lcm-cpp.hpp>
 
 #include <phri/arm_status_t.hpp>
@@ -35,6 +37,7 @@ RunLog readRunLog(const std::string& path, int dof, const Channels& channels) {
   lcm::LogFile file(path, "r");
   if (!file.good()) throw InputError(path, "cannot be read as an LCM log");
   RunLog run;
+  std::set<int64_t> plan_ids;
   const std::string arm = channels("ARM_STATUS"), plan = channels("TRAJECTORY"), beta = channels("BETA_ESTIMATE"),
                     theta = channels("THETA"), interaction = channels("INTERACTION"),
                     misspecification = channels("MISSPECIFICATION");
@@ -44,7 +47,10 @@ RunLog readRunLog(const std::string& path, int dof, const Channels& channels) {
     if (channel == arm) {
       ok = decodeInto<arm_status_t>(*event, [&](const arm_status_t& m) { run.arm.push_back(lcmio::fromLcm(m, dof, channel)); });
     } else if (channel == plan) {
-      ok = decodeInto<trajectory_t>(*event, [&](const trajectory_t& m) { run.plans.push_back(lcmio::fromLcm(m, dof, channel)); });
+      ok = decodeInto<trajectory_t>(*event, [&](const trajectory_t& m) {
+        // The planner sends its current plan again every second: one entry per plan.
+        if (plan_ids.insert(m.plan_id).second) run.plans.push_back(lcmio::fromLcm(m, dof, channel));
+      });
     } else if (channel == beta) {
       ok = decodeInto<beta_estimate_t>(*event, [&](const beta_estimate_t& m) { run.estimates.push_back(lcmio::fromLcm(m, channel)); });
     } else if (channel == theta) {

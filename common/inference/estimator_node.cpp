@@ -11,7 +11,8 @@ BetaEstimatorNode::BetaEstimatorNode(BetaEstimator estimator, int remembered_pla
     : estimator_(std::move(estimator)), remembered_plans_(std::max(1, remembered_plans)) {}
 
 std::optional<std::string> BetaEstimatorNode::onPlan(const TimedPlan& plan) {
-  if (plan.plan_id <= newest_plan_id_) {
+  if (plan.plan_id == newest_plan_id_) return std::nullopt;  // a copy: the planner sends its plan again every second
+  if (plan.plan_id < newest_plan_id_) {
     return "plan " + std::to_string(plan.plan_id) + " is not newer than plan " + std::to_string(newest_plan_id_);
   }
   try {

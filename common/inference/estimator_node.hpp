@@ -26,8 +26,9 @@ class BetaEstimatorNode {
   /// Keeps the last `remembered_plans` plans (a push may refer to a plan just replaced).
   explicit BetaEstimatorNode(BetaEstimator estimator, int remembered_plans = 8);
 
-  /// A new plan. Returns why it was ignored, if it was (an id at or below one already seen,
-  /// or a joint count unlike the estimator's).
+  /// A new plan. Returns why it was ignored, if it was (an id below the newest one seen, or a
+  /// joint count unlike the estimator's). A copy of the newest plan (the planner sends its
+  /// current plan again every second) changes nothing and is not an error.
   std::optional<std::string> onPlan(const TimedPlan& plan);
 
   struct Result {

@@ -15,7 +15,7 @@ namespace phri {
 /// The messages of one run that describe what the arm did and what it learned, in log order.
 struct RunLog {
   std::vector<ArmStatus> arm;        ///< ARM_STATUS
-  std::vector<TimedPlan> plans;      ///< TRAJECTORY
+  std::vector<TimedPlan> plans;      ///< TRAJECTORY, one per plan id (copies sent again left out)
   std::vector<BetaReport> estimates; ///< BETA_ESTIMATE
   std::vector<ThetaState> thetas;    ///< THETA (republished ones included)
   std::vector<InteractionEvent> interactions;  ///< INTERACTION (every phase of every push)

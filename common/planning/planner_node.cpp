@@ -162,17 +162,22 @@ PlannerNode::Result PlannerNode::onStatus(const ArmStatus& status) {
     if (recovery.plan) recovery.note = "the arm was holding: replanned from where it is";
     return recovery;
   }
-  if ((status.mode == ArmMode::kTracking || status.mode == ArmMode::kIdle) && status.plan_id < current_->plan_id &&
-      !current_->finishedAt(status.utime) &&
+  // The arm still tracks an older plan of ours, or none (the first plan lost): the current one
+  // was lost on the way. Or the arm tracks it: a subscriber that started since (a restarted
+  // β-estimator, a viewer) has not seen it and cannot place the next push on it. Either way,
+  // send it again, at most once a second (the driver takes a copy of a plan it already has as
+  // a sign of life only).
+  const bool lost = status.plan_id < current_->plan_id && !current_->finishedAt(status.utime);
+  const bool tracked = status.plan_id == current_->plan_id;
+  if ((status.mode == ArmMode::kTracking || status.mode == ArmMode::kIdle) && (lost || tracked) &&
       status.utime - last_publish_utime_ >= kRepublishPeriodUs) {
-    // The arm still tracks an older plan of ours, or none (the first plan lost): the current
-    // one was lost on the way. Send it again (the driver takes a copy of a plan it already has
-    // as a sign of life only).
     last_publish_utime_ = status.utime;
     result.plan = current_;
-    result.note = "the arm " + (status.plan_id < 0 ? std::string("tracks no plan") : "still tracks plan " + std::to_string(status.plan_id)) +
-                  ": sent plan " +
-                  std::to_string(current_->plan_id) + " again (lost on the way?)";
+    if (lost) {
+      result.note = "the arm " +
+                    (status.plan_id < 0 ? std::string("tracks no plan") : "still tracks plan " + std::to_string(status.plan_id)) +
+                    ": sent plan " + std::to_string(current_->plan_id) + " again (lost on the way?)";
+    }
   }
   return result;
 }

@@ -72,7 +72,9 @@ class PlannerNode {
   /// holds, in the time the tracked plan had left from there (recoveryDuration), at most once
   /// a second — but not after it has seen an ESTOP. When the arm still tracks an older plan
   /// than the current one (or none) a second after it was sent (the TRAJECTORY was lost),
-  /// sends the current plan again (`plan` without `result`), at most once a second.
+  /// sends the current plan again (`plan` without `result`, with a note), at most once a
+  /// second; while the arm tracks the current plan, sends it again once a second without a
+  /// note, for subscribers that started after it went out (a restarted β-estimator).
   Result onStatus(const ArmStatus& status);
   /// THETA. On a θ̂ newer than the last one used, replans from the latest status. After a
   /// TASK, a THETA older than the task (utime below the task's: the previous task's θ̂) is
@@ -116,8 +118,8 @@ class PlannerNode {
   std::optional<std::string> save();
   bool atGoal(const Eigen::VectorXd& q) const;
   static constexpr int64_t kRecoveryPeriodUs = 1'000'000;
-  /// µs of arm time between copies of a plan the arm has not taken up (a lost TRAJECTORY);
-  /// longer than a replan takes, so a plan still on its way is not sent twice.
+  /// µs of arm time between copies of the current plan (one the arm has not taken up, or one
+  /// it tracks); longer than a replan takes, so a plan still on its way is not sent twice.
   static constexpr int64_t kRepublishPeriodUs = 1'000'000;
 
   /// The configured task with `active_`'s goal and timing; planner_ plans for it.

@@ -108,6 +108,8 @@ json ViewState::takeArmFrame() {
 }
 
 ViewState::Frames ViewState::onPlan(const TimedPlan& plan) {
+  // The planner sends its current plan again every second; the page has it already.
+  if (plan_.is_object() && plan_.value("plan_id", int64_t{-1}) == plan.plan_id) return {};
   const Trajectory& t = plan.trajectory;
   json path = json::array();
   const double begin = t.times[0], end = t.times[t.numWaypoints() - 1];

@@ -4,6 +4,7 @@
 
 #include <phri/arm_status_t.hpp>
 #include <phri/interaction_t.hpp>
+#include <phri/trajectory_t.hpp>
 
 #include <phri/bus/lcm_arm.hpp>
 #include <phri/bus/run_log_reader.hpp>
@@ -40,6 +41,32 @@ TEST(RunLog, ReadsValidMessagesAndCountsMalformedOnes) {
   EXPECT_EQ(run.undecodable, 1);
   EXPECT_EQ(readRunLog(path, 6).undecodable, 2);  // the wrong joint count for this arm
   EXPECT_THROW(readRunLog(dir.path("missing.lcmlog"), 7), InputError);
+}
+
+TEST(RunLog, KeepsOnePlanPerIdThoughThePlannerSendsItAgain) {
+  test::TempDir dir;
+  const std::string path = dir.path("run.lcmlog");
+  Trajectory line;
+  line.joint_names = std::vector<std::string>(7, "j");
+  line.times = Eigen::Vector2d(0.0, 1.0);
+  line.waypoints = Eigen::MatrixXd::Zero(2, 7);
+  {
+    lcm::LogFile log(path, "w");
+    for (const auto& [plan_id, utime] : std::vector<std::pair<int64_t, int64_t>>{{1, 10}, {1, 20}, {2, 30}, {2, 40}}) {
+      const phri::trajectory_t msg = lcmio::toLcm(TimedPlan{plan_id, 0, line}, utime);
+      std::vector<uint8_t> bytes(msg.getEncodedSize());
+      msg.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
+      lcm::LogEvent event{};
+      event.channel = "TRAJECTORY";
+      event.data = bytes.data();
+      event.datalen = static_cast<int32_t>(bytes.size());
+      log.writeEvent(&event);
+    }
+  }
+  const RunLog run = readRunLog(path, 7);
+  ASSERT_EQ(run.plans.size(), 2u);
+  EXPECT_EQ(run.plans[0].plan_id, 1);
+  EXPECT_EQ(run.plans[1].plan_id, 2);
 }
 
 TEST(RunLog, ReadsInteractions) {

@@ -51,6 +51,8 @@ TEST(BetaEstimatorNode, BadEventsAreDroppedWithAReasonAndChangeNothing) {
   TimedPlan old = n.plan();
   old.plan_id = 2;
   EXPECT_TRUE(n.estimator.onPlan(old));  // not newer than plan 3
+  // The planner's copy of its current plan, sent again every second, is no error.
+  EXPECT_FALSE(n.estimator.onPlan(n.plan()));
 }
 
 TEST(BetaEstimatorNode, FollowsARestartedMonitorAndDropsEventsOffTheirPlansClock) {

@@ -2,8 +2,9 @@
 # The paper's task 2 under phri-launch (the robot knows cup, the person corrects table height):
 # the θ-learner's misspecification alarm is published on MISSPECIFICATION; `phri accept-feature
 # table` adds table to the hypothesis space, THETA names it, the β-estimator follows, θ_table is
-# learned from the next pushes, and a θ-learner killed with kill -9 resumes with table. In a
-# private network namespace it creates. Usage: accept_feature.sh BUILD SOURCE
+# learned from the next pushes, and each of the β-estimator, the planner and the θ-learner,
+# killed with kill -9 in turn, carries on with table. In a private network namespace it
+# creates. Usage: accept_feature.sh BUILD SOURCE
 # PHRI_ACCEPT_AT (s, default 3: before the first push) runs the acceptance later, e.g. 5.5: after
 # the first push, whose learning then moves from cup to table.
 set -euo pipefail
@@ -23,15 +24,32 @@ fail() { echo "FAIL: $*"; cat "$work/all.log"; exit 1; }
 sleep "${PHRI_ACCEPT_AT:-3}"
 "$build/tools/phri/phri" accept-feature table --lcm-url "$url" --timeout 5 >"$work/accept.json" || fail "accept-feature was not confirmed"
 grep -q '"features":\["cup","table"\]' "$work/accept.json" || fail "THETA does not name [cup, table]: $(cat "$work/accept.json")"
-sleep 6
-pid=$(grep -o "started phri-theta-learner (pid [0-9]*" "$work/all.log" | tail -1 | grep -o "[0-9]*$")
-kill -9 "$pid"
+# Pushes end every ~3 s from ~4 s: each kill leaves the restarted service a push to handle.
+kill_service() { kill -9 "$(grep -o "started $1 (pid [0-9]*" "$work/all.log" | tail -1 | grep -o "[0-9]*$")"; }
+sleep 1.5
+kill_service phri-beta-estimator
+sleep 3
+kill_service phri-planner
+sleep 3
+kill_service phri-theta-learner
 wait "$launcher" || true
 sleep 0.5
 grep -q "phri-theta-learner\] info accepted feature table" "$work/all.log" || fail "the learner did not accept table"
 grep -q "phri-beta-estimator\] info estimating β̂ for \[.*table.*\] from now on" "$work/all.log" || fail "the estimator did not follow THETA"
 grep -q "phri-theta-learner\] info resumed θ̂ \[cup, table\]" "$work/all.log" || fail "the restarted learner lost the accepted feature"
-# Pushes came between the acceptance (~3 s) and the kill (~9 s; they come every ~3 s from ~4 s).
+# What each restarted service did after its restart (its second "started" line on).
+after_restart() { tail -n +"$(grep -n "started $1 " "$work/all.log" | sed -n 2p | cut -d: -f1)" "$work/all.log" | grep "\[$1\]"; }
+after_restart phri-beta-estimator | grep -q "info estimating β̂ for \[cup, table\] from now on" ||
+  fail "the restarted estimator did not take up the accepted feature from THETA"
+# It hears the plan the arm tracks within a second (the planner sends it again), so it goes on
+# estimating the pushes of the task, for table too.
+after_restart phri-beta-estimator | grep -q "info interaction [0-9]* plan [0-9]* t [0-9.]* s: table ΔΦ" ||
+  fail "the restarted estimator estimated no push of the rest of the task"
+accepted_seq=$(grep -o "phri-theta-learner\] info accepted feature table.*seq [0-9]*" "$work/all.log" | grep -o "[0-9]*$")
+replanned_seq=$(after_restart phri-planner | grep -o "info plan [0-9]* (.*) for θ̂ seq [0-9]*" | head -1 | grep -o "[0-9]*$" || true)
+[[ -n "$replanned_seq" && "$replanned_seq" -gt "$accepted_seq" ]] ||
+  fail "the restarted planner made no plan for a θ̂ learned after the acceptance (seq ${replanned_seq:-none}, accepted at $accepted_seq)"
+# Pushes came between the acceptance (~3 s) and the learner's kill (~11.5 s).
 grep -q "phri-theta-learner\] info resumed the misspecification monitor's evidence over [1-9] push" "$work/all.log" ||
   fail "the restarted learner did not resume the monitor's evidence of the task's pushes"
 # θ_table is learned from the pushes after the acceptance: some θ̂ [cup, table] update moves it up.

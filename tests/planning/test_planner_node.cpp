@@ -80,7 +80,7 @@ TEST(PlannerNode, PlansAfterTheDelayAndReplansWarmOnThetaChanges) {
   // 3.3 s into the plan, θ_table rises: keep the plan's next second, then the new optimum.
   const int64_t now = first.plan->start_utime + 3'300'000;
   const Eigen::VectorXd q_now = first.plan->trajectory.positionAt(3.3);
-  EXPECT_FALSE(node.onStatus(trackingAt(now, q_now, *first.plan)).plan);
+  EXPECT_FALSE(node.onStatus(trackingAt(now, q_now, *first.plan)).result);  // a copy of the plan at most
   ThetaState learned;
   learned.seq = 1;
   learned.features = {"table"};
@@ -102,7 +102,7 @@ TEST(PlannerNode, PlansAfterTheDelayAndReplansWarmOnThetaChanges) {
 
   // A second change plans from the joined plan: still the same goal time, still within limits.
   const int64_t later = now + 2'700'000;
-  EXPECT_FALSE(node.onStatus(trackingAt(later, joined.positionAt(2.7), *replan.plan)).plan);
+  EXPECT_FALSE(node.onStatus(trackingAt(later, joined.positionAt(2.7), *replan.plan)).result);
   learned.seq = 2;
   learned.theta[0] = 0.5;
   const auto again = node.onTheta(learned);
@@ -130,7 +130,7 @@ TEST(PlannerNode, ABudgetedReplanSendsItsFirstGoodPlanAtOnceAndOnlyABetterOneAft
   EXPECT_TRUE(sent.empty()) << "a cold plan has no budget";
   const int64_t now = first.plan->start_utime + 3'300'000;
   const Eigen::VectorXd q_now = first.plan->trajectory.positionAt(3.3);
-  EXPECT_FALSE(node.onStatus(trackingAt(now, q_now, *first.plan)).plan);
+  EXPECT_FALSE(node.onStatus(trackingAt(now, q_now, *first.plan)).result);  // a copy of the plan at most
   const auto replan = node.onTheta(tableTheta(1, 1.0));
   ASSERT_EQ(sent.size(), 1u);
   ASSERT_TRUE(sent[0].plan && sent[0].result);
@@ -251,7 +251,9 @@ TEST(PlannerNode, StateFileFaultsNeverStopThePlanner) {
     EXPECT_FALSE(restarted.stateProblem());
     ArmStatus tracking = statusAt(t0 + 2'000'000, first->trajectory.positionAt(2.0));
     tracking.plan_id = first->plan_id;
-    EXPECT_FALSE(restarted.onStatus(tracking).plan);
+    const auto adopted = restarted.onStatus(tracking);
+    EXPECT_FALSE(adopted.result);  // sent again for whoever missed it, not planned again
+    if (adopted.plan) EXPECT_EQ(adopted.plan->plan_id, first->plan_id);
     ASSERT_TRUE(restarted.current());
     EXPECT_EQ(restarted.current()->plan_id, first->plan_id);
   }
@@ -321,8 +323,38 @@ TEST(PlannerNode, SendsAPlanAgainWhileTheArmStillTracksAnOlderOne) {
   EXPECT_NE(again.note->find("sent plan " + std::to_string(replan.plan->plan_id) + " again"), std::string::npos) << *again.note;
   EXPECT_FALSE(node.onStatus(tracking(now + 1'500'000, *first.plan)).plan);  // once a second
   EXPECT_TRUE(node.onStatus(tracking(now + 2'000'000, *first.plan)).plan);
-  // Taken up: nothing more.
-  EXPECT_FALSE(node.onStatus(tracking(now + 3'500'000, *replan.plan)).plan);
+  // Taken up: no more notes, and the copies go on once a second (the next test says why).
+  const auto taken = node.onStatus(tracking(now + 3'500'000, *replan.plan));
+  ASSERT_TRUE(taken.plan);
+  EXPECT_FALSE(taken.note);
+}
+
+// A subscriber that starts after a plan went out — a β-estimator restarted mid-task — cannot
+// place a push on a plan it never saw, and the next plan only comes after a learned push. So
+// the planner sends the plan the arm tracks again once a second (of arm time), without a note.
+TEST(PlannerNode, SendsThePlanTheArmTracksAgainOnceASecondForSubscribersThatStartedSince) {
+  const Task task = loadTask(test::defaultTask());
+  PlannerNode node(task, efficientAtOnce(task));
+  const int64_t t0 = 10'000'000;
+  const auto first = node.onStatus(statusAt(t0, task.start));
+  ASSERT_TRUE(first.plan);
+  const auto tracking = [&](int64_t utime) {
+    return trackingAt(utime, first.plan->trajectory.positionAt(1e-6 * static_cast<double>(utime - first.plan->start_utime)),
+                      *first.plan);
+  };
+  EXPECT_FALSE(node.onStatus(tracking(t0 + 500'000)).plan);
+  const auto copy = node.onStatus(tracking(t0 + 1'000'000));
+  ASSERT_TRUE(copy.plan);
+  EXPECT_FALSE(copy.result);  // not planned again
+  EXPECT_FALSE(copy.note);    // nothing to report: the arm has it
+  EXPECT_EQ(copy.plan->plan_id, first.plan->plan_id);
+  EXPECT_EQ(copy.plan->trajectory.waypoints, first.plan->trajectory.waypoints);
+  EXPECT_FALSE(node.onStatus(tracking(t0 + 1'500'000)).plan);
+  EXPECT_TRUE(node.onStatus(tracking(t0 + 2'000'000)).plan);
+  // An arm stopped by an e-stop gets no copies: resuming is the operator's decision.
+  ArmStatus stopped = tracking(t0 + 4'000'000);
+  stopped.mode = ArmMode::kEstop;
+  EXPECT_FALSE(node.onStatus(stopped).plan);
 }
 
 // A lost THETA: the learner republishes θ̂ every republish_period (1 s), so the planner hears

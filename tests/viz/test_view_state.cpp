@@ -102,6 +102,9 @@ TEST_F(VizViewState, PlanPathIsTheFeatureFrameAlongThePlan) {
     const Eigen::Vector3d p = fk.linkPose(task.frame.link).translation();
     for (int k = 0; k < 3; ++k) EXPECT_NEAR(path[i][k].get<double>(), p[k], 1e-9) << i;
   }
+  // The planner sends its current plan again every second: the page has it, nothing is sent.
+  EXPECT_TRUE(state.onPlan(TimedPlan{7, 123, line}).empty());
+  EXPECT_EQ(state.onPlan(TimedPlan{8, 456, line}).size(), 1u);
 }
 
 TEST_F(VizViewState, OneArrowPerPushAtItsPeakWithTheForceThatExplainsIt) {

@@ -32,6 +32,8 @@ namespace {
 /// What the bus says about the switch: the arm's time, then the planner's answer.
 struct SwitchWatcher {
   std::optional<int64_t> arm_utime;
+  int64_t arm_plan_id = -1;        // the plan the arm tracks, from the same ARM_STATUS
+  int64_t plan_before = -1;        // the arm's plan when the task was sent: not the task's
   std::optional<TaskSwitch> task;  // once sent
   std::optional<int64_t> plan_id;  // first TRAJECTORY to the task's goal made after the switch
   std::set<std::string> acknowledged;  // services whose HEARTBEAT names the task
@@ -40,9 +42,14 @@ struct SwitchWatcher {
     if (task && acknowledgedTask(msg->detail) == task->task_id) acknowledged.insert(msg->name);
   }
 
-  void onStatus(const lcm::ReceiveBuffer*, const std::string&, const phri::arm_status_t* msg) { arm_utime = msg->utime; }
+  void onStatus(const lcm::ReceiveBuffer*, const std::string&, const phri::arm_status_t* msg) {
+    arm_utime = msg->utime;
+    arm_plan_id = msg->plan_id;
+  }
   void onPlan(const lcm::ReceiveBuffer*, const std::string&, const phri::trajectory_t* msg) {
-    if (!task || plan_id || msg->utime < task->utime || msg->num_waypoints < 1) return;
+    // The planner sends its current plan again every second: a copy of the plan the arm
+    // tracked before the switch is not the task's, however late it comes.
+    if (!task || plan_id || msg->utime < task->utime || msg->plan_id <= plan_before || msg->num_waypoints < 1) return;
     const std::vector<double>& last = msg->waypoints.back();
     if (task->goal_joints) {
       if (static_cast<int>(last.size()) != task->goal_joints->size()) return;
@@ -120,6 +127,7 @@ void addTaskCommand(CLI::App& app) {
     task.task_id = task.utime;  // arm time: increases from task to task, across tool runs
     if (auto problem = taskSwitchProblem(task, static_cast<int>(source.start.size()))) throw InputError(*file, *problem);
     watcher.task = task;
+    watcher.plan_before = watcher.arm_plan_id;
     const auto missing = [&] {
       std::vector<std::string> out;
       for (const std::string& name : expected) {
