@@ -12,8 +12,8 @@
 # Each must: finish the task; keep the arm within its joint limits; never track a plan past
 # the watchdog without a sign of life from the planner; estimate and learn from each push at
 # most once (a duplicated INTERACTION moves θ̂ once); learn θ_table upward as the loss-free run
-# does; and, for every TRAJECTORY the bridge lost, end on the planner's last plan (a lost
-# TRAJECTORY is sent again, docs/services.md). Runs at twice real time in its own network
+# does; and, whatever TRAJECTORY the bridge lost, end on the planner's last plan (a plan the
+# arm has not taken up is sent again, docs/services.md). Runs at twice real time in its own network
 # namespace (deploy/run-system.sh --bridge). Usage: lossy_link.sh BUILD SOURCE SCENARIO
 set -euo pipefail
 build=$1 source=$2 scenario=$3
@@ -65,24 +65,21 @@ echo "pushes $pushes, estimated $estimates, θ̂ updates $updates"
 final=$(grep -o "phri-theta-learner\] info interaction [0-9]*: θ̂ .* → \[[^]]*\]" "$log" | tail -1 | grep -o "→ \[[^]]*\]" | tr -d '→[] ')
 echo "θ_table → $final"
 awk "BEGIN{exit !($final > 0.05)}" || fail "θ_table ended at $final, not learned upward"
-# A lost TRAJECTORY is sent again until the arm takes it up, or a newer plan replaces it (a
-# budgeted replan's early plan is followed by the converged one): the arm ends on the
-# planner's last plan.
+# A lost TRAJECTORY — a plan, or one of the copies the planner sends every second — is made
+# good: a plan the arm has not taken up is sent again until it does, or a newer plan replaces
+# it (a budgeted replan's early plan is followed by the converged one), so the arm ends on the
+# planner's last plan. (A lost copy of the plan the arm tracks needs nothing.)
 lost_plans=$(grep -c "lost a TRAJECTORY" "$log" || true)
 last_plan=$(grep -o "phri-planner\] info plan [0-9]* (" "$log" | tail -1 | grep -o "[0-9]*")
 grep -q "phri-arm-sim\] info tracking plan $last_plan " "$log" || fail "the arm never tracked the planner's last plan $last_plan"
 resent=$(grep -cE "phri-planner\] info the arm (still tracks plan|tracks no plan).* again" "$log" || true)
-echo "TRAJECTORY: $lost_plans lost by the bridge, $resent sent again; the arm tracked the last plan ($last_plan)"
+echo "TRAJECTORY: $lost_plans lost by the bridge, $resent sent again for an arm that had not taken it up; the arm tracked the last plan ($last_plan)"
 if [[ $scenario == lost_plans ]]; then
+  # The first plan lost leaves the arm nothing to track: only its copy can start the task.
   grep -q "lost a TRAJECTORY" <(grep -m1 "TRAJECTORY" <(grep "lost a TRAJECTORY\|tracking plan" "$log")) ||
     fail "the first TRAJECTORY was not the one lost (seed 7): the test shows nothing"
-fi
-if [[ $lost_plans -gt 0 ]]; then
-  last_lost=$(grep -n "lost a TRAJECTORY" "$log" | tail -1 | cut -d: -f1)
-  superseded=$(tail -n +"$last_lost" "$log" | grep -c "phri-planner\] info plan [0-9]* (" || true)
-  echo "plans published after the last one lost: $superseded"
-  [[ $resent -gt 0 || $superseded -gt 0 ]] || grep -q "the arm was holding: replanned" "$log" ||
-    fail "a TRAJECTORY was lost and never sent again nor replaced by a newer plan"
+  grep -q "phri-planner\] info the arm tracks no plan: sent plan [0-9]* again" "$log" ||
+    fail "the lost first plan was never sent again"
 fi
 grep -q "plan [0-9]* done" "$log" || fail "no plan was completed"
 echo "lossy link ($scenario): ok"
