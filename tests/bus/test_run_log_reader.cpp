@@ -17,23 +17,28 @@ namespace {
 
 using test::sample;
 
+/// Writes `msg` to `log` on `channel` as lcm-logger would, its first `datalen` bytes only if
+/// given (a truncated message).
+template <typename Message>
+void writeMessage(lcm::LogFile& log, const std::string& channel, const Message& msg, int datalen = -1) {
+  std::vector<uint8_t> bytes(msg.getEncodedSize());
+  msg.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
+  lcm::LogEvent event{};
+  event.channel = channel;
+  event.data = bytes.data();
+  event.datalen = datalen < 0 ? static_cast<int32_t>(bytes.size()) : datalen;
+  log.writeEvent(&event);
+}
+
 TEST(RunLog, ReadsValidMessagesAndCountsMalformedOnes) {
   test::TempDir dir;
   const std::string path = dir.path("run.lcmlog");
   {
     lcm::LogFile log(path, "w");
     const phri::arm_status_t good = lcmio::toLcm(sample(5, Eigen::VectorXd::Zero(7)), std::vector<std::string>(7, "j"));
-    std::vector<uint8_t> bytes(good.getEncodedSize());
-    good.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
-    lcm::LogEvent event{};
-    event.channel = "ARM_STATUS";
-    event.data = bytes.data();
-    event.datalen = static_cast<int32_t>(bytes.size());
-    log.writeEvent(&event);
-    event.datalen = 10;  // truncated
-    log.writeEvent(&event);
-    event.channel = "OTHER";
-    log.writeEvent(&event);
+    writeMessage(log, "ARM_STATUS", good);
+    writeMessage(log, "ARM_STATUS", good, 10);  // truncated
+    writeMessage(log, "OTHER", good, 10);
   }
   const RunLog run = readRunLog(path, 7);
   EXPECT_EQ(run.arm.size(), 1u);
@@ -53,14 +58,7 @@ TEST(RunLog, KeepsOnePlanPerIdThoughThePlannerSendsItAgain) {
   {
     lcm::LogFile log(path, "w");
     for (const auto& [plan_id, utime] : std::vector<std::pair<int64_t, int64_t>>{{1, 10}, {1, 20}, {2, 30}, {2, 40}}) {
-      const phri::trajectory_t msg = lcmio::toLcm(TimedPlan{plan_id, 0, line}, utime);
-      std::vector<uint8_t> bytes(msg.getEncodedSize());
-      msg.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
-      lcm::LogEvent event{};
-      event.channel = "TRAJECTORY";
-      event.data = bytes.data();
-      event.datalen = static_cast<int32_t>(bytes.size());
-      log.writeEvent(&event);
+      writeMessage(log, "TRAJECTORY", lcmio::toLcm(TimedPlan{plan_id, 0, line}, utime));
     }
   }
   const RunLog run = readRunLog(path, 7);
@@ -82,14 +80,7 @@ TEST(RunLog, ReadsInteractions) {
   push.phase = InteractionEvent::Phase::kEnd;
   {
     lcm::LogFile log(path, "w");
-    const phri::interaction_t msg = lcmio::toLcm(push);
-    std::vector<uint8_t> bytes(msg.getEncodedSize());
-    msg.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
-    lcm::LogEvent event{};
-    event.channel = "RUN_INTERACTION";
-    event.data = bytes.data();
-    event.datalen = static_cast<int32_t>(bytes.size());
-    log.writeEvent(&event);
+    writeMessage(log, "RUN_INTERACTION", lcmio::toLcm(push));
   }
   EXPECT_TRUE(readRunLog(path, 7).interactions.empty());  // another run's channel
   const RunLog run = readRunLog(path, 7, Channels{"RUN_"});
