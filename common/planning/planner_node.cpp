@@ -148,18 +148,25 @@ PlannerNode::Result PlannerNode::onStatus(const ArmStatus& status) {
     return planFrom(status, current_.has_value());
   }
   if (status.mode == ArmMode::kEstop) estopped_ = true;
-  if (status.mode == ArmMode::kHolding && !estopped_ && !atGoal(status.q) &&
+  // Idle without our plan after it ran out: a driver restarted late in the plan. Sending the
+  // plan again would be refused as over, so the arm would stay short of the goal.
+  const bool stranded = status.mode == ArmMode::kIdle && status.plan_id < current_->plan_id &&
+                        current_->finishedAt(status.utime);
+  if ((status.mode == ArmMode::kHolding || stranded) && !estopped_ && !atGoal(status.q) &&
       (last_recovery_utime_ < 0 || status.utime - last_recovery_utime_ >= kRecoveryPeriodUs)) {
-    // The arm refused a plan or its watchdog fired and holds where it is: plan the rest of the
-    // task from there. At most once a second, and never after an ESTOP: resuming after one is
-    // the operator's decision (a new θ̂ or a restarted planner).
+    // The arm refused a plan or its watchdog fired and holds where it is, or it is stranded:
+    // plan the rest of the task from there. At most once a second, and never after an ESTOP:
+    // resuming after one is the operator's decision (a new θ̂ or a restarted planner).
     last_recovery_utime_ = status.utime;
     // The arm stays where it holds while the plan is made and sent: a cold plan may take
     // longer (×2 in arm time at --speed 2) than the distance its first segment moves allows.
     // It plans the rest of the task at the pace of the plan it left, not the whole task again:
     // a hold near the goal would otherwise take the task's full duration to finish.
     Result recovery = planFrom(status, false, options_.replan_lookahead, recoveryDuration(status.q));
-    if (recovery.plan) recovery.note = "the arm was holding: replanned from where it is";
+    if (recovery.plan) {
+      recovery.note = stranded ? "the arm is idle short of the goal without the current plan: replanned from where it is"
+                               : "the arm was holding: replanned from where it is";
+    }
     return recovery;
   }
   // The arm still tracks an older plan of ours, or none (the first plan lost): the current one

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <phri/config/planner_options_file.hpp>
+#include <phri/evaluation/arrival_detector.hpp>
 #include <phri/planning/planner_node.hpp>
 #include <cmath>
 #include <filesystem>
@@ -327,6 +328,46 @@ TEST(PlannerNode, SendsAPlanAgainWhileTheArmStillTracksAnOlderOne) {
   const auto taken = node.onStatus(tracking(now + 3'500'000, *replan.plan));
   ASSERT_TRUE(taken.plan);
   EXPECT_FALSE(taken.note);
+}
+
+// A driver restarted late in a plan comes back idle, tracking nothing, where it was: short of
+// the goal. Once the plan has run out, sending it again would be refused as over, so the
+// planner plans the rest of the task from there (the soak's kill -9 of the simulator 10 ms
+// before a plan's end left the arm there for the rest of the task).
+TEST(PlannerNode, AnArmIdleShortOfTheGoalAfterThePlanRanOutGetsTheRestOfTheTask) {
+  const Task task = loadTask(test::defaultTask());
+  PlannerNode node(task, efficientAtOnce(task));
+  const int64_t t0 = 10'000'000;
+  const auto first = node.onStatus(statusAt(t0, task.start));
+  ASSERT_TRUE(first.plan);
+  const Trajectory& plan = first.plan->trajectory;
+  const double end = plan.duration();
+  const auto at = [&](double t) { return first.plan->start_utime + std::llround(t * 1e6); };
+  // Statuses every 0.1 s (the planner follows its arm's clock step by step): tracking the
+  // plan until the driver is killed 1 s before its end, then idle where it was, tracking nothing.
+  for (double t = 0.1; t < end - 1.0; t += 0.1) node.onStatus(trackingAt(at(t), plan.positionAt(t), *first.plan));
+  const Eigen::VectorXd stranded = plan.positionAt(end - 1.0);
+  ASSERT_GT((stranded - *task.goal_joints).cwiseAbs().maxCoeff(), ArrivalCriteria{}.position_tolerance);
+  std::vector<std::pair<double, PlannerNode::Result>> answers;
+  for (double t = end - 0.9; t < end + 1.5; t += 0.1) {
+    auto answer = node.onStatus(statusAt(at(t), stranded));
+    if (answer.plan) answers.emplace_back(t, std::move(answer));
+  }
+  // Before the plan's end it is the lost plan, sent again; after it, the rest of the task from
+  // where the arm is; a second later, that plan, sent again as the arm (here) never took it up.
+  ASSERT_EQ(answers.size(), 3u);
+  const auto& [t_resent, resent] = answers[0];
+  EXPECT_LT(t_resent, end);
+  EXPECT_FALSE(resent.result);
+  EXPECT_EQ(resent.plan->plan_id, first.plan->plan_id);
+  const auto& [t_rest, rest] = answers[1];
+  EXPECT_GT(t_rest, end);
+  ASSERT_TRUE(rest.result && rest.note);
+  EXPECT_NE(rest.note->find("idle short of the goal"), std::string::npos) << *rest.note;
+  EXPECT_LT((rest.plan->trajectory.positionAt(0.0) - stranded).norm(), 1e-9);
+  EXPECT_LT((rest.plan->trajectory.waypoints.bottomRows(1).transpose() - *task.goal_joints).norm(), 1e-6);
+  EXPECT_FALSE(answers[2].second.result);
+  EXPECT_EQ(answers[2].second.plan->plan_id, rest.plan->plan_id);
 }
 
 // A subscriber that starts after a plan went out — a β-estimator restarted mid-task — cannot
