@@ -330,15 +330,20 @@ TEST(PlannerNode, SendsAPlanAgainWhileTheArmStillTracksAnOlderOne) {
   EXPECT_FALSE(taken.note);
 }
 
+/// The default task's planner, efficiency only, after its first plan (made at t0 from the start).
+class PlannerNodeAfterItsFirstPlan : public ::testing::Test {
+ protected:
+  static constexpr int64_t t0 = 10'000'000;
+  const Task task = loadTask(test::defaultTask());
+  PlannerNode node{task, efficientAtOnce(task)};
+  const PlannerNode::Result first = node.onStatus(statusAt(t0, task.start));
+};
+
 // A driver restarted late in a plan comes back idle, tracking nothing, where it was: short of
 // the goal. Once the plan has run out, sending it again would be refused as over, so the
 // planner plans the rest of the task from there (the soak's kill -9 of the simulator 10 ms
 // before a plan's end left the arm there for the rest of the task).
-TEST(PlannerNode, AnArmIdleShortOfTheGoalAfterThePlanRanOutGetsTheRestOfTheTask) {
-  const Task task = loadTask(test::defaultTask());
-  PlannerNode node(task, efficientAtOnce(task));
-  const int64_t t0 = 10'000'000;
-  const auto first = node.onStatus(statusAt(t0, task.start));
+TEST_F(PlannerNodeAfterItsFirstPlan, AnArmIdleShortOfTheGoalAfterThePlanRanOutGetsTheRestOfTheTask) {
   ASSERT_TRUE(first.plan);
   const Trajectory& plan = first.plan->trajectory;
   const double end = plan.duration();
@@ -373,11 +378,7 @@ TEST(PlannerNode, AnArmIdleShortOfTheGoalAfterThePlanRanOutGetsTheRestOfTheTask)
 // A subscriber that starts after a plan went out — a β-estimator restarted mid-task — cannot
 // place a push on a plan it never saw, and the next plan only comes after a learned push. So
 // the planner sends the plan the arm tracks again once a second (of arm time), without a note.
-TEST(PlannerNode, SendsThePlanTheArmTracksAgainOnceASecondForSubscribersThatStartedSince) {
-  const Task task = loadTask(test::defaultTask());
-  PlannerNode node(task, efficientAtOnce(task));
-  const int64_t t0 = 10'000'000;
-  const auto first = node.onStatus(statusAt(t0, task.start));
+TEST_F(PlannerNodeAfterItsFirstPlan, SendsThePlanTheArmTracksAgainOnceASecondForSubscribersThatStartedSince) {
   ASSERT_TRUE(first.plan);
   const auto tracking = [&](int64_t utime) {
     return trackingAt(utime, first.plan->trajectory.positionAt(1e-6 * static_cast<double>(utime - first.plan->start_utime)),
