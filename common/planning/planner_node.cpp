@@ -148,10 +148,12 @@ PlannerNode::Result PlannerNode::onStatus(const ArmStatus& status) {
     return planFrom(status, current_.has_value());
   }
   if (status.mode == ArmMode::kEstop) estopped_ = true;
-  // Idle without our plan after it ran out: a driver restarted late in the plan. Sending the
-  // plan again would be refused as over, so the arm would stay short of the goal.
+  // Idle and still without our plan after it ran out: a driver restarted late in the plan.
+  // Sending the plan again would be refused as over, so the arm would stay short of the goal.
+  // (Still: an arm that has just finished a plan settles onto its end for a moment.)
   const bool stranded = status.mode == ArmMode::kIdle && status.plan_id < current_->plan_id &&
-                        current_->finishedAt(status.utime);
+                        current_->finishedAt(status.utime) &&
+                        status.dq.cwiseAbs().maxCoeff() < ArrivalCriteria{}.still_velocity;
   if ((status.mode == ArmMode::kHolding || stranded) && !estopped_ && !atGoal(status.q) &&
       (last_recovery_utime_ < 0 || status.utime - last_recovery_utime_ >= kRecoveryPeriodUs)) {
     // The arm refused a plan or its watchdog fired and holds where it is, or it is stranded:

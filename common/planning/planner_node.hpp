@@ -68,9 +68,9 @@ class PlannerNode {
 
   /// ARM_STATUS. Plans the task on the first status (plan ids are the status utimes, so they
   /// keep increasing across planner restarts). When the arm reports HOLDING away from the goal
-  /// (it refused a plan, or its watchdog fired), or IDLE away from it without the current
-  /// plan after that plan ran out (a driver restarted late in it), plans the rest of the task
-  /// from where it is, in the time the tracked plan had left from there (recoveryDuration), at most once
+  /// (it refused a plan, or its watchdog fired), or IDLE and still away from it without the
+  /// current plan after that plan ran out (a driver restarted late in it), plans the rest of
+  /// the task from where it is, in the time the tracked plan had left from there (recoveryDuration), at most once
   /// a second — but not after it has seen an ESTOP. When the arm still tracks an older plan
   /// than the current one (or none) a second after it was sent (the TRAJECTORY was lost),
   /// sends the current plan again (`plan` without `result`, with a note), at most once a

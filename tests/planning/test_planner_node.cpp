@@ -354,10 +354,19 @@ TEST_F(PlannerNodeAfterItsFirstPlan, AnArmIdleShortOfTheGoalAfterThePlanRanOutGe
   const Eigen::VectorXd stranded = plan.positionAt(end - 1.0);
   ASSERT_GT((stranded - *task.goal_joints).cwiseAbs().maxCoeff(), ArrivalCriteria{}.position_tolerance);
   std::vector<std::pair<double, PlannerNode::Result>> answers;
-  for (double t = end - 0.9; t < end + 1.5; t += 0.1) {
-    auto answer = node.onStatus(statusAt(at(t), stranded));
-    if (answer.plan) answers.emplace_back(t, std::move(answer));
-  }
+  const auto idleUntil = [&](double from, double until) {
+    for (double t = from; t < until; t += 0.1) {
+      auto answer = node.onStatus(statusAt(at(t), stranded));
+      if (answer.plan) answers.emplace_back(t, std::move(answer));
+    }
+  };
+  idleUntil(end - 0.9, end);
+  // Still moving just after the plan's end, it is left alone: an arm that has just finished a
+  // plan settles onto its end for a moment.
+  ArmStatus settling = statusAt(at(end + 0.02), stranded);
+  settling.dq.setConstant(0.1);
+  EXPECT_FALSE(node.onStatus(settling).plan);
+  idleUntil(end + 0.1, end + 1.5);
   // Before the plan's end it is the lost plan, sent again; after it, the rest of the task from
   // where the arm is; a second later, that plan, sent again as the arm (here) never took it up.
   ASSERT_EQ(answers.size(), 3u);
