@@ -65,7 +65,6 @@ void ClosedLoop::accept(const std::string& feature, LoopRecord& record) {
 }
 
 void ClosedLoop::deliver(const TimedPlan& plan, LoopRecord& record) {
-  ++record.plans;
   if (!record.first_plan) record.first_plan = plan;
   if (arm_->offerPlan(plan)) ++record.plan_refusals;
   human_->setPlan(plan);
@@ -75,7 +74,9 @@ void ClosedLoop::deliver(const TimedPlan& plan, LoopRecord& record) {
 void ClosedLoop::handle(const PlannerNode::Result& result, LoopRecord& record) {
   if (result.result) record.planning_time += 1e-3 * result.result->time_ms;
   if (result.result && !result.plan) ++record.replan_failures;
-  if (result.plan) deliver(*result.plan, record);
+  if (!result.plan) return;
+  if (result.result) ++record.plans;  // a plan sent again (no result: a copy) is not another plan
+  deliver(*result.plan, record);
 }
 
 LoopRecord ClosedLoop::run() {

@@ -65,7 +65,7 @@ struct LoopRecord {
   std::vector<SimulatedHuman::Push> human_pushes;
   Trajectory executed;                      ///< the arm's measured q at the task's waypoint times
   std::optional<TimedPlan> first_plan;
-  int plans = 0;                            ///< plans delivered to the arm
+  int plans = 0;                            ///< plans made and delivered to the arm (copies sent again not counted)
   int plan_refusals = 0;                    ///< plans the arm refused
   int replan_failures = 0;                  ///< replans the planner could not make usable
   double sim_time = 0.0;                    ///< s simulated
