@@ -98,6 +98,50 @@ ShapeDistance capsuleBoxDistance(const Eigen::Vector3d& p0, const Eigen::Vector3
   return out;
 }
 
+std::optional<ShapeDistance> capsuleCylinderSeparation(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
+                                                       double radius, const Eigen::Isometry3d& pose,
+                                                       double cylinder_radius, double length) {
+  const Eigen::Matrix3d& R = pose.linear();
+  const Eigen::Vector3d a = R.transpose() * (p0 - pose.translation());
+  const Eigen::Vector3d d = R.transpose() * (p1 - p0);
+  const double half = 0.5 * length;
+  // The nearest cylinder point to a + t·d and the slope n · d of the distance there; false
+  // when the point is in the cylinder (or on it).
+  Eigen::Vector3d p, q;
+  double distance = 0.0, slope = 0.0;
+  const auto at = [&](double t) {
+    p = a + t * d;
+    const double r = std::hypot(p.x(), p.y());
+    const double scale = r > cylinder_radius ? cylinder_radius / r : 1.0;
+    q = Eigen::Vector3d(scale * p.x(), scale * p.y(), std::clamp(p.z(), -half, half));
+    distance = (p - q).norm();
+    if (distance <= 0.0) return false;
+    slope = (p - q).dot(d) / distance;
+    return true;
+  };
+  if (!at(1.0)) return std::nullopt;
+  const bool rising_at_end = slope > 0.0;
+  if (!at(0.0)) return std::nullopt;
+  if (slope < 0.0 && rising_at_end) {
+    double lo = 0.0, hi = 1.0;
+    while (hi - lo > 1e-12) {
+      const double mid = 0.5 * (lo + hi);
+      if (!at(mid)) return std::nullopt;
+      (slope > 0.0 ? hi : lo) = mid;
+    }
+    if (!at(0.5 * (lo + hi))) return std::nullopt;
+  } else if (slope < 0.0) {
+    at(1.0);  // still falling at the end: the end is nearest
+  }
+  ShapeDistance out;
+  const Eigen::Vector3d n = (p - q) / distance;
+  out.distance = distance - radius;
+  out.normal = R * n;
+  out.on_capsule = pose * Eigen::Vector3d(p - radius * n);
+  out.on_object = pose * q;
+  return out;
+}
+
 ShapeDistance capsuleSphereDistance(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, double radius,
                                     const Eigen::Vector3d& centre, double sphere_radius) {
   const Eigen::Vector3d d = p1 - p0;

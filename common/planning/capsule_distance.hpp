@@ -1,8 +1,8 @@
 #pragma once
 /// @file
-/// Closed-form signed distances of a capsule to a box and to a sphere, for the planner's
-/// robot–scene pairs: exact, and ~10× cheaper than FCL's GJK/EPA (libccd) that took 60 % of a
-/// plan's time (perf, 2026-12-14).
+/// Signed distances of a capsule to a box, a sphere and (when apart) a cylinder, for the
+/// planner's robot–scene pairs: exact, and far cheaper than FCL's GJK/EPA (libccd), which took
+/// 60 % of a plan's time (perf, 2026-12-14) and later 28 % of a plan among posts (2026-12-24).
 ///
 /// Capsule–box, separated: the squared distance from the capsule's axis p(t) to the box is
 /// convex and piecewise quadratic in t, with pieces bounded where p(t) crosses a face plane;
@@ -11,6 +11,8 @@
 /// the Minkowski difference box ⊖ segment, a zonotope whose facet normals are the box's axes
 /// and the cross products of the axes with the segment (van den Bergen, "Collision Detection
 /// in Interactive 3D Environments", 2003, ch. 4): the smallest support over those directions.
+
+#include <optional>
 
 #include <Eigen/Geometry>
 
@@ -28,6 +30,16 @@ struct ShapeDistance {
 /// Capsule with axis p0–p1 and radius r against the box `pose` · [−half, half], world frame.
 ShapeDistance capsuleBoxDistance(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, double radius,
                                  const Eigen::Isometry3d& pose, const Eigen::Vector3d& half);
+
+/// Capsule with axis p0–p1 and radius r against the solid cylinder `pose` · {x² + y² ≤ R²,
+/// |z| ≤ length/2}, when the axis stays outside it; std::nullopt when the axis meets the cylinder
+/// (the caller measures that depth another way). The distance from a point to a convex body is
+/// convex and, outside the body, differentiable, with derivative n · d along the axis p0 + t·d
+/// (n the unit vector from the nearest body point): the nearest axis point is where that
+/// derivative changes sign, found by bisection to 1e-12 in t; the distance is exact to rounding.
+std::optional<ShapeDistance> capsuleCylinderSeparation(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
+                                                       double radius, const Eigen::Isometry3d& pose,
+                                                       double cylinder_radius, double length);
 
 /// Capsule with axis p0–p1 and radius r against a sphere.
 ShapeDistance capsuleSphereDistance(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, double radius,

@@ -223,7 +223,15 @@ double CollisionChecker::measure(const CollisionPair& pair, Eigen::Vector3d& poi
     normal = d.normal;
     return d.distance;
   }
-  // Cylinders: FCL, whose capsules lie along their local z, centred at the origin.
+  // Cylinders: exact while the capsule's axis stays outside, else FCL's EPA for the depth.
+  if (const std::optional<ShapeDistance> apart = capsuleCylinderSeparation(
+          world_a_[s], world_b_[s], shapes_[s].radius, object.pose, object.radius, object.length)) {
+    point_a = apart->on_capsule;
+    point_b = apart->on_object;
+    normal = apart->normal;
+    return apart->distance;
+  }
+  // FCL's capsules lie along their local z, centred at the origin.
   fcl::CollisionObjectd& capsule = *impl_->capsules[s];
   const Eigen::Vector3d axis = world_b_[s] - world_a_[s];
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();

@@ -4,6 +4,8 @@
 
 #include <fcl/fcl.h>
 
+#include <cmath>
+#include <optional>
 #include <random>
 
 #include <phri/planning/capsule_distance.hpp>
@@ -102,6 +104,114 @@ TEST(CapsuleDistance, NormalIsTheGradientOfTheDistanceUnderTranslation) {
     }
     EXPECT_LT((numeric - d.normal).norm(), 1e-4) << "case " << k << " distance " << d.distance;
   }
+}
+
+/// FCL's signed distance of the capsule p0–p1 (radius r) to a cylinder along the pose's z.
+double fclCapsuleCylinder(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, double r, const Eigen::Isometry3d& pose,
+                          double cylinder_radius, double length) {
+  const Eigen::Vector3d axis = p1 - p0;
+  Eigen::Isometry3d capsule_pose = Eigen::Isometry3d::Identity();
+  capsule_pose.translation() = 0.5 * (p0 + p1);
+  capsule_pose.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis).toRotationMatrix();
+  fcl::CollisionObjectd capsule(std::make_shared<fcl::Capsuled>(r, axis.norm()), fcl::Transform3d(capsule_pose.matrix()));
+  fcl::CollisionObjectd cylinder(std::make_shared<fcl::Cylinderd>(cylinder_radius, length), fcl::Transform3d(pose.matrix()));
+  fcl::DistanceRequestd request(true, true);
+  fcl::DistanceResultd result;
+  fcl::distance(&capsule, &cylinder, request, result);
+  return result.min_distance;
+}
+
+/// The exact point–cylinder distance at 20001 points of the axis, minus r; negative inside.
+double sampledCapsuleCylinder(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, double r,
+                              const Eigen::Isometry3d& pose, double cylinder_radius, double length) {
+  double best = 1e9;
+  for (int k = 0; k <= 20000; ++k) {
+    const Eigen::Vector3d p = pose.inverse() * Eigen::Vector3d(p0 + (p1 - p0) * (k / 20000.0));
+    const double radial = std::hypot(p.x(), p.y()) - cylinder_radius, axial = std::abs(p.z()) - 0.5 * length;
+    best = std::min(best, Eigen::Vector2d(std::max(radial, 0.0), std::max(axial, 0.0)).norm() +
+                              std::min(std::max(radial, axial), 0.0));
+  }
+  return best - r;
+}
+
+struct CylinderCase {
+  Eigen::Vector3d p0, p1;
+  double radius, cylinder_radius, length;
+  Eigen::Isometry3d pose;
+};
+
+/// A post-like cylinder (3–10 cm radius, 10–60 cm long) anywhere near a link-sized capsule.
+CylinderCase randomCylinderCase(std::mt19937& rng, double spread) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  CylinderCase c;
+  c.cylinder_radius = 0.03 + 0.07 * std::abs(u(rng));
+  c.length = 0.1 + 0.5 * std::abs(u(rng));
+  c.pose = Eigen::Isometry3d::Identity();
+  c.pose.linear() = Eigen::Quaterniond(Eigen::Vector4d(u(rng), u(rng), u(rng), u(rng)).normalized()).toRotationMatrix();
+  c.pose.translation() = Eigen::Vector3d(u(rng), u(rng), u(rng)) * 0.1;
+  c.p0 = Eigen::Vector3d(u(rng), u(rng), u(rng)) * spread;
+  c.p1 = c.p0 + Eigen::Vector3d(u(rng), u(rng), u(rng)) * 0.2;
+  c.radius = 0.02 + 0.04 * std::abs(u(rng));
+  return c;
+}
+
+TEST(CapsuleDistance, CapsuleCylinderApartIsExactAndMatchesFcl) {
+  std::mt19937 rng(11);
+  int apart = 0, touching = 0;
+  for (int k = 0; k < 600; ++k) {
+    const CylinderCase c = randomCylinderCase(rng, 0.4);
+    const std::optional<ShapeDistance> d =
+        capsuleCylinderSeparation(c.p0, c.p1, c.radius, c.pose, c.cylinder_radius, c.length);
+    const double sampled = sampledCapsuleCylinder(c.p0, c.p1, c.radius, c.pose, c.cylinder_radius, c.length);
+    if (!d) {
+      // Only an axis that enters the cylinder is left to the caller.
+      EXPECT_LT(sampled + c.radius, 1e-3) << "case " << k;
+      continue;
+    }
+    ++apart;
+    if (d->distance < 0.0) ++touching;  // the capsule overlaps, its axis does not
+    EXPECT_LE(d->distance, sampled + 1e-12) << "case " << k;
+    EXPECT_GT(d->distance, sampled - 1e-6) << "case " << k;
+    EXPECT_NEAR(d->distance, fclCapsuleCylinder(c.p0, c.p1, c.radius, c.pose, c.cylinder_radius, c.length), 5e-4)
+        << "case " << k;
+    EXPECT_NEAR((d->on_capsule - d->on_object).norm(), std::abs(d->distance), 1e-9) << "case " << k;
+    EXPECT_NEAR(d->normal.norm(), 1.0, 1e-12);
+  }
+  EXPECT_GT(apart, 300);
+  EXPECT_GT(touching, 10);
+}
+
+TEST(CapsuleDistance, CapsuleCylinderLeavesAnAxisThroughTheCylinderToTheCaller) {
+  const Eigen::Isometry3d post = Eigen::Isometry3d(Eigen::Translation3d(0.5, 0.0, 0.2));
+  // Straight through the post's middle, and just past its top cap.
+  EXPECT_FALSE(capsuleCylinderSeparation(Eigen::Vector3d(0.3, 0, 0.2), Eigen::Vector3d(0.7, 0, 0.2), 0.04, post, 0.03, 0.3));
+  const std::optional<ShapeDistance> over =
+      capsuleCylinderSeparation(Eigen::Vector3d(0.3, 0, 0.4), Eigen::Vector3d(0.7, 0, 0.4), 0.04, post, 0.03, 0.3);
+  ASSERT_TRUE(over);
+  EXPECT_NEAR(over->distance, 0.05 - 0.04, 1e-12);
+  EXPECT_NEAR((over->normal - Eigen::Vector3d::UnitZ()).norm(), 0.0, 1e-9);
+}
+
+TEST(CapsuleDistance, CapsuleCylinderNormalIsTheGradientOfTheDistanceUnderTranslation) {
+  std::mt19937 rng(13);
+  int checked = 0;
+  for (int k = 0; k < 300; ++k) {
+    const CylinderCase c = randomCylinderCase(rng, 0.4);
+    const auto distance = [&](const Eigen::Vector3d& shift) {
+      return capsuleCylinderSeparation(c.p0 + shift, c.p1 + shift, c.radius, c.pose, c.cylinder_radius, c.length);
+    };
+    const std::optional<ShapeDistance> d = distance(Eigen::Vector3d::Zero());
+    if (!d || d->distance + c.radius < 1e-3) continue;
+    ++checked;
+    constexpr double h = 1e-6;
+    Eigen::Vector3d numeric;
+    for (int i = 0; i < 3; ++i) {
+      const Eigen::Vector3d e = Eigen::Vector3d::Unit(i) * h;
+      numeric[i] = (distance(e)->distance - distance(-e)->distance) / (2 * h);
+    }
+    EXPECT_LT((numeric - d->normal).norm(), 1e-4) << "case " << k << " distance " << d->distance;
+  }
+  EXPECT_GT(checked, 150);
 }
 
 TEST(CapsuleDistance, CapsuleSphereIsTheSegmentDistanceMinusBothRadii) {

@@ -20,9 +20,10 @@ for ((round = 1; round <= rounds; ++round)); do
   for which in A B; do
     bench=$a
     [ "$which" = B ] && bench=$b
-    # Summary rows: | variant | cold plan | success | median | p95 | median CPU | ...
+    # Summary rows: | variant | cold plan | success | median | p95 | p99 | median CPU | p95 CPU |
+    # mean Ipopt iterations | mean QPs |
     "$bench" "$@" | awk -F'|' -v tag="$which" '/plan \|/ && NR > 1 && !seen[$3]++ {
-      split($3, kind, " "); printf "%s %s %s %s %s\n", tag, kind[1], $7, $9, $10 }'
+      split($3, kind, " "); printf "%s %s %s %s %s\n", tag, kind[1], $8, $10, $11 }'
   done
 done | /usr/bin/python3 -c '
 import collections, statistics, sys
