@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 
 namespace phri {
 namespace {
@@ -98,15 +99,16 @@ ShapeDistance capsuleBoxDistance(const Eigen::Vector3d& p0, const Eigen::Vector3
   return out;
 }
 
-std::optional<ShapeDistance> capsuleCylinderSeparation(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
-                                                       double radius, const Eigen::Isometry3d& pose,
-                                                       double cylinder_radius, double length) {
+ShapeDistance capsuleCylinderDistance(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, double radius,
+                                      const Eigen::Isometry3d& pose, double cylinder_radius, double length) {
   const Eigen::Matrix3d& R = pose.linear();
   const Eigen::Vector3d a = R.transpose() * (p0 - pose.translation());
   const Eigen::Vector3d d = R.transpose() * (p1 - p0);
+  const Eigen::Vector3d b = a + d;
   const double half = 0.5 * length;
-  // The nearest cylinder point to a + t·d and the slope n · d of the distance there; false
-  // when the point is in the cylinder (or on it).
+  ShapeDistance out;
+  // The nearest cylinder point q to p = a + t·d and the slope n · d of the distance there;
+  // false when p is in the cylinder (or on it).
   Eigen::Vector3d p, q;
   double distance = 0.0, slope = 0.0;
   const auto at = [&](double t) {
@@ -119,26 +121,85 @@ std::optional<ShapeDistance> capsuleCylinderSeparation(const Eigen::Vector3d& p0
     slope = (p - q).dot(d) / distance;
     return true;
   };
-  if (!at(1.0)) return std::nullopt;
-  const bool rising_at_end = slope > 0.0;
-  if (!at(0.0)) return std::nullopt;
-  if (slope < 0.0 && rising_at_end) {
-    double lo = 0.0, hi = 1.0;
-    while (hi - lo > 1e-12) {
-      const double mid = 0.5 * (lo + hi);
-      if (!at(mid)) return std::nullopt;
-      (slope > 0.0 ? hi : lo) = mid;
+  const auto apart = [&]() {
+    if (!at(1.0)) return false;
+    const bool rising_at_end = slope > 0.0;
+    if (!at(0.0)) return false;
+    if (slope < 0.0 && rising_at_end) {
+      double lo = 0.0, hi = 1.0;
+      while (hi - lo > 1e-12) {
+        const double mid = 0.5 * (lo + hi);
+        if (!at(mid)) return false;
+        (slope > 0.0 ? hi : lo) = mid;
+      }
+      return at(0.5 * (lo + hi));
     }
-    if (!at(0.5 * (lo + hi))) return std::nullopt;
-  } else if (slope < 0.0) {
-    at(1.0);  // still falling at the end: the end is nearest
+    return slope < 0.0 ? at(1.0) : true;  // still falling at the end: the end is nearest
+  };
+  if (apart()) {
+    const Eigen::Vector3d n = (p - q) / distance;
+    out.distance = distance - radius;
+    out.normal = R * n;
+    out.on_capsule = pose * Eigen::Vector3d(p - radius * n);
+    out.on_object = pose * q;
+    return out;
   }
-  ShapeDistance out;
-  const Eigen::Vector3d n = (p - q) / distance;
-  out.distance = distance - radius;
-  out.normal = R * n;
-  out.on_capsule = pose * Eigen::Vector3d(p - radius * n);
-  out.on_object = pose * q;
+  // The axis meets the cylinder: the smallest translation along a unit n that frees it.
+  const auto push = [&](const Eigen::Vector3d& n) {
+    return cylinder_radius * std::hypot(n.x(), n.y()) + half * std::abs(n.z()) - std::min(n.dot(a), n.dot(b));
+  };
+  double depth = std::numeric_limits<double>::infinity();
+  Eigen::Vector3d n_best = Eigen::Vector3d::UnitZ();
+  const auto consider = [&](const Eigen::Vector3d& n) {
+    const double value = push(n);
+    if (value < depth) depth = value, n_best = n;
+  };
+  consider(Eigen::Vector3d::UnitZ());
+  consider(-Eigen::Vector3d::UnitZ());
+  {
+    // Horizontal: away from the cylinder's axis, from the axis's nearest point seen from above.
+    const Eigen::Vector2d a2 = a.head<2>(), d2 = d.head<2>();
+    const double t = d2.squaredNorm() > 1e-24 ? std::clamp(-a2.dot(d2) / d2.squaredNorm(), 0.0, 1.0) : 0.0;
+    const Eigen::Vector2d c = a2 + t * d2;
+    const Eigen::Vector2d away = c.norm() > 1e-12 ? Eigen::Vector2d(c.normalized())
+                                 : d2.norm() > 1e-12 ? Eigen::Vector2d(Eigen::Vector2d(-d2.y(), d2.x()).normalized())
+                                                     : Eigen::Vector2d::UnitX();
+    consider(Eigen::Vector3d(away.x(), away.y(), 0.0));
+    consider(Eigen::Vector3d(-away.x(), -away.y(), 0.0));
+  }
+  if (d.norm() > 1e-12) {
+    // Perpendicular to the axis: 48 samples of the circle, then golden section around the best.
+    const Eigen::Vector3d u = anyPerpendicular(d), v = d.normalized().cross(u);
+    const auto direction = [&](double psi) { return Eigen::Vector3d(std::cos(psi) * u + std::sin(psi) * v); };
+    constexpr int kSamples = 48;
+    constexpr double kStep = 2.0 * M_PI / kSamples;
+    int best = 0;
+    double best_value = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < kSamples; ++k) {
+      const double value = push(direction(k * kStep));
+      if (value < best_value) best_value = value, best = k;
+    }
+    constexpr double kGolden = 0.6180339887498949;
+    double lo = (best - 1) * kStep, hi = (best + 1) * kStep;
+    double x1 = hi - kGolden * (hi - lo), x2 = lo + kGolden * (hi - lo);
+    double f1 = push(direction(x1)), f2 = push(direction(x2));
+    while (hi - lo > 1e-10) {
+      if (f1 < f2) {
+        hi = x2, x2 = x1, f2 = f1, x1 = hi - kGolden * (hi - lo), f1 = push(direction(x1));
+      } else {
+        lo = x1, x1 = x2, f1 = f2, x2 = lo + kGolden * (hi - lo), f2 = push(direction(x2));
+      }
+    }
+    consider(direction(0.5 * (lo + hi)));
+    consider(direction(best * kStep));
+  }
+  const double s0 = n_best.dot(a), s1 = n_best.dot(b);
+  const Eigen::Vector3d deepest = std::abs(s0 - s1) < 1e-12 ? Eigen::Vector3d(a + 0.5 * d) : (s0 < s1 ? a : b);
+  depth = std::max(0.0, depth);
+  out.distance = -depth - radius;
+  out.normal = R * n_best;
+  out.on_capsule = pose * Eigen::Vector3d(deepest - radius * n_best);
+  out.on_object = pose * Eigen::Vector3d(deepest + depth * n_best);
   return out;
 }
 

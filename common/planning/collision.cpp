@@ -43,12 +43,6 @@ void closestSegmentPoints(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, 
   b = q0 + t * d2;
 }
 
-Eigen::Vector3d closestOnSegment(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, const Eigen::Vector3d& x) {
-  const Eigen::Vector3d d = p1 - p0;
-  const double n = d.squaredNorm();
-  return n > 1e-14 ? Eigen::Vector3d(p0 + std::clamp((x - p0).dot(d) / n, 0.0, 1.0) * d) : p0;
-}
-
 /// Any unit vector perpendicular to `v` (v need not be unit).
 Eigen::Vector3d perpendicular(const Eigen::Vector3d& v) {
   Eigen::Vector3d axis = std::abs(v.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
@@ -73,8 +67,6 @@ std::shared_ptr<fcl::CollisionGeometryd> objectGeometry(const SceneObject& objec
 }  // namespace
 
 struct CollisionChecker::Impl {
-  std::vector<std::unique_ptr<fcl::CollisionObjectd>> capsules;  // per robot shape
-  std::vector<std::unique_ptr<fcl::CollisionObjectd>> objects;   // per collision object
   std::vector<Eigen::AlignedBox3d> object_boxes;
   std::vector<Eigen::AlignedBox3d> capsule_boxes;
 };
@@ -114,20 +106,16 @@ CollisionChecker::CollisionChecker(const RobotModel& robot, const Scene& scene, 
           break;
       }
       shapes_.push_back(capsule);
-      impl_->capsules.push_back(std::make_unique<fcl::CollisionObjectd>(
-          std::make_shared<fcl::Capsuled>(capsule.radius, (capsule.b - capsule.a).norm())));
     }
   }
   for (const SceneObject& object : scene.objects) {
     if (!object.collision || object.shape == SceneObject::Shape::kNone) continue;
     objects_.push_back(object);
-    auto geometry = objectGeometry(object);
-    auto fcl_object = std::make_unique<fcl::CollisionObjectd>(geometry);
-    fcl_object->setTransform(fcl::Transform3d(object.pose.matrix()));
-    fcl_object->computeAABB();
-    const auto& box = fcl_object->getAABB();
+    // FCL's bounding box of the object in the world, for the broad phase (lowerBound).
+    fcl::CollisionObjectd fcl_object(objectGeometry(object), fcl::Transform3d(object.pose.matrix()));
+    fcl_object.computeAABB();
+    const auto& box = fcl_object.getAABB();
     impl_->object_boxes.emplace_back(box.min_, box.max_);
-    impl_->objects.push_back(std::move(fcl_object));
   }
   impl_->capsule_boxes.resize(shapes_.size());
 
@@ -213,50 +201,17 @@ double CollisionChecker::measure(const CollisionPair& pair, Eigen::Vector3d& poi
     return centre_distance - shapes_[s].radius - shapes_[t].radius;
   }
   const SceneObject& object = objects_[pair.object];
-  if (object.shape == SceneObject::Shape::kBox || object.shape == SceneObject::Shape::kSphere) {
-    const ShapeDistance d =
-        object.shape == SceneObject::Shape::kBox
-            ? capsuleBoxDistance(world_a_[s], world_b_[s], shapes_[s].radius, object.pose, object.half_extents)
-            : capsuleSphereDistance(world_a_[s], world_b_[s], shapes_[s].radius, object.pose.translation(), object.radius);
-    point_a = d.on_capsule;
-    point_b = d.on_object;
-    normal = d.normal;
-    return d.distance;
-  }
-  // Cylinders: exact while the capsule's axis stays outside, else FCL's EPA for the depth.
-  if (const std::optional<ShapeDistance> apart = capsuleCylinderSeparation(
-          world_a_[s], world_b_[s], shapes_[s].radius, object.pose, object.radius, object.length)) {
-    point_a = apart->on_capsule;
-    point_b = apart->on_object;
-    normal = apart->normal;
-    return apart->distance;
-  }
-  // FCL's capsules lie along their local z, centred at the origin.
-  fcl::CollisionObjectd& capsule = *impl_->capsules[s];
-  const Eigen::Vector3d axis = world_b_[s] - world_a_[s];
-  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-  pose.translation() = 0.5 * (world_a_[s] + world_b_[s]);
-  if (axis.norm() > 1e-12) {
-    pose.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis).toRotationMatrix();
-  }
-  capsule.setTransform(fcl::Transform3d(pose.matrix()));
-  capsule.computeAABB();
-  fcl::DistanceRequestd request(true, true);
-  fcl::DistanceResultd result;
-  fcl::distance(&capsule, impl_->objects[pair.object].get(), request, result);
-  const double distance = result.min_distance;
-  point_a = result.nearest_points[0];
-  point_b = result.nearest_points[1];
-  // The separating direction: from the object's witness point to the capsule's axis is exact
-  // for a capsule outside a convex body; in penetration the witness points give it.
-  const Eigen::Vector3d witness = distance >= 0.0 ? Eigen::Vector3d(point_a - point_b) : Eigen::Vector3d(point_b - point_a);
-  if (witness.norm() > 1e-9) {
-    normal = witness.normalized();
-  } else {
-    const Eigen::Vector3d from_object = closestOnSegment(world_a_[s], world_b_[s], point_b) - point_b;
-    normal = from_object.norm() > 1e-12 ? Eigen::Vector3d(from_object.normalized()) : perpendicular(axis);
-  }
-  return distance;
+  const ShapeDistance d =
+      object.shape == SceneObject::Shape::kBox
+          ? capsuleBoxDistance(world_a_[s], world_b_[s], shapes_[s].radius, object.pose, object.half_extents)
+      : object.shape == SceneObject::Shape::kSphere
+          ? capsuleSphereDistance(world_a_[s], world_b_[s], shapes_[s].radius, object.pose.translation(), object.radius)
+          : capsuleCylinderDistance(world_a_[s], world_b_[s], shapes_[s].radius, object.pose, object.radius,
+                                    object.length);
+  point_a = d.on_capsule;
+  point_b = d.on_object;
+  normal = d.normal;
+  return d.distance;
 }
 
 double CollisionChecker::contacts(const Eigen::VectorXd& q, std::vector<Contact>& out, bool with_gradients) {

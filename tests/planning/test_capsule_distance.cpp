@@ -155,63 +155,90 @@ CylinderCase randomCylinderCase(std::mt19937& rng, double spread) {
   return c;
 }
 
-TEST(CapsuleDistance, CapsuleCylinderApartIsExactAndMatchesFcl) {
-  std::mt19937 rng(11);
-  int apart = 0, touching = 0;
-  for (int k = 0; k < 600; ++k) {
-    const CylinderCase c = randomCylinderCase(rng, 0.4);
-    const std::optional<ShapeDistance> d =
-        capsuleCylinderSeparation(c.p0, c.p1, c.radius, c.pose, c.cylinder_radius, c.length);
-    const double sampled = sampledCapsuleCylinder(c.p0, c.p1, c.radius, c.pose, c.cylinder_radius, c.length);
-    if (!d) {
-      // Only an axis that enters the cylinder is left to the caller.
-      EXPECT_LT(sampled + c.radius, 1e-3) << "case " << k;
-      continue;
-    }
-    ++apart;
-    if (d->distance < 0.0) ++touching;  // the capsule overlaps, its axis does not
-    EXPECT_LE(d->distance, sampled + 1e-12) << "case " << k;
-    EXPECT_GT(d->distance, sampled - 1e-6) << "case " << k;
-    EXPECT_NEAR(d->distance, fclCapsuleCylinder(c.p0, c.p1, c.radius, c.pose, c.cylinder_radius, c.length), 5e-4)
-        << "case " << k;
-    EXPECT_NEAR((d->on_capsule - d->on_object).norm(), std::abs(d->distance), 1e-9) << "case " << k;
-    EXPECT_NEAR(d->normal.norm(), 1.0, 1e-12);
-  }
-  EXPECT_GT(apart, 300);
-  EXPECT_GT(touching, 10);
+ShapeDistance cylinderDistance(const CylinderCase& c, const Eigen::Vector3d& shift = Eigen::Vector3d::Zero()) {
+  return capsuleCylinderDistance(c.p0 + shift, c.p1 + shift, c.radius, c.pose, c.cylinder_radius, c.length);
 }
 
-TEST(CapsuleDistance, CapsuleCylinderLeavesAnAxisThroughTheCylinderToTheCaller) {
+TEST(CapsuleDistance, SeparatedCapsuleCylinderIsExactAndMatchesFcl) {
+  std::mt19937 rng(11);
+  int apart = 0, overlapping = 0;
+  for (int k = 0; k < 600; ++k) {
+    const CylinderCase c = randomCylinderCase(rng, 0.4);
+    const ShapeDistance d = cylinderDistance(c);
+    const double sampled = sampledCapsuleCylinder(c.p0, c.p1, c.radius, c.pose, c.cylinder_radius, c.length);
+    if (sampled + c.radius <= 1e-3) continue;  // the axis meets the cylinder (or nearly): next test
+    ++apart;
+    if (d.distance < 0.0) ++overlapping;  // the capsule overlaps the cylinder, its axis does not
+    EXPECT_LE(d.distance, sampled + 1e-12) << "case " << k;
+    EXPECT_GT(d.distance, sampled - 1e-6) << "case " << k;
+    EXPECT_NEAR(d.distance, fclCapsuleCylinder(c.p0, c.p1, c.radius, c.pose, c.cylinder_radius, c.length), 5e-4)
+        << "case " << k;
+    EXPECT_NEAR((d.on_capsule - d.on_object).norm(), std::abs(d.distance), 1e-9) << "case " << k;
+  }
+  EXPECT_GT(apart, 300);
+  EXPECT_GT(overlapping, 10);
+}
+
+TEST(CapsuleDistance, AnAxisInTheCylinderGetsTheSmallestTranslationThatFreesIt) {
+  std::mt19937 rng(17);
+  std::normal_distribution<double> gauss;
+  int inside = 0;
+  for (int k = 0; k < 400; ++k) {
+    const CylinderCase c = randomCylinderCase(rng, 0.12);
+    const ShapeDistance d = cylinderDistance(c);
+    const double axis_depth = -(d.distance + c.radius);
+    if (axis_depth <= 1e-3) continue;
+    ++inside;
+    const Eigen::Vector3d n = d.normal;
+    // Moved along the normal by the depth, the axis just touches; a little less, it still meets.
+    EXPECT_NEAR(cylinderDistance(c, (axis_depth + 1e-6) * n).distance + c.radius, 1e-6, 1e-7) << "case " << k;
+    EXPECT_LT(cylinderDistance(c, (axis_depth - 1e-4) * n).distance + c.radius, 0.0) << "case " << k;
+    // No other direction frees it sooner.
+    for (int m = 0; m < 100; ++m) {
+      const Eigen::Vector3d other = Eigen::Vector3d(gauss(rng), gauss(rng), gauss(rng)).normalized();
+      EXPECT_LT(cylinderDistance(c, (axis_depth - 1e-6) * other).distance + c.radius, 1e-9) << "case " << k;
+    }
+    // libccd's EPA agrees, to its tolerance.
+    EXPECT_NEAR(d.distance, fclCapsuleCylinder(c.p0, c.p1, c.radius, c.pose, c.cylinder_radius, c.length), 2e-3)
+        << "case " << k;
+  }
+  EXPECT_GT(inside, 100);
+}
+
+TEST(CapsuleDistance, CapsuleThroughAPostIsPushedOutSideways) {
   const Eigen::Isometry3d post = Eigen::Isometry3d(Eigen::Translation3d(0.5, 0.0, 0.2));
-  // Straight through the post's middle, and just past its top cap.
-  EXPECT_FALSE(capsuleCylinderSeparation(Eigen::Vector3d(0.3, 0, 0.2), Eigen::Vector3d(0.7, 0, 0.2), 0.04, post, 0.03, 0.3));
-  const std::optional<ShapeDistance> over =
-      capsuleCylinderSeparation(Eigen::Vector3d(0.3, 0, 0.4), Eigen::Vector3d(0.7, 0, 0.4), 0.04, post, 0.03, 0.3);
-  ASSERT_TRUE(over);
-  EXPECT_NEAR(over->distance, 0.05 - 0.04, 1e-12);
-  EXPECT_NEAR((over->normal - Eigen::Vector3d::UnitZ()).norm(), 0.0, 1e-9);
+  // Straight through the post's axis, 1 cm off it, and over its top cap.
+  const ShapeDistance through =
+      capsuleCylinderDistance(Eigen::Vector3d(0.3, 0, 0.2), Eigen::Vector3d(0.7, 0, 0.2), 0.04, post, 0.03, 0.3);
+  EXPECT_NEAR(through.distance, -0.03 - 0.04, 1e-9);
+  EXPECT_NEAR(std::abs(through.normal.y()), 1.0, 1e-9);
+  const ShapeDistance off =
+      capsuleCylinderDistance(Eigen::Vector3d(0.3, 0.01, 0.2), Eigen::Vector3d(0.7, 0.01, 0.2), 0.04, post, 0.03, 0.3);
+  EXPECT_NEAR(off.distance, -0.02 - 0.04, 1e-9);
+  EXPECT_NEAR((off.normal - Eigen::Vector3d::UnitY()).norm(), 0.0, 1e-9);
+  const ShapeDistance over =
+      capsuleCylinderDistance(Eigen::Vector3d(0.3, 0, 0.4), Eigen::Vector3d(0.7, 0, 0.4), 0.04, post, 0.03, 0.3);
+  EXPECT_NEAR(over.distance, 0.05 - 0.04, 1e-12);
+  EXPECT_NEAR((over.normal - Eigen::Vector3d::UnitZ()).norm(), 0.0, 1e-9);
 }
 
 TEST(CapsuleDistance, CapsuleCylinderNormalIsTheGradientOfTheDistanceUnderTranslation) {
   std::mt19937 rng(13);
   int checked = 0;
   for (int k = 0; k < 300; ++k) {
-    const CylinderCase c = randomCylinderCase(rng, 0.4);
-    const auto distance = [&](const Eigen::Vector3d& shift) {
-      return capsuleCylinderSeparation(c.p0 + shift, c.p1 + shift, c.radius, c.pose, c.cylinder_radius, c.length);
-    };
-    const std::optional<ShapeDistance> d = distance(Eigen::Vector3d::Zero());
-    if (!d || d->distance + c.radius < 1e-3) continue;
+    const CylinderCase c = randomCylinderCase(rng, 0.3);
+    const ShapeDistance d = cylinderDistance(c);
+    if (std::abs(d.distance + c.radius) < 1e-3) continue;  // the axis on the surface: a kink
     ++checked;
     constexpr double h = 1e-6;
     Eigen::Vector3d numeric;
     for (int i = 0; i < 3; ++i) {
       const Eigen::Vector3d e = Eigen::Vector3d::Unit(i) * h;
-      numeric[i] = (distance(e)->distance - distance(-e)->distance) / (2 * h);
+      numeric[i] = (cylinderDistance(c, e).distance - cylinderDistance(c, -e).distance) / (2 * h);
     }
-    EXPECT_LT((numeric - d->normal).norm(), 1e-4) << "case " << k << " distance " << d->distance;
+    EXPECT_LT((numeric - d.normal).norm(), 1e-4) << "case " << k << " distance " << d.distance;
   }
-  EXPECT_GT(checked, 150);
+  EXPECT_GT(checked, 200);
 }
 
 TEST(CapsuleDistance, CapsuleSphereIsTheSegmentDistanceMinusBothRadii) {
