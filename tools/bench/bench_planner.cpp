@@ -18,9 +18,10 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <functional>
 #include <fstream>
+#include <functional>
 #include <iostream>
+#include <map>
 #include <random>
 #include <sstream>
 #include <string>
@@ -39,6 +40,7 @@ using phri::PlanResult;
 struct Problem {
   phri::Task task;
   Eigen::VectorXd start, goal;
+  std::string scene = "random boxes";  ///< the row of the by-scene table
 };
 
 double percentile(std::vector<double> values, double p) {
@@ -144,6 +146,7 @@ Problem makeAcrossProblem(const phri::Task& base, std::mt19937& rng, double frac
     if (!clear(checker, a) || !clear(checker, b)) continue;
     p.start = a, p.goal = b;
     p.task.start = a, p.task.goal_joints = b;
+    p.scene = post ? "post across the path" : "box across the path";
     return p;
   }
 }
@@ -202,6 +205,7 @@ struct Tally {
 
 struct Run {
   Tally cold, warm;
+  std::map<std::string, Tally> cold_by_scene;
 };
 
 std::string fmtNumber(double value) {
@@ -264,7 +268,9 @@ void runProblem(const Problem& problem, int k, const phri::PlannerOptions& optio
   request.theta[table] = 0.1;
   double cpu = cpuMs();
   const PlanResult cold = planner.plan(request);
-  run.cold.add(cold, cpuMs() - cpu);
+  const double cold_cpu = cpuMs() - cpu;
+  run.cold.add(cold, cold_cpu);
+  run.cold_by_scene[problem.scene].add(cold, cold_cpu);
   std::printf("problem %2d cold: %-16s %8.1f ms  %5ld ipopt it  %3d QPs  %2d steps  %d inits  clearance %.3f  cost %.5f\n", k,
               phri::statusName(cold.status).c_str(), cold.time_ms, cold.ipopt_iterations, cold.subproblems,
               cold.iterations, cold.inits_tried, cold.min_clearance, cold.cost);
@@ -410,6 +416,11 @@ int main(int argc, char** argv) {
   for (size_t v = 0; v < variants.size(); ++v) {
     runs[v].cold.printRow(variants[v].name, "cold plan");
     runs[v].warm.printRow(variants[v].name, "warm replan");
+  }
+  std::printf("\ncold plans by scene\n| variant | scene | success | median ms | p95 ms | p99 ms | median CPU ms | p95 CPU ms | mean Ipopt iterations | mean QPs |\n"
+              "|---|---|---|---|---|---|---|---|---|---|\n");
+  for (size_t v = 0; v < variants.size(); ++v) {
+    for (const auto& [scene, tally] : runs[v].cold_by_scene) tally.printRow(variants[v].name, scene.c_str());
   }
   std::printf("\nwarm replans: first plan out (the early one, or the converged one), cost under the new θ̂ against the seed's\n"
               "| variant | first plan p50 ms | first plan p99 ms | converged p99 ms | cost below the seed's | not below, model stationary | not below, stuck | early plans | early cost / converged, median / p95 |\n"
