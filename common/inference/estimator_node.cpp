@@ -10,20 +10,34 @@ namespace phri {
 BetaEstimatorNode::BetaEstimatorNode(BetaEstimator estimator, int remembered_plans)
     : estimator_(std::move(estimator)), remembered_plans_(std::max(1, remembered_plans)) {}
 
-std::optional<std::string> BetaEstimatorNode::onPlan(const TimedPlan& plan) {
-  if (plan.plan_id == newest_plan_id_) return std::nullopt;  // a copy: the planner sends its plan again every second
+BetaEstimatorNode::PlanOutcome BetaEstimatorNode::onPlan(const TimedPlan& plan) {
+  PlanOutcome outcome;
+  if (plan.plan_id == newest_plan_id_) return outcome;  // a copy: the planner sends its plan again every second
   if (plan.plan_id < newest_plan_id_) {
-    return "plan " + std::to_string(plan.plan_id) + " is not newer than plan " + std::to_string(newest_plan_id_);
+    outcome.ignored = "plan " + std::to_string(plan.plan_id) + " is not newer than plan " + std::to_string(newest_plan_id_);
+    return outcome;
   }
   try {
     plan.trajectory.validate("plan " + std::to_string(plan.plan_id));
   } catch (const InputError& e) {
-    return std::string(e.what());
+    outcome.ignored = e.what();
+    return outcome;
   }
   newest_plan_id_ = plan.plan_id;
   plans_.push_back(plan);
   while (plans_.size() > remembered_plans_) plans_.pop_front();
-  return std::nullopt;
+  const std::vector<InteractionEvent> held = std::move(held_);
+  held_.clear();
+  size_t elsewhere = 0;
+  for (const InteractionEvent& event : held) {
+    if (event.plan_id == plan.plan_id) outcome.held_events.push_back(onInteraction(event));
+    else ++elsewhere;
+  }
+  if (elsewhere > 0) {
+    outcome.held_dropped = "held before the first plan, " + std::to_string(elsewhere) +
+                           " of the interaction events name another plan than " + std::to_string(plan.plan_id);
+  }
+  return outcome;
 }
 
 namespace {
@@ -49,6 +63,15 @@ BetaEstimatorNode::Result BetaEstimatorNode::onInteraction(const InteractionEven
   const bool in_progress = peak_ && peak_->seq == event.seq;
   if (event.seq == last_seq_ && event.phase != InteractionEvent::Phase::kStart && !in_progress) {
     result.dropped = what + ": already estimated";
+    return result;
+  }
+  if (plans_.empty()) {
+    if (held_.size() >= kMaxHeldEvents) {
+      result.dropped = what + ": no plan yet, and " + std::to_string(held_.size()) + " events already held for one";
+    } else {
+      held_.push_back(event);
+      result.held = true;
+    }
     return result;
   }
   const TimedPlan* plan = findPlan(event.plan_id);
@@ -133,6 +156,7 @@ bool BetaEstimatorNode::onTask(const TaskSwitch& task, const FeatureSet& task_fe
   if (!task.known.empty()) followHypothesisSpace(task.known, task_features);
   task_id_ = task.task_id;
   peak_.reset();
+  held_.clear();
   last_utime_ = std::max(last_utime_, task.utime);
   return true;
 }

@@ -26,10 +26,9 @@ class BetaEstimatorNode {
   /// Keeps the last `remembered_plans` plans (a push may refer to a plan just replaced).
   explicit BetaEstimatorNode(BetaEstimator estimator, int remembered_plans = 8);
 
-  /// A new plan. Returns why it was ignored, if it was (an id below the newest one seen, or a
-  /// joint count unlike the estimator's). A copy of the newest plan (the planner sends its
-  /// current plan again every second) changes nothing and is not an error.
-  std::optional<std::string> onPlan(const TimedPlan& plan);
+  /// At most this many events are held before the first plan (a restarted estimator waits up to
+  /// a second for the planner's copy of its plan; the monitor sends a push's samples at 100 Hz).
+  static constexpr size_t kMaxHeldEvents = 500;
 
   struct Result {
     /// The estimate of an earlier push whose end event was lost on the way: estimated from its
@@ -39,10 +38,29 @@ class BetaEstimatorNode {
     std::optional<std::string> dropped;  ///< why the event was ignored; state untouched
     /// Why the recovered push could not be estimated (its plan forgotten, u* failed).
     std::optional<std::string> recovered_dropped;
+    /// Kept, not handled: the node knows no plan yet (it has just started) and handles the event
+    /// when the plan it names arrives (onPlan).
+    bool held = false;
   };
+
+  struct PlanOutcome {
+    /// Why the plan was ignored (an id below the newest one seen, or a joint count unlike the
+    /// estimator's). A copy of the newest plan (the planner sends its current plan again every
+    /// second) changes nothing and is not an error.
+    std::optional<std::string> ignored;
+    /// The first plan: the events held for it, handled now in the order they came (a push under
+    /// way when the estimator restarted is estimated, not lost).
+    std::vector<Result> held_events;
+    /// Why the other held events were let go (they name another plan).
+    std::optional<std::string> held_dropped;
+  };
+  /// A new plan, and the events held for it.
+  PlanOutcome onPlan(const TimedPlan& plan);
+
   /// One INTERACTION event, as bus/lcm_arm validates it (finite u_h, q and trajectory_time).
-  /// Events that do not fit the node's state (unknown plan, stale, a joint count unlike the
-  /// plan's, a utime off its time on the plan) are dropped with the reason. A copy of an event
+  /// Before the first plan, events are held (Result::held). Events that do not fit the node's
+  /// state (unknown plan, stale, a joint count unlike the plan's, a utime off its time on the
+  /// plan) are dropped with the reason. A copy of an event
   /// already handled (same utime: a duplicated message) is dropped, so a push is estimated once.
   Result onInteraction(const InteractionEvent& event);
 
@@ -53,7 +71,7 @@ class BetaEstimatorNode {
   /// does not have or cannot learn (the state is then unchanged).
   bool followHypothesisSpace(const std::vector<std::string>& names, const FeatureSet& task_features);
 
-  /// TASK: the push in progress (on the previous task) is abandoned, events from before the
+  /// TASK: the push in progress (on the previous task) and the held events are abandoned, events from before the
   /// task are dropped as stale, and when the task names its known features later pushes are
   /// estimated for them at once (else THETA's features are followed as always). Copies and
   /// older tasks change nothing. Throws InputError as followHypothesisSpace (state unchanged).
@@ -82,6 +100,7 @@ class BetaEstimatorNode {
   std::deque<TimedPlan> plans_;  // oldest first
   int64_t newest_plan_id_ = -1;
   std::optional<InteractionEvent> peak_;  // the push in progress
+  std::vector<InteractionEvent> held_;    // before the first plan, in arrival order
   int64_t last_utime_ = 0;
   int64_t last_seq_ = -1;
   int64_t task_id_ = -1;

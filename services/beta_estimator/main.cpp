@@ -45,11 +45,19 @@ class BetaEstimatorService {
 
  private:
   void onTrajectory(const lcm::ReceiveBuffer*, const std::string& channel, const phri::trajectory_t* msg) {
+    BetaEstimatorNode::PlanOutcome outcome;
     try {
-      if (const auto reason = node_.onPlan(lcmio::fromLcm(*msg, dof_, channel))) loop_.drop(channel, *reason);
+      outcome = node_.onPlan(lcmio::fromLcm(*msg, dof_, channel));
     } catch (const InputError& e) {
-      loop_.drop(channel, e.what());
+      outcome.ignored = e.what();
     }
+    if (outcome.ignored) loop_.drop(channel, *outcome.ignored);
+    if (!outcome.held_events.empty()) {
+      spdlog::info("plan {}: handling the {} interaction events held until it came", msg->plan_id,
+                   outcome.held_events.size());
+    }
+    for (const BetaEstimatorNode::Result& result : outcome.held_events) handle(result, config_.channels("INTERACTION"));
+    if (outcome.held_dropped) loop_.drop(config_.channels("INTERACTION"), *outcome.held_dropped);
   }
 
   void onInteraction(const lcm::ReceiveBuffer*, const std::string& channel, const phri::interaction_t* msg) {
@@ -59,6 +67,11 @@ class BetaEstimatorService {
     } catch (const InputError& e) {
       result.dropped = e.what();
     }
+    handle(result, channel);
+  }
+
+  /// Publishes what an interaction event gave (or says why it gave nothing).
+  void handle(const BetaEstimatorNode::Result& result, const std::string& channel) {
     if (result.recovered_dropped) loop_.drop(channel, *result.recovered_dropped);
     if (result.recovered) {
       spdlog::info("interaction {}: its end event was lost; estimated from its peak as the next push began",

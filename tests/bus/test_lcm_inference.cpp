@@ -21,7 +21,7 @@ using test::sequentialConfig;
 
 TEST(LcmInference, EstimatesAndThetaRoundTripAndBadMessagesAreRefused) {
   Nodes n;
-  ASSERT_FALSE(n.estimator.onPlan(n.plan()));
+  ASSERT_FALSE(n.estimator.onPlan(n.plan()).ignored);
   n.estimator.onInteraction(event(1, 5'000'000, InteractionEvent::Phase::kStart, 1.0));
   const BetaReport report = n.estimator.onInteraction(event(1, 5'010'000, InteractionEvent::Phase::kEnd, 0.1)).report.value();
   const BetaReport back = lcmio::fromLcm(lcmio::toLcm(report), "BETA_ESTIMATE");

@@ -15,7 +15,7 @@ using test::Nodes;
 
 TEST(BetaEstimatorNode, OnePushGivesOneEstimateFromItsPeakSample) {
   Nodes n;
-  ASSERT_FALSE(n.estimator.onPlan(n.plan()));
+  ASSERT_FALSE(n.estimator.onPlan(n.plan()).ignored);
   using P = InteractionEvent::Phase;
   EXPECT_FALSE(n.estimator.onInteraction(event(1, 5'000'000, P::kStart, 0.3)).report);
   EXPECT_FALSE(n.estimator.onInteraction(event(1, 5'010'000, P::kOngoing, 1.0)).report);
@@ -34,7 +34,7 @@ TEST(BetaEstimatorNode, OnePushGivesOneEstimateFromItsPeakSample) {
 
 TEST(BetaEstimatorNode, BadEventsAreDroppedWithAReasonAndChangeNothing) {
   Nodes n;
-  ASSERT_FALSE(n.estimator.onPlan(n.plan()));
+  ASSERT_FALSE(n.estimator.onPlan(n.plan()).ignored);
   using P = InteractionEvent::Phase;
   EXPECT_TRUE(n.estimator.onInteraction(event(1, 5'000'000, P::kStart, 1.0, 99)).dropped.value().find("unknown plan_id 99") !=
               std::string::npos);
@@ -50,14 +50,14 @@ TEST(BetaEstimatorNode, BadEventsAreDroppedWithAReasonAndChangeNothing) {
   EXPECT_TRUE(n.estimator.onInteraction(event(1, 5'020'000, P::kEnd, 0.2)).dropped);  // already estimated
   TimedPlan old = n.plan();
   old.plan_id = 2;
-  EXPECT_TRUE(n.estimator.onPlan(old));  // not newer than plan 3
+  EXPECT_TRUE(n.estimator.onPlan(old).ignored);  // not newer than plan 3
   // The planner's copy of its current plan, sent again every second, is no error.
-  EXPECT_FALSE(n.estimator.onPlan(n.plan()));
+  EXPECT_FALSE(n.estimator.onPlan(n.plan()).ignored);
 }
 
 TEST(BetaEstimatorNode, FollowsARestartedMonitorAndDropsEventsOffTheirPlansClock) {
   Nodes n;
-  ASSERT_FALSE(n.estimator.onPlan(n.plan()));
+  ASSERT_FALSE(n.estimator.onPlan(n.plan()).ignored);
   using P = InteractionEvent::Phase;
   n.estimator.onInteraction(event(1, 5'000'000, P::kStart, 1.0));
   ASSERT_TRUE(n.estimator.onInteraction(event(1, 5'010'000, P::kEnd, 0.1)).report);
@@ -81,7 +81,7 @@ TEST(BetaEstimatorNode, FollowsARestartedMonitorAndDropsEventsOffTheirPlansClock
 // push begins, not forgotten.
 TEST(BetaEstimatorNode, DuplicatesCountOnceAndAPushWithALostEndIsStillEstimated) {
   Nodes n;
-  ASSERT_FALSE(n.estimator.onPlan(n.plan()));
+  ASSERT_FALSE(n.estimator.onPlan(n.plan()).ignored);
   using P = InteractionEvent::Phase;
   int reports = 0;
   for (const auto& e : {event(1, 5'000'000, P::kStart, 0.5), event(1, 5'000'000, P::kStart, 0.5),
@@ -109,12 +109,66 @@ TEST(BetaEstimatorNode, DuplicatesCountOnceAndAPushWithALostEndIsStillEstimated)
   EXPECT_FALSE(late.recovered);
 }
 
+// A restarted estimator knows no plan until the planner's copy of it comes (within a second):
+// the push under way meanwhile is held, then estimated, not lost.
+TEST(BetaEstimatorNode, ARestartedEstimatorHoldsAPushUntilItsPlanComesAndEstimatesItThen) {
+  Nodes n;
+  using P = InteractionEvent::Phase;
+  EXPECT_TRUE(n.estimator.onInteraction(event(4, 5'000'000, P::kStart, 0.3)).held);
+  EXPECT_TRUE(n.estimator.onInteraction(event(4, 5'010'000, P::kOngoing, 1.0)).held);
+  const BetaEstimatorNode::PlanOutcome copy = n.estimator.onPlan(n.plan());
+  EXPECT_FALSE(copy.ignored);
+  EXPECT_FALSE(copy.held_dropped);
+  ASSERT_EQ(copy.held_events.size(), 2u);
+  for (const auto& r : copy.held_events) EXPECT_FALSE(r.report || r.dropped || r.held);
+  const auto end = n.estimator.onInteraction(event(4, 5'020'000, P::kEnd, 0.1));
+  ASSERT_TRUE(end.report) << end.dropped.value_or("");
+  EXPECT_EQ(end.report->utime, 5'010'000);  // the peak was one of the held samples
+  EXPECT_EQ(end.report->interaction_seq, 4);
+
+  // A whole push before the plan: estimated as the plan arrives.
+  Nodes m;
+  for (const auto& e : {event(1, 5'000'000, P::kStart, 1.0), event(1, 5'010'000, P::kEnd, 0.1)}) {
+    EXPECT_TRUE(m.estimator.onInteraction(e).held);
+  }
+  const auto late = m.estimator.onPlan(m.plan());
+  ASSERT_EQ(late.held_events.size(), 2u);
+  ASSERT_TRUE(late.held_events[1].report);
+  EXPECT_EQ(late.held_events[1].report->utime, 5'000'000);
+  EXPECT_FALSE(m.estimator.onInteraction(event(1, 5'010'000, P::kEnd, 0.1)).report);  // a copy of it: once
+}
+
+TEST(BetaEstimatorNode, HeldEventsOfAnotherPlanOrPastTheBoundAreLetGoWithAReason) {
+  Nodes n;
+  using P = InteractionEvent::Phase;
+  EXPECT_TRUE(n.estimator.onInteraction(event(1, 5'000'000, P::kStart, 1.0, 2)).held);  // the plan before 3
+  for (size_t k = 1; k < BetaEstimatorNode::kMaxHeldEvents; ++k) {
+    ASSERT_TRUE(n.estimator.onInteraction(event(1, 5'000'000 + 10'000 * k, P::kOngoing, 0.5)).held);
+  }
+  const auto over = n.estimator.onInteraction(event(1, 20'000'000, P::kOngoing, 0.5));
+  EXPECT_FALSE(over.held);
+  ASSERT_TRUE(over.dropped);
+  EXPECT_NE(over.dropped->find("no plan yet"), std::string::npos) << *over.dropped;
+  const auto outcome = n.estimator.onPlan(n.plan());
+  ASSERT_TRUE(outcome.held_dropped);
+  EXPECT_NE(outcome.held_dropped->find("1 of the interaction events"), std::string::npos) << *outcome.held_dropped;
+  EXPECT_EQ(outcome.held_events.size(), BetaEstimatorNode::kMaxHeldEvents - 1);
+  // A task switch abandons what is held.
+  Nodes m;
+  EXPECT_TRUE(m.estimator.onInteraction(event(1, 5'000'000, P::kStart, 1.0)).held);
+  TaskSwitch task;
+  task.task_id = 1;
+  task.utime = 5'500'000;
+  m.estimator.onTask(task, m.task.featureSet());
+  EXPECT_TRUE(m.estimator.onPlan(m.plan()).held_events.empty());
+}
+
 // An accepted feature: THETA names it, the node estimates it from the next push on, with its
 // candidates; a name the task does not have changes nothing.
 TEST(BetaEstimatorNode, FollowsTheLearnersHypothesisSpace) {
   Nodes n;
   n.estimator.estimator().setCandidates(n.task.featureSet());
-  ASSERT_FALSE(n.estimator.onPlan(n.plan()));
+  ASSERT_FALSE(n.estimator.onPlan(n.plan()).ignored);
   EXPECT_FALSE(n.estimator.followHypothesisSpace({"cup", "table"}, n.task.featureSet()));  // same set, other order
   EXPECT_THROW(n.estimator.followHypothesisSpace({"table", "cup", "wind"}, n.task.featureSet()), InputError);
   EXPECT_THROW(n.estimator.followHypothesisSpace({"table", "efficiency"}, n.task.featureSet()), InputError);
@@ -133,7 +187,7 @@ TEST(BetaEstimatorNode, FollowsTheLearnersHypothesisSpace) {
 // push on.
 TEST(BetaEstimatorNode, ATaskAbandonsThePushInProgressAndTakesItsFeatures) {
   Nodes n;
-  ASSERT_FALSE(n.estimator.onPlan(n.plan()));
+  ASSERT_FALSE(n.estimator.onPlan(n.plan()).ignored);
   using P = InteractionEvent::Phase;
   n.estimator.onInteraction(event(1, 5'000'000, P::kStart, 1.0));
   TaskSwitch task;

@@ -113,7 +113,7 @@ inline InteractionEvent event(int64_t seq, int64_t utime, InteractionEvent::Phas
 
 /// The estimate of one push on n.plan(): its start at 5 s, its end 10 ms later.
 inline BetaReport onePush(Nodes& n) {
-  if (auto refused = n.estimator.onPlan(n.plan())) throw std::runtime_error("plan refused: " + *refused);
+  if (auto refused = n.estimator.onPlan(n.plan()).ignored) throw std::runtime_error("plan refused: " + *refused);
   n.estimator.onInteraction(event(1, 5'000'000, InteractionEvent::Phase::kStart, 1.0));
   return n.estimator.onInteraction(event(1, 5'010'000, InteractionEvent::Phase::kEnd, 0.1)).report.value();
 }
