@@ -1,9 +1,12 @@
-// Kinematics and feature benchmarks (issue: foundation).
+// Kinematics, feature and collision-distance benchmarks.
 //   build/tools/bench/phri_bench_kinematics --benchmark_repetitions=10 --benchmark_report_aggregates_only
 #include <benchmark/benchmark.h>
 
+#include <fcl/fcl.h>
+
 #include <random>
 
+#include <phri/planning/capsule_distance.hpp>
 #include <phri/robot/forward_kinematics.hpp>
 #include <phri/task/task_file.hpp>
 
@@ -66,6 +69,61 @@ void BM_FeaturesValueAndGradient(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_FeaturesValueAndGradient);
+
+/// Capsule–cylinder pairs like the planner's against a post (3 cm radius, 60 cm): a link-sized
+/// capsule placed at random, with its axis outside the post (Arg 0) or inside it (Arg 1).
+struct CylinderPairs {
+  struct Pair {
+    Eigen::Vector3d p0, p1;
+  };
+  std::vector<Pair> pairs;
+  Eigen::Isometry3d post = Eigen::Isometry3d(Eigen::Translation3d(-0.5, 0.1, 0.2));
+  static constexpr double kCapsuleRadius = 0.04, kPostRadius = 0.03, kPostLength = 0.6;
+  explicit CylinderPairs(bool axis_inside) {
+    std::mt19937 rng(axis_inside ? 5 : 4);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    while (pairs.size() < 256) {
+      const double spread = axis_inside ? 0.03 : 0.15;
+      const Eigen::Vector3d centre = post.translation() + Eigen::Vector3d(u(rng), u(rng), 3.0 * u(rng)) * spread;
+      const Eigen::Vector3d half = 0.1 * Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized();
+      const Pair pair{centre - half, centre + half};
+      const double axis_distance = phri::capsuleCylinderDistance(pair.p0, pair.p1, 0.0, post, kPostRadius, kPostLength).distance;
+      if ((axis_distance < 0.0) == axis_inside) pairs.push_back(pair);
+    }
+  }
+};
+
+void BM_CapsuleCylinderClosedForm(benchmark::State& state) {
+  const CylinderPairs set(state.range(0) == 1);
+  size_t i = 0;
+  for (auto _ : state) {
+    const auto& pair = set.pairs[i++ & 255];
+    benchmark::DoNotOptimize(phri::capsuleCylinderDistance(pair.p0, pair.p1, CylinderPairs::kCapsuleRadius, set.post,
+                                                           CylinderPairs::kPostRadius, CylinderPairs::kPostLength));
+  }
+}
+BENCHMARK(BM_CapsuleCylinderClosedForm)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+
+/// The same pairs through FCL's signed distance (libccd GJK/EPA), which the planner used before.
+void BM_CapsuleCylinderFcl(benchmark::State& state) {
+  const CylinderPairs set(state.range(0) == 1);
+  fcl::CollisionObjectd post(std::make_shared<fcl::Cylinderd>(CylinderPairs::kPostRadius, CylinderPairs::kPostLength),
+                             fcl::Transform3d(set.post.matrix()));
+  size_t i = 0;
+  for (auto _ : state) {
+    const auto& pair = set.pairs[i++ & 255];
+    const Eigen::Vector3d axis = pair.p1 - pair.p0;
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.translation() = 0.5 * (pair.p0 + pair.p1);
+    pose.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis).toRotationMatrix();
+    fcl::CollisionObjectd capsule(std::make_shared<fcl::Capsuled>(CylinderPairs::kCapsuleRadius, axis.norm()),
+                                  fcl::Transform3d(pose.matrix()));
+    fcl::DistanceRequestd request(true, true);
+    fcl::DistanceResultd result;
+    benchmark::DoNotOptimize(fcl::distance(&capsule, &post, request, result));
+  }
+}
+BENCHMARK(BM_CapsuleCylinderFcl)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 
