@@ -1,5 +1,6 @@
 #include <phri/messages/task_switch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -72,6 +73,40 @@ TaskSwitch taskSwitchFromJson(const nlohmann::json& json, int dof, const std::st
   }
   if (auto problem = taskSwitchProblem(task, dof)) throw InputError(where, "task " + *problem);
   return task;
+}
+
+void TaskSwitchWatcher::onStatus(int64_t utime, int64_t plan_id) {
+  arm_utime_ = utime;
+  arm_plan_id_ = plan_id;
+}
+
+void TaskSwitchWatcher::sent(const TaskSwitch& task) {
+  task_ = task;
+  plan_before_ = arm_plan_id_;
+  plan_id_.reset();
+  acknowledged_.clear();
+}
+
+void TaskSwitchWatcher::onPlan(int64_t utime, int64_t plan_id, const Eigen::VectorXd& last_waypoint) {
+  if (!task_ || plan_id_ || utime < task_->utime || plan_id <= plan_before_) return;
+  if (task_->goal_joints) {
+    if (last_waypoint.size() != task_->goal_joints->size()) return;
+    if ((last_waypoint - *task_->goal_joints).cwiseAbs().maxCoeff() > 1e-3) return;
+  }
+  plan_id_ = plan_id;
+}
+
+void TaskSwitchWatcher::onHeartbeat(const std::string& name, const std::string& detail) {
+  if (!task_ || acknowledgedTask(detail) != task_->task_id) return;
+  if (std::find(acknowledged_.begin(), acknowledged_.end(), name) == acknowledged_.end()) acknowledged_.push_back(name);
+}
+
+std::vector<std::string> TaskSwitchWatcher::missing(const std::vector<std::string>& expected) const {
+  std::vector<std::string> out;
+  for (const std::string& name : expected) {
+    if (std::find(acknowledged_.begin(), acknowledged_.end(), name) == acknowledged_.end()) out.push_back(name);
+  }
+  return out;
 }
 
 std::string taskAcknowledgement(int64_t task_id) { return "task " + std::to_string(task_id); }

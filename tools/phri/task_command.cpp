@@ -4,14 +4,12 @@
 #include <lcm/lcm-cpp.hpp>
 
 #include <chrono>
-#include <cmath>
 #include <functional>
 #include <cstdlib>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
-#include <set>
 #include <thread>
 
 #include <phri/arm_status_t.hpp>
@@ -29,35 +27,19 @@
 namespace phri::cli {
 namespace {
 
-/// What the bus says about the switch: the arm's time, then the planner's answer.
-struct SwitchWatcher {
-  std::optional<int64_t> arm_utime;
-  int64_t arm_plan_id = -1;        // the plan the arm tracks, from the same ARM_STATUS
-  int64_t plan_before = -1;        // the arm's plan when the task was sent: not the task's
-  std::optional<TaskSwitch> task;  // once sent
-  std::optional<int64_t> plan_id;  // first TRAJECTORY to the task's goal made after the switch
-  std::set<std::string> acknowledged;  // services whose HEARTBEAT names the task
-
-  void onHeartbeat(const lcm::ReceiveBuffer*, const std::string&, const phri::heartbeat_t* msg) {
-    if (task && acknowledgedTask(msg->detail) == task->task_id) acknowledged.insert(msg->name);
-  }
-
+/// The bus's messages to the watcher's plain values.
+struct WatcherWiring {
+  TaskSwitchWatcher& watcher;
   void onStatus(const lcm::ReceiveBuffer*, const std::string&, const phri::arm_status_t* msg) {
-    arm_utime = msg->utime;
-    arm_plan_id = msg->plan_id;
+    watcher.onStatus(msg->utime, msg->plan_id);
   }
   void onPlan(const lcm::ReceiveBuffer*, const std::string&, const phri::trajectory_t* msg) {
-    // The planner sends its current plan again every second: a copy of the plan the arm
-    // tracked before the switch is not the task's, however late it comes.
-    if (!task || plan_id || msg->utime < task->utime || msg->plan_id <= plan_before || msg->num_waypoints < 1) return;
+    if (msg->num_waypoints < 1 || msg->waypoints.empty()) return;
     const std::vector<double>& last = msg->waypoints.back();
-    if (task->goal_joints) {
-      if (static_cast<int>(last.size()) != task->goal_joints->size()) return;
-      for (size_t j = 0; j < last.size(); ++j) {
-        if (std::abs(last[j] - (*task->goal_joints)[static_cast<Eigen::Index>(j)]) > 1e-3) return;
-      }
-    }
-    plan_id = msg->plan_id;
+    watcher.onPlan(msg->utime, msg->plan_id, Eigen::Map<const Eigen::VectorXd>(last.data(), static_cast<Eigen::Index>(last.size())));
+  }
+  void onHeartbeat(const lcm::ReceiveBuffer*, const std::string&, const phri::heartbeat_t* msg) {
+    watcher.onHeartbeat(msg->name, msg->detail);
   }
 };
 
@@ -113,35 +95,28 @@ void addTaskCommand(CLI::App& app) {
     lcm::LCM lcm(*url);
     exitUnlessOpen(lcm, *url);
     const Channels channels{*prefix};
-    SwitchWatcher watcher;
-    lcm.subscribe(channels("ARM_STATUS"), &SwitchWatcher::onStatus, &watcher)->setQueueCapacity(1000);
-    lcm.subscribe(channels("TRAJECTORY"), &SwitchWatcher::onPlan, &watcher)->setQueueCapacity(100);
-    lcm.subscribe(channels("HEARTBEAT"), &SwitchWatcher::onHeartbeat, &watcher)->setQueueCapacity(100);
+    TaskSwitchWatcher watcher;
+    WatcherWiring wiring{watcher};
+    lcm.subscribe(channels("ARM_STATUS"), &WatcherWiring::onStatus, &wiring)->setQueueCapacity(1000);
+    lcm.subscribe(channels("TRAJECTORY"), &WatcherWiring::onPlan, &wiring)->setQueueCapacity(100);
+    lcm.subscribe(channels("HEARTBEAT"), &WatcherWiring::onHeartbeat, &wiring)->setQueueCapacity(100);
     const std::vector<std::string> expected = expect->empty() ? std::vector<std::string>{} : parseNameList(*expect);
-    spin(lcm, *timeout, [&] { return watcher.arm_utime.has_value(); });
-    if (!watcher.arm_utime) {
+    spin(lcm, *timeout, [&] { return watcher.armUtime().has_value(); });
+    if (!watcher.armUtime()) {
       std::cerr << "phri: task: no ARM_STATUS on " << channels("ARM_STATUS") << " within " << *timeout << " s\n";
       std::exit(1);
     }
-    task.utime = *watcher.arm_utime;
+    task.utime = *watcher.armUtime();
     task.task_id = task.utime;  // arm time: increases from task to task, across tool runs
     if (auto problem = taskSwitchProblem(task, static_cast<int>(source.start.size()))) throw InputError(*file, *problem);
-    watcher.task = task;
-    watcher.plan_before = watcher.arm_plan_id;
-    const auto missing = [&] {
-      std::vector<std::string> out;
-      for (const std::string& name : expected) {
-        if (!watcher.acknowledged.count(name)) out.push_back(name);
-      }
-      return out;
-    };
-    const auto done = [&] { return watcher.plan_id.has_value() && missing().empty(); };
+    watcher.sent(task);
+    const auto done = [&] { return watcher.planId().has_value() && watcher.missing(expected).empty(); };
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(*timeout);
     for (int round = 0; !done() && std::chrono::steady_clock::now() < deadline; ++round) {
       // A copy of the current task changes nothing, so sending again is safe; it carries the
       // arm's latest time so that a signed copy is as fresh as the first.
       phri::task_t msg = lcmio::toLcm(task);
-      msg.utime = std::max(task.utime, *watcher.arm_utime);
+      msg.utime = std::max(task.utime, *watcher.armUtime());
       for (int copy = 0; copy < (round == 0 ? 3 : 1); ++copy) {
         publishCommand(lcm, signer.get(), channels("TASK"), msg);
         std::this_thread::sleep_for(std::chrono::milliseconds(10));
@@ -149,8 +124,8 @@ void addTaskCommand(CLI::App& app) {
       spin(lcm, std::min(1.0, std::chrono::duration<double>(deadline - std::chrono::steady_clock::now()).count()), done);
     }
     const bool confirmed = done();
-    nlohmann::json out = {{"task_id", task.task_id}, {"utime", task.utime}, {"confirmed", confirmed}, {"missing", missing()}};
-    out["plan_id"] = watcher.plan_id ? nlohmann::json(*watcher.plan_id) : nlohmann::json();
+    nlohmann::json out = {{"task_id", task.task_id}, {"utime", task.utime}, {"confirmed", confirmed}, {"missing", watcher.missing(expected)}};
+    out["plan_id"] = watcher.planId() ? nlohmann::json(*watcher.planId()) : nlohmann::json();
     std::cout << out.dump() << std::endl;
     if (!confirmed) std::exit(1);
   });
