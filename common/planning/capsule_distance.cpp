@@ -28,7 +28,11 @@ double segmentToBoxSquared(const Eigen::Vector3d& a, const Eigen::Vector3d& d, c
     }
   }
   breaks[count++] = 1.0;
-  std::sort(breaks.begin(), breaks.begin() + count);
+  // At most 8 breaks: an insertion sort (std::sort's 16-element insertion pass draws a false
+  // array-bounds warning from GCC 12 here).
+  for (int i = 1; i < count; ++i) {
+    for (int j = i; j > 0 && breaks[j - 1] > breaks[j]; --j) std::swap(breaks[j - 1], breaks[j]);
+  }
   double best = std::numeric_limits<double>::infinity();
   t_best = 0.0;
   for (int piece = 0; piece + 1 < count; ++piece) {
