@@ -54,6 +54,34 @@ double segmentToBoxSquared(const Eigen::Vector3d& a, const Eigen::Vector3d& d, c
   return best;
 }
 
+/// The capsule (axis point p, radius r) apart from a body whose nearest point to p is q, both
+/// in the body's frame `pose`, with the axis outside the body (p ≠ q).
+ShapeDistance axisOutside(const Eigen::Isometry3d& pose, const Eigen::Vector3d& p, const Eigen::Vector3d& q,
+                          double axis_distance, double radius) {
+  const Eigen::Vector3d n = (p - q) / axis_distance;
+  ShapeDistance out;
+  out.distance = axis_distance - radius;
+  out.normal = pose.linear() * n;
+  out.on_capsule = pose * Eigen::Vector3d(p - radius * n);
+  out.on_object = pose * q;
+  return out;
+}
+
+/// The capsule (axis a–b, radius r) whose axis meets a body, in the body's frame `pose`: moved
+/// by `depth` along n (the smallest such translation) the axis just leaves it.
+ShapeDistance axisInside(const Eigen::Isometry3d& pose, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                         const Eigen::Vector3d& n, double depth, double radius) {
+  const double s0 = n.dot(a), s1 = n.dot(b);
+  const Eigen::Vector3d deepest = std::abs(s0 - s1) < 1e-12 ? Eigen::Vector3d(0.5 * (a + b)) : (s0 < s1 ? a : b);
+  depth = std::max(0.0, depth);
+  ShapeDistance out;
+  out.distance = -depth - radius;
+  out.normal = pose.linear() * n;
+  out.on_capsule = pose * Eigen::Vector3d(deepest - radius * n);
+  out.on_object = pose * Eigen::Vector3d(deepest + depth * n);
+  return out;
+}
+
 }  // namespace
 
 ShapeDistance capsuleBoxDistance(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, double radius,
@@ -61,20 +89,12 @@ ShapeDistance capsuleBoxDistance(const Eigen::Vector3d& p0, const Eigen::Vector3
   const Eigen::Matrix3d& R = pose.linear();
   const Eigen::Vector3d a = R.transpose() * (p0 - pose.translation());
   const Eigen::Vector3d d = R.transpose() * (p1 - p0);
-  ShapeDistance out;
   double t = 0.0;
   const double squared = segmentToBoxSquared(a, d, half, t);
   constexpr double kTouch = 1e-20;  // (1e-10 m)²: the axis touches or enters the box
   if (squared > kTouch) {
     const Eigen::Vector3d p = a + t * d;
-    const Eigen::Vector3d q = p.cwiseMax(-half).cwiseMin(half);
-    const double axis_distance = std::sqrt(squared);
-    const Eigen::Vector3d n = (p - q) / axis_distance;
-    out.distance = axis_distance - radius;
-    out.normal = R * n;
-    out.on_capsule = pose * Eigen::Vector3d(p - radius * n);
-    out.on_object = pose * q;
-    return out;
+    return axisOutside(pose, p, p.cwiseMax(-half).cwiseMin(half), std::sqrt(squared), radius);
   }
   // The axis meets the box: the smallest translation that separates it, over the zonotope's
   // facet normals (any other direction has a larger support, so extra candidates are harmless).
@@ -94,13 +114,7 @@ ShapeDistance capsuleBoxDistance(const Eigen::Vector3d& p0, const Eigen::Vector3
       if (support < depth) depth = support, n_best = n;
     }
   }
-  const double s0 = n_best.dot(a), s1 = n_best.dot(a + d);
-  const Eigen::Vector3d deepest = std::abs(s0 - s1) < 1e-12 ? Eigen::Vector3d(a + 0.5 * d) : (s0 < s1 ? a : Eigen::Vector3d(a + d));
-  out.distance = -std::max(0.0, depth) - radius;
-  out.normal = R * n_best;
-  out.on_capsule = pose * Eigen::Vector3d(deepest - radius * n_best);
-  out.on_object = pose * Eigen::Vector3d(deepest + std::max(0.0, depth) * n_best);
-  return out;
+  return axisInside(pose, a, a + d, n_best, depth, radius);
 }
 
 ShapeDistance capsuleCylinderDistance(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, double radius,
@@ -110,7 +124,6 @@ ShapeDistance capsuleCylinderDistance(const Eigen::Vector3d& p0, const Eigen::Ve
   const Eigen::Vector3d d = R.transpose() * (p1 - p0);
   const Eigen::Vector3d b = a + d;
   const double half = 0.5 * length;
-  ShapeDistance out;
   // The nearest cylinder point q to p = a + t·d and the slope n · d of the distance there;
   // false when p is in the cylinder (or on it).
   Eigen::Vector3d p, q;
@@ -140,14 +153,7 @@ ShapeDistance capsuleCylinderDistance(const Eigen::Vector3d& p0, const Eigen::Ve
     }
     return slope < 0.0 ? at(1.0) : true;  // still falling at the end: the end is nearest
   };
-  if (apart()) {
-    const Eigen::Vector3d n = (p - q) / distance;
-    out.distance = distance - radius;
-    out.normal = R * n;
-    out.on_capsule = pose * Eigen::Vector3d(p - radius * n);
-    out.on_object = pose * q;
-    return out;
-  }
+  if (apart()) return axisOutside(pose, p, q, distance, radius);
   // The axis meets the cylinder: the smallest translation along a unit n that frees it.
   const auto push = [&](const Eigen::Vector3d& n) {
     return cylinder_radius * std::hypot(n.x(), n.y()) + half * std::abs(n.z()) - std::min(n.dot(a), n.dot(b));
@@ -197,14 +203,7 @@ ShapeDistance capsuleCylinderDistance(const Eigen::Vector3d& p0, const Eigen::Ve
     consider(direction(0.5 * (lo + hi)));
     consider(direction(best * kStep));
   }
-  const double s0 = n_best.dot(a), s1 = n_best.dot(b);
-  const Eigen::Vector3d deepest = std::abs(s0 - s1) < 1e-12 ? Eigen::Vector3d(a + 0.5 * d) : (s0 < s1 ? a : b);
-  depth = std::max(0.0, depth);
-  out.distance = -depth - radius;
-  out.normal = R * n_best;
-  out.on_capsule = pose * Eigen::Vector3d(deepest - radius * n_best);
-  out.on_object = pose * Eigen::Vector3d(deepest + depth * n_best);
-  return out;
+  return axisInside(pose, a, b, n_best, depth, radius);
 }
 
 ShapeDistance capsuleSphereDistance(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, double radius,

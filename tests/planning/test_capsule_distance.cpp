@@ -39,6 +39,15 @@ double sampledCapsuleBox(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, d
   return best - r;
 }
 
+/// A random orientation, centred within 10 cm of the origin.
+Eigen::Isometry3d randomPose(std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.linear() = Eigen::Quaterniond(Eigen::Vector4d(u(rng), u(rng), u(rng), u(rng)).normalized()).toRotationMatrix();
+  pose.translation() = Eigen::Vector3d(u(rng), u(rng), u(rng)) * 0.1;
+  return pose;
+}
+
 struct Case {
   Eigen::Vector3d p0, p1, half;
   double radius;
@@ -49,9 +58,7 @@ Case randomCase(std::mt19937& rng, double spread) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   Case c;
   c.half = Eigen::Vector3d(0.05 + 0.2 * std::abs(u(rng)), 0.05 + 0.2 * std::abs(u(rng)), 0.02 + 0.1 * std::abs(u(rng)));
-  c.pose = Eigen::Isometry3d::Identity();
-  c.pose.linear() = Eigen::Quaterniond(Eigen::Vector4d(u(rng), u(rng), u(rng), u(rng)).normalized()).toRotationMatrix();
-  c.pose.translation() = Eigen::Vector3d(u(rng), u(rng), u(rng)) * 0.1;
+  c.pose = randomPose(rng);
   c.p0 = Eigen::Vector3d(u(rng), u(rng), u(rng)) * spread;
   c.p1 = c.p0 + Eigen::Vector3d(u(rng), u(rng), u(rng)) * 0.15;
   c.radius = 0.02 + 0.04 * std::abs(u(rng));
@@ -146,9 +153,7 @@ CylinderCase randomCylinderCase(std::mt19937& rng, double spread) {
   CylinderCase c;
   c.cylinder_radius = 0.03 + 0.07 * std::abs(u(rng));
   c.length = 0.1 + 0.5 * std::abs(u(rng));
-  c.pose = Eigen::Isometry3d::Identity();
-  c.pose.linear() = Eigen::Quaterniond(Eigen::Vector4d(u(rng), u(rng), u(rng), u(rng)).normalized()).toRotationMatrix();
-  c.pose.translation() = Eigen::Vector3d(u(rng), u(rng), u(rng)) * 0.1;
+  c.pose = randomPose(rng);
   c.p0 = Eigen::Vector3d(u(rng), u(rng), u(rng)) * spread;
   c.p1 = c.p0 + Eigen::Vector3d(u(rng), u(rng), u(rng)) * 0.2;
   c.radius = 0.02 + 0.04 * std::abs(u(rng));
