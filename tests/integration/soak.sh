@@ -47,6 +47,7 @@ timeout $((budget + 20)) "$build/tools/launch/phri-launch" --stack "$source/depl
 launcher=$!
 pid_of() { grep -o "started $1 (pid [0-9]*" "$work/all.log" | tail -1 | grep -o "[0-9]*$" || true; }
 
+: >"$out/kills.csv"  # this run's kills only, in an --out used before too
 # The chooser: every KILL s of arm time, kill -9 one service drawn with the seeded RANDOM.
 (
   RANDOM=$seed
@@ -72,7 +73,6 @@ echo "time,service,pid,rss_kb,fds" >"$out/resources.csv"
 ) &
 
 echo "task,goal,started,finished,wall_s,pushes,theta_table,within_limits,kills" >"$out/tasks.csv"
-touch "$out/kills.csv"
 for ((i = 1; i <= tasks; i++)); do
   file=$forward
   (( i % 2 == 0 )) && file=$back
