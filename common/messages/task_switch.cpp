@@ -1,6 +1,5 @@
 #include <phri/messages/task_switch.hpp>
 
-#include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -97,14 +96,13 @@ void TaskSwitchWatcher::onPlan(int64_t utime, int64_t plan_id, const Eigen::Vect
 }
 
 void TaskSwitchWatcher::onHeartbeat(const std::string& name, const std::string& detail) {
-  if (!task_ || acknowledgedTask(detail) != task_->task_id) return;
-  if (std::find(acknowledged_.begin(), acknowledged_.end(), name) == acknowledged_.end()) acknowledged_.push_back(name);
+  if (task_ && acknowledgedTask(detail) == task_->task_id) acknowledged_.insert(name);
 }
 
 std::vector<std::string> TaskSwitchWatcher::missing(const std::vector<std::string>& expected) const {
   std::vector<std::string> out;
   for (const std::string& name : expected) {
-    if (std::find(acknowledged_.begin(), acknowledged_.end(), name) == acknowledged_.end()) out.push_back(name);
+    if (!acknowledged_.count(name)) out.push_back(name);
   }
   return out;
 }

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <nlohmann/json_fwd.hpp>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -67,7 +68,7 @@ class TaskSwitchWatcher {
   int64_t plan_before_ = -1;
   std::optional<TaskSwitch> task_;
   std::optional<int64_t> plan_id_;
-  std::vector<std::string> acknowledged_;
+  std::set<std::string> acknowledged_;
 };
 
 /// For the services' state files (the switched task survives their restarts).

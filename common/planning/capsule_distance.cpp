@@ -8,13 +8,6 @@
 namespace phri {
 namespace {
 
-/// Any unit vector perpendicular to `v`.
-Eigen::Vector3d anyPerpendicular(const Eigen::Vector3d& v) {
-  const Eigen::Vector3d axis = std::abs(v.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
-  const Eigen::Vector3d p = v.cross(axis);
-  return p.norm() > 1e-12 ? Eigen::Vector3d(p.normalized()) : Eigen::Vector3d::UnitZ();
-}
-
 /// min over t ∈ [0, 1] of the squared distance from a + t·d to the box [−h, h]; returns it and t.
 double segmentToBoxSquared(const Eigen::Vector3d& a, const Eigen::Vector3d& d, const Eigen::Vector3d& h, double& t_best) {
   std::array<double, 8> breaks{};
@@ -84,6 +77,12 @@ ShapeDistance axisInside(const Eigen::Isometry3d& pose, const Eigen::Vector3d& a
 
 }  // namespace
 
+Eigen::Vector3d anyPerpendicular(const Eigen::Vector3d& v) {
+  const Eigen::Vector3d axis = std::abs(v.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+  const Eigen::Vector3d p = v.cross(axis);
+  return p.norm() > 1e-12 ? Eigen::Vector3d(p.normalized()) : Eigen::Vector3d::UnitZ();
+}
+
 ShapeDistance capsuleBoxDistance(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, double radius,
                                  const Eigen::Isometry3d& pose, const Eigen::Vector3d& half) {
   const Eigen::Matrix3d& R = pose.linear();
@@ -117,49 +116,18 @@ ShapeDistance capsuleBoxDistance(const Eigen::Vector3d& p0, const Eigen::Vector3
   return axisInside(pose, a, a + d, n_best, depth, radius);
 }
 
-ShapeDistance capsuleCylinderDistance(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, double radius,
-                                      const Eigen::Isometry3d& pose, double cylinder_radius, double length) {
-  const Eigen::Matrix3d& R = pose.linear();
-  const Eigen::Vector3d a = R.transpose() * (p0 - pose.translation());
-  const Eigen::Vector3d d = R.transpose() * (p1 - p0);
+namespace {
+
+/// The axis a + t·d (t ∈ [0, 1]) meets the cylinder {x² + y² ≤ R², |z| ≤ half}: the smallest
+/// translation that frees it, and its direction `n_best` (the header gives the argument for
+/// the candidates).
+double cylinderDepth(const Eigen::Vector3d& a, const Eigen::Vector3d& d, double R, double half, Eigen::Vector3d& n_best) {
   const Eigen::Vector3d b = a + d;
-  const double half = 0.5 * length;
-  // The nearest cylinder point q to p = a + t·d and the slope n · d of the distance there;
-  // false when p is in the cylinder (or on it).
-  Eigen::Vector3d p, q;
-  double distance = 0.0, slope = 0.0;
-  const auto at = [&](double t) {
-    p = a + t * d;
-    const double r = std::hypot(p.x(), p.y());
-    const double scale = r > cylinder_radius ? cylinder_radius / r : 1.0;
-    q = Eigen::Vector3d(scale * p.x(), scale * p.y(), std::clamp(p.z(), -half, half));
-    distance = (p - q).norm();
-    if (distance <= 0.0) return false;
-    slope = (p - q).dot(d) / distance;
-    return true;
-  };
-  const auto apart = [&]() {
-    if (!at(1.0)) return false;
-    const bool rising_at_end = slope > 0.0;
-    if (!at(0.0)) return false;
-    if (slope < 0.0 && rising_at_end) {
-      double lo = 0.0, hi = 1.0;
-      while (hi - lo > 1e-12) {
-        const double mid = 0.5 * (lo + hi);
-        if (!at(mid)) return false;
-        (slope > 0.0 ? hi : lo) = mid;
-      }
-      return at(0.5 * (lo + hi));
-    }
-    return slope < 0.0 ? at(1.0) : true;  // still falling at the end: the end is nearest
-  };
-  if (apart()) return axisOutside(pose, p, q, distance, radius);
-  // The axis meets the cylinder: the smallest translation along a unit n that frees it.
   const auto push = [&](const Eigen::Vector3d& n) {
-    return cylinder_radius * std::hypot(n.x(), n.y()) + half * std::abs(n.z()) - std::min(n.dot(a), n.dot(b));
+    return R * std::hypot(n.x(), n.y()) + half * std::abs(n.z()) - std::min(n.dot(a), n.dot(b));
   };
   double depth = std::numeric_limits<double>::infinity();
-  Eigen::Vector3d n_best = Eigen::Vector3d::UnitZ();
+  n_best = Eigen::Vector3d::UnitZ();
   const auto consider = [&](const Eigen::Vector3d& n) {
     const double value = push(n);
     if (value < depth) depth = value, n_best = n;
@@ -203,6 +171,50 @@ ShapeDistance capsuleCylinderDistance(const Eigen::Vector3d& p0, const Eigen::Ve
     consider(direction(0.5 * (lo + hi)));
     consider(direction(best * kStep));
   }
+  return depth;
+}
+
+}  // namespace
+
+ShapeDistance capsuleCylinderDistance(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, double radius,
+                                      const Eigen::Isometry3d& pose, double cylinder_radius, double length) {
+  const Eigen::Matrix3d& R = pose.linear();
+  const Eigen::Vector3d a = R.transpose() * (p0 - pose.translation());
+  const Eigen::Vector3d d = R.transpose() * (p1 - p0);
+  const Eigen::Vector3d b = a + d;
+  const double half = 0.5 * length;
+  // The nearest cylinder point q to p = a + t·d and the slope n · d of the distance there;
+  // false when p is in the cylinder (or on it).
+  Eigen::Vector3d p, q;
+  double distance = 0.0, slope = 0.0;
+  const auto at = [&](double t) {
+    p = a + t * d;
+    const double r = std::hypot(p.x(), p.y());
+    const double scale = r > cylinder_radius ? cylinder_radius / r : 1.0;
+    q = Eigen::Vector3d(scale * p.x(), scale * p.y(), std::clamp(p.z(), -half, half));
+    distance = (p - q).norm();
+    if (distance <= 0.0) return false;
+    slope = (p - q).dot(d) / distance;
+    return true;
+  };
+  const auto apart = [&]() {
+    if (!at(1.0)) return false;
+    const bool rising_at_end = slope > 0.0;
+    if (!at(0.0)) return false;
+    if (slope < 0.0 && rising_at_end) {
+      double lo = 0.0, hi = 1.0;
+      while (hi - lo > 1e-12) {
+        const double mid = 0.5 * (lo + hi);
+        if (!at(mid)) return false;
+        (slope > 0.0 ? hi : lo) = mid;
+      }
+      return at(0.5 * (lo + hi));
+    }
+    return slope < 0.0 ? at(1.0) : true;  // still falling at the end: the end is nearest
+  };
+  if (apart()) return axisOutside(pose, p, q, distance, radius);
+  Eigen::Vector3d n_best;
+  const double depth = cylinderDepth(a, d, cylinder_radius, half, n_best);
   return axisInside(pose, a, b, n_best, depth, radius);
 }
 

@@ -48,6 +48,9 @@ ShapeDistance capsuleBoxDistance(const Eigen::Vector3d& p0, const Eigen::Vector3
 ShapeDistance capsuleCylinderDistance(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, double radius,
                                       const Eigen::Isometry3d& pose, double cylinder_radius, double length);
 
+/// Any unit vector perpendicular to `v` (v need not be unit; UnitZ when v is zero).
+Eigen::Vector3d anyPerpendicular(const Eigen::Vector3d& v);
+
 /// Capsule with axis p0–p1 and radius r against a sphere.
 ShapeDistance capsuleSphereDistance(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, double radius,
                                     const Eigen::Vector3d& centre, double sphere_radius);

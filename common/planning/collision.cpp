@@ -43,13 +43,6 @@ void closestSegmentPoints(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, 
   b = q0 + t * d2;
 }
 
-/// Any unit vector perpendicular to `v` (v need not be unit).
-Eigen::Vector3d perpendicular(const Eigen::Vector3d& v) {
-  Eigen::Vector3d axis = std::abs(v.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
-  const Eigen::Vector3d p = v.cross(axis);
-  return p.norm() > 1e-12 ? Eigen::Vector3d(p.normalized()) : Eigen::Vector3d::UnitZ();
-}
-
 std::shared_ptr<fcl::CollisionGeometryd> objectGeometry(const SceneObject& object) {
   switch (object.shape) {
     case SceneObject::Shape::kBox:
@@ -197,7 +190,7 @@ double CollisionChecker::measure(const CollisionPair& pair, Eigen::Vector3d& poi
     const Eigen::Vector3d gap = point_a - point_b;
     const double centre_distance = gap.norm();
     normal = centre_distance > 1e-12 ? Eigen::Vector3d(gap / centre_distance)
-                                     : perpendicular(world_b_[s] - world_a_[s]);
+                                     : anyPerpendicular(world_b_[s] - world_a_[s]);
     return centre_distance - shapes_[s].radius - shapes_[t].radius;
   }
   const SceneObject& object = objects_[pair.object];

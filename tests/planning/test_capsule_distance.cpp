@@ -13,19 +13,24 @@
 namespace phri {
 namespace {
 
-/// FCL's signed distance of the capsule p0–p1 (radius r) to a box.
-double fclCapsuleBox(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, double r, const Eigen::Isometry3d& pose,
-                     const Eigen::Vector3d& half) {
+/// FCL's signed distance of the capsule p0–p1 (radius r) to `object` placed at `pose`.
+double fclCapsuleDistance(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, double r,
+                          std::shared_ptr<fcl::CollisionGeometryd> object, const Eigen::Isometry3d& pose) {
   const Eigen::Vector3d axis = p1 - p0;
   Eigen::Isometry3d capsule_pose = Eigen::Isometry3d::Identity();
   capsule_pose.translation() = 0.5 * (p0 + p1);
   capsule_pose.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis).toRotationMatrix();
   fcl::CollisionObjectd capsule(std::make_shared<fcl::Capsuled>(r, axis.norm()), fcl::Transform3d(capsule_pose.matrix()));
-  fcl::CollisionObjectd box(std::make_shared<fcl::Boxd>(2.0 * half), fcl::Transform3d(pose.matrix()));
+  fcl::CollisionObjectd body(std::move(object), fcl::Transform3d(pose.matrix()));
   fcl::DistanceRequestd request(true, true);
   fcl::DistanceResultd result;
-  fcl::distance(&capsule, &box, request, result);
+  fcl::distance(&capsule, &body, request, result);
   return result.min_distance;
+}
+
+double fclCapsuleBox(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, double r, const Eigen::Isometry3d& pose,
+                     const Eigen::Vector3d& half) {
+  return fclCapsuleDistance(p0, p1, r, std::make_shared<fcl::Boxd>(2.0 * half), pose);
 }
 
 /// Reference by brute force: the exact point–box distance at 20001 points of the axis.
@@ -113,19 +118,9 @@ TEST(CapsuleDistance, NormalIsTheGradientOfTheDistanceUnderTranslation) {
   }
 }
 
-/// FCL's signed distance of the capsule p0–p1 (radius r) to a cylinder along the pose's z.
 double fclCapsuleCylinder(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, double r, const Eigen::Isometry3d& pose,
                           double cylinder_radius, double length) {
-  const Eigen::Vector3d axis = p1 - p0;
-  Eigen::Isometry3d capsule_pose = Eigen::Isometry3d::Identity();
-  capsule_pose.translation() = 0.5 * (p0 + p1);
-  capsule_pose.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis).toRotationMatrix();
-  fcl::CollisionObjectd capsule(std::make_shared<fcl::Capsuled>(r, axis.norm()), fcl::Transform3d(capsule_pose.matrix()));
-  fcl::CollisionObjectd cylinder(std::make_shared<fcl::Cylinderd>(cylinder_radius, length), fcl::Transform3d(pose.matrix()));
-  fcl::DistanceRequestd request(true, true);
-  fcl::DistanceResultd result;
-  fcl::distance(&capsule, &cylinder, request, result);
-  return result.min_distance;
+  return fclCapsuleDistance(p0, p1, r, std::make_shared<fcl::Cylinderd>(cylinder_radius, length), pose);
 }
 
 /// The exact point–cylinder distance at 20001 points of the axis, minus r; negative inside.
