@@ -207,17 +207,21 @@ double CollisionChecker::measure(const CollisionPair& pair, Eigen::Vector3d& poi
   return d.distance;
 }
 
-double CollisionChecker::contacts(const Eigen::VectorXd& q, std::vector<Contact>& out, bool with_gradients) {
+double CollisionChecker::contacts(const Eigen::VectorXd& q, std::vector<Contact>& out, bool with_gradients,
+                                  const std::vector<int>& also) {
   out.clear();
   place(q);
   double closest = options_.check_distance;
   Eigen::Vector3d point_a, point_b, normal;
+  auto next_also = also.begin();
   for (int p = 0; p < static_cast<int>(pairs_.size()); ++p) {
     const CollisionPair& pair = pairs_[p];
+    const bool always = next_also != also.end() && *next_also == p;
+    if (always) ++next_also;
     const double reach = pair.self() ? options_.self_check_distance : options_.check_distance;
-    if (lowerBound(pair) >= reach) continue;
+    if (!always && lowerBound(pair) >= reach) continue;
     const double distance = measure(pair, point_a, point_b, normal);
-    if (distance >= reach) continue;
+    if (!always && distance >= reach) continue;
     closest = std::min(closest, distance);
     Contact contact;
     contact.pair = p;

@@ -89,9 +89,11 @@ class CollisionChecker {
   /// (m/rad, or m/m for a prismatic joint), size dof; zero for joints that do not move it.
   const Eigen::VectorXd& motionRadii(int shape) const { return motion_radii_.at(shape); }
 
-  /// Every pair closer than its check distance at q, with gradients when `with_gradients`.
-  /// Returns the smallest signed distance over all pairs (check_distance when none is closer).
-  double contacts(const Eigen::VectorXd& q, std::vector<Contact>& out, bool with_gradients);
+  /// Every pair closer than its check distance at q, with gradients when `with_gradients`,
+  /// and every pair in `also` (sorted pair indices) however far. Returns the smallest signed
+  /// distance over all pairs (check_distance when none is closer).
+  double contacts(const Eigen::VectorXd& q, std::vector<Contact>& out, bool with_gradients,
+                  const std::vector<int>& also = {});
   /// The smallest signed distances at q over every pair. With caps, a kind whose distance is
   /// at least its cap reports the cap (pairs whose bounding boxes are that far apart are not
   /// measured): callers that only act on small distances skip the far pairs.

@@ -58,6 +58,13 @@ struct PlannerOptions {
   double warm_trust_box = 0.05;
   double min_trust_box = 1e-4;     ///< below this the step is too small to improve: stop
   double trust_shrink = 0.1;
+  /// After a rejected step whose trial violated pairs the model lacked (farther than the check
+  /// distance at the iterate), those pairs join the model for the rest of the SQP, linearised
+  /// at the iterate, and the box is multiplied by this instead of trust_shrink: the model,
+  /// not the box, was wrong. 0: the pairs stay out and the box shrinks. 1 (the box tried
+  /// again): cold plans ×0.91–0.97 CPU in 10 % fewer QPs, warm replans unchanged
+  /// (docs/benchmarks.md, "Pairs a rejected trial met").
+  double missed_pair_shrink = 1.0;
   double trust_expand = 1.5;
   double improve_ratio_threshold = 0.25;  ///< accept a step when actual/predicted exceeds this
   double min_approx_improve = 1e-4;       ///< stop when the model improves less (absolute)
@@ -132,6 +139,7 @@ struct PlannerOptions {
     v("warm_trust_box", warm_trust_box, positive());
     v("min_trust_box", min_trust_box, positive());
     v("trust_shrink", trust_shrink, positive() & below(1.0));
+    v("missed_pair_shrink", missed_pair_shrink, nonNegative() & atMost(1.0));
     v("trust_expand", trust_expand, atLeast(1.0));
     v("improve_ratio_threshold", improve_ratio_threshold, positive());
     v("min_approx_improve", min_approx_improve, nonNegative());

@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <set>
 
 #include <phri/planning/optimizers.hpp>
 #include <phri/planning/sqp_model.hpp>
@@ -29,6 +30,24 @@ double maxViolation(TrajectoryProblem& problem, const Eigen::MatrixXd& w, const 
   return worst;
 }
 
+namespace {
+
+/// Adds to the problem's measured pairs every (segment, pair) the trial violates that the model
+/// at `current` lacks: they were beyond the check distance there, so the QP could not see them,
+/// and shrinking the box alone takes several QPs to grow it back past them. Linearised at the
+/// iterate, where their gradient is valid, they let the next QP avoid them. True if any.
+bool modelMissedPairs(TrajectoryProblem& problem, const SqpIterate& current, const SqpIterate& trial) {
+  std::set<std::pair<int, int>> modelled;
+  for (const CollisionTerm& term : current.terms) modelled.insert({term.segment, term.pair});
+  bool added = false;
+  for (const CollisionTerm& term : trial.terms) {
+    if (term.value > 0.0 && !modelled.count({term.segment, term.pair})) added |= problem.measurePair(term.segment, term.pair);
+  }
+  return added;
+}
+
+}  // namespace
+
 IpoptSettings sqpQpSettings(const PlannerOptions& o) {
   IpoptSettings s;
   s.tolerance = o.qp_tolerance;
@@ -48,6 +67,7 @@ OptimizerOutcome optimizeSqp(TrajectoryProblem& problem, const Eigen::MatrixXd& 
   OptimizerOutcome outcome;
   const long ipopt_before = qp_solver.totalIterations();
 
+  problem.clearMeasuredPairs();
   SqpIterate current;
   current.x = problem.variables(seed);
   {
@@ -120,6 +140,11 @@ OptimizerOutcome optimizeSqp(TrajectoryProblem& problem, const Eigen::MatrixXd& 
           accepted = true;
           ++outcome.iterations;
           if (on_step) on_step(current.w, current.cost);
+        } else if (o.missed_pair_shrink > 0.0 && modelMissedPairs(problem, current, trial)) {
+          evaluateIterate(problem, current, true);
+          trust *= o.missed_pair_shrink;
+          converged = trust < o.min_trust_box;
+          if (converged) stop = SqpStop::kTrustCollapsed;
         } else {
           trust *= o.trust_shrink;
           converged = trust < o.min_trust_box;
@@ -136,6 +161,7 @@ OptimizerOutcome optimizeSqp(TrajectoryProblem& problem, const Eigen::MatrixXd& 
     penalty *= o.penalty_scale;
     trust = std::max(trust, o.min_trust_box / o.trust_shrink * 1.5);  // as TrajOpt: room to move again
   }
+  problem.clearMeasuredPairs();
   outcome.stop = stop;
   outcome.waypoints = current.w;
   outcome.cost = current.cost;

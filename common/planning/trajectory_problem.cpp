@@ -1,5 +1,6 @@
 #include <phri/planning/trajectory_problem.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -152,6 +153,15 @@ bool TrajectoryProblem::sameSubsteps(const Eigen::MatrixXd& a, const Eigen::Matr
   return true;
 }
 
+bool TrajectoryProblem::measurePair(int segment, int pair) {
+  if (measured_pairs_.empty()) measured_pairs_.resize(num_waypoints_ - 1);
+  std::vector<int>& pairs = measured_pairs_.at(segment);
+  const auto at = std::lower_bound(pairs.begin(), pairs.end(), pair);
+  if (at != pairs.end() && *at == pair) return false;
+  pairs.insert(at, pair);
+  return true;
+}
+
 double TrajectoryProblem::margin(int pair) const {
   return checker_.pairs()[pair].self() ? options_.self_margin : options_.margin;
 }
@@ -161,6 +171,7 @@ void TrajectoryProblem::collisionTerms(const Eigen::MatrixXd& w, std::vector<Col
   terms.clear();
   std::map<int, double> worst;  // pair → its largest value within one segment
   Eigen::VectorXd q(dof_);
+  static const std::vector<int> no_pairs;
   for (int t = 0; t + 1 < num_waypoints_; ++t) {
     worst.clear();
     const size_t first = terms.size();
@@ -169,7 +180,7 @@ void TrajectoryProblem::collisionTerms(const Eigen::MatrixXd& w, std::vector<Col
     for (int k = 1; k <= substeps; ++k) {
       const double s = static_cast<double>(k) / substeps;
       q = (1.0 - s) * q0 + s * q1;
-      checker_.contacts(q, contacts_, with_gradients);
+      checker_.contacts(q, contacts_, with_gradients, measured_pairs_.empty() ? no_pairs : measured_pairs_[t]);
       for (Contact& contact : contacts_) {
         const double value = margin(contact.pair) + options_.margin_buffer - contact.distance;
         const auto [it, fresh] = worst.emplace(contact.pair, value);

@@ -82,6 +82,11 @@ class TrajectoryProblem {
   /// `minimum`) so the collision terms are continuous in x; an empty call unfreezes them.
   void freezeSubsteps(const Eigen::MatrixXd& waypoints, double factor, int minimum);
   void unfreezeSubsteps() { frozen_substeps_.clear(); }
+  /// Also measures `pair` at every sub-step of `segment`, however far apart, until
+  /// clearMeasuredPairs(): the SQP's model of a pair a rejected trial met (sqp_optimizer.cpp).
+  /// Returns false when the pair was measured there already.
+  bool measurePair(int segment, int pair);
+  void clearMeasuredPairs() { measured_pairs_.clear(); }
   /// True when every segment of `a` and `b` has the same sub-step count.
   bool sameSubsteps(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) const;
   /// The margin (without buffer) of a pair.
@@ -104,6 +109,7 @@ class TrajectoryProblem {
   std::vector<Eigen::MatrixXd> gradients_;
   std::vector<Contact> contacts_;
   std::vector<int> frozen_substeps_;
+  std::vector<std::vector<int>> measured_pairs_;  // per segment, sorted; empty: none
 };
 
 }  // namespace phri

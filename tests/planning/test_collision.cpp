@@ -56,6 +56,36 @@ TEST(Collision, LinearisationMatchesFiniteDifferencesOfTheSignedDistance) {
   }
 }
 
+// The SQP asks for pairs beyond the check distance that a trial met: they come back with the
+// distance and gradient a checker of longer reach gives, and only the ones asked for.
+TEST(Collision, PairsAskedForAreMeasuredHoweverFar) {
+  const Task task = loadTask(test::defaultTask());
+  CollisionChecker checker(*task.robot, task.scene, {0.08, 0.025, true});
+  CollisionChecker everything(*task.robot, task.scene, {100.0, 100.0, true});
+  std::vector<Contact> near, all;
+  checker.contacts(kLowA, near, true);
+  everything.contacts(kLowA, all, true);
+  std::vector<int> far;
+  for (const Contact& contact : all) {
+    const bool self = checker.pairs()[contact.pair].self();
+    if (contact.distance >= (self ? 0.025 : 0.08)) far.push_back(contact.pair);
+  }
+  ASSERT_GE(far.size(), 3u);
+  const std::vector<int> asked = {far[0], far[far.size() / 2], far.back()};
+  std::vector<Contact> with;
+  checker.contacts(kLowA, with, true, asked);
+  EXPECT_EQ(with.size(), near.size() + asked.size());
+  for (const int pair : asked) {
+    const auto in = [pair](const std::vector<Contact>& contacts) {
+      return std::find_if(contacts.begin(), contacts.end(), [pair](const Contact& c) { return c.pair == pair; });
+    };
+    ASSERT_NE(in(with), with.end()) << checker.describe(pair);
+    EXPECT_EQ(in(near), near.end()) << checker.describe(pair);
+    EXPECT_NEAR(in(with)->distance, in(all)->distance, 1e-12) << checker.describe(pair);
+    EXPECT_LT((in(with)->gradient - in(all)->gradient).norm(), 1e-12) << checker.describe(pair);
+  }
+}
+
 TEST(Collision, SelfDistanceOfTwoCapsulesHasItsClosedForm) {
   // The JACO's link 5 and link 7: at the candle pose the wrist is straight and the gap between
   // link 5's capsule (ends at joint 6, radius 0.035) and link 7's sphere at joint 7

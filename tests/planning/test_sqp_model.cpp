@@ -1,6 +1,8 @@
 // The SQP's convex model of the trajectory problem.
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include <phri/planning/collision.hpp>
 #include <phri/planning/ipopt_solver.hpp>
 #include <phri/planning/planner.hpp>
@@ -127,6 +129,88 @@ TEST(SqpModel, TheModelValueHasItsSlacksAtTheirOptimum) {
   const double exact = modelValue(problem, at, penalty, qp, solved.x);
   EXPECT_LT(exact, qp.value(solved.x));
   EXPECT_LT(exact, penalty * at.violation);
+}
+
+// A trial step that moves a link into a pair farther than the check distance at the iterate is
+// judged on a constraint the model did not have (at the straight line through the table, in a
+// box of 0.5 and 0.8 rad). Once those pairs are measured at the iterate too, the model has a row
+// for each of their sub-steps, with the pair's true value there; in the 0.8 rad box its step
+// then violates them less than half as much.
+TEST(SqpModel, PairsATrialMetBeyondTheCheckDistanceJoinTheModelAndTheStepInTheSameBoxAvoidsThem) {
+  TableLineProblem fixture;
+  IpoptSolver solver(sqpQpSettings(fixture.options));
+  const double penalty = 10.0;
+  for (const double trust : {0.5, 0.8}) {
+    TrajectoryProblem problem = fixture.problem();
+    const int n = problem.numVariables();
+    SqpIterate at = fixture.straightLine(problem);
+    const auto stepAndMissed = [&](std::set<std::pair<int, int>>& missed) {
+      SparseQp qp;
+      buildConvexModel(problem, at, penalty, trust, qp);
+      const IpoptOutcome solved = solver.solve(qp, Eigen::VectorXd::Zero(qp.n));
+      EXPECT_TRUE(solved.solved) << solved.status;
+      SqpIterate trial;
+      trial.x = at.x + solved.x.head(n);
+      problem.freezeSubsteps(at.w, 1.0, 1);  // judged on the iterate's sub-steps, as the SQP does
+      evaluateIterate(problem, trial, true);
+      problem.unfreezeSubsteps();
+      double violation = 0.0;
+      for (const CollisionTerm& term : trial.terms) {
+        if (term.value > 0.0 && missed.count({term.segment, term.pair})) violation += term.value;
+      }
+      return violation;
+    };
+    std::set<std::pair<int, int>> modelled, missed;
+    for (const CollisionTerm& term : at.terms) modelled.insert({term.segment, term.pair});
+    {
+      SparseQp qp;
+      buildConvexModel(problem, at, penalty, trust, qp);
+      const IpoptOutcome solved = solver.solve(qp, Eigen::VectorXd::Zero(qp.n));
+      ASSERT_TRUE(solved.solved) << solved.status;
+      SqpIterate trial;
+      trial.x = at.x + solved.x.head(n);
+      problem.freezeSubsteps(at.w, 1.0, 1);
+      evaluateIterate(problem, trial, true);
+      problem.unfreezeSubsteps();
+      for (const CollisionTerm& term : trial.terms) {
+        if (term.value > 0.0 && !modelled.count({term.segment, term.pair})) missed.insert({term.segment, term.pair});
+      }
+    }
+    ASSERT_FALSE(missed.empty()) << "trust " << trust << ": the trial met no pair the model lacked";
+    const double before = stepAndMissed(missed);
+    ASSERT_GT(before, 0.0);
+
+    const size_t terms_before = at.terms.size();
+    for (const auto& [segment, pair] : missed) {
+      EXPECT_TRUE(problem.measurePair(segment, pair));
+      EXPECT_FALSE(problem.measurePair(segment, pair)) << "measured once";
+    }
+    evaluateIterate(problem, at, true);
+    EXPECT_GE(at.terms.size(), terms_before + missed.size());
+    for (const auto& key : missed) {
+      bool found = false;
+      for (const CollisionTerm& term : at.terms) {
+        if (std::make_pair(term.segment, term.pair) != key) continue;
+        found = true;
+        const CollisionOptions& reach = fixture.checker.options();
+        const double check = fixture.checker.pairs()[term.pair].self() ? reach.self_check_distance : reach.check_distance;
+        EXPECT_LT(term.value, problem.margin(term.pair) + fixture.options.margin_buffer - check + 1e-12)
+            << "a measured pair beyond the check distance keeps its true value";
+      }
+      EXPECT_TRUE(found) << "segment " << key.first << ", " << fixture.checker.describe(key.second);
+    }
+    const double after = stepAndMissed(missed);
+    if (trust > 0.6) {
+      EXPECT_LT(after, 0.5 * before) << "trust " << trust;
+    } else {
+      // The pair (a self pair 2.8 cm apart) linearised at the iterate promises no contact in
+      // this box: the step is the same, and the SQP, finding no new pair, shrinks the box.
+      EXPECT_LE(after, before + 1e-9) << "trust " << trust;
+    }
+    problem.clearMeasuredPairs();
+    evaluateIterate(problem, at, true);
+    EXPECT_EQ(at.terms.size(), terms_before) << "cleared: the pairs beyond the check distance are left out again";
+  }
 }
 
 }  // namespace

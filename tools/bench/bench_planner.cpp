@@ -315,6 +315,7 @@ const NumberOption* numberOption(const std::string& flag) {
       {"--warm-trust-boxes", "warm trust box", " rad", &O::warm_trust_box},
       {"--trust-expands", "trust expand", "", &O::trust_expand},
       {"--trust-shrinks", "trust shrink", "", &O::trust_shrink},
+      {"--missed-pair-shrinks", "missed-pair shrink", "", &O::missed_pair_shrink},
       {"--check-distances", "check distance", " m", &O::check_distance},
       {"--stop-fractions", "min_approx_improve_frac", "", &O::min_approx_improve_frac},
       {"--substep-windows", "sub-step window", " m", &O::substep_row_window},
