@@ -163,6 +163,7 @@ struct Tally {
   std::vector<double> ms, cpu_ms;
   std::vector<double> first_ms;     ///< warm: when the first plan was out (early, or the converged one)
   std::vector<double> early_ratio;  ///< warm with an early plan: its cost / the converged plan's
+  std::vector<double> costs;        ///< per problem in order, NaN when not usable
   int tried = 0, usable = 0;
   int lowered = 0, stationary = 0, early = 0;  ///< warm: cost below the seed's; model-stationary otherwise
   long ipopt = 0, qps = 0;
@@ -173,6 +174,7 @@ struct Tally {
     usable += result.usable;
     ipopt += result.ipopt_iterations;
     qps += result.subproblems;
+    costs.push_back(result.usable ? result.cost : std::nan(""));
     if (std::isnan(result.seed_cost) || !result.usable) return;
     first_ms.push_back(std::isnan(result.early_ms) ? result.time_ms : result.early_ms);
     if (!std::isnan(result.early_ms)) {
@@ -433,6 +435,26 @@ int main(int argc, char** argv) {
       std::printf(" %s %.2f / %.2f;", variants[v].name.c_str(),
                   percentile(runs[v].cold.cpu_ms, 0.5) / percentile(runs[0].cold.cpu_ms, 0.5),
                   percentile(runs[v].warm.cpu_ms, 0.5) / percentile(runs[0].warm.cpu_ms, 0.5));
+    }
+    std::printf("\n");
+    // Speed bought with worse plans is no gain: each cold plan's cost against the first
+    // variant's on the same problem (relative, where that cost is not near 0).
+    std::printf("cold plan cost against the first variant's, per problem, relative difference median / p95 / max, and lower / higher by > 1e-4:");
+    for (size_t v = 1; v < variants.size(); ++v) {
+      std::vector<double> relative;
+      int lower = 0, higher = 0;
+      const std::vector<double>& base = runs[0].cold.costs;
+      for (size_t k = 0; k < base.size(); ++k) {
+        const double mine = runs[v].cold.costs[k];
+        if (std::isnan(base[k]) || std::isnan(mine) || std::abs(base[k]) < 0.05) continue;
+        relative.push_back((mine - base[k]) / std::abs(base[k]));
+        lower += relative.back() < -1e-4;
+        higher += relative.back() > 1e-4;
+      }
+      if (relative.empty()) continue;
+      std::printf(" %s %+.4f / %+.4f / %+.4f, %d / %d of %zu;", variants[v].name.c_str(), percentile(relative, 0.5),
+                  percentile(relative, 0.95), *std::max_element(relative.begin(), relative.end()), lower, higher,
+                  relative.size());
     }
     std::printf("\n");
   }
