@@ -144,41 +144,30 @@ TEST(SqpModel, PairsATrialMetBeyondTheCheckDistanceJoinTheModelAndTheStepInTheSa
     TrajectoryProblem problem = fixture.problem();
     const int n = problem.numVariables();
     SqpIterate at = fixture.straightLine(problem);
-    const auto stepAndMissed = [&](std::set<std::pair<int, int>>& missed) {
+    // The QP's step in this box, judged on the iterate's sub-steps as the SQP does.
+    const auto trialStep = [&] {
       SparseQp qp;
       buildConvexModel(problem, at, penalty, trust, qp);
       const IpoptOutcome solved = solver.solve(qp, Eigen::VectorXd::Zero(qp.n));
       EXPECT_TRUE(solved.solved) << solved.status;
       SqpIterate trial;
       trial.x = at.x + solved.x.head(n);
-      problem.freezeSubsteps(at.w, 1.0, 1);  // judged on the iterate's sub-steps, as the SQP does
-      evaluateIterate(problem, trial, true);
-      problem.unfreezeSubsteps();
-      double violation = 0.0;
-      for (const CollisionTerm& term : trial.terms) {
-        if (term.value > 0.0 && missed.count({term.segment, term.pair})) violation += term.value;
-      }
-      return violation;
-    };
-    std::set<std::pair<int, int>> modelled, missed;
-    for (const CollisionTerm& term : at.terms) modelled.insert({term.segment, term.pair});
-    {
-      SparseQp qp;
-      buildConvexModel(problem, at, penalty, trust, qp);
-      const IpoptOutcome solved = solver.solve(qp, Eigen::VectorXd::Zero(qp.n));
-      ASSERT_TRUE(solved.solved) << solved.status;
-      SqpIterate trial;
-      trial.x = at.x + solved.x.head(n);
       problem.freezeSubsteps(at.w, 1.0, 1);
       evaluateIterate(problem, trial, true);
       problem.unfreezeSubsteps();
-      for (const CollisionTerm& term : trial.terms) {
-        if (term.value > 0.0 && !modelled.count({term.segment, term.pair})) missed.insert({term.segment, term.pair});
+      return trial;
+    };
+    std::set<std::pair<int, int>> modelled, missed;
+    for (const CollisionTerm& term : at.terms) modelled.insert({term.segment, term.pair});
+    const SqpIterate first = trialStep();
+    double before = 0.0;
+    for (const CollisionTerm& term : first.terms) {
+      if (term.value > 0.0 && !modelled.count({term.segment, term.pair})) {
+        missed.insert({term.segment, term.pair});
+        before += term.value;
       }
     }
     ASSERT_FALSE(missed.empty()) << "trust " << trust << ": the trial met no pair the model lacked";
-    const double before = stepAndMissed(missed);
-    ASSERT_GT(before, 0.0);
 
     const size_t terms_before = at.terms.size();
     for (const auto& [segment, pair] : missed) {
@@ -199,7 +188,10 @@ TEST(SqpModel, PairsATrialMetBeyondTheCheckDistanceJoinTheModelAndTheStepInTheSa
       }
       EXPECT_TRUE(found) << "segment " << key.first << ", " << fixture.checker.describe(key.second);
     }
-    const double after = stepAndMissed(missed);
+    double after = 0.0;
+    for (const CollisionTerm& term : trialStep().terms) {
+      if (term.value > 0.0 && missed.count({term.segment, term.pair})) after += term.value;
+    }
     if (trust > 0.6) {
       EXPECT_LT(after, 0.5 * before) << "trust " << trust;
     } else {
