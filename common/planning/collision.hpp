@@ -1,17 +1,19 @@
 #pragma once
 /// @file
-/// Signed distances between a robot and its scene (and between the robot's own links) with FCL,
+/// Signed distances between a robot and its scene (and between the robot's own links),
 /// linearised in the joints: the collision model of TrajOpt (Schulman et al., "Motion planning
 /// with sequential convex optimization and convex collision checking", IJRR 2014, section 4:
 /// sd(A(q), O) ≈ sd(A(q₀), O) + n̂ᵀ J_pA(q₀) (q − q₀), eq. 17–18).
 ///
 /// Robot shapes are capsules (a URDF cylinder becomes the capsule of the same axis and radius,
 /// a sphere a capsule of length zero): the JACO's links are cylinders with spheres of the same
-/// radius at the joints, so the capsule is the link's own shape. Robot–scene distances to boxes
-/// and spheres are closed forms (capsule_distance.hpp), to cylinders from FCL (libccd
-/// GJK/EPA), which cost ~10× more per pair. Robot–robot distances are the closed form of two capsules
-/// (segment–segment distance minus radii): FCL's EPA took up to 300 ms for one penetrating
-/// sphere–cylinder pair and its independent GJK solver aborts on penetration (measured, FCL 0.7).
+/// radius at the joints, so the capsule is the link's own shape. Robot–scene distances to boxes,
+/// spheres and cylinders are closed forms (capsule_distance.hpp); FCL gives the scene objects'
+/// bounding boxes and is the tests' reference. libccd's GJK/EPA, which FCL uses for cylinders,
+/// cost ×6–20 per pair and up to 102 ms for one degenerate call (docs/benchmarks.md, "Posts").
+/// Robot–robot distances are the closed form of two capsules (segment–segment distance minus
+/// radii): FCL's EPA took up to 300 ms for one penetrating sphere–cylinder pair and its
+/// independent GJK solver aborts on penetration (measured, FCL 0.7).
 
 #include <Eigen/Core>
 #include <limits>

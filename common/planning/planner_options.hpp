@@ -62,7 +62,7 @@ struct PlannerOptions {
   /// distance at the iterate), those pairs join the model for the rest of the SQP, linearised
   /// at the iterate, and the box is multiplied by this instead of trust_shrink: the model,
   /// not the box, was wrong. 0: the pairs stay out and the box shrinks. 1 (the box tried
-  /// again): cold plans ×0.91–0.97 CPU in 10 % fewer QPs, warm replans unchanged
+  /// again): cold plans ×0.90–0.96 CPU in 10 % fewer QPs, warm replans unchanged
   /// (docs/benchmarks.md, "Pairs a rejected trial met").
   double missed_pair_shrink = 1.0;
   double trust_expand = 1.5;
