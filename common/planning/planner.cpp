@@ -163,7 +163,7 @@ bool Planner::polishGoal(TrajectoryProblem& problem, Eigen::MatrixXd& w) {
   return true;
 }
 
-PostCheck Planner::postCheck(const Eigen::MatrixXd& w, const PlanRequest& r) {
+PostCheck Planner::postCheck(const Eigen::MatrixXd& w, const PlanRequest& r, const StartEscape* escape) {
   PostCheck check;
   const RobotModel& robot = *task_.robot;
   const int dof = robot.dof();
@@ -175,6 +175,9 @@ PostCheck Planner::postCheck(const Eigen::MatrixXd& w, const PlanRequest& r) {
   if (w.cols() != dof || w.rows() < 2) return fail("wrong waypoint shape");
   if (!w.allFinite()) return fail("non-finite waypoint");
   if ((w.row(0).transpose() - r.start).lpNorm<Eigen::Infinity>() > 1e-9) return fail("does not start at the start");
+  if (escape && (w.rows() < 3 || (w.row(1).transpose() - escape->to).lpNorm<Eigen::Infinity>() > 1e-9)) {
+    return fail("does not leave the safety margin by its first segment");
+  }
   if (r.goal.joints && (w.row(w.rows() - 1).transpose() - *r.goal.joints).lpNorm<Eigen::Infinity>() > 1e-6) {
     return fail("does not end at the goal configuration");
   }
@@ -206,9 +209,15 @@ PostCheck Planner::postCheck(const Eigen::MatrixXd& w, const PlanRequest& r) {
   check.scene_clearance = options_.margin + options_.postcheck_length;
   check.self_clearance = options_.self_margin + options_.postcheck_length;
   for (int t = 0; t + 1 < w.rows(); ++t) {
-    // Waypoint t was checked as the end of segment t − 1.
+    // Waypoint t was checked as the end of segment t − 1. A way out of the margin keeps the
+    // start's own clearance on its segment.
+    CollisionChecker::MotionCheckOptions segment = motion;
+    if (escape && t == 0) {
+      segment.scene_margin = escape->scene_margin;
+      segment.self_margin = escape->self_margin;
+    }
     const CollisionChecker::MotionCheck c =
-        checker_->checkMotion(w.row(t).transpose(), w.row(t + 1).transpose(), t == 0 ? 0.0 : 1e-12, motion);
+        checker_->checkMotion(w.row(t).transpose(), w.row(t + 1).transpose(), t == 0 ? 0.0 : 1e-12, segment);
     check.configurations += c.configurations;
     check.scene_clearance = std::min(check.scene_clearance, c.scene);
     check.self_clearance = std::min(check.self_clearance, c.self);
@@ -247,15 +256,32 @@ PlanResult Planner::plan(const PlanRequest& request, const EarlyPlan& early_plan
     result.message = problem;
     return finish();
   }
+  const int N = static_cast<int>(std::llround(request.duration / request.spacing)) + 1;
   const Clearance start_clearance = checker_->clearance(request.start);
+  std::optional<StartEscape> escape;
+  std::string start_inside;  // which pair, how close, when the start is inside the margin
   if (start_clearance.scene < options_.margin || start_clearance.self < options_.self_margin) {
     const bool scene = start_clearance.scene < options_.margin;
     const double d = scene ? start_clearance.scene : start_clearance.self;
-    result.status = PlanStatus::kStartInCollision;
-    result.message = std::string(d < 0.0 ? "start is in collision: " : "start is inside the safety margin: ") +
-                     checker_->describe(scene ? start_clearance.scene_pair : start_clearance.self_pair) +
-                     " at " + std::to_string(d) + " m";
-    return finish();
+    start_inside = std::string(d < 0.0 ? "start is in collision: " : "start is inside the safety margin: ") +
+                   checker_->describe(scene ? start_clearance.scene_pair : start_clearance.self_pair) + " at " +
+                   std::to_string(d) + " m";
+    // Leaving it takes the first segment, at most at the velocity limits.
+    Eigen::VectorXd max_step(task_.robot->dof());
+    for (int j = 0; j < max_step.size(); ++j) {
+      const double velocity = task_.robot->movableJoint(j).limits.velocity;
+      max_step[j] = velocity > 0.0 ? velocity * request.spacing * (1.0 - 1e-6) : 0.5;
+    }
+    std::string why = "a plan of fewer than three waypoints cannot";
+    if (N >= 3) {
+      escape = escapeFromMargin(*checker_, request.start, options_.margin, options_.self_margin, options_.margin_buffer,
+                                options_.start_escape_depth, max_step, why);
+    }
+    if (!escape) {
+      result.status = PlanStatus::kStartInCollision;
+      result.message = start_inside + " (no way out: " + why + ")";
+      return finish();
+    }
   }
   if (request.goal.joints) {
     const Clearance c = checker_->clearance(*request.goal.joints);
@@ -293,11 +319,12 @@ PlanResult Planner::plan(const PlanRequest& request, const EarlyPlan& early_plan
     for (double& weight : weights) weight *= time_scale;
     efficiency_weight /= time_scale;
   }
-  const int N = static_cast<int>(std::llround(request.duration / request.spacing)) + 1;
   FeatureSet all = task_.featureSet();
   TrajectoryProblem problem(*task_.robot, all.subset(names), Eigen::Map<const Eigen::VectorXd>(weights.data(), weights.size()),
                             efficiency_weight, *checker_, task_.frame, options_, request.start, request.goal, N,
                             request.spacing);
+  if (escape) problem.fixFirstStep(escape->to);
+  const StartEscape* way_out = escape ? &*escape : nullptr;
 
   const std::vector<Eigen::MatrixXd> candidates = seeds(request, N);
   if (request.init) result.seed_cost = problem.cost(candidates.front(), nullptr);
@@ -311,7 +338,7 @@ PlanResult Planner::plan(const PlanRequest& request, const EarlyPlan& early_plan
       Eigen::MatrixXd polished = w;
       polishGoal(problem, polished);
       PlanResult early;
-      PostCheck check = postCheck(polished, request);
+      PostCheck check = postCheck(polished, request, way_out);
       describe(std::move(polished), std::move(check), request, problem, all, early);
       if (!early.check.passed || !(early.cost < result.seed_cost)) return;
       early.status = PlanStatus::kBudgetReached;
@@ -338,7 +365,7 @@ PlanResult Planner::plan(const PlanRequest& request, const EarlyPlan& early_plan
     result.iterations += outcome.iterations;
     result.subproblems += outcome.subproblems;
     result.ipopt_iterations += outcome.ipopt_iterations;
-    const PostCheck check = postCheck(outcome.waypoints, request);
+    const PostCheck check = postCheck(outcome.waypoints, request, way_out);
     const bool better = !have || (check.passed && !result.check.passed);
     if (better) {
       have = true;
@@ -359,6 +386,7 @@ PlanResult Planner::plan(const PlanRequest& request, const EarlyPlan& early_plan
     if (result.status == PlanStatus::kConverged) result.status = PlanStatus::kInfeasible;
     result.message += "; post-check failed: " + result.check.problem;
   }
+  if (escape) result.message += "; " + start_inside + ", and the first segment leaves the margin";
   return finish();
 }
 

@@ -14,6 +14,7 @@
 
 #include <phri/planning/optimizers.hpp>
 #include <phri/planning/planner_options.hpp>
+#include <phri/planning/start_escape.hpp>
 #include <phri/task/task_file.hpp>
 
 namespace phri {
@@ -100,7 +101,9 @@ class Planner {
   /// Independent check: finite, start and goal, joint and velocity limits, and collision-free
   /// with the margins along every segment by conservative advancement (a sub-step is never
   /// longer than the clearance left allows, at most postcheck_length of robot motion).
-  PostCheck postCheck(const Eigen::MatrixXd& waypoints, const PlanRequest& request);
+  /// With `escape`, waypoint 1 must be its `to`, and segment 0 keeps its margins instead.
+  PostCheck postCheck(const Eigen::MatrixXd& waypoints, const PlanRequest& request,
+                      const StartEscape* escape = nullptr);
 
   CollisionChecker& checker() { return *checker_; }
 

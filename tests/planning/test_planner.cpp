@@ -167,7 +167,55 @@ TEST(Planner, StartInCollisionIsReportedWithoutPlanning) {
   EXPECT_EQ(result.status, PlanStatus::kStartInCollision);
   EXPECT_FALSE(result.usable);
   EXPECT_NE(result.message.find("table"), std::string::npos) << result.message;
+  // Far deeper than start_escape_depth: no plan leaves it (the next test has the starts that do).
+  EXPECT_NE(result.message.find("no way out: deeper than"), std::string::npos) << result.message;
   EXPECT_EQ(result.subproblems, 0);
+}
+
+// A person may press the arm toward the table and let go there, or a simulated arm may sink
+// into a table it cannot touch (a soak found one held 15 mm inside it, and every plan refused).
+// A start inside the margin gets a plan whose first segment leaves it, never closer to the
+// table than the start; the rest keeps the margin. Deeper than start_escape_depth, or with it
+// 0, the start is refused as before.
+TEST(Planner, AStartInsideTheSafetyMarginGetsAPlanWhoseFirstSegmentLeavesIt) {
+  const Task task = loadTask(test::defaultTask());
+  Planner planner(task);
+  CollisionChecker& checker = planner.checker();
+  // Configurations on the joint-space line from kLowA (clear) toward kInTable, at a clearance.
+  const auto towardTheTable = [&](double clearance) {
+    double clear = 0.0, inside = 1.0;
+    for (int k = 0; k < 40; ++k) {
+      const double s = 0.5 * (clear + inside);
+      (checker.clearance((1 - s) * kLowA + s * kInTable).scene > clearance ? clear : inside) = s;
+    }
+    return Eigen::VectorXd((1 - clear) * kLowA + clear * kInTable);
+  };
+  ASSERT_GT(checker.clearance(kLowA).scene, planner.options().margin);
+  for (const double depth : {0.012, -0.015}) {  // 8 mm into the margin; 15 mm into the table
+    PlanRequest request = planner.defaultRequest();
+    request.start = towardTheTable(depth);
+    const double start_clearance = checker.clearance(request.start).scene;
+    ASSERT_NEAR(start_clearance, depth, 1e-3);
+    const PlanResult result = planner.plan(request);
+    ASSERT_TRUE(result.usable) << depth << ": " << statusName(result.status) << ": " << result.message;
+    EXPECT_NE(result.message.find("the first segment leaves the margin"), std::string::npos) << result.message;
+    const Eigen::MatrixXd& w = result.trajectory.waypoints;
+    EXPECT_LT((w.row(0).transpose() - request.start).lpNorm<Eigen::Infinity>(), 1e-12);
+    EXPECT_GE(minClearanceAlong(checker, w.topRows(2), 200), start_clearance - 2e-4) << depth << ": closer than the start";
+    EXPECT_GE(checker.clearance(w.row(1).transpose()).scene, planner.options().margin + planner.options().margin_buffer - 1e-9);
+    EXPECT_GE(minClearanceAlong(checker, w.bottomRows(w.rows() - 1), 50), planner.options().margin) << depth;
+    ASSERT_TRUE(request.goal.joints);
+    EXPECT_LT((w.row(w.rows() - 1).transpose() - *request.goal.joints).lpNorm<Eigen::Infinity>(), 1e-6);
+  }
+  PlannerOptions refuse = planner.options();
+  refuse.start_escape_depth = 0.0;
+  Planner strict(task, refuse);
+  PlanRequest request = strict.defaultRequest();
+  request.start = towardTheTable(0.012);
+  const PlanResult refused = strict.plan(request);
+  EXPECT_EQ(refused.status, PlanStatus::kStartInCollision) << refused.message;
+  EXPECT_NE(refused.message.find("inside the safety margin"), std::string::npos) << refused.message;
+  EXPECT_EQ(refused.subproblems, 0);
 }
 
 TEST(Planner, BadRequestsAreBadInput) {
