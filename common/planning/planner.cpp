@@ -386,7 +386,10 @@ PlanResult Planner::plan(const PlanRequest& request, const EarlyPlan& early_plan
     if (result.status == PlanStatus::kConverged) result.status = PlanStatus::kInfeasible;
     result.message += "; post-check failed: " + result.check.problem;
   }
-  if (escape) result.message += "; " + start_inside + ", and the first segment leaves the margin";
+  if (escape) {
+    result.left_margin = start_inside;
+    result.message += "; " + start_inside + ", and the first segment leaves the margin";
+  }
   return finish();
 }
 

@@ -199,6 +199,8 @@ TEST(Planner, AStartInsideTheSafetyMarginGetsAPlanWhoseFirstSegmentLeavesIt) {
     const PlanResult result = planner.plan(request);
     ASSERT_TRUE(result.usable) << depth << ": " << statusName(result.status) << ": " << result.message;
     EXPECT_NE(result.message.find("the first segment leaves the margin"), std::string::npos) << result.message;
+    ASSERT_TRUE(result.left_margin);
+    EXPECT_NE(result.left_margin->find("table"), std::string::npos) << *result.left_margin;
     const Eigen::MatrixXd& w = result.trajectory.waypoints;
     EXPECT_LT((w.row(0).transpose() - request.start).lpNorm<Eigen::Infinity>(), 1e-12);
     EXPECT_GE(minClearanceAlong(checker, w.topRows(2), 200), start_clearance - 2e-4) << depth << ": closer than the start";
@@ -216,6 +218,7 @@ TEST(Planner, AStartInsideTheSafetyMarginGetsAPlanWhoseFirstSegmentLeavesIt) {
   EXPECT_EQ(refused.status, PlanStatus::kStartInCollision) << refused.message;
   EXPECT_NE(refused.message.find("inside the safety margin"), std::string::npos) << refused.message;
   EXPECT_EQ(refused.subproblems, 0);
+  EXPECT_FALSE(refused.left_margin);
 }
 
 TEST(Planner, BadRequestsAreBadInput) {
