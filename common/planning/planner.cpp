@@ -189,13 +189,14 @@ PostCheck Planner::postCheck(const Eigen::MatrixXd& w, const PlanRequest& r, con
       return fail("does not reach the goal orientation");
     }
   }
+  const Eigen::VectorXd max_step = TrajectoryProblem::maxStep(robot, r.spacing);
   for (int t = 0; t < w.rows(); ++t) {
     for (int j = 0; j < dof; ++j) {
       const JointLimits& limits = robot.movableJoint(j).limits;
       if (limits.has_position_limits && (w(t, j) < limits.lower - 1e-9 || w(t, j) > limits.upper + 1e-9)) {
         return fail("waypoint " + std::to_string(t) + " joint " + std::to_string(j + 1) + " outside its limits");
       }
-      if (t > 0 && limits.velocity > 0.0 && std::abs(w(t, j) - w(t - 1, j)) > limits.velocity * r.spacing * (1 + 1e-9)) {
+      if (t > 0 && std::abs(w(t, j) - w(t - 1, j)) > max_step[j] * (1 + 1e-9)) {
         return fail("segment " + std::to_string(t - 1) + " joint " + std::to_string(j + 1) + " exceeds its velocity limit");
       }
     }
@@ -267,15 +268,11 @@ PlanResult Planner::plan(const PlanRequest& request, const EarlyPlan& early_plan
                    checker_->describe(scene ? start_clearance.scene_pair : start_clearance.self_pair) + " at " +
                    std::to_string(d) + " m";
     // Leaving it takes the first segment, at most at the velocity limits.
-    Eigen::VectorXd max_step(task_.robot->dof());
-    for (int j = 0; j < max_step.size(); ++j) {
-      const double velocity = task_.robot->movableJoint(j).limits.velocity;
-      max_step[j] = velocity > 0.0 ? velocity * request.spacing * (1.0 - 1e-6) : 0.5;
-    }
     std::string why = "a plan of fewer than three waypoints cannot";
     if (N >= 3) {
       escape = escapeFromMargin(*checker_, request.start, options_.margin, options_.self_margin, options_.margin_buffer,
-                                options_.start_escape_depth, max_step, why);
+                                options_.start_escape_depth,
+                                TrajectoryProblem::maxStep(*task_.robot, request.spacing), why);
     }
     if (!escape) {
       result.status = PlanStatus::kStartInCollision;

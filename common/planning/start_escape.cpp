@@ -17,13 +17,13 @@ std::optional<StartEscape> escapeFromMargin(CollisionChecker& checker, const Eig
   const RobotModel& robot = checker.robot();
   const int dof = static_cast<int>(start.size());
   Eigen::VectorXd q = start;
+  const auto target = [&](int pair) { return (checker.pairs()[pair].self() ? self_margin : scene_margin) + buffer; };
   std::vector<Contact> contacts;
   for (int iteration = 0; iteration < 20; ++iteration) {
     checker.contacts(q, contacts, true);
     std::vector<const Contact*> inside;
     for (const Contact& c : contacts) {
-      const double target = (checker.pairs()[c.pair].self() ? self_margin : scene_margin) + buffer;
-      if (c.distance < target) inside.push_back(&c);
+      if (c.distance < target(c.pair)) inside.push_back(&c);
     }
     if (inside.empty()) break;
     // Least-norm Δ with G Δ = r for the pairs inside (r: each pair's shortfall, with 1 mm to
@@ -32,9 +32,8 @@ std::optional<StartEscape> escapeFromMargin(CollisionChecker& checker, const Eig
     Eigen::MatrixXd G(m, dof);
     Eigen::VectorXd r(m);
     for (int i = 0; i < m; ++i) {
-      const bool self = checker.pairs()[inside[i]->pair].self();
       G.row(i) = inside[i]->gradient.transpose();
-      r[i] = (self ? self_margin : scene_margin) + buffer + 1e-3 - inside[i]->distance;
+      r[i] = target(inside[i]->pair) + 1e-3 - inside[i]->distance;
     }
     const Eigen::MatrixXd GGt = G * G.transpose() + 1e-6 * Eigen::MatrixXd::Identity(m, m);
     q += G.transpose() * GGt.ldlt().solve(r);

@@ -22,12 +22,16 @@ TrajectoryProblem::TrajectoryProblem(const RobotModel& robot, FeatureSet feature
       goal_(std::move(goal)),
       num_waypoints_(num_waypoints),
       dof_(robot.dof()),
-      spacing_(spacing) {
-  max_step_.resize(dof_);
-  for (int j = 0; j < dof_; ++j) {
+      spacing_(spacing),
+      max_step_(maxStep(robot, spacing)) {}
+
+Eigen::VectorXd TrajectoryProblem::maxStep(const RobotModel& robot, double spacing) {
+  Eigen::VectorXd step(robot.dof());
+  for (int j = 0; j < step.size(); ++j) {
     const double v = robot.movableJoint(j).limits.velocity;
-    max_step_[j] = v > 0.0 ? v * spacing_ : 2e19;
+    step[j] = v > 0.0 ? v * spacing : 2e19;
   }
+  return step;
 }
 
 Eigen::MatrixXd TrajectoryProblem::waypoints(const Eigen::VectorXd& x) const {

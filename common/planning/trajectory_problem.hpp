@@ -62,6 +62,8 @@ class TrajectoryProblem {
   void bounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const;
   /// Largest |w_{t+1,j} − w_{t,j}| per joint: velocity limit × spacing (+∞ without a limit).
   const Eigen::VectorXd& maxStep() const { return max_step_; }
+  /// The same for any robot and spacing, before a problem exists (2e19 without a limit).
+  static Eigen::VectorXd maxStep(const RobotModel& robot, double spacing);
 
   /// The objective; with `gradient` non-null, ∂/∂x into it (resized).
   double cost(const Eigen::MatrixXd& waypoints, Eigen::VectorXd* gradient);
