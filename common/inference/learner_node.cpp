@@ -225,12 +225,18 @@ ThetaState ThetaLearnerNode::acceptFeature(const std::string& feature) {
   // Accepting the feature confirms that the task's pushes so far were about it: they are
   // learned as relevant ones (eq. 13 with P(r = 1) = 1 is eq. 14), from θ̂ = 0, and as
   // irrelevant ones (P(r = 1) = 0: no update) by the features the robot knew, whose θ̂ goes
-  // back to where the task's first push found it.
+  // back to where the task's first push found it. The relevance filter is told the same: the
+  // next push starts from r = 1 for the accepted feature and r = 0 for those, not from the
+  // prior (RelevanceFilter::confirm).
   learner_.addFeature(feature, monitor_.thetaIfAccepted(feature));  // throws, changing nothing, if it cannot join
   Eigen::VectorXd theta = learner_.theta();
   for (size_t i = 0; i < state_.features.size(); ++i) {
-    if (const auto before = monitor_.knownThetaBeforeTask(state_.features[i])) theta[static_cast<Eigen::Index>(i)] = *before;
+    const auto before = monitor_.knownThetaBeforeTask(state_.features[i]);
+    if (!before) continue;
+    theta[static_cast<Eigen::Index>(i)] = *before;
+    learner_.filter().confirm(state_.features[i], false);
   }
+  if (monitor_.evidence().pushes > 0) learner_.filter().confirm(feature, true);
   learner_.setTheta(theta);
   state_.features = learner_.featureNames();
   state_.theta = learner_.theta();

@@ -35,6 +35,10 @@ double RelevanceFilter::update(const std::string& feature, double log_likelihood
   return logistic(updated);
 }
 
+void RelevanceFilter::confirm(const std::string& feature, bool relevant) {
+  log_odds_[feature] = relevant ? kMaxLogOdds : -kMaxLogOdds;
+}
+
 double RelevanceFilter::posterior(const std::string& feature) const {
   const auto it = log_odds_.find(feature);
   return logistic(it == log_odds_.end() ? prior_log_odds_ : it->second);

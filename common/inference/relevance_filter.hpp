@@ -62,6 +62,11 @@ class RelevanceFilter {
   /// leave the posterior unchanged.
   double update(const std::string& feature, double log_likelihood_ratio);
 
+  /// An observation of r itself rather than of a β̂: someone who knows (an operator accepting
+  /// a suggested feature) says the task's pushes so far were (`relevant`) or were not about
+  /// `feature`. The posterior becomes 1 or 0 (to the log-odds bound), and the next push predicts
+  /// through the switch from there: P(r = 1) = 1 − s or s before its β̂ is weighed.
+  void confirm(const std::string& feature, bool relevant);
   /// P(r = 1 | the task's pushes so far); the prior for a feature not yet pushed on.
   double posterior(const std::string& feature) const;
   /// The state per feature pushed on in this task (log-odds of the posterior), for persistence.

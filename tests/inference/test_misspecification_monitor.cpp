@@ -478,6 +478,16 @@ TEST(LearnerMonitor, AcceptingAFeatureUndoesWhatTheTasksPushesTaughtTheKnownFeat
     EXPECT_EQ(accepted.theta[0], 0.2);  // back to where the task's first push found it
     EXPECT_NEAR(accepted.theta[1], config.gains.at("table").alpha * 0.2, 1e-12);
   }
+  // The relevance filter is told the same: the accepted table starts the next push from
+  // r = 1 and the cup from r = 0, here and after a restart (the state file keeps it).
+  for (ThetaLearnerNode* node : {&running, &restarted}) {
+    EXPECT_GT(node->learner().filter().posterior("table"), 1.0 - 1e-12);
+    EXPECT_LT(node->learner().filter().posterior("cup"), 1e-12);
+  }
+  ThetaLearnerNode resumed(ThetaLearner({"cup"}, initial, config), path);
+  ASSERT_TRUE(resumed.resumed());
+  EXPECT_GT(resumed.learner().filter().posterior("table"), 1.0 - 1e-12);
+  EXPECT_LT(resumed.learner().filter().posterior("cup"), 1e-12);
   // From the next push on, every feature learns again (the estimator now reports both).
   BetaReport next_push = push(3000);
   next_push.estimate.features.push_back(next_push.estimate.candidates.front());
@@ -485,6 +495,19 @@ TEST(LearnerMonitor, AcceptingAFeatureUndoesWhatTheTasksPushesTaughtTheKnownFeat
   const ThetaLearnerNode::Result next = running.onEstimate(next_push);
   ASSERT_TRUE(next.changed);
   EXPECT_NE(next.changed->theta[0], 0.2);
+  // The table push's weight comes from r = 1 through the switch, not from the prior.
+  const double s = config.relevance.switch_probability;
+  EXPECT_NEAR(running.learner().filter().posterior("table"), 1.0 - s, 1e-9);  // its log-likelihood ratio is 0
+}
+
+// Accepted before any push of the task, a feature confirms nothing about pushes: the filter
+// keeps its prior for it and for the known features.
+TEST(LearnerMonitor, AFeatureAcceptedBeforeAnyPushLeavesTheRelevancePriors) {
+  const LearnerConfig config = test::sequentialConfig();
+  ThetaLearnerNode node(ThetaLearner({"cup"}, Eigen::VectorXd::Zero(1), config), "");
+  node.acceptFeature("table");
+  EXPECT_EQ(node.learner().filter().posterior("table"), config.relevance.prior);
+  EXPECT_EQ(node.learner().filter().posterior("cup"), config.relevance.prior);
 }
 
 }  // namespace

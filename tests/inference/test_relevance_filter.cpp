@@ -63,6 +63,21 @@ TEST(RelevanceFilter, SwitchOneHalfGivesThePerPushProbabilityExactly) {
   }
 }
 
+// A confirmation is an observation of r: the next push starts from 1 − s (or s), not the prior.
+TEST(RelevanceFilter, AConfirmedFeatureEntersItsNextPushFromTheConfirmedStateThroughTheSwitch) {
+  RelevanceFilter filter(options(0.5, 0.05));
+  filter.update("table", std::log(0.2));  // a push that looked irrelevant
+  filter.confirm("table", true);
+  EXPECT_GT(filter.posterior("table"), 1.0 - 1e-12);
+  // Next push, LR 1/2: predicted 0.95; 0.95·0.5 / (0.95·0.5 + 0.05).
+  EXPECT_NEAR(filter.update("table", std::log(0.5)), 0.475 / 0.525, 1e-12);
+  filter.confirm("cup", false);  // a feature not pushed on yet in this task
+  EXPECT_LT(filter.posterior("cup"), 1e-12);
+  EXPECT_NEAR(filter.update("cup", std::log(2.0)), 0.1 / 1.05, 1e-12);  // predicted 0.05
+  RelevanceFilter unconfirmed(options(0.5, 0.05));
+  EXPECT_NEAR(unconfirmed.update("cup", std::log(2.0)), 2.0 / 3.0, 1e-15);  // from the prior
+}
+
 TEST(RelevanceFilter, ExtremeEvidenceKeepsThePosteriorStrictlyInsideZeroOne) {
   const RelevanceModel model = loadInferenceConfig(defaultInferenceConfigPath()).relevance;
   const double inf = std::numeric_limits<double>::infinity();
