@@ -9,6 +9,87 @@
 #include <phri/util/error.hpp>
 
 namespace phri {
+namespace {
+
+/// One step of the stable PD (Tan et al. 2011) inside the velocity governor and the effort
+/// limits, solved together. Each joint is free (its torque the spring-damper's, p − Δt d q̈),
+/// held (its acceleration fixed so that it ends the step at its governed speed; its torque what
+/// that takes) or saturated (its torque at the effort limit; its acceleration what that gives).
+/// With gravity and Coriolis compensated, M q̈ = τ_pd + e, so the free rows read
+/// (M + Δt D) q̈ = p + e and the saturated ones M q̈ = s + e; the held accelerations are given.
+/// Clamping the torques afterwards instead would leave the others' accelerations, which were
+/// solved for the unclamped torques, to the coupling through M: a 0.09 rad set-point step while
+/// the arm ran at its velocity limits sent the wrist to 2.9 × its limit that way.
+/// A joint is held at most once and stays saturated once holding it took more than its effort:
+/// at most three changes per joint, so the passes end.
+struct LimitedStep {
+  Eigen::VectorXd tau;  ///< τ_pd
+  bool limited_velocity = false, limited_effort = false;
+};
+
+LimitedStep limitedStep(const Eigen::MatrixXd& mass, const Eigen::VectorXd& dt_damping, const Eigen::VectorXd& p,
+                        const Eigen::VectorXd& e, const Eigen::VectorXd& bias, const Eigen::VectorXd& dq,
+                        const Eigen::VectorXd& governed_speed, const Eigen::VectorXd& effort, double dt) {
+  enum class Mode { kFree, kHeld, kSaturated };
+  const auto n = p.size();
+  std::vector<Mode> mode(static_cast<size_t>(n), Mode::kFree);
+  std::vector<bool> hold_failed(static_cast<size_t>(n), false);
+  Eigen::VectorXd value = Eigen::VectorXd::Zero(n);  // a held acceleration or a saturated τ_pd
+  LimitedStep step;
+  for (Eigen::Index pass = 0; pass <= 3 * n; ++pass) {
+    std::vector<Eigen::Index> unknown;
+    for (Eigen::Index j = 0; j < n; ++j) {
+      if (mode[j] != Mode::kHeld) unknown.push_back(j);
+    }
+    Eigen::VectorXd ddq = value;
+    if (!unknown.empty()) {
+      const auto m = static_cast<Eigen::Index>(unknown.size());
+      Eigen::MatrixXd a(m, m);
+      Eigen::VectorXd b(m);
+      for (Eigen::Index r = 0; r < m; ++r) {
+        const Eigen::Index j = unknown[r];
+        b[r] = (mode[j] == Mode::kFree ? p[j] : value[j]) + e[j];
+        for (Eigen::Index k = 0; k < n; ++k) {
+          if (mode[k] == Mode::kHeld) b[r] -= mass(j, k) * value[k];
+        }
+        for (Eigen::Index c = 0; c < m; ++c) a(r, c) = mass(j, unknown[c]);
+        if (mode[j] == Mode::kFree) a(r, r) += dt_damping[j];
+      }
+      const Eigen::VectorXd solved = a.ldlt().solve(b);
+      for (Eigen::Index r = 0; r < m; ++r) ddq[unknown[r]] = solved[r];
+    }
+    step.tau = p - dt_damping.cwiseProduct(ddq);
+    const Eigen::VectorXd inertial = mass * ddq - e;
+    for (Eigen::Index j = 0; j < n; ++j) {
+      if (mode[j] == Mode::kHeld) step.tau[j] = inertial[j];
+      if (mode[j] == Mode::kSaturated) step.tau[j] = value[j];
+    }
+    // Speeds first: a joint that would pass its governed speed is held, saturated or not,
+    // unless holding it has already taken more than its effort.
+    bool changed = false;
+    for (Eigen::Index j = 0; j < n; ++j) {
+      const double vmax = governed_speed[j];
+      const double next = dq[j] + dt * ddq[j];
+      if (mode[j] == Mode::kHeld || hold_failed[j] || vmax <= 0.0 || std::abs(next) <= vmax) continue;
+      mode[j] = Mode::kHeld;
+      value[j] = (std::copysign(vmax, next) - dq[j]) / dt;
+      step.limited_velocity = changed = true;
+    }
+    if (changed) continue;  // solve again before judging torques
+    for (Eigen::Index j = 0; j < n; ++j) {
+      const double total = step.tau[j] + bias[j];
+      if (mode[j] == Mode::kSaturated || effort[j] <= 0.0 || std::abs(total) <= effort[j]) continue;
+      if (mode[j] == Mode::kHeld) hold_failed[j] = true;
+      mode[j] = Mode::kSaturated;
+      value[j] = std::copysign(effort[j], total) - bias[j];
+      step.limited_effort = changed = true;
+    }
+    if (!changed) break;
+  }
+  return step;
+}
+
+}  // namespace
 
 void defaultGains(const RobotModel& model, Eigen::VectorXd& stiffness, Eigen::VectorXd& damping) {
   const int n = model.dof();
@@ -279,6 +360,10 @@ Eigen::VectorXd ArmController::update(int64_t now, const Eigen::VectorXd& q, con
     }
   }
   if (ddq_desired.squaredNorm() > 0.0) p += dynamics_.massMatrix(q) * ddq_desired;
+  // Gravity and Coriolis compensation and the damping feed-forward: added to every command.
+  Eigen::VectorXd bias = Eigen::VectorXd::Zero(n);
+  if (config_.gravity_compensation) bias = dynamics_.compute(q, dq, Eigen::VectorXd::Zero(n));
+  for (int j = 0; j < n && config_.damping_feedforward; ++j) bias[j] += model_.movableJoint(j).damping * dq_desired[j];
   Eigen::VectorXd tau = p;
   if (dt > 0.0) {
     // Stable PD (Tan et al. 2011): the damper acts on the velocity after the step. With gravity
@@ -289,53 +374,34 @@ Eigen::VectorXd ArmController::update(int64_t now, const Eigen::VectorXd& q, con
     const Eigen::VectorXd ext = external.size() ? external : Eigen::VectorXd::Zero(n);
     Eigen::MatrixXd implicit = mass;
     implicit.diagonal() += dt * damping;
-    Eigen::LDLT<Eigen::MatrixXd> ldlt(implicit);
-    Eigen::VectorXd ddq = ldlt.solve(p + ext);
-    // Velocity governor: a joint whose predicted next velocity passes the governed speed gets
-    // a stiff implicit damper toward that speed (row j tends to Δt q̈_j = v_max − q̇_j as the
-    // gain grows). The prediction includes the URDF joint damping the feed-forward leaves
-    // (d (q̇_d − q̇)); governing one joint changes the others' through M: a few passes.
-    // Most steps are far from every limit: the governor's own prediction only when one
-    // joint's next speed comes within 5 % of its governed speed.
+    const Eigen::VectorXd ddq = Eigen::LDLT<Eigen::MatrixXd>(implicit).solve(p + ext);
+    tau = p - dt * damping.cwiseProduct(ddq);
+    // The velocity governor and the effort limits (limitedStep), only when a joint's next speed
+    // comes within 5 % of its governed speed or a torque passes its effort: most steps are far
+    // from every limit.
+    Eigen::VectorXd governed_speed = Eigen::VectorXd::Zero(n), effort(n);
     bool near = false;
-    for (int j = 0; j < n && config_.velocity_governor > 0.0; ++j) {
-      const double vmax = config_.velocity_governor * model_.movableJoint(j).limits.velocity;
-      near = near || (vmax > 0.0 && std::abs(dq[j] + dt * ddq[j]) > 0.95 * vmax);
+    for (int j = 0; j < n; ++j) {
+      const JointLimits& limits = model_.movableJoint(j).limits;
+      if (config_.velocity_governor > 0.0 && limits.velocity > 0.0) governed_speed[j] = config_.velocity_governor * limits.velocity;
+      effort[j] = limits.effort;
+      near = near || (governed_speed[j] > 0.0 && std::abs(dq[j] + dt * ddq[j]) > 0.95 * governed_speed[j]) ||
+             (effort[j] > 0.0 && std::abs(tau[j] + bias[j]) > effort[j]);
     }
     if (near) {
-      Eigen::VectorXd loss = Eigen::VectorXd::Zero(n);
-      for (int j = 0; j < n && config_.damping_feedforward; ++j) loss[j] = model_.movableJoint(j).damping * (dq_desired[j] - dq[j]);
-      Eigen::VectorXd predicted = ldlt.solve(p + ext + loss);
-      std::vector<bool> governed(n, false);
-      for (int pass = 0; pass < 3; ++pass) {
-        bool more = false;
-        for (int j = 0; j < n; ++j) {
-          const double vmax = config_.velocity_governor * model_.movableJoint(j).limits.velocity;
-          if (governed[j] || vmax <= 0.0) continue;
-          const double next = dq[j] + dt * predicted[j];
-          if (std::abs(next) <= vmax) continue;
-          const double gain = 1000.0 * mass(j, j) / dt;
-          p[j] += gain * (std::copysign(vmax, next) - dq[j]);
-          damping[j] += gain;
-          governed[j] = more = true;
-        }
-        if (!more) break;
-        limited_ |= kLimitedVelocity;
-        implicit = mass;
-        implicit.diagonal() += dt * damping;
-        ldlt.compute(implicit);
-        predicted = ldlt.solve(p + ext + loss);
-        ddq = predicted;
-      }
+      // The prediction includes the URDF joint damping the feed-forward leaves (d (q̇_d − q̇)).
+      Eigen::VectorXd e = ext;
+      for (int j = 0; j < n && config_.damping_feedforward; ++j) e[j] += model_.movableJoint(j).damping * (dq_desired[j] - dq[j]);
+      const LimitedStep step = limitedStep(mass, dt * damping, p, e, bias, dq, governed_speed, effort, dt);
+      if (step.limited_velocity || step.limited_effort) tau = step.tau;
+      if (step.limited_velocity) limited_ |= kLimitedVelocity;
+      if (step.limited_effort) limited_ |= kLimitedEffort;
     }
-    tau = p - dt * damping.cwiseProduct(ddq);
   }
-  if (config_.gravity_compensation) tau += dynamics_.compute(q, dq, Eigen::VectorXd::Zero(n));
+  tau += bias;
   for (int j = 0; j < n; ++j) {
-    const Joint& joint = model_.movableJoint(j);
-    if (config_.damping_feedforward) tau[j] += joint.damping * dq_desired[j];
-    const double effort = joint.limits.effort;
-    if (effort > 0.0 && std::abs(tau[j]) > effort) {
+    const double effort = model_.movableJoint(j).limits.effort;
+    if (effort > 0.0 && std::abs(tau[j]) > effort) {  // the plain PD; with a control period, rounding
       tau[j] = std::clamp(tau[j], -effort, effort);
       limited_ |= kLimitedEffort;
     }

@@ -41,10 +41,11 @@ struct ArmControllerConfig {
   /// Plan joint speed ≤ scale · URDF velocity limit (≤ 1): a faster plan is refused, never
   /// tracked or slowed, so what the arm does is what the planner planned.
   double velocity_scale = 1.0;
-  /// Velocity governor: with a control period (stable PD), a torque command whose predicted
-  /// next-step speed exceeds this fraction of the URDF limit gets a stiff implicit damper toward
-  /// it on that joint, so the arm never passes the limit even when catching up on a plan that
-  /// runs at the limit (the impedance overshoots 1–2 % there). 0: off.
+  /// Velocity governor: with a control period (stable PD), a joint whose predicted next-step
+  /// speed exceeds this fraction of the URDF limit is held to end the step at that speed, the
+  /// other joints and the effort limits solved with it, so the arm never passes the limit even
+  /// when catching up on a plan that runs at the limit (the impedance overshoots 1–2 % there).
+  /// Only a joint at its effort limit cannot be held. 0: off.
   double velocity_governor = 0.999;
   /// s after reset() (the driver's first status) during which every plan is refused: a
   /// commander left running from an earlier run must not move a freshly started arm. 0: off.
@@ -66,7 +67,8 @@ struct ArmControllerConfig {
   /// a set point far away at full effort makes the effort-clamped impedance chatter. 0: off.
   double overspeed_stop = 1.5;
   /// s a joint must stay above `overspeed_stop` × its limit: an arm let go far from its set
-  /// point passes it for 1–2 ms while the governor catches it (light simulated wrist links).
+  /// point passes it for a few ms while every joint pulls at its effort limit (light simulated
+  /// wrist links).
   double overspeed_time = 0.01;
   /// s > 0: compute the impedance as a stable PD for this control period (Tan, Liu & Turk,
   /// "Stable Proportional-Derivative Controllers", IEEE CG&A 2011), i.e. as if the spring and

@@ -39,7 +39,7 @@ safety:
   watchdog_timeout: 3.0      # s without TRAJECTORY or commander HEARTBEAT before holding (command expiry); 0 = off
   velocity_brake: 2.0        # extra damping (× control.damping) on speed above the limit
   overspeed_stop: 1.5        # × URDF velocity limit: a joint this fast for overspeed_time latches the e-stop (a push beyond the effort limits); 0 = off
-  overspeed_time: 0.01       # s: shorter spikes (an arm let go far from its set point, 1–2 ms) do not count
+  overspeed_time: 0.01       # s: shorter spikes (an arm let go far from its set point, up to 6 ms) do not count
   start_guard: 0.5           # s after the first status during which every plan is refused; 0 = off
   max_plan_age: 2.0          # s: a plan whose start_utime is older than this on arrival is stale; 0 = off
   commander: phri-planner    # whose HEARTBEAT feeds the watchdog

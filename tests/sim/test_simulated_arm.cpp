@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <cstdio>
 #include <iostream>
 #include <limits>
@@ -160,9 +161,31 @@ TEST_F(SimulatedArmTest, WithoutTheOverspeedStopTheEffortClampedImpedanceChatter
   EXPECT_GT(worstSpeedAfterAThrow(task_, config_, 0.5), 1.5);
 }
 
+/// Over the arm's next `seconds`, stepped: the largest |q̇| / velocity limit of any joint after
+/// any physics step, and how many steps end with a joint past its limit.
+std::pair<double, int> fastestOver(SimulatedArm& arm, double seconds, const std::function<void()>& each_step = {}) {
+  double fastest = 0.0;
+  int steps_past = 0;
+  const int64_t end = arm.utime() + static_cast<int64_t>(seconds * 1e6);
+  while (arm.utime() < end) {
+    arm.step();
+    if (each_step) each_step();
+    double step_fastest = 0.0;
+    for (int j = 0; j < arm.model().dof(); ++j) {
+      step_fastest = std::max(step_fastest, std::abs(arm.physics().dq()[j]) / arm.model().movableJoint(j).limits.velocity);
+    }
+    fastest = std::max(fastest, step_fastest);
+    steps_past += step_fastest > 1.0;
+  }
+  return {fastest, steps_past};
+}
+
 TEST_F(SimulatedArmTest, AnArmLetGoFarFromItsSetPointReturnsWithoutAnEmergencyStop) {
-  // As when a person who held the compliant arm 0.3–0.6 rad off on every joint lets go at once:
-  // its first 1–2 ms pass 1.5 × the velocity limit, shorter than the stop's overspeed_time.
+  // As when a person who held the compliant arm 0.3–0.6 rad off on every joint lets go at once.
+  // The governor and the effort limits are solved together (ArmController), so only the first
+  // few ms pass the velocity limit: where every joint pulls at full effort, the light wrist has
+  // no torque left to be held with. Clamping the torques after the governor instead kept a
+  // joint past its limit for 164–662 of those steps, and the stop's overspeed_time is 10 ms.
   const std::vector<std::vector<double>> directions = {
       {0.3, -0.5, 0.7, 0.4, -0.6, 0.5, -1.0}, {-0.2, 0.4, 0.1, -0.6, 0.9, -0.3, 0.6}, {1, 1, 1, 1, 1, 1, 1}};
   for (double away : {0.3, 0.6}) {
@@ -170,7 +193,9 @@ TEST_F(SimulatedArmTest, AnArmLetGoFarFromItsSetPointReturnsWithoutAnEmergencySt
       SimulatedArm arm(robot(), config_, kStart);
       const Eigen::VectorXd offset = away * Eigen::Map<const Eigen::VectorXd>(direction.data(), 7);
       arm.physics().setState(robot().clampToPositionLimits(task_.start + offset), Eigen::VectorXd::Zero(7));
-      run(arm, 4.0);
+      const auto [fastest, steps_past] = fastestOver(arm, 4.0);
+      std::printf("[ measured ] let go %.1f rad away: fastest %.3f × the limit, %d ms past it\n", away, fastest, steps_past);
+      EXPECT_LE(steps_past, 10) << away;
       EXPECT_EQ(arm.status().mode, ArmMode::kIdle) << away << ": " << arm.status().reason;
       EXPECT_LT((arm.physics().q() - task_.start).cwiseAbs().maxCoeff(), 1e-3) << away;
     }
@@ -286,6 +311,37 @@ TEST_F(SimulatedArmTest, TracksAPlannedTrajectory) {
   EXPECT_LE(fastest, 1.0);  // the velocity governor: at the limit, never past it
 }
 
+// A new plan that starts 0.09 rad from the tracked one on every joint (the driver takes plans
+// up to 0.1 rad away, e.g. one planned from a stale state) steps the set point while the arm runs
+// at its velocity limits. The spring then pulls far harder than usual: with the governor's
+// damper of finite gain joint 7 ran at 1.002 × its limit, and with the torques clamped after
+// the governor a shoulder joint at its effort sent the wrist to 2.9 × (at 11 s). Held exactly
+// and solved with the effort limits, no joint passes its limit after any physics step.
+TEST_F(SimulatedArmTest, APlanSwitchThatStepsTheSetPointKeepsEveryJointWithinItsVelocityLimits) {
+  Planner planner(task_, loadPlannerOptions(test::defaultTask()));
+  PlanRequest request = planner.defaultRequest();
+  request.theta[task_.featureSet().find("table")] = 1.0;
+  const PlanResult plan = planner.plan(request);
+  ASSERT_TRUE(plan.usable) << plan.message;
+  for (double at : {5.0, 11.0}) {
+    for (double shift : {0.09, -0.09}) {
+      SimulatedArm arm(robot(), config_, kStart);
+      ASSERT_FALSE(arm.offerPlan(TimedPlan{1, kStart, plan.trajectory}).has_value());
+      const auto alive = [&] {
+        if (arm.utime() % 1'000'000 == 0) arm.commandAlive();
+      };
+      fastestOver(arm, at, alive);
+      Trajectory shifted = plan.trajectory;
+      shifted.waypoints.array() += shift;
+      ASSERT_FALSE(arm.offerPlan(TimedPlan{2, kStart, shifted}).has_value()) << at << " s, " << shift << " rad";
+      const auto [fastest, steps_past] = fastestOver(arm, 20.0 - at, alive);
+      std::printf("[ measured ] plan switch at %.0f s, %+.2f rad: fastest %.5f × the limit\n", at, shift, fastest);
+      EXPECT_LE(fastest, 1.0) << at << " s, " << shift << " rad";
+      EXPECT_EQ(arm.status().mode, ArmMode::kTracking);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace phri
 
@@ -310,3 +366,4 @@ TEST(SimulatedArmEstop, StopsAMovingArmAndHoldsIt) {
 
 }  // namespace
 }  // namespace phri
+

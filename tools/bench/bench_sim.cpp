@@ -74,6 +74,24 @@ void BM_SimulatedArmStep(benchmark::State& state) {
 // Wall time: lockstep speed is what a wall clock sees.
 BENCHMARK(BM_SimulatedArmStep)->Arg(0)->Arg(1)->UseRealTime();
 
+// One step from a state set each time, side by side: the arm still at its hold set point (0),
+// and let go 0.6 rad from it on every joint (1), where every joint pulls at its effort limit
+// and the governor holds the wrist: the controller's solve of the governor and the effort
+// limits together (ArmController, limitedStep) at its most passes.
+void BM_SimulatedArmLimitedStep(benchmark::State& state) {
+  phri::SimulatedArmConfig config;
+  config.initial_q = task().start;
+  config.control.watchdog_timeout = 0.0;
+  phri::SimulatedArm arm(*task().robot, config, 0);
+  const Eigen::VectorXd q = state.range(0) == 0 ? task().start : Eigen::VectorXd(task().start.array() + 0.6);
+  const Eigen::VectorXd at_rest = Eigen::VectorXd::Zero(7);
+  for (auto _ : state) {
+    arm.physics().setState(q, at_rest);
+    arm.step();
+  }
+}
+BENCHMARK(BM_SimulatedArmLimitedStep)->Arg(0)->Arg(1);
+
 // The simulated person watching one 20 s task at 100 Hz (every ARM_STATUS of a run, the
 // pushes included): argument 0 the wrench person, 1 the calibrated person (people.yaml). The
 // time is per task; "per_status" is the mean cost of one observe().
