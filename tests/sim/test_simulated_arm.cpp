@@ -24,6 +24,16 @@ class SimulatedArmTest : public ::testing::Test {
   TimedPlan straightPlan(int64_t id, int64_t start_utime) const {
     return TimedPlan{id, start_utime, task_.straightLine()};
   }
+  // The planner's plan for a strong table preference (θ_table = 1): it bends the hand down
+  // toward the table and runs joints at their velocity limits.
+  Trajectory strongTablePlan() const {
+    Planner planner(task_, loadPlannerOptions(test::defaultTask()));
+    PlanRequest request = planner.defaultRequest();
+    request.theta[task_.featureSet().find("table")] = 1.0;
+    const PlanResult plan = planner.plan(request);
+    EXPECT_TRUE(plan.usable) << plan.message;
+    return plan.trajectory;
+  }
   static void run(SimulatedArm& arm, double seconds) {
     const int steps = static_cast<int>(std::lround(seconds * 1e6 / static_cast<double>(arm.stepPeriodUs())));
     for (int i = 0; i < steps; ++i) arm.step();
@@ -297,14 +307,11 @@ namespace {
 // overshot the velocity limit (1.07 × measured); the velocity governor keeps the arm at most at
 // the limit, for 0.017 rad.
 TEST_F(SimulatedArmTest, TracksAPlannedTrajectory) {
-  Planner planner(task_, loadPlannerOptions(test::defaultTask()));
-  PlanRequest request = planner.defaultRequest();
-  request.theta[task_.featureSet().find("table")] = 1.0;
-  const PlanResult plan = planner.plan(request);
-  ASSERT_TRUE(plan.usable) << plan.message;
+  const Trajectory plan = strongTablePlan();
+  ASSERT_FALSE(HasFailure());
   SimulatedArm arm(robot(), config_, kStart);
   double fastest = 0.0;
-  const double worst = worstTrackingError(arm, plan.trajectory, kStart, &fastest);
+  const double worst = worstTrackingError(arm, plan, kStart, &fastest);
   std::printf("[ measured ] worst tracking error over the planned 20 s trajectory (θ_table = 1): %.4f rad, "
               "max |q̇| / velocity limit %.4f\n", worst, fastest);
   EXPECT_LT(worst, 0.02);
@@ -318,20 +325,17 @@ TEST_F(SimulatedArmTest, TracksAPlannedTrajectory) {
 // the governor a shoulder joint at its effort sent the wrist to 2.9 × (at 11 s). Held exactly
 // and solved with the effort limits, no joint passes its limit after any physics step.
 TEST_F(SimulatedArmTest, APlanSwitchThatStepsTheSetPointKeepsEveryJointWithinItsVelocityLimits) {
-  Planner planner(task_, loadPlannerOptions(test::defaultTask()));
-  PlanRequest request = planner.defaultRequest();
-  request.theta[task_.featureSet().find("table")] = 1.0;
-  const PlanResult plan = planner.plan(request);
-  ASSERT_TRUE(plan.usable) << plan.message;
+  const Trajectory plan = strongTablePlan();
+  ASSERT_FALSE(HasFailure());
   for (double at : {5.0, 11.0}) {
     for (double shift : {0.09, -0.09}) {
       SimulatedArm arm(robot(), config_, kStart);
-      ASSERT_FALSE(arm.offerPlan(TimedPlan{1, kStart, plan.trajectory}).has_value());
+      ASSERT_FALSE(arm.offerPlan(TimedPlan{1, kStart, plan}).has_value());
       const auto alive = [&] {
         if (arm.utime() % 1'000'000 == 0) arm.commandAlive();
       };
       fastestOver(arm, at, alive);
-      Trajectory shifted = plan.trajectory;
+      Trajectory shifted = plan;
       shifted.waypoints.array() += shift;
       ASSERT_FALSE(arm.offerPlan(TimedPlan{2, kStart, shifted}).has_value()) << at << " s, " << shift << " rad";
       const auto [fastest, steps_past] = fastestOver(arm, 20.0 - at, alive);
