@@ -140,13 +140,11 @@ OptimizerOutcome optimizeSqp(TrajectoryProblem& problem, const Eigen::MatrixXd& 
           accepted = true;
           ++outcome.iterations;
           if (on_step) on_step(current.w, current.cost);
-        } else if (o.missed_pair_shrink > 0.0 && modelMissedPairs(problem, current, trial)) {
-          evaluateIterate(problem, current, true);
-          trust *= o.missed_pair_shrink;
-          converged = trust < o.min_trust_box;
-          if (converged) stop = SqpStop::kTrustCollapsed;
         } else {
-          trust *= o.trust_shrink;
+          // A trial that met pairs the model lacked: the model, not the box, was wrong.
+          const bool remodelled = o.missed_pair_shrink > 0.0 && modelMissedPairs(problem, current, trial);
+          if (remodelled) evaluateIterate(problem, current, true);
+          trust *= remodelled ? o.missed_pair_shrink : o.trust_shrink;
           converged = trust < o.min_trust_box;
           if (converged) stop = SqpStop::kTrustCollapsed;
         }

@@ -38,9 +38,7 @@ std::optional<StartEscape> escapeFromMargin(CollisionChecker& checker, const Eig
     const Eigen::MatrixXd GGt = G * G.transpose() + 1e-6 * Eigen::MatrixXd::Identity(m, m);
     q += G.transpose() * GGt.ldlt().solve(r);
     for (int j = 0; j < dof; ++j) {
-      q[j] = std::clamp(q[j], start[j] - max_step[j], start[j] + max_step[j]);
-      const JointLimits& limits = robot.movableJoint(j).limits;
-      if (limits.has_position_limits) q[j] = std::clamp(q[j], limits.lower, limits.upper);
+      q[j] = robot.movableJoint(j).limits.clamp(std::clamp(q[j], start[j] - max_step[j], start[j] + max_step[j]));
     }
   }
   const Clearance at_end = checker.clearance(q);
