@@ -160,7 +160,10 @@ OnlineResult runOnlineExperiment(const ExperimentSetup& setup, const OnlineOptio
               row.suggestion = push.verdict->suggestion;
             }
             for (const auto* group : {&estimate.features, &estimate.candidates}) {
-              for (const FeatureEstimate& f : *group) row.efficiency[f.name] = pushEfficiency(f, estimate.u_h_norm2).value_or(std::nan(""));
+              for (const FeatureEstimate& f : *group) {
+                row.efficiency[f.name] = pushEfficiency(f, estimate.u_h_norm2).value_or(std::nan(""));
+                row.delta_phi[f.name] = f.delta_phi;
+              }
             }
             result.pushes.push_back(row);
           }
@@ -186,8 +189,11 @@ OnlineResult runOnlineExperiment(const ExperimentSetup& setup, const OnlineOptio
           run.planning_time = record.planning_time;
           result.runs.push_back(run);
           for (size_t k = 0; k < record.thetas.size(); ++k) {
-            result.theta_path.push_back({person.id, task.number, trial, run.method, static_cast<int>(k),
-                                         1e-6 * static_cast<double>(record.thetas[k].utime), record.thetas[k].theta[0]});
+            const ThetaState& state = record.thetas[k];
+            OnlineThetaStep step{person.id, task.number, trial, run.method, static_cast<int>(k),
+                                 1e-6 * static_cast<double>(state.utime), state.theta[0], {}};
+            for (size_t i = 0; i < state.features.size(); ++i) step.weights[state.features[i]] = state.theta[static_cast<Eigen::Index>(i)];
+            result.theta_path.push_back(std::move(step));
           }
           if (progress) progress(++done, total);
         }

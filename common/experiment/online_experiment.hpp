@@ -85,6 +85,8 @@ struct OnlineThetaStep {
   int step = 0;
   double time = 0.0;   ///< sim s
   double theta = 0.0;  ///< the known feature's weight
+  /// Every feature's weight in the hypothesis space then (it grows when a feature is accepted).
+  std::map<std::string, double> weights;
 };
 
 /// One estimated push of a run: what the learner and the misspecification monitor saw.
@@ -98,6 +100,9 @@ struct OnlinePush {
   std::string suggestion;      ///< empty when the push was not counted
   /// ρ = ‖u*_f‖² / ‖u_H‖² per feature, the known one and every candidate (NaN: not converged).
   std::map<std::string, double> efficiency;
+  /// ΔΦ = Φ(ξ_H) − Φ(ξ_R) per feature, the same features: its sign says which way the push
+  /// moved each feature (a correction lowers the person's cost).
+  std::map<std::string, double> delta_phi;
 };
 
 struct OnlineResult {

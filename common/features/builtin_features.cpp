@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include <phri/util/error.hpp>
+
 namespace phri {
 
 double EfficiencyFeature::evaluateSegments(TrajectoryKinematics& kinematics, int first, int last,
@@ -24,16 +26,29 @@ double TableHeightFeature::value(const FrameSample& sample, Eigen::RowVectorXd* 
   return sample.position.z();
 }
 
+CupOrientationFeature::Form CupOrientationFeature::parseForm(const std::string& text, const std::string& where) {
+  if (text == "pitch") return Form::kPitch;
+  if (text == "upright") return Form::kUpright;
+  throw InputError(where, "cup form '" + text + "' is neither 'pitch' nor 'upright'");
+}
+
 double CupOrientationFeature::value(const FrameSample& sample, Eigen::RowVectorXd* gradient) const {
   const Eigen::Matrix3d& r = sample.rotation;
+  const int dof = static_cast<int>(sample.jacobian.cols());
+  // dR/dq_j = [ω_j]× R, so the bottom row changes by (ω_j × R.col(c))_z.
+  if (form_ == Form::kUpright) {
+    if (gradient) {
+      gradient->resize(dof);
+      for (int j = 0; j < dof; ++j) (*gradient)(j) = -sample.jacobian.col(j).tail<3>().cross(r.col(0)).z();
+    }
+    return 1.0 - r(2, 0);
+  }
   const double a = -r(2, 0);
   const double b = std::hypot(r(2, 1), r(2, 2));
   const double pitch = std::atan2(a, b);
   if (gradient) {
-    // dR/dq_j = [ω_j]× R, so the bottom row changes by (ω_j × R.col(c))_z; a² + b² = 1.
-    const int dof = static_cast<int>(sample.jacobian.cols());
     gradient->resize(dof);
-    const double safe_b = std::max(b, 1e-12);  // pitch = ±90° is a gimbal singularity
+    const double safe_b = std::max(b, 1e-12);  // pitch = ±90° is a gimbal singularity (a² + b² = 1)
     for (int j = 0; j < dof; ++j) {
       const Eigen::Vector3d omega = sample.jacobian.col(j).tail<3>();
       const double dr20 = omega.cross(r.col(0)).z();

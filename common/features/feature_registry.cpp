@@ -33,7 +33,12 @@ const std::map<std::string, Factory>& factories() {
       {"efficiency", [](const YamlContext&, const Scene&) { return std::make_shared<EfficiencyFeature>(); }},
       {"table", [](const YamlContext&, const Scene&) { return std::make_shared<TableHeightFeature>(); }},
       {"cup", [](const YamlContext& s, const Scene&) {
-         return std::make_shared<CupOrientationFeature>(readDouble(s, "offset", 1.5));
+         const auto form = CupOrientationFeature::parseForm(readString(s, "form", "pitch"), s.where + ": form");
+         if (form == CupOrientationFeature::Form::kUpright && s.has("offset")) {
+           throw InputError(s.where + ": offset", "applies to the cup's pitch form only (the upright form is 1 − R₂₀)");
+         }
+         const double offset = form == CupOrientationFeature::Form::kPitch ? readDouble(s, "offset", 1.5) : 0.0;
+         return std::make_shared<CupOrientationFeature>(offset, form);
        }},
       {"human", [](const YamlContext& s, const Scene& scene) { return makeProximity("human", s, scene); }},
       {"laptop", [](const YamlContext& s, const Scene& scene) { return makeProximity("laptop", s, scene); }},

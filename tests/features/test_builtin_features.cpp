@@ -1,7 +1,10 @@
 // The built-in features: values and gradients against finite differences and by-hand sums.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
+
+#include <Eigen/Geometry>
 
 #include <phri/features/builtin_features.hpp>
 #include <phri/robot/forward_kinematics.hpp>
@@ -72,6 +75,58 @@ TEST(Features, GradientWithRespectToQOfEachConfigurationFeature) {
       }
     }
   }
+}
+
+TEST(Features, TheUprightCupsGradientMatchesFiniteDifferencesAndPointsAsThePitchsDoes) {
+  const Task task = loadTask(test::defaultTask());
+  TrajectoryKinematics kinematics(*task.robot, task.frame);
+  const CupOrientationFeature pitch(1.5), upright(0.0, CupOrientationFeature::Form::kUpright);
+  std::mt19937 rng(13);
+  const double h = 1e-6;
+  for (int trial = 0; trial < 30; ++trial) {
+    const Eigen::VectorXd q = test::randomConfiguration(*task.robot, rng);
+    const FrameSample sample = kinematics.at(q, true);
+    Eigen::RowVectorXd g_upright, g_pitch;
+    const double value = upright.value(sample, &g_upright);
+    const double p = pitch.value(sample, &g_pitch) - 1.5;
+    EXPECT_NEAR(value, 1.0 + std::sin(p), 1e-12);
+    // 1 + sin(pitch): the pitch's gradient scaled by cos(pitch) >= 0, the same direction.
+    EXPECT_LE((g_upright - std::cos(p) * g_pitch).norm(), 1e-9 * std::max(1.0, g_pitch.norm()));
+    for (int j = 0; j < q.size(); ++j) {
+      Eigen::VectorXd qp = q, qm = q;
+      qp[j] += h;
+      qm[j] -= h;
+      const double numeric = (upright.value(kinematics.at(qp, false), nullptr) - upright.value(kinematics.at(qm, false), nullptr)) / (2 * h);
+      EXPECT_NEAR(g_upright[j], numeric, 1e-6) << "joint " << j;
+    }
+  }
+}
+
+// A correction that carries the cup past upright: from 0.02 rad short of it to 0.06 rad beyond.
+// The pitch form reads the overshoot as a tilt of the same order as the correction; the
+// upright form changes by second-order amounts only, and both have their minimum at upright.
+TEST(Features, OnlyThePitchFormOfTheCupRisesToFirstOrderPastUpright) {
+  const CupOrientationFeature pitch(1.5), upright(0.0, CupOrientationFeature::Form::kUpright);
+  Eigen::Matrix3d at_upright;  // link x-axis up: R₂₀ = 1, pitch = −π/2
+  at_upright.col(0) = Eigen::Vector3d::UnitZ();
+  at_upright.col(1) = Eigen::Vector3d::UnitY();
+  at_upright.col(2) = -Eigen::Vector3d::UnitX();
+  auto tilted = [&](double angle) {
+    FrameSample s;
+    s.rotation = Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitY()).toRotationMatrix() * at_upright;
+    return s;
+  };
+  const double before = -0.02, after = 0.06;
+  const double pitch_change = pitch.value(tilted(after), nullptr) - pitch.value(tilted(before), nullptr);
+  const double upright_change = upright.value(tilted(after), nullptr) - upright.value(tilted(before), nullptr);
+  EXPECT_NEAR(pitch_change, std::abs(after) - std::abs(before), 1e-9);
+  EXPECT_NEAR(upright_change, std::cos(before) - std::cos(after), 1e-12);
+  EXPECT_LT(upright_change, 0.05 * pitch_change);
+  for (const double angle : {-0.3, -0.01, 0.01, 0.3}) {
+    EXPECT_GT(pitch.value(tilted(angle), nullptr), pitch.value(tilted(0.0), nullptr)) << angle;
+    EXPECT_GT(upright.value(tilted(angle), nullptr), upright.value(tilted(0.0), nullptr)) << angle;
+  }
+  EXPECT_NEAR(upright.value(tilted(0.0), nullptr), 0.0, 1e-12);
 }
 
 TEST(Features, TableSumsLink7HeightOverWaypointsOneToLast) {

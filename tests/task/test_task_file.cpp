@@ -1,9 +1,12 @@
 // The task file: the paper's task, and one-line errors naming file and key.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <fstream>
 #include <iterator>
 
+#include <phri/features/trajectory_kinematics.hpp>
 #include <phri/task/task_file.hpp>
 #include <phri/util/error.hpp>
 #include "test_support.hpp"
@@ -62,6 +65,31 @@ TEST(TaskFile, BadTasksGiveOneLineNamingFileAndKey) {
                   "scene has no object named 'sofa'");
   expectTaskError(taskWith("duration: 20.0", "duration: [oops"), "malformed YAML");
   expectTaskError(taskWith("{name: table}", "{name: table}\n  - {name: table}"), "listed twice");
+  expectTaskError(taskWith("{name: cup, offset: 1.5}", "{name: cup, form: tilted}"), "cup form 'tilted' is neither");
+  expectTaskError(taskWith("{name: cup, offset: 1.5}", "{name: cup, form: upright, offset: 1.5}"),
+                  "offset: applies to the cup's pitch form only");
+}
+
+// The smooth cup task is the study's task in every respect but the cup's form.
+TEST(TaskFile, TheUprightCupStudyDiffersFromTheStudyInTheCupsFormAlone) {
+  const Task study = loadTask(test::sourcePath("deploy/tasks/study.yaml"));
+  const Task upright = loadTask(test::sourcePath("deploy/tasks/study_upright_cup.yaml"));
+  EXPECT_EQ(upright.straightLine().waypoints, study.straightLine().waypoints);
+  ASSERT_EQ(upright.featureSet().names(), study.featureSet().names());
+  const Eigen::MatrixXd w = study.straightLine().waypoints;
+  const Eigen::VectorXd a = study.featureSet().evaluate(w), b = upright.featureSet().evaluate(w);
+  const int cup = study.featureSet().find("cup");
+  for (int f = 0; f < a.size(); ++f) {
+    if (f != cup) EXPECT_EQ(a[f], b[f]) << study.featureSet().names()[f];
+  }
+  // 1 − R₂₀ = 1 + sin(pitch) at every waypoint (Φ sums waypoints 1..40).
+  TrajectoryKinematics kinematics(*study.robot, study.frame);
+  double expected = 0.0;
+  for (int t = 1; t < w.rows(); ++t) {
+    const Eigen::Matrix3d r = kinematics.at(w.row(t).transpose(), false).rotation;
+    expected += 1.0 + std::sin(std::atan2(-r(2, 0), std::hypot(r(2, 1), r(2, 2))));
+  }
+  EXPECT_NEAR(b[cup], expected, 1e-9);
 }
 
 TEST(TaskFile, MissingFileIsNamed) {

@@ -2,6 +2,7 @@
 // are reproducible. These check the machinery, not the scientific result.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -30,6 +31,7 @@ std::vector<std::map<std::string, std::string>> readCsv(const std::string& path)
     std::vector<std::string> cells;
     std::stringstream s(line);
     for (std::string cell; std::getline(s, cell, ',');) cells.push_back(cell);
+    if (!line.empty() && line.back() == ',') cells.emplace_back();  // an empty last cell
     if (header.empty()) {
       header = cells;
       continue;
@@ -140,9 +142,31 @@ TEST(ExperimentCli, OnlineWritesConsistentReproducibleOutputs) {
     EXPECT_NEAR(theta.back(), std::stod(r.at("theta_final")), 1e-12);
     // One step per push at most, and one more where a feature was accepted.
     EXPECT_LE(static_cast<int>(theta.size()) - 1, std::stoi(r.at("interactions")) + (r.at("accepted") != "none"));
+    // Every feature's weight: the known one's column repeats `theta`; an accepted feature's is
+    // empty until its acceptance and filled from then on.
+    const std::string known = r.at("task") == "1" ? "table" : "cup";
+    std::vector<const std::map<std::string, std::string>*> run_steps;
+    for (const auto& s : steps) {
+      if (s.at("participant") == r.at("participant") && s.at("task") == r.at("task") && s.at("method") == r.at("method")) run_steps.push_back(&s);
+    }
+    for (const auto* s : run_steps) EXPECT_EQ(std::stod(s->at("theta_" + known)), std::stod(s->at("theta")));
+    if (r.at("accepted") != "none") {
+      const std::string first = r.at("accepted").substr(0, r.at("accepted").find('+'));
+      EXPECT_EQ(run_steps.front()->at("theta_" + first), "");
+      EXPECT_NE(run_steps.back()->at("theta_" + first), "");
+    }
     EXPECT_EQ(r.at("relevant"), r.at("task") == "1" ? "1" : "0");
     EXPECT_EQ(r.at("reached_goal"), "1");
     EXPECT_GE(std::stod(r.at("regret_features")), 0.0);
+  }
+  // Each push's ΔΦ of every feature the estimator scored, known or candidate, beside its ρ.
+  const auto pushes = readCsv(dir.path("a/pushes.csv"));
+  ASSERT_FALSE(pushes.empty());
+  for (const auto& p : pushes) {
+    for (const char* feature : {"table", "cup", "human", "laptop", "origin"}) {
+      ASSERT_TRUE(p.count(std::string("dphi_") + feature)) << feature;
+      EXPECT_TRUE(std::isfinite(std::stod(p.at(std::string("dphi_") + feature)))) << feature;
+    }
   }
   const std::string report = slurp(dir.path("a/report.md"));
   for (const char* verdict : {"**H1, adaptive**", "**H2, adaptive**", "**H1, sequential**", "**H2, sequential**",

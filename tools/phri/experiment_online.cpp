@@ -34,10 +34,21 @@ void writeCsvs(const OnlineResult& r, const std::string& dir) {
   }
   std::ofstream path(dir + "/theta_path.csv");
   path.precision(17);
-  path << "participant,task,method,trial,step,time,theta\n";
+  std::set<std::string> learned;
   for (const auto& s : r.theta_path) {
-    path << s.participant << "," << s.task << "," << s.method << "," << s.trial << "," << s.step << "," << s.time << ","
-         << s.theta << "\n";
+    for (const auto& [name, _] : s.weights) learned.insert(name);
+  }
+  path << "participant,task,method,trial,step,time,theta";
+  for (const auto& name : learned) path << ",theta_" << name;  // empty: not in the hypothesis space then
+  path << "\n";
+  for (const auto& s : r.theta_path) {
+    path << s.participant << "," << s.task << "," << s.method << "," << s.trial << "," << s.step << "," << s.time << "," << s.theta;
+    for (const auto& name : learned) {
+      const auto it = s.weights.find(name);
+      path << ",";
+      if (it != s.weights.end()) path << it->second;
+    }
+    path << "\n";
   }
   std::ofstream pushes(dir + "/pushes.csv");
   pushes.precision(17);
@@ -47,14 +58,17 @@ void writeCsvs(const OnlineResult& r, const std::string& dir) {
   }
   pushes << "participant,task,method,trial,push,p_relevant,p_sequential,alarm,suggestion";
   for (const auto& name : features) pushes << ",rho_" << name;
+  for (const auto& name : features) pushes << ",dphi_" << name;
   pushes << "\n";
   for (const auto& p : r.pushes) {
     pushes << p.participant << "," << p.task << "," << p.method << "," << p.trial << "," << p.push << "," << p.p_relevant << ","
            << p.p_sequential << "," << p.alarm << "," << (p.suggestion.empty() ? "none" : p.suggestion);
-    for (const auto& name : features) {
-      const auto it = p.efficiency.find(name);
-      pushes << ",";
-      if (it != p.efficiency.end()) pushes << it->second;
+    for (const auto* column : {&p.efficiency, &p.delta_phi}) {
+      for (const auto& name : features) {
+        const auto it = column->find(name);
+        pushes << ",";
+        if (it != column->end()) pushes << it->second;
+      }
     }
     pushes << "\n";
   }
