@@ -30,7 +30,7 @@ class TableHeightFeature : public ConfigurationFeature {
 /// Tilt of the carried cup, in one of two forms:
 /// - `kPitch`, the authors' (it reproduces the ΔΦ of their recorded pushes): φ = pitch(EE) +
 ///   offset, pitch = atan2(−R₂₀, √(R₂₁² + R₂₂²)). With the JACO's link 7 and offset 1.5, φ is
-///   near zero when the cup is upright. Its minimum, pitch = −π/2, is a fold: √(R₂₁² + R₂₂²)
+///   near zero when the cup is upright. Its minimum, pitch = −π/2, is a kink: √(R₂₁² + R₂₂²)
 ///   is 0 there, and along any rotation through it φ rises again at slope 1. A correction that
 ///   carries the cup past upright therefore raises Φ to first order, and the learner reads it as
 ///   a wish to tilt the cup (docs/results.md, "The cup's fold").
@@ -47,13 +47,11 @@ class CupOrientationFeature : public ConfigurationFeature {
   explicit CupOrientationFeature(double offset, Form form = Form::kPitch)
       : ConfigurationFeature("cup", 1), offset_(offset), form_(form) {}
   double value(const FrameSample& sample, Eigen::RowVectorXd* gradient) const override;
-  Form form() const { return form_; }
 
  private:
   double offset_;  // the pitch form's; 0 for the upright form
   Form form_;
 };
-
 
 /// Intrusion into a disc around an object in the horizontal plane, sub-sampled between
 /// waypoints: φ = max(0, r − ‖xy_EE − xy_object‖). Used for the human (r 0.7) and laptop (r 0.4).
