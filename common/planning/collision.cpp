@@ -250,7 +250,10 @@ Clearance CollisionChecker::clearance(const Eigen::VectorXd& q, double scene_cap
     const CollisionPair& pair = pairs_[p];
     double& closest = pair.self() ? result.self : result.scene;
     int& which = pair.self() ? result.self_pair : result.scene_pair;
-    if (lowerBound(pair) >= closest) continue;
+    // The box gap bounds the distance from below only when it is positive: overlapping boxes
+    // (gap 0) may hide any depth, so they are measured whatever the closest so far.
+    const double bound = lowerBound(pair);
+    if (bound > 0.0 && bound >= closest) continue;
     const double distance = measure(pair, point_a, point_b, normal);
     if (distance < closest) {
       closest = distance;

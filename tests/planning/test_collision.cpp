@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -103,6 +104,36 @@ TEST(Collision, ConfigurationInsideTheTableHasNegativeDistance) {
   EXPECT_LT(c.scene, -0.05);
   EXPECT_NE(checker.describe(c.scene_pair).find("table"), std::string::npos);
   EXPECT_GT(checker.clearance(kStart).scene, 0.05);
+}
+
+// An arm pressed into the table and the laptop on it has several pairs inside at once. The
+// clearance is the deepest of them: a pair whose bounding boxes overlap can be at any depth,
+// so it is measured even after a shallower one was found (a soak's planner was told 3 mm when
+// another pair was deeper, and judged its way out against that).
+TEST(Collision, TheClearanceOfAStartInsideSeveralObstaclesIsTheDeepestPair) {
+  const Task task = loadTask(test::sourcePath("deploy/tasks/study.yaml"));
+  CollisionChecker checker(*task.robot, task.scene);
+  std::mt19937 rng(3);
+  int checked = 0, several_inside = 0;
+  for (int k = 0; k < 20000 && checked < 200; ++k) {
+    const Eigen::VectorXd q = test::randomConfiguration(*task.robot, rng);
+    std::vector<Contact> contacts;
+    checker.contacts(q, contacts, false);
+    double deepest = std::numeric_limits<double>::infinity();
+    int inside = 0;
+    for (const Contact& c : contacts) {
+      if (checker.pairs()[c.pair].self()) continue;
+      deepest = std::min(deepest, c.distance);
+      inside += c.distance < 0.0;
+    }
+    if (!(deepest < 0.0)) continue;
+    ++checked;
+    several_inside += inside > 1;
+    const Clearance clearance = checker.clearance(q);
+    EXPECT_DOUBLE_EQ(clearance.scene, deepest) << checker.describe(clearance.scene_pair);
+  }
+  EXPECT_EQ(checked, 200);
+  EXPECT_GT(several_inside, 50);
 }
 
 TEST(Collision, MotionRadiiBoundTheSpeedOfEveryCapsulePoint) {
