@@ -149,6 +149,12 @@ TEST(PlannerNode, ABudgetedReplanSendsItsFirstGoodPlanAtOnceAndOnlyABetterOneAft
     EXPECT_GT(replan.plan->plan_id, early.plan_id);
     EXPECT_LT((replan.plan->trajectory.positionAt(1.0) - early.trajectory.positionAt(1.0)).norm(), 1e-9);
     EXPECT_EQ(node.current()->plan_id, replan.plan->plan_id);
+  } else if (replan.dropped) {
+    // Cheaper, but it came too late to take over from the early plan (a slow machine: an
+    // AddressSanitizer build met this): the early plan stays.
+    EXPECT_LT(replan.result->cost, sent[0].result->cost);
+    EXPECT_NE(replan.dropped->find("too late to replace the early one"), std::string::npos) << *replan.dropped;
+    EXPECT_EQ(node.current()->plan_id, early.plan_id);
   } else {
     EXPECT_GE(replan.result->cost, sent[0].result->cost);
     EXPECT_EQ(node.current()->plan_id, early.plan_id);
