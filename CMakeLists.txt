@@ -16,6 +16,16 @@ endif()
 
 option(PHRI_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(PHRI_BUILD_BENCHMARKS "Build the Google Benchmark tools" ON)
+# AddressSanitizer and UndefinedBehaviorSanitizer on every target, and the system allocator
+# instead of tcmalloc, which would take malloc from ASan (docs/results.md, "Sanitizers").
+# UBSan's vptr check is left out: with GCC 12 it crashes LCM's member-function handlers
+# (lcm-cpp-impl.hpp's cb_func), in a program of a few lines without phri too.
+option(PHRI_SANITIZE "Build with ASan and UBSan (without vptr), and without tcmalloc" OFF)
+if(PHRI_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 include(GNUInstallDirs)
 # phri's libhsl.so (Ipopt's MA27 backend) installs into a directory of its own, lib/phri, so it
@@ -49,7 +59,7 @@ add_subdirectory(common)
 # What only phri's own executables get, never a program that links phri::common: tcmalloc as
 # the allocator and the replacement of Ipopt's task timing (tools/runtime/ipopt_timing.cpp).
 add_library(phri_runtime OBJECT tools/runtime/ipopt_timing.cpp)
-target_link_libraries(phri_runtime PUBLIC phri::common PkgConfig::TCMALLOC)
+target_link_libraries(phri_runtime PUBLIC phri::common $<$<NOT:$<BOOL:${PHRI_SANITIZE}>>:PkgConfig::TCMALLOC>)
 target_compile_options(phri_runtime PRIVATE -Wall -Wextra)
 # Command-line parsing with phri's exit codes, for phri's own executables (not installed).
 add_library(phri_command_line INTERFACE)
