@@ -181,6 +181,11 @@ double CollisionChecker::lowerBound(const CollisionPair& pair) const {
   return gap.norm();
 }
 
+bool CollisionChecker::boxesFartherThan(const CollisionPair& pair, double distance) const {
+  const double gap = lowerBound(pair);
+  return gap > 0.0 && gap >= distance;
+}
+
 double CollisionChecker::measure(const CollisionPair& pair, Eigen::Vector3d& point_a, Eigen::Vector3d& point_b,
                                  Eigen::Vector3d& normal) {
   const int s = pair.shape;
@@ -219,7 +224,7 @@ double CollisionChecker::contacts(const Eigen::VectorXd& q, std::vector<Contact>
     const bool always = next_also != also.end() && *next_also == p;
     if (always) ++next_also;
     const double reach = pair.self() ? options_.self_check_distance : options_.check_distance;
-    if (!always && lowerBound(pair) >= reach) continue;
+    if (!always && boxesFartherThan(pair, reach)) continue;
     const double distance = measure(pair, point_a, point_b, normal);
     if (!always && distance >= reach) continue;
     closest = std::min(closest, distance);
@@ -250,10 +255,7 @@ Clearance CollisionChecker::clearance(const Eigen::VectorXd& q, double scene_cap
     const CollisionPair& pair = pairs_[p];
     double& closest = pair.self() ? result.self : result.scene;
     int& which = pair.self() ? result.self_pair : result.scene_pair;
-    // The box gap bounds the distance from below only when it is positive: overlapping boxes
-    // (gap 0) may hide any depth, so they are measured whatever the closest so far.
-    const double bound = lowerBound(pair);
-    if (bound > 0.0 && bound >= closest) continue;
+    if (boxesFartherThan(pair, closest)) continue;
     const double distance = measure(pair, point_a, point_b, normal);
     if (distance < closest) {
       closest = distance;
@@ -280,9 +282,10 @@ CollisionChecker::MotionCheck CollisionChecker::checkMotion(const Eigen::VectorX
       const CollisionPair& pair = pairs_[p];
       const double margin = pair.self() ? o.self_margin : o.scene_margin;
       const double rate = shape_rate[pair.shape] + (pair.self() ? shape_rate[pair.other_shape] : 0.0);
-      // Beyond margin + max_motion the box bound is as good as the distance.
+      // Beyond margin + max_motion the box bound is as good as the distance. A margin inside an
+      // obstacle (a way out of it keeps the start's depth) still measures the pairs inside.
       double distance = lowerBound(pair);
-      if (distance < margin + o.max_motion) {
+      if (!boxesFartherThan(pair, margin + o.max_motion)) {
         distance = measure(pair, point_a, point_b, normal);
         double& closest = pair.self() ? check.self : check.scene;
         closest = std::min(closest, distance);

@@ -139,8 +139,12 @@ class CollisionChecker {
   /// body's surface side and the unit normal that separates them (pointing toward the first).
   double measure(const CollisionPair& pair, Eigen::Vector3d& point_a, Eigen::Vector3d& point_b,
                  Eigen::Vector3d& normal);
-  /// Lower bound of a pair's distance from axis-aligned boxes, m.
+  /// The gap between a pair's axis-aligned boxes, m: a lower bound of its distance when positive.
   double lowerBound(const CollisionPair& pair) const;
+  /// True when the pair's bounding boxes prove it at least `distance` apart. Their gap bounds
+  /// the signed distance from below only when positive: overlapping boxes (gap 0) may hide any
+  /// depth inside an obstacle, so a pair is never skipped for them, whatever `distance` is.
+  bool boxesFartherThan(const CollisionPair& pair, double distance) const;
 
   const RobotModel& robot_;
   CollisionOptions options_;

@@ -136,6 +136,26 @@ TEST(Collision, TheClearanceOfAStartInsideSeveralObstaclesIsTheDeepestPair) {
   EXPECT_GT(several_inside, 50);
 }
 
+// A way out of an obstacle is checked at the start's own depth: a margin so far inside that
+// margin + max_motion is below zero. The pairs inside must still be measured there (their
+// boxes overlap, a gap of 0 that bounds nothing), so a motion that stays as deep as it began,
+// and not deeper, is told apart from one that must come out a little.
+TEST(Collision, AMotionCheckWithAMarginInsideAnObstacleMeasuresThePairsInside) {
+  const Task task = loadTask(test::defaultTask());
+  CollisionChecker checker(*task.robot, task.scene);
+  const double depth = checker.clearance(kInTable).scene;
+  ASSERT_LT(depth, -0.05);
+  CollisionChecker::MotionCheckOptions options;
+  options.max_motion = 0.03;
+  options.scene_margin = depth - 1e-4;  // no closer than the start: a standing arm passes
+  EXPECT_TRUE(checker.checkMotion(kInTable, kInTable, 0.0, options).clear);
+  options.scene_margin = depth + 1e-3;  // 1 mm less deep than the start: it does not
+  ASSERT_LT(options.scene_margin + options.max_motion, 0.0);
+  const CollisionChecker::MotionCheck deeper = checker.checkMotion(kInTable, kInTable, 0.0, options);
+  EXPECT_FALSE(deeper.clear);
+  EXPECT_NE(checker.describe(deeper.pair).find("table"), std::string::npos) << checker.describe(deeper.pair);
+}
+
 TEST(Collision, MotionRadiiBoundTheSpeedOfEveryCapsulePoint) {
   const Task task = loadTask(test::defaultTask());
   CollisionChecker checker(*task.robot, task.scene);
