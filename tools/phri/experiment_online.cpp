@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <set>
 #include <nlohmann/json.hpp>
 
@@ -15,6 +16,15 @@
 
 namespace phri::cli {
 namespace {
+
+/// One cell per name, in the names' order: the value, or empty where `values` has none.
+void writeNamedCells(std::ostream& out, const std::set<std::string>& names, const std::map<std::string, double>& values) {
+  for (const auto& name : names) {
+    const auto it = values.find(name);
+    out << ",";
+    if (it != values.end()) out << it->second;
+  }
+}
 
 void writeCsvs(const OnlineResult& r, const std::string& dir) {
   writeParticipantsCsv(r.participants, dir);
@@ -43,11 +53,7 @@ void writeCsvs(const OnlineResult& r, const std::string& dir) {
   path << "\n";
   for (const auto& s : r.theta_path) {
     path << s.participant << "," << s.task << "," << s.method << "," << s.trial << "," << s.step << "," << s.time << "," << s.theta;
-    for (const auto& name : learned) {
-      const auto it = s.weights.find(name);
-      path << ",";
-      if (it != s.weights.end()) path << it->second;
-    }
+    writeNamedCells(path, learned, s.weights);
     path << "\n";
   }
   std::ofstream pushes(dir + "/pushes.csv");
@@ -63,13 +69,8 @@ void writeCsvs(const OnlineResult& r, const std::string& dir) {
   for (const auto& p : r.pushes) {
     pushes << p.participant << "," << p.task << "," << p.method << "," << p.trial << "," << p.push << "," << p.p_relevant << ","
            << p.p_sequential << "," << p.alarm << "," << (p.suggestion.empty() ? "none" : p.suggestion);
-    for (const auto* column : {&p.efficiency, &p.delta_phi}) {
-      for (const auto& name : features) {
-        const auto it = column->find(name);
-        pushes << ",";
-        if (it != column->end()) pushes << it->second;
-      }
-    }
+    writeNamedCells(pushes, features, p.efficiency);
+    writeNamedCells(pushes, features, p.delta_phi);
     pushes << "\n";
   }
 }
