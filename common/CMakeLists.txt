@@ -70,7 +70,7 @@ phri_add_layer(inference
   PRIVATE phri_formats PkgConfig::IPOPT fmt::fmt)
 phri_add_layer(planning
   PUBLIC phri_features phri_messages phri_robot phri_task
-  PRIVATE phri_evaluation phri_formats fcl PkgConfig::IPOPT phri_hsl nlohmann_json::nlohmann_json)
+  PRIVATE phri_evaluation phri_formats fcl PkgConfig::IPOPT phri_hsl nlohmann_json::nlohmann_json fmt::fmt)
 phri_add_layer(sim
   PUBLIC phri_driver phri_features phri_messages phri_robot phri_trajectory
   PRIVATE phri_inference PkgConfig::BULLET fmt::fmt)

@@ -175,8 +175,14 @@ PostCheck Planner::postCheck(const Eigen::MatrixXd& w, const PlanRequest& r, con
   if (w.cols() != dof || w.rows() < 2) return fail("wrong waypoint shape");
   if (!w.allFinite()) return fail("non-finite waypoint");
   if ((w.row(0).transpose() - r.start).lpNorm<Eigen::Infinity>() > 1e-9) return fail("does not start at the start");
-  if (escape && (w.rows() < 3 || (w.row(1).transpose() - escape->to).lpNorm<Eigen::Infinity>() > 1e-9)) {
-    return fail("does not leave the safety margin by its first segment");
+  if (escape) {
+    const int k = static_cast<int>(escape->segments.size());
+    if (w.rows() < k + 2) return fail("too short to leave the safety margin and go on");
+    for (int t = 1; t <= k; ++t) {
+      if ((w.row(t).transpose() - escape->segments[t - 1].to).lpNorm<Eigen::Infinity>() > 1e-9) {
+        return fail("does not leave the safety margin by its way out (waypoint " + std::to_string(t) + ")");
+      }
+    }
   }
   if (r.goal.joints && (w.row(w.rows() - 1).transpose() - *r.goal.joints).lpNorm<Eigen::Infinity>() > 1e-6) {
     return fail("does not end at the goal configuration");
@@ -213,9 +219,9 @@ PostCheck Planner::postCheck(const Eigen::MatrixXd& w, const PlanRequest& r, con
     // Waypoint t was checked as the end of segment t − 1. A way out of the margin keeps the
     // start's own clearance on its segment.
     CollisionChecker::MotionCheckOptions segment = motion;
-    if (escape && t == 0) {
-      segment.scene_margin = escape->scene_margin;
-      segment.self_margin = escape->self_margin;
+    if (escape && t < static_cast<int>(escape->segments.size())) {
+      segment.scene_margin = escape->segments[t].scene_margin;
+      segment.self_margin = escape->segments[t].self_margin;
     }
     const CollisionChecker::MotionCheck c =
         checker_->checkMotion(w.row(t).transpose(), w.row(t + 1).transpose(), t == 0 ? 0.0 : 1e-12, segment);
@@ -267,12 +273,16 @@ PlanResult Planner::plan(const PlanRequest& request, const EarlyPlan& early_plan
     start_inside = std::string(d < 0.0 ? "start is in collision: " : "start is inside the safety margin: ") +
                    checker_->describe(scene ? start_clearance.scene_pair : start_clearance.self_pair) + " at " +
                    std::to_string(d) + " m";
-    // Leaving it takes the first segment, at most at the velocity limits.
+    // Leaving it takes the first segments, each at most at the velocity limits, and leaves at
+    // least one segment to go on from there.
     std::string why = "a plan of fewer than three waypoints cannot";
     if (N >= 3) {
+      EscapeLimits limits;
+      limits.max_depth = options_.start_escape_depth;
+      limits.max_segments = std::min(options_.start_escape_segments, N - 2);
+      limits.max_step = TrajectoryProblem::maxStep(*task_.robot, request.spacing);
       escape = escapeFromMargin(*checker_, request.start, options_.margin, options_.self_margin, options_.margin_buffer,
-                                options_.start_escape_depth,
-                                TrajectoryProblem::maxStep(*task_.robot, request.spacing), why);
+                                limits, why);
     }
     if (!escape) {
       result.status = PlanStatus::kStartInCollision;
@@ -320,7 +330,11 @@ PlanResult Planner::plan(const PlanRequest& request, const EarlyPlan& early_plan
   TrajectoryProblem problem(*task_.robot, all.subset(names), Eigen::Map<const Eigen::VectorXd>(weights.data(), weights.size()),
                             efficiency_weight, *checker_, task_.frame, options_, request.start, request.goal, N,
                             request.spacing);
-  if (escape) problem.fixFirstStep(escape->to);
+  if (escape) {
+    std::vector<Eigen::VectorXd> path;
+    for (const EscapeSegment& segment : escape->segments) path.push_back(segment.to);
+    problem.fixLeadingSteps(std::move(path));
+  }
   const StartEscape* way_out = escape ? &*escape : nullptr;
 
   const std::vector<Eigen::MatrixXd> candidates = seeds(request, N);
@@ -384,8 +398,10 @@ PlanResult Planner::plan(const PlanRequest& request, const EarlyPlan& early_plan
     result.message += "; post-check failed: " + result.check.problem;
   }
   if (escape) {
-    result.left_margin = start_inside;
-    result.message += "; " + start_inside + ", and the first segment leaves the margin";
+    const size_t k = escape->segments.size();
+    result.left_margin = start_inside + ", and the first " +
+                         (k == 1 ? "segment leaves" : std::to_string(k) + " segments leave") + " the margin";
+    result.message += "; " + *result.left_margin;
   }
   return finish();
 }

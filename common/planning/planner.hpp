@@ -59,8 +59,9 @@ struct PlanResult {
   Trajectory trajectory;
   int iterations = 0;             ///< accepted SQP steps (SQP) or Ipopt iterations (NLP)
   int subproblems = 0;            ///< Ipopt solves
-  /// Set when the start was inside the safety margin and the plan's first segment leaves it
-  /// (start_escape.hpp): which pair, how close ("start is inside the safety margin: … at … m").
+  /// Set when the start was inside the safety margin and the plan's first segments leave it
+  /// (start_escape.hpp): which pair, how close, in how many segments ("start is inside the
+  /// safety margin: … at … m, and the first segment leaves the margin").
   std::optional<std::string> left_margin;
   long ipopt_iterations = 0;      ///< interior-point iterations, all solves
   int inits_tried = 0;

@@ -28,9 +28,11 @@ struct PlannerOptions {
   double self_margin = 0.01;      ///< robot–robot safety margin, m
   double margin_buffer = 0.005;   ///< the optimiser aims for margin + buffer, so fine post-checks pass
   /// A start inside the margin by up to this much (m below it) gets a plan whose first
-  /// segment leaves the margin, never closer than the start (start_escape.hpp); deeper starts,
-  /// and every start inside it with 0, are refused (PlanStatus::kStartInCollision).
+  /// segments leave the margin, each never closer than its start (start_escape.hpp); deeper
+  /// starts, and every start inside it with 0, are refused (PlanStatus::kStartInCollision).
   double start_escape_depth = 0.05;
+  /// Segments the way out may take (at most the plan's waypoints less two).
+  int start_escape_segments = 4;
   double check_distance = 0.08;   ///< pairs farther apart are not linearised, m (TrajOpt's d_check)
   double self_check_distance = 0.025;  ///< the same for robot–robot pairs, m
   double substep_length = 0.03;   ///< no robot point moves farther between checked sub-steps, m
@@ -132,6 +134,7 @@ struct PlannerOptions {
     v("self_margin", self_margin, nonNegative());
     v("margin_buffer", margin_buffer, nonNegative());
     v("start_escape_depth", start_escape_depth, nonNegative());
+    v("start_escape_segments", start_escape_segments, atLeast(1));
     v("check_distance", check_distance, positive());
     v("self_check_distance", self_check_distance, positive());
     v("substep_length", substep_length, positive());

@@ -61,9 +61,9 @@ void TrajectoryProblem::bounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) c
     lower.tail(dof_) = *goal_.joints;
     upper.tail(dof_) = *goal_.joints;
   }
-  if (first_step_) {
-    lower.head(dof_) = *first_step_;
-    upper.head(dof_) = *first_step_;
+  for (size_t k = 0; k < leading_steps_.size(); ++k) {
+    lower.segment(index(static_cast<int>(k) + 1, 0), dof_) = leading_steps_[k];
+    upper.segment(index(static_cast<int>(k) + 1, 0), dof_) = leading_steps_[k];
   }
 }
 
@@ -180,7 +180,7 @@ void TrajectoryProblem::collisionTerms(const Eigen::MatrixXd& w, std::vector<Col
   std::map<int, double> worst;  // pair → its largest value within one segment
   Eigen::VectorXd q(dof_);
   static const std::vector<int> no_pairs;
-  for (int t = first_step_ ? 1 : 0; t + 1 < num_waypoints_; ++t) {
+  for (int t = static_cast<int>(leading_steps_.size()); t + 1 < num_waypoints_; ++t) {
     worst.clear();
     const size_t first = terms.size();
     const Eigen::VectorXd q0 = w.row(t).transpose(), q1 = w.row(t + 1).transpose();

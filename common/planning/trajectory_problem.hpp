@@ -84,9 +84,10 @@ class TrajectoryProblem {
   /// `minimum`) so the collision terms are continuous in x; an empty call unfreezes them.
   void freezeSubsteps(const Eigen::MatrixXd& waypoints, double factor, int minimum);
   void unfreezeSubsteps() { frozen_substeps_.clear(); }
-  /// Waypoint 1 fixed at `to`, and segment 0 left out of the collision terms: the way out of
-  /// the margin for a start inside it (start_escape.hpp), which the planner checks on its own.
-  void fixFirstStep(const Eigen::VectorXd& to) { first_step_ = to; }
+  /// Waypoints 1…k fixed at `path`, and segments 0…k−1 left out of the collision terms: the
+  /// way out of the margin for a start inside it (start_escape.hpp), which the planner checks
+  /// on its own.
+  void fixLeadingSteps(std::vector<Eigen::VectorXd> path) { leading_steps_ = std::move(path); }
   /// Also measures `pair` at every sub-step of `segment`, however far apart, until
   /// clearMeasuredPairs(): the SQP's model of a pair a rejected trial met (sqp_optimizer.cpp).
   /// Returns false when the pair was measured there already.
@@ -115,7 +116,7 @@ class TrajectoryProblem {
   std::vector<Contact> contacts_;
   std::vector<int> frozen_substeps_;
   std::vector<std::vector<int>> measured_pairs_;  // per segment, sorted; empty: none
-  std::optional<Eigen::VectorXd> first_step_;      // fixFirstStep
+  std::vector<Eigen::VectorXd> leading_steps_;     // fixLeadingSteps
 };
 
 }  // namespace phri

@@ -65,7 +65,7 @@ class PlannerService {
     spdlog::info("plan {} ({} waypoints, {:.1f} s) for θ̂ seq {}: {} in {:.0f} ms, {} Ipopt iterations, clearance {:.3f} m",
                  result.plan->plan_id, r.trajectory.numWaypoints(), r.trajectory.duration(), node_.lastThetaSeq(),
                  statusName(r.status), r.time_ms, r.ipopt_iterations, r.min_clearance);
-    if (r.left_margin) spdlog::warn("plan {}: {}; its first segment leaves the margin", result.plan->plan_id, *r.left_margin);
+    if (r.left_margin) spdlog::warn("plan {}: {}", result.plan->plan_id, *r.left_margin);
   }
 
   void onStatus(const lcm::ReceiveBuffer*, const std::string& ch, const phri::arm_status_t* msg) {

@@ -1,0 +1,182 @@
+// The way out of the safety margin for a start inside it (start_escape.hpp), on the study's scene:
+// the table, the mount and the laptop lying on the table.
+#include <gtest/gtest.h>
+
+#include <random>
+#include <string>
+
+#include <phri/planning/planner.hpp>
+#include <phri/planning/start_escape.hpp>
+#include <phri/task/task_file.hpp>
+#include "planning_support.hpp"
+
+namespace phri {
+namespace {
+
+/// Seeded starts near the study's start (Gaussian, 1 rad per joint) whose scene clearance is
+/// inside the margin by at most start_escape_depth, and whose self clearance keeps its margin.
+std::vector<Eigen::VectorXd> startsInsideTheMargin(const Task& task, CollisionChecker& checker, const PlannerOptions& o,
+                                                   int count, bool laptop_and_another) {
+  std::mt19937 rng(11);
+  std::normal_distribution<double> wiggle(0.0, 1.0);
+  std::vector<Eigen::VectorXd> starts;
+  std::vector<Contact> contacts;
+  for (int k = 0; k < 400000 && static_cast<int>(starts.size()) < count; ++k) {
+    Eigen::VectorXd q = task.start;
+    for (int j = 0; j < q.size(); ++j) q[j] = task.robot->movableJoint(j).limits.clamp(q[j] + wiggle(rng));
+    const Clearance c = checker.clearance(q);
+    if (c.self < o.self_margin || c.scene >= o.margin || c.scene <= o.margin - o.start_escape_depth) continue;
+    if (laptop_and_another) {
+      checker.contacts(q, contacts, false);
+      int inside = 0;
+      bool laptop = false;
+      for (const Contact& x : contacts) {
+        if (checker.pairs()[x.pair].self() || x.distance >= o.margin + o.margin_buffer) continue;
+        ++inside;
+        laptop |= checker.describe(x.pair).find("laptop") != std::string::npos;
+      }
+      if (c.scene >= 0.0 || inside < 2 || !laptop) continue;
+    }
+    starts.push_back(q);
+  }
+  return starts;
+}
+
+EscapeLimits limitsAt(const Task& task, const PlannerOptions& o, double spacing, int segments) {
+  EscapeLimits limits;
+  limits.max_depth = o.start_escape_depth;
+  limits.max_segments = segments;
+  limits.max_step = TrajectoryProblem::maxStep(*task.robot, spacing);
+  return limits;
+}
+
+/// Every segment within one step at the velocity limits and never closer than its own start;
+/// the last waypoint clear of margin + buffer.
+void expectAWayOut(CollisionChecker& checker, const PlannerOptions& o, const EscapeLimits& limits,
+                   const Eigen::VectorXd& start, const StartEscape& escape) {
+  ASSERT_FALSE(escape.segments.empty());
+  Eigen::VectorXd from = start;
+  for (const EscapeSegment& segment : escape.segments) {
+    const Clearance at = checker.clearance(from);
+    EXPECT_LE(segment.scene_margin, at.scene);
+    EXPECT_LE(segment.self_margin, at.self);
+    EXPECT_TRUE(((segment.to - from).cwiseAbs().array() <= limits.max_step.array() * (1 + 1e-12)).all());
+    for (int k = 0; k <= 50; ++k) {
+      const Clearance c = checker.clearance(from + (segment.to - from) * (k / 50.0));
+      EXPECT_GE(c.scene, segment.scene_margin);
+      EXPECT_GE(c.self, segment.self_margin);
+    }
+    from = segment.to;
+  }
+  const Clearance end = checker.clearance(from);
+  EXPECT_GE(end.scene, o.margin + o.margin_buffer);
+  EXPECT_GE(end.self, o.self_margin + o.margin_buffer);
+}
+
+// A soak's simulator resumed with link 7 in the laptop, which lies on the table, and the way out
+// then was Gauss–Newton steps clamped per joint: pushed out of the laptop into the table, or held
+// at the box's edge, it found none, and the arm held for the rest of the run. Of these 90 starts
+// (link 7 in the laptop and another pair inside the margin) that way refused 3.
+TEST(StartEscape, LeavesTheMarginFromLinkSevenInTheLaptopOnTheTable) {
+  const Task task = loadTask(test::sourcePath("deploy/tasks/study.yaml"));
+  Planner planner(task);
+  CollisionChecker& checker = planner.checker();
+  const PlannerOptions& o = planner.options();
+  const std::vector<Eigen::VectorXd> starts = startsInsideTheMargin(task, checker, o, 90, true);
+  ASSERT_EQ(starts.size(), 90u);
+  const EscapeLimits limits = limitsAt(task, o, task.waypoint_spacing, 1);
+  for (const Eigen::VectorXd& start : starts) {
+    std::string why;
+    const auto escape = escapeFromMargin(checker, start, o.margin, o.self_margin, o.margin_buffer, limits, why);
+    ASSERT_TRUE(escape) << checker.clearance(start).scene << ": " << why;
+    expectAWayOut(checker, o, limits, start, *escape);
+  }
+}
+
+// At a tenth of a second per segment a deep start needs several; each keeps its own start's
+// clearance, so the way out never comes closer to anything than the arm began.
+TEST(StartEscape, ADeepStartAtAShortSpacingLeavesOverSeveralSegments) {
+  const Task task = loadTask(test::sourcePath("deploy/tasks/study.yaml"));
+  Planner planner(task);
+  CollisionChecker& checker = planner.checker();
+  const PlannerOptions& o = planner.options();
+  const std::vector<Eigen::VectorXd> starts = startsInsideTheMargin(task, checker, o, 200, false);
+  ASSERT_EQ(starts.size(), 200u);
+  const EscapeLimits one = limitsAt(task, o, 0.1, 1), several = limitsAt(task, o, 0.1, o.start_escape_segments);
+  int needed_several = 0;
+  for (const Eigen::VectorXd& start : starts) {
+    std::string why;
+    const auto escape = escapeFromMargin(checker, start, o.margin, o.self_margin, o.margin_buffer, several, why);
+    ASSERT_TRUE(escape) << checker.clearance(start).scene << ": " << why;
+    expectAWayOut(checker, o, several, start, *escape);
+    if (escape->segments.size() == 1) continue;
+    ++needed_several;
+    std::string refused;
+    EXPECT_FALSE(escapeFromMargin(checker, start, o.margin, o.self_margin, o.margin_buffer, one, refused));
+    EXPECT_NE(refused.find("no motion within 1 segment leaves it"), std::string::npos) << refused;
+  }
+  EXPECT_GE(needed_several, 20);
+}
+
+// Neither depth nor a lack of progress is hidden: too deep is refused before any motion is tried.
+TEST(StartEscape, AStartDeeperThanTheEscapeDepthIsRefusedWithWhy) {
+  const Task task = loadTask(test::defaultTask());
+  Planner planner(task);
+  const PlannerOptions& o = planner.options();
+  std::string why;
+  EXPECT_FALSE(escapeFromMargin(planner.checker(), test::kInTable, o.margin, o.self_margin, o.margin_buffer,
+                                limitsAt(task, o, 0.5, 4), why));
+  EXPECT_NE(why.find("deeper than 0.050 m below the margin"), std::string::npos) << why;
+}
+
+// The planner fixes the way out as the plan's first waypoints; the rest keeps the margin and
+// reaches the goal, and the plan says in how many segments it leaves.
+TEST(StartEscape, APlanFromADeepStartLeavesOverSeveralSegmentsThenKeepsTheMargin) {
+  const Task task = loadTask(test::sourcePath("deploy/tasks/study.yaml"));
+  Planner planner(task);
+  CollisionChecker& checker = planner.checker();
+  const PlannerOptions& o = planner.options();
+  const EscapeLimits several = limitsAt(task, o, 0.1, o.start_escape_segments);
+  Eigen::VectorXd start;
+  int k = 0;
+  for (const Eigen::VectorXd& q : startsInsideTheMargin(task, checker, o, 200, false)) {
+    std::string why;
+    const auto escape = escapeFromMargin(checker, q, o.margin, o.self_margin, o.margin_buffer, several, why);
+    if (escape && escape->segments.size() >= 2) {
+      start = q;
+      k = static_cast<int>(escape->segments.size());
+      break;
+    }
+  }
+  ASSERT_GE(k, 2);
+  PlanRequest request = planner.defaultRequest();
+  request.start = start;
+  request.spacing = 0.1;
+  request.duration = 12.0;  // time to reach the goal at the velocity limits from any of these starts
+  const PlanResult result = planner.plan(request);
+  ASSERT_TRUE(result.usable) << statusName(result.status) << ": " << result.message;
+  ASSERT_TRUE(result.left_margin);
+  EXPECT_NE(result.left_margin->find("the first " + std::to_string(k) + " segments leave the margin"), std::string::npos)
+      << *result.left_margin;
+  const Eigen::MatrixXd& w = result.trajectory.waypoints;
+  EXPECT_GE(checker.clearance(w.row(k).transpose()).scene, o.margin + o.margin_buffer);
+  for (int t = k; t + 1 < w.rows(); ++t) {
+    for (int s = 0; s <= 10; ++s) {
+      EXPECT_GE(checker.clearance(((1 - s / 10.0) * w.row(t) + s / 10.0 * w.row(t + 1)).transpose()).scene, o.margin)
+          << "segment " << t;
+    }
+  }
+  ASSERT_TRUE(request.goal.joints);
+  EXPECT_LT((w.row(w.rows() - 1).transpose() - *request.goal.joints).lpNorm<Eigen::Infinity>(), 1e-6);
+
+  PlannerOptions one_segment = o;
+  one_segment.start_escape_segments = 1;
+  Planner strict(task, one_segment);
+  const PlanResult refused = strict.plan(request);
+  EXPECT_EQ(refused.status, PlanStatus::kStartInCollision) << refused.message;
+  EXPECT_NE(refused.message.find("no way out: no motion within 1 segment leaves it"), std::string::npos)
+      << refused.message;
+}
+
+}  // namespace
+}  // namespace phri
