@@ -129,6 +129,8 @@ phri_script_test(restart 120)
 phri_script_test(accept_feature 90)
 # `phri task` mid-run: the next plan goes to the new goal; a killed planner keeps the task.
 phri_script_test(task_switch 90)
+# Multi-process: the arm starts inside the laptop; the planner's first segments leave the margin.
+phri_script_test(start_inside_margin 90)
 
 # Layering: a source compiled with exactly one library's include path (its own floor and those
 # below). An include of a floor above is out of reach, so it fails to build (common/CMakeLists.txt).

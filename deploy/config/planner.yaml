@@ -11,7 +11,8 @@ task: ../tasks/default.yaml     # robot, scene, features, goal; its `planner:` s
 # converged one if better; 0: converged only); substep_row_window (m, collision rows per
 # sub-step); spacing_invariant_cost: true (the same problem at any number of waypoints);
 # start_escape_depth: 0.05 (m: a start inside the safety margin by up to this gets a plan whose
-# first segment leaves it; 0: such starts are refused); missed_pair_shrink: 1 (pairs a rejected step met beyond check_distance join the model and the
+# first segments leave it; 0: such starts are refused); start_escape_segments: 4 (segments that
+# way out may take); missed_pair_shrink: 1 (pairs a rejected step met beyond check_distance join the model and the
 # trust box is tried again; 0: the box shrinks by trust_shrink alone).
 initial_theta: {efficiency: 1.0}  # weights before any THETA (features not named: 0)
 start_delay: 1.0                # s of arm time before the first plan: the torque monitor measures its bias while the arm is still

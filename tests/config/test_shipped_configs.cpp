@@ -105,6 +105,9 @@ TEST(PlannerOptionsSection, DefaultsCrossKeyRulesAndUnknownKeys) {
   EXPECT_EQ(errorOf([&] { loadPlannerOptions(d); }), d + ": planner.mode: unknown planner mode 'fast' (sqp, nlp)");
   const std::string e = dir.file("e.yaml", "planner: {seed: -1}\n");
   EXPECT_NE(errorOf([&] { loadPlannerOptions(e); }).find(e + ": planner.seed: must be in [0, "), std::string::npos);
+  const std::string f = dir.file("f.yaml", "planner: {start_escape_segments: 0}\n");  // a way out takes a segment
+  EXPECT_EQ(errorOf([&] { loadPlannerOptions(f); }), f + ": planner.start_escape_segments: must be at least 1, got 0");
+  EXPECT_EQ(loadPlannerOptions(dir.file("g.yaml", "planner: {start_escape_segments: 2}\n")).start_escape_segments, 2);
 }
 
 }  // namespace

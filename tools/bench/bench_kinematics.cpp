@@ -1,4 +1,4 @@
-// Kinematics, feature and collision-distance benchmarks.
+// Kinematics, feature and collision-distance benchmarks, and the planner's way out of its margin.
 //   build/tools/bench/phri_bench_kinematics --benchmark_repetitions=10 --benchmark_report_aggregates_only
 #include <benchmark/benchmark.h>
 
@@ -7,6 +7,8 @@
 #include <random>
 
 #include <phri/planning/capsule_distance.hpp>
+#include <phri/planning/planner.hpp>
+#include <phri/planning/start_escape.hpp>
 #include <phri/robot/forward_kinematics.hpp>
 #include <phri/task/task_file.hpp>
 
@@ -124,6 +126,35 @@ void BM_CapsuleCylinderFcl(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_CapsuleCylinderFcl)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+
+/// The way out of the safety margin (start_escape.hpp) from 64 seeded starts of the study's scene
+/// inside the margin by up to start_escape_depth, at a waypoint spacing of range(0) ms.
+void BM_StartEscape(benchmark::State& state) {
+  static const phri::Task task = phri::loadTask(PHRI_SOURCE_DIR "/deploy/tasks/study.yaml");
+  phri::Planner planner(task);
+  phri::CollisionChecker& checker = planner.checker();
+  const phri::PlannerOptions& o = planner.options();
+  std::mt19937 rng(11);
+  std::normal_distribution<double> wiggle(0.0, 1.0);
+  std::vector<Eigen::VectorXd> starts;
+  while (starts.size() < 64) {
+    Eigen::VectorXd q = task.start;
+    for (int j = 0; j < q.size(); ++j) q[j] = task.robot->movableJoint(j).limits.clamp(q[j] + wiggle(rng));
+    const phri::Clearance c = checker.clearance(q);
+    if (c.self >= o.self_margin && c.scene < o.margin && c.scene > o.margin - o.start_escape_depth) starts.push_back(q);
+  }
+  phri::EscapeLimits limits;
+  limits.max_depth = o.start_escape_depth;
+  limits.max_segments = o.start_escape_segments;
+  limits.max_step = phri::TrajectoryProblem::maxStep(*task.robot, state.range(0) * 1e-3);
+  size_t i = 0, refused = 0;
+  std::string why;
+  for (auto _ : state) {
+    refused += !phri::escapeFromMargin(checker, starts[i++ & 63], o.margin, o.self_margin, o.margin_buffer, limits, why);
+  }
+  state.counters["refused"] = static_cast<double>(refused);
+}
+BENCHMARK(BM_StartEscape)->Arg(500)->Arg(100)->Unit(benchmark::kMillisecond)->Iterations(64);
 
 }  // namespace
 
