@@ -2,6 +2,7 @@
 // the table, the mount and the laptop lying on the table.
 #include <gtest/gtest.h>
 
+#include <optional>
 #include <random>
 #include <string>
 
@@ -73,105 +74,110 @@ void expectAWayOut(CollisionChecker& checker, const PlannerOptions& o, const Esc
   EXPECT_GE(end.self, o.self_margin + o.margin_buffer);
 }
 
+/// The study's task and its planner, with the way out at that planner's margins.
+class StartEscapeTest : public ::testing::Test {
+ protected:
+  StartEscapeTest()
+      : task_(loadTask(test::sourcePath("deploy/tasks/study.yaml"))), planner_(task_), checker_(planner_.checker()),
+        o_(planner_.options()) {}
+
+  std::optional<StartEscape> escape(const Eigen::VectorXd& start, const EscapeLimits& limits, std::string& why) {
+    return escapeFromMargin(checker_, start, o_.margin, o_.self_margin, o_.margin_buffer, limits, why);
+  }
+  std::vector<Eigen::VectorXd> starts(int count, bool laptop_and_another) {
+    return startsInsideTheMargin(task_, checker_, o_, count, laptop_and_another);
+  }
+  EscapeLimits limits(double spacing, int segments) const { return limitsAt(task_, o_, spacing, segments); }
+
+  const Task task_;
+  Planner planner_;
+  CollisionChecker& checker_;
+  const PlannerOptions& o_;
+};
+
 // A soak's simulator resumed with link 7 in the laptop, which lies on the table, and the way out
 // then was Gauss–Newton steps clamped per joint: pushed out of the laptop into the table, or held
 // at the box's edge, it found none, and the arm held for the rest of the run. Of these 90 starts
 // (link 7 in the laptop and another pair inside the margin) that way refused 3.
-TEST(StartEscape, LeavesTheMarginFromLinkSevenInTheLaptopOnTheTable) {
-  const Task task = loadTask(test::sourcePath("deploy/tasks/study.yaml"));
-  Planner planner(task);
-  CollisionChecker& checker = planner.checker();
-  const PlannerOptions& o = planner.options();
-  const std::vector<Eigen::VectorXd> starts = startsInsideTheMargin(task, checker, o, 90, true);
-  ASSERT_EQ(starts.size(), 90u);
-  const EscapeLimits limits = limitsAt(task, o, task.waypoint_spacing, 1);
-  for (const Eigen::VectorXd& start : starts) {
+TEST_F(StartEscapeTest, LeavesTheMarginFromLinkSevenInTheLaptopOnTheTable) {
+  const std::vector<Eigen::VectorXd> laptop = starts(90, true);
+  ASSERT_EQ(laptop.size(), 90u);
+  const EscapeLimits one = limits(task_.waypoint_spacing, 1);
+  for (const Eigen::VectorXd& start : laptop) {
     std::string why;
-    const auto escape = escapeFromMargin(checker, start, o.margin, o.self_margin, o.margin_buffer, limits, why);
-    ASSERT_TRUE(escape) << checker.clearance(start).scene << ": " << why;
-    expectAWayOut(checker, o, limits, start, *escape);
+    const auto way_out = escape(start, one, why);
+    ASSERT_TRUE(way_out) << checker_.clearance(start).scene << ": " << why;
+    expectAWayOut(checker_, o_, one, start, *way_out);
   }
 }
 
 // At a tenth of a second per segment a deep start needs several; each keeps its own start's
 // clearance, so the way out never comes closer to anything than the arm began.
-TEST(StartEscape, ADeepStartAtAShortSpacingLeavesOverSeveralSegments) {
-  const Task task = loadTask(test::sourcePath("deploy/tasks/study.yaml"));
-  Planner planner(task);
-  CollisionChecker& checker = planner.checker();
-  const PlannerOptions& o = planner.options();
-  const std::vector<Eigen::VectorXd> starts = startsInsideTheMargin(task, checker, o, 200, false);
-  ASSERT_EQ(starts.size(), 200u);
-  const EscapeLimits one = limitsAt(task, o, 0.1, 1), several = limitsAt(task, o, 0.1, o.start_escape_segments);
+TEST_F(StartEscapeTest, ADeepStartAtAShortSpacingLeavesOverSeveralSegments) {
+  const std::vector<Eigen::VectorXd> inside = starts(200, false);
+  ASSERT_EQ(inside.size(), 200u);
+  const EscapeLimits one = limits(0.1, 1), several = limits(0.1, o_.start_escape_segments);
   int needed_several = 0;
-  for (const Eigen::VectorXd& start : starts) {
+  for (const Eigen::VectorXd& start : inside) {
     std::string why;
-    const auto escape = escapeFromMargin(checker, start, o.margin, o.self_margin, o.margin_buffer, several, why);
-    ASSERT_TRUE(escape) << checker.clearance(start).scene << ": " << why;
-    expectAWayOut(checker, o, several, start, *escape);
-    if (escape->segments.size() == 1) continue;
+    const auto way_out = escape(start, several, why);
+    ASSERT_TRUE(way_out) << checker_.clearance(start).scene << ": " << why;
+    expectAWayOut(checker_, o_, several, start, *way_out);
+    if (way_out->segments.size() == 1) continue;
     ++needed_several;
     std::string refused;
-    EXPECT_FALSE(escapeFromMargin(checker, start, o.margin, o.self_margin, o.margin_buffer, one, refused));
+    EXPECT_FALSE(escape(start, one, refused));
     EXPECT_NE(refused.find("no motion within 1 segment leaves it"), std::string::npos) << refused;
   }
   EXPECT_GE(needed_several, 20);
 }
 
 // Neither depth nor a lack of progress is hidden: too deep is refused before any motion is tried.
-TEST(StartEscape, AStartDeeperThanTheEscapeDepthIsRefusedWithWhy) {
-  const Task task = loadTask(test::defaultTask());
-  Planner planner(task);
-  const PlannerOptions& o = planner.options();
+TEST_F(StartEscapeTest, AStartDeeperThanTheEscapeDepthIsRefusedWithWhy) {
   std::string why;
-  EXPECT_FALSE(escapeFromMargin(planner.checker(), test::kInTable, o.margin, o.self_margin, o.margin_buffer,
-                                limitsAt(task, o, 0.5, 4), why));
+  EXPECT_FALSE(escape(test::kInTable, limits(0.5, 4), why));
   EXPECT_NE(why.find("deeper than 0.050 m below the margin"), std::string::npos) << why;
 }
 
 // The planner fixes the way out as the plan's first waypoints; the rest keeps the margin and
 // reaches the goal, and the plan says in how many segments it leaves.
-TEST(StartEscape, APlanFromADeepStartLeavesOverSeveralSegmentsThenKeepsTheMargin) {
-  const Task task = loadTask(test::sourcePath("deploy/tasks/study.yaml"));
-  Planner planner(task);
-  CollisionChecker& checker = planner.checker();
-  const PlannerOptions& o = planner.options();
-  const EscapeLimits several = limitsAt(task, o, 0.1, o.start_escape_segments);
+TEST_F(StartEscapeTest, APlanFromADeepStartLeavesOverSeveralSegmentsThenKeepsTheMargin) {
+  const EscapeLimits several = limits(0.1, o_.start_escape_segments);
   Eigen::VectorXd start;
   int k = 0;
-  for (const Eigen::VectorXd& q : startsInsideTheMargin(task, checker, o, 200, false)) {
+  for (const Eigen::VectorXd& q : starts(200, false)) {
     std::string why;
-    const auto escape = escapeFromMargin(checker, q, o.margin, o.self_margin, o.margin_buffer, several, why);
-    if (escape && escape->segments.size() >= 2) {
+    const auto way_out = escape(q, several, why);
+    if (way_out && way_out->segments.size() >= 2) {
       start = q;
-      k = static_cast<int>(escape->segments.size());
+      k = static_cast<int>(way_out->segments.size());
       break;
     }
   }
   ASSERT_GE(k, 2);
-  PlanRequest request = planner.defaultRequest();
+  PlanRequest request = planner_.defaultRequest();
   request.start = start;
   request.spacing = 0.1;
   request.duration = 12.0;  // time to reach the goal at the velocity limits from any of these starts
-  const PlanResult result = planner.plan(request);
+  const PlanResult result = planner_.plan(request);
   ASSERT_TRUE(result.usable) << statusName(result.status) << ": " << result.message;
   ASSERT_TRUE(result.left_margin);
   EXPECT_NE(result.left_margin->find("the first " + std::to_string(k) + " segments leave the margin"), std::string::npos)
       << *result.left_margin;
   const Eigen::MatrixXd& w = result.trajectory.waypoints;
-  EXPECT_GE(checker.clearance(w.row(k).transpose()).scene, o.margin + o.margin_buffer);
+  EXPECT_GE(checker_.clearance(w.row(k).transpose()).scene, o_.margin + o_.margin_buffer);
   for (int t = k; t + 1 < w.rows(); ++t) {
     for (int s = 0; s <= 10; ++s) {
-      EXPECT_GE(checker.clearance(((1 - s / 10.0) * w.row(t) + s / 10.0 * w.row(t + 1)).transpose()).scene, o.margin)
+      EXPECT_GE(checker_.clearance(((1 - s / 10.0) * w.row(t) + s / 10.0 * w.row(t + 1)).transpose()).scene, o_.margin)
           << "segment " << t;
     }
   }
   ASSERT_TRUE(request.goal.joints);
   EXPECT_LT((w.row(w.rows() - 1).transpose() - *request.goal.joints).lpNorm<Eigen::Infinity>(), 1e-6);
 
-  PlannerOptions one_segment = o;
+  PlannerOptions one_segment = o_;
   one_segment.start_escape_segments = 1;
-  Planner strict(task, one_segment);
+  Planner strict(task_, one_segment);
   const PlanResult refused = strict.plan(request);
   EXPECT_EQ(refused.status, PlanStatus::kStartInCollision) << refused.message;
   EXPECT_NE(refused.message.find("no way out: no motion within 1 segment leaves it"), std::string::npos)
