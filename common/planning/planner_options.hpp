@@ -29,8 +29,9 @@ struct PlannerOptions {
   double margin_buffer = 0.005;   ///< the optimiser aims for margin + buffer, so fine post-checks pass
   /// A start inside the margin by up to this much (m below it) gets a plan whose first
   /// segments leave the margin, each never closer than its start (start_escape.hpp); deeper
-  /// starts, and every start inside it with 0, are refused (PlanStatus::kStartInCollision).
-  double start_escape_depth = 0.05;
+  /// starts, starts with a capsule's axis inside an obstacle, and every start inside it with 0,
+  /// are refused (PlanStatus::kStartInCollision).
+  double start_escape_depth = 0.1;
   /// Segments the way out may take (at most the plan's waypoints less two).
   int start_escape_segments = 4;
   double check_distance = 0.08;   ///< pairs farther apart are not linearised, m (TrajOpt's d_check)

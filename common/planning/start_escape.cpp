@@ -105,10 +105,22 @@ std::optional<StartEscape> escapeFromMargin(CollisionChecker& checker, const Eig
     why = fmt::format("deeper than {:.3f} m below the margin", limits.max_depth);
     return std::nullopt;
   }
+  // A capsule whose axis is outside an obstacle has one way out: away from the obstacle's
+  // nearest point to the axis. Once the axis is inside, the nearest face may be the far one
+  // (under the table), so that start is refused rather than guessed.
+  std::vector<Contact> contacts;
+  checker.contacts(start, contacts, false);
+  for (const Contact& c : contacts) {
+    const CollisionPair& pair = checker.pairs()[c.pair];
+    if (!pair.self() && c.distance <= -checker.shapes()[pair.shape].radius) {
+      why = fmt::format("{} is {:.3f} m inside, past the capsule's axis, where which way is out is unknown",
+                        checker.describe(c.pair), -c.distance);
+      return std::nullopt;
+    }
+  }
   const double scene_target = scene_margin + buffer, self_target = self_margin + buffer;
   EscapeMerit merit(checker, scene_target + 1e-3, self_target + 1e-3);
   IpoptSolver solver;
-  std::vector<Contact> contacts;
   StartEscape escape;
   Eigen::VectorXd q = start;
   double shortfall = merit.at(q, contacts, false);

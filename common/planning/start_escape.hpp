@@ -29,7 +29,7 @@ struct StartEscape {
 };
 
 struct EscapeLimits {
-  double max_depth = 0.05;    ///< m below a margin; deeper starts are refused
+  double max_depth = 0.1;     ///< m below a margin; deeper starts are refused
   int max_segments = 1;       ///< segments the way out may take
   Eigen::VectorXd max_step;   ///< per joint and segment: one segment at the velocity limits
 };
@@ -38,7 +38,8 @@ struct EscapeLimits {
 /// margin (margin + buffer the target): each the least-norm joint change that brings them
 /// there, within the joint limits and `max_step` of the segment's start. Conservative
 /// advancement then checks the segment at its start's own clearance. Empty, with `why`, when
-/// the start is deeper than `max_depth` below its margin, when a segment gains less than 1 mm
+/// the start is deeper than `max_depth` below its margin, when a robot capsule's axis is inside
+/// an obstacle (which way is out is unknown there), when a segment gains less than 1 mm
 /// (the pairs' gradients hold each other), when `max_segments` do not leave the margin, or when
 /// a segment comes closer than its start.
 std::optional<StartEscape> escapeFromMargin(CollisionChecker& checker, const Eigen::VectorXd& start, double scene_margin,

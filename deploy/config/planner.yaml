@@ -10,8 +10,8 @@ task: ../tasks/default.yaml     # robot, scene, features, goal; its `planner:` s
 # replan_budget_ms: 1.0 (a replan sends its first checked, cheaper plan after this, then the
 # converged one if better; 0: converged only); substep_row_window (m, collision rows per
 # sub-step); spacing_invariant_cost: true (the same problem at any number of waypoints);
-# start_escape_depth: 0.05 (m: a start inside the safety margin by up to this gets a plan whose
-# first segments leave it; 0: such starts are refused); start_escape_segments: 4 (segments that
+# start_escape_depth: 0.1 (m: a start inside the safety margin by up to this, with no capsule's
+# axis inside an obstacle, gets a plan whose first segments leave it; 0: such starts are refused); start_escape_segments: 4 (segments that
 # way out may take); missed_pair_shrink: 1 (pairs a rejected step met beyond check_distance join the model and the
 # trust box is tried again; 0: the box shrinks by trust_shrink alone).
 initial_theta: {efficiency: 1.0}  # weights before any THETA (features not named: 0)

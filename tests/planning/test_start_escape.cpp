@@ -6,6 +6,7 @@
 #include <random>
 #include <string>
 
+#include <phri/features/trajectory_kinematics.hpp>
 #include <phri/planning/planner.hpp>
 #include <phri/planning/start_escape.hpp>
 #include <phri/task/task_file.hpp>
@@ -15,7 +16,7 @@ namespace phri {
 namespace {
 
 /// Seeded starts near the study's start (Gaussian, 1 rad per joint) whose scene clearance is
-/// inside the margin by at most start_escape_depth, and whose self clearance keeps its margin.
+/// inside the margin by less than 5 cm, and whose self clearance keeps its margin.
 std::vector<Eigen::VectorXd> startsInsideTheMargin(const Task& task, CollisionChecker& checker, const PlannerOptions& o,
                                                    int count, bool laptop_and_another) {
   std::mt19937 rng(11);
@@ -26,7 +27,7 @@ std::vector<Eigen::VectorXd> startsInsideTheMargin(const Task& task, CollisionCh
     Eigen::VectorXd q = task.start;
     for (int j = 0; j < q.size(); ++j) q[j] = task.robot->movableJoint(j).limits.clamp(q[j] + wiggle(rng));
     const Clearance c = checker.clearance(q);
-    if (c.self < o.self_margin || c.scene >= o.margin || c.scene <= o.margin - o.start_escape_depth) continue;
+    if (c.self < o.self_margin || c.scene >= o.margin || c.scene <= o.margin - 0.05) continue;
     if (laptop_and_another) {
       checker.contacts(q, contacts, false);
       int inside = 0;
@@ -132,11 +133,43 @@ TEST_F(StartEscapeTest, ADeepStartAtAShortSpacingLeavesOverSeveralSegments) {
   EXPECT_GE(needed_several, 20);
 }
 
-// Neither depth nor a lack of progress is hidden: too deep is refused before any motion is tried.
-TEST_F(StartEscapeTest, AStartDeeperThanTheEscapeDepthIsRefusedWithWhy) {
+// A second 200-task soak held at task 150: a person had pushed the hand down while the plan ran
+// 2.5 cm above the table (θ̂_table at its bound), the simulator was killed and resumed with link
+// 7 3.2 cm inside the table, 5.2 cm below the margin, which start_escape_depth (5 cm then)
+// refused. The capsule's axis was 8 mm above the table, so the way out is plain: up.
+TEST_F(StartEscapeTest, LinkSevenThreeCentimetresInsideTheTableWithItsAxisAboveLeavesUpward) {
+  const Eigen::VectorXd held = test::vec({2.613650, 1.474699, 3.081785, 1.936266, 3.894671, 4.354405, 4.677318});
+  const Clearance at = checker_.clearance(held);
+  ASSERT_LT(at.scene, -0.03);
+  ASSERT_NE(checker_.describe(at.scene_pair).find("link_7 / table"), std::string::npos);
+  std::string why;
+  const EscapeLimits one = limits(task_.waypoint_spacing, 1);
+  const auto way_out = escape(held, one, why);
+  ASSERT_TRUE(way_out) << why;
+  expectAWayOut(checker_, o_, one, held, *way_out);
+  TrajectoryKinematics kinematics(*task_.robot, task_.frame);
+  EXPECT_GT(kinematics.at(way_out->segments.back().to, false).position.z(), kinematics.at(held, false).position.z() + 0.03);
+}
+
+// Neither depth nor an unknown way out is guessed at: a start deeper than start_escape_depth,
+// or one with a capsule's axis inside an obstacle, is refused before any motion is tried.
+TEST_F(StartEscapeTest, TooDeepOrAnAxisInsideAnObstacleIsRefusedWithWhy) {
   std::string why;
   EXPECT_FALSE(escape(test::kInTable, limits(0.5, 4), why));
-  EXPECT_NE(why.find("deeper than 0.050 m below the margin"), std::string::npos) << why;
+  EXPECT_NE(why.find("deeper than 0.100 m below the margin"), std::string::npos) << why;
+  // Down the joint-space line from a clear posture into the table, to 5.5 cm inside it: link
+  // 7's capsule (4 cm) has its axis in the table, though the start is within the depth.
+  const Eigen::VectorXd clear = test::kLowA;
+  ASSERT_GT(checker_.clearance(clear).scene, o_.margin);
+  double lo = 0.0, hi = 1.0;
+  for (int k = 0; k < 40; ++k) {
+    const double s = 0.5 * (lo + hi);
+    (checker_.clearance((1 - s) * clear + s * test::kInTable).scene > -0.055 ? lo : hi) = s;
+  }
+  const Eigen::VectorXd axis_inside = (1 - lo) * clear + lo * test::kInTable;
+  ASSERT_GT(checker_.clearance(axis_inside).scene, o_.margin - o_.start_escape_depth);
+  EXPECT_FALSE(escape(axis_inside, limits(0.5, 4), why));
+  EXPECT_NE(why.find("past the capsule's axis, where which way is out is unknown"), std::string::npos) << why;
 }
 
 // The planner fixes the way out as the plan's first waypoints; the rest keeps the margin and
