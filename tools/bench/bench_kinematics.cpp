@@ -128,7 +128,8 @@ void BM_CapsuleCylinderFcl(benchmark::State& state) {
 BENCHMARK(BM_CapsuleCylinderFcl)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 /// The way out of the safety margin (start_escape.hpp) from 64 seeded starts of the study's scene
-/// inside the margin by up to start_escape_depth, at a waypoint spacing of range(0) ms.
+/// inside the margin by less than 5 cm (tests/planning/test_start_escape.cpp's kind), at a
+/// waypoint spacing of range(0) ms.
 void BM_StartEscape(benchmark::State& state) {
   static const phri::Task task = phri::loadTask(PHRI_SOURCE_DIR "/deploy/tasks/study.yaml");
   phri::Planner planner(task);
@@ -141,7 +142,7 @@ void BM_StartEscape(benchmark::State& state) {
     Eigen::VectorXd q = task.start;
     for (int j = 0; j < q.size(); ++j) q[j] = task.robot->movableJoint(j).limits.clamp(q[j] + wiggle(rng));
     const phri::Clearance c = checker.clearance(q);
-    if (c.self >= o.self_margin && c.scene < o.margin && c.scene > o.margin - o.start_escape_depth) starts.push_back(q);
+    if (c.self >= o.self_margin && c.scene < o.margin && c.scene > o.margin - 0.05) starts.push_back(q);
   }
   phri::EscapeLimits limits;
   limits.max_depth = o.start_escape_depth;
