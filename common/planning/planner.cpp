@@ -216,8 +216,8 @@ PostCheck Planner::postCheck(const Eigen::MatrixXd& w, const PlanRequest& r, con
   check.scene_clearance = options_.margin + options_.postcheck_length;
   check.self_clearance = options_.self_margin + options_.postcheck_length;
   for (int t = 0; t + 1 < w.rows(); ++t) {
-    // Waypoint t was checked as the end of segment t − 1. A way out of the margin keeps the
-    // start's own clearance on its segment.
+    // Waypoint t was checked as the end of segment t − 1. Each segment of a way out of the
+    // margin keeps its own start's clearance.
     CollisionChecker::MotionCheckOptions segment = motion;
     if (escape && t < static_cast<int>(escape->segments.size())) {
       segment.scene_margin = escape->segments[t].scene_margin;

@@ -105,7 +105,8 @@ class Planner {
   /// Independent check: finite, start and goal, joint and velocity limits, and collision-free
   /// with the margins along every segment by conservative advancement (a sub-step is never
   /// longer than the clearance left allows, at most postcheck_length of robot motion).
-  /// With `escape`, waypoint 1 must be its `to`, and segment 0 keeps its margins instead.
+  /// With `escape`, waypoints 1…k must be its segments' ends, and those segments keep their
+  /// margins instead.
   PostCheck postCheck(const Eigen::MatrixXd& waypoints, const PlanRequest& request,
                       const StartEscape* escape = nullptr);
 
