@@ -105,11 +105,13 @@ std::optional<StartEscape> escapeFromMargin(CollisionChecker& checker, const Eig
     why = fmt::format("deeper than {:.3f} m below the margin", limits.max_depth);
     return std::nullopt;
   }
+  const double scene_target = scene_margin + buffer, self_target = self_margin + buffer;
+  EscapeMerit merit(checker, scene_target + 1e-3, self_target + 1e-3);
+  std::vector<Contact> contacts;
+  double shortfall = merit.at(start, contacts, false);
   // A capsule whose axis is outside an obstacle has one way out: away from the obstacle's
   // nearest point to the axis. Once the axis is inside, the nearest face may be the far one
   // (under the table), so that start is refused rather than guessed.
-  std::vector<Contact> contacts;
-  checker.contacts(start, contacts, false);
   for (const Contact& c : contacts) {
     const CollisionPair& pair = checker.pairs()[c.pair];
     if (!pair.self() && c.distance <= -checker.shapes()[pair.shape].radius) {
@@ -118,12 +120,9 @@ std::optional<StartEscape> escapeFromMargin(CollisionChecker& checker, const Eig
       return std::nullopt;
     }
   }
-  const double scene_target = scene_margin + buffer, self_target = self_margin + buffer;
-  EscapeMerit merit(checker, scene_target + 1e-3, self_target + 1e-3);
   IpoptSolver solver;
   StartEscape escape;
   Eigen::VectorXd q = start;
-  double shortfall = merit.at(q, contacts, false);
   while (at.scene < scene_target || at.self < self_target) {
     if (static_cast<int>(escape.segments.size()) == limits.max_segments) {
       why = fmt::format("no motion within {} segment{} leaves it ({:.4f} m short)", limits.max_segments,

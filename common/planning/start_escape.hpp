@@ -34,10 +34,10 @@ struct EscapeLimits {
   Eigen::VectorXd max_step;   ///< per joint and segment: one segment at the velocity limits
 };
 
-/// Per segment, damped Gauss–Newton steps on the signed distances of the pairs inside their
-/// margin (margin + buffer the target): each the least-norm joint change that brings them
-/// there, within the joint limits and `max_step` of the segment's start. Conservative
-/// advancement then checks the segment at its start's own clearance. Empty, with `why`, when
+/// Per segment, trust-region ℓ1 QP steps (Ipopt) on the linearised signed distances of every
+/// measured pair: the shortfall below margin + buffer falls, no pair goes below the segment
+/// start's clearance, within the joint limits and `max_step` of the segment's start.
+/// Conservative advancement then checks the segment at its start's own clearance. Empty, with `why`, when
 /// the start is deeper than `max_depth` below its margin, when a robot capsule's axis is inside
 /// an obstacle (which way is out is unknown there), when a segment gains less than 1 mm
 /// (the pairs' gradients hold each other), when `max_segments` do not leave the margin, or when

@@ -14,14 +14,9 @@ make_workdir
 url="udpm://239.255.76.67:7802?ttl=0"
 task=$source/deploy/tasks/study.yaml
 in_laptop="[3.293259, 1.191358, 4.105909, 2.867366, 4.024301, 5.149000, 2.588704]"
-study_sets "$work" "$task" table_relevant table
-sets=()
-for s in "${study_sets[@]}"; do  # the same graph, with the arm starting in the laptop
-  [[ $s == phri-arm-sim:initial_q=* ]] && s="phri-arm-sim:initial_q=$in_laptop"
-  sets+=("$s")
-done
+study_sets "$work" "$task" table_relevant table "$in_laptop"
 timeout 60 lcm-logger -f -q --lcm-url="$url" "$work/run.lcmlog" >/dev/null 2>&1 &
-timeout 60 "$build/tools/launch/phri-launch" --stack "$source/deploy/config/stack_sim.yaml" --lcm-url "$url" "${sets[@]}" \
+timeout 60 "$build/tools/launch/phri-launch" --stack "$source/deploy/config/stack_sim.yaml" --lcm-url "$url" "${study_sets[@]}" \
   --run-for 45 >/dev/null 2>"$work/all.log" &
 launcher=$!
 fail() { echo "FAIL: $*"; cat "$work/all.log"; exit 1; }
