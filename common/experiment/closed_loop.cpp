@@ -40,7 +40,10 @@ ClosedLoop::ClosedLoop(const ExperimentSetup& setup, ClosedLoopConfig config)
                                            setup_.inference.estimator),
                              setup_.remembered_plans);
   }
-  if (config_.suggest) estimators_.front().estimator().setCandidates(task.featureSet());
+  // As services/beta_estimator/main.cpp: candidates for the monitor and for the rival evidence.
+  if (config_.suggest || setup_.inference.relevance.usesRivals()) {
+    estimators_.front().estimator().setCandidates(task.featureSet());
+  }
   LearnerConfig learner = setup_.inference.learner;
   learner.method = config_.method;
   if (config_.relevance_mode) learner.relevance.mode = *config_.relevance_mode;

@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <map>
 #include <numeric>
+#include <set>
 #include <tuple>
 
 #include <phri/inference/relevance_filter.hpp>
+#include <phri/util/log_odds.hpp>
 
 namespace phri {
 namespace {
@@ -60,11 +62,18 @@ std::vector<ScoredFeature> scoreRecordedPushes(const RecordedPushFile& data, con
     if (it == estimators.end()) {
       it = estimators.emplace(push.known, BetaEstimator(all.subset(push.known), deformation, config.relevance,
                                                         config.estimator)).first;
+      if (config.relevance.usesRivals()) it->second.setCandidates(all);
     }
     BetaEstimator& estimator = it->second;
     const Trajectory plan = recordedPlan(push, task);
     const PushEstimate estimate = estimator.estimateWithWindow(plan, push.window_start, push.u_h);
     const int k = static_cast<int>(estimate.features.size());
+    std::map<std::string, double> efficiencies;
+    for (const auto* list : {&estimate.features, &estimate.candidates}) {
+      for (const FeatureEstimate& f : *list) {
+        if (const auto rho = pushEfficiency(f, estimate.u_h_norm2)) efficiencies[f.name] = *rho;
+      }
+    }
     for (const FeatureEstimate& f : estimate.features) {
       ScoredFeature row;
       row.push = push.index;
@@ -88,6 +97,7 @@ std::vector<ScoredFeature> scoreRecordedPushes(const RecordedPushFile& data, con
       row.authors_weight = w == push.authors_weight.end() ? 0.0 : w->second;
       row.p_relevant = f.p_relevant;
       row.log_likelihood_ratio = f.log_likelihood_ratio;
+      row.push_efficiencies = efficiencies;
       rows.push_back(row);
     }
   }
@@ -113,6 +123,19 @@ std::vector<ScoredFeature> rescoreHeldOut(const std::vector<ScoredFeature>& rows
     model.prior_relevant = config.relevance.prior_relevant;
     model.monotone_in_beta = config.relevance.monotone_in_beta;
     model.fallback = config.relevance.fallback;
+    model.rival_outlier_share = config.relevance.rival_outlier_share;
+    // Rows scored with rival evidence carry every feature's ρ: refit the chance and the rivals
+    // on the others too (a feature too sparse for either takes no rival evidence).
+    std::vector<EfficiencySample> others;
+    std::set<int> seen;
+    for (const ScoredFeature& row : rows) {
+      if (row.participant == participant || !seen.insert(row.push).second) continue;
+      for (const auto& [feature, rho] : row.push_efficiencies) others.push_back({row.push, feature, row.corrected, rho});
+    }
+    if (config.relevance.usesRivals() && !others.empty()) {
+      model.chance_efficiency.rates = fitChanceEfficiency(others, fit.source, 20, true);
+      model.rivals = fitRivalStrength(others, model, fit.source);
+    }
   }
   std::vector<ScoredFeature> out = rows;
   for (ScoredFeature& row : out) {
@@ -120,7 +143,8 @@ std::vector<ScoredFeature> rescoreHeldOut(const std::vector<ScoredFeature>& rows
     const RelevanceModel& model = models.at(row.participant);
     const double beta = row.beta(variant);
     row.log_likelihood_ratio = model.logLikelihoodRatio(row.feature, beta, row.known_count);
-    row.p_relevant = model.probabilityRelevant(row.feature, beta, row.known_count);
+    row.log_likelihood_ratio += model.rivalEvidence(row.feature, row.push_efficiencies);
+    row.p_relevant = logistic(row.log_likelihood_ratio + logit(model.prior_relevant));
   }
   applySequentialRelevance(out, config.learner.relevance);
   return out;

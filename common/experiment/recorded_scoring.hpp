@@ -3,6 +3,7 @@
 /// Re-scores recorded human pushes with phri's production β-estimator, one row per push and
 /// known feature, beside the authors' own logged values.
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -39,6 +40,9 @@ struct ScoredFeature {
   /// A push whose u* did not converge leaves it where the earlier pushes put it.
   double p_relevant_sequential = 0.0;
   int run_position = 0;          ///< this push's place among its run's scored pushes, 0 = first
+  /// The push's ρ for every feature of the task with a converged u*, known or not, when the
+  /// relevance model weighs rivals (RelevanceModel::rivals); empty otherwise.
+  std::map<std::string, double> push_efficiencies;
   CorrectionStatus status = CorrectionStatus::kNotConverged;
   /// ‖u*‖² the authors' β̂ implies: β = K x / (2(‖u_H‖² − x)) ⇒ x = 2β‖u_H‖² / (K + 2β).
   double authorsImpliedUStarNorm2() const { return 2 * authors_beta * u_h_norm2 / (known_count + 2 * authors_beta); }
@@ -54,7 +58,9 @@ std::vector<ScoredFeature> scoreRecordedPushes(const RecordedPushFile& data, con
 /// sequential posterior recomputed from a relevance model fitted on the other participants'
 /// converged rows (leave-one-participant-out, fitRelevance with `fit`; the β̂ variant is the
 /// estimator's): what the model gives a person it has not seen. The config's prior, default
-/// fit and monotone hold are kept. Throws InputError when the others' rows cannot be fitted.
+/// fit and monotone hold are kept. When the config's model weighs rivals, the chance
+/// efficiencies and rival fits are fitted on the other participants' pushes too. Throws
+/// InputError when the others' rows cannot be fitted.
 std::vector<ScoredFeature> rescoreHeldOut(const std::vector<ScoredFeature>& rows, const InferenceConfig& config,
                                           RelevanceFitOptions fit = {});
 

@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 #include <phri/inference/windowed_feature.hpp>
 #include <phri/util/error.hpp>
+#include <phri/util/log_odds.hpp>
 
 namespace phri {
 std::unique_ptr<OptimalCorrectionSolver> makeCorrectionSolver(const std::string& name, const std::string& where) {
@@ -73,6 +75,20 @@ void BetaEstimator::setCandidates(const FeatureSet& candidates) {
   candidate_names_ = candidates_->names();
 }
 
+void BetaEstimator::addRivalEvidence(PushEstimate& estimate) const {
+  std::map<std::string, double> efficiencies;  // every feature the solves say something of, known or candidate
+  for (const auto* list : {&estimate.features, &estimate.candidates}) {
+    for (const FeatureEstimate& f : *list) {
+      if (const auto rho = pushEfficiency(f, estimate.u_h_norm2)) efficiencies[f.name] = *rho;
+    }
+  }
+  for (FeatureEstimate& f : estimate.features) {
+    if (!f.usable()) continue;
+    f.log_likelihood_ratio += relevance_.rivalEvidence(f.name, efficiencies);
+    f.p_relevant = logistic(f.log_likelihood_ratio + logit(relevance_.prior_relevant));
+  }
+}
+
 PushEstimate BetaEstimator::estimateAt(const Trajectory& plan, std::optional<int> window_start,
                                        const Eigen::VectorXd& u_h) {
   PHRI_EXPECT(u_h.size() == plan.dof(), "u_H has one torque per joint of the plan");
@@ -99,6 +115,7 @@ PushEstimate BetaEstimator::estimateAt(const Trajectory& plan, std::optional<int
     estimate.candidates.push_back(
         correctionFor(*candidates_, i, candidate_names_[static_cast<size_t>(i)], plan, estimate.window_start, u_h));
   }
+  if (relevance_.usesRivals()) addRivalEvidence(estimate);
   return estimate;
 }
 

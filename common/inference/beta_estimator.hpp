@@ -61,6 +61,10 @@ class BetaEstimator {
   /// Candidate features (FeatureSet of the task; non-learnable and known ones are left out):
   /// every estimate also carries their u*_H (PushEstimate::candidates), for the
   /// misspecification monitor. Empty by default.
+  /// With a relevance model that has rival fits (RelevanceModel::rivals), each known feature's
+  /// P(r | β̂) also weighs how well the other features explain the push, the candidates among
+  /// them: the rival fits were made over every learnable feature of the task, so set the task's
+  /// features here whenever the model uses rivals.
   void setCandidates(const FeatureSet& candidates);
   const std::vector<std::string>& candidateNames() const { return candidate_names_; }
 
@@ -71,6 +75,8 @@ class BetaEstimator {
 
  private:
   PushEstimate estimateAt(const Trajectory& plan, std::optional<int> window_start, const Eigen::VectorXd& u_h);
+  /// Adds each usable known feature's rival evidence to its log-likelihood ratio and P(r).
+  void addRivalEvidence(PushEstimate& estimate) const;
   /// ΔΦ and u*_H (eq. 5) of feature i of `set`; no β̂.
   FeatureEstimate correctionFor(FeatureSet& set, int i, const std::string& name, const Trajectory& plan,
                                 std::optional<int> window_start, const Eigen::VectorXd& u_h);

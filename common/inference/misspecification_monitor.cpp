@@ -30,20 +30,6 @@ std::map<std::string, double> means(const std::map<std::string, std::pair<double
 
 }  // namespace
 
-std::optional<double> pushEfficiency(const FeatureEstimate& f, double u_h_norm2) {
-  switch (f.status()) {
-    case CorrectionStatus::kConverged:
-      return std::clamp(f.u_star_norm2 / u_h_norm2, 0.0, 1.0);
-    case CorrectionStatus::kNoFeatureChange:
-    case CorrectionStatus::kUnreachable:
-      return 0.0;
-    case CorrectionStatus::kNotConverged:
-    case CorrectionStatus::kNoPush:
-      return std::nullopt;
-  }
-  return std::nullopt;
-}
-
 MisspecificationMonitor::MisspecificationMonitor(MisspecificationOptions options, ChanceEfficiency chance,
                                                  std::map<std::string, LearningGains> gains)
     : options_(options), chance_(std::move(chance)), gains_(std::move(gains)) {

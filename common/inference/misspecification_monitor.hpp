@@ -47,11 +47,6 @@
 
 namespace phri {
 
-/// ρ = ‖u*_f‖² / ‖u_H‖² of one feature's estimate of a push; nullopt when the solve says
-/// nothing (not converged, no push). A feature the push does not change (ΔΦ = 0) or cannot
-/// reach explains none of it: ρ = 0.
-std::optional<double> pushEfficiency(const FeatureEstimate& f, double u_h_norm2);
-
 struct MisspecificationOptions {
   bool enabled = true;
   /// Chosen on the pilot's real pushes and the simulated study (docs/misspecification.md).

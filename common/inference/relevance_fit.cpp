@@ -1,6 +1,8 @@
 #include <phri/inference/relevance_fit.hpp>
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <map>
 
 #include <phri/util/error.hpp>
@@ -93,6 +95,40 @@ std::map<std::string, double> fitChanceEfficiency(const std::vector<EfficiencySa
     throw InputError(source, "has no pushes: no chance efficiency to fit");
   }
   return chance;
+}
+
+std::map<std::string, RivalRelevance> fitRivalStrength(const std::vector<EfficiencySample>& samples,
+                                                       const RelevanceModel& model, const std::string& source,
+                                                       int min_samples) {
+  std::map<int, std::map<std::string, double>> efficiencies;  // by push
+  std::map<int, std::string> corrected;
+  for (const EfficiencySample& s : samples) {
+    if (!(s.rho >= 0.0 && s.rho <= 1.0)) {
+      throw InputError(source, "a push efficiency of '" + s.feature + "' is " + std::to_string(s.rho) + ", outside [0, 1]");
+    }
+    efficiencies[s.push][s.feature] = s.rho;
+    corrected[s.push] = s.corrected;
+  }
+  std::map<std::string, std::array<std::vector<double>, 2>> strengths;  // feature → [r = 0, r = 1]
+  for (const auto& [push, rho] : efficiencies) {
+    for (const auto& [feature, _] : rho) {
+      if (const auto s = model.rivalStrength(feature, rho)) strengths[feature][corrected[push] == feature].push_back(*s);
+    }
+  }
+  const auto fitNormal = [](const std::vector<double>& v) {
+    Normal d;
+    for (double x : v) d.mean += x / static_cast<double>(v.size());
+    double ss = 0.0;
+    for (double x : v) ss += (x - d.mean) * (x - d.mean);
+    d.sd = std::max(std::sqrt(ss / static_cast<double>(v.size())), Normal::kSmallestRivalSd);
+    return d;
+  };
+  std::map<std::string, RivalRelevance> fits;
+  for (const auto& [feature, by_r] : strengths) {
+    if (static_cast<int>(std::min(by_r[0].size(), by_r[1].size())) < min_samples) continue;
+    fits[feature] = {fitNormal(by_r[1]), fitNormal(by_r[0])};
+  }
+  return fits;
 }
 
 }  // namespace phri

@@ -58,4 +58,13 @@ struct EfficiencySample {
 std::map<std::string, double> fitChanceEfficiency(const std::vector<EfficiencySample>& samples, const std::string& source,
                                                   int min_samples = 20, bool skip_sparse = false);
 
+/// RelevanceModel::rivals: per feature f, maximum-likelihood normals of the rival strength
+/// (RelevanceModel::rivalStrength with `model`'s chance efficiencies) of the pushes about f
+/// (r = 1) and of every other push, accidents included (r = 0), each push's strength over the
+/// other features that `samples` holds for it. Only features with at least `min_samples` pushes
+/// of each r get a fit. Throws InputError naming `source` for a ρ outside [0, 1].
+std::map<std::string, RivalRelevance> fitRivalStrength(const std::vector<EfficiencySample>& samples,
+                                                       const RelevanceModel& model, const std::string& source,
+                                                       int min_samples = 20);
+
 }  // namespace phri

@@ -1,6 +1,7 @@
 #include <phri/inference/relevance_model.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cfloat>
 #include <cmath>
 #include <sstream>
@@ -27,6 +28,17 @@ FeatureRelevance readFeature(const YamlContext& node) {
     throw InputError(node.where, "needs 'relevant' and 'irrelevant' χ² entries");
   }
   return {readChiSquared(node.child("relevant")), readChiSquared(node.child("irrelevant"))};
+}
+
+Normal readNormal(const YamlContext& node) {
+  Normal d;
+  d.mean = readDouble(node, "mean");
+  d.sd = readDouble(node, "sd");
+  if (!std::isfinite(d.mean)) throw InputError(node.where + ": mean", "must be finite");
+  if (!(d.sd >= Normal::kSmallestRivalSd && std::isfinite(d.sd))) {
+    throw InputError(node.where + ": sd", "must be finite and at least " + std::to_string(Normal::kSmallestRivalSd));
+  }
+  return d;
 }
 
 void writeChiSquared(std::ostream& out, const char* key, const ChiSquared& d) {
@@ -89,6 +101,22 @@ RelevanceModel RelevanceModel::load(const std::string& path) {
       model.chance_efficiency.rates[name] = rate;
     }
   }
+  model.rival_outlier_share = readDouble(root, "rival_outlier_share", model.rival_outlier_share);
+  if (!(model.rival_outlier_share >= 0.0 && model.rival_outlier_share < 1.0)) {
+    throw InputError(path + ": rival_outlier_share", "must be in [0, 1)");
+  }
+  if (root.has("rival_strength")) {
+    const YamlContext rivals = root.child("rival_strength");
+    if (!rivals.node.IsMap()) throw InputError(rivals.where, "expected a mapping of feature names");
+    for (const auto& entry : rivals.node) {
+      const std::string name = entry.first.as<std::string>();
+      const YamlContext fit = rivals.child(name);
+      if (!fit.has("relevant") || !fit.has("irrelevant")) {
+        throw InputError(fit.where, "needs 'relevant' and 'irrelevant' normal entries");
+      }
+      model.rivals[name] = {readNormal(fit.child("relevant")), readNormal(fit.child("irrelevant"))};
+    }
+  }
   if (root.has("fitted_on")) {
     YAML::Emitter flow;
     flow << YAML::Flow << root.node["fitted_on"];
@@ -128,6 +156,16 @@ void RelevanceModel::save(const std::string& path, const std::string& comment) c
   }
   if (!chance_efficiency.rates.empty()) out << "chance_efficiency:\n";
   for (const auto& [name, rate] : chance_efficiency.rates) out << "  " << name << ": " << rate << "\n";
+  if (!rivals.empty()) {
+    out.precision(6);  // a chosen constant, not a fit
+    out << "rival_outlier_share: " << rival_outlier_share << "\n" << "rival_strength:\n";
+    out.precision(17);
+  }
+  for (const auto& [name, fit] : rivals) {
+    out << "  " << name << ":\n";
+    out << "    relevant: {mean: " << fit.relevant.mean << ", sd: " << fit.relevant.sd << "}\n";
+    out << "    irrelevant: {mean: " << fit.irrelevant.mean << ", sd: " << fit.irrelevant.sd << "}\n";
+  }
   if (!fitted_on.empty()) out << "fitted_on: " << fitted_on << "\n";
   writeFileAtomically(path, out.str());
 }
@@ -165,6 +203,76 @@ double RelevanceModel::logLikelihoodRatio(const std::string& feature, double bet
 
 double RelevanceModel::probabilityRelevant(const std::string& feature, double beta, int k) const {
   return logistic(logLikelihoodRatio(feature, beta, k) + logit(prior_relevant));
+}
+
+double Normal::logPdf(double x) const {
+  const double z = (x - mean) / sd;
+  return -0.5 * z * z - std::log(sd) - 0.5 * std::log(2.0 * M_PI);
+}
+
+std::optional<double> RelevanceModel::rivalStrength(const std::string& feature,
+                                                    const std::map<std::string, double>& efficiencies) const {
+  std::optional<double> strongest;
+  for (const auto& [name, rho] : efficiencies) {
+    if (name == feature) continue;
+    const double s = std::log(std::max(rho, kRivalFloor) / chance_efficiency.of(name));
+    if (!strongest || s > *strongest) strongest = s;
+  }
+  return strongest;
+}
+
+std::pair<double, double> RelevanceModel::rivalStrengthRange() const {
+  double smallest = 1.0, largest = 1.0;  // ChanceEfficiency::of gives 1 without rates
+  if (!chance_efficiency.rates.empty()) {
+    smallest = largest = chance_efficiency.rates.begin()->second;
+    for (const auto& [name, rate] : chance_efficiency.rates) {
+      smallest = std::min(smallest, rate);
+      largest = std::max(largest, rate);
+    }
+  }
+  return {std::log(kRivalFloor / largest), std::log(1.0 / smallest)};
+}
+
+double RelevanceModel::rivalLogLikelihoodRatio(const std::string& feature, double strength) const {
+  if (!std::isfinite(strength)) {
+    throw InputError("rival strength of feature '" + feature + "'", "must be a finite number");
+  }
+  const auto it = rivals.find(feature);
+  if (it == rivals.end()) return 0.0;
+  const std::pair<double, double> range = rivalStrengthRange();
+  const double low = range.first, high = range.second;
+  const double outlier = rival_outlier_share / std::max(high - low, 1e-9);
+  const double kept = 1.0 - rival_outlier_share;
+  const auto ratio = [&](double s) {
+    return std::log(kept * std::exp(it->second.relevant.logPdf(s)) + outlier) -
+           std::log(kept * std::exp(it->second.irrelevant.logPdf(s)) + outlier);
+  };
+  // Non-increasing: the ratio's largest value, wherever it lies, holds below it (as
+  // monotone_in_beta holds β̂'s peak), and above it the ratio never rises again; linear
+  // between the grid's points, which keeps it so.
+  // A quarter of the narrowest sd per step (at least 256 steps) resolves both normals.
+  const double narrowest = std::min(it->second.relevant.sd, it->second.irrelevant.sd);
+  const int kSteps = std::max(256, static_cast<int>(std::ceil((high - low) / (0.25 * narrowest))));
+  const auto at = [&](int i) { return low + (high - low) * i / kSteps; };
+  std::vector<double> grid(static_cast<size_t>(kSteps) + 1);
+  for (int i = 0; i <= kSteps; ++i) grid[static_cast<size_t>(i)] = ratio(at(i));
+  const int peak = static_cast<int>(std::max_element(grid.begin(), grid.end()) - grid.begin());
+  for (int i = 0; i < peak; ++i) grid[static_cast<size_t>(i)] = grid[static_cast<size_t>(peak)];
+  for (int i = peak + 1; i <= kSteps; ++i) grid[static_cast<size_t>(i)] = std::min(grid[static_cast<size_t>(i)], grid[static_cast<size_t>(i) - 1]);
+  const double position = (std::clamp(strength, low, high) - low) / (high - low) * kSteps;
+  const int below = std::min(static_cast<int>(position), kSteps - 1);
+  const double along = position - below;
+  return (1.0 - along) * grid[static_cast<size_t>(below)] + along * grid[static_cast<size_t>(below) + 1];
+}
+
+double RelevanceModel::rivalEvidence(const std::string& feature, const std::map<std::string, double>& efficiencies) const {
+  const auto own = efficiencies.find(feature);
+  const std::optional<double> strength = rivalStrength(feature, efficiencies);
+  if (own == efficiencies.end() || !strength || !rivals.count(feature)) return 0.0;
+  const double llr = rivalLogLikelihoodRatio(feature, *strength);
+  const double own_strength = std::log(std::max(own->second, kRivalFloor) / chance_efficiency.of(feature));
+  const bool best_explanation = own_strength > 0.0 && own_strength >= *strength;  // above its chance, and ahead
+  return llr > 0.0 && !best_explanation ? 0.0 : llr;
 }
 
 double ChanceEfficiency::of(const std::string& feature) const {

@@ -4,6 +4,7 @@
 /// values: per known feature of one push, ΔΦ_i, u*_H (eq. 5), β̂_i and P(r = 1 | β̂_i).
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -39,13 +40,31 @@ struct FeatureEstimate {
   Eigen::VectorXd u_star;     ///< u*_H, N·m
   double u_star_norm2 = 0.0;  ///< ‖u*_H‖², N²·m²
   double beta = 0.0;          ///< β̂_i; 0 unless status is converged
-  double p_relevant = 0.0;    ///< P(r = 1 | β̂_i); 0 unless status is converged (no learning)
-  /// log P(β̂_i | r = 1) − log P(β̂_i | r = 0), the relevance filter's evidence; 0 unless converged
+  double p_relevant = 0.0;    ///< P(r = 1 | β̂_i and the push's rivals); 0 unless status is converged (no learning)
+  /// log P(β̂_i | r = 1) − log P(β̂_i | r = 0), plus the rival evidence when the relevance model has
+  /// rival fits (RelevanceModel::rivalEvidence): the relevance filter's evidence; 0 unless converged
   double log_likelihood_ratio = 0.0;
   CorrectionResult correction;
   CorrectionStatus status() const { return correction.status; }
   bool usable() const { return correction.status == CorrectionStatus::kConverged; }
 };
+
+/// ρ = ‖u*_f‖² / ‖u_H‖² of one feature's estimate of a push; nullopt when the solve says
+/// nothing (not converged, no push). A feature the push does not change (ΔΦ = 0) or cannot
+/// reach explains none of it: ρ = 0.
+inline std::optional<double> pushEfficiency(const FeatureEstimate& f, double u_h_norm2) {
+  switch (f.status()) {
+    case CorrectionStatus::kConverged:
+      return std::clamp(f.u_star_norm2 / u_h_norm2, 0.0, 1.0);
+    case CorrectionStatus::kNoFeatureChange:
+    case CorrectionStatus::kUnreachable:
+      return 0.0;
+    case CorrectionStatus::kNotConverged:
+    case CorrectionStatus::kNoPush:
+      return std::nullopt;
+  }
+  return std::nullopt;
+}
 
 struct PushEstimate {
   std::optional<int> window_start;  ///< first deformed waypoint; nullopt: too close to the end

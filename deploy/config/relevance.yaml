@@ -8,6 +8,9 @@
 # See docs/results.md "Real people". The laptop and origin features were not in that study and
 # use the table's fits (default); every feature has its own chance_efficiency (the mean push
 # efficiency of the pushes about other features that changed it: docs/misspecification.md).
+# rival_strength: per feature, normals of the push's rival strength (ln max over the other features g
+# of max(ρ_g, 1e-3)/c_g) for the pushes about it (relevant) and all others, from the same efficiencies.csv
+# and rival_outlier_share, chosen on these pushes (docs/relevance.md, "Rival evidence").
 # The authors' own fits (to their unconverged β̂) were:
 #   table r=0 (1.837, 0.1506) r=1 (2.8, 0.4213); cup r=0 (1.6745, 0.05) r=1 (2.817, 0.3);
 #   human r=0 (2.147, 0.2277) r=1 (5.046, 0.25).
@@ -52,4 +55,15 @@ chance_efficiency:
   laptop: 0.27162153835048847
   origin: 0.2432249640669247
   table: 0.13825751467918973
+rival_outlier_share: 0.1
+rival_strength:
+  cup:
+    relevant: {mean: 0.23655618443457502, sd: 0.83458525619097002}
+    irrelevant: {mean: 1.2002524242849557, sd: 0.51043498063371773}
+  human:
+    relevant: {mean: -0.70710140474169014, sd: 0.92728413550293842}
+    irrelevant: {mean: 1.5834343052235589, sd: 0.9359911257879252}
+  table:
+    relevant: {mean: 0.91412237603134827, sd: 0.31727476591562842}
+    irrelevant: {mean: 1.4319579232400996, sd: 0.8067774864656696}
 fitted_on: {"counts_irrelevant_relevant":{"cup":{"1":[82,45],"2":[85,34],"3":[37,12],"all":[204,91]},"human":{"1":[39,12],"2":[70,24],"3":[36,12],"all":[145,48]},"table":{"1":[108,46],"2":[90,32],"3":[37,12],"all":[235,90]}},"min_samples_per_k":20,"samples":"scored14/samples_authors.csv","variant":"authors"}

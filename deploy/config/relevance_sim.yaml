@@ -7,6 +7,9 @@
 # column is samples.csv's known_count; fitted_on has the counts). Features not in the
 # experiment use the table's pooled fits (default). chance_efficiency: per task feature, the mean
 # push efficiency of the pushes about other features that changed it (docs/misspecification.md).
+# rival_strength: per feature, normals of the push's rival strength (ln max over the other features g
+# of max(ρ_g, 1e-3)/c_g) for the pushes about it (relevant) and all others, from the same efficiencies.csv;
+# rival_outlier_share as chosen on the real pilot pushes (docs/relevance.md, "Rival evidence").
 variant: authors
 prior_relevant: 0.5
 monotone_in_beta: true
@@ -60,4 +63,15 @@ chance_efficiency:
   laptop: 0.42327438082676583
   origin: 0.23027604971839311
   table: 0.15109412773415856
+rival_outlier_share: 0.1
+rival_strength:
+  cup:
+    relevant: {mean: 0.36399686298440392, sd: 0.90871049276653648}
+    irrelevant: {mean: 1.1488546807895654, sd: 0.43308853499785582}
+  human:
+    relevant: {mean: -0.014197450066033299, sd: 0.87325308169495897}
+    irrelevant: {mean: 1.4851651316777352, sd: 0.79888038663684446}
+  table:
+    relevant: {mean: 0.88057086873076695, sd: 0.34957861927467765}
+    irrelevant: {mean: 1.3080902347972514, sd: 0.77610947438657729}
 fitted_on: {"counts_irrelevant_relevant":{"cup":{"1":[242,71],"2":[484,142],"3":[242,71],"all":[968,284]},"human":{"1":[227,84],"2":[454,168],"3":[227,84],"all":[908,336]},"table":{"1":[221,92],"2":[442,184],"3":[221,92],"all":[884,368]}},"min_samples_per_k":20,"samples":"offline/samples.csv","variant":"authors"}

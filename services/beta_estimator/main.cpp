@@ -26,8 +26,11 @@ class BetaEstimatorService {
                             TrajectoryDeformation(config.task.deformation_window, config.task.deformation_mu),
                             config.inference.relevance, config.inference.estimator),
               config.remembered_plans) {
-    // The learner's misspecification monitor needs the task's other features' u* (docs/misspecification.md).
-    if (config.inference.learner.misspecification.enabled) node_.estimator().setCandidates(task_features_);
+    // The learner's misspecification monitor needs the task's other features' u*
+    // (docs/misspecification.md), and so does the relevance model's rival evidence (docs/relevance.md).
+    if (config.inference.learner.misspecification.enabled || config.inference.relevance.usesRivals()) {
+      node_.estimator().setCandidates(task_features_);
+    }
     lcm.subscribe(config.channels("TRAJECTORY"), &BetaEstimatorService::onTrajectory, this)->setQueueCapacity(100);
     lcm.subscribe(config.channels("THETA"), &BetaEstimatorService::onTheta, this)->setQueueCapacity(100);
     lcm.subscribe(config.channels("INTERACTION"), &BetaEstimatorService::onInteraction, this)->setQueueCapacity(1000);

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <map>
 #include <random>
 
 #include <phri/config/inference_config.hpp>
@@ -84,6 +85,30 @@ TEST(RecordedHeldOut, EachParticipantIsScoredByAModelFittedWithoutTheirPushes) {
   ASSERT_NE(last, nullptr);
   EXPECT_DOUBLE_EQ(last->p_relevant_sequential, posterior);
   EXPECT_GT(posterior, 0.9);  // efficient pushes, relevant for a model that has not seen them too
+}
+
+TEST(RecordedHeldOut, RivalFitsAreMadeOnTheOtherParticipantsToo) {
+  InferenceConfig config = loadInferenceConfig(defaultInferenceConfigPath());
+  ASSERT_TRUE(config.relevance.usesRivals());
+  std::vector<ScoredFeature> rows = syntheticRows();
+  // Relevant table pushes: the table explains them, nothing else does; the irrelevant ones are
+  // cup corrections that the cup explains far beyond its chance.
+  for (ScoredFeature& row : rows) {
+    const double spread = 1.0 + 0.02 * (row.push % 10);
+    row.push_efficiencies = row.relevant ? std::map<std::string, double>{{"table", 0.7}, {"cup", 0.01 * spread}, {"human", 0.1}}
+                                         : std::map<std::string, double>{{"table", 0.05}, {"cup", 0.5 * spread}, {"human", 0.1}};
+  }
+  const std::vector<ScoredFeature> with_rivals = rescoreHeldOut(rows, config);
+  config.relevance.rivals.clear();
+  const std::vector<ScoredFeature> beta_alone = rescoreHeldOut(rows, config);
+  for (size_t i = 0; i < rows.size(); ++i) {
+    SCOPED_TRACE("row " + std::to_string(i));
+    if (rows[i].relevant) {
+      EXPECT_GE(with_rivals[i].log_likelihood_ratio, beta_alone[i].log_likelihood_ratio);
+    } else {
+      EXPECT_LT(with_rivals[i].log_likelihood_ratio, beta_alone[i].log_likelihood_ratio - 1.0);
+    }
+  }
 }
 
 TEST(RecordedHeldOut, TooFewPushesOfTheOthersToFitIsAnErrorNamingTheParticipant) {

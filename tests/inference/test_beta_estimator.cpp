@@ -1,6 +1,7 @@
 // The β-estimator: u*, β̂ and P(relevant) of every known feature for one push.
 #include <gtest/gtest.h>
 
+#include <Eigen/LU>
 #include <cmath>
 
 #include <phri/inference/beta_estimator.hpp>
@@ -75,6 +76,48 @@ TEST(BetaEstimator, PushOnAnUnknownFeatureGivesLowBetaForEveryKnownOne) {
   EXPECT_GT(relevant.features[0].beta, 1.0);
   EXPECT_GT(relevant.features[0].p_relevant, 0.5);
   EXPECT_GT(relevant.features[0].p_relevant, irrelevant.features[0].p_relevant + 0.4);
+}
+
+TEST(BetaEstimator, APushAnotherFeatureExplainsBetterIsLessLikelyRelevantWithRivals) {
+  Fixture fx;
+  ASSERT_TRUE(fx.config.relevance.usesRivals()) << "the shipped relevance model has rival fits";
+  RelevanceModel without = fx.config.relevance;
+  without.rivals.clear();
+  const FeatureSet known = fx.features.subset({"table"});
+  BetaEstimator with_rivals(known, fx.deformation, fx.config.relevance, fx.config.estimator);
+  BetaEstimator alone(known, fx.deformation, without, fx.config.estimator);
+  with_rivals.setCandidates(fx.features);
+  alone.setCandidates(fx.features);
+  const int start = 9;
+  const auto gradient = [&](const std::string& name) {
+    WindowedFeature w(fx.features.feature(fx.features.find(name)), fx.features.kinematics(), fx.plan.waypoints, start,
+                      fx.deformation);
+    Eigen::VectorXd g;
+    w.value(Eigen::VectorXd::Zero(7), g);
+    return g;
+  };
+  // Mostly a correction of the distance from the person, with a little of the table in it.
+  const Eigen::VectorXd human_push = (-gradient("human").normalized() - 0.3 * gradient("table").normalized()).normalized() * 6.0;
+  const FeatureEstimate judged = with_rivals.estimateWithWindow(fx.plan, start, human_push).features[0];
+  const FeatureEstimate unjudged = alone.estimateWithWindow(fx.plan, start, human_push).features[0];
+  ASSERT_TRUE(judged.usable());
+  EXPECT_DOUBLE_EQ(judged.beta, unjudged.beta);  // β̂ is the push's alone; only its weighing changes
+  EXPECT_LT(judged.p_relevant, unjudged.p_relevant - 0.05);
+  // Straight along the table it stays a relevant push.
+  const Eigen::VectorXd table_push = gradient("table").normalized() * -6.0;
+  EXPECT_GT(with_rivals.estimateWithWindow(fx.plan, start, table_push).features[0].p_relevant, 0.5);
+  // A push that no feature of the task explains (orthogonal to every learnable gradient) has
+  // only weak rivals, and that must not make it look relevant.
+  const std::vector<std::string> learnable = fx.features.learnableNames();
+  Eigen::MatrixXd gradients(7, static_cast<Eigen::Index>(learnable.size()));
+  for (size_t i = 0; i < learnable.size(); ++i) gradients.col(static_cast<Eigen::Index>(i)) = gradient(learnable[i]);
+  const Eigen::MatrixXd null_space = gradients.transpose().fullPivLu().kernel();
+  ASSERT_GE(null_space.cols(), 1);
+  const Eigen::VectorXd unexplained = null_space.col(0).normalized() * 6.0;
+  const FeatureEstimate odd = with_rivals.estimateWithWindow(fx.plan, start, unexplained).features[0];
+  const FeatureEstimate odd_alone = alone.estimateWithWindow(fx.plan, start, unexplained).features[0];
+  ASSERT_TRUE(odd.usable());
+  EXPECT_LE(odd.p_relevant, odd_alone.p_relevant + 1e-12);
 }
 
 }  // namespace

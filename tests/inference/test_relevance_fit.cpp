@@ -1,6 +1,7 @@
 // The relevance fits per hypothesis-space size K, with the pooled fit as fallback.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <vector>
 
 #include <phri/inference/relevance_fit.hpp>
@@ -94,6 +95,38 @@ TEST(ChanceEfficiency, IsTheMeanShareOfPushesAboutOtherFeaturesThatChangedIt) {
     const std::string error = test::errorOf([&] { RelevanceModel::load(path); });
     EXPECT_NE(error.find("chance_efficiency"), std::string::npos) << bad << ": " << error;
   }
+}
+
+// The rival strength's normals per r: pushes about the feature, and every other push.
+TEST(RivalStrength, FitsAreTheNormalsOfThePushesAboutTheFeatureAndOfTheRest) {
+  RelevanceModel model;
+  model.chance_efficiency.rates = {{"table", 0.2}, {"cup", 0.05}};
+  std::vector<EfficiencySample> samples;
+  std::vector<double> relevant, irrelevant;
+  for (int i = 0; i < 60; ++i) {
+    const bool about_table = i % 3 != 0;
+    // The table's rival is the cup: strength ln(ρ_cup / 0.05).
+    const double rho_cup = about_table ? 0.05 * std::exp(0.2 + 0.01 * i) : 0.05 * std::exp(1.5 + 0.02 * i);
+    (about_table ? relevant : irrelevant).push_back(std::log(rho_cup / 0.05));
+    samples.push_back({i, "table", about_table ? "table" : (i % 2 ? "cup" : "accident"), 0.6});
+    samples.push_back({i, "cup", about_table ? "table" : (i % 2 ? "cup" : "accident"), rho_cup});
+  }
+  const auto moments = [](const std::vector<double>& v) {
+    double mean = 0.0, ss = 0.0;
+    for (double x : v) mean += x / v.size();
+    for (double x : v) ss += (x - mean) * (x - mean);
+    return std::pair{mean, std::sqrt(ss / v.size())};
+  };
+  const auto fits = fitRivalStrength(samples, model, "efficiencies.csv");
+  ASSERT_EQ(fits.count("table"), 1u);
+  EXPECT_NEAR(fits.at("table").relevant.mean, moments(relevant).first, 1e-12);
+  EXPECT_NEAR(fits.at("table").relevant.sd, moments(relevant).second, 1e-12);
+  EXPECT_NEAR(fits.at("table").irrelevant.mean, moments(irrelevant).first, 1e-12);  // accidents count as irrelevant
+  EXPECT_NEAR(fits.at("table").irrelevant.sd, moments(irrelevant).second, 1e-12);
+  // The cup has 10 pushes about it, fewer than the 20 a fit needs of each r: no rival evidence.
+  EXPECT_EQ(fits.count("cup"), 0u);
+  samples.push_back({0, "cup", "table", -0.1});
+  EXPECT_NE(test::errorOf([&] { fitRivalStrength(samples, model, "efficiencies.csv"); }).find("outside [0, 1]"), std::string::npos);
 }
 
 }  // namespace

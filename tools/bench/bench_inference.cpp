@@ -73,15 +73,18 @@ BENCHMARK(BM_RelevanceFilterPerPush)->Unit(benchmark::kMicrosecond);
 
 /// One push's estimate for a robot that knows the cup, alone (0) or with the task's other four
 /// learnable features estimated as candidates and the monitor updated (1): the difference is
-/// the monitor's extra work per push.
+/// the monitor's extra work per push. (2) is (1) with the relevance model's rival fits removed:
+/// (1) − (2) is what the rival evidence (docs/relevance.md) costs.
 void BM_PushWithCandidates(benchmark::State& state) {
   const phri::Task task = phri::loadTask(PHRI_SOURCE_DIR "/deploy/tasks/default.yaml");
   const phri::InferenceConfig config = phri::loadInferenceConfig(PHRI_SOURCE_DIR "/deploy/config/inference.yaml");
   const phri::Trajectory plan = task.straightLine();
   const phri::FeatureSet all = task.featureSet();
+  phri::RelevanceModel relevance = config.relevance;
+  if (state.range(0) == 2) relevance.rivals.clear();
   phri::BetaEstimator estimator(all.subset({"cup"}), phri::TrajectoryDeformation(task.deformation_window, task.deformation_mu),
-                                config.relevance, config.estimator);
-  const bool candidates = state.range(0) == 1;
+                                relevance, config.estimator);
+  const bool candidates = state.range(0) >= 1;
   if (candidates) estimator.setCandidates(all);
   phri::MisspecificationMonitor monitor(config.learner.misspecification, config.relevance.chance_efficiency);
   Eigen::VectorXd u_h(7);
@@ -93,7 +96,7 @@ void BM_PushWithCandidates(benchmark::State& state) {
   }
   state.counters["candidates"] = static_cast<double>(estimator.candidateNames().size());
 }
-BENCHMARK(BM_PushWithCandidates)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PushWithCandidates)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
 
 /// The θ-learner node's work for one push of a one-feature robot with four candidates: the
 /// adaptive update, the relevance filter, the monitor and the state file. Without a state file

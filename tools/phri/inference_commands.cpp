@@ -74,6 +74,7 @@ CsvFile readCsv(const std::string& path) {
 std::vector<EfficiencySample> readEfficiencies(const std::string& path) {
   const CsvFile file = readCsv(path);
   const int col_feature = file.column("feature"), col_corrected = file.column("corrected"), col_rho = file.column("rho");
+  const int col_push = file.column("push");  // which push each row is of: needed for the rival fits
   if (col_feature < 0 || col_corrected < 0 || col_rho < 0) {
     throw InputError(path + ":1", "header must name the columns feature, corrected and rho");
   }
@@ -85,6 +86,11 @@ std::vector<EfficiencySample> readEfficiencies(const std::string& path) {
     if (sample.feature.empty()) throw InputError(row.where, "empty feature name");
     sample.rho = parseNumberList(row.cells[col_rho], row.where + ": rho")[0];
     if (!(sample.rho >= 0.0 && sample.rho <= 1.0)) throw InputError(row.where, "rho must be in [0, 1], got " + row.cells[col_rho]);
+    if (col_push >= 0) {
+      const double push = parseNumberList(row.cells[col_push], row.where + ": push")[0];
+      if (!(push >= 0.0) || push != static_cast<int>(push)) throw InputError(row.where, "push must be a non-negative integer, got " + row.cells[col_push]);
+      sample.push = static_cast<int>(push);
+    }
     samples.push_back(sample);
   }
   return samples;
@@ -156,12 +162,16 @@ void addFitRelevanceCommand(CLI::App& app) {
   auto variant_text = std::make_shared<std::string>("authors");
   auto default_feature = std::make_shared<std::string>();
   auto min_per_k = std::make_shared<int>(20);
+  auto rivals = std::make_shared<bool>(true);
   cmd->add_option("--samples", *samples_path,
                   "CSV with columns feature,relevant,beta and optionally k (or known_count: the hypothesis-space size K) "
                   "and status (rows not 'converged' are skipped)")->required();
   cmd->add_option("--efficiencies", *efficiencies_path,
                   "CSV with columns feature,corrected,rho (efficiencies.csv of score-recorded or experiment offline): also "
                   "fit each feature's chance efficiency, the mean rho of the pushes about other features that changed it");
+  cmd->add_option("--rivals", *rivals,
+                  "with --efficiencies: also fit P(rival strength | r) per feature, the relevance model's rival evidence "
+                  "(docs/relevance.md; needs the push column; default true)");
   cmd->add_option("--out", *out_path, "relevance model YAML to write");
   cmd->add_option("--variant", *variant_text, "the β̂ variant the samples were computed with (authors, paper)");
   cmd->add_option("--default", *default_feature, "also write this feature's fits as the default for features without their own");
@@ -208,9 +218,21 @@ void addFitRelevanceCommand(CLI::App& app) {
     }
     std::string chance_note;
     if (!efficiencies_path->empty()) {
-      fit.model.chance_efficiency.rates = fitChanceEfficiency(readEfficiencies(*efficiencies_path), *efficiencies_path);
+      const std::vector<EfficiencySample> efficiencies = readEfficiencies(*efficiencies_path);
+      fit.model.chance_efficiency.rates = fitChanceEfficiency(efficiencies, *efficiencies_path);
       fit.report["chance_efficiency"] = fit.model.chance_efficiency.rates;
       chance_note = "\nchance_efficiency: mean push efficiency of the pushes about other features that changed it, from " + *efficiencies_path + ".";
+      if (*rivals) {
+        if (readCsv(*efficiencies_path).column("push") < 0) {
+          throw InputError(*efficiencies_path + ":1", "has no push column, which the rival fits need (or pass --rivals false)");
+        }
+        fit.model.rivals = fitRivalStrength(efficiencies, fit.model, *efficiencies_path);
+        for (const auto& [name, r] : fit.model.rivals) {
+          fit.report["rival_strength"][name] = {{"relevant", {{"mean", r.relevant.mean}, {"sd", r.relevant.sd}}},
+                                                {"irrelevant", {{"mean", r.irrelevant.mean}, {"sd", r.irrelevant.sd}}}};
+        }
+        chance_note += "\nrival_strength: normals of ln max over the other features g of max(ρ_g, 1e-3)/c_g, per r, from the same pushes.";
+      }
     }
     if (!out_path->empty()) {
       fit.model.save(*out_path, "P(β̂ | r): maximum-likelihood χ² fits (loc 0) by `phri fit-relevance`\nfrom " +

@@ -192,18 +192,34 @@ void addScoreRecordedCommand(CLI::App& app) {
     // Relevance detection: ROC AUC per feature and over all rows, for each score.
     const RelevanceModel fit_authors = fitInSample(rows, BetaVariant::kAuthors);
     const RelevanceModel fit_paper = fitInSample(rows, BetaVariant::kPaper);
+    // What the configured kind of model gives a person it was not fitted on (rescoreHeldOut),
+    // when the others' pushes can be fitted (a small file may not hold enough of them).
+    std::vector<ScoredFeature> held_out;
+    std::string held_out_error;
+    try {
+      held_out = rescoreHeldOut(rows, config);
+    } catch (const InputError& e) {
+      if (o->held_out) throw;
+      held_out_error = e.what();
+    }
+    const auto heldOut = [&](const ScoredFeature& r) -> const ScoredFeature& { return held_out[static_cast<size_t>(&r - rows.data())]; };
     const std::vector<std::pair<std::string, std::function<double(const ScoredFeature&)>>> scores = {
         {"beta_authors (ours)", [](const ScoredFeature& r) { return r.beta_authors; }},
         {"beta_paper (ours)", [](const ScoredFeature& r) { return r.beta_paper; }},
         {"authors_beta (theirs, logged)", [](const ScoredFeature& r) { return r.authors_beta; }},
         {"posterior P(r=1), configured model", [](const ScoredFeature& r) { return r.p_relevant; }},
         {"sequential P(r=1 | run so far), configured model", [](const ScoredFeature& r) { return r.p_relevant_sequential; }},
+        {"posterior P(r=1), configured model's kind, held out per participant",
+         [&](const ScoredFeature& r) { return held_out.empty() ? std::nan("") : heldOut(r).p_relevant; }},
+        {"sequential P(r=1 | run so far), configured model's kind, held out per participant",
+         [&](const ScoredFeature& r) { return held_out.empty() ? std::nan("") : heldOut(r).p_relevant_sequential; }},
         {"posterior P(r=1), beta_authors, in-sample fit", [&](const ScoredFeature& r) { return posterior(fit_authors, r, BetaVariant::kAuthors); }},
         {"posterior P(r=1), beta_paper, in-sample fit", [&](const ScoredFeature& r) { return posterior(fit_paper, r, BetaVariant::kPaper); }},
     };
     std::set<std::string> features;
     for (const auto& r : rows) features.insert(r.feature);
     nlohmann::json auc = nlohmann::json::object();
+    nlohmann::json log_loss = nlohmann::json::object();
     std::ofstream roc(o->out + "/roc.csv");
     roc.precision(17);
     roc << "score,feature,fpr,tpr\n";
@@ -220,6 +236,12 @@ void addScoreRecordedCommand(CLI::App& app) {
         }
         const double area = rocAuc(s, labels);
         auc[name][feature] = std::isnan(area) ? nlohmann::json() : nlohmann::json(area);
+        if (name.find("P(r=1") != std::string::npos && !s.empty()) {
+          // How well the probabilities predict, not only rank: mean −ln P(the push's label).
+          double loss = 0.0;
+          for (size_t i = 0; i < s.size(); ++i) loss -= std::log(std::clamp(labels[i] ? s[i] : 1.0 - s[i], 1e-12, 1.0));
+          log_loss[name][feature] = loss / static_cast<double>(s.size());
+        }
         for (const RocPoint& p : rocCurve(s, labels)) roc << '"' << name << "\"," << feature << "," << p.false_positive_rate << "," << p.true_positive_rate << "\n";
       }
     }
@@ -269,6 +291,9 @@ void addScoreRecordedCommand(CLI::App& app) {
                             {"q90_ratio", quantile(ratio, 0.9)},
                             {"share_theirs_smaller", ratio.empty() ? 0.0 : double(theirs_smaller) / ratio.size()}}},
         {"auc", auc},
+        {"log_loss", log_loss},
+        {"held_out", held_out_error.empty() ? nlohmann::json("each participant scored by fits to the other participants' pushes")
+                                            : nlohmann::json("not scored: " + held_out_error)},
         {"sequential", {{"runs", per_run.size()},
                         {"median_pushes_per_run", median(per_run)},
                         {"min_pushes_per_run", per_run.empty() ? 0.0 : *std::min_element(per_run.begin(), per_run.end())},
@@ -280,7 +305,7 @@ void addScoreRecordedCommand(CLI::App& app) {
     if (o->suggest) {
       const bool chance_held_out = o->chance_held_out || o->held_out;
       const RecordedSuggestions suggestions =
-          suggestForRecordedRuns(data, task, config, o->held_out ? rescoreHeldOut(rows, config) : rows,
+          suggestForRecordedRuns(data, task, config, o->held_out ? held_out : rows,
                                  config.learner.misspecification, chance_held_out);
       summary["misspecification"] = writeSuggestions(suggestions, config.learner.misspecification, o->out);
       summary["misspecification"]["chance_efficiency"] =
