@@ -41,6 +41,18 @@ Normal readNormal(const YamlContext& node) {
   return d;
 }
 
+/// Calls read(name, node) for each entry of the mapping of feature names under `key`, if any.
+template <class Read>
+void forEachFeature(const YamlContext& root, const std::string& key, Read&& read) {
+  if (!root.has(key)) return;
+  const YamlContext map = root.child(key);
+  if (!map.node.IsMap()) throw InputError(map.where, "expected a mapping of feature names");
+  for (const auto& entry : map.node) {
+    const std::string name = entry.first.as<std::string>();
+    read(name, map.child(name));
+  }
+}
+
 void writeChiSquared(std::ostream& out, const char* key, const ChiSquared& d) {
   out.precision(17);
   out << "    " << key << ": {df: " << d.df << ", scale: " << d.scale << "}\n";
@@ -57,38 +69,25 @@ RelevanceModel RelevanceModel::load(const std::string& path) {
   if (!(model.prior_relevant > 0.0 && model.prior_relevant < 1.0)) {
     throw InputError(path + ": prior_relevant", "must be strictly between 0 and 1");
   }
-  if (root.has("features")) {
-    const YamlContext features = root.child("features");
-    if (!features.node.IsMap()) throw InputError(features.where, "expected a mapping of feature names");
-    for (const auto& entry : features.node) {
-      const std::string name = entry.first.as<std::string>();
-      model.features[name] = readFeature(features.child(name));
-    }
-  }
+  forEachFeature(root, "features", [&](const std::string& name, const YamlContext& fit) { model.features[name] = readFeature(fit); });
   if (root.has("default")) model.fallback = readFeature(root.child("default"));
-  if (root.has("by_k")) {
-    const YamlContext by_k = root.child("by_k");
-    if (!by_k.node.IsMap()) throw InputError(by_k.where, "expected a mapping of feature names");
-    for (const auto& entry : by_k.node) {
-      const std::string name = entry.first.as<std::string>();
-      const YamlContext sizes = by_k.child(name);
-      if (!sizes.node.IsMap()) throw InputError(sizes.where, "expected a mapping of hypothesis-space sizes K");
-      for (const auto& size : sizes.node) {
-        const std::string key = size.first.as<std::string>();
-        const YamlContext fit = sizes.child(key);
-        int k = 0;
-        try {
-          size_t used = 0;
-          k = std::stoi(key, &used);
-          if (used != key.size()) k = 0;
-        } catch (const std::exception&) {
-          k = 0;
-        }
-        if (k < 1) throw InputError(fit.where, "K must be a positive integer, got '" + key + "'");
-        model.by_k[name][k] = readFeature(fit);
+  forEachFeature(root, "by_k", [&](const std::string& name, const YamlContext& sizes) {
+    if (!sizes.node.IsMap()) throw InputError(sizes.where, "expected a mapping of hypothesis-space sizes K");
+    for (const auto& size : sizes.node) {
+      const std::string key = size.first.as<std::string>();
+      const YamlContext fit = sizes.child(key);
+      int k = 0;
+      try {
+        size_t used = 0;
+        k = std::stoi(key, &used);
+        if (used != key.size()) k = 0;
+      } catch (const std::exception&) {
+        k = 0;
       }
+      if (k < 1) throw InputError(fit.where, "K must be a positive integer, got '" + key + "'");
+      model.by_k[name][k] = readFeature(fit);
     }
-  }
+  });
   if (root.has("chance_efficiency")) {
     const YamlContext chance = root.child("chance_efficiency");
     if (!chance.node.IsMap()) throw InputError(chance.where, "expected a mapping of feature names to push efficiencies");
@@ -105,18 +104,12 @@ RelevanceModel RelevanceModel::load(const std::string& path) {
   if (!(model.rival_outlier_share >= 0.0 && model.rival_outlier_share < 1.0)) {
     throw InputError(path + ": rival_outlier_share", "must be in [0, 1)");
   }
-  if (root.has("rival_strength")) {
-    const YamlContext rivals = root.child("rival_strength");
-    if (!rivals.node.IsMap()) throw InputError(rivals.where, "expected a mapping of feature names");
-    for (const auto& entry : rivals.node) {
-      const std::string name = entry.first.as<std::string>();
-      const YamlContext fit = rivals.child(name);
-      if (!fit.has("relevant") || !fit.has("irrelevant")) {
-        throw InputError(fit.where, "needs 'relevant' and 'irrelevant' normal entries");
-      }
-      model.rivals[name] = {readNormal(fit.child("relevant")), readNormal(fit.child("irrelevant"))};
+  forEachFeature(root, "rival_strength", [&](const std::string& name, const YamlContext& fit) {
+    if (!fit.has("relevant") || !fit.has("irrelevant")) {
+      throw InputError(fit.where, "needs 'relevant' and 'irrelevant' normal entries");
     }
-  }
+    model.rivals[name] = {readNormal(fit.child("relevant")), readNormal(fit.child("irrelevant"))};
+  });
   if (root.has("fitted_on")) {
     YAML::Emitter flow;
     flow << YAML::Flow << root.node["fitted_on"];

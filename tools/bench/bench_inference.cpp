@@ -6,6 +6,8 @@
 //   build/tools/bench/phri_bench_inference --benchmark_repetitions=10 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
+#include <map>
+
 #include <chrono>
 #include <cstdio>
 
@@ -97,6 +99,15 @@ void BM_PushWithCandidates(benchmark::State& state) {
   state.counters["candidates"] = static_cast<double>(estimator.candidateNames().size());
 }
 BENCHMARK(BM_PushWithCandidates)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
+
+/// What the rival evidence adds per known feature of a push (docs/relevance.md): the best
+/// rival's strength and its held log-likelihood ratio, over the task's five features.
+void BM_RivalEvidence(benchmark::State& state) {
+  const phri::InferenceConfig config = phri::loadInferenceConfig(PHRI_SOURCE_DIR "/deploy/config/inference.yaml");
+  const std::map<std::string, double> efficiencies = {{"cup", 0.3}, {"table", 0.5}, {"human", 0.2}, {"laptop", 0.0}, {"origin", 0.4}};
+  for (auto _ : state) benchmark::DoNotOptimize(config.relevance.rivalEvidence("cup", efficiencies));
+}
+BENCHMARK(BM_RivalEvidence)->Unit(benchmark::kMicrosecond);
 
 /// The θ-learner node's work for one push of a one-feature robot with four candidates: the
 /// adaptive update, the relevance filter, the monitor and the state file. Without a state file
