@@ -1,10 +1,10 @@
 #include <phri/inference/relevance_model.hpp>
 
 #include <algorithm>
-#include <array>
 #include <cfloat>
 #include <cmath>
 #include <sstream>
+#include <vector>
 
 #include <phri/formats/trajectory_file.hpp>
 #include <phri/formats/yaml_read.hpp>
