@@ -120,9 +120,9 @@ class RelevanceModel {
   /// log P(s | r = 1) − log P(s | r = 0) for `feature`, where each P(s | r) is its normal mixed
   /// with a uniform density over the strengths possible (rivalStrengthRange) in the share
   /// rival_outlier_share: a normal's thin tails would give one push far from both fits an
-  /// unbounded ratio (the pilot's cup fits give +64 to a push that no feature explains). The
-  /// ratio is held non-increasing in s, as monotone_in_beta holds β̂'s: a stronger rival is never
-  /// evidence of relevance. Below its largest value (on a grid of at least 256 steps over the
+  /// unbounded ratio (the pilot's cup fits alone give more than 20 in log-odds to a push that no
+  /// feature explains). The ratio is held non-increasing in s, as monotone_in_beta holds β̂'s: a
+  /// stronger rival is never evidence of relevance. Below its largest value (on a grid of at least 256 steps over the
   /// range, four per narrowest sd) it holds that value, and above it the smallest value met so
   /// far, so a tail where the wider normal wins again does not count. 0 for a feature without a
   /// fit. Throws InputError for a strength that is not finite.
