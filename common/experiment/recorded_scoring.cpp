@@ -68,12 +68,7 @@ std::vector<ScoredFeature> scoreRecordedPushes(const RecordedPushFile& data, con
     const Trajectory plan = recordedPlan(push, task);
     const PushEstimate estimate = estimator.estimateWithWindow(plan, push.window_start, push.u_h);
     const int k = static_cast<int>(estimate.features.size());
-    std::map<std::string, double> efficiencies;
-    for (const auto* list : {&estimate.features, &estimate.candidates}) {
-      for (const FeatureEstimate& f : *list) {
-        if (const auto rho = pushEfficiency(f, estimate.u_h_norm2)) efficiencies[f.name] = *rho;
-      }
-    }
+    const std::map<std::string, double> efficiencies = pushEfficiencies(estimate);
     for (const FeatureEstimate& f : estimate.features) {
       ScoredFeature row;
       row.push = push.index;
@@ -126,15 +121,17 @@ std::vector<ScoredFeature> rescoreHeldOut(const std::vector<ScoredFeature>& rows
     model.rival_outlier_share = config.relevance.rival_outlier_share;
     // Rows scored with rival evidence carry every feature's ρ: refit the chance and the rivals
     // on the others too (a feature too sparse for either takes no rival evidence).
-    std::vector<EfficiencySample> others;
-    std::set<int> seen;
-    for (const ScoredFeature& row : rows) {
-      if (row.participant == participant || !seen.insert(row.push).second) continue;
-      for (const auto& [feature, rho] : row.push_efficiencies) others.push_back({row.push, feature, row.corrected, rho});
-    }
-    if (config.relevance.usesRivals() && !others.empty()) {
-      model.chance_efficiency.rates = fitChanceEfficiency(others, fit.source, 20, true);
-      model.rivals = fitRivalStrength(others, model, fit.source);
+    if (config.relevance.usesRivals()) {
+      std::vector<EfficiencySample> others;
+      std::set<int> seen;
+      for (const ScoredFeature& row : rows) {
+        if (row.participant == participant || !seen.insert(row.push).second) continue;
+        for (const auto& [feature, rho] : row.push_efficiencies) others.push_back({row.push, feature, row.corrected, rho});
+      }
+      if (!others.empty()) {
+        model.chance_efficiency.rates = fitChanceEfficiency(others, fit.source, 20, true);
+        model.rivals = fitRivalStrength(others, model, fit.source);
+      }
     }
   }
   std::vector<ScoredFeature> out = rows;

@@ -76,12 +76,7 @@ void BetaEstimator::setCandidates(const FeatureSet& candidates) {
 }
 
 void BetaEstimator::addRivalEvidence(PushEstimate& estimate) const {
-  std::map<std::string, double> efficiencies;  // every feature the solves say something of, known or candidate
-  for (const auto* list : {&estimate.features, &estimate.candidates}) {
-    for (const FeatureEstimate& f : *list) {
-      if (const auto rho = pushEfficiency(f, estimate.u_h_norm2)) efficiencies[f.name] = *rho;
-    }
-  }
+  const std::map<std::string, double> efficiencies = pushEfficiencies(estimate);
   for (FeatureEstimate& f : estimate.features) {
     if (!f.usable()) continue;
     f.log_likelihood_ratio += relevance_.rivalEvidence(f.name, efficiencies);

@@ -18,6 +18,13 @@ nlohmann::json fitJson(const ChiSquaredFit& fit) {
           {"samples", fit.samples}};
 }
 
+/// Throws InputError naming `source` for a ρ outside [0, 1].
+void checkEfficiency(const EfficiencySample& s, const std::string& source) {
+  if (!(s.rho >= 0.0 && s.rho <= 1.0)) {
+    throw InputError(source, "a push efficiency of '" + s.feature + "' is " + std::to_string(s.rho) + ", outside [0, 1]");
+  }
+}
+
 }  // namespace
 
 RelevanceFitResult fitRelevance(const std::vector<RelevanceSample>& samples, const RelevanceFitOptions& options) {
@@ -72,9 +79,7 @@ std::map<std::string, double> fitChanceEfficiency(const std::vector<EfficiencySa
                                                   int min_samples, bool skip_sparse) {
   std::map<std::string, std::pair<double, int>> sums;  // Σρ, pushes about another feature
   for (const EfficiencySample& s : samples) {
-    if (!(s.rho >= 0.0 && s.rho <= 1.0)) {
-      throw InputError(source, "a push efficiency of '" + s.feature + "' is " + std::to_string(s.rho) + ", outside [0, 1]");
-    }
+    checkEfficiency(s, source);
     auto& [sum, count] = sums[s.feature];
     if (s.corrected == s.feature || s.corrected == "accident" || s.rho == 0.0) continue;
     sum += s.rho;
@@ -103,9 +108,7 @@ std::map<std::string, RivalRelevance> fitRivalStrength(const std::vector<Efficie
   std::map<int, std::map<std::string, double>> efficiencies;  // by push
   std::map<int, std::string> corrected;
   for (const EfficiencySample& s : samples) {
-    if (!(s.rho >= 0.0 && s.rho <= 1.0)) {
-      throw InputError(source, "a push efficiency of '" + s.feature + "' is " + std::to_string(s.rho) + ", outside [0, 1]");
-    }
+    checkEfficiency(s, source);
     efficiencies[s.push][s.feature] = s.rho;
     corrected[s.push] = s.corrected;
   }

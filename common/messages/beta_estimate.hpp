@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -77,6 +78,18 @@ struct PushEstimate {
   /// plan with another goal starts a new task for the relevance filter). Empty when unknown.
   Eigen::VectorXd goal;
 };
+
+/// ρ of every feature of `estimate`, known and candidate, that the solves say something of
+/// (pushEfficiency): the rival evidence's input.
+inline std::map<std::string, double> pushEfficiencies(const PushEstimate& estimate) {
+  std::map<std::string, double> efficiencies;
+  for (const auto* list : {&estimate.features, &estimate.candidates}) {
+    for (const FeatureEstimate& f : *list) {
+      if (const auto rho = pushEfficiency(f, estimate.u_h_norm2)) efficiencies[f.name] = *rho;
+    }
+  }
+  return efficiencies;
+}
 
 /// What the node publishes for one push.
 struct BetaReport {

@@ -6,10 +6,9 @@
 //   build/tools/bench/phri_bench_inference --benchmark_repetitions=10 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
-#include <map>
-
 #include <chrono>
 #include <cstdio>
+#include <map>
 
 #include <phri/config/inference_config.hpp>
 #include <phri/inference/learner_node.hpp>

@@ -71,12 +71,16 @@ CsvFile readCsv(const std::string& path) {
 }
 
 /// efficiencies.csv: feature, corrected, rho per (push, feature).
-std::vector<EfficiencySample> readEfficiencies(const std::string& path) {
+/// `need_push`: the rival fits group the rows by push, so the file must have a push column.
+std::vector<EfficiencySample> readEfficiencies(const std::string& path, bool need_push) {
   const CsvFile file = readCsv(path);
   const int col_feature = file.column("feature"), col_corrected = file.column("corrected"), col_rho = file.column("rho");
-  const int col_push = file.column("push");  // which push each row is of: needed for the rival fits
+  const int col_push = file.column("push");
   if (col_feature < 0 || col_corrected < 0 || col_rho < 0) {
     throw InputError(path + ":1", "header must name the columns feature, corrected and rho");
+  }
+  if (need_push && col_push < 0) {
+    throw InputError(path + ":1", "has no push column, which the rival fits need (or pass --rivals false)");
   }
   std::vector<EfficiencySample> samples;
   for (const CsvFile::Row& row : file.rows) {
@@ -218,14 +222,11 @@ void addFitRelevanceCommand(CLI::App& app) {
     }
     std::string chance_note;
     if (!efficiencies_path->empty()) {
-      const std::vector<EfficiencySample> efficiencies = readEfficiencies(*efficiencies_path);
+      const std::vector<EfficiencySample> efficiencies = readEfficiencies(*efficiencies_path, *rivals);
       fit.model.chance_efficiency.rates = fitChanceEfficiency(efficiencies, *efficiencies_path);
       fit.report["chance_efficiency"] = fit.model.chance_efficiency.rates;
       chance_note = "\nchance_efficiency: mean push efficiency of the pushes about other features that changed it, from " + *efficiencies_path + ".";
       if (*rivals) {
-        if (readCsv(*efficiencies_path).column("push") < 0) {
-          throw InputError(*efficiencies_path + ":1", "has no push column, which the rival fits need (or pass --rivals false)");
-        }
         fit.model.rivals = fitRivalStrength(efficiencies, fit.model, *efficiencies_path);
         for (const auto& [name, r] : fit.model.rivals) {
           fit.report["rival_strength"][name] = {{"relevant", {{"mean", r.relevant.mean}, {"sd", r.relevant.sd}}},
