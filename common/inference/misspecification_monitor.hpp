@@ -18,9 +18,11 @@
 ///    the task (nothing the robot knows explains them); or below `alarm_below_if_explained`
 ///    for as many pushes while a candidate is suggested (the known features are in doubt and
 ///    the library has a better explanation: a comparison of hypothesis spaces, not of one
-///    feature against noise). On the pilot's real pushes the second clause detects 35 instead
-///    of 23 of 36 table corrections and 32 instead of 23 of 36 cup corrections, with the same
-///    false alarms (docs/misspecification.md).
+///    feature against noise). With a relevance model of β̂ alone, on the pilot's real pushes the
+///    second clause detects 35 instead of 23 of 36 table corrections and 32 instead of 23 of 36
+///    cup corrections, with the same false alarms. A model with rival fits already weighs the
+///    candidates in the posterior; there the clause adds false alarms only, so it is off by
+///    default (docs/misspecification.md).
 ///  - Suggestion: of the candidates whose mean ρ over the task's first `evidence_pushes`
 ///    converged pushes is at least `explain_min`, the one with the largest ratio ρ̄_f / c_f to
 ///    its chance efficiency c_f (the mean ρ_f of pushes about other features that changed f,
@@ -52,8 +54,11 @@ struct MisspecificationOptions {
   /// Chosen on the pilot's real pushes and the simulated study (docs/misspecification.md).
   double alarm_below = 0.3;   ///< known posteriors below this count toward the alarm
   /// Known posteriors below this count toward the alarm while a candidate is suggested; 0 turns
-  /// that clause off.
-  double alarm_below_if_explained = 0.7;
+  /// that clause off. Off by default: a relevance model with rival fits (the shipped ones) already
+  /// lowers a known feature's posterior when a candidate explains the push better
+  /// (RelevanceModel::rivalEvidence), and the clause would count that evidence twice. 0.7 suits
+  /// a model without rival fits (docs/misspecification.md).
+  double alarm_below_if_explained = 0.0;
   int alarm_after = 1;        ///< consecutive such pushes of a task that raise it
   int evidence_pushes = 3;    ///< the task's first pushes whose ρ names the candidate
   double explain_min = 0.3;   ///< mean ρ a candidate needs to be named

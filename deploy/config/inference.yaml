@@ -23,10 +23,13 @@ relevance:
 # explain_min) is the most above its chance and above every known feature's, or "unexplained".
 # It is raised once every known feature's relevance posterior has been below alarm_below for
 # alarm_after pushes of a task, or below alarm_below_if_explained while a candidate is named.
+# That second clause is off (0): the shipped relevance models weigh each push's rivals
+# (rival_strength), so the posterior already holds the comparison with the candidates, and the
+# clause would count it twice. Use 0.7 with a relevance model that has no rival fits.
 misspecification:
   enabled: true
   alarm_below: 0.3
-  alarm_below_if_explained: 0.7
+  alarm_below_if_explained: 0
   alarm_after: 1
   evidence_pushes: 3
   explain_min: 0.3

@@ -53,8 +53,11 @@ void writeMisspecificationSection(std::ostringstream& md, const nlohmann::json& 
   const auto& o = m["options"];
   md << "## Misspecification alarm\n\n"
      << "The monitor over each run (docs/misspecification.md): alarm when every known feature's posterior stays below "
-     << o["alarm_below"] << " for " << o["alarm_after"] << " push(es), or below " << o["alarm_below_if_explained"]
-     << " while a candidate is suggested; the suggestion is the candidate whose mean share of "
+     << o["alarm_below"] << " for " << o["alarm_after"] << " push(es)";
+  if (o["alarm_below_if_explained"].get<double>() > 0.0) {
+    md << ", or below " << o["alarm_below_if_explained"] << " while a candidate is suggested";
+  }
+  md << "; the suggestion is the candidate whose mean share of "
      << "the first " << o["evidence_pushes"] << " pushes (at least " << o["explain_min"] << ") is the most above its chance "
      << "efficiency. Chance efficiencies: ";
   if (m["chance_efficiency"].is_string()) {
