@@ -133,7 +133,8 @@ void MisspecificationMonitor::decide() {
   }
   const bool explained = verdict_.suggestion != kUnexplained;
   verdict_.pushes_below = explained ? std::max(evidence_.pushes_in_doubt, evidence_.pushes_below) : evidence_.pushes_below;
-  verdict_.alarm = options_.enabled && (evidence_.pushes_below >= options_.alarm_after ||
+  const int below_needed = explained ? options_.alarm_after : std::max(options_.alarm_after, options_.unexplained_after);
+  verdict_.alarm = options_.enabled && (evidence_.pushes_below >= below_needed ||
                                         (explained && evidence_.pushes_in_doubt >= options_.alarm_after));
 }
 

@@ -22,7 +22,8 @@
 ///    second clause detects 35 instead of 23 of 36 table corrections and 32 instead of 23 of 36
 ///    cup corrections, with the same false alarms. A model with rival fits already weighs the
 ///    candidates in the posterior; there the clause adds false alarms only, so it is off by
-///    default (docs/misspecification.md).
+///    default (docs/misspecification.md). An alarm that names no candidate needs
+///    `unexplained_after` such pushes in a row, not `alarm_after`.
 ///  - Suggestion: of the candidates whose mean ρ over the task's first `evidence_pushes`
 ///    converged pushes is at least `explain_min`, the one with the largest ratio ρ̄_f / c_f to
 ///    its chance efficiency c_f (the mean ρ_f of pushes about other features that changed f,
@@ -60,6 +61,12 @@ struct MisspecificationOptions {
   /// a model without rival fits (docs/misspecification.md).
   double alarm_below_if_explained = 0.0;
   int alarm_after = 1;        ///< consecutive such pushes of a task that raise it
+  /// Consecutive pushes below `alarm_below` that raise an alarm naming no candidate
+  /// ("unexplained"; at least `alarm_after`). One push that nothing explains is most often an
+  /// accidental bump or a weak push about a known feature, and the operator can act on no name;
+  /// two in a row are a pattern. On the simulated study this removed 5 of 6 false alarms at seed 1
+  /// and named the right feature in more of the alarms left (docs/misspecification.md).
+  int unexplained_after = 2;
   int evidence_pushes = 3;    ///< the task's first pushes whose ρ names the candidate
   double explain_min = 0.3;   ///< mean ρ a candidate needs to be named
 
@@ -70,6 +77,7 @@ struct MisspecificationOptions {
     v("alarm_below", alarm_below, above(0.0) & atMost(1.0));
     v("alarm_below_if_explained", alarm_below_if_explained, nonNegative() & atMost(1.0));
     v("alarm_after", alarm_after, atLeast(1));
+    v("unexplained_after", unexplained_after, atLeast(1));
     v("evidence_pushes", evidence_pushes, atLeast(1));
     v("explain_min", explain_min, nonNegative() & atMost(1.0));
   }

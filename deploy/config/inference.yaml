@@ -31,6 +31,9 @@ misspecification:
   alarm_below: 0.3
   alarm_below_if_explained: 0
   alarm_after: 1
+  # An alarm that names no candidate ("unexplained") needs this many pushes in a row: one push
+  # that nothing explains is most often an accidental bump.
+  unexplained_after: 2
   evidence_pushes: 3
   explain_min: 0.3
 

@@ -141,6 +141,52 @@ TEST_F(MonitorTest, RandomDirectionPushesAreUnexplained) {
   for (const auto& [name, rho] : monitor.verdict().candidate_evidence) EXPECT_LT(rho, 0.3) << name;
 }
 
+// A push that nothing explains is not yet an alarm: an accidental bump looks the same. Two in a
+// row are (unexplained_after); a push a candidate explains is one at once (alarm_after), and a
+// push the known feature explains in between starts the count again.
+TEST_F(MonitorTest, AnAlarmThatNamesNoCandidateNeedsTwoPushesInARow) {
+  const auto pushWithCupPosterior = [&](MisspecificationMonitor& monitor, const Eigen::VectorXd& u, double posterior) {
+    const PushEstimate e = estimator_.estimate(fx_.plan, kPushTime, u);
+    return monitor.update({{"cup", posterior}}, e.u_h_norm2, e.features, e.candidates);
+  };
+  const MisspecificationOptions defaults;
+  ASSERT_EQ(defaults.alarm_after, 1);
+  ASSERT_EQ(defaults.unexplained_after, 2);
+  // One push in a random direction, which no candidate explains (asserted below), as a bump.
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  Eigen::VectorXd bump(7);
+  for (int j = 0; j < 7; ++j) bump[j] = normal(rng);
+  bump = 8.0 * bump.normalized();
+
+  MisspecificationMonitor bumped(defaults);
+  const MisspecificationVerdict once = pushWithCupPosterior(bumped, bump, 0.1);
+  ASSERT_EQ(once.suggestion, MisspecificationMonitor::kUnexplained);
+  EXPECT_FALSE(once.alarm);
+  const MisspecificationVerdict twice = pushWithCupPosterior(bumped, bump, 0.05);
+  ASSERT_EQ(twice.suggestion, MisspecificationMonitor::kUnexplained);
+  EXPECT_TRUE(twice.alarm);
+  EXPECT_EQ(twice.pushes_below, 2);
+
+  MisspecificationMonitor interrupted(defaults);
+  EXPECT_FALSE(pushWithCupPosterior(interrupted, bump, 0.1).alarm);
+  EXPECT_FALSE(pushWithCupPosterior(interrupted, alongFeature("cup"), 0.6).alarm);
+  const MisspecificationVerdict after_gap = pushWithCupPosterior(interrupted, bump, 0.1);
+  ASSERT_EQ(after_gap.suggestion, MisspecificationMonitor::kUnexplained);
+  EXPECT_EQ(after_gap.pushes_below, 1);
+  EXPECT_FALSE(after_gap.alarm);
+
+  MisspecificationMonitor on_table(defaults);
+  const MisspecificationVerdict named = pushWithCupPosterior(on_table, alongFeature("table"), 0.1);
+  EXPECT_EQ(named.suggestion, "table");
+  EXPECT_TRUE(named.alarm);
+
+  MisspecificationOptions at_once = defaults;
+  at_once.unexplained_after = 1;
+  MisspecificationMonitor eager(at_once);
+  EXPECT_TRUE(pushWithCupPosterior(eager, bump, 0.1).alarm);
+}
+
 TEST_F(MonitorTest, ACandidateMustExplainThePushesBetterThanTheKnownFeature) {
   MisspecificationMonitor monitor;
   RelevanceFilter filter(fx_.config.learner.relevance);
@@ -313,6 +359,9 @@ TEST(MisspecificationOptions, OutOfRangeOptionsAreRefusedByName) {
   MisspecificationOptions options;
   options.alarm_after = 0;
   EXPECT_NE(test::errorOf([&] { MisspecificationMonitor m(options); }).find("alarm_after"), std::string::npos);
+  options = MisspecificationOptions{};
+  options.unexplained_after = 0;
+  EXPECT_NE(test::errorOf([&] { MisspecificationMonitor m(options); }).find("unexplained_after"), std::string::npos);
   options = {};
   options.explain_min = 1.5;
   EXPECT_NE(test::errorOf([&] { MisspecificationMonitor m(options); }).find("explain_min"), std::string::npos);
@@ -328,6 +377,7 @@ TEST(LearnerMonitor, TaskBoundaryResetsTheMonitorAndAcceptedFeaturesPersist) {
   const std::string path = dir.path("theta.json");
   LearnerConfig config = test::sequentialConfig();
   config.misspecification.alarm_after = 1;
+  config.misspecification.unexplained_after = 1;  // these pushes have no candidates: an alarm at the first
   ThetaLearnerNode node(ThetaLearner({"table"}, Eigen::VectorXd::Zero(1), config), path);
   Eigen::VectorXd goal = Eigen::VectorXd::Zero(7);
   // Strong evidence against the table: every push counts toward the alarm.

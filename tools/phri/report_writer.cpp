@@ -53,7 +53,8 @@ void writeMisspecificationSection(std::ostringstream& md, const nlohmann::json& 
   const auto& o = m["options"];
   md << "## Misspecification alarm\n\n"
      << "The monitor over each run (docs/misspecification.md): alarm when every known feature's posterior stays below "
-     << o["alarm_below"] << " for " << o["alarm_after"] << " push(es)";
+     << o["alarm_below"] << " for " << o["alarm_after"] << " push(es) (" << o["unexplained_after"]
+     << " when it names no candidate)";
   if (o["alarm_below_if_explained"].get<double>() > 0.0) {
     md << ", or below " << o["alarm_below_if_explained"] << " while a candidate is suggested";
   }

@@ -112,7 +112,7 @@ nlohmann::json writeSuggestions(const RecordedSuggestions& s, const Misspecifica
   nlohmann::json rates = nlohmann::json::object();
   for (const auto& [corrected, c] : by_corrected) rates[corrected] = {{"runs", c[0]}, {"alarms", c[1]}, {"alarms_within_3", c[2]}};
   return {{"options", {{"alarm_below", options.alarm_below}, {"alarm_below_if_explained", options.alarm_below_if_explained},
-                       {"alarm_after", options.alarm_after},
+                       {"alarm_after", options.alarm_after}, {"unexplained_after", options.unexplained_after},
                        {"evidence_pushes", options.evidence_pushes}, {"explain_min", options.explain_min}}},
           {"relevant_runs", relevant_runs},
           {"false_alarms", false_alarms},
