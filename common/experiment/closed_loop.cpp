@@ -41,9 +41,7 @@ ClosedLoop::ClosedLoop(const ExperimentSetup& setup, ClosedLoopConfig config)
                              setup_.remembered_plans);
   }
   // As services/beta_estimator/main.cpp: candidates for the monitor and for the rival evidence.
-  if (config_.suggest || setup_.inference.relevance.usesRivals()) {
-    estimators_.front().estimator().setCandidates(task.featureSet());
-  }
+  estimators_.front().estimator().setCandidatesWhenNeeded(task.featureSet(), config_.suggest);
   LearnerConfig learner = setup_.inference.learner;
   learner.method = config_.method;
   if (config_.relevance_mode) learner.relevance.mode = *config_.relevance_mode;

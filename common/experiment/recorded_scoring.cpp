@@ -62,7 +62,7 @@ std::vector<ScoredFeature> scoreRecordedPushes(const RecordedPushFile& data, con
     if (it == estimators.end()) {
       it = estimators.emplace(push.known, BetaEstimator(all.subset(push.known), deformation, config.relevance,
                                                         config.estimator)).first;
-      if (config.relevance.usesRivals()) it->second.setCandidates(all);
+      it->second.setCandidatesWhenNeeded(all, /*for_monitor=*/false);  // the monitor runs in suggestForRecordedRuns
     }
     BetaEstimator& estimator = it->second;
     const Trajectory plan = recordedPlan(push, task);

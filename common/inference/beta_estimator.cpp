@@ -75,6 +75,10 @@ void BetaEstimator::setCandidates(const FeatureSet& candidates) {
   candidate_names_ = candidates_->names();
 }
 
+void BetaEstimator::setCandidatesWhenNeeded(const FeatureSet& task_features, bool for_monitor) {
+  if (for_monitor || relevance_.usesRivals()) setCandidates(task_features);
+}
+
 void BetaEstimator::addRivalEvidence(PushEstimate& estimate) const {
   const std::map<std::string, double> efficiencies = pushEfficiencies(estimate);
   for (FeatureEstimate& f : estimate.features) {

@@ -66,6 +66,10 @@ class BetaEstimator {
   /// them: the rival fits were made over every learnable feature of the task, so set the task's
   /// features here whenever the model uses rivals.
   void setCandidates(const FeatureSet& candidates);
+  /// setCandidates(task_features) when something reads the candidates: the misspecification
+  /// monitor (`for_monitor`) or this estimator's rival evidence (RelevanceModel::usesRivals).
+  /// The services, the closed loop and the recorded scoring all decide through it.
+  void setCandidatesWhenNeeded(const FeatureSet& task_features, bool for_monitor);
   const std::vector<std::string>& candidateNames() const { return candidate_names_; }
 
   const std::vector<std::string>& featureNames() const { return names_; }

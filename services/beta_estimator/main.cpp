@@ -28,9 +28,7 @@ class BetaEstimatorService {
               config.remembered_plans) {
     // The learner's misspecification monitor needs the task's other features' u*
     // (docs/misspecification.md), and so does the relevance model's rival evidence (docs/relevance.md).
-    if (config.inference.learner.misspecification.enabled || config.inference.relevance.usesRivals()) {
-      node_.estimator().setCandidates(task_features_);
-    }
+    node_.estimator().setCandidatesWhenNeeded(task_features_, config.inference.learner.misspecification.enabled);
     lcm.subscribe(config.channels("TRAJECTORY"), &BetaEstimatorService::onTrajectory, this)->setQueueCapacity(100);
     lcm.subscribe(config.channels("THETA"), &BetaEstimatorService::onTheta, this)->setQueueCapacity(100);
     lcm.subscribe(config.channels("INTERACTION"), &BetaEstimatorService::onInteraction, this)->setQueueCapacity(1000);
