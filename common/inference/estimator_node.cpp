@@ -146,7 +146,8 @@ bool BetaEstimatorNode::followHypothesisSpace(const std::vector<std::string>& na
     }
   }
   BetaEstimator next(task_features.subset(names), estimator_->deformation(), estimator_->relevance(), estimator_->options());
-  if (!estimator_->candidateNames().empty()) next.setCandidates(task_features);
+  // The monitor's need is the one the service set up with: candidates before, candidates now.
+  next.setCandidatesWhenNeeded(task_features, /*for_monitor=*/!estimator_->candidateNames().empty());
   replaceEstimator(std::move(next));
   return true;
 }
