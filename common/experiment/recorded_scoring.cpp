@@ -7,7 +7,6 @@
 #include <tuple>
 
 #include <phri/inference/relevance_filter.hpp>
-#include <phri/util/log_odds.hpp>
 
 namespace phri {
 namespace {
@@ -141,7 +140,7 @@ std::vector<ScoredFeature> rescoreHeldOut(const std::vector<ScoredFeature>& rows
     const double beta = row.beta(variant);
     row.log_likelihood_ratio = model.logLikelihoodRatio(row.feature, beta, row.known_count);
     row.log_likelihood_ratio += model.rivalEvidence(row.feature, row.push_efficiencies);
-    row.p_relevant = logistic(row.log_likelihood_ratio + logit(model.prior_relevant));
+    row.p_relevant = model.probabilityRelevantGiven(row.log_likelihood_ratio);
   }
   applySequentialRelevance(out, config.learner.relevance);
   return out;

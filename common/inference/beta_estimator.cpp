@@ -6,7 +6,6 @@
 
 #include <phri/inference/windowed_feature.hpp>
 #include <phri/util/error.hpp>
-#include <phri/util/log_odds.hpp>
 
 namespace phri {
 std::unique_ptr<OptimalCorrectionSolver> makeCorrectionSolver(const std::string& name, const std::string& where) {
@@ -84,7 +83,7 @@ void BetaEstimator::addRivalEvidence(PushEstimate& estimate) const {
   for (FeatureEstimate& f : estimate.features) {
     if (!f.usable()) continue;
     f.log_likelihood_ratio += relevance_.rivalEvidence(f.name, efficiencies);
-    f.p_relevant = logistic(f.log_likelihood_ratio + logit(relevance_.prior_relevant));
+    f.p_relevant = relevance_.probabilityRelevantGiven(f.log_likelihood_ratio);
   }
 }
 

@@ -195,7 +195,15 @@ double RelevanceModel::logLikelihoodRatio(const std::string& feature, double bet
 }
 
 double RelevanceModel::probabilityRelevant(const std::string& feature, double beta, int k) const {
-  return logistic(logLikelihoodRatio(feature, beta, k) + logit(prior_relevant));
+  return probabilityRelevantGiven(logLikelihoodRatio(feature, beta, k));
+}
+
+double RelevanceModel::probabilityRelevantGiven(double log_likelihood_ratio) const {
+  return logistic(log_likelihood_ratio + logit(prior_relevant));
+}
+
+double RelevanceModel::strengthAgainstChance(const std::string& feature, double rho) const {
+  return std::log(std::max(rho, kRivalFloor) / chance_efficiency.of(feature));
 }
 
 double Normal::logPdf(double x) const {
@@ -208,7 +216,7 @@ std::optional<double> RelevanceModel::rivalStrength(const std::string& feature,
   std::optional<double> strongest;
   for (const auto& [name, rho] : efficiencies) {
     if (name == feature) continue;
-    const double s = std::log(std::max(rho, kRivalFloor) / chance_efficiency.of(name));
+    const double s = strengthAgainstChance(name, rho);
     if (!strongest || s > *strongest) strongest = s;
   }
   return strongest;
@@ -263,7 +271,7 @@ double RelevanceModel::rivalEvidence(const std::string& feature, const std::map<
   const std::optional<double> strength = rivalStrength(feature, efficiencies);
   if (own == efficiencies.end() || !strength || !rivals.count(feature)) return 0.0;
   const double llr = rivalLogLikelihoodRatio(feature, *strength);
-  const double own_strength = std::log(std::max(own->second, kRivalFloor) / chance_efficiency.of(feature));
+  const double own_strength = strengthAgainstChance(feature, own->second);
   const bool best_explanation = own_strength > 0.0 && own_strength >= *strength;  // above its chance, and ahead
   return llr > 0.0 && !best_explanation ? 0.0 : llr;
 }

@@ -104,6 +104,9 @@ class RelevanceModel {
   /// P(r = 1 | β̂) = σ(logLikelihoodRatio + logit(prior_relevant)): in [0, 1] for every
   /// β̂ >= 0 including 0 and +∞. Throws InputError for NaN or negative β̂.
   double probabilityRelevant(const std::string& feature, double beta, int k = 0) const;
+  /// σ(log_likelihood_ratio + logit(prior_relevant)): P(r = 1) from a push's whole evidence
+  /// (logLikelihoodRatio plus rivalEvidence, say).
+  double probabilityRelevantGiven(double log_likelihood_ratio) const;
 
   /// Rival evidence, phri's step beyond the paper's P(r | β̂). The paper judges a push against
   /// each feature alone; a push that another feature of the task explains much better than it
@@ -117,6 +120,8 @@ class RelevanceModel {
   /// its chance (chance_efficiency). nullopt when `efficiencies` holds no other feature.
   std::optional<double> rivalStrength(const std::string& feature, const std::map<std::string, double>& efficiencies) const;
   static constexpr double kRivalFloor = 1e-3;  ///< a feature the push does not change still has a finite strength
+  /// ln(max(ρ, kRivalFloor) / c): how much more of a push `feature` explains than it would by chance.
+  double strengthAgainstChance(const std::string& feature, double rho) const;
   /// log P(s | r = 1) − log P(s | r = 0) for `feature`, where each P(s | r) is its normal mixed
   /// with a uniform density over the strengths possible (rivalStrengthRange) in the share
   /// rival_outlier_share: a normal's thin tails would give one push far from both fits an
