@@ -19,13 +19,27 @@ void termRow(const TrajectoryProblem& problem, const CollisionTerm& term, std::v
 
 }  // namespace
 
+namespace {
+
+double violation(const SqpIterate& it) {
+  double total = it.goal.lpNorm<1>();
+  for (const CollisionTerm& term : it.terms) total += std::max(0.0, term.value);
+  return total;
+}
+
+}  // namespace
+
 void evaluateIterate(TrajectoryProblem& problem, SqpIterate& it, bool with_gradients) {
   it.w = problem.waypoints(it.x);
   it.cost = problem.cost(it.w, with_gradients ? &it.gradient : nullptr);
   problem.collisionTerms(it.w, it.terms, with_gradients);
   problem.goalResidual(it.w, it.goal, with_gradients ? &it.goal_jacobian : nullptr);
-  it.violation = it.goal.lpNorm<1>();
-  for (const CollisionTerm& term : it.terms) it.violation += std::max(0.0, term.value);
+  it.violation = violation(it);
+}
+
+void refreshIterate(TrajectoryProblem& problem, SqpIterate& it, const std::vector<int>& segments) {
+  problem.refreshCollisionTerms(it.w, it.terms, segments, true);
+  it.violation = violation(it);
 }
 
 void buildConvexModel(TrajectoryProblem& problem, const SqpIterate& at, double penalty, double trust, SparseQp& qp,

@@ -28,6 +28,9 @@ struct SqpIterate {
 /// Fills `it` at it.x: waypoints, cost, collision terms and goal residual (with their
 /// derivatives when `with_gradients`), and the violation.
 void evaluateIterate(TrajectoryProblem& problem, SqpIterate& it, bool with_gradients);
+/// Recomputes it's collision terms (with gradients) of the listed segments alone
+/// (TrajectoryProblem::refreshCollisionTerms), and its violation.
+void refreshIterate(TrajectoryProblem& problem, SqpIterate& it, const std::vector<int>& segments);
 
 /// What one row of a convex model stands for, so the next QP of the same SQP can start from
 /// this one's multipliers: a velocity row (segment t, item = joint j), a collision row

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <optional>
 #include <set>
+#include <vector>
 
 #include <phri/planning/optimizers.hpp>
 #include <phri/planning/sqp_model.hpp>
@@ -35,15 +36,18 @@ namespace {
 /// Adds to the problem's measured pairs every (segment, pair) the trial violates that the model
 /// at `current` lacks: they were beyond the check distance there, so the QP could not see them,
 /// and shrinking the box alone takes several QPs to grow it back past them. Linearised at the
-/// iterate, where their gradient is valid, they let the next QP avoid them. True if any.
-bool modelMissedPairs(TrajectoryProblem& problem, const SqpIterate& current, const SqpIterate& trial) {
+/// iterate, where their gradient is valid, they let the next QP avoid them. Returns the
+/// segments (ascending) that gained a pair.
+std::vector<int> modelMissedPairs(TrajectoryProblem& problem, const SqpIterate& current, const SqpIterate& trial) {
   std::set<std::pair<int, int>> modelled;
   for (const CollisionTerm& term : current.terms) modelled.insert({term.segment, term.pair});
-  bool added = false;
+  std::set<int> segments;
   for (const CollisionTerm& term : trial.terms) {
-    if (term.value > 0.0 && !modelled.count({term.segment, term.pair})) added |= problem.measurePair(term.segment, term.pair);
+    if (term.value > 0.0 && !modelled.count({term.segment, term.pair}) && problem.measurePair(term.segment, term.pair)) {
+      segments.insert(term.segment);
+    }
   }
-  return added;
+  return {segments.begin(), segments.end()};
 }
 
 }  // namespace
@@ -134,16 +138,18 @@ OptimizerOutcome optimizeSqp(TrajectoryProblem& problem, const Eigen::MatrixXd& 
         if (actual / predicted > o.improve_ratio_threshold) {
           std::swap(current, trial);
           moved = true;
-          // The next model on the new iterate's own grid, if the step changed it.
-          if (!problem.sameSubsteps(trial.w, current.w)) evaluateIterate(problem, current, true);
+          // The next model on the new iterate's own grid, where the step changed it.
+          refreshIterate(problem, current, problem.segmentsWithOtherSubsteps(trial.w, current.w));
           trust = std::min(trust * o.trust_expand, 10.0 * o.trust_box);
           accepted = true;
           ++outcome.iterations;
           if (on_step) on_step(current.w, current.cost);
         } else {
           // A trial that met pairs the model lacked: the model, not the box, was wrong.
-          const bool remodelled = o.missed_pair_shrink > 0.0 && modelMissedPairs(problem, current, trial);
-          if (remodelled) evaluateIterate(problem, current, true);
+          const std::vector<int> remodelled_segments =
+              o.missed_pair_shrink > 0.0 ? modelMissedPairs(problem, current, trial) : std::vector<int>{};
+          const bool remodelled = !remodelled_segments.empty();
+          refreshIterate(problem, current, remodelled_segments);
           trust *= remodelled ? o.missed_pair_shrink : o.trust_shrink;
           converged = trust < o.min_trust_box;
           if (converged) stop = SqpStop::kTrustCollapsed;

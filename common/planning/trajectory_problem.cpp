@@ -151,14 +151,15 @@ void TrajectoryProblem::freezeSubsteps(const Eigen::MatrixXd& w, double factor, 
   }
 }
 
-bool TrajectoryProblem::sameSubsteps(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) const {
+std::vector<int> TrajectoryProblem::segmentsWithOtherSubsteps(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) const {
+  std::vector<int> segments;
   for (int t = 0; t + 1 < num_waypoints_; ++t) {
     if (checker_.substeps(a.row(t).transpose(), a.row(t + 1).transpose(), options_.substep_length) !=
         checker_.substeps(b.row(t).transpose(), b.row(t + 1).transpose(), options_.substep_length)) {
-      return false;
+      segments.push_back(t);
     }
   }
-  return true;
+  return segments;
 }
 
 bool TrajectoryProblem::measurePair(int segment, int pair) {
@@ -177,39 +178,59 @@ double TrajectoryProblem::margin(int pair) const {
 void TrajectoryProblem::collisionTerms(const Eigen::MatrixXd& w, std::vector<CollisionTerm>& terms,
                                        bool with_gradients) {
   terms.clear();
-  std::map<int, double> worst;  // pair → its largest value within one segment
-  Eigen::VectorXd q(dof_);
-  static const std::vector<int> no_pairs;
   for (int t = static_cast<int>(leading_steps_.size()); t + 1 < num_waypoints_; ++t) {
-    worst.clear();
-    const size_t first = terms.size();
-    const Eigen::VectorXd q0 = w.row(t).transpose(), q1 = w.row(t + 1).transpose();
-    const int substeps = frozen_substeps_.empty() ? checker_.substeps(q0, q1, options_.substep_length) : frozen_substeps_[t];
-    for (int k = 1; k <= substeps; ++k) {
-      const double s = static_cast<double>(k) / substeps;
-      q = (1.0 - s) * q0 + s * q1;
-      checker_.contacts(q, contacts_, with_gradients, measured_pairs_.empty() ? no_pairs : measured_pairs_[t]);
-      for (Contact& contact : contacts_) {
-        const double value = margin(contact.pair) + options_.margin_buffer - contact.distance;
-        const auto [it, fresh] = worst.emplace(contact.pair, value);
-        if (!fresh) it->second = std::max(it->second, value);
-        CollisionTerm term{t, s, contact.pair, value, {}};
-        if (with_gradients) term.gradient = -contact.gradient;
-        terms.push_back(std::move(term));
-      }
-    }
-    // Keep the sub-steps within the window of their pair's worst in this segment (at a tie in
-    // a zero window, the first).
-    size_t kept = first;
-    for (size_t i = first; i < terms.size(); ++i) {
-      double& pair_worst = worst[terms[i].pair];
-      if (terms[i].value < pair_worst - options_.substep_row_window) continue;
-      if (options_.substep_row_window <= 0.0) pair_worst = std::numeric_limits<double>::infinity();
-      if (kept != i) terms[kept] = std::move(terms[i]);
-      ++kept;
-    }
-    terms.resize(kept);
+    appendSegmentTerms(t, w, terms, with_gradients);
   }
+}
+
+void TrajectoryProblem::refreshCollisionTerms(const Eigen::MatrixXd& w, std::vector<CollisionTerm>& terms,
+                                              const std::vector<int>& segments, bool with_gradients) {
+  if (segments.empty()) return;
+  std::vector<CollisionTerm> old;
+  old.swap(terms);
+  terms.reserve(old.size());
+  auto next = old.begin();
+  for (const int t : segments) {
+    if (t < static_cast<int>(leading_steps_.size()) || t + 1 >= num_waypoints_) continue;
+    for (; next != old.end() && next->segment < t; ++next) terms.push_back(std::move(*next));
+    while (next != old.end() && next->segment == t) ++next;
+    appendSegmentTerms(t, w, terms, with_gradients);
+  }
+  for (; next != old.end(); ++next) terms.push_back(std::move(*next));
+}
+
+void TrajectoryProblem::appendSegmentTerms(int t, const Eigen::MatrixXd& w, std::vector<CollisionTerm>& terms,
+                                           bool with_gradients) {
+  static const std::vector<int> no_pairs;
+  std::map<int, double> worst;  // pair → its largest value within the segment
+  const size_t first = terms.size();
+  const Eigen::VectorXd q0 = w.row(t).transpose(), q1 = w.row(t + 1).transpose();
+  const int substeps = frozen_substeps_.empty() ? checker_.substeps(q0, q1, options_.substep_length) : frozen_substeps_[t];
+  Eigen::VectorXd q(dof_);
+  for (int k = 1; k <= substeps; ++k) {
+    const double s = static_cast<double>(k) / substeps;
+    q = (1.0 - s) * q0 + s * q1;
+    checker_.contacts(q, contacts_, with_gradients, measured_pairs_.empty() ? no_pairs : measured_pairs_[t]);
+    for (Contact& contact : contacts_) {
+      const double value = margin(contact.pair) + options_.margin_buffer - contact.distance;
+      const auto [it, fresh] = worst.emplace(contact.pair, value);
+      if (!fresh) it->second = std::max(it->second, value);
+      CollisionTerm term{t, s, contact.pair, value, {}};
+      if (with_gradients) term.gradient = -contact.gradient;
+      terms.push_back(std::move(term));
+    }
+  }
+  // Keep the sub-steps within the window of their pair's worst in this segment (at a tie in
+  // a zero window, the first).
+  size_t kept = first;
+  for (size_t i = first; i < terms.size(); ++i) {
+    double& pair_worst = worst[terms[i].pair];
+    if (terms[i].value < pair_worst - options_.substep_row_window) continue;
+    if (options_.substep_row_window <= 0.0) pair_worst = std::numeric_limits<double>::infinity();
+    if (kept != i) terms[kept] = std::move(terms[i]);
+    ++kept;
+  }
+  terms.resize(kept);
 }
 
 }  // namespace phri

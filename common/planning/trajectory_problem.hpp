@@ -80,6 +80,12 @@ class TrajectoryProblem {
   /// Collision terms of every pair within check distance, at the sub-steps within
   /// substep_row_window of the pair's worst in each segment.
   void collisionTerms(const Eigen::MatrixXd& waypoints, std::vector<CollisionTerm>& terms, bool with_gradients);
+  /// The same for the listed segments alone (ascending): `terms` holds collisionTerms(waypoints)
+  /// for every other segment and gets those segments' terms anew, in segment order, as a full
+  /// call would give them. The SQP's models after a step that changed a few segments' sub-step
+  /// counts, or after a few pairs joined the model, cost those segments and not the path.
+  void refreshCollisionTerms(const Eigen::MatrixXd& waypoints, std::vector<CollisionTerm>& terms,
+                             const std::vector<int>& segments, bool with_gradients);
   /// Fixes the sub-step count of every segment (at `factor` × what `waypoints` need, at least
   /// `minimum`) so the collision terms are continuous in x; an empty call unfreezes them.
   void freezeSubsteps(const Eigen::MatrixXd& waypoints, double factor, int minimum);
@@ -93,8 +99,8 @@ class TrajectoryProblem {
   /// Returns false when the pair was measured there already.
   bool measurePair(int segment, int pair);
   void clearMeasuredPairs() { measured_pairs_.clear(); }
-  /// True when every segment of `a` and `b` has the same sub-step count.
-  bool sameSubsteps(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) const;
+  /// The segments (ascending) whose sub-step counts differ between `a` and `b`.
+  std::vector<int> segmentsWithOtherSubsteps(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) const;
   /// The margin (without buffer) of a pair.
   double margin(int pair) const;
 
@@ -114,6 +120,8 @@ class TrajectoryProblem {
   Eigen::VectorXd max_step_;
   std::vector<Eigen::MatrixXd> gradients_;
   std::vector<Contact> contacts_;
+  /// Appends segment t's terms of `waypoints` (collisionTerms' work for one segment).
+  void appendSegmentTerms(int t, const Eigen::MatrixXd& waypoints, std::vector<CollisionTerm>& terms, bool with_gradients);
   std::vector<int> frozen_substeps_;
   std::vector<std::vector<int>> measured_pairs_;  // per segment, sorted; empty: none
   std::vector<Eigen::VectorXd> leading_steps_;     // fixLeadingSteps

@@ -205,5 +205,56 @@ TEST(SqpModel, PairsATrialMetBeyondTheCheckDistanceJoinTheModelAndTheStepInTheSa
   }
 }
 
+/// Two iterates' collision terms agree entry by entry, in order.
+void expectSameTerms(const SqpIterate& full, const SqpIterate& refreshed, const std::string& what) {
+  ASSERT_EQ(refreshed.terms.size(), full.terms.size()) << what;
+  for (size_t i = 0; i < full.terms.size(); ++i) {
+    const CollisionTerm &a = full.terms[i], &b = refreshed.terms[i];
+    EXPECT_EQ(b.segment, a.segment) << what << ", term " << i;
+    EXPECT_EQ(b.pair, a.pair) << what << ", term " << i;
+    EXPECT_EQ(b.s, a.s) << what << ", term " << i;
+    EXPECT_EQ(b.value, a.value) << what << ", term " << i;
+    EXPECT_EQ(b.gradient, a.gradient) << what << ", term " << i;
+  }
+  EXPECT_EQ(refreshed.violation, full.violation) << what;
+}
+
+TEST(SqpModel, RefreshingTheSegmentsAStepChangedGivesTheTermsOfAFullEvaluation) {
+  TableLineProblem fixture;
+  TrajectoryProblem problem = fixture.problem();
+  const SqpIterate at = fixture.straightLine(problem);
+  // A step that lengthens the segments around waypoint 5 (more sub-steps there, not elsewhere),
+  // judged on the iterate's grid as the SQP judges a trial.
+  SqpIterate step;
+  step.x = at.x;
+  for (int j = 0; j < problem.dof(); ++j) step.x[problem.index(5, j)] += 0.3;
+  problem.freezeSubsteps(at.w, 1.0, 1);
+  evaluateIterate(problem, step, true);
+  problem.unfreezeSubsteps();
+  const std::vector<int> changed = problem.segmentsWithOtherSubsteps(at.w, step.w);
+  EXPECT_EQ(changed, (std::vector<int>{4, 5}));
+
+  SqpIterate full = step;
+  evaluateIterate(problem, full, true);
+  refreshIterate(problem, step, changed);
+  expectSameTerms(full, step, "after a step that changed two segments' sub-steps");
+
+  // A pair joins the model in one segment: refreshing that segment gives its terms too.
+  const int far_pair = [&] {
+    for (int pair = 0; pair < static_cast<int>(fixture.checker.pairs().size()); ++pair) {
+      bool modelled = false;
+      for (const CollisionTerm& term : full.terms) modelled |= term.segment == 7 && term.pair == pair;
+      if (!modelled) return pair;
+    }
+    return -1;
+  }();
+  ASSERT_GE(far_pair, 0);
+  ASSERT_TRUE(problem.measurePair(7, far_pair));
+  refreshIterate(problem, step, {7});
+  evaluateIterate(problem, full, true);
+  expectSameTerms(full, step, "after a pair joined segment 7");
+  problem.clearMeasuredPairs();
+}
+
 }  // namespace
 }  // namespace phri

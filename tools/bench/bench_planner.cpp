@@ -276,7 +276,10 @@ void runProblem(const Problem& problem, int k, const phri::PlannerOptions& optio
   std::printf("problem %2d cold: %-16s %8.1f ms  %5ld ipopt it  %3d QPs  %2d steps  %d inits  clearance %.3f  cost %.5f\n", k,
               phri::statusName(cold.status).c_str(), cold.time_ms, cold.ipopt_iterations, cold.subproblems,
               cold.iterations, cold.inits_tried, cold.min_clearance, cold.cost);
-  if (!cold.usable) return;
+  if (!cold.usable) {
+    std::printf("problem %2d cold: not usable: %s\n", k, cold.message.c_str());
+    return;
+  }
   // One correction at t = 5 s raises θ_table by 0.1; replan from the arm's state then.
   Eigen::VectorXd theta = request.theta;
   theta[table] += 0.1;
