@@ -174,16 +174,18 @@ void CollisionChecker::place(const Eigen::VectorXd& q) {
   }
 }
 
-double CollisionChecker::lowerBound(const CollisionPair& pair) const {
+double CollisionChecker::squaredBoxGap(const CollisionPair& pair) const {
   const Eigen::AlignedBox3d& a = impl_->capsule_boxes[pair.shape];
   const Eigen::AlignedBox3d& b = pair.self() ? impl_->capsule_boxes[pair.other_shape] : impl_->object_boxes[pair.object];
-  const Eigen::Vector3d gap = (a.min() - b.max()).cwiseMax(b.min() - a.max()).cwiseMax(0.0);
-  return gap.norm();
+  return (a.min() - b.max()).cwiseMax(b.min() - a.max()).cwiseMax(0.0).squaredNorm();
 }
 
+double CollisionChecker::lowerBound(const CollisionPair& pair) const { return std::sqrt(squaredBoxGap(pair)); }
+
 bool CollisionChecker::boxesFartherThan(const CollisionPair& pair, double distance) const {
-  const double gap = lowerBound(pair);
-  return gap > 0.0 && gap >= distance;
+  // Compared squared: this runs for every pair at every configuration, most of them far.
+  const double gap2 = squaredBoxGap(pair);
+  return gap2 > 0.0 && (distance <= 0.0 || gap2 >= distance * distance);
 }
 
 double CollisionChecker::measure(const CollisionPair& pair, Eigen::Vector3d& point_a, Eigen::Vector3d& point_b,
@@ -285,7 +287,7 @@ CollisionChecker::MotionCheck CollisionChecker::checkMotion(const Eigen::VectorX
       // Beyond margin + max_motion the box bound is as good as the distance. A margin inside an
       // obstacle (a way out of it keeps the start's depth) still measures the pairs inside.
       double distance = lowerBound(pair);
-      if (!boxesFartherThan(pair, margin + o.max_motion)) {
+      if (!(distance > 0.0 && distance >= margin + o.max_motion)) {  // boxesFartherThan, from the bound at hand
         distance = measure(pair, point_a, point_b, normal);
         double& closest = pair.self() ? check.self : check.scene;
         closest = std::min(closest, distance);

@@ -141,6 +141,8 @@ class CollisionChecker {
                  Eigen::Vector3d& normal);
   /// The gap between a pair's axis-aligned boxes, m: a lower bound of its distance when positive.
   double lowerBound(const CollisionPair& pair) const;
+  /// Its square, without the root.
+  double squaredBoxGap(const CollisionPair& pair) const;
   /// True when the pair's bounding boxes prove it at least `distance` apart. Their gap bounds
   /// the signed distance from below only when positive: overlapping boxes (gap 0) may hide any
   /// depth inside an obstacle, so a pair is never skipped for them, whatever `distance` is.

@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <Eigen/OrderingMethods>
+#include <Eigen/SparseCore>
+#include <algorithm>
 #include <random>
 #include <vector>
 
@@ -144,6 +147,67 @@ TEST(SparseLdltHsl, OutOfRangeEntriesAreAWarningAndBadSizesAnError) {
   n = 2, iflag = 1, ikeep = {1, 1, 0, 0, 0, 0};  // a given pivot order that is no permutation
   ma27ad_(&n, &nz, irn, icn, iw.data(), &liw, ikeep.data(), iw1.data(), &nsteps, &iflag, icntl, cntl, info, &ops);
   EXPECT_EQ(info[0], -7);
+}
+
+TEST(SparseLdltHsl, OutOfRangeEntriesAreLeftOutOfTheFactorWithAWarning) {
+  const Eigen::MatrixXd K = kkt(6, 3, 1e-2, 5);
+  const Eigen::VectorXd rhs = Eigen::VectorXd::LinSpaced(9, -1.0, 1.0);
+  Triplets t(K);
+  const Ma27Run clean(t, rhs);
+  ASSERT_EQ(clean.info_b[0], 0);
+  t.irn.push_back(12), t.icn.push_back(1), t.values.push_back(5.0);  // row 12 of a 9 × 9 matrix
+  int icntl[30], info_a[20], info_b[20];
+  double cntl[5], ops = 0.0;
+  ma27id_(icntl, cntl);
+  int n = t.n, nz = t.nz(), liw = 2 * (2 * nz + 3 * n + 1), iflag = 0, nsteps = 0, maxfrt = 0;
+  std::vector<int> iw(liw), ikeep(3 * n), iw1(2 * n);
+  ma27ad_(&n, &nz, t.irn.data(), t.icn.data(), iw.data(), &liw, ikeep.data(), iw1.data(), &nsteps, &iflag, icntl,
+          cntl, info_a, &ops);
+  ASSERT_EQ(info_a[0], 1);
+  liw = info_a[5];
+  int la = info_a[4];
+  iw.assign(liw, 0);
+  std::vector<double> a(std::max(la, nz));
+  std::copy(t.values.begin(), t.values.end(), a.begin());
+  ma27bd_(&n, &nz, t.irn.data(), t.icn.data(), a.data(), &la, iw.data(), &liw, ikeep.data(), &nsteps, &maxfrt,
+          iw1.data(), icntl, cntl, info_b);
+  EXPECT_EQ(info_b[0], 1) << "a warning, not an error";
+  EXPECT_EQ(info_b[1], 1) << "one entry outside";
+  Eigen::VectorXd x = rhs;
+  std::vector<double> w(maxfrt);
+  std::vector<int> iw1c(nsteps);
+  ma27cd_(&n, a.data(), &la, iw.data(), &liw, w.data(), &maxfrt, x.data(), iw1c.data(), &nsteps, icntl, cntl);
+  EXPECT_LT((x - clean.x).lpNorm<Eigen::Infinity>(), 1e-12) << "the entry outside changed the solution";
+}
+
+TEST(SparseLdltHsl, OrdersAsEigensAmdOnTheSymmetrisedPattern) {
+  // Entries in either triangle, some twice, a few diagonals missing: the order is AMD's on A + Aᵀ.
+  const int n = 80;
+  std::mt19937 rng(3);
+  std::uniform_int_distribution<int> index(1, n);
+  std::vector<int> irn, icn;
+  for (int i = 1; i <= n; i += 2) irn.push_back(i), icn.push_back(i);
+  for (int e = 0; e < 300; ++e) {
+    const int i = index(rng), j = std::clamp(i + std::uniform_int_distribution<int>(-6, 6)(rng), 1, n);
+    irn.push_back(i), icn.push_back(j);
+    if (e % 7 == 0) irn.push_back(j), icn.push_back(i);
+  }
+  std::vector<Eigen::Triplet<double, int>> entries;
+  for (size_t e = 0; e < irn.size(); ++e) entries.emplace_back(irn[e] - 1, icn[e] - 1, 1.0);
+  Eigen::SparseMatrix<double, Eigen::ColMajor, int> pattern(n, n);
+  pattern.setFromTriplets(entries.begin(), entries.end());
+  Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> eigen_order;
+  Eigen::AMDOrdering<int>()(pattern, eigen_order);
+
+  int icntl[30], info[20];
+  double cntl[5], ops = 0.0;
+  ma27id_(icntl, cntl);
+  int nn = n, nz = static_cast<int>(irn.size()), liw = 2 * (2 * nz + 3 * n + 1), iflag = 0, nsteps = 0;
+  std::vector<int> iw(liw), ikeep(3 * n), iw1(2 * n);
+  ma27ad_(&nn, &nz, irn.data(), icn.data(), iw.data(), &liw, ikeep.data(), iw1.data(), &nsteps, &iflag, icntl, cntl,
+          info, &ops);
+  ASSERT_EQ(info[0], 0);
+  for (int k = 0; k < n; ++k) EXPECT_EQ(ikeep[k], eigen_order.indices()[k] + 1) << "pivot " << k;
 }
 
 TEST(SparseLdltHsl, ArrowMatrixIsOrderedWithoutFill) {

@@ -109,8 +109,7 @@ void ma27bd_(int* n, int* nz, const int* irn, const int* icn, double* a, int* la
     return;
   }
   *maxfrt = order_n;
-  const int bad = outOfRange(order_n, *nz, irn, icn);
-  info[0] = bad > 0 ? 1 : 0, info[1] = bad;
+  info[0] = result.out_of_range > 0 ? 1 : 0, info[1] = result.out_of_range;
   info[8] = clampToInt(nnz_l + order_n);
   info[9] = clampToInt(sizes.integers);
   info[14] = result.negative;  // NEIG

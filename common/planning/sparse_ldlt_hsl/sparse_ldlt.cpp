@@ -16,11 +16,14 @@ constexpr double kCancellation = 1e-13;
 
 /// The upper triangle of P·A·Pᵀ by columns (entry (i, j) lands in column max, row min) from
 /// 1-based triplets; `next` is n ints of workspace. Values are scattered too when `ax` is given.
-void permutedUpper(int n, int nz, const int* irn, const int* icn, const int* pinv, int* cp, int* ci, int* next,
-                   const double* ax, double* cx) {
+/// Returns the number of entries outside the matrix (left out).
+int permutedUpper(int n, int nz, const int* irn, const int* icn, const int* pinv, int* cp, int* ci, int* next,
+                  const double* ax, double* cx) {
   std::fill(cp, cp + n + 1, 0);
+  int outside = 0;
   for (int e = 0; e < nz; ++e) {
     if (inRange(n, irn[e], icn[e])) ++cp[std::max(pinv[irn[e] - 1], pinv[icn[e] - 1]) + 1];
+    else ++outside;
   }
   for (int k = 0; k < n; ++k) cp[k + 1] += cp[k];
   std::copy(cp, cp + n, next);
@@ -31,6 +34,42 @@ void permutedUpper(int n, int nz, const int* irn, const int* icn, const int* pin
     ci[p] = std::min(i, j);
     if (ax) cx[p] = ax[e];
   }
+  return outside;
+}
+
+/// The pattern of A + Aᵀ (each column's row indices ascending, once each) from 1-based
+/// triplets, as Eigen's AMDOrdering builds it from a matrix, without the matrix's values,
+/// its transpose and their sum: the same pattern, so the same order, for a fraction of the work.
+Eigen::SparseMatrix<double, Eigen::ColMajor, int> symmetricPattern(int n, int nz, const int* irn, const int* icn) {
+  std::vector<int> start(n + 1, 0);
+  for (int e = 0; e < nz; ++e) {
+    if (!inRange(n, irn[e], icn[e])) continue;
+    ++start[icn[e]];
+    if (irn[e] != icn[e]) ++start[irn[e]];
+  }
+  for (int k = 0; k < n; ++k) start[k + 1] += start[k];
+  std::vector<int> rows(start[n]), next(start.begin(), start.end() - 1);
+  for (int e = 0; e < nz; ++e) {
+    if (!inRange(n, irn[e], icn[e])) continue;
+    const int i = irn[e] - 1, j = icn[e] - 1;
+    rows[next[j]++] = i;
+    if (i != j) rows[next[i]++] = j;
+  }
+  Eigen::SparseMatrix<double, Eigen::ColMajor, int> pattern(n, n);
+  pattern.resizeNonZeros(start[n]);
+  int* outer = pattern.outerIndexPtr();
+  int* inner = pattern.innerIndexPtr();
+  int kept = 0;
+  for (int k = 0; k < n; ++k) {
+    outer[k] = kept;
+    std::sort(rows.begin() + start[k], rows.begin() + start[k + 1]);
+    const auto last = std::unique(rows.begin() + start[k], rows.begin() + start[k + 1]);
+    for (auto it = rows.begin() + start[k]; it != last; ++it) inner[kept++] = *it;
+  }
+  outer[n] = kept;
+  pattern.resizeNonZeros(kept);
+  std::fill(pattern.valuePtr(), pattern.valuePtr() + kept, 0.0);
+  return pattern;
 }
 
 /// pinv[order[k] − 1] = k; false unless `order` is a permutation of 1..n.
@@ -56,15 +95,9 @@ Sizes factorSizes(int n, int nz, std::int64_t nnz_l) {
 std::int64_t analyse(int n, int nz, const int* irn, const int* icn, bool given_order, int* order, int* parent,
                      int* counts) {
   if (!given_order) {
-    std::vector<Eigen::Triplet<double, int>> entries;
-    entries.reserve(nz);
-    for (int e = 0; e < nz; ++e) {
-      if (inRange(n, irn[e], icn[e])) entries.emplace_back(irn[e] - 1, icn[e] - 1, 1.0);
-    }
-    Eigen::SparseMatrix<double, Eigen::ColMajor, int> pattern(n, n);
-    pattern.setFromTriplets(entries.begin(), entries.end());
+    Eigen::SparseMatrix<double, Eigen::ColMajor, int> pattern = symmetricPattern(n, nz, irn, icn);
     Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> perm;
-    Eigen::AMDOrdering<int>()(pattern, perm);  // on A + Aᵀ; indices()[k] = node eliminated k-th
+    Eigen::internal::minimum_degree_ordering(pattern, perm);  // AMDOrdering's; indices()[k] = node eliminated k-th
     for (int k = 0; k < n; ++k) order[k] = perm.indices()[k] + 1;
   }
   std::vector<int> pinv(n), cp(n + 1), ci(nz), flag(n);
@@ -114,7 +147,7 @@ FactorResult factorise(int n, int nz, const int* irn, const int* icn, const int*
     return result;
   }
   for (int k = 0; k < n; ++k) stored_order[k] = order[k] - 1;
-  permutedUpper(n, nz, irn, icn, pinv, cp, ci, next, reals, cx);
+  result.out_of_range = permutedUpper(n, nz, irn, icn, pinv, cp, ci, next, reals, cx);
   lp[0] = 0;
   for (int k = 0; k < n; ++k) lp[k + 1] = lp[k] + counts[k];
 

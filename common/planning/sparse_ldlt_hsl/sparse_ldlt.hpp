@@ -47,6 +47,7 @@ struct FactorResult {
   bool singular = false;  ///< a pivot was zero or lost to cancellation
   int pivot = -1;         ///< 0-based step of that pivot
   int negative = 0;       ///< negative pivots = negative eigenvalues (Sylvester's law of inertia)
+  int out_of_range = 0;   ///< triplets outside the matrix, left out
 };
 
 /// Numeric factorisation of the matrix whose values a[0, nz) belong to the triplets; `ints`
