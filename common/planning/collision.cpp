@@ -311,6 +311,24 @@ int CollisionChecker::substeps(const Eigen::VectorXd& q0, const Eigen::VectorXd&
   place(q0);
   std::vector<Eigen::Vector3d> a = world_a_, b = world_b_;
   place(q1);
+  return substepsFrom(a, b, step);
+}
+
+std::vector<int> CollisionChecker::substepCounts(const Eigen::MatrixXd& waypoints, double step) {
+  std::vector<int> counts(std::max<Eigen::Index>(waypoints.rows() - 1, 0));
+  if (counts.empty()) return counts;
+  place(waypoints.row(0).transpose());
+  std::vector<Eigen::Vector3d> a = world_a_, b = world_b_;
+  for (size_t t = 0; t < counts.size(); ++t) {
+    place(waypoints.row(static_cast<Eigen::Index>(t) + 1).transpose());
+    counts[t] = substepsFrom(a, b, step);
+    a = world_a_, b = world_b_;
+  }
+  return counts;
+}
+
+int CollisionChecker::substepsFrom(const std::vector<Eigen::Vector3d>& a, const std::vector<Eigen::Vector3d>& b,
+                                   double step) const {
   double moved = 0.0;
   for (size_t s = 0; s < shapes_.size(); ++s) {
     moved = std::max({moved, (world_a_[s] - a[s]).norm(), (world_b_[s] - b[s]).norm()});

@@ -130,6 +130,8 @@ class CollisionChecker {
   /// Sub-steps for the segment q0 → q1 so that no capsule end moves more than `step` m
   /// between checks (measured at the segment's ends).
   int substeps(const Eigen::VectorXd& q0, const Eigen::VectorXd& q1, double step);
+  /// The same for every segment of a path (rows of `waypoints`), each waypoint placed once.
+  std::vector<int> substepCounts(const Eigen::MatrixXd& waypoints, double step);
 
  private:
   struct Impl;
@@ -147,6 +149,8 @@ class CollisionChecker {
   /// the signed distance from below only when positive: overlapping boxes (gap 0) may hide any
   /// depth inside an obstacle, so a pair is never skipped for them, whatever `distance` is.
   bool boxesFartherThan(const CollisionPair& pair, double distance) const;
+  /// substeps() from the capsule axes `a`, `b` of the first configuration to the placed one.
+  int substepsFrom(const std::vector<Eigen::Vector3d>& a, const std::vector<Eigen::Vector3d>& b, double step) const;
 
   const RobotModel& robot_;
   CollisionOptions options_;

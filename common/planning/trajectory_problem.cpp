@@ -144,20 +144,16 @@ void TrajectoryProblem::goalResidual(const Eigen::MatrixXd& w, Eigen::VectorXd& 
 }
 
 void TrajectoryProblem::freezeSubsteps(const Eigen::MatrixXd& w, double factor, int minimum) {
-  frozen_substeps_.assign(num_waypoints_ - 1, minimum);
-  for (int t = 0; t + 1 < num_waypoints_; ++t) {
-    const int needed = checker_.substeps(w.row(t).transpose(), w.row(t + 1).transpose(), options_.substep_length);
-    frozen_substeps_[t] = std::max(minimum, static_cast<int>(std::ceil(factor * needed)));
-  }
+  frozen_substeps_ = checker_.substepCounts(w, options_.substep_length);
+  for (int& count : frozen_substeps_) count = std::max(minimum, static_cast<int>(std::ceil(factor * count)));
 }
 
 std::vector<int> TrajectoryProblem::segmentsWithOtherSubsteps(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) const {
+  const std::vector<int> in_a = checker_.substepCounts(a, options_.substep_length);
+  const std::vector<int> in_b = checker_.substepCounts(b, options_.substep_length);
   std::vector<int> segments;
-  for (int t = 0; t + 1 < num_waypoints_; ++t) {
-    if (checker_.substeps(a.row(t).transpose(), a.row(t + 1).transpose(), options_.substep_length) !=
-        checker_.substeps(b.row(t).transpose(), b.row(t + 1).transpose(), options_.substep_length)) {
-      segments.push_back(t);
-    }
+  for (size_t t = 0; t < in_a.size(); ++t) {
+    if (in_a[t] != in_b[t]) segments.push_back(static_cast<int>(t));
   }
   return segments;
 }
@@ -178,8 +174,9 @@ double TrajectoryProblem::margin(int pair) const {
 void TrajectoryProblem::collisionTerms(const Eigen::MatrixXd& w, std::vector<CollisionTerm>& terms,
                                        bool with_gradients) {
   terms.clear();
+  const std::vector<int> counts = frozen_substeps_.empty() ? checker_.substepCounts(w, options_.substep_length) : frozen_substeps_;
   for (int t = static_cast<int>(leading_steps_.size()); t + 1 < num_waypoints_; ++t) {
-    appendSegmentTerms(t, w, terms, with_gradients);
+    appendSegmentTerms(t, w, counts[t], terms, with_gradients);
   }
 }
 
@@ -194,18 +191,20 @@ void TrajectoryProblem::refreshCollisionTerms(const Eigen::MatrixXd& w, std::vec
     if (t < static_cast<int>(leading_steps_.size()) || t + 1 >= num_waypoints_) continue;
     for (; next != old.end() && next->segment < t; ++next) terms.push_back(std::move(*next));
     while (next != old.end() && next->segment == t) ++next;
-    appendSegmentTerms(t, w, terms, with_gradients);
+    const int substeps = frozen_substeps_.empty()
+                             ? checker_.substeps(w.row(t).transpose(), w.row(t + 1).transpose(), options_.substep_length)
+                             : frozen_substeps_[t];
+    appendSegmentTerms(t, w, substeps, terms, with_gradients);
   }
   for (; next != old.end(); ++next) terms.push_back(std::move(*next));
 }
 
-void TrajectoryProblem::appendSegmentTerms(int t, const Eigen::MatrixXd& w, std::vector<CollisionTerm>& terms,
-                                           bool with_gradients) {
+void TrajectoryProblem::appendSegmentTerms(int t, const Eigen::MatrixXd& w, int substeps,
+                                           std::vector<CollisionTerm>& terms, bool with_gradients) {
   static const std::vector<int> no_pairs;
   std::map<int, double> worst;  // pair → its largest value within the segment
   const size_t first = terms.size();
   const Eigen::VectorXd q0 = w.row(t).transpose(), q1 = w.row(t + 1).transpose();
-  const int substeps = frozen_substeps_.empty() ? checker_.substeps(q0, q1, options_.substep_length) : frozen_substeps_[t];
   Eigen::VectorXd q(dof_);
   for (int k = 1; k <= substeps; ++k) {
     const double s = static_cast<double>(k) / substeps;

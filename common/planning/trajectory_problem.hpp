@@ -120,8 +120,10 @@ class TrajectoryProblem {
   Eigen::VectorXd max_step_;
   std::vector<Eigen::MatrixXd> gradients_;
   std::vector<Contact> contacts_;
-  /// Appends segment t's terms of `waypoints` (collisionTerms' work for one segment).
-  void appendSegmentTerms(int t, const Eigen::MatrixXd& waypoints, std::vector<CollisionTerm>& terms, bool with_gradients);
+  /// Appends segment t's terms of `waypoints` at `substeps` sub-steps (collisionTerms' work for
+  /// one segment).
+  void appendSegmentTerms(int t, const Eigen::MatrixXd& waypoints, int substeps, std::vector<CollisionTerm>& terms,
+                          bool with_gradients);
   std::vector<int> frozen_substeps_;
   std::vector<std::vector<int>> measured_pairs_;  // per segment, sorted; empty: none
   std::vector<Eigen::VectorXd> leading_steps_;     // fixLeadingSteps

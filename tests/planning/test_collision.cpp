@@ -57,6 +57,26 @@ TEST(Collision, LinearisationMatchesFiniteDifferencesOfTheSignedDistance) {
   }
 }
 
+TEST(Collision, APathsSubStepCountsAreEachSegmentsOwn) {
+  const Task task = loadTask(test::defaultTask());
+  CollisionChecker checker(*task.robot, task.scene, {0.08, true});
+  // Segments of very different lengths: still, short, and a swing of every joint.
+  Eigen::MatrixXd path(5, kLowA.size());
+  path.row(0) = kLowA.transpose();
+  path.row(1) = kLowA.transpose();
+  path.row(2) = (0.9 * kLowA + 0.1 * kLowB).transpose();
+  path.row(3) = kLowB.transpose();
+  path.row(4) = (kLowB + Eigen::VectorXd::Constant(kLowB.size(), 0.8)).transpose();
+  const std::vector<int> counts = checker.substepCounts(path, 0.02);
+  ASSERT_EQ(counts.size(), 4u);
+  for (int t = 0; t < 4; ++t) {
+    EXPECT_EQ(counts[t], checker.substeps(path.row(t).transpose(), path.row(t + 1).transpose(), 0.02)) << "segment " << t;
+  }
+  EXPECT_EQ(counts[0], 1) << "a segment that does not move still has its end checked";
+  EXPECT_GT(counts[3], counts[1]);
+  EXPECT_TRUE(checker.substepCounts(path.topRows(1), 0.02).empty());
+}
+
 // The SQP asks for pairs beyond the check distance that a trial met: they come back with the
 // distance and gradient a checker of longer reach gives, and only the ones asked for.
 TEST(Collision, PairsAskedForAreMeasuredHoweverFar) {
