@@ -104,7 +104,7 @@ CollisionChecker::CollisionChecker(const RobotModel& robot, const Scene& scene, 
   for (const SceneObject& object : scene.objects) {
     if (!object.collision || object.shape == SceneObject::Shape::kNone) continue;
     objects_.push_back(object);
-    // FCL's bounding box of the object in the world, for the broad phase (lowerBound).
+    // FCL's bounding box of the object in the world, for the broad phase (squaredBoxGap).
     fcl::CollisionObjectd fcl_object(objectGeometry(object), fcl::Transform3d(object.pose.matrix()));
     fcl_object.computeAABB();
     const auto& box = fcl_object.getAABB();
@@ -180,12 +180,13 @@ double CollisionChecker::squaredBoxGap(const CollisionPair& pair) const {
   return (a.min() - b.max()).cwiseMax(b.min() - a.max()).cwiseMax(0.0).squaredNorm();
 }
 
-double CollisionChecker::lowerBound(const CollisionPair& pair) const { return std::sqrt(squaredBoxGap(pair)); }
+bool CollisionChecker::gapProvesFarther(double squared_gap, double distance) {
+  // Compared squared: this runs for every pair at every configuration, most of them far.
+  return squared_gap > 0.0 && (distance <= 0.0 || squared_gap >= distance * distance);
+}
 
 bool CollisionChecker::boxesFartherThan(const CollisionPair& pair, double distance) const {
-  // Compared squared: this runs for every pair at every configuration, most of them far.
-  const double gap2 = squaredBoxGap(pair);
-  return gap2 > 0.0 && (distance <= 0.0 || gap2 >= distance * distance);
+  return gapProvesFarther(squaredBoxGap(pair), distance);
 }
 
 double CollisionChecker::measure(const CollisionPair& pair, Eigen::Vector3d& point_a, Eigen::Vector3d& point_b,
@@ -286,8 +287,9 @@ CollisionChecker::MotionCheck CollisionChecker::checkMotion(const Eigen::VectorX
       const double rate = shape_rate[pair.shape] + (pair.self() ? shape_rate[pair.other_shape] : 0.0);
       // Beyond margin + max_motion the box bound is as good as the distance. A margin inside an
       // obstacle (a way out of it keeps the start's depth) still measures the pairs inside.
-      double distance = lowerBound(pair);
-      if (!(distance > 0.0 && distance >= margin + o.max_motion)) {  // boxesFartherThan, from the bound at hand
+      const double squared_gap = squaredBoxGap(pair);
+      double distance = std::sqrt(squared_gap);  // the boxes' bound, where it suffices
+      if (!gapProvesFarther(squared_gap, margin + o.max_motion)) {
         distance = measure(pair, point_a, point_b, normal);
         double& closest = pair.self() ? check.self : check.scene;
         closest = std::min(closest, distance);

@@ -141,14 +141,15 @@ class CollisionChecker {
   /// body's surface side and the unit normal that separates them (pointing toward the first).
   double measure(const CollisionPair& pair, Eigen::Vector3d& point_a, Eigen::Vector3d& point_b,
                  Eigen::Vector3d& normal);
-  /// The gap between a pair's axis-aligned boxes, m: a lower bound of its distance when positive.
-  double lowerBound(const CollisionPair& pair) const;
-  /// Its square, without the root.
+  /// The square of the gap between a pair's axis-aligned boxes (m²): the gap is a lower bound
+  /// of the pair's distance when positive.
   double squaredBoxGap(const CollisionPair& pair) const;
   /// True when the pair's bounding boxes prove it at least `distance` apart. Their gap bounds
   /// the signed distance from below only when positive: overlapping boxes (gap 0) may hide any
   /// depth inside an obstacle, so a pair is never skipped for them, whatever `distance` is.
   bool boxesFartherThan(const CollisionPair& pair, double distance) const;
+  /// boxesFartherThan's rule from a pair's squared box gap at hand.
+  static bool gapProvesFarther(double squared_gap, double distance);
   /// substeps() from the capsule axes `a`, `b` of the first configuration to the placed one.
   int substepsFrom(const std::vector<Eigen::Vector3d>& a, const std::vector<Eigen::Vector3d>& b, double step) const;
 

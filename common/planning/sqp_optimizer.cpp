@@ -133,18 +133,20 @@ OptimizerOutcome optimizeSqp(TrajectoryProblem& problem, const Eigen::MatrixXd& 
         // it on configurations the model never saw (a longer segment gains a sub-step).
         problem.freezeSubsteps(current.w, 1.0, 1);
         evaluateIterate(problem, trial, true);
-        problem.unfreezeSubsteps();
         const double actual = merit - (trial.cost + penalty * trial.violation);
         if (actual / predicted > o.improve_ratio_threshold) {
+          // The next model on the new iterate's own grid, where the step changed it.
+          const std::vector<int> regridded = problem.segmentsOffTheGrid(trial.w);
+          problem.unfreezeSubsteps();
           std::swap(current, trial);
           moved = true;
-          // The next model on the new iterate's own grid, where the step changed it.
-          refreshIterate(problem, current, problem.segmentsWithOtherSubsteps(trial.w, current.w));
+          refreshIterate(problem, current, regridded);
           trust = std::min(trust * o.trust_expand, 10.0 * o.trust_box);
           accepted = true;
           ++outcome.iterations;
           if (on_step) on_step(current.w, current.cost);
         } else {
+          problem.unfreezeSubsteps();
           // A trial that met pairs the model lacked: the model, not the box, was wrong.
           const std::vector<int> remodelled_segments =
               o.missed_pair_shrink > 0.0 ? modelMissedPairs(problem, current, trial) : std::vector<int>{};

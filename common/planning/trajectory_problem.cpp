@@ -148,12 +148,12 @@ void TrajectoryProblem::freezeSubsteps(const Eigen::MatrixXd& w, double factor, 
   for (int& count : frozen_substeps_) count = std::max(minimum, static_cast<int>(std::ceil(factor * count)));
 }
 
-std::vector<int> TrajectoryProblem::segmentsWithOtherSubsteps(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) const {
-  const std::vector<int> in_a = checker_.substepCounts(a, options_.substep_length);
-  const std::vector<int> in_b = checker_.substepCounts(b, options_.substep_length);
+std::vector<int> TrajectoryProblem::segmentsOffTheGrid(const Eigen::MatrixXd& w) const {
   std::vector<int> segments;
-  for (size_t t = 0; t < in_a.size(); ++t) {
-    if (in_a[t] != in_b[t]) segments.push_back(static_cast<int>(t));
+  if (frozen_substeps_.empty()) return segments;
+  const std::vector<int> own = checker_.substepCounts(w, options_.substep_length);
+  for (size_t t = 0; t < own.size(); ++t) {
+    if (own[t] != frozen_substeps_[t]) segments.push_back(static_cast<int>(t));
   }
   return segments;
 }
@@ -174,7 +174,9 @@ double TrajectoryProblem::margin(int pair) const {
 void TrajectoryProblem::collisionTerms(const Eigen::MatrixXd& w, std::vector<CollisionTerm>& terms,
                                        bool with_gradients) {
   terms.clear();
-  const std::vector<int> counts = frozen_substeps_.empty() ? checker_.substepCounts(w, options_.substep_length) : frozen_substeps_;
+  const std::vector<int> own =
+      frozen_substeps_.empty() ? checker_.substepCounts(w, options_.substep_length) : std::vector<int>{};
+  const std::vector<int>& counts = frozen_substeps_.empty() ? own : frozen_substeps_;
   for (int t = static_cast<int>(leading_steps_.size()); t + 1 < num_waypoints_; ++t) {
     appendSegmentTerms(t, w, counts[t], terms, with_gradients);
   }

@@ -99,8 +99,9 @@ class TrajectoryProblem {
   /// Returns false when the pair was measured there already.
   bool measurePair(int segment, int pair);
   void clearMeasuredPairs() { measured_pairs_.clear(); }
-  /// The segments (ascending) whose sub-step counts differ between `a` and `b`.
-  std::vector<int> segmentsWithOtherSubsteps(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) const;
+  /// The segments (ascending) whose own sub-step count at `waypoints` differs from the grid
+  /// collisionTerms uses now: the frozen one (none when nothing is frozen).
+  std::vector<int> segmentsOffTheGrid(const Eigen::MatrixXd& waypoints) const;
   /// The margin (without buffer) of a pair.
   double margin(int pair) const;
 

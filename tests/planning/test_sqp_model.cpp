@@ -230,9 +230,10 @@ TEST(SqpModel, RefreshingTheSegmentsAStepChangedGivesTheTermsOfAFullEvaluation) 
   for (int j = 0; j < problem.dof(); ++j) step.x[problem.index(5, j)] += 0.3;
   problem.freezeSubsteps(at.w, 1.0, 1);
   evaluateIterate(problem, step, true);
+  const std::vector<int> changed = problem.segmentsOffTheGrid(step.w);
   problem.unfreezeSubsteps();
-  const std::vector<int> changed = problem.segmentsWithOtherSubsteps(at.w, step.w);
   EXPECT_EQ(changed, (std::vector<int>{4, 5}));
+  EXPECT_TRUE(problem.segmentsOffTheGrid(step.w).empty()) << "unfrozen, the grid is the path's own";
 
   SqpIterate full = step;
   evaluateIterate(problem, full, true);
