@@ -149,6 +149,20 @@ CollisionChecker::CollisionChecker(const RobotModel& robot, const Scene& scene, 
     }
     motion_radii_.push_back(radii);
   }
+  for (const CollisionPair& pair : pairs_) {
+    if (!pair.self()) {
+      pair_motion_radii_.push_back(motion_radii_[pair.shape]);
+      continue;
+    }
+    // Joints above both links move the two capsules as one body: only the others count.
+    const int a = shapes_[pair.shape].link, b = shapes_[pair.other_shape].link;
+    Eigen::VectorXd radii = motion_radii_[pair.shape] + motion_radii_[pair.other_shape];
+    const std::vector<int>& above_a = robot.movableAncestors(a);
+    for (int j : robot.movableAncestors(b)) {
+      if (std::find(above_a.begin(), above_a.end(), j) != above_a.end()) radii[j] = 0.0;
+    }
+    pair_motion_radii_.push_back(std::move(radii));
+  }
   world_a_.resize(shapes_.size());
   world_b_.resize(shapes_.size());
 }
@@ -271,8 +285,8 @@ Clearance CollisionChecker::clearance(const Eigen::VectorXd& q, double scene_cap
 CollisionChecker::MotionCheck CollisionChecker::checkMotion(const Eigen::VectorXd& q0, const Eigen::VectorXd& q1,
                                                             double from, const MotionCheckOptions& o) {
   const Eigen::VectorXd dq = (q1 - q0).cwiseAbs();
-  std::vector<double> shape_rate(shapes_.size());
-  for (size_t c = 0; c < shapes_.size(); ++c) shape_rate[c] = motion_radii_[c].dot(dq);
+  std::vector<double> pair_rate(pairs_.size());
+  for (size_t p = 0; p < pairs_.size(); ++p) pair_rate[p] = pair_motion_radii_[p].dot(dq);
   MotionCheck check;
   check.scene = o.scene_margin + o.max_motion;
   check.self = o.self_margin + o.max_motion;
@@ -284,7 +298,7 @@ CollisionChecker::MotionCheck CollisionChecker::checkMotion(const Eigen::VectorX
     for (int p = 0; p < static_cast<int>(pairs_.size()); ++p) {
       const CollisionPair& pair = pairs_[p];
       const double margin = pair.self() ? o.self_margin : o.scene_margin;
-      const double rate = shape_rate[pair.shape] + (pair.self() ? shape_rate[pair.other_shape] : 0.0);
+      const double rate = pair_rate[p];
       // Beyond margin + max_motion the box bound is as good as the distance. A margin inside an
       // obstacle (a way out of it keeps the start's depth) still measures the pairs inside.
       const double squared_gap = squaredBoxGap(pair);

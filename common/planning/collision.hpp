@@ -90,6 +90,11 @@ class CollisionChecker {
   /// Upper bounds on how far any point of capsule `shape` moves per unit of each joint
   /// (m/rad, or m/m for a prismatic joint), size dof; zero for joints that do not move it.
   const Eigen::VectorXd& motionRadii(int shape) const { return motion_radii_.at(shape); }
+  /// Upper bounds on how fast the distance of pair `index` can change per unit of each joint:
+  /// its capsule's motion radii against the scene; for a self pair, each capsule's radii for
+  /// the joints that move it and not the other capsule (a joint above both moves them as one
+  /// body, and distance does not depend on the frame it is measured in).
+  const Eigen::VectorXd& pairMotionRadii(int index) const { return pair_motion_radii_.at(index); }
 
   /// Every pair closer than its check distance at q, with gradients when `with_gradients`,
   /// and every pair in `also` (sorted pair indices) however far. Returns the smallest signed
@@ -106,7 +111,8 @@ class CollisionChecker {
   /// conservative advancement (Mirtich, "Impulse-based dynamic simulation of rigid body
   /// systems", PhD thesis, UC Berkeley 1996, ch. 3): no point of capsule c moves faster than
   /// v_c = Σ_j motionRadii(c)_j |q1_j − q0_j| per unit s, so a pair's distance changes at most
-  /// at its rate (v_c against the static scene, v_c + v_d between two capsules), and the next
+  /// at its rate (pairMotionRadii: v_c against the static scene; between two capsules, the
+/// joints that move one relative to the other), and the next
   /// configuration is as far as every pair's distance above its margin allows. Exact up to
   /// `resolution` metres of motion; stops at the first configuration inside a margin.
   struct MotionCheck {
@@ -161,6 +167,7 @@ class CollisionChecker {
   std::vector<SceneObject> objects_;
   std::vector<CollisionPair> pairs_;
   std::vector<Eigen::VectorXd> motion_radii_;  // per shape
+  std::vector<Eigen::VectorXd> pair_motion_radii_;  // per pair
   std::vector<Eigen::Vector3d> world_a_, world_b_;  // placed capsule axes
   Jacobian jacobian_a_, jacobian_b_;
 };

@@ -206,6 +206,86 @@ TEST(Collision, MotionRadiiBoundTheSpeedOfEveryCapsulePoint) {
   }
 }
 
+TEST(Collision, APairsDistanceChangesNoFasterThanItsPairMotionRadiiAllow) {
+  const Task task = loadTask(test::defaultTask());
+  CollisionChecker checker(*task.robot, task.scene, {100.0, 100.0, true});  // every pair measured
+  std::mt19937 rng(4);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  constexpr double kStep = 1e-6;
+  int self_pairs = 0;
+  for (int trial = 0; trial < 50; ++trial) {
+    const Eigen::VectorXd q = test::randomConfiguration(*task.robot, rng);
+    Eigen::VectorXd direction(7);
+    for (int j = 0; j < 7; ++j) direction[j] = normal(rng);
+    std::vector<Contact> before, after;
+    checker.contacts(q, before, false);
+    checker.contacts(q + kStep * direction, after, false);
+    ASSERT_EQ(before.size(), checker.pairs().size());
+    ASSERT_EQ(after.size(), before.size());
+    for (size_t k = 0; k < before.size(); ++k) {
+      const int p = before[k].pair;
+      const double bound = checker.pairMotionRadii(p).dot(direction.cwiseAbs());
+      const double rate = std::abs(after[k].distance - before[k].distance) / kStep;
+      EXPECT_LE(rate, bound * (1 + 1e-5) + 1e-6) << checker.describe(p) << " trial " << trial;
+      if (checker.pairs()[p].self()) ++self_pairs;
+    }
+  }
+  EXPECT_GT(self_pairs, 0);
+}
+
+TEST(Collision, ASelfPairsMotionRadiiLeaveOutTheJointsThatMoveBothCapsulesAsOne) {
+  const Task task = loadTask(test::defaultTask());
+  CollisionChecker checker(*task.robot, task.scene);
+  int tighter = 0;
+  for (int p = 0; p < static_cast<int>(checker.pairs().size()); ++p) {
+    const CollisionPair& pair = checker.pairs()[p];
+    const Eigen::VectorXd& radii = checker.pairMotionRadii(p);
+    if (!pair.self()) {
+      EXPECT_EQ(radii, checker.motionRadii(pair.shape)) << checker.describe(p);
+      continue;
+    }
+    const int a = checker.shapes()[pair.shape].link, b = checker.shapes()[pair.other_shape].link;
+    const std::vector<int>& above_a = task.robot->movableAncestors(a);
+    const std::vector<int>& above_b = task.robot->movableAncestors(b);
+    const Eigen::VectorXd both = checker.motionRadii(pair.shape) + checker.motionRadii(pair.other_shape);
+    for (int j = 0; j < task.robot->dof(); ++j) {
+      const bool above_both = std::count(above_a.begin(), above_a.end(), j) && std::count(above_b.begin(), above_b.end(), j);
+      EXPECT_EQ(radii[j], above_both ? 0.0 : both[j]) << checker.describe(p) << " joint " << j + 1;
+    }
+    if (radii.sum() < both.sum()) ++tighter;
+  }
+  EXPECT_GT(tighter, 0);
+}
+
+TEST(Collision, MotionCheckFindsEverySelfViolationDenseSamplingFinds) {
+  const Task task = loadTask(test::defaultTask());
+  Scene nothing = task.scene;
+  nothing.objects.clear();  // self pairs alone
+  CollisionChecker checker(*task.robot, nothing);
+  CollisionChecker::MotionCheckOptions options;
+  std::mt19937 rng(6);
+  int caught = 0, passed = 0;
+  for (int line = 0; line < 3000 && (caught < 5 || passed < 5); ++line) {
+    const Eigen::VectorXd q0 = test::randomConfiguration(*task.robot, rng);
+    const Eigen::VectorXd q1 = test::randomConfiguration(*task.robot, rng);
+    if (std::min(checker.clearance(q0).self, checker.clearance(q1).self) < options.self_margin) continue;
+    double worst = 1e9;
+    for (int k = 0; k <= 1000; ++k) {
+      worst = std::min(worst, checker.clearance(q0 + (k / 1000.0) * (q1 - q0)).self);
+    }
+    const CollisionChecker::MotionCheck check = checker.checkMotion(q0, q1, 0.0, options);
+    if (worst < options.self_margin - options.resolution) {
+      EXPECT_FALSE(check.clear) << "line " << line << ": sampled " << worst;
+      ++caught;
+    } else if (worst > options.self_margin + 1e-3) {
+      EXPECT_TRUE(check.clear) << "line " << line << ": sampled " << worst;
+      ++passed;
+    }
+  }
+  EXPECT_GE(caught, 5);
+  EXPECT_GE(passed, 5);
+}
+
 TEST(Collision, MotionCheckFindsEveryViolationDenseSamplingFinds) {
   const Task task = loadTask(test::defaultTask());
   CollisionChecker checker(*task.robot, task.scene);
