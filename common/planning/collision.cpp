@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <phri/planning/capsule_distance.hpp>
 #include <phri/util/error.hpp>
@@ -165,6 +166,8 @@ CollisionChecker::CollisionChecker(const RobotModel& robot, const Scene& scene, 
   }
   world_a_.resize(shapes_.size());
   world_b_.resize(shapes_.size());
+  axis_direction_.resize(robot.dof());
+  axis_point_.resize(robot.dof());
 }
 
 CollisionChecker::~CollisionChecker() = default;
@@ -178,6 +181,7 @@ std::string CollisionChecker::describe(int index) const {
 
 void CollisionChecker::place(const Eigen::VectorXd& q) {
   fk_.update(q);
+  axes_placed_ = false;
   for (size_t s = 0; s < shapes_.size(); ++s) {
     const Capsule& capsule = shapes_[s];
     const Eigen::Isometry3d& pose = fk_.linkPose(capsule.link);
@@ -282,39 +286,131 @@ Clearance CollisionChecker::clearance(const Eigen::VectorXd& q, double scene_cap
   return result;
 }
 
+namespace {
+
+/// The Δs within which a distance `gap` above its margin cannot be used up when it shrinks at
+/// most at v0 + v1·Δs per unit s: v0 Δs + v1 Δs²/2 ≤ gap.
+double advancement(double gap, double v0, double v1) {
+  const double denominator = v0 + std::sqrt(v0 * v0 + 2.0 * v1 * gap);
+  return denominator > 0.0 ? 2.0 * gap / denominator : std::numeric_limits<double>::infinity();
+}
+
+}  // namespace
+
+Eigen::VectorXd CollisionChecker::leverArms(const Eigen::VectorXd& q, int shape) {
+  place(q);
+  Eigen::VectorXd arms;
+  placedLeverArms(shape, arms);
+  return arms;
+}
+
+void CollisionChecker::placedLeverArms(int shape, Eigen::VectorXd& arms) {
+  if (!axes_placed_) {
+    for (int j = 0; j < robot_.dof(); ++j) {
+      const Joint& joint = robot_.movableJoint(j);
+      const Eigen::Isometry3d& frame = fk_.linkPose(joint.child_link);  // on the axis, which it keeps
+      axis_direction_[j] = frame.linear() * joint.axis;
+      axis_point_[j] = frame.translation();
+    }
+    axes_placed_ = true;
+  }
+  const Capsule& capsule = shapes_[shape];
+  arms.setZero(robot_.dof());
+  for (int j : robot_.movableAncestors(capsule.link)) {
+    if (robot_.movableJoint(j).type == JointType::kPrismatic) {
+      arms[j] = 1.0;
+      continue;
+    }
+    // A point's distance from the axis, |u × (p − o)|, is largest at an end of the capsule's axis.
+    const Eigen::Vector3d& u = axis_direction_[j];
+    const double squared = std::max(u.cross(world_a_[shape] - axis_point_[j]).squaredNorm(),
+                                    u.cross(world_b_[shape] - axis_point_[j]).squaredNorm());
+    arms[j] = std::sqrt(squared) + capsule.radius;
+  }
+}
+
+CollisionChecker::MotionRates CollisionChecker::motionRates(const Eigen::VectorXd& dq) const {
+  // How fast a point's distance from each joint's axis can grow: only the joints below that
+  // joint move the point relative to its axis.
+  std::vector<Eigen::VectorXd> arm_growth(shapes_.size(), Eigen::VectorXd::Zero(dq.size()));
+  for (size_t c = 0; c < shapes_.size(); ++c) {
+    const std::vector<int>& above = robot_.movableAncestors(shapes_[c].link);
+    double below = 0.0;
+    for (auto j = above.rbegin(); j != above.rend(); ++j) {
+      arm_growth[c][*j] = below;
+      below += motion_radii_[c][*j] * dq[*j];
+    }
+  }
+  MotionRates rates;
+  rates.rate.resize(pairs_.size());
+  rates.growth.resize(pairs_.size());
+  for (size_t p = 0; p < pairs_.size(); ++p) {
+    const CollisionPair& pair = pairs_[p];
+    rates.rate[p] = pair_motion_radii_[p].dot(dq);
+    for (int j = 0; j < dq.size(); ++j) {
+      if (pair_motion_radii_[p][j] == 0.0) continue;
+      rates.growth[p] += dq[j] * (arm_growth[pair.shape][j] + (pair.self() ? arm_growth[pair.other_shape][j] : 0.0));
+    }
+  }
+  return rates;
+}
+
 CollisionChecker::MotionCheck CollisionChecker::checkMotion(const Eigen::VectorXd& q0, const Eigen::VectorXd& q1,
                                                             double from, const MotionCheckOptions& o) {
   const Eigen::VectorXd dq = (q1 - q0).cwiseAbs();
-  std::vector<double> pair_rate(pairs_.size());
-  for (size_t p = 0; p < pairs_.size(); ++p) pair_rate[p] = pair_motion_radii_[p].dot(dq);
+  const MotionRates rates = motionRates(dq);
+  std::vector<Eigen::VectorXd> arms(shapes_.size());
+  std::vector<char> arms_placed(shapes_.size());
+  const auto placedArms = [&](int shape) -> const Eigen::VectorXd& {
+    if (!arms_placed[shape]) placedLeverArms(shape, arms[shape]), arms_placed[shape] = 1;
+    return arms[shape];
+  };
+  // A pair's rate at the placed configuration, from its joints' lever arms there.
+  const auto placedRate = [&](int p) {
+    const CollisionPair& pair = pairs_[p];
+    const Eigen::VectorXd& joints = pair_motion_radii_[p];
+    double rate = 0.0;
+    for (int j = 0; j < dq.size(); ++j) {
+      if (joints[j] == 0.0) continue;
+      rate += dq[j] * (placedArms(pair.shape)[j] + (pair.self() ? placedArms(pair.other_shape)[j] : 0.0));
+    }
+    return rate;
+  };
   MotionCheck check;
   check.scene = o.scene_margin + o.max_motion;
   check.self = o.self_margin + o.max_motion;
   Eigen::Vector3d point_a, point_b, normal;
   for (double s = from;;) {
     place((1.0 - s) * q0 + s * q1);
+    std::fill(arms_placed.begin(), arms_placed.end(), 0);
     ++check.configurations;
     double step = 1.0 - s;  // in s
     for (int p = 0; p < static_cast<int>(pairs_.size()); ++p) {
       const CollisionPair& pair = pairs_[p];
       const double margin = pair.self() ? o.self_margin : o.scene_margin;
-      const double rate = pair_rate[p];
+      const double rate = rates.rate[p];
       // Beyond margin + max_motion the box bound is as good as the distance. A margin inside an
       // obstacle (a way out of it keeps the start's depth) still measures the pairs inside.
       const double squared_gap = squaredBoxGap(pair);
-      double distance = std::sqrt(squared_gap);  // the boxes' bound, where it suffices
-      if (!gapProvesFarther(squared_gap, margin + o.max_motion)) {
-        distance = measure(pair, point_a, point_b, normal);
-        double& closest = pair.self() ? check.self : check.scene;
-        closest = std::min(closest, distance);
-        if (distance < margin) {
-          check.clear = false;
-          check.s = s;
-          check.pair = p;
-          return check;
-        }
+      if (gapProvesFarther(squared_gap, margin + o.max_motion)) {
+        if (rate > 0.0) step = std::min(step, std::clamp(std::sqrt(squared_gap) - margin, o.resolution, o.max_motion) / rate);
+        continue;
       }
-      if (rate > 0.0) step = std::min(step, std::clamp(distance - margin, o.resolution, o.max_motion) / rate);
+      const double distance = measure(pair, point_a, point_b, normal);
+      double& closest = pair.self() ? check.self : check.scene;
+      closest = std::min(closest, distance);
+      if (distance < margin) {
+        check.clear = false;
+        check.s = s;
+        check.pair = p;
+        return check;
+      }
+      if (!(rate > 0.0)) continue;
+      const double gap = std::clamp(distance - margin, o.resolution, o.max_motion);
+      if (gap / rate >= step) continue;
+      // This pair limits the step: bound its rate by the lever arms at this configuration too
+      // (often half the configuration-free radii), which grow at most at rates.growth.
+      step = std::min(step, std::max(gap / rate, advancement(gap, placedRate(p), rates.growth[p])));
     }
     if (s >= 1.0) return check;
     s = std::min(1.0, s + step);

@@ -95,6 +95,12 @@ class CollisionChecker {
   /// the joints that move it and not the other capsule (a joint above both moves them as one
   /// body, and distance does not depend on the frame it is measured in).
   const Eigen::VectorXd& pairMotionRadii(int index) const { return pair_motion_radii_.at(index); }
+  /// At q, each joint's lever arm on capsule `shape`: the distance from the joint's axis to the
+  /// capsule's farthest point (1 for a prismatic joint), so no point of the capsule moves faster
+  /// than arm_j per unit of joint j there; at most motionRadii. It grows along a motion at most
+  /// as fast as the joints below j move the capsule. checkMotion bounds the near pairs' rates
+  /// with it.
+  Eigen::VectorXd leverArms(const Eigen::VectorXd& q, int shape);
 
   /// Every pair closer than its check distance at q, with gradients when `with_gradients`,
   /// and every pair in `also` (sorted pair indices) however far. Returns the smallest signed
@@ -112,8 +118,10 @@ class CollisionChecker {
   /// systems", PhD thesis, UC Berkeley 1996, ch. 3): no point of capsule c moves faster than
   /// v_c = Σ_j motionRadii(c)_j |q1_j − q0_j| per unit s, so a pair's distance changes at most
   /// at its rate (pairMotionRadii: v_c against the static scene; between two capsules, the
-/// joints that move one relative to the other), and the next
-  /// configuration is as far as every pair's distance above its margin allows. Exact up to
+  /// joints that move one relative to the other), and the next configuration is as far as
+  /// every pair's distance above its margin allows. A near pair's rate is also bounded from its
+  /// lever arms at the configuration (leverArms), which grow at most as the joints below each
+  /// joint move the capsule, and the longer of the two steps is taken. Exact up to
   /// `resolution` metres of motion; stops at the first configuration inside a margin.
   struct MotionCheck {
     bool clear = true;
@@ -156,6 +164,15 @@ class CollisionChecker {
   bool boxesFartherThan(const CollisionPair& pair, double distance) const;
   /// boxesFartherThan's rule from a pair's squared box gap at hand.
   static bool gapProvesFarther(double squared_gap, double distance);
+  /// For a motion by |Δq| = dq per unit s, per pair: the configuration-free bound on how fast
+  /// its distance changes (pairMotionRadii · dq), and how fast a bound from the lever arms at one
+  /// configuration can grow along it.
+  struct MotionRates {
+    std::vector<double> rate, growth;
+  };
+  MotionRates motionRates(const Eigen::VectorXd& dq) const;
+  /// leverArms at the placed configuration.
+  void placedLeverArms(int shape, Eigen::VectorXd& arms);
   /// substeps() from the capsule axes `a`, `b` of the first configuration to the placed one.
   int substepsFrom(const std::vector<Eigen::Vector3d>& a, const std::vector<Eigen::Vector3d>& b, double step) const;
 
@@ -169,6 +186,8 @@ class CollisionChecker {
   std::vector<Eigen::VectorXd> motion_radii_;  // per shape
   std::vector<Eigen::VectorXd> pair_motion_radii_;  // per pair
   std::vector<Eigen::Vector3d> world_a_, world_b_;  // placed capsule axes
+  std::vector<Eigen::Vector3d> axis_direction_, axis_point_;  // placed joint axes (placedLeverArms)
+  bool axes_placed_ = false;
   Jacobian jacobian_a_, jacobian_b_;
 };
 

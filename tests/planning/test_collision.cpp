@@ -206,6 +206,51 @@ TEST(Collision, MotionRadiiBoundTheSpeedOfEveryCapsulePoint) {
   }
 }
 
+TEST(Collision, LeverArmsBoundEachJointsSpeedAtTheConfigurationAndGrowOnlyThroughTheJointsBelow) {
+  const Task task = loadTask(test::defaultTask());
+  CollisionChecker checker(*task.robot, task.scene);
+  ForwardKinematics fk(*task.robot);
+  std::mt19937 rng(8);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  constexpr double kStep = 1e-6;
+  double arms_sum = 0.0, radii_sum = 0.0;
+  for (int trial = 0; trial < 30; ++trial) {
+    const Eigen::VectorXd q = test::randomConfiguration(*task.robot, rng);
+    Eigen::VectorXd direction(7);
+    for (int j = 0; j < 7; ++j) direction[j] = normal(rng);
+    for (int c = 0; c < static_cast<int>(checker.shapes().size()); ++c) {
+      const CollisionChecker::Capsule& capsule = checker.shapes()[c];
+      const Eigen::VectorXd arms = checker.leverArms(q, c);
+      const Eigen::VectorXd& radii = checker.motionRadii(c);
+      const std::vector<int>& above = task.robot->movableAncestors(capsule.link);
+      for (int j = 0; j < 7; ++j) {
+        EXPECT_LE(arms[j], radii[j] * (1 + 1e-12)) << "capsule " << c << " joint " << j + 1;
+        // Joint j alone: no surface point moves faster than its arm.
+        fk.update(q);
+        const Eigen::Isometry3d before = fk.linkPose(capsule.link);
+        fk.update(q + kStep * Eigen::VectorXd::Unit(7, j));
+        for (const Eigen::Vector3d& end : {capsule.a, capsule.b}) {
+          for (int axis = 0; axis < 3; ++axis) {
+            const Eigen::Vector3d point = end + capsule.radius * Eigen::Vector3d::Unit(axis);
+            const double speed = (fk.linkPose(capsule.link) * point - before * point).norm() / kStep;
+            EXPECT_LE(speed, arms[j] * (1 + 1e-5) + 1e-9) << "capsule " << c << " joint " << j + 1;
+          }
+        }
+      }
+      // Along any motion, arm j grows at most as fast as the joints below j move the capsule.
+      const Eigen::VectorXd moved = checker.leverArms(q + kStep * direction, c);
+      double below = 0.0;
+      for (auto j = above.rbegin(); j != above.rend(); ++j) {
+        EXPECT_LE(std::abs(moved[*j] - arms[*j]) / kStep, below * (1 + 1e-4) + 1e-6) << "capsule " << c << " joint " << *j + 1;
+        below += radii[*j] * std::abs(direction[*j]);
+      }
+      arms_sum += arms.sum();
+      radii_sum += radii.sum();
+    }
+  }
+  EXPECT_LT(arms_sum, 0.8 * radii_sum);  // the point of them: tighter than the radii
+}
+
 TEST(Collision, APairsDistanceChangesNoFasterThanItsPairMotionRadiiAllow) {
   const Task task = loadTask(test::defaultTask());
   CollisionChecker checker(*task.robot, task.scene, {100.0, 100.0, true});  // every pair measured
