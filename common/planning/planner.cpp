@@ -356,8 +356,9 @@ PlanResult Planner::plan(const PlanRequest& request, const EarlyPlan& early_plan
       early.message = "budget of " + std::to_string(request.budget_ms) + " ms reached; optimising on";
       early.usable = true;
       early.seed_cost = result.seed_cost;
-      early.time_ms = elapsed;
-      result.early_ms = elapsed;
+      // When it is handed out: its post-check is on the way to the arm too.
+      early.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
+      result.early_ms = early.time_ms;
       result.early_cost = early.cost;
       if (early_plan) early_plan(early);
     };
