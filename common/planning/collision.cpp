@@ -409,7 +409,7 @@ CollisionChecker::MotionCheck CollisionChecker::checkMotion(const Eigen::VectorX
       const double gap = std::clamp(distance - margin, o.resolution, o.max_motion);
       if (gap / rate >= step) continue;
       // This pair limits the step: bound its rate by the lever arms at this configuration too
-      // (often half the configuration-free radii), which grow at most at rates.growth.
+      // (about 0.6 of the configuration-free radii), which grow at most at rates.growth.
       step = std::min(step, std::max(gap / rate, advancement(gap, placedRate(p), rates.growth[p])));
     }
     if (s >= 1.0) return check;
