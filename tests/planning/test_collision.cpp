@@ -176,69 +176,78 @@ TEST(Collision, AMotionCheckWithAMarginInsideAnObstacleMeasuresThePairsInside) {
   EXPECT_NE(checker.describe(deeper.pair).find("table"), std::string::npos) << checker.describe(deeper.pair);
 }
 
+/// The default task's checker and kinematics, with seeded random configurations and directions.
+struct RandomMotions {
+  explicit RandomMotions(unsigned seed) : rng(seed) {}
+  Eigen::VectorXd configuration() { return test::randomConfiguration(*task.robot, rng); }
+  Eigen::VectorXd direction() {
+    Eigen::VectorXd d(task.robot->dof());
+    for (int j = 0; j < d.size(); ++j) d[j] = normal(rng);
+    return d;
+  }
+  Task task = loadTask(test::defaultTask());
+  CollisionChecker checker{*task.robot, task.scene};
+  ForwardKinematics fk{*task.robot};
+  std::mt19937 rng;
+  std::normal_distribution<double> normal{0.0, 1.0};
+};
+
+/// The fastest of a capsule's outermost surface points (its axis ends pushed out by the radius
+/// along each axis) between its link's pose `before` and the one `fk` holds, per unit of `step`.
+double fastestSurfacePoint(const ForwardKinematics& fk, const Eigen::Isometry3d& before,
+                           const CollisionChecker::Capsule& capsule, double step) {
+  double fastest = 0.0;
+  for (const Eigen::Vector3d& end : {capsule.a, capsule.b}) {
+    for (int axis = 0; axis < 3; ++axis) {
+      const Eigen::Vector3d point = end + capsule.radius * Eigen::Vector3d::Unit(axis);
+      fastest = std::max(fastest, (fk.linkPose(capsule.link) * point - before * point).norm() / step);
+    }
+  }
+  return fastest;
+}
+
 TEST(Collision, MotionRadiiBoundTheSpeedOfEveryCapsulePoint) {
-  const Task task = loadTask(test::defaultTask());
-  CollisionChecker checker(*task.robot, task.scene);
-  ForwardKinematics fk(*task.robot);
-  std::mt19937 rng(3);
-  std::normal_distribution<double> normal(0.0, 1.0);
+  RandomMotions motions(3);
   constexpr double kStep = 1e-6;
   for (int trial = 0; trial < 50; ++trial) {
-    const Eigen::VectorXd q = test::randomConfiguration(*task.robot, rng);
-    Eigen::VectorXd direction(7);
-    for (int j = 0; j < 7; ++j) direction[j] = normal(rng);
-    fk.update(q);
-    std::vector<Eigen::Isometry3d> before(task.robot->numLinks());
-    for (int l = 0; l < task.robot->numLinks(); ++l) before[l] = fk.linkPose(l);
-    fk.update(q + kStep * direction);
-    for (int c = 0; c < static_cast<int>(checker.shapes().size()); ++c) {
-      const CollisionChecker::Capsule& capsule = checker.shapes()[c];
-      const double bound = checker.motionRadii(c).dot(direction.cwiseAbs());
-      // The capsule's surface points farthest out: its axis ends pushed out by the radius.
-      for (const Eigen::Vector3d& end : {capsule.a, capsule.b}) {
-        for (int axis = 0; axis < 3; ++axis) {
-          const Eigen::Vector3d point = end + capsule.radius * Eigen::Vector3d::Unit(axis);
-          const double speed = (fk.linkPose(capsule.link) * point - before[capsule.link] * point).norm() / kStep;
-          EXPECT_LE(speed, bound * (1 + 1e-6) + 1e-9) << "capsule " << c << " trial " << trial;
-        }
-      }
+    const Eigen::VectorXd q = motions.configuration();
+    const Eigen::VectorXd direction = motions.direction();
+    motions.fk.update(q);
+    std::vector<Eigen::Isometry3d> before(motions.task.robot->numLinks());
+    for (int l = 0; l < motions.task.robot->numLinks(); ++l) before[l] = motions.fk.linkPose(l);
+    motions.fk.update(q + kStep * direction);
+    for (int c = 0; c < static_cast<int>(motions.checker.shapes().size()); ++c) {
+      const CollisionChecker::Capsule& capsule = motions.checker.shapes()[c];
+      const double bound = motions.checker.motionRadii(c).dot(direction.cwiseAbs());
+      EXPECT_LE(fastestSurfacePoint(motions.fk, before[capsule.link], capsule, kStep), bound * (1 + 1e-6) + 1e-9)
+          << "capsule " << c << " trial " << trial;
     }
   }
 }
 
 TEST(Collision, LeverArmsBoundEachJointsSpeedAtTheConfigurationAndGrowOnlyThroughTheJointsBelow) {
-  const Task task = loadTask(test::defaultTask());
-  CollisionChecker checker(*task.robot, task.scene);
-  ForwardKinematics fk(*task.robot);
-  std::mt19937 rng(8);
-  std::normal_distribution<double> normal(0.0, 1.0);
+  RandomMotions motions(8);
   constexpr double kStep = 1e-6;
   double arms_sum = 0.0, radii_sum = 0.0;
   for (int trial = 0; trial < 30; ++trial) {
-    const Eigen::VectorXd q = test::randomConfiguration(*task.robot, rng);
-    Eigen::VectorXd direction(7);
-    for (int j = 0; j < 7; ++j) direction[j] = normal(rng);
-    for (int c = 0; c < static_cast<int>(checker.shapes().size()); ++c) {
-      const CollisionChecker::Capsule& capsule = checker.shapes()[c];
-      const Eigen::VectorXd arms = checker.leverArms(q, c);
-      const Eigen::VectorXd& radii = checker.motionRadii(c);
-      const std::vector<int>& above = task.robot->movableAncestors(capsule.link);
+    const Eigen::VectorXd q = motions.configuration();
+    const Eigen::VectorXd direction = motions.direction();
+    for (int c = 0; c < static_cast<int>(motions.checker.shapes().size()); ++c) {
+      const CollisionChecker::Capsule& capsule = motions.checker.shapes()[c];
+      const Eigen::VectorXd arms = motions.checker.leverArms(q, c);
+      const Eigen::VectorXd& radii = motions.checker.motionRadii(c);
+      const std::vector<int>& above = motions.task.robot->movableAncestors(capsule.link);
       for (int j = 0; j < 7; ++j) {
         EXPECT_LE(arms[j], radii[j] * (1 + 1e-12)) << "capsule " << c << " joint " << j + 1;
         // Joint j alone: no surface point moves faster than its arm.
-        fk.update(q);
-        const Eigen::Isometry3d before = fk.linkPose(capsule.link);
-        fk.update(q + kStep * Eigen::VectorXd::Unit(7, j));
-        for (const Eigen::Vector3d& end : {capsule.a, capsule.b}) {
-          for (int axis = 0; axis < 3; ++axis) {
-            const Eigen::Vector3d point = end + capsule.radius * Eigen::Vector3d::Unit(axis);
-            const double speed = (fk.linkPose(capsule.link) * point - before * point).norm() / kStep;
-            EXPECT_LE(speed, arms[j] * (1 + 1e-5) + 1e-9) << "capsule " << c << " joint " << j + 1;
-          }
-        }
+        motions.fk.update(q);
+        const Eigen::Isometry3d before = motions.fk.linkPose(capsule.link);
+        motions.fk.update(q + kStep * Eigen::VectorXd::Unit(7, j));
+        EXPECT_LE(fastestSurfacePoint(motions.fk, before, capsule, kStep), arms[j] * (1 + 1e-5) + 1e-9)
+            << "capsule " << c << " joint " << j + 1;
       }
       // Along any motion, arm j grows at most as fast as the joints below j move the capsule.
-      const Eigen::VectorXd moved = checker.leverArms(q + kStep * direction, c);
+      const Eigen::VectorXd moved = motions.checker.leverArms(q + kStep * direction, c);
       double below = 0.0;
       for (auto j = above.rbegin(); j != above.rend(); ++j) {
         EXPECT_LE(std::abs(moved[*j] - arms[*j]) / kStep, below * (1 + 1e-4) + 1e-6) << "capsule " << c << " joint " << *j + 1;
