@@ -163,6 +163,7 @@ struct Tally {
   std::vector<double> ms, cpu_ms;
   std::vector<double> first_ms;     ///< warm: when the first plan was out (early, or the converged one)
   std::vector<double> early_ratio;  ///< warm with an early plan: its cost / the converged plan's
+  std::vector<double> early_configurations;  ///< warm: configurations of each early plan's post-check
   std::vector<double> costs;        ///< per problem in order, NaN when not usable
   int tried = 0, usable = 0;
   int lowered = 0, stationary = 0, early = 0;  ///< warm: cost below the seed's; model-stationary otherwise
@@ -192,9 +193,14 @@ struct Tally {
     if (!early_ratio.empty()) {
       std::snprintf(ratio, sizeof ratio, "%.4f / %.4f", percentile(early_ratio, 0.5), percentile(early_ratio, 0.95));
     }
-    std::printf("| %s | %.1f | %.1f | %.1f | %d/%d | %d | %d | %d | %s |\n", variant.c_str(), percentile(first_ms, 0.5),
+    char configurations[48] = "–";
+    if (!early_configurations.empty()) {
+      std::snprintf(configurations, sizeof configurations, "%.0f / %.0f", percentile(early_configurations, 0.5),
+                    percentile(early_configurations, 0.9));
+    }
+    std::printf("| %s | %.1f | %.1f | %.1f | %d/%d | %d | %d | %d | %s | %s |\n", variant.c_str(), percentile(first_ms, 0.5),
                 percentile(first_ms, 0.99), percentile(ms, 0.99), lowered, n, stationary, n - lowered - stationary,
-                early, ratio);
+                early, ratio, configurations);
   }
   /// The benchmark's table row for `variant`, `kind` ("cold plan" or "warm replan").
   void printRow(const std::string& variant, const char* kind) const {
@@ -284,11 +290,15 @@ void runProblem(const Problem& problem, int k, const phri::PlannerOptions& optio
   Eigen::VectorXd theta = request.theta;
   theta[table] += 0.1;
   cpu = cpuMs();
-  const PlanResult warm = planner.replan(cold.trajectory, 5.0, cold.trajectory.positionAt(5.0), theta);
+  int early_configurations = 0;  // the early plan's post-check: configurations it checked
+  const PlanResult warm = planner.replan(cold.trajectory, 5.0, cold.trajectory.positionAt(5.0), theta,
+                                         [&](const PlanResult& early) { early_configurations = early.check.configurations; });
   run.warm.add(warm, cpuMs() - cpu);
-  std::printf("problem %2d warm: %-16s %8.1f ms  %5ld ipopt it  %3d QPs  %2d steps  cost %.5f (seed %.5f)  early %.1f ms %.5f\n",
+  if (early_configurations > 0) run.warm.early_configurations.push_back(early_configurations);
+  std::printf("problem %2d warm: %-16s %8.1f ms  %5ld ipopt it  %3d QPs  %2d steps  cost %.5f (seed %.5f)  early %.1f ms %.5f, "
+              "its post-check %d configurations\n",
               k, phri::statusName(warm.status).c_str(), warm.time_ms, warm.ipopt_iterations, warm.subproblems,
-              warm.iterations, warm.cost, warm.seed_cost, warm.early_ms, warm.early_cost);
+              warm.iterations, warm.cost, warm.seed_cost, warm.early_ms, warm.early_cost, early_configurations);
 }
 
 std::vector<std::string> splitList(const std::string& text) {
@@ -429,8 +439,8 @@ int main(int argc, char** argv) {
     for (const auto& [scene, tally] : runs[v].cold_by_scene) tally.printRow(variants[v].name, scene.c_str());
   }
   std::printf("\nwarm replans: first plan out (the early one, or the converged one), cost under the new θ̂ against the seed's\n"
-              "| variant | first plan p50 ms | first plan p99 ms | converged p99 ms | cost below the seed's | not below, model stationary | not below, stuck | early plans | early cost / converged, median / p95 |\n"
-              "|---|---|---|---|---|---|---|---|---|\n");
+              "| variant | first plan p50 ms | first plan p99 ms | converged p99 ms | cost below the seed's | not below, model stationary | not below, stuck | early plans | early cost / converged, median / p95 | early plan's post-check configurations, median / p90 |\n"
+              "|---|---|---|---|---|---|---|---|---|---|\n");
   for (size_t v = 0; v < variants.size(); ++v) runs[v].warm.printWarmRow(variants[v].name);
   if (variants.size() > 1) {
     std::printf("\nratio of median CPU ms to the first variant's (cold / warm):");
