@@ -295,6 +295,17 @@ double advancement(double gap, double v0, double v1) {
   return denominator > 0.0 ? 2.0 * gap / denominator : std::numeric_limits<double>::infinity();
 }
 
+/// Σ_j dq_j (a_j + b_j) over the joints that move a pair's capsules apart (its pairMotionRadii
+/// `joints` are non-zero there); `b` is the second capsule's, null for a robot–scene pair.
+double overPairJoints(const Eigen::VectorXd& joints, const Eigen::VectorXd& dq, const Eigen::VectorXd& a,
+                      const Eigen::VectorXd* b) {
+  double sum = 0.0;
+  for (int j = 0; j < dq.size(); ++j) {
+    if (joints[j] != 0.0) sum += dq[j] * (a[j] + (b ? (*b)[j] : 0.0));
+  }
+  return sum;
+}
+
 }  // namespace
 
 Eigen::VectorXd CollisionChecker::leverArms(const Eigen::VectorXd& q, int shape) {
@@ -347,10 +358,8 @@ CollisionChecker::MotionRates CollisionChecker::motionRates(const Eigen::VectorX
   for (size_t p = 0; p < pairs_.size(); ++p) {
     const CollisionPair& pair = pairs_[p];
     rates.rate[p] = pair_motion_radii_[p].dot(dq);
-    for (int j = 0; j < dq.size(); ++j) {
-      if (pair_motion_radii_[p][j] == 0.0) continue;
-      rates.growth[p] += dq[j] * (arm_growth[pair.shape][j] + (pair.self() ? arm_growth[pair.other_shape][j] : 0.0));
-    }
+    rates.growth[p] = overPairJoints(pair_motion_radii_[p], dq, arm_growth[pair.shape],
+                                     pair.self() ? &arm_growth[pair.other_shape] : nullptr);
   }
   return rates;
 }
@@ -368,13 +377,8 @@ CollisionChecker::MotionCheck CollisionChecker::checkMotion(const Eigen::VectorX
   // A pair's rate at the placed configuration, from its joints' lever arms there.
   const auto placedRate = [&](int p) {
     const CollisionPair& pair = pairs_[p];
-    const Eigen::VectorXd& joints = pair_motion_radii_[p];
-    double rate = 0.0;
-    for (int j = 0; j < dq.size(); ++j) {
-      if (joints[j] == 0.0) continue;
-      rate += dq[j] * (placedArms(pair.shape)[j] + (pair.self() ? placedArms(pair.other_shape)[j] : 0.0));
-    }
-    return rate;
+    return overPairJoints(pair_motion_radii_[p], dq, placedArms(pair.shape),
+                          pair.self() ? &placedArms(pair.other_shape) : nullptr);
   };
   MotionCheck check;
   check.scene = o.scene_margin + o.max_motion;
