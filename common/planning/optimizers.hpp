@@ -8,6 +8,7 @@
 #include <string>
 
 #include <phri/planning/ipopt_solver.hpp>
+#include <phri/planning/sqp_model.hpp>
 #include <phri/planning/trajectory_problem.hpp>
 
 namespace phri {
@@ -31,6 +32,9 @@ struct OptimizerOutcome {
   double cost = 0.0;
   double max_violation = 0.0;  ///< largest constraint violation at the result (m, rad)
   SqpStop stop = SqpStop::kIterationLimit;  ///< SQP only
+  /// SQP with qp_warm_start: its last QP, when it was solved at the returned waypoints (the
+  /// SQP stopped on the model's promise); `solution.solved` is false otherwise.
+  SqpQpSolution last_qp;
 };
 
 /// The Ipopt settings of the SQP's QP solver, from the planner options (qp_*, linear_solver).
@@ -46,8 +50,12 @@ using SqpStepObserver = std::function<void(const Eigen::MatrixXd& waypoints, dou
 /// within a box trust region by Ipopt as a QP; steps accepted on the ratio of actual to
 /// predicted merit improvement, the trust region shrunk or expanded, and μ raised until the
 /// constraints hold. The trust region starts at `trust_box` (≤ 0: the options' trust_box).
+/// With qp_warm_start, the first QP starts from `first_qp_start`'s multipliers when given (the
+/// last QP of the plan this one replans, laid out for this problem: shiftedQpSolution), as
+/// every later QP starts from the one before it.
 OptimizerOutcome optimizeSqp(TrajectoryProblem& problem, const Eigen::MatrixXd& seed, IpoptSolver& qp_solver,
-                             double trust_box = 0.0, const SqpStepObserver& on_step = {});
+                             double trust_box = 0.0, const SqpStepObserver& on_step = {},
+                             const SqpQpSolution* first_qp_start = nullptr);
 
 /// The same problem as one NLP for Ipopt: collision rows min over a segment's sub-steps and a
 /// link's pairs (clipped at the check distance), the constant efficiency Hessian as a

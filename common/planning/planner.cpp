@@ -365,13 +365,16 @@ PlanResult Planner::plan(const PlanRequest& request, const EarlyPlan& early_plan
   }
 
   bool have = false;
+  SqpQpSolution returned_qp;  // the last QP of the SQP whose waypoints are returned
   for (const Eigen::MatrixXd& seed : candidates) {
     ++result.inits_tried;
     const bool warm = request.init && result.inits_tried == 1;
     // A caller's seed (a replan) is usually near a local optimum: start with a smaller box.
     const double trust = warm ? options_.warm_trust_box : options_.trust_box;
+    const std::optional<SqpQpSolution> first_qp = warm && !escape ? firstQpStart(seed) : std::nullopt;
     OptimizerOutcome outcome = options_.mode == PlannerMode::kSqp
-                                   ? optimizeSqp(problem, seed, *qp_solver_, trust, warm ? observer : SqpStepObserver{})
+                                   ? optimizeSqp(problem, seed, *qp_solver_, trust, warm ? observer : SqpStepObserver{},
+                                                 first_qp ? &*first_qp : nullptr)
                                    : optimizeNlp(problem, seed, *nlp_solver_);
     if (polishGoal(problem, outcome.waypoints)) outcome.max_violation = maxViolation(problem, outcome.waypoints);
     result.iterations += outcome.iterations;
@@ -389,8 +392,13 @@ PlanResult Planner::plan(const PlanRequest& request, const EarlyPlan& early_plan
                       : outcome.status == OptimizerStatus::kIterationLimit ? PlanStatus::kIterationLimit
                                                                            : PlanStatus::kInfeasible;
       result.message = outcome.message;
+      returned_qp = std::move(outcome.last_qp);
     }
     if (check.passed) break;
+  }
+  last_plan_.reset();
+  if (result.check.passed && returned_qp.solution.solved && !escape) {
+    last_plan_ = LastPlan{result.trajectory.waypoints, std::move(returned_qp)};
   }
   describe(result.trajectory.waypoints, result.check, request, problem, all, result);
   result.usable = result.check.passed && result.status != PlanStatus::kInfeasible;
@@ -405,6 +413,16 @@ PlanResult Planner::plan(const PlanRequest& request, const EarlyPlan& early_plan
     result.message += "; " + *result.left_margin;
   }
   return finish();
+}
+
+std::optional<SqpQpSolution> Planner::firstQpStart(const Eigen::MatrixXd& seed) const {
+  if (!options_.replan_qp_warm_start || !options_.qp_warm_start || !last_plan_) return std::nullopt;
+  const Eigen::MatrixXd& last = last_plan_->waypoints;
+  const Eigen::Index shift = last.rows() - seed.rows();
+  if (shift < 0 || seed.rows() < 2 || last.cols() != seed.cols()) return std::nullopt;
+  // The same path from the new start on: the rows stand for the same constraints there.
+  if ((last.bottomRows(seed.rows()) - seed).cwiseAbs().maxCoeff() > 1e-9) return std::nullopt;
+  return shiftedQpSolution(last_plan_->qp, static_cast<int>(shift), static_cast<int>(seed.cols()));
 }
 
 PlanResult Planner::replan(const Trajectory& previous, double now, const Eigen::VectorXd& q_now,

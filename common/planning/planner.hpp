@@ -122,8 +122,19 @@ class Planner {
   void describe(Eigen::MatrixXd waypoints, PostCheck check, const PlanRequest& request, TrajectoryProblem& problem,
                 FeatureSet& all, PlanResult& result);
 
+  /// The first QP's start for an SQP from `seed` (N waypoints): the last plan's last QP when
+  /// `seed` is the rest of that plan, null otherwise.
+  std::optional<SqpQpSolution> firstQpStart(const Eigen::MatrixXd& seed) const;
+
+  /// The waypoints of the last plan handed back and its SQP's last QP (SqpQpSolution).
+  struct LastPlan {
+    Eigen::MatrixXd waypoints;
+    SqpQpSolution qp;
+  };
+
   Task task_;
   PlannerOptions options_;
+  std::optional<LastPlan> last_plan_;
   std::unique_ptr<CollisionChecker> checker_;
   std::unique_ptr<IpoptSolver> qp_solver_, nlp_solver_;
 };

@@ -98,6 +98,10 @@ struct PlannerOptions {
   bool qp_warm_start = true;
   double qp_warm_mu_init = 3e-5;     ///< barrier parameter of a warm-started QP
   double qp_warm_bound_push = 3e-3;  ///< how far its start and multipliers are pushed inside
+  /// With qp_warm_start: a replan seeded with the rest of the planner's last plan (the same
+  /// waypoints from the new start on) starts its first QP from that plan's last QP, its rows
+  /// matched across the shift of the waypoints (docs/benchmarks.md, "A replan's first QP").
+  bool replan_qp_warm_start = true;
   double initial_penalty = 10.0;   ///< μ, ℓ1 penalty on constraint violation
   double penalty_scale = 10.0;
   int max_penalty_increases = 5;
@@ -161,6 +165,7 @@ struct PlannerOptions {
     v("qp_warm_start", qp_warm_start);
     v("qp_warm_mu_init", qp_warm_mu_init, positive());
     v("qp_warm_bound_push", qp_warm_bound_push, positive() & below(0.5));
+    v("replan_qp_warm_start", replan_qp_warm_start);
     v("initial_penalty", initial_penalty, positive());
     v("penalty_scale", penalty_scale, above(1.0));
     v("max_penalty_increases", max_penalty_increases, nonNegative());

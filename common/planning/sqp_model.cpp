@@ -149,6 +149,43 @@ IpoptDualStart dualStartFrom(const std::vector<ConvexModelRow>& previous_rows, c
   return start;
 }
 
+SqpQpSolution shiftedQpSolution(const SqpQpSolution& last, int shift, int dof) {
+  const IpoptOutcome& before = last.solution;
+  const int moved = shift * dof;
+  const int n_before = last.num_step_variables, n = n_before - moved;
+  const Eigen::Index slacks = before.x.size() - n_before;
+  SqpQpSolution shifted;
+  shifted.num_step_variables = n;
+  IpoptOutcome& after = shifted.solution;
+  after.solved = before.solved;
+  after.status = before.status;
+  after.iterations = before.iterations;
+  after.objective = before.objective;
+  const auto move = [&](const Eigen::VectorXd& v) {
+    Eigen::VectorXd out(n + slacks);
+    out << v.segment(moved, n), v.tail(slacks);
+    return out;
+  };
+  after.x = move(before.x);
+  after.lower_bound_multipliers = move(before.lower_bound_multipliers);
+  after.upper_bound_multipliers = move(before.upper_bound_multipliers);
+  std::vector<double> multipliers;
+  for (size_t i = 0; i < last.rows.size(); ++i) {
+    ConvexModelRow row = last.rows[i];
+    if (row.kind != ConvexModelRow::kGoal) {
+      row.segment -= shift;
+      // Velocity rows start at segment 1 (the first segment's limits are bounds on waypoint 1).
+      if (row.segment < (row.kind == ConvexModelRow::kVelocity ? 1 : 0)) continue;
+    }
+    if (row.slack >= 0) row.slack -= moved;
+    if (row.slack_minus >= 0) row.slack_minus -= moved;
+    shifted.rows.push_back(row);
+    multipliers.push_back(before.constraint_multipliers[static_cast<Eigen::Index>(i)]);
+  }
+  after.constraint_multipliers = Eigen::Map<const Eigen::VectorXd>(multipliers.data(), static_cast<Eigen::Index>(multipliers.size()));
+  return shifted;
+}
+
 double modelValue(const TrajectoryProblem& problem, const SqpIterate& at, double penalty, const SparseQp& qp,
                   const Eigen::VectorXd& z) {
   const int n = problem.numVariables(), dof = problem.dof(), N = problem.numWaypoints();

@@ -48,6 +48,20 @@ struct ConvexModelRow {
   }
 };
 
+/// The last QP an SQP solved at its final iterate, with what each of its rows stands for: the
+/// next SQP on the same path (a replan seeded with the rest of this plan) can start its first
+/// QP from these multipliers.
+struct SqpQpSolution {
+  std::vector<ConvexModelRow> rows;
+  IpoptOutcome solution;
+  int num_step_variables = 0;  ///< (waypoints − 1) · dof: the QP's variables before the slacks
+};
+
+/// `last` laid out for a problem whose waypoint t is `last`'s waypoint t + shift: the rows of
+/// the segments (and velocity rows) before the new start left out, every segment index and the
+/// step's variables moved down by `shift` waypoints, the slacks kept in their order.
+SqpQpSolution shiftedQpSolution(const SqpQpSolution& last, int shift, int dof);
+
 /// The convex model at `at` as a QP in (Δ, t, s⁺, s⁻): Δ the step within the trust box (and
 /// the joint limits), t ≥ 0 the hinge slacks of the collision terms, s± ≥ 0 the split goal
 /// residuals, each slack costing `penalty`. Its objective plus merit(at) is the model merit.

@@ -65,7 +65,7 @@ IpoptSettings sqpQpSettings(const PlannerOptions& o) {
 }
 
 OptimizerOutcome optimizeSqp(TrajectoryProblem& problem, const Eigen::MatrixXd& seed, IpoptSolver& qp_solver,
-                             double trust_box, const SqpStepObserver& on_step) {
+                             double trust_box, const SqpStepObserver& on_step, const SqpQpSolution* first_qp_start) {
   const PlannerOptions& o = problem.options();
   const int n = problem.numVariables();
   OptimizerOutcome outcome;
@@ -85,6 +85,10 @@ OptimizerOutcome optimizeSqp(TrajectoryProblem& problem, const Eigen::MatrixXd& 
   std::vector<ConvexModelRow> rows, previous_rows;
   IpoptOutcome previous;  // the last solved QP, for a warm start of the next
   bool moved = true;      // the iterate changed since `previous` was solved
+  if (o.qp_warm_start && first_qp_start && first_qp_start->solution.solved && first_qp_start->num_step_variables == n) {
+    previous = first_qp_start->solution;
+    previous_rows = first_qp_start->rows;
+  }
   SqpIterate trial;
   double penalty = o.initial_penalty;
   double trust = trust_box > 0.0 ? trust_box : o.trust_box;
@@ -168,6 +172,7 @@ OptimizerOutcome optimizeSqp(TrajectoryProblem& problem, const Eigen::MatrixXd& 
     trust = std::max(trust, o.min_trust_box / o.trust_shrink * 1.5);  // as TrajOpt: room to move again
   }
   problem.clearMeasuredPairs();
+  if (o.qp_warm_start && previous.solved && !moved) outcome.last_qp = {previous_rows, previous, n};
   outcome.stop = stop;
   outcome.waypoints = current.w;
   outcome.cost = current.cost;

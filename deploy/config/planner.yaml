@@ -5,7 +5,8 @@ task: ../tasks/default.yaml     # robot, scene, features, goal; its `planner:` s
 # among them: linear_solver: ma27 (default: Ipopt's MA27 interface on phri's own sparse LDLᵀ,
 # libhsl.so, no MUMPS per-call set-up) or mumps; qp_mu_init: 1e-3 and qp_bound_push: 1e-4
 # (Ipopt's start for each QP); qp_warm_start: true with qp_warm_mu_init: 3e-5 and
-# qp_warm_bound_push: 3e-3 (each later QP starts from the one before); warm_trust_box: 0.05
+# qp_warm_bound_push: 3e-3 (each later QP starts from the one before); replan_qp_warm_start:
+# true (a replan's first QP starts from the last QP of the plan it replans); warm_trust_box: 0.05
 # (rad, first trust region of a replan);
 # replan_budget_ms: 1.0 (a replan sends its first checked, cheaper plan after this, then the
 # converged one if better; 0: converged only); substep_row_window (m, collision rows per

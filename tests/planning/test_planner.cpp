@@ -340,15 +340,42 @@ TEST(Planner, ABudgetedReplanHandsOutACheckedCheaperPlanEarlyThenConverges) {
   EXPECT_LE(warm.early_ms, warm.time_ms);
   EXPECT_LT((early[0].trajectory.waypoints.row(0) - warm.trajectory.waypoints.row(0)).norm(), 1e-12);
 
-  // Without a budget nothing is handed out early, and the plan is the same converged one.
+  // Without a budget nothing is handed out early, and the plan is the same converged one
+  // (replanned, as above, by the planner of the plan it replans: its first QP starts there).
   options.replan_budget_ms = 0.0;
   Planner unbudgeted(task, options);
+  ASSERT_TRUE(coldPlanBeforeACorrection(unbudgeted, task, theta).usable);
   early.clear();
   const PlanResult plain = unbudgeted.replan(cold.trajectory, 5.0, cold.trajectory.positionAt(5.0), theta,
                                              [&](const PlanResult& plan) { early.push_back(plan); });
   EXPECT_TRUE(early.empty());
   EXPECT_TRUE(std::isnan(plain.early_ms));
   EXPECT_NEAR(plain.cost, warm.cost, 1e-9);
+}
+
+TEST(Planner, AReplanOfItsOwnPlanStartsItsFirstQpFromThatPlansLastQp) {
+  const Task task = boxedTask();
+  PlannerOptions options;
+  options.replan_budget_ms = 0.0;
+  const auto replanned = [&](const PlannerOptions& with, bool plans_first) {
+    Planner planner(task, with);
+    Eigen::VectorXd theta;
+    Planner other(task, with);
+    const PlanResult cold = coldPlanBeforeACorrection(plans_first ? planner : other, task, theta);
+    EXPECT_TRUE(cold.usable) << cold.message;
+    return planner.replan(cold.trajectory, 5.0, cold.trajectory.positionAt(5.0), theta);
+  };
+  const PlanResult own = replanned(options, true), fresh = replanned(options, false);
+  ASSERT_TRUE(own.usable && fresh.usable) << own.message << " / " << fresh.message;
+  EXPECT_LT(own.ipopt_iterations, fresh.ipopt_iterations);
+  EXPECT_LT(own.cost, own.seed_cost - 1e-4) << "the replan did not answer the correction";
+  EXPECT_NEAR(own.cost, fresh.cost, 1e-3 * std::abs(fresh.cost));
+
+  // Off, the planner that made the plan replans it as any other would.
+  options.replan_qp_warm_start = false;
+  const PlanResult own_off = replanned(options, true);
+  EXPECT_EQ(own_off.ipopt_iterations, fresh.ipopt_iterations);
+  EXPECT_EQ(own_off.cost, fresh.cost);
 }
 
 TEST(Planner, TheSameTaskAtAnotherSpacingHasTheSameOptimum) {

@@ -1,10 +1,14 @@
 // The SQP's convex model of the trajectory problem.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <optional>
 #include <set>
+#include <tuple>
 
 #include <phri/planning/collision.hpp>
 #include <phri/planning/ipopt_solver.hpp>
+#include <phri/planning/optimizers.hpp>
 #include <phri/planning/planner.hpp>
 #include <phri/planning/sqp_model.hpp>
 #include <phri/planning/trajectory_problem.hpp>
@@ -104,6 +108,113 @@ TEST(SqpModel, TheModelAfterAStepStartedFromThePreviousSolutionReachesAsGoodASte
     warm_iterations += warm.iterations;
     previous = warm;
     std::swap(previous_rows, rows);
+  }
+  EXPECT_LT(warm_iterations, cold_iterations);
+}
+
+/// The SQP's path from the table line, converged, and the same problem on the rest of that path
+/// from waypoint `shift` with the table weighed `weight`: a replan's seed and model.
+struct ReplanOnTheRestOfThePath {
+  TableLineProblem fixture;
+  TrajectoryProblem plan = fixture.problem();
+  OptimizerOutcome planned;
+  Eigen::MatrixXd rest;
+
+  ReplanOnTheRestOfThePath(int shift, double weight, IpoptSolver& solver) {
+    planned = optimizeSqp(plan, fixture.task.straightLine().waypoints, solver);
+    rest = planned.waypoints.bottomRows(planned.waypoints.rows() - shift);
+    PlanningGoal goal;
+    goal.joints = kLowB;
+    replan.emplace(*fixture.task.robot, fixture.task.featureSet().subset({"table"}), Eigen::VectorXd::Constant(1, weight),
+                   1.0, fixture.checker, fixture.task.frame, fixture.options, rest.row(0).transpose(), goal,
+                   static_cast<int>(rest.rows()), 1.0);
+  }
+  std::optional<TrajectoryProblem> replan;
+};
+
+TEST(SqpModel, TheLastQpShiftedToTheRestOfThePathStandsForTheRowsOfItsModelThere) {
+  IpoptSolver solver(sqpQpSettings(PlannerOptions{}));
+  const int shift = 3;
+  ReplanOnTheRestOfThePath path(shift, 0.5, solver);
+  ASSERT_EQ(path.planned.status, OptimizerStatus::kConverged) << path.planned.message;
+  const SqpQpSolution& last = path.planned.last_qp;
+  ASSERT_TRUE(last.solution.solved) << "a converged SQP keeps the QP it stopped on";
+  ASSERT_EQ(last.num_step_variables, path.plan.numVariables());
+
+  // The last QP at the plan's waypoints, and the model on the rest of them in the same box.
+  TrajectoryProblem& replan = *path.replan;
+  SqpIterate at_plan, at_rest;
+  at_plan.x = path.plan.variables(path.planned.waypoints);
+  at_rest.x = replan.variables(path.rest);
+  evaluateIterate(path.plan, at_plan, true);
+  evaluateIterate(replan, at_rest, true);
+  SparseQp qp_plan, qp_rest;
+  std::vector<ConvexModelRow> rows_plan, rows_rest;
+  const double trust = path.fixture.options.warm_trust_box;
+  buildConvexModel(path.plan, at_plan, 10.0, trust, qp_plan, &rows_plan);
+  buildConvexModel(replan, at_rest, 10.0, trust, qp_rest, &rows_rest);
+  const IpoptOutcome solved = solver.solve(qp_plan, Eigen::VectorXd::Zero(qp_plan.n));
+  ASSERT_TRUE(solved.solved);
+
+  const int dof = replan.dof();
+  const SqpQpSolution shifted = shiftedQpSolution({rows_plan, solved, path.plan.numVariables()}, shift, dof);
+  ASSERT_EQ(shifted.num_step_variables, replan.numVariables());
+  const auto identity = [](const ConvexModelRow& row) { return std::make_tuple(row.kind, row.segment, row.item, row.s); };
+  std::set<std::tuple<ConvexModelRow::Kind, int, int, double>> expected, got;
+  for (const ConvexModelRow& row : rows_rest) expected.insert(identity(row));
+  for (const ConvexModelRow& row : shifted.rows) got.insert(identity(row));
+  EXPECT_EQ(got, expected) << "the plan's rows from waypoint " << shift << " on are the rest's rows";
+  EXPECT_LT(shifted.rows.size(), rows_plan.size());
+
+  // Waypoint t's step and multipliers are the plan's waypoint t + shift's; each slack keeps its row's.
+  EXPECT_EQ(shifted.solution.x.head(replan.numVariables()), solved.x.segment(shift * dof, replan.numVariables()));
+  EXPECT_EQ(shifted.solution.lower_bound_multipliers.head(replan.numVariables()),
+            solved.lower_bound_multipliers.segment(shift * dof, replan.numVariables()));
+  int collision_rows = 0;
+  for (size_t i = 0; i < shifted.rows.size(); ++i) {
+    const ConvexModelRow& row = shifted.rows[i];
+    const auto same = std::find_if(rows_plan.begin(), rows_plan.end(), [&](const ConvexModelRow& old) {
+      return old.kind == row.kind && old.item == row.item && old.s == row.s && old.segment == row.segment + shift;
+    });
+    ASSERT_NE(same, rows_plan.end());
+    const auto k = static_cast<Eigen::Index>(same - rows_plan.begin());
+    EXPECT_EQ(shifted.solution.constraint_multipliers[static_cast<Eigen::Index>(i)], solved.constraint_multipliers[k]);
+    if (row.kind != ConvexModelRow::kCollision) continue;
+    ++collision_rows;
+    EXPECT_EQ(shifted.solution.lower_bound_multipliers[row.slack], solved.lower_bound_multipliers[same->slack]);
+  }
+  EXPECT_GT(collision_rows, 0);
+}
+
+TEST(SqpModel, AReplansFirstQpStartedFromThePlansLastQpReachesAsGoodAStepSooner) {
+  const PlannerOptions options;
+  IpoptSolver solver(sqpQpSettings(options));
+  long cold_iterations = 0, warm_iterations = 0;
+  for (const int shift : {2, 3, 5}) {
+    // A correction that doubles the table's weight, replanned on the rest of the path.
+    ReplanOnTheRestOfThePath path(shift, 1.0, solver);
+    ASSERT_TRUE(path.planned.last_qp.solution.solved);
+    TrajectoryProblem& replan = *path.replan;
+    SqpIterate at;
+    at.x = replan.variables(path.rest);
+    evaluateIterate(replan, at, true);
+    SparseQp qp;
+    std::vector<ConvexModelRow> rows;
+    buildConvexModel(replan, at, options.initial_penalty, options.warm_trust_box, qp, &rows);
+    const IpoptOutcome cold = solver.solve(qp, Eigen::VectorXd::Zero(qp.n));
+    const SqpQpSolution start = shiftedQpSolution(path.planned.last_qp, shift, replan.dof());
+    Eigen::VectorXd x0 = Eigen::VectorXd::Zero(qp.n);
+    IpoptDualStart duals = dualStartFrom(start.rows, start.solution, rows, qp, replan.numVariables(), false, 1.0, x0);
+    duals.push = options.qp_warm_bound_push;
+    duals.mu_init = options.qp_warm_mu_init;
+    const IpoptOutcome warm = solver.solve(qp, x0, &duals);
+    ASSERT_TRUE(cold.solved && warm.solved) << cold.status << " / " << warm.status;
+    const double cold_value = modelValue(replan, at, options.initial_penalty, qp, cold.x);
+    const double warm_value = modelValue(replan, at, options.initial_penalty, qp, warm.x);
+    EXPECT_LT(warm_value, cold_value + 1e-3 * std::abs(cold_value) + 1e-4) << "shift " << shift;
+    EXPECT_LT(cold_value, -1e-3) << "the correction leaves the old path improvable";
+    cold_iterations += cold.iterations;
+    warm_iterations += warm.iterations;
   }
   EXPECT_LT(warm_iterations, cold_iterations);
 }
