@@ -32,6 +32,8 @@ struct OptimizerOutcome {
   double cost = 0.0;
   double max_violation = 0.0;  ///< largest constraint violation at the result (m, rad)
   SqpStop stop = SqpStop::kIterationLimit;  ///< SQP only
+  int first_qp_iterations = 0;   ///< SQP: Ipopt iterations of its first QP
+  bool first_qp_started = false;  ///< SQP: the first QP started from `first_qp_start`
   /// SQP with qp_warm_start: its last QP, when it was solved at the returned waypoints (the
   /// SQP stopped on the model's promise); `solution.solved` is false otherwise.
   SqpQpSolution last_qp;

@@ -377,6 +377,10 @@ PlanResult Planner::plan(const PlanRequest& request, const EarlyPlan& early_plan
                                                  first_qp ? &*first_qp : nullptr)
                                    : optimizeNlp(problem, seed, *nlp_solver_);
     if (polishGoal(problem, outcome.waypoints)) outcome.max_violation = maxViolation(problem, outcome.waypoints);
+    if (result.inits_tried == 1) {
+      result.first_qp_iterations = outcome.first_qp_iterations;
+      result.first_qp_from_last_plan = outcome.first_qp_started;
+    }
     result.iterations += outcome.iterations;
     result.subproblems += outcome.subproblems;
     result.ipopt_iterations += outcome.ipopt_iterations;

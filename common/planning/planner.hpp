@@ -74,6 +74,10 @@ struct PlanResult {
   /// The caller's seed (`init`, resampled) under the request's θ, as `cost`; NaN without one.
   double seed_cost = std::numeric_limits<double>::quiet_NaN();
   SqpStop stop = SqpStop::kIterationLimit;  ///< why the SQP of the returned plan stopped
+  /// The first seed's SQP: its first QP's Ipopt iterations, and whether that QP started from
+  /// the last QP of the plan this one replans (replan_qp_warm_start).
+  int first_qp_iterations = 0;
+  bool first_qp_from_last_plan = false;
   /// A budgeted replan's early plan, when it handed one out: ms after the start, and its cost.
   double early_ms = std::numeric_limits<double>::quiet_NaN();
   double early_cost = std::numeric_limits<double>::quiet_NaN();

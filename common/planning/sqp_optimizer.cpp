@@ -88,6 +88,7 @@ OptimizerOutcome optimizeSqp(TrajectoryProblem& problem, const Eigen::MatrixXd& 
   if (o.qp_warm_start && first_qp_start && first_qp_start->solution.solved && first_qp_start->num_step_variables == n) {
     previous = first_qp_start->solution;
     previous_rows = first_qp_start->rows;
+    outcome.first_qp_started = true;
   }
   SqpIterate trial;
   double penalty = o.initial_penalty;
@@ -111,7 +112,7 @@ OptimizerOutcome optimizeSqp(TrajectoryProblem& problem, const Eigen::MatrixXd& 
           duals->mu_init = o.qp_warm_mu_init;
         }
         IpoptOutcome solved = qp_solver.solve(qp, z0, duals ? &*duals : nullptr);
-        ++outcome.subproblems;
+        if (++outcome.subproblems == 1) outcome.first_qp_iterations = solved.iterations;
         moved = false;
         if (o.qp_warm_start) {
           previous = solved;

@@ -367,6 +367,9 @@ TEST(Planner, AReplanOfItsOwnPlanStartsItsFirstQpFromThatPlansLastQp) {
   };
   const PlanResult own = replanned(options, true), fresh = replanned(options, false);
   ASSERT_TRUE(own.usable && fresh.usable) << own.message << " / " << fresh.message;
+  EXPECT_TRUE(own.first_qp_from_last_plan);
+  EXPECT_FALSE(fresh.first_qp_from_last_plan);
+  EXPECT_LT(own.first_qp_iterations, fresh.first_qp_iterations);
   EXPECT_LT(own.ipopt_iterations, fresh.ipopt_iterations);
   EXPECT_LT(own.cost, own.seed_cost - 1e-4) << "the replan did not answer the correction";
   EXPECT_NEAR(own.cost, fresh.cost, 1e-3 * std::abs(fresh.cost));
@@ -374,6 +377,7 @@ TEST(Planner, AReplanOfItsOwnPlanStartsItsFirstQpFromThatPlansLastQp) {
   // Off, the planner that made the plan replans it as any other would.
   options.replan_qp_warm_start = false;
   const PlanResult own_off = replanned(options, true);
+  EXPECT_FALSE(own_off.first_qp_from_last_plan);
   EXPECT_EQ(own_off.ipopt_iterations, fresh.ipopt_iterations);
   EXPECT_EQ(own_off.cost, fresh.cost);
 }

@@ -7,6 +7,8 @@
 #include <phri/planning/planner_node.hpp>
 #include <cmath>
 #include <filesystem>
+#include <optional>
+#include <vector>
 #include <tuple>
 
 #include "test_support.hpp"
@@ -117,6 +119,48 @@ TEST(PlannerNode, PlansAfterTheDelayAndReplansWarmOnThetaChanges) {
   learned.seq = 3;
   learned.features = {"elbow"};
   EXPECT_TRUE(node.onTheta(learned).dropped);
+}
+
+TEST(PlannerNode, EachReplanStartsItsFirstQpFromTheLastQpOfThePlanTheArmTracks) {
+  const Task task = loadTask(test::defaultTask());
+  // Two corrections, the second on the plan the first gave; every plan's Ipopt iterations.
+  const auto replans = [&](bool from_last_qp) {
+    PlannerNodeOptions options = efficientAtOnce(task);
+    options.planner.replan_budget_ms = 0.0;  // the converged plans alone, whatever the clock
+    options.planner.replan_qp_warm_start = from_last_qp;
+    PlannerNode node(task, options);
+    std::vector<PlanResult> plans;
+    const auto first = node.onStatus(statusAt(10'000'000, task.start));
+    EXPECT_TRUE(first.plan && first.result);
+    if (!first.plan) return plans;
+    const TimedPlan* tracked = &*first.plan;
+    std::optional<PlannerNode::Result> replan;
+    double at = 3.3;
+    for (const double table : {1.0, 0.5}) {
+      const int64_t now = tracked->start_utime + std::llround(at * 1e6);
+      node.onStatus(trackingAt(now, tracked->trajectory.positionAt(at), *tracked));
+      replan = node.onTheta(tableTheta(static_cast<int64_t>(plans.size()) + 1, table));
+      EXPECT_TRUE(replan->plan && replan->result) << (replan->dropped ? *replan->dropped : "");
+      if (!replan->plan) return plans;
+      plans.push_back(*replan->result);
+      tracked = &*replan->plan;
+      at = 2.7;
+    }
+    return plans;
+  };
+  const std::vector<PlanResult> warm = replans(true), cold = replans(false);
+  ASSERT_EQ(warm.size(), 2u);
+  ASSERT_EQ(cold.size(), 2u);
+  for (size_t k = 0; k < 2; ++k) {
+    SCOPED_TRACE("replan " + std::to_string(k + 1));
+    // The node's seed (the tracked plan resampled on the grid to its goal time) is the rest of
+    // the planner's last plan, so the rows match; whether that saves iterations is the
+    // planner's matter (Planner.AReplanOfItsOwnPlanStartsItsFirstQpFromThatPlansLastQp).
+    EXPECT_TRUE(warm[k].first_qp_from_last_plan);
+    EXPECT_FALSE(cold[k].first_qp_from_last_plan);
+    EXPECT_LT(warm[k].cost, warm[k].seed_cost) << "the replan did not answer the correction";
+    EXPECT_LT(cold[k].cost, cold[k].seed_cost) << "the replan did not answer the correction";
+  }
 }
 
 TEST(PlannerNode, ABudgetedReplanSendsItsFirstGoodPlanAtOnceAndOnlyABetterOneAfter) {

@@ -165,6 +165,8 @@ struct Tally {
   std::vector<double> first_ms;     ///< warm: when the first plan was out (early, or the converged one)
   std::vector<double> early_ratio;  ///< warm with an early plan: its cost / the converged plan's
   std::vector<double> early_configurations;  ///< warm: configurations of each early plan's post-check
+  long first_qp_ipopt = 0;          ///< warm: Ipopt iterations of the replans' first QPs
+  int first_qp_from_last_plan = 0;  ///< warm: replans whose first QP started from the plan's last QP
   std::vector<double> costs;        ///< per problem in order, NaN when not usable
   int tried = 0, usable = 0;
   int lowered = 0, stationary = 0, early = 0;  ///< warm: cost below the seed's; model-stationary otherwise
@@ -177,6 +179,8 @@ struct Tally {
     ipopt += result.ipopt_iterations;
     qps += result.subproblems;
     costs.push_back(result.usable ? result.cost : std::nan(""));
+    first_qp_ipopt += result.first_qp_iterations;
+    first_qp_from_last_plan += result.first_qp_from_last_plan;
     if (std::isnan(result.seed_cost) || !result.usable) return;
     first_ms.push_back(std::isnan(result.early_ms) ? result.time_ms : result.early_ms);
     if (!std::isnan(result.early_ms)) {
@@ -199,9 +203,10 @@ struct Tally {
       std::snprintf(configurations, sizeof configurations, "%.0f / %.0f", percentile(early_configurations, 0.5),
                     percentile(early_configurations, 0.9));
     }
-    std::printf("| %s | %.1f | %.1f | %.1f | %d/%d | %d | %d | %d | %s | %s |\n", variant.c_str(), percentile(first_ms, 0.5),
-                percentile(first_ms, 0.99), percentile(ms, 0.99), lowered, n, stationary, n - lowered - stationary,
-                early, ratio, configurations);
+    std::printf("| %s | %.1f | %.1f | %.1f | %d/%d | %d | %d | %d | %s | %s | %.1f (%d of %d from the plan's last QP) |\n",
+                variant.c_str(), percentile(first_ms, 0.5), percentile(first_ms, 0.99), percentile(ms, 0.99), lowered, n,
+                stationary, n - lowered - stationary, early, ratio, configurations, double(first_qp_ipopt) / tried,
+                first_qp_from_last_plan, tried);
   }
   /// The benchmark's table row for `variant`, `kind` ("cold plan" or "warm replan").
   void printRow(const std::string& variant, const char* kind) const {
@@ -297,9 +302,10 @@ void runProblem(const Problem& problem, int k, const phri::PlannerOptions& optio
   run.warm.add(warm, cpuMs() - cpu);
   if (early_configurations > 0) run.warm.early_configurations.push_back(early_configurations);
   std::printf("problem %2d warm: %-16s %8.1f ms  %5ld ipopt it  %3d QPs  %2d steps  cost %.5f (seed %.5f)  early %.1f ms %.5f, "
-              "its post-check %d configurations\n",
+              "its post-check %d configurations  first QP %d it%s\n",
               k, phri::statusName(warm.status).c_str(), warm.time_ms, warm.ipopt_iterations, warm.subproblems,
-              warm.iterations, warm.cost, warm.seed_cost, warm.early_ms, warm.early_cost, early_configurations);
+              warm.iterations, warm.cost, warm.seed_cost, warm.early_ms, warm.early_cost, early_configurations,
+              warm.first_qp_iterations, warm.first_qp_from_last_plan ? " (from the plan's last QP)" : "");
 }
 
 std::vector<std::string> splitList(const std::string& text) {
@@ -442,8 +448,8 @@ int main(int argc, char** argv) {
     for (const auto& [scene, tally] : runs[v].cold_by_scene) tally.printRow(variants[v].name, scene.c_str());
   }
   std::printf("\nwarm replans: first plan out (the early one, or the converged one), cost under the new θ̂ against the seed's\n"
-              "| variant | first plan p50 ms | first plan p99 ms | converged p99 ms | cost below the seed's | not below, model stationary | not below, stuck | early plans | early cost / converged, median / p95 | early plan's post-check configurations, median / p90 |\n"
-              "|---|---|---|---|---|---|---|---|---|---|\n");
+              "| variant | first plan p50 ms | first plan p99 ms | converged p99 ms | cost below the seed's | not below, model stationary | not below, stuck | early plans | early cost / converged, median / p95 | early plan's post-check configurations, median / p90 | first QP's Ipopt iterations, mean |\n"
+              "|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (size_t v = 0; v < variants.size(); ++v) runs[v].warm.printWarmRow(variants[v].name);
   if (variants.size() > 1) {
     std::printf("\nratio of median CPU ms to the first variant's (cold / warm):");
