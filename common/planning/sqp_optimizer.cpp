@@ -3,6 +3,7 @@
 #include <cmath>
 #include <optional>
 #include <set>
+#include <utility>
 #include <vector>
 
 #include <phri/planning/optimizers.hpp>
@@ -173,7 +174,7 @@ OptimizerOutcome optimizeSqp(TrajectoryProblem& problem, const Eigen::MatrixXd& 
     trust = std::max(trust, o.min_trust_box / o.trust_shrink * 1.5);  // as TrajOpt: room to move again
   }
   problem.clearMeasuredPairs();
-  if (o.qp_warm_start && previous.solved && !moved) outcome.last_qp = {previous_rows, previous, n};
+  if (o.qp_warm_start && previous.solved && !moved) outcome.last_qp = {std::move(previous_rows), std::move(previous), n};
   outcome.stop = stop;
   outcome.waypoints = current.w;
   outcome.cost = current.cost;
