@@ -180,6 +180,112 @@ TEST(SparseLdltHsl, OutOfRangeEntriesAreLeftOutOfTheFactorWithAWarning) {
   EXPECT_LT((x - clean.x).lpNorm<Eigen::Infinity>(), 1e-12) << "the entry outside changed the solution";
 }
 
+/// MA27's arrays kept across calls, as Ipopt keeps them: one IKEEP per analysis, one IW and A
+/// for every factorisation after it (sized here for the largest matrix of a test).
+struct Ma27Arrays {
+  int icntl[30] = {}, info[20] = {};
+  double cntl[5] = {};
+  std::vector<int> ikeep, iw, iw1;
+  std::vector<double> a;
+  int maxfrt = 0, nsteps = 0;
+  explicit Ma27Arrays(int max_n) : ikeep(3 * max_n), iw(1 << 16), iw1(2 * max_n), a(1 << 16) { ma27id_(icntl, cntl); }
+  void analyse(Triplets& t) {
+    int n = t.n, nz = t.nz(), liw = static_cast<int>(iw.size()), iflag = 0;
+    double ops = 0.0;
+    ma27ad_(&n, &nz, t.irn.data(), t.icn.data(), iw.data(), &liw, ikeep.data(), iw1.data(), &nsteps, &iflag, icntl,
+            cntl, info, &ops);
+  }
+  /// INFO(1) of MA27B on the triplets' values.
+  int factorise(Triplets& t) {
+    int n = t.n, nz = t.nz(), la = static_cast<int>(a.size()), liw = static_cast<int>(iw.size());
+    std::copy(t.values.begin(), t.values.end(), a.begin());
+    ma27bd_(&n, &nz, t.irn.data(), t.icn.data(), a.data(), &la, iw.data(), &liw, ikeep.data(), &nsteps, &maxfrt,
+            iw1.data(), icntl, cntl, info);
+    return info[0];
+  }
+  Eigen::VectorXd solve(int n, Eigen::VectorXd rhs) {
+    int nn = n, la = static_cast<int>(a.size()), liw = static_cast<int>(iw.size());
+    std::vector<double> w(maxfrt);
+    std::vector<int> iw1c(nsteps);
+    ma27cd_(&nn, a.data(), &la, iw.data(), &liw, w.data(), &maxfrt, rhs.data(), iw1c.data(), &nsteps, icntl, cntl);
+    return rhs;
+  }
+};
+
+TEST(SparseLdltHsl, EveryFactorisationAfterOneAnalysisSolvesItsOwnValues) {
+  // As in an interior-point solve: one pattern, its values changing at every iteration, and a
+  // factorisation that fails on a zero pivot followed by one of the perturbed matrix.
+  Eigen::MatrixXd K = kkt(60, 25, 1e-6, 11);
+  const Eigen::VectorXd rhs = Eigen::VectorXd::LinSpaced(85, -1.0, 2.0);
+  Ma27Arrays arrays(85);
+  Triplets first(K);
+  arrays.analyse(first);
+  ASSERT_EQ(arrays.info[0], 0);
+  ASSERT_EQ(arrays.factorise(first), 0);
+  const Eigen::VectorXd x_first = arrays.solve(85, rhs);
+  EXPECT_LT((K * x_first - rhs).norm(), 1e-9 * rhs.norm());
+  for (int iteration = 1; iteration <= 3; ++iteration) {
+    Triplets next = first;  // the same pattern, other values
+    for (size_t e = 0; e < next.values.size(); ++e) {
+      if (next.irn[e] == next.icn[e]) next.values[e] *= 1.0 + 0.3 * iteration;
+    }
+    const Eigen::MatrixXd K_next = [&] {
+      Eigen::MatrixXd M = K;
+      for (int i = 0; i < 85; ++i) M(i, i) *= 1.0 + 0.3 * iteration;
+      return M;
+    }();
+    ASSERT_EQ(arrays.factorise(next), 0) << "iteration " << iteration;
+    EXPECT_LT((K_next * arrays.solve(85, rhs) - rhs).norm(), 1e-9 * rhs.norm()) << "iteration " << iteration;
+  }
+  ASSERT_EQ(arrays.factorise(first), 0);
+  const Eigen::VectorXd x_again = arrays.solve(85, rhs);
+  EXPECT_EQ(x_again, x_first) << "the same values gave another factor";
+
+  Triplets singular = first;  // a constraint's (2,2) entry at zero, then perturbed
+  for (size_t e = 0; e < singular.values.size(); ++e) {
+    if (singular.irn[e] == singular.icn[e] && singular.irn[e] > 60) singular.values[e] = 0.0;
+  }
+  for (int j = 0; j < 60; ++j) {  // and the constraints' columns cleared, so the zero is a pivot
+    for (size_t e = 0; e < singular.values.size(); ++e) {
+      if (singular.irn[e] == 61 && singular.icn[e] == j + 1) singular.values[e] = 0.0;
+    }
+  }
+  EXPECT_EQ(arrays.factorise(singular), -5);
+  ASSERT_EQ(arrays.factorise(first), 0) << "after a singular factorisation";
+  EXPECT_EQ(arrays.solve(85, rhs), x_first);
+}
+
+TEST(SparseLdltHsl, AFactorisationAfterANewAnalysisUsesTheNewPatternNotTheOldOnesStructure) {
+  // The same order, entries and fill, another pattern (a path graph, tridiagonal, with its rows
+  // and columns shuffled: no fill either way), the same IW: the structure the first
+  // factorisation left there belongs to the other analysis.
+  Eigen::MatrixXd K1 = Eigen::MatrixXd::Zero(55, 55);
+  for (int i = 0; i < 55; ++i) {
+    K1(i, i) = i % 3 == 0 ? -4.0 - 0.01 * i : 4.0 + 0.01 * i;
+    if (i + 1 < 55) K1(i, i + 1) = K1(i + 1, i) = 1.0 + 0.02 * i;
+  }
+  Eigen::VectorXi shuffled = Eigen::VectorXi::LinSpaced(55, 0, 54);
+  std::shuffle(shuffled.data(), shuffled.data() + 55, std::mt19937(4));
+  const Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> P(shuffled);
+  const Eigen::MatrixXd K2 = P * K1 * P.transpose();
+  Triplets t1(K1), t2(K2);
+  ASSERT_EQ(t1.nz(), t2.nz());
+  const Eigen::VectorXd rhs = Eigen::VectorXd::LinSpaced(55, 1.0, -1.0);
+  Ma27Arrays arrays(55);
+  arrays.analyse(t1);
+  const int fill = arrays.info[6];
+  ASSERT_EQ(arrays.factorise(t1), 0);
+  EXPECT_LT((K1 * arrays.solve(55, rhs) - rhs).norm(), 1e-9 * rhs.norm());
+  arrays.analyse(t2);
+  ASSERT_EQ(arrays.info[0], 0);
+  ASSERT_EQ(arrays.info[6], fill) << "the test needs a pattern whose factor has as many entries";
+  ASSERT_EQ(arrays.factorise(t2), 0);
+  EXPECT_LT((K2 * arrays.solve(55, rhs) - rhs).norm(), 1e-9 * rhs.norm());
+  arrays.analyse(t1);  // and back, as after a pattern seen before
+  ASSERT_EQ(arrays.factorise(t1), 0);
+  EXPECT_LT((K1 * arrays.solve(55, rhs) - rhs).norm(), 1e-9 * rhs.norm());
+}
+
 TEST(SparseLdltHsl, OrdersAsEigensAmdOnTheSymmetrisedPattern) {
   // Entries in either triangle, some twice, a few diagonals missing: the order is AMD's on A + Aᵀ.
   const int n = 80;

@@ -3,6 +3,8 @@
 #include <Eigen/OrderingMethods>
 #include <Eigen/SparseCore>
 #include <algorithm>
+#include <atomic>
+#include <climits>
 #include <cmath>
 #include <vector>
 
@@ -10,15 +12,18 @@ namespace phri::sparse_ldlt {
 namespace {
 
 constexpr int kMagic = 0x4c444c27;  // "LDL'": marks an iw array that holds a factor
-constexpr int kHeader = 4;
+constexpr int kHeader = 6;
+/// Numbers the analyses of this process, so that a factorisation can tell whether the
+/// structure in its integer array was built for the analysis it is given.
+std::atomic<unsigned> analyses{0};
 /// Pivots smaller than this fraction of what was summed into them are rounding noise.
 constexpr double kCancellation = 1e-13;
 
 /// The upper triangle of P·A·Pᵀ by columns (entry (i, j) lands in column max, row min) from
-/// 1-based triplets; `next` is n ints of workspace. Values are scattered too when `ax` is given.
-/// Returns the number of entries outside the matrix (left out).
+/// 1-based triplets; `next` is n ints of workspace. When `src` is given, src[p] is the triplet
+/// that entry p came from. Returns the number of entries outside the matrix (left out).
 int permutedUpper(int n, int nz, const int* irn, const int* icn, const int* pinv, int* cp, int* ci, int* next,
-                  const double* ax, double* cx) {
+                  int* src) {
   std::fill(cp, cp + n + 1, 0);
   int outside = 0;
   for (int e = 0; e < nz; ++e) {
@@ -32,7 +37,7 @@ int permutedUpper(int n, int nz, const int* irn, const int* icn, const int* pinv
     const int i = pinv[irn[e] - 1], j = pinv[icn[e] - 1];
     const int p = next[std::max(i, j)]++;
     ci[p] = std::min(i, j);
-    if (ax) cx[p] = ax[e];
+    if (src) src[p] = e;
   }
   return outside;
 }
@@ -87,8 +92,8 @@ bool invert(int n, const int* order, int* pinv) {
 
 Sizes factorSizes(int n, int nz, std::int64_t nnz_l) {
   Sizes s;
-  s.integers = kHeader + n + (n + 1) + nnz_l + (n + 1) + nz + 5 * std::int64_t{n};
-  s.reals = nz + nnz_l + n + nz + n;
+  s.integers = kHeader + n + (n + 1) + nnz_l + (n + 1) + 2 * std::int64_t{nz} + (n + 1) + nnz_l + 5 * std::int64_t{n};
+  s.reals = nz + nnz_l + n + n;
   return s;
 }
 
@@ -102,7 +107,7 @@ std::int64_t analyse(int n, int nz, const int* irn, const int* icn, bool given_o
   }
   std::vector<int> pinv(n), cp(n + 1), ci(nz), flag(n);
   if (!invert(n, order, pinv.data())) return -1;
-  permutedUpper(n, nz, irn, icn, pinv.data(), cp.data(), ci.data(), flag.data(), nullptr, nullptr);
+  permutedUpper(n, nz, irn, icn, pinv.data(), cp.data(), ci.data(), flag.data(), nullptr);
   // Davis's ldl_symbolic: row k of L is the union of tree paths from the entries of column k.
   std::int64_t nnz_l = 0;
   for (int k = 0; k < n; ++k) {
@@ -118,60 +123,78 @@ std::int64_t analyse(int n, int nz, const int* irn, const int* icn, bool given_o
     }
   }
   for (int k = 0; k < n; ++k) nnz_l += counts[k];
+  // The last column is always a root of the tree; its parent entry carries the analysis' stamp.
+  parent[n - 1] = -1 - static_cast<int>(1 + analyses.fetch_add(1, std::memory_order_relaxed) % (INT_MAX - 1));
   return nnz_l;
 }
 
 FactorResult factorise(int n, int nz, const int* irn, const int* icn, const int* order, const int* parent,
                        const int* counts, std::int64_t nnz_l, double zero_pivot, double* reals, int* ints) {
   const int nl = static_cast<int>(nnz_l);
+  // The structure below is the same for every factorisation after one analysis (the triplets'
+  // pattern and the order are): it is built at the first and kept in `ints` for the next.
   int* stored_order = ints + kHeader;
   int* lp = stored_order + n;
   int* li = lp + n + 1;
-  int* cp = li + nl;
+  int* cp = li + nl;    // the upper triangle of P·A·Pᵀ by columns: rows ci,
   int* ci = cp + n + 1;
-  int* pinv = ci + nz;
+  int* src = ci + nz;   // and the triplet each entry came from
+  int* rp = src + nz;   // row k of L (below the diagonal): its columns ri[rp[k], rp[k+1]),
+  int* ri = rp + n + 1; // in the order the numeric solve visits them
+  int* lnz = ri + nl;
+  int* pinv = lnz + n;  // workspace while the structure is built
   int* next = pinv + n;
   int* flag = next + n;
-  int* lnz = flag + n;
-  int* pattern = lnz + n;
+  int* pattern = flag + n;
+  const double* ax = reals;
   double* lx = reals + nz;
   double* d = lx + nl;
-  double* cx = d + n;
-  double* y = cx + nz;
+  double* y = d + n;
 
   ints[0] = 0;  // no factor until this one is complete
-  ints[1] = n, ints[2] = nz, ints[3] = nl;
   FactorResult result;
-  if (!invert(n, order, pinv)) {
-    result.bad_order = true;
-    return result;
+  const int stamp = parent[n - 1];
+  if (ints[1] != n || ints[2] != nz || ints[3] != nl || ints[4] != stamp || stamp >= -1) {
+    ints[1] = n, ints[2] = nz, ints[3] = nl, ints[4] = 0;  // no structure until it is complete
+    if (!invert(n, order, pinv)) {
+      result.bad_order = true;
+      return result;
+    }
+    for (int k = 0; k < n; ++k) stored_order[k] = order[k] - 1;
+    ints[5] = permutedUpper(n, nz, irn, icn, pinv, cp, ci, next, src);
+    lp[0] = 0;
+    for (int k = 0; k < n; ++k) lp[k + 1] = lp[k] + counts[k];
+    // Davis's ldl_numeric's pattern of row k: the tree paths from the entries of column k,
+    // each path stacked in reverse so that a column comes after the columns it depends on.
+    rp[0] = 0;
+    for (int k = 0; k < n; ++k) {
+      int top = n;
+      flag[k] = k;
+      for (int p = cp[k]; p < cp[k + 1]; ++p) {
+        int len = 0;
+        for (int i = ci[p]; flag[i] != k; i = parent[i]) {
+          pattern[len++] = i;
+          flag[i] = k;
+        }
+        while (len > 0) pattern[--top] = pattern[--len];
+      }
+      std::copy(pattern + top, pattern + n, ri + rp[k]);
+      rp[k + 1] = rp[k] + (n - top);
+    }
+    ints[4] = stamp;
   }
-  for (int k = 0; k < n; ++k) stored_order[k] = order[k] - 1;
-  result.out_of_range = permutedUpper(n, nz, irn, icn, pinv, cp, ci, next, reals, cx);
-  lp[0] = 0;
-  for (int k = 0; k < n; ++k) lp[k + 1] = lp[k] + counts[k];
+  result.out_of_range = ints[5];
 
   // Davis's ldl_numeric: row k of L by a sparse triangular solve with the rows above it.
   for (int k = 0; k < n; ++k) {
     y[k] = 0.0;
-    int top = n;
-    flag[k] = k;
     lnz[k] = 0;
-    for (int p = cp[k]; p < cp[k + 1]; ++p) {
-      int i = ci[p];
-      y[i] += cx[p];
-      int len = 0;
-      for (; flag[i] != k; i = parent[i]) {
-        pattern[len++] = i;
-        flag[i] = k;
-      }
-      while (len > 0) pattern[--top] = pattern[--len];
-    }
+    for (int p = cp[k]; p < cp[k + 1]; ++p) y[ci[p]] += ax[src[p]];
     double pivot = y[k];
     double scale = std::abs(pivot);
     y[k] = 0.0;
-    for (; top < n; ++top) {
-      const int i = pattern[top];
+    for (int q = rp[k]; q < rp[k + 1]; ++q) {
+      const int i = ri[q];
       const double yi = y[i];
       y[i] = 0.0;
       const int end = lp[i] + lnz[i];

@@ -7,7 +7,10 @@
 /// SIAM J. Matrix Anal. Appl. 17(4), 1996; Eigen's port of CSparse's AMD), then the up-looking
 /// LDLᵀ of T. A. Davis, "Algorithm 849: A concise sparse Cholesky factorization package",
 /// ACM TOMS 31(4), 2005: elimination tree and column counts once per pattern, each row of L
-/// by a sparse triangular solve along the tree. Without pivoting the factorisation exists and
+/// by a sparse triangular solve along the tree. The permuted pattern and each row's path
+/// through the tree are built at the first factorisation after an analysis and kept for the
+/// next ones (an interior-point solve factorises one pattern several times); the arithmetic,
+/// and so every bit of the factor, is the same as when they are found anew. Without pivoting the factorisation exists and
 /// is stable for symmetric quasi-definite matrices [H Jᵀ; J −D] with H, D positive definite
 /// (R. J. Vanderbei, SIAM J. Optim. 5(1), 1995), for any symmetric ordering — which is what an
 /// interior-point KKT matrix becomes once Ipopt perturbs its (2,2) block. A zero or
@@ -15,9 +18,11 @@
 ///
 /// Layout of the factor (all offsets from the start of the arrays; nz input entries, n the
 /// order, nl = nnz(L) strictly below the diagonal):
-///   ints  [0] magic, [1] n, [2] nz, [3] nl, then order (n), Lp (n+1), Li (nl), then
-///         factorisation workspace (n+1 + nz + 5n);
-///   reals [0, nz) the input values, then Lx (nl), D (n), then workspace (nz + n).
+///   ints  [0] magic, [1] n, [2] nz, [3] nl, [4] the stamp of the analysis whose structure
+///         follows, [5] triplets outside the matrix, then order (n), Lp (n+1), Li (nl), the
+///         permuted upper triangle (n+1 + nz) with each entry's triplet (nz), the rows of L
+///         (n+1 + nl), then workspace (5n);
+///   reals [0, nz) the input values, then Lx (nl), D (n), then workspace (n).
 
 #include <cstdint>
 
@@ -37,8 +42,8 @@ inline bool inRange(int n, int row, int column) { return row >= 1 && row <= n &&
 /// Fortran, either triangle, duplicates summed, out-of-range entries ignored. Unless
 /// `given_order`, `order` (n) receives the AMD elimination order (order[k] = the 1-based index
 /// pivoted k-th). `parent` and `counts` (n each) receive the elimination tree of the permuted
-/// matrix and the nonzeros per column of L. Returns nnz(L), or −1 if a given order is not a
-/// permutation.
+/// matrix and the nonzeros per column of L; the last column's parent, always a root, is −1 − a
+/// stamp that numbers the analysis. Returns nnz(L), or −1 if a given order is not a permutation.
 std::int64_t analyse(int n, int nz, const int* irn, const int* icn, bool given_order, int* order, int* parent,
                      int* counts);
 
@@ -50,8 +55,9 @@ struct FactorResult {
   int out_of_range = 0;   ///< triplets outside the matrix, left out
 };
 
-/// Numeric factorisation of the matrix whose values a[0, nz) belong to the triplets; `ints`
-/// and `reals` must hold factorSizes() entries. A pivot d is treated as zero when
+/// Numeric factorisation of the matrix whose values a[0, nz) belong to the triplets, which must
+/// be the analysed ones; `ints` and `reals` must hold factorSizes() entries, and `ints` keeps
+/// the structure for the next factorisation after the same analysis. A pivot d is treated as zero when
 /// |d| ≤ max(zero_pivot, 1e-13 · Σ|terms summed into d|): exact zeros of a structurally
 /// zero diagonal, and pivots that are rounding noise.
 FactorResult factorise(int n, int nz, const int* irn, const int* icn, const int* order, const int* parent,
