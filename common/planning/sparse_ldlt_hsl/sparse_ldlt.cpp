@@ -128,90 +128,107 @@ std::int64_t analyse(int n, int nz, const int* irn, const int* icn, bool given_o
   return nnz_l;
 }
 
+namespace {
+
+/// Where factorise() keeps each array in the caller's `ints` and `reals` (sparse_ldlt.hpp).
+struct FactorLayout {
+  FactorLayout(int n, int nz, int nl, double* reals, int* ints)
+      : order(ints + kHeader), lp(order + n), li(lp + n + 1), cp(li + nl), ci(cp + n + 1), src(ci + nz),
+        rp(src + nz), ri(rp + n + 1), lnz(ri + nl), pinv(lnz + n), next(pinv + n), flag(next + n),
+        pattern(flag + n), lx(reals + nz), d(lx + nl), y(d + n) {}
+  int* order;              // 0-based pivot order
+  int* lp; int* li;        // columns of L: rows li[lp[i], lp[i+1])
+  int* cp; int* ci;        // the upper triangle of P·A·Pᵀ by columns: rows ci[cp[k], cp[k+1]),
+  int* src;                // and the triplet each entry came from
+  int* rp; int* ri;        // row k of L below the diagonal: columns ri[rp[k], rp[k+1]), in the
+                           // order the numeric solve visits them
+  int* lnz;                // entries of each column of L so far
+  int* pinv; int* next; int* flag; int* pattern;  // workspace while the structure is built
+  double* lx; double* d;   // the factor
+  double* y;               // the row being solved
+};
+
+/// The structure every factorisation after one analysis shares: the permuted pattern, L's
+/// column pointers, and the pattern of each row of L as Davis's ldl_numeric finds it — the tree
+/// paths from the entries of column k, each stacked in reverse so that a column comes after the
+/// columns it depends on. Returns the number of triplets outside the matrix, or −1 if `order`
+/// is not a permutation.
+int buildStructure(int n, int nz, const int* irn, const int* icn, const int* order, const int* parent,
+                   const int* counts, const FactorLayout& f) {
+  if (!invert(n, order, f.pinv)) return -1;
+  for (int k = 0; k < n; ++k) f.order[k] = order[k] - 1;
+  const int outside = permutedUpper(n, nz, irn, icn, f.pinv, f.cp, f.ci, f.next, f.src);
+  f.lp[0] = 0;
+  for (int k = 0; k < n; ++k) f.lp[k + 1] = f.lp[k] + counts[k];
+  f.rp[0] = 0;
+  for (int k = 0; k < n; ++k) {
+    int top = n;
+    f.flag[k] = k;
+    for (int p = f.cp[k]; p < f.cp[k + 1]; ++p) {
+      int len = 0;
+      for (int i = f.ci[p]; f.flag[i] != k; i = parent[i]) {
+        f.pattern[len++] = i;
+        f.flag[i] = k;
+      }
+      while (len > 0) f.pattern[--top] = f.pattern[--len];
+    }
+    std::copy(f.pattern + top, f.pattern + n, f.ri + f.rp[k]);
+    f.rp[k + 1] = f.rp[k] + (n - top);
+  }
+  return outside;
+}
+
+}  // namespace
+
 FactorResult factorise(int n, int nz, const int* irn, const int* icn, const int* order, const int* parent,
                        const int* counts, std::int64_t nnz_l, double zero_pivot, double* reals, int* ints) {
   const int nl = static_cast<int>(nnz_l);
-  // The structure below is the same for every factorisation after one analysis (the triplets'
-  // pattern and the order are): it is built at the first and kept in `ints` for the next.
-  int* stored_order = ints + kHeader;
-  int* lp = stored_order + n;
-  int* li = lp + n + 1;
-  int* cp = li + nl;    // the upper triangle of P·A·Pᵀ by columns: rows ci,
-  int* ci = cp + n + 1;
-  int* src = ci + nz;   // and the triplet each entry came from
-  int* rp = src + nz;   // row k of L (below the diagonal): its columns ri[rp[k], rp[k+1]),
-  int* ri = rp + n + 1; // in the order the numeric solve visits them
-  int* lnz = ri + nl;
-  int* pinv = lnz + n;  // workspace while the structure is built
-  int* next = pinv + n;
-  int* flag = next + n;
-  int* pattern = flag + n;
-  const double* ax = reals;
-  double* lx = reals + nz;
-  double* d = lx + nl;
-  double* y = d + n;
-
+  const FactorLayout f(n, nz, nl, reals, ints);
   ints[0] = 0;  // no factor until this one is complete
   FactorResult result;
+  // The structure is the same for every factorisation after one analysis (the triplets'
+  // pattern and the order are): built at the first, kept in `ints` for the next.
   const int stamp = parent[n - 1];
   if (ints[1] != n || ints[2] != nz || ints[3] != nl || ints[4] != stamp || stamp >= -1) {
     ints[1] = n, ints[2] = nz, ints[3] = nl, ints[4] = 0;  // no structure until it is complete
-    if (!invert(n, order, pinv)) {
+    const int outside = buildStructure(n, nz, irn, icn, order, parent, counts, f);
+    if (outside < 0) {
       result.bad_order = true;
       return result;
     }
-    for (int k = 0; k < n; ++k) stored_order[k] = order[k] - 1;
-    ints[5] = permutedUpper(n, nz, irn, icn, pinv, cp, ci, next, src);
-    lp[0] = 0;
-    for (int k = 0; k < n; ++k) lp[k + 1] = lp[k] + counts[k];
-    // Davis's ldl_numeric's pattern of row k: the tree paths from the entries of column k,
-    // each path stacked in reverse so that a column comes after the columns it depends on.
-    rp[0] = 0;
-    for (int k = 0; k < n; ++k) {
-      int top = n;
-      flag[k] = k;
-      for (int p = cp[k]; p < cp[k + 1]; ++p) {
-        int len = 0;
-        for (int i = ci[p]; flag[i] != k; i = parent[i]) {
-          pattern[len++] = i;
-          flag[i] = k;
-        }
-        while (len > 0) pattern[--top] = pattern[--len];
-      }
-      std::copy(pattern + top, pattern + n, ri + rp[k]);
-      rp[k + 1] = rp[k] + (n - top);
-    }
+    ints[5] = outside;
     ints[4] = stamp;
   }
   result.out_of_range = ints[5];
 
   // Davis's ldl_numeric: row k of L by a sparse triangular solve with the rows above it.
+  const double* ax = reals;
   for (int k = 0; k < n; ++k) {
-    y[k] = 0.0;
-    lnz[k] = 0;
-    for (int p = cp[k]; p < cp[k + 1]; ++p) y[ci[p]] += ax[src[p]];
-    double pivot = y[k];
+    f.y[k] = 0.0;
+    f.lnz[k] = 0;
+    for (int p = f.cp[k]; p < f.cp[k + 1]; ++p) f.y[f.ci[p]] += ax[f.src[p]];
+    double pivot = f.y[k];
     double scale = std::abs(pivot);
-    y[k] = 0.0;
-    for (int q = rp[k]; q < rp[k + 1]; ++q) {
-      const int i = ri[q];
-      const double yi = y[i];
-      y[i] = 0.0;
-      const int end = lp[i] + lnz[i];
-      for (int p = lp[i]; p < end; ++p) y[li[p]] -= lx[p] * yi;
-      const double l_ki = yi / d[i];
+    f.y[k] = 0.0;
+    for (int q = f.rp[k]; q < f.rp[k + 1]; ++q) {
+      const int i = f.ri[q];
+      const double yi = f.y[i];
+      f.y[i] = 0.0;
+      const int end = f.lp[i] + f.lnz[i];
+      for (int p = f.lp[i]; p < end; ++p) f.y[f.li[p]] -= f.lx[p] * yi;
+      const double l_ki = yi / f.d[i];
       pivot -= l_ki * yi;
       scale += std::abs(l_ki * yi);
-      li[end] = k;
-      lx[end] = l_ki;
-      ++lnz[i];
+      f.li[end] = k;
+      f.lx[end] = l_ki;
+      ++f.lnz[i];
     }
     if (!(std::abs(pivot) > std::max(zero_pivot, kCancellation * scale))) {  // also NaN
       result.singular = true;
       result.pivot = k;
       return result;
     }
-    d[k] = pivot;
+    f.d[k] = pivot;
     if (pivot < 0.0) ++result.negative;
   }
   ints[0] = kMagic;
