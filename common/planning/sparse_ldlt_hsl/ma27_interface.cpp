@@ -1,6 +1,7 @@
 // MA27's Fortran entry points (hsl_ma27.h) on phri's sparse LDLᵀ (sparse_ldlt.hpp). All state
 // lives in the caller's arrays, as with HSL's MA27: IKEEP holds the analysis (pivot order,
-// elimination tree, column counts), IW and A the factor. No global state: re-entrant.
+// elimination tree, column counts), IW and A the factor. The one global is an atomic counter
+// that numbers the analyses: re-entrant.
 #include "hsl_ma27.h"
 
 #include <algorithm>

@@ -10,8 +10,8 @@
 /// by a sparse triangular solve along the tree. The permuted pattern and each row's path
 /// through the tree are built at the first factorisation after an analysis and kept for the
 /// next ones (an interior-point solve factorises one pattern several times); the arithmetic,
-/// and so every bit of the factor, is the same as when they are found anew. Without pivoting the factorisation exists and
-/// is stable for symmetric quasi-definite matrices [H Jᵀ; J −D] with H, D positive definite
+/// and so every bit of the factor, is the same as when they are found anew. Without pivoting
+/// the factorisation exists and is stable for symmetric quasi-definite matrices [H Jᵀ; J −D] with H, D positive definite
 /// (R. J. Vanderbei, SIAM J. Optim. 5(1), 1995), for any symmetric ordering — which is what an
 /// interior-point KKT matrix becomes once Ipopt perturbs its (2,2) block. A zero or
 /// cancellation-sized pivot is reported instead of being pivoted away, so Ipopt perturbs.
@@ -57,8 +57,8 @@ struct FactorResult {
 
 /// Numeric factorisation of the matrix whose values a[0, nz) belong to the triplets, which must
 /// be the analysed ones; `ints` and `reals` must hold factorSizes() entries, and `ints` keeps
-/// the structure for the next factorisation after the same analysis. A pivot d is treated as zero when
-/// |d| ≤ max(zero_pivot, 1e-13 · Σ|terms summed into d|): exact zeros of a structurally
+/// the structure for the next factorisation after the same analysis. A pivot d is treated as
+/// zero when |d| ≤ max(zero_pivot, 1e-13 · Σ|terms summed into d|): exact zeros of a structurally
 /// zero diagonal, and pivots that are rounding noise.
 FactorResult factorise(int n, int nz, const int* irn, const int* icn, const int* order, const int* parent,
                        const int* counts, std::int64_t nnz_l, double zero_pivot, double* reals, int* ints);
