@@ -11,9 +11,10 @@
 /// through the tree are built at the first factorisation after an analysis and kept for the
 /// next ones (an interior-point solve factorises one pattern several times); the arithmetic,
 /// and so every bit of the factor, is the same as when they are found anew. Without pivoting
-/// the factorisation exists and is stable for symmetric quasi-definite matrices [H Jᵀ; J −D] with H, D positive definite
-/// (R. J. Vanderbei, SIAM J. Optim. 5(1), 1995), for any symmetric ordering — which is what an
-/// interior-point KKT matrix becomes once Ipopt perturbs its (2,2) block. A zero or
+/// the factorisation exists and is stable for symmetric quasi-definite matrices [H Jᵀ; J −D]
+/// with H, D positive definite (R. J. Vanderbei, SIAM J. Optim. 5(1), 1995), for any symmetric
+/// ordering — which is what an interior-point KKT matrix becomes once Ipopt perturbs its (2,2)
+/// block. A zero or
 /// cancellation-sized pivot is reported instead of being pivoted away, so Ipopt perturbs.
 ///
 /// Layout of the factor (all offsets from the start of the arrays; nz input entries, n the
