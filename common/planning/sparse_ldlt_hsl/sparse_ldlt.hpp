@@ -14,8 +14,8 @@
 /// the factorisation exists and is stable for symmetric quasi-definite matrices [H Jᵀ; J −D]
 /// with H, D positive definite (R. J. Vanderbei, SIAM J. Optim. 5(1), 1995), for any symmetric
 /// ordering — which is what an interior-point KKT matrix becomes once Ipopt perturbs its (2,2)
-/// block. A zero or
-/// cancellation-sized pivot is reported instead of being pivoted away, so Ipopt perturbs.
+/// block. A zero or cancellation-sized pivot is reported instead of being pivoted away, so
+/// Ipopt perturbs.
 ///
 /// Layout of the factor (all offsets from the start of the arrays; nz input entries, n the
 /// order, nl = nnz(L) strictly below the diagonal):
