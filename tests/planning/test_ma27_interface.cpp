@@ -255,6 +255,25 @@ TEST(SparseLdltHsl, EveryFactorisationAfterOneAnalysisSolvesItsOwnValues) {
   EXPECT_EQ(arrays.solve(85, rhs), x_first);
 }
 
+TEST(SparseLdltHsl, ArraysReusedOverManyPatternsGiveTheFactorOfFreshArrays) {
+  // As over the QPs of one plan: analyses of ever other patterns, each factorised twice, in one
+  // IKEEP, IW and A; every solution is the one fresh arrays give, to the bit.
+  Ma27Arrays arrays(140);
+  for (unsigned seed = 1; seed <= 30; ++seed) {
+    const int n = 20 + static_cast<int>(seed % 7) * 12, m = 5 + static_cast<int>(seed % 5) * 6;
+    Triplets t(kkt(n, m, 1e-6, 100 + seed));
+    const Eigen::VectorXd rhs = Eigen::VectorXd::LinSpaced(n + m, -2.0, 1.0);
+    const Ma27Run fresh(t, rhs);
+    ASSERT_EQ(fresh.info_b[0], 0) << "seed " << seed;
+    arrays.analyse(t);
+    ASSERT_EQ(arrays.info[0], 0) << "seed " << seed;
+    for (int time = 0; time < 2; ++time) {
+      ASSERT_EQ(arrays.factorise(t), 0) << "seed " << seed;
+      EXPECT_EQ(arrays.solve(n + m, rhs), fresh.x) << "seed " << seed << ", factorisation " << time + 1;
+    }
+  }
+}
+
 TEST(SparseLdltHsl, AFactorisationAfterANewAnalysisUsesTheNewPatternNotTheOldOnesStructure) {
   // The same order, entries and fill, another pattern (a path graph, tridiagonal, with its rows
   // and columns shuffled: no fill either way), the same IW: the structure the first
