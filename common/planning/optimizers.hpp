@@ -43,7 +43,9 @@ struct OptimizerOutcome {
 IpoptSettings sqpQpSettings(const PlannerOptions& options);
 
 /// Called by the SQP after every accepted step with the new waypoints and their objective
-/// (without the penalty): a budgeted replan hands the first good one out early.
+/// (without the penalty), or, with `observe_trials`, with every step a QP proposes before the
+/// SQP evaluates it (cost NaN: not evaluated yet): a budgeted replan hands the first good one
+/// out early.
 using SqpStepObserver = std::function<void(const Eigen::MatrixXd& waypoints, double cost)>;
 
 /// TrajOpt's sequential convex optimisation (Schulman et al., IJRR 2014, Algorithm 1):
@@ -57,7 +59,7 @@ using SqpStepObserver = std::function<void(const Eigen::MatrixXd& waypoints, dou
 /// every later QP starts from the one before it.
 OptimizerOutcome optimizeSqp(TrajectoryProblem& problem, const Eigen::MatrixXd& seed, IpoptSolver& qp_solver,
                              double trust_box = 0.0, const SqpStepObserver& on_step = {},
-                             const SqpQpSolution* first_qp_start = nullptr);
+                             const SqpQpSolution* first_qp_start = nullptr, bool observe_trials = false);
 
 /// The same problem as one NLP for Ipopt: collision rows min over a segment's sub-steps and a
 /// link's pairs (clipped at the check distance), the constant efficiency Hessian as a

@@ -345,7 +345,7 @@ PlanResult Planner::plan(const PlanRequest& request, const EarlyPlan& early_plan
   if (request.init && request.budget_ms > 0.0) {
     observer = [&](const Eigen::MatrixXd& w, double cost) {
       const double elapsed = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
-      if (!std::isnan(result.early_ms) || elapsed < request.budget_ms || !(cost < result.seed_cost)) return;
+      if (!std::isnan(result.early_ms) || elapsed < request.budget_ms || cost >= result.seed_cost) return;
       Eigen::MatrixXd polished = w;
       polishGoal(problem, polished);
       PlanResult early;
@@ -374,7 +374,7 @@ PlanResult Planner::plan(const PlanRequest& request, const EarlyPlan& early_plan
     const std::optional<SqpQpSolution> first_qp = warm && !escape ? firstQpStart(seed) : std::nullopt;
     OptimizerOutcome outcome = options_.mode == PlannerMode::kSqp
                                    ? optimizeSqp(problem, seed, *qp_solver_, trust, warm ? observer : SqpStepObserver{},
-                                                 first_qp ? &*first_qp : nullptr)
+                                                 first_qp ? &*first_qp : nullptr, options_.early_plan_from_trial)
                                    : optimizeNlp(problem, seed, *nlp_solver_);
     if (polishGoal(problem, outcome.waypoints)) outcome.max_violation = maxViolation(problem, outcome.waypoints);
     if (result.inits_tried == 1) {

@@ -111,6 +111,11 @@ struct PlannerOptions {
   /// and costs less than the plan it replaces (Planner::EarlyPlan); it then goes on to
   /// convergence. 0: no budget. Chosen from docs/benchmarks.md ("Replan budget").
   double replan_budget_ms = 1.0;
+  /// The early plan may be a QP's step before the SQP evaluates it for its ratio test: the
+  /// post-check and the true cost, not the model, decide whether it goes out, so it does not
+  /// wait for the step's collision terms (docs/benchmarks.md, "An early plan before its step is
+  /// judged"). Off: the first accepted step.
+  bool early_plan_from_trial = true;
 
   // Full-NLP mode.
   int nlp_max_iterations = 300;
@@ -166,6 +171,7 @@ struct PlannerOptions {
     v("qp_warm_mu_init", qp_warm_mu_init, positive());
     v("qp_warm_bound_push", qp_warm_bound_push, positive() & below(0.5));
     v("replan_qp_warm_start", replan_qp_warm_start);
+    v("early_plan_from_trial", early_plan_from_trial);
     v("initial_penalty", initial_penalty, positive());
     v("penalty_scale", penalty_scale, above(1.0));
     v("max_penalty_increases", max_penalty_increases, nonNegative());

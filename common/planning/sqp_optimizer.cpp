@@ -1,6 +1,7 @@
 // TrajOpt's sequential convex optimisation (Schulman et al., IJRR 2014, Algorithm 1).
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <set>
 #include <utility>
@@ -66,7 +67,8 @@ IpoptSettings sqpQpSettings(const PlannerOptions& o) {
 }
 
 OptimizerOutcome optimizeSqp(TrajectoryProblem& problem, const Eigen::MatrixXd& seed, IpoptSolver& qp_solver,
-                             double trust_box, const SqpStepObserver& on_step, const SqpQpSolution* first_qp_start) {
+                             double trust_box, const SqpStepObserver& on_step, const SqpQpSolution* first_qp_start,
+                             bool observe_trials) {
   const PlannerOptions& o = problem.options();
   const int n = problem.numVariables();
   OptimizerOutcome outcome;
@@ -135,6 +137,7 @@ OptimizerOutcome optimizeSqp(TrajectoryProblem& problem, const Eigen::MatrixXd& 
         // With gradients at once: they cost little next to the distances, and an accepted
         // trial (about half of them) needs them for the next model.
         trial.x = current.x + solved.x.head(n);
+        if (on_step && observe_trials) on_step(problem.waypoints(trial.x), std::numeric_limits<double>::quiet_NaN());
         // On the current iterate's sub-step grid: a grid that moved with the step would judge
         // it on configurations the model never saw (a longer segment gains a sub-step).
         problem.freezeSubsteps(current.w, 1.0, 1);
@@ -150,7 +153,7 @@ OptimizerOutcome optimizeSqp(TrajectoryProblem& problem, const Eigen::MatrixXd& 
           trust = std::min(trust * o.trust_expand, 10.0 * o.trust_box);
           accepted = true;
           ++outcome.iterations;
-          if (on_step) on_step(current.w, current.cost);
+          if (on_step && !observe_trials) on_step(current.w, current.cost);
         } else {
           problem.unfreezeSubsteps();
           // A trial that met pairs the model lacked: the model, not the box, was wrong.

@@ -9,7 +9,8 @@ task: ../tasks/default.yaml     # robot, scene, features, goal; its `planner:` s
 # true (a replan's first QP starts from the last QP of the plan it replans); warm_trust_box: 0.05
 # (rad, first trust region of a replan);
 # replan_budget_ms: 1.0 (a replan sends its first checked, cheaper plan after this, then the
-# converged one if better; 0: converged only); substep_row_window (m, collision rows per
+# converged one if better; 0: converged only); early_plan_from_trial: true (that plan may be a
+# QP's step the SQP has not judged yet); substep_row_window (m, collision rows per
 # sub-step); spacing_invariant_cost: true (the same problem at any number of waypoints);
 # start_escape_depth: 0.1 (m: a start inside the safety margin by up to this, with no capsule's
 # axis inside an obstacle, gets a plan whose first segments leave it; 0: such starts are refused); start_escape_segments: 4 (segments that

@@ -353,6 +353,33 @@ TEST(Planner, ABudgetedReplanHandsOutACheckedCheaperPlanEarlyThenConverges) {
   EXPECT_NEAR(plain.cost, warm.cost, 1e-9);
 }
 
+TEST(Planner, AnEarlyPlanFromAnUnjudgedStepIsCheckedAndCheaperAndLeavesTheConvergedPlanAsItWas) {
+  // early_plan_from_trial: the post-check and the true cost, not the SQP's ratio test, decide
+  // whether a QP's step goes out early; the SQP itself goes on as without it.
+  const Task task = boxedTask();
+  const auto replanned = [&](bool from_trial, std::vector<PlanResult>& early) {
+    PlannerOptions options;
+    options.replan_budget_ms = 1e-6;
+    options.early_plan_from_trial = from_trial;
+    Planner planner(task, options);
+    Eigen::VectorXd theta;
+    const PlanResult cold = coldPlanBeforeACorrection(planner, task, theta);
+    EXPECT_TRUE(cold.usable) << cold.message;
+    return planner.replan(cold.trajectory, 5.0, cold.trajectory.positionAt(5.0), theta,
+                          [&](const PlanResult& plan) { early.push_back(plan); });
+  };
+  std::vector<PlanResult> early_trial, early_step;
+  const PlanResult from_trial = replanned(true, early_trial), from_step = replanned(false, early_step);
+  ASSERT_TRUE(from_trial.usable && from_step.usable) << from_trial.message << " / " << from_step.message;
+  ASSERT_EQ(early_trial.size(), 1u);
+  ASSERT_EQ(early_step.size(), 1u);
+  EXPECT_TRUE(early_trial[0].check.passed);
+  EXPECT_EQ(early_trial[0].status, PlanStatus::kBudgetReached);
+  EXPECT_LT(early_trial[0].cost, from_trial.seed_cost);
+  EXPECT_EQ(from_trial.trajectory.waypoints, from_step.trajectory.waypoints) << "the SQP went another way";
+  EXPECT_EQ(from_trial.ipopt_iterations, from_step.ipopt_iterations);
+}
+
 TEST(Planner, AReplanOfItsOwnPlanStartsItsFirstQpFromThatPlansLastQp) {
   const Task task = boxedTask();
   PlannerOptions options;

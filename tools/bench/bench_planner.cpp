@@ -7,6 +7,7 @@
 //   phri_bench_planner [--seed 1] [--problems 30] [--across 0] [--mode sqp|nlp] [--scaling]
 //                      [--inits 3] [--linear-solvers ma27,mumps] [--ipopt-timing off,on]
 //                      [--qp-presolve on,off] [--qp-warm-start off,on] [--replan-qp-warm-start off,on]
+//                      [--early-plan-from-trial off,on]
 //                      [--spacing-invariant on,off]
 //                      [--budgets 0,2] [--substep-windows 0,0.01,all] [--stop-fractions 1e-3,3e-3]
 //                      [--trust-boxes 0.1,0.2] [--warm-trust-boxes 0.02,0.05]
@@ -393,6 +394,8 @@ int main(int argc, char** argv) {
       onOffAxis("QP warm start", next(), [](Variant& v, bool on) { v.options.qp_warm_start = on; });
     } else if (arg == "--replan-qp-warm-start") {
       onOffAxis("replan's first QP warm", next(), [](Variant& v, bool on) { v.options.replan_qp_warm_start = on; });
+    } else if (arg == "--early-plan-from-trial") {
+      onOffAxis("early plan from a trial", next(), [](Variant& v, bool on) { v.options.early_plan_from_trial = on; });
     } else if (arg == "--spacing-invariant") {
       onOffAxis("spacing-invariant cost", next(), [](Variant& v, bool on) { v.options.spacing_invariant_cost = on; });
 
@@ -402,7 +405,7 @@ int main(int argc, char** argv) {
     } else {
       std::cerr << "usage: phri_bench_planner [--seed N] [--problems N] [--across N] [--mode sqp|nlp] [--inits N]"
                    " [--scaling] [--linear-solvers ma27,mumps] [--ipopt-timing off,on] [--qp-presolve on,off]"
-                   " [--qp-warm-start off,on] [--replan-qp-warm-start off,on]"
+                   " [--qp-warm-start off,on] [--replan-qp-warm-start off,on] [--early-plan-from-trial off,on]"
                    " [--spacing-invariant on,off] [--budgets 0,2]"
                    " [--substep-windows 0,0.01,all] [--stop-fractions 1e-3,3e-3]"
                    " [--trust-boxes 0.1,0.2] [--warm-trust-boxes 0.02,0.05]"
