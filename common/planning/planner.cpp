@@ -340,7 +340,8 @@ PlanResult Planner::plan(const PlanRequest& request, const EarlyPlan& early_plan
   const std::vector<Eigen::MatrixXd> candidates = seeds(request, N);
   if (request.init) result.seed_cost = problem.cost(candidates.front(), nullptr);
   // A budgeted replan hands out its first post-checked step that lowers the seed's cost once
-  // the budget has run out, and goes on optimising.
+  // the budget has run out, and goes on optimising. With early_plan_from_trial the steps are
+  // the QPs' proposals, before the SQP evaluates them (cost NaN: the check below computes it).
   SqpStepObserver observer;
   if (request.init && request.budget_ms > 0.0) {
     observer = [&](const Eigen::MatrixXd& w, double cost) {
