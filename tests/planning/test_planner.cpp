@@ -320,7 +320,7 @@ TEST(Planner, AWarmReplanAfterAThetaChangeLowersTheCostUnderTheNewTheta) {
 TEST(Planner, ABudgetedReplanHandsOutACheckedCheaperPlanEarlyThenConverges) {
   const Task task = boxedTask();
   PlannerOptions options;
-  options.replan_budget_ms = 1e-6;  // hand out the first accepted step
+  options.replan_budget_ms = 1e-6;  // hand out the first checked, cheaper step
   Planner planner(task, options);
   Eigen::VectorXd theta;
   const PlanResult cold = coldPlanBeforeACorrection(planner, task, theta);

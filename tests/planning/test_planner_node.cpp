@@ -166,7 +166,7 @@ TEST(PlannerNode, EachReplanStartsItsFirstQpFromTheLastQpOfThePlanTheArmTracks) 
 TEST(PlannerNode, ABudgetedReplanSendsItsFirstGoodPlanAtOnceAndOnlyABetterOneAfter) {
   const Task task = loadTask(test::defaultTask());
   PlannerNodeOptions options = efficientAtOnce(task);
-  options.planner.replan_budget_ms = 1e-6;  // hand out the first accepted step
+  options.planner.replan_budget_ms = 1e-6;  // hand out the first checked, cheaper step
   PlannerNode node(task, options);
   std::vector<PlannerNode::Result> sent;
   node.setEarlyPlanSink([&](const PlannerNode::Result& early) { sent.push_back(early); });
