@@ -343,6 +343,7 @@ PlanResult Planner::plan(const PlanRequest& request, const EarlyPlan& early_plan
   // the budget has run out, and goes on optimising. With early_plan_from_trial the steps are
   // the QPs' proposals, before the SQP evaluates them (cost NaN: the check below computes it).
   SqpStepObserver observer;
+  std::optional<PlanResult> handed_out;  // the early plan, once the caller has it
   if (request.init && request.budget_ms > 0.0) {
     observer = [&](const Eigen::MatrixXd& w, double cost) {
       const double elapsed = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
@@ -361,7 +362,9 @@ PlanResult Planner::plan(const PlanRequest& request, const EarlyPlan& early_plan
       early.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
       result.early_ms = early.time_ms;
       result.early_cost = early.cost;
-      if (early_plan) early_plan(early);
+      if (!early_plan) return;
+      early_plan(early);
+      handed_out = std::move(early);
     };
   }
 
@@ -407,6 +410,24 @@ PlanResult Planner::plan(const PlanRequest& request, const EarlyPlan& early_plan
   }
   describe(result.trajectory.waypoints, result.check, request, problem, all, result);
   result.usable = result.check.passed && result.status != PlanStatus::kInfeasible;
+  if (handed_out && !(result.usable && result.cost < handed_out->cost)) {
+    // The arm drives the early plan already; a plan no cheaper must not replace it here either.
+    // The SQP's ℓ1 merit also weighs the margin's buffer, which the post-check does not, and a
+    // model that misjudges the pairs at the buffer's edge can reject every step after it.
+    result.message = "the early plan (cost " + std::to_string(handed_out->cost) + "): the optimisation after it " +
+                     (result.usable ? "ended at cost " + std::to_string(result.cost) : "found no usable plan") +
+                     " (" + result.message + ")";
+    result.trajectory = handed_out->trajectory;
+    result.check = handed_out->check;
+    result.cost = handed_out->cost;
+    result.max_violation = maxViolation(problem, result.trajectory.waypoints);
+    result.min_clearance = handed_out->min_clearance;
+    result.features = handed_out->features;
+    result.usable = true;
+    result.status = PlanStatus::kConverged;
+    result.early_returned = true;
+    last_plan_.reset();  // its QP is not the early plan's
+  }
   if (!result.check.passed) {
     if (result.status == PlanStatus::kConverged) result.status = PlanStatus::kInfeasible;
     result.message += "; post-check failed: " + result.check.problem;

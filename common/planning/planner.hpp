@@ -81,6 +81,9 @@ struct PlanResult {
   /// A budgeted replan's early plan, when it handed one out: ms after the start, and its cost.
   double early_ms = std::numeric_limits<double>::quiet_NaN();
   double early_cost = std::numeric_limits<double>::quiet_NaN();
+  /// The result is the early plan: the optimisation after it found no usable plan that costs
+  /// less (its ℓ1 merit also weighs the margin's buffer, which the post-check does not).
+  bool early_returned = false;
 };
 
 /// Plans for one task (robot, scene, features). Holds the collision model and Ipopt
@@ -95,7 +98,7 @@ class Planner {
   PlanRequest defaultRequest() const;
 
   /// Receives a budgeted replan's early plan (usable, cheaper than the seed) while the planner
-  /// goes on optimising; what plan() returns afterwards may be better still.
+  /// goes on optimising; plan() then returns a cheaper plan, or this one (early_returned).
   using EarlyPlan = std::function<void(const PlanResult&)>;
 
   PlanResult plan(const PlanRequest& request, const EarlyPlan& early = {});

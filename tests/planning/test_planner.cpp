@@ -453,5 +453,63 @@ TEST(Planner, FullNlpModePlansTheSameTask) {
   EXPECT_EQ(result.subproblems, result.inits_tried);
 }
 
+/// phri_bench_planner's seed 8, problem 44: a cold plan that ends with the hand's two capsules
+/// on the table inside the margin's buffer, where a replan's ℓ1 merit rejects every step the
+/// post-check passes (docs/benchmarks.md, "A replan the merit cannot leave").
+Task handOnTheTableTask() {
+  Task task = loadTask(test::defaultTask());
+  const auto box = [&](const char* name, Eigen::Vector3d half_extents, Eigen::Vector3d xyz, double yaw) {
+    SceneObject object;
+    object.name = name;
+    object.shape = SceneObject::Shape::kBox;
+    object.collision = true;
+    object.half_extents = half_extents;
+    object.pose.translation() = xyz;
+    object.pose.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    task.scene.objects.push_back(object);
+  };
+  box("box0", {0.091371675150295151, 0.086620173404524839, 0.10502476140819601},
+      {-0.55463981259430151, 0.59960526190073871, 0.13270109619783926}, 0.94148574308978794);
+  box("box1", {0.037387956585007778, 0.094011964076048879, 0.1381105193155574},
+      {-0.59333174514003817, -0.43292326756772326, -0.014226211436977373}, 2.1942592786895792);
+  box("box2", {0.08130860750123714, 0.093339123092645665, 0.079237855178345112},
+      {-0.66550490361819947, -0.21956143144859797, -0.03062956941352582}, 1.1474938924430942);
+  task.start = vec({4.566517780060372, 1.3908376509608678, 1.4622126384638803, 1.0934286931166564, 1.6282505126380951,
+                    4.7421076274126861, 5.5290995655482087});
+  task.goal_joints = vec({3.5509684555550738, 1.3018048016371591, 3.601879649393628, 4.0904436656507386,
+                          3.5877380061759681, 1.9093059141229507, 4.7455951933071976});
+  return task;
+}
+
+TEST(Planner, AReplanWhoseOptimisationEndsNoCheaperThanItsEarlyPlanReturnsTheEarlyPlan) {
+  const Task task = handOnTheTableTask();
+  const auto replanned = [&](double budget_ms, std::vector<PlanResult>& early) {
+    PlannerOptions options;
+    options.replan_budget_ms = budget_ms;
+    Planner planner(task, options);
+    Eigen::VectorXd theta;
+    const PlanResult cold = coldPlanBeforeACorrection(planner, task, theta);
+    EXPECT_TRUE(cold.usable) << cold.message;
+    return planner.replan(cold.trajectory, 5.0, cold.trajectory.positionAt(5.0), theta,
+                          [&](const PlanResult& plan) { early.push_back(plan); });
+  };
+  std::vector<PlanResult> early, none;
+  const PlanResult warm = replanned(1e-6, early);
+  // Without a budget the same optimisation runs, with no early plan to fall back on.
+  const PlanResult alone = replanned(0.0, none);
+  ASSERT_EQ(early.size(), 1u);
+  ASSERT_TRUE(none.empty());
+  ASSERT_TRUE(warm.usable && alone.usable) << warm.message << " / " << alone.message;
+  ASSERT_GE(alone.cost, early[0].cost) << "the optimisation now beats the early plan here: this scene no longer "
+                                          "shows the case";
+  EXPECT_TRUE(warm.early_returned) << warm.message;
+  EXPECT_FALSE(alone.early_returned);
+  EXPECT_EQ(warm.trajectory.waypoints, early[0].trajectory.waypoints);
+  EXPECT_EQ(warm.cost, early[0].cost);
+  EXPECT_TRUE(warm.check.passed);
+  EXPECT_LT(warm.cost, warm.seed_cost) << "the replan did not answer the correction";
+  EXPECT_NE(warm.message.find("the early plan"), std::string::npos) << warm.message;
+}
+
 }  // namespace
 }  // namespace phri

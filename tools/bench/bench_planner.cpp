@@ -171,6 +171,7 @@ struct Tally {
   std::vector<double> costs;        ///< per problem in order, NaN when not usable
   int tried = 0, usable = 0;
   int lowered = 0, stationary = 0, early = 0;  ///< warm: cost below the seed's; model-stationary otherwise
+  int early_returned = 0;  ///< warm: lowered by the early plan alone (PlanResult::early_returned)
   long ipopt = 0, qps = 0;
   void add(const PlanResult& result, double cpu) {
     ms.push_back(result.time_ms);
@@ -188,8 +189,10 @@ struct Tally {
       ++early;
       early_ratio.push_back(result.early_cost / result.cost);
     }
-    if (result.cost < result.seed_cost) ++lowered;
-    else if (result.stop == phri::SqpStop::kModelStationary) ++stationary;
+    if (result.cost < result.seed_cost) {
+      ++lowered;
+      early_returned += result.early_returned;
+    } else if (result.stop == phri::SqpStop::kModelStationary) ++stationary;
   }
   /// The warm replans' row: the first plan's latency, cost decrease and the budget's price.
   void printWarmRow(const std::string& variant) const {
@@ -204,9 +207,9 @@ struct Tally {
       std::snprintf(configurations, sizeof configurations, "%.0f / %.0f", percentile(early_configurations, 0.5),
                     percentile(early_configurations, 0.9));
     }
-    std::printf("| %s | %.1f | %.1f | %.1f | %d/%d | %d | %d | %d | %s | %s | %.1f (%d of %d from the plan's last QP) |\n",
+    std::printf("| %s | %.1f | %.1f | %.1f | %d/%d (%d by the early plan alone) | %d | %d | %d | %s | %s | %.1f (%d of %d from the plan's last QP) |\n",
                 variant.c_str(), percentile(first_ms, 0.5), percentile(first_ms, 0.99), percentile(ms, 0.99), lowered, n,
-                stationary, n - lowered - stationary, early, ratio, configurations, double(first_qp_ipopt) / tried,
+                early_returned, stationary, n - lowered - stationary, early, ratio, configurations, double(first_qp_ipopt) / tried,
                 first_qp_from_last_plan, tried);
   }
   /// The benchmark's table row for `variant`, `kind` ("cold plan" or "warm replan").
@@ -303,10 +306,11 @@ void runProblem(const Problem& problem, int k, const phri::PlannerOptions& optio
   run.warm.add(warm, cpuMs() - cpu);
   if (early_configurations > 0) run.warm.early_configurations.push_back(early_configurations);
   std::printf("problem %2d warm: %-16s %8.1f ms  %5ld ipopt it  %3d QPs  %2d steps  cost %.5f (seed %.5f)  early %.1f ms %.5f, "
-              "its post-check %d configurations  first QP %d it%s\n",
+              "its post-check %d configurations  first QP %d it%s%s\n",
               k, phri::statusName(warm.status).c_str(), warm.time_ms, warm.ipopt_iterations, warm.subproblems,
               warm.iterations, warm.cost, warm.seed_cost, warm.early_ms, warm.early_cost, early_configurations,
-              warm.first_qp_iterations, warm.first_qp_from_last_plan ? " (from the plan's last QP)" : "");
+              warm.first_qp_iterations, warm.first_qp_from_last_plan ? " (from the plan's last QP)" : "",
+              warm.early_returned ? "  returns the early plan" : "");
 }
 
 std::vector<std::string> splitList(const std::string& text) {
