@@ -342,9 +342,10 @@ PlanResult Planner::plan(const PlanRequest& request, const EarlyPlan& early_plan
   // A budgeted replan hands out its first post-checked step that lowers the seed's cost once
   // the budget has run out, and goes on optimising. With early_plan_from_trial the steps are
   // the QPs' proposals, before the SQP evaluates them (cost NaN: the check below computes it).
+  // Without a caller to take it there is nothing to check: the SQP runs as without a budget.
   SqpStepObserver observer;
   std::optional<PlanResult> handed_out;  // the early plan, once the caller has it
-  if (request.init && request.budget_ms > 0.0) {
+  if (request.init && request.budget_ms > 0.0 && early_plan) {
     observer = [&](const Eigen::MatrixXd& w, double cost) {
       const double elapsed = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
       if (!std::isnan(result.early_ms) || elapsed < request.budget_ms || cost >= result.seed_cost) return;
@@ -362,7 +363,6 @@ PlanResult Planner::plan(const PlanRequest& request, const EarlyPlan& early_plan
       early.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
       result.early_ms = early.time_ms;
       result.early_cost = early.cost;
-      if (!early_plan) return;
       early_plan(early);
       handed_out = std::move(early);
     };

@@ -99,6 +99,7 @@ class Planner {
 
   /// Receives a budgeted replan's early plan (usable, cheaper than the seed) while the planner
   /// goes on optimising; plan() then returns a cheaper plan, or this one (early_returned).
+  /// Without one, a budget changes nothing.
   using EarlyPlan = std::function<void(const PlanResult&)>;
 
   PlanResult plan(const PlanRequest& request, const EarlyPlan& early = {});
