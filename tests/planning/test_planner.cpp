@@ -257,27 +257,29 @@ TEST(Planner, WarmReplanAfterAThetaChangeStartsFromThePreviousPlan) {
   EXPECT_LT(warm.ipopt_iterations, cold.ipopt_iterations);
 }
 
+/// A box of phri_bench_planner's random scenes: half extents, centre, yaw about z.
+void addBox(Task& task, const char* name, Eigen::Vector3d half_extents, Eigen::Vector3d xyz, double yaw) {
+  SceneObject object;
+  object.name = name;
+  object.shape = SceneObject::Shape::kBox;
+  object.collision = true;
+  object.half_extents = half_extents;
+  object.pose.translation() = xyz;
+  object.pose.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  task.scene.objects.push_back(object);
+}
+
 /// The default task with three boxes over the table and a start and goal among them: a seeded
 /// problem of phri_bench_planner's set (seed 1, problem 0), whose cold plan ends pressed
 /// against the boxes with collision terms at margin + buffer.
 Task boxedTask() {
   Task task = loadTask(test::defaultTask());
-  const auto box = [&](const char* name, Eigen::Vector3d half_extents, Eigen::Vector3d xyz, double yaw) {
-    SceneObject object;
-    object.name = name;
-    object.shape = SceneObject::Shape::kBox;
-    object.collision = true;
-    object.half_extents = half_extents;
-    object.pose.translation() = xyz;
-    object.pose.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-    task.scene.objects.push_back(object);
-  };
-  box("box0", {0.099932836082569157, 0.038968711344061421, 0.14190688336417984},
-      {-0.53664909285669138, -0.12410312860486883, 0.018044488149084603}, 2.1040692404392956);
-  box("box1", {0.051929145916212262, 0.089241764284138853, 0.14226468872456161},
-      {-0.62373252886278441, -0.0678565274352807, 0.16227408143286817}, 1.6789108048911885);
-  box("box2", {0.060148899915886178, 0.062004336649368365, 0.13967544270689974},
-      {-0.35621621893010808, 0.33406708264670371, 0.36956389748263019}, 2.52193707547594);
+  addBox(task, "box0", {0.099932836082569157, 0.038968711344061421, 0.14190688336417984},
+         {-0.53664909285669138, -0.12410312860486883, 0.018044488149084603}, 2.1040692404392956);
+  addBox(task, "box1", {0.051929145916212262, 0.089241764284138853, 0.14226468872456161},
+         {-0.62373252886278441, -0.0678565274352807, 0.16227408143286817}, 1.6789108048911885);
+  addBox(task, "box2", {0.060148899915886178, 0.062004336649368365, 0.13967544270689974},
+         {-0.35621621893010808, 0.33406708264670371, 0.36956389748263019}, 2.52193707547594);
   task.start = vec({1.7487288640196188, 1.90470939615847, 0.57526608113260602, 3.5088690212096632, 2.6259098861567218,
                     2.6108906111299381, 5.1081980606374717});
   task.goal_joints = vec({2.2397273687951551, 1.262514169674982, 0.90014802066398247, 5.3987836937878333,
@@ -294,6 +296,17 @@ PlanResult coldPlanBeforeACorrection(Planner& planner, const Task& task, Eigen::
   corrected = request.theta;
   corrected[table] += 0.1;
   return planner.plan(request);
+}
+
+/// A planner's replan at t = 5 s of its cold plan after that correction (coldPlanBeforeACorrection),
+/// each early plan it hands out appended to `early`.
+PlanResult replanAfterACorrection(const Task& task, const PlannerOptions& options, std::vector<PlanResult>& early) {
+  Planner planner(task, options);
+  Eigen::VectorXd theta;
+  const PlanResult cold = coldPlanBeforeACorrection(planner, task, theta);
+  EXPECT_TRUE(cold.usable) << cold.message;
+  return planner.replan(cold.trajectory, 5.0, cold.trajectory.positionAt(5.0), theta,
+                        [&](const PlanResult& plan) { early.push_back(plan); });
 }
 
 TEST(Planner, AWarmReplanAfterAThetaChangeLowersTheCostUnderTheNewTheta) {
@@ -361,12 +374,7 @@ TEST(Planner, AnEarlyPlanFromAnUnjudgedStepIsCheckedAndCheaperAndLeavesTheConver
     PlannerOptions options;
     options.replan_budget_ms = 1e-6;
     options.early_plan_from_trial = from_trial;
-    Planner planner(task, options);
-    Eigen::VectorXd theta;
-    const PlanResult cold = coldPlanBeforeACorrection(planner, task, theta);
-    EXPECT_TRUE(cold.usable) << cold.message;
-    return planner.replan(cold.trajectory, 5.0, cold.trajectory.positionAt(5.0), theta,
-                          [&](const PlanResult& plan) { early.push_back(plan); });
+    return replanAfterACorrection(task, options, early);
   };
   std::vector<PlanResult> early_trial, early_step;
   const PlanResult from_trial = replanned(true, early_trial), from_step = replanned(false, early_step);
@@ -458,22 +466,12 @@ TEST(Planner, FullNlpModePlansTheSameTask) {
 /// post-check passes (docs/benchmarks.md, "A replan the merit cannot leave").
 Task handOnTheTableTask() {
   Task task = loadTask(test::defaultTask());
-  const auto box = [&](const char* name, Eigen::Vector3d half_extents, Eigen::Vector3d xyz, double yaw) {
-    SceneObject object;
-    object.name = name;
-    object.shape = SceneObject::Shape::kBox;
-    object.collision = true;
-    object.half_extents = half_extents;
-    object.pose.translation() = xyz;
-    object.pose.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-    task.scene.objects.push_back(object);
-  };
-  box("box0", {0.091371675150295151, 0.086620173404524839, 0.10502476140819601},
-      {-0.55463981259430151, 0.59960526190073871, 0.13270109619783926}, 0.94148574308978794);
-  box("box1", {0.037387956585007778, 0.094011964076048879, 0.1381105193155574},
-      {-0.59333174514003817, -0.43292326756772326, -0.014226211436977373}, 2.1942592786895792);
-  box("box2", {0.08130860750123714, 0.093339123092645665, 0.079237855178345112},
-      {-0.66550490361819947, -0.21956143144859797, -0.03062956941352582}, 1.1474938924430942);
+  addBox(task, "box0", {0.091371675150295151, 0.086620173404524839, 0.10502476140819601},
+         {-0.55463981259430151, 0.59960526190073871, 0.13270109619783926}, 0.94148574308978794);
+  addBox(task, "box1", {0.037387956585007778, 0.094011964076048879, 0.1381105193155574},
+         {-0.59333174514003817, -0.43292326756772326, -0.014226211436977373}, 2.1942592786895792);
+  addBox(task, "box2", {0.08130860750123714, 0.093339123092645665, 0.079237855178345112},
+         {-0.66550490361819947, -0.21956143144859797, -0.03062956941352582}, 1.1474938924430942);
   task.start = vec({4.566517780060372, 1.3908376509608678, 1.4622126384638803, 1.0934286931166564, 1.6282505126380951,
                     4.7421076274126861, 5.5290995655482087});
   task.goal_joints = vec({3.5509684555550738, 1.3018048016371591, 3.601879649393628, 4.0904436656507386,
@@ -486,12 +484,7 @@ TEST(Planner, AReplanWhoseOptimisationEndsNoCheaperThanItsEarlyPlanReturnsTheEar
   const auto replanned = [&](double budget_ms, std::vector<PlanResult>& early) {
     PlannerOptions options;
     options.replan_budget_ms = budget_ms;
-    Planner planner(task, options);
-    Eigen::VectorXd theta;
-    const PlanResult cold = coldPlanBeforeACorrection(planner, task, theta);
-    EXPECT_TRUE(cold.usable) << cold.message;
-    return planner.replan(cold.trajectory, 5.0, cold.trajectory.positionAt(5.0), theta,
-                          [&](const PlanResult& plan) { early.push_back(plan); });
+    return replanAfterACorrection(task, options, early);
   };
   std::vector<PlanResult> early, none;
   const PlanResult warm = replanned(1e-6, early);
