@@ -423,8 +423,9 @@ PlanResult Planner::plan(const PlanRequest& request, const EarlyPlan& early_plan
     result.max_violation = maxViolation(problem, result.trajectory.waypoints);
     result.min_clearance = handed_out->min_clearance;
     result.features = handed_out->features;
+    // How the optimisation ended, when it ended usable; else the early plan's own status.
+    if (!result.usable) result.status = handed_out->status;
     result.usable = true;
-    result.status = PlanStatus::kConverged;
     result.early_returned = true;
     last_plan_.reset();  // its QP is not the early plan's
   }
