@@ -309,7 +309,10 @@ PlannerNode::Result PlannerNode::planFrom(const ArmStatus& status, bool warm, do
     if (early_cost) {
       result.result = plan;
       result.save_error = early_save_error;
-      if (!plan.usable || !(plan.cost < *early_cost)) return result;
+      if (!plan.usable || !(plan.cost < *early_cost)) {
+        if (plan.early_returned) result.note = "kept " + plan.message;
+        return result;
+      }
       if (plan.time_ms > 500.0 * kept_s) {
         result.dropped = "refined plan came " + std::to_string(plan.time_ms) + " ms after the replan began: too late to replace the early one";
         return result;

@@ -200,7 +200,11 @@ TEST(PlannerNode, ABudgetedReplanSendsItsFirstGoodPlanAtOnceAndOnlyABetterOneAft
     EXPECT_NE(replan.dropped->find("too late to replace the early one"), std::string::npos) << *replan.dropped;
     EXPECT_EQ(node.current()->plan_id, early.plan_id);
   } else {
-    EXPECT_GE(replan.result->cost, sent[0].result->cost);
+    // The optimisation ended no cheaper: the planner's result is the early plan, and the log says so.
+    EXPECT_EQ(replan.result->cost, sent[0].result->cost);
+    EXPECT_TRUE(replan.result->early_returned);
+    ASSERT_TRUE(replan.note);
+    EXPECT_EQ(replan.note->rfind("kept the early plan", 0), 0u) << *replan.note;
     EXPECT_EQ(node.current()->plan_id, early.plan_id);
   }
 }
