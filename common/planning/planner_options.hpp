@@ -131,9 +131,13 @@ struct PlannerOptions {
   double goal_tolerance = 1e-6;    ///< end-effector goal position, m (joint goals are exact)
 
   // Seeds.
-  int num_inits = 3;               ///< seeds tried in turn until one passes the post-check
+  // Seeds after the straight line are tried only when it fails, so they cost nothing on the
+  // plans it gives. Mid-points ±0.6 rad off the straight line mostly end in its local minimum
+  // (a link through the obstacle); ±1.5 rad reach other ways round, and six seeds planned
+  // every problem of 10 held-out bench seeds (docs/benchmarks.md, "Seeds after the straight line").
+  int num_inits = 6;               ///< seeds tried in turn until one passes the post-check
   unsigned seed = 1;               ///< for the perturbed seeds
-  double init_perturbation = 0.6;  ///< rad, amplitude of a perturbed seed's mid-point
+  double init_perturbation = 1.5;  ///< rad, amplitude of a perturbed seed's mid-point
 
   /// The keys of a task file's `planner:` section (util/schema.hpp).
   template <class V>

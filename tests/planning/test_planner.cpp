@@ -504,5 +504,43 @@ TEST(Planner, AReplanWhoseOptimisationEndsNoCheaperThanItsEarlyPlanReturnsTheEar
   EXPECT_NE(warm.message.find("the early plan"), std::string::npos) << warm.message;
 }
 
+/// The default task with a post across the straight path (phri_bench_planner's seed 11,
+/// problem 128): planned from the straight line, link 3 ends inside the post.
+Task postAcrossThePathTask() {
+  Task task = loadTask(test::defaultTask());
+  SceneObject post;
+  post.name = "post";
+  post.shape = SceneObject::Shape::kCylinder;
+  post.collision = true;
+  post.radius = 0.03;
+  post.length = 0.94582649735750368;
+  post.pose.translation() = Eigen::Vector3d(-0.35185431229794362, 0.07362002282344679, 0.37131324867875182);
+  task.scene.objects.push_back(post);
+  task.start = vec({2.4888011464561752, 1.1870235419328101, 3.0119142408000008, 3.9240590427271456,
+                    5.1514141476408142, 3.1239343540928712, 5.9386853123095147});
+  task.goal_joints = vec({4.6850661155784081, 2.1186370507038315, 3.9339124824721297, 5.7066632125427619,
+                          3.8351483866573646, 1.9188768914571783, 4.5113245237948618});
+  return task;
+}
+
+TEST(Planner, APostTheStraightLineRunsThroughIsPlannedAroundFromAFartherSeed) {
+  const Task task = postAcrossThePathTask();
+  const auto planned = [&](const PlannerOptions& options) {
+    Planner planner(task, options);
+    Eigen::VectorXd theta;
+    return coldPlanBeforeACorrection(planner, task, theta);
+  };
+  PlannerOptions near_seeds;  // the seeds of before: three, mid-points within 0.6 rad
+  near_seeds.num_inits = 3;
+  near_seeds.init_perturbation = 0.6;
+  const PlanResult near = planned(near_seeds);
+  ASSERT_FALSE(near.usable) << "seeds near the straight line now plan this scene: it no longer shows the case";
+  const PlanResult plan = planned(PlannerOptions());
+  ASSERT_TRUE(plan.usable) << plan.message;
+  EXPECT_GT(plan.inits_tried, 1) << "the straight line alone planned it";
+  EXPECT_TRUE(plan.check.passed);
+  EXPECT_GE(plan.min_clearance, PlannerOptions().self_margin);
+}
+
 }  // namespace
 }  // namespace phri

@@ -5,13 +5,14 @@
 // docs/benchmarks.md ("## Planner").
 //
 //   phri_bench_planner [--seed 1] [--problems 30] [--across 0] [--mode sqp|nlp] [--scaling]
-//                      [--inits 3] [--linear-solvers ma27,mumps] [--ipopt-timing off,on]
+//                      [--inits 6] [--linear-solvers ma27,mumps] [--ipopt-timing off,on]
 //                      [--qp-presolve on,off] [--qp-warm-start off,on] [--replan-qp-warm-start off,on]
 //                      [--early-plan-from-trial off,on]
 //                      [--spacing-invariant on,off]
 //                      [--budgets 0,2] [--substep-windows 0,0.01,all] [--stop-fractions 1e-3,3e-3]
 //                      [--trust-boxes 0.1,0.2] [--warm-trust-boxes 0.02,0.05]
 //                      [--trust-expands 1.5,2] [--trust-shrinks 0.1,0.3] [--check-distances 0.08,0.15]
+//                      [--init-perturbations 0.6,1.2]
 // Every combination of the listed values (linear solvers, Ipopt timings, presolves, QP warm
 // starts, replan budgets in ms, sub-step row windows in m, trust-region and check-distance
 // settings) is a variant; the variants take turns on each problem, side by side in one run.
@@ -346,6 +347,7 @@ const NumberOption* numberOption(const std::string& flag) {
       {"--check-distances", "check distance", " m", &O::check_distance},
       {"--stop-fractions", "min_approx_improve_frac", "", &O::min_approx_improve_frac},
       {"--substep-windows", "sub-step window", " m", &O::substep_row_window},
+      {"--init-perturbations", "init perturbation", " rad", &O::init_perturbation},
   };
   for (const NumberOption& option : options) {
     if (flag == option.flag) return &option;
@@ -357,7 +359,7 @@ const NumberOption* numberOption(const std::string& flag) {
 
 int main(int argc, char** argv) {
   unsigned seed = 1;
-  int problems = 30, across = 0, inits = 3;
+  int problems = 30, across = 0, inits = phri::PlannerOptions().num_inits;
   std::string mode = "sqp";
   bool scaling = false;
   std::vector<Axis> axes;
@@ -413,7 +415,8 @@ int main(int argc, char** argv) {
                    " [--spacing-invariant on,off] [--budgets 0,2]"
                    " [--substep-windows 0,0.01,all] [--stop-fractions 1e-3,3e-3]"
                    " [--trust-boxes 0.1,0.2] [--warm-trust-boxes 0.02,0.05]"
-                   " [--trust-expands 1.5,2] [--trust-shrinks 0.1,0.3] [--check-distances 0.08,0.15]\n";
+                   " [--trust-expands 1.5,2] [--trust-shrinks 0.1,0.3] [--check-distances 0.08,0.15]"
+                   " [--init-perturbations 0.6,1.2]\n";
       return 2;
     }
   }
