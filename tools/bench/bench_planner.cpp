@@ -1,10 +1,10 @@
 // Planner benchmark (not a test): a seeded problem set in the JACO table scene — random box
-// obstacles with random start/goal pairs, and obstacles (a box or a post) placed across the
+// obstacles with random start/goal pairs, and obstacles (a box, a post or a ball) placed across the
 // straight path between start and goal; cold plans, warm replans after a one-correction θ̂
 // change, and the scaling of plan time with the number of waypoints. Figures go to
 // docs/benchmarks.md ("## Planner").
 //
-//   phri_bench_planner [--seed 1] [--problems 30] [--across 0] [--mode sqp|nlp] [--scaling]
+//   phri_bench_planner [--seed 1] [--problems 30] [--across 0] [--balls 0] [--mode sqp|nlp] [--scaling]
 //                      [--inits 6] [--linear-solvers ma27,mumps] [--ipopt-timing off,on]
 //                      [--qp-presolve on,off] [--qp-warm-start off,on] [--replan-qp-warm-start off,on]
 //                      [--early-plan-from-trial off,on]
@@ -108,9 +108,11 @@ Problem makeProblem(const phri::Task& base, std::mt19937& rng) {
 
 /// Across-path problem: start and goal in the task's own scene with the hands at least 0.3 m
 /// apart, then one obstacle centred on the straight (joint-space) path's hand position at
-/// `fraction` of the way: a 10–14 cm box, or a 3 cm-radius post from the table up to 15 cm
-/// above the hand. Start and goal stay 5 cm clear of it.
-Problem makeAcrossProblem(const phri::Task& base, std::mt19937& rng, double fraction, bool post) {
+/// `fraction` of the way: a 10–14 cm box, a 3 cm-radius post from the table up to 15 cm
+/// above the hand, or a ball of 6–10 cm radius. Start and goal stay 5 cm clear of it.
+enum class AcrossObstacle { kBox, kPost, kBall };
+
+Problem makeAcrossProblem(const phri::Task& base, std::mt19937& rng, double fraction, AcrossObstacle kind) {
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   const auto uniform = [&](double a, double b) { return a + (b - a) * unit(rng); };
   phri::TrajectoryKinematics kinematics(*base.robot, base.frame);
@@ -131,12 +133,17 @@ Problem makeAcrossProblem(const phri::Task& base, std::mt19937& rng, double frac
     const Eigen::Vector3d centre = kinematics.at((1.0 - fraction) * a + fraction * b, false).position;
     phri::SceneObject obstacle;
     obstacle.collision = true;
-    if (post) {
+    if (kind == AcrossObstacle::kPost) {
       obstacle.name = "post";
       obstacle.shape = phri::SceneObject::Shape::kCylinder;
       obstacle.radius = 0.03;
       obstacle.length = centre.z() + 0.15 - kTableTop;
       obstacle.pose.translation() = Eigen::Vector3d(centre.x(), centre.y(), kTableTop + 0.5 * obstacle.length);
+    } else if (kind == AcrossObstacle::kBall) {
+      obstacle.name = "ball";
+      obstacle.shape = phri::SceneObject::Shape::kSphere;
+      obstacle.radius = uniform(0.06, 0.10);
+      obstacle.pose.translation() = centre;
     } else {
       obstacle.name = "box";
       obstacle.shape = phri::SceneObject::Shape::kBox;
@@ -149,7 +156,7 @@ Problem makeAcrossProblem(const phri::Task& base, std::mt19937& rng, double frac
     if (!clear(checker, a) || !clear(checker, b)) continue;
     p.start = a, p.goal = b;
     p.task.start = a, p.task.goal_joints = b;
-    p.scene = post ? "post across the path" : "box across the path";
+    p.scene = std::string(obstacle.name) + " across the path";
     return p;
   }
 }
@@ -359,7 +366,7 @@ const NumberOption* numberOption(const std::string& flag) {
 
 int main(int argc, char** argv) {
   unsigned seed = 1;
-  int problems = 30, across = 0, inits = phri::PlannerOptions().num_inits;
+  int problems = 30, across = 0, balls = 0, inits = phri::PlannerOptions().num_inits;
   std::string mode = "sqp";
   bool scaling = false;
   std::vector<Axis> axes;
@@ -383,6 +390,7 @@ int main(int argc, char** argv) {
     if (arg == "--seed") seed = static_cast<unsigned>(std::stoul(next()));
     else if (arg == "--problems") problems = std::stoi(next());
     else if (arg == "--across") across = std::stoi(next());
+    else if (arg == "--balls") balls = std::stoi(next());
     else if (arg == "--mode") mode = next();
     else if (arg == "--inits") inits = std::stoi(next());
     else if (arg == "--scaling") scaling = true;
@@ -409,7 +417,7 @@ int main(int argc, char** argv) {
       numberAxis(option->label, next(), option->unit,
                  [member = option->member](Variant& v, double value) { v.options.*member = value; });
     } else {
-      std::cerr << "usage: phri_bench_planner [--seed N] [--problems N] [--across N] [--mode sqp|nlp] [--inits N]"
+      std::cerr << "usage: phri_bench_planner [--seed N] [--problems N] [--across N] [--balls N] [--mode sqp|nlp] [--inits N]"
                    " [--scaling] [--linear-solvers ma27,mumps] [--ipopt-timing off,on] [--qp-presolve on,off]"
                    " [--qp-warm-start off,on] [--replan-qp-warm-start off,on] [--early-plan-from-trial off,on]"
                    " [--spacing-invariant on,off] [--budgets 0,2]"
@@ -429,7 +437,12 @@ int main(int argc, char** argv) {
   std::vector<Problem> set;
   for (int k = 0; k < problems; ++k) set.push_back(makeProblem(base, rng));
   // Across-path problems: box and post in turn, at 0.3, 0.5 and 0.7 of the way.
-  for (int k = 0; k < across; ++k) set.push_back(makeAcrossProblem(base, rng, 0.3 + 0.2 * (k % 3), (k / 3) % 2 == 1));
+  for (int k = 0; k < across; ++k) {
+    const auto kind = (k / 3) % 2 == 1 ? AcrossObstacle::kPost : AcrossObstacle::kBox;
+    set.push_back(makeAcrossProblem(base, rng, 0.3 + 0.2 * (k % 3), kind));
+  }
+  // Balls come last, so the sets of before keep their problems.
+  for (int k = 0; k < balls; ++k) set.push_back(makeAcrossProblem(base, rng, 0.3 + 0.2 * (k % 3), AcrossObstacle::kBall));
   const int total = static_cast<int>(set.size());
   const int table = base.featureSet().find("table");
 
@@ -444,8 +457,9 @@ int main(int argc, char** argv) {
       runProblem(set[k], k, variants[v].options, table, runs[v]);
     }
   }
-  std::printf("\nmode %s, seed %u, %d problems (%d random, %d across the path; %d with the straight line in collision), %d inits\n",
-              mode.c_str(), seed, total, problems, across, straight_in_collision, inits);
+  std::printf("\nmode %s, seed %u, %d problems (%d random, %d across the path, %d balls across it; %d with the straight line in "
+              "collision), %d inits\n",
+              mode.c_str(), seed, total, problems, across, balls, straight_in_collision, inits);
   std::printf("| variant | | success | median ms | p95 ms | p99 ms | median CPU ms | p95 CPU ms | mean Ipopt iterations | mean QPs |\n"
               "|---|---|---|---|---|---|---|---|---|---|\n");
   for (size_t v = 0; v < variants.size(); ++v) {
