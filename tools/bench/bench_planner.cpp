@@ -4,7 +4,8 @@
 // change, and the scaling of plan time with the number of waypoints. Figures go to
 // docs/benchmarks.md ("## Planner").
 //
-//   phri_bench_planner [--seed 1] [--problems 30] [--across 0] [--balls 0] [--mode sqp|nlp] [--scaling]
+//   phri_bench_planner [--seed 1] [--problems 30] [--across 0] [--balls 0] [--obstacle-scale 1]
+//                      [--mode sqp|nlp] [--scaling]
 //                      [--inits 6] [--linear-solvers ma27,mumps] [--ipopt-timing off,on]
 //                      [--qp-presolve on,off] [--qp-warm-start off,on] [--replan-qp-warm-start off,on]
 //                      [--early-plan-from-trial off,on]
@@ -109,10 +110,12 @@ Problem makeProblem(const phri::Task& base, std::mt19937& rng) {
 /// Across-path problem: start and goal in the task's own scene with the hands at least 0.3 m
 /// apart, then one obstacle centred on the straight (joint-space) path's hand position at
 /// `fraction` of the way: a 10–14 cm box, a 3 cm-radius post from the table up to 15 cm
-/// above the hand, or a ball of 6–10 cm radius. Start and goal stay 5 cm clear of it.
+/// above the hand, or a ball of 6–10 cm radius; `scale` multiplies these sizes. Start and goal
+/// stay 5 cm clear of it.
 enum class AcrossObstacle { kBox, kPost, kBall };
 
-Problem makeAcrossProblem(const phri::Task& base, std::mt19937& rng, double fraction, AcrossObstacle kind) {
+Problem makeAcrossProblem(const phri::Task& base, std::mt19937& rng, double fraction, AcrossObstacle kind,
+                          double scale) {
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   const auto uniform = [&](double a, double b) { return a + (b - a) * unit(rng); };
   phri::TrajectoryKinematics kinematics(*base.robot, base.frame);
@@ -136,18 +139,18 @@ Problem makeAcrossProblem(const phri::Task& base, std::mt19937& rng, double frac
     if (kind == AcrossObstacle::kPost) {
       obstacle.name = "post";
       obstacle.shape = phri::SceneObject::Shape::kCylinder;
-      obstacle.radius = 0.03;
+      obstacle.radius = 0.03 * scale;
       obstacle.length = centre.z() + 0.15 - kTableTop;
       obstacle.pose.translation() = Eigen::Vector3d(centre.x(), centre.y(), kTableTop + 0.5 * obstacle.length);
     } else if (kind == AcrossObstacle::kBall) {
       obstacle.name = "ball";
       obstacle.shape = phri::SceneObject::Shape::kSphere;
-      obstacle.radius = uniform(0.06, 0.10);
+      obstacle.radius = uniform(0.06, 0.10) * scale;
       obstacle.pose.translation() = centre;
     } else {
       obstacle.name = "box";
       obstacle.shape = phri::SceneObject::Shape::kBox;
-      obstacle.half_extents = Eigen::Vector3d::Constant(uniform(0.05, 0.07));
+      obstacle.half_extents = Eigen::Vector3d::Constant(uniform(0.05, 0.07) * scale);
       obstacle.pose.translation() = centre;
       obstacle.pose.linear() = Eigen::AngleAxisd(uniform(0.0, M_PI), Eigen::Vector3d::UnitZ()).toRotationMatrix();
     }
@@ -367,6 +370,7 @@ const NumberOption* numberOption(const std::string& flag) {
 int main(int argc, char** argv) {
   unsigned seed = 1;
   int problems = 30, across = 0, balls = 0, inits = phri::PlannerOptions().num_inits;
+  double obstacle_scale = 1.0;
   std::string mode = "sqp";
   bool scaling = false;
   std::vector<Axis> axes;
@@ -391,6 +395,7 @@ int main(int argc, char** argv) {
     else if (arg == "--problems") problems = std::stoi(next());
     else if (arg == "--across") across = std::stoi(next());
     else if (arg == "--balls") balls = std::stoi(next());
+    else if (arg == "--obstacle-scale") obstacle_scale = std::stod(next());
     else if (arg == "--mode") mode = next();
     else if (arg == "--inits") inits = std::stoi(next());
     else if (arg == "--scaling") scaling = true;
@@ -417,7 +422,7 @@ int main(int argc, char** argv) {
       numberAxis(option->label, next(), option->unit,
                  [member = option->member](Variant& v, double value) { v.options.*member = value; });
     } else {
-      std::cerr << "usage: phri_bench_planner [--seed N] [--problems N] [--across N] [--balls N] [--mode sqp|nlp] [--inits N]"
+      std::cerr << "usage: phri_bench_planner [--seed N] [--problems N] [--across N] [--balls N] [--obstacle-scale X] [--mode sqp|nlp] [--inits N]"
                    " [--scaling] [--linear-solvers ma27,mumps] [--ipopt-timing off,on] [--qp-presolve on,off]"
                    " [--qp-warm-start off,on] [--replan-qp-warm-start off,on] [--early-plan-from-trial off,on]"
                    " [--spacing-invariant on,off] [--budgets 0,2]"
@@ -439,10 +444,10 @@ int main(int argc, char** argv) {
   // Across-path problems: box and post in turn, at 0.3, 0.5 and 0.7 of the way.
   for (int k = 0; k < across; ++k) {
     const auto kind = (k / 3) % 2 == 1 ? AcrossObstacle::kPost : AcrossObstacle::kBox;
-    set.push_back(makeAcrossProblem(base, rng, 0.3 + 0.2 * (k % 3), kind));
+    set.push_back(makeAcrossProblem(base, rng, 0.3 + 0.2 * (k % 3), kind, obstacle_scale));
   }
   // Balls come last, so the sets of before keep their problems.
-  for (int k = 0; k < balls; ++k) set.push_back(makeAcrossProblem(base, rng, 0.3 + 0.2 * (k % 3), AcrossObstacle::kBall));
+  for (int k = 0; k < balls; ++k) set.push_back(makeAcrossProblem(base, rng, 0.3 + 0.2 * (k % 3), AcrossObstacle::kBall, obstacle_scale));
   const int total = static_cast<int>(set.size());
   const int table = base.featureSet().find("table");
 
