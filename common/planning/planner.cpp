@@ -356,6 +356,7 @@ PlanResult Planner::plan(const PlanRequest& request, const EarlyPlan& early_plan
       describe(std::move(polished), std::move(check), request, problem, all, early);
       if (!early.check.passed || !(early.cost < result.seed_cost)) return;
       early.status = PlanStatus::kBudgetReached;
+      early.max_violation = std::numeric_limits<double>::quiet_NaN();
       early.message = "budget of " + std::to_string(request.budget_ms) + " ms reached; optimising on";
       early.usable = true;
       early.seed_cost = result.seed_cost;

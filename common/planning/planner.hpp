@@ -67,7 +67,9 @@ struct PlanResult {
   int inits_tried = 0;
   double time_ms = 0.0;
   double cost = 0.0;              ///< θ̂ᵀΦ + efficiency term
-  double max_violation = 0.0;     ///< m / rad
+  /// Largest violation of the SQP's constraints (collision rows, goal), m / rad. NaN in an early
+  /// plan as handed out: measuring it would lie on the way to the arm, and the post-check judges.
+  double max_violation = 0.0;
   double min_clearance = 0.0;     ///< min(scene − margin, self − self margin) + margin: the smallest distance, m
   PostCheck check;
   Eigen::VectorXd features;       ///< Φ per task feature

@@ -347,6 +347,7 @@ TEST(Planner, ABudgetedReplanHandsOutACheckedCheaperPlanEarlyThenConverges) {
   EXPECT_TRUE(early[0].usable);
   EXPECT_TRUE(early[0].check.passed);
   EXPECT_EQ(early[0].status, PlanStatus::kBudgetReached);
+  EXPECT_TRUE(std::isnan(early[0].max_violation)) << "an early plan's violation is not measured";
   EXPECT_LT(early[0].cost, warm.seed_cost);
   EXPECT_LE(warm.cost, early[0].cost);
   EXPECT_EQ(warm.early_cost, early[0].cost);
@@ -500,6 +501,7 @@ TEST(Planner, AReplanWhoseOptimisationEndsNoCheaperThanItsEarlyPlanReturnsTheEar
   EXPECT_EQ(warm.trajectory.waypoints, early[0].trajectory.waypoints);
   EXPECT_EQ(warm.cost, early[0].cost);
   EXPECT_TRUE(warm.check.passed);
+  EXPECT_TRUE(std::isfinite(warm.max_violation)) << "the plan returned measures the early plan's violation";
   EXPECT_LT(warm.cost, warm.seed_cost) << "the replan did not answer the correction";
   EXPECT_NE(warm.message.find("the early plan"), std::string::npos) << warm.message;
 }
