@@ -317,11 +317,12 @@ void runProblem(const Problem& problem, int k, const phri::PlannerOptions& optio
   run.warm.add(warm, cpuMs() - cpu);
   if (early_configurations > 0) run.warm.early_configurations.push_back(early_configurations);
   std::printf("problem %2d warm: %-16s %8.1f ms  %5ld ipopt it  %3d QPs  %2d steps  cost %.5f (seed %.5f)  early %.1f ms %.5f, "
-              "its post-check %d configurations  first QP %d it%s%s\n",
+              "its post-check %d configurations  first QP %d it%s%s%s\n",
               k, phri::statusName(warm.status).c_str(), warm.time_ms, warm.ipopt_iterations, warm.subproblems,
               warm.iterations, warm.cost, warm.seed_cost, warm.early_ms, warm.early_cost, early_configurations,
               warm.first_qp_iterations, warm.first_qp_from_last_plan ? " (from the plan's last QP)" : "",
-              warm.early_returned ? "  returns the early plan" : "");
+              warm.early_returned ? "  returns the early plan" : "",
+              warm.inits_tried > 1 ? ("  " + std::to_string(warm.inits_tried) + " seeds").c_str() : "");
 }
 
 std::vector<std::string> splitList(const std::string& text) {
