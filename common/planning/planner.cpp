@@ -377,8 +377,16 @@ PlanResult Planner::plan(const PlanRequest& request, const EarlyPlan& early_plan
     // A caller's seed (a replan) is usually near a local optimum: start with a smaller box.
     const double trust = warm ? options_.warm_trust_box : options_.trust_box;
     const std::optional<SqpQpSolution> first_qp = warm && !escape ? firstQpStart(seed) : std::nullopt;
+    if (progress_) progress_();
+    SqpStepObserver on_step = warm ? observer : SqpStepObserver{};
+    if (progress_) {
+      on_step = [this, budget = std::move(on_step)](const Eigen::MatrixXd& w, double cost) {
+        progress_();
+        if (budget) budget(w, cost);
+      };
+    }
     OptimizerOutcome outcome = options_.mode == PlannerMode::kSqp
-                                   ? optimizeSqp(problem, seed, *qp_solver_, trust, warm ? observer : SqpStepObserver{},
+                                   ? optimizeSqp(problem, seed, *qp_solver_, trust, on_step,
                                                  first_qp ? &*first_qp : nullptr, options_.early_plan_from_trial)
                                    : optimizeNlp(problem, seed, *nlp_solver_);
     if (polishGoal(problem, outcome.waypoints)) outcome.max_violation = maxViolation(problem, outcome.waypoints);

@@ -105,6 +105,14 @@ class Planner {
   using EarlyPlan = std::function<void(const PlanResult&)>;
 
   PlanResult plan(const PlanRequest& request, const EarlyPlan& early = {});
+
+  /// Called from within plan() and replan() before each seed and after each SQP step (each QP's
+  /// proposal with early_plan_from_trial, else each accepted step): a service that plans inside
+  /// its message handler can show that it is alive during a plan of seconds (its HEARTBEAT
+  /// feeds the arm's watchdog). It sees progress, not time, so a planner stuck inside one QP
+  /// stays silent.
+  using Progress = std::function<void()>;
+  void setProgress(Progress progress) { progress_ = std::move(progress); }
   /// Replans from time `now` of `previous` at configuration `q_now` with new weights: the
   /// remaining part of `previous` (resampled at the request's spacing, first waypoint q_now)
   /// is the seed; cold seeds follow only if it fails. The budget is the options'
@@ -145,6 +153,7 @@ class Planner {
   Task task_;
   PlannerOptions options_;
   std::optional<LastPlan> last_plan_;
+  Progress progress_;
   std::unique_ptr<CollisionChecker> checker_;
   std::unique_ptr<IpoptSolver> qp_solver_, nlp_solver_;
 };

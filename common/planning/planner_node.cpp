@@ -84,6 +84,12 @@ void PlannerNode::switchTo(const TaskSwitch& task) {
   task_.duration = task.duration;
   task_.waypoint_spacing = task.waypoint_spacing;
   planner_ = std::make_unique<Planner>(task_, options_.planner);
+  planner_->setProgress(progress_);
+}
+
+void PlannerNode::setProgress(Planner::Progress progress) {
+  progress_ = std::move(progress);
+  planner_->setProgress(progress_);
 }
 
 PlannerNode::Result PlannerNode::onTask(const TaskSwitch& task) {

@@ -94,6 +94,8 @@ class PlannerNode {
   /// when it costs less than the early one and arrives within half of the kept stretch of plan
   /// (replan_lookahead) in wall time; otherwise no plan.
   void setEarlyPlanSink(std::function<void(const Result&)> sink) { early_sink_ = std::move(sink); }
+  /// Called while a plan is being made (Planner::setProgress), whichever input led to it.
+  void setProgress(Planner::Progress progress);
   /// The task switched to last, if any.
   const std::optional<TaskSwitch>& activeTask() const { return active_; }
   /// The goal and timing being planned for: the configured task's, or the switched one's.
@@ -150,6 +152,7 @@ class PlannerNode {
   int64_t last_publish_utime_ = -1;  // status utime of the last plan sent
   int64_t last_plan_id_ = -1;
   std::function<void(const Result&)> early_sink_;
+  Planner::Progress progress_;
 };
 
 }  // namespace phri

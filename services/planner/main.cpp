@@ -1,5 +1,6 @@
 // phri-planner: ARM_STATUS + THETA → TRAJECTORY. Logic: phri::PlannerNode; this file wires
-// config and LCM. Its HEARTBEAT also feeds the arm driver's command watchdog.
+// config and LCM. Its HEARTBEAT, sent on during a plan, also feeds the arm driver's command
+// watchdog.
 #include <lcm/lcm-cpp.hpp>
 
 #include <phri/bus/lcm_arm.hpp>
@@ -25,6 +26,9 @@ class PlannerService {
     lcm.subscribe(channel("TASK"), &PlannerService::onTask, this)->setQueueCapacity(10);
     // A budgeted replan's first good plan goes out at once; the converged one follows if better.
     node_.setEarlyPlanSink([this](const PlannerNode::Result& early) { handle(channel("THETA"), early); });
+    // A plan that needs more seeds takes seconds (docs/services.md); meanwhile the HEARTBEAT
+    // goes on, so an arm still tracking a plan does not hold for a planner that is working.
+    node_.setProgress([this] { loop_.tick(); });
   }
 
   int run() {

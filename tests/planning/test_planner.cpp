@@ -544,5 +544,21 @@ TEST(Planner, APostTheStraightLineRunsThroughIsPlannedAroundFromAFartherSeed) {
   EXPECT_GE(plan.min_clearance, PlannerOptions().self_margin);
 }
 
+TEST(Planner, APlanThatNeedsMoreSeedsReportsProgressAtEverySeedAndStepAndIsTheSamePlan) {
+  // The planner service sends its HEARTBEAT from here while a plan takes seconds.
+  const Task task = postAcrossThePathTask();
+  Eigen::VectorXd theta;
+  Planner silent(task);
+  const PlanResult without = coldPlanBeforeACorrection(silent, task, theta);
+  Planner reporting(task);
+  int calls = 0;
+  reporting.setProgress([&calls] { ++calls; });
+  const PlanResult with = coldPlanBeforeACorrection(reporting, task, theta);
+  ASSERT_TRUE(with.usable) << with.message;
+  ASSERT_GT(with.inits_tried, 1) << "the straight line alone planned it: the scene no longer needs more seeds";
+  EXPECT_GE(calls, with.inits_tried + with.iterations) << "a seed or an accepted step went by without progress";
+  EXPECT_EQ(with.trajectory.waypoints, without.trajectory.waypoints) << "reporting progress changed the plan";
+}
+
 }  // namespace
 }  // namespace phri

@@ -565,6 +565,26 @@ TEST(PlannerNode, TaskSwitchPlansToTheNewGoalAndSurvivesARestart) {
   EXPECT_DOUBLE_EQ(restarted.theta()[table], 0.5);
 }
 
+TEST(PlannerNode, ReportsProgressDuringEveryPlanAlsoAfterATaskSwitch) {
+  // The service's HEARTBEAT rides on it: a switched task's planner must report too.
+  const Task task = loadTask(test::defaultTask());
+  PlannerNode node(task, efficientAtOnce(task));
+  int calls = 0;
+  node.setProgress([&calls] { ++calls; });
+  const int64_t t0 = 10'000'000;
+  const auto first = node.onStatus(statusAt(t0, task.start));
+  ASSERT_TRUE(first.plan);
+  EXPECT_GT(calls, 0) << "the first plan";
+  const int64_t now = t0 + 3'000'000;
+  node.onStatus(trackingAt(now, first.plan->trajectory.positionAt(3.0), *first.plan));
+  int before = calls;
+  ASSERT_TRUE(node.onTheta(tableTheta(1, 2.0)).plan);
+  EXPECT_GT(calls, before) << "a replan";
+  before = calls;
+  ASSERT_TRUE(node.onTask(wayBack(task, now + 10'000)).plan);
+  EXPECT_GT(calls, before) << "the switched task's first plan";
+}
+
 TEST(PlannerNode, BadTasksAreDroppedAndChangeNothing) {
   const Task task = loadTask(test::defaultTask());
   PlannerNode node(task, efficientAtOnce(task));
