@@ -426,12 +426,8 @@ PlanResult Planner::plan(const PlanRequest& request, const EarlyPlan& early_plan
     result.message = "the early plan (cost " + std::to_string(handed_out->cost) + "): the optimisation after it " +
                      (result.usable ? "ended at cost " + std::to_string(result.cost) : "found no usable plan") +
                      " (" + result.message + ")";
-    result.trajectory = handed_out->trajectory;
-    result.check = handed_out->check;
-    result.cost = handed_out->cost;
+    describe(handed_out->trajectory.waypoints, handed_out->check, request, problem, all, result);
     result.max_violation = maxViolation(problem, result.trajectory.waypoints);
-    result.min_clearance = handed_out->min_clearance;
-    result.features = handed_out->features;
     // How the optimisation ended, when it ended usable; else the early plan's own status.
     if (!result.usable) result.status = handed_out->status;
     result.usable = true;
