@@ -51,7 +51,7 @@ endfunction()
 # libhsl.so (Ipopt's MA27 backend) is a shared library of its own.
 add_subdirectory(planning/sparse_ldlt_hsl)
 
-phri_add_layer(util PUBLIC Eigen3::Eigen)
+phri_add_layer(util PUBLIC Eigen3::Eigen PRIVATE Threads::Threads)
 target_compile_definitions(phri_util PRIVATE
   PHRI_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/deploy"
   PHRI_INSTALLED_DATA_DIR="${CMAKE_INSTALL_PREFIX}/${PHRI_DATA_INSTALL_DIR}")

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <random>
@@ -50,7 +51,10 @@ Planner::Planner(const Task& task, PlannerOptions options)
       options_(options),
       checker_(std::make_unique<CollisionChecker>(*task.robot, task.scene, collisionOptions(options))),
       qp_solver_(std::make_unique<IpoptSolver>(sqpQpSettings(options))),
-      nlp_solver_(std::make_unique<IpoptSolver>(nlpSettings(options))) {}
+      nlp_solver_(std::make_unique<IpoptSolver>(nlpSettings(options))) {
+  PHRI_EXPECT(options_.collision_threads >= 1, "collision_threads at least 1");
+  collision_workers_ = std::make_unique<CollisionWorkers>(*checker_, task_.scene, options_.collision_threads);
+}
 
 Planner::~Planner() = default;
 
@@ -215,7 +219,15 @@ PostCheck Planner::postCheck(const Eigen::MatrixXd& w, const PlanRequest& r, con
   motion.max_motion = options_.postcheck_length;
   check.scene_clearance = options_.margin + options_.postcheck_length;
   check.self_clearance = options_.self_margin + options_.postcheck_length;
-  for (int t = 0; t + 1 < w.rows(); ++t) {
+  // The segments are independent: they are spread over the collision threads, and the check is
+  // put together in their order, so it is the one a single thread would give. The first
+  // segment that fails decides; a segment after a failed one is skipped (never one before the
+  // first to fail, so that one is always found).
+  const int segments = static_cast<int>(w.rows()) - 1;
+  std::vector<CollisionChecker::MotionCheck> motions(segments);
+  std::atomic<int> first_blocked{segments};
+  collision_workers_->run(segments, [&](CollisionChecker& checker, int, int t) {
+    if (t > first_blocked.load(std::memory_order_relaxed)) return;
     // Waypoint t was checked as the end of segment t − 1. Each segment of a way out of the
     // margin keeps its own start's clearance.
     CollisionChecker::MotionCheckOptions segment = motion;
@@ -223,8 +235,15 @@ PostCheck Planner::postCheck(const Eigen::MatrixXd& w, const PlanRequest& r, con
       segment.scene_margin = escape->segments[t].scene_margin;
       segment.self_margin = escape->segments[t].self_margin;
     }
-    const CollisionChecker::MotionCheck c =
-        checker_->checkMotion(w.row(t).transpose(), w.row(t + 1).transpose(), t == 0 ? 0.0 : 1e-12, segment);
+    motions[t] = checker.checkMotion(w.row(t).transpose(), w.row(t + 1).transpose(), t == 0 ? 0.0 : 1e-12, segment);
+    if (!motions[t].clear) {
+      int blocked = first_blocked.load();
+      while (t < blocked && !first_blocked.compare_exchange_weak(blocked, t)) {
+      }
+    }
+  });
+  for (int t = 0; t < segments; ++t) {
+    const CollisionChecker::MotionCheck& c = motions[t];
     check.configurations += c.configurations;
     check.scene_clearance = std::min(check.scene_clearance, c.scene);
     check.self_clearance = std::min(check.self_clearance, c.self);
@@ -330,6 +349,7 @@ PlanResult Planner::plan(const PlanRequest& request, const EarlyPlan& early_plan
   TrajectoryProblem problem(*task_.robot, all.subset(names), Eigen::Map<const Eigen::VectorXd>(weights.data(), weights.size()),
                             efficiency_weight, *checker_, task_.frame, options_, request.start, request.goal, N,
                             request.spacing);
+  problem.spreadOver(collision_workers_.get());
   if (escape) {
     std::vector<Eigen::VectorXd> path;
     for (const EscapeSegment& segment : escape->segments) path.push_back(segment.to);

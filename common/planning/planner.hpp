@@ -12,6 +12,7 @@
 #include <optional>
 #include <string>
 
+#include <phri/planning/collision_workers.hpp>
 #include <phri/planning/optimizers.hpp>
 #include <phri/planning/planner_options.hpp>
 #include <phri/planning/start_escape.hpp>
@@ -155,6 +156,7 @@ class Planner {
   std::optional<LastPlan> last_plan_;
   Progress progress_;
   std::unique_ptr<CollisionChecker> checker_;
+  std::unique_ptr<CollisionWorkers> collision_workers_;  ///< checker_ and its copies on threads
   std::unique_ptr<IpoptSolver> qp_solver_, nlp_solver_;
 };
 

@@ -560,5 +560,43 @@ TEST(Planner, APlanThatNeedsMoreSeedsReportsProgressAtEverySeedAndStepAndIsTheSa
   EXPECT_EQ(with.trajectory.waypoints, without.trajectory.waypoints) << "reporting progress changed the plan";
 }
 
+TEST(Planner, CollisionWorkOnMoreThreadsGivesTheSamePlansAndTheSamePostChecks) {
+  // collision_threads only changes the time: a plan through a post (more seeds), its replan,
+  // and the post-check of a path through the table, which fails at the same segment.
+  const Task task = postAcrossThePathTask();
+  const auto with_threads = [](int threads) {
+    PlannerOptions options;
+    options.collision_threads = threads;
+    return options;
+  };
+  Planner one(task, with_threads(1)), three(task, with_threads(3));
+  Eigen::VectorXd theta_one, theta_three;
+  const PlanResult a = coldPlanBeforeACorrection(one, task, theta_one);
+  const PlanResult b = coldPlanBeforeACorrection(three, task, theta_three);
+  ASSERT_TRUE(a.usable) << a.message;
+  EXPECT_EQ(a.inits_tried, b.inits_tried);
+  EXPECT_EQ(a.ipopt_iterations, b.ipopt_iterations);
+  EXPECT_EQ(a.trajectory.waypoints, b.trajectory.waypoints);
+  EXPECT_EQ(a.cost, b.cost);
+  EXPECT_EQ(a.check.configurations, b.check.configurations);
+  EXPECT_EQ(a.check.scene_clearance, b.check.scene_clearance);
+  EXPECT_EQ(a.check.self_clearance, b.check.self_clearance);
+  const Eigen::VectorXd q_now = a.trajectory.waypoints.row(10).transpose();
+  const PlanResult replan_one = one.replan(a.trajectory, a.trajectory.times[10], q_now, theta_one);
+  const PlanResult replan_three = three.replan(b.trajectory, b.trajectory.times[10], q_now, theta_three);
+  ASSERT_TRUE(replan_one.usable) << replan_one.message;
+  EXPECT_EQ(replan_one.trajectory.waypoints, replan_three.trajectory.waypoints);
+
+  test::TempDir dir;
+  const Task low = loadTask(writeTask(dir, kLowA, "goal: " + list(kLowB)));
+  Planner low_one(low, with_threads(1)), low_three(low, with_threads(3));
+  const PostCheck fails_one = low_one.postCheck(low.straightLine().waypoints, low_one.defaultRequest());
+  const PostCheck fails_three = low_three.postCheck(low.straightLine().waypoints, low_three.defaultRequest());
+  ASSERT_FALSE(fails_one.passed);
+  EXPECT_FALSE(fails_three.passed);
+  EXPECT_EQ(fails_one.problem, fails_three.problem);
+  EXPECT_EQ(fails_one.configurations, fails_three.configurations);
+}
+
 }  // namespace
 }  // namespace phri
