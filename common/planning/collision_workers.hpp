@@ -1,8 +1,8 @@
 #pragma once
 /// @file
-/// A plan's collision work spread over threads: the post-check's segments and the SQP's
-/// collision terms are independent per segment, and the other services of the graph are idle
-/// while a replan runs, so a second core shortens the way from a push to the arm.
+/// Collision checks spread over threads: the post-check's segments are independent, and the
+/// other services of the graph wait while a replan runs, so a second core shortens the way
+/// from a push to the arm.
 
 #include <functional>
 #include <memory>

@@ -52,8 +52,8 @@ Planner::Planner(const Task& task, PlannerOptions options)
       checker_(std::make_unique<CollisionChecker>(*task.robot, task.scene, collisionOptions(options))),
       qp_solver_(std::make_unique<IpoptSolver>(sqpQpSettings(options))),
       nlp_solver_(std::make_unique<IpoptSolver>(nlpSettings(options))) {
-  PHRI_EXPECT(options_.collision_threads >= 1, "collision_threads at least 1");
-  collision_workers_ = std::make_unique<CollisionWorkers>(*checker_, task_.scene, options_.collision_threads);
+  PHRI_EXPECT(options_.postcheck_threads >= 1, "postcheck_threads at least 1");
+  postcheck_workers_ = std::make_unique<CollisionWorkers>(*checker_, task_.scene, options_.postcheck_threads);
 }
 
 Planner::~Planner() = default;
@@ -219,14 +219,14 @@ PostCheck Planner::postCheck(const Eigen::MatrixXd& w, const PlanRequest& r, con
   motion.max_motion = options_.postcheck_length;
   check.scene_clearance = options_.margin + options_.postcheck_length;
   check.self_clearance = options_.self_margin + options_.postcheck_length;
-  // The segments are independent: they are spread over the collision threads, and the check is
+  // The segments are independent: they are spread over the post-check's threads, and the check is
   // put together in their order, so it is the one a single thread would give. The first
   // segment that fails decides; a segment after a failed one is skipped (never one before the
   // first to fail, so that one is always found).
   const int segments = static_cast<int>(w.rows()) - 1;
   std::vector<CollisionChecker::MotionCheck> motions(segments);
   std::atomic<int> first_blocked{segments};
-  collision_workers_->run(segments, [&](CollisionChecker& checker, int, int t) {
+  postcheck_workers_->run(segments, [&](CollisionChecker& checker, int, int t) {
     if (t > first_blocked.load(std::memory_order_relaxed)) return;
     // Waypoint t was checked as the end of segment t − 1. Each segment of a way out of the
     // margin keeps its own start's clearance.
@@ -349,7 +349,6 @@ PlanResult Planner::plan(const PlanRequest& request, const EarlyPlan& early_plan
   TrajectoryProblem problem(*task_.robot, all.subset(names), Eigen::Map<const Eigen::VectorXd>(weights.data(), weights.size()),
                             efficiency_weight, *checker_, task_.frame, options_, request.start, request.goal, N,
                             request.spacing);
-  problem.spreadOver(collision_workers_.get());
   if (escape) {
     std::vector<Eigen::VectorXd> path;
     for (const EscapeSegment& segment : escape->segments) path.push_back(segment.to);

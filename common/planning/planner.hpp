@@ -156,7 +156,7 @@ class Planner {
   std::optional<LastPlan> last_plan_;
   Progress progress_;
   std::unique_ptr<CollisionChecker> checker_;
-  std::unique_ptr<CollisionWorkers> collision_workers_;  ///< checker_ and its copies on threads
+  std::unique_ptr<CollisionWorkers> postcheck_workers_;  ///< checker_ and its copies on threads
   std::unique_ptr<IpoptSolver> qp_solver_, nlp_solver_;
 };
 

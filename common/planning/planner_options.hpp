@@ -40,12 +40,11 @@ struct PlannerOptions {
   /// Longest sub-step of the independent post-check, m of motion bound; shorter steps follow
   /// from the clearance left (conservative advancement), which alone makes the check exact.
   double postcheck_length = 0.03;
-  /// Threads a plan's collision work is spread over (the post-check's segments and the SQP's
-  /// collision terms; the caller's thread and this less one, kept for the planner's life): both
-  /// lie on the way from a push to the arm, and the other services are idle while a replan
-  /// runs. 1: the caller's thread alone. Plans do not depend on it (docs/benchmarks.md,
-  /// "Collision work on two threads").
-  int collision_threads = 2;
+  /// Threads the post-check's segments are spread over (the caller's and this less one, kept
+  /// for the planner's life): a replan's early plan is post-checked on the way from a push to
+  /// the arm, while the other services wait for it. 1: the caller's thread alone. The check
+  /// does not depend on it (docs/benchmarks.md, "The post-check on two threads").
+  int postcheck_threads = 2;
   bool self_collision = true;
   /// m: a collision row for every checked sub-step of a pair whose value is within this of the
   /// pair's worst sub-step in the segment (0: the worst alone). With the worst alone the
@@ -159,7 +158,7 @@ struct PlannerOptions {
     v("self_check_distance", self_check_distance, positive());
     v("substep_length", substep_length, positive());
     v("postcheck_length", postcheck_length, positive());
-    v("collision_threads", collision_threads, atLeast(1) & atMost(64));
+    v("postcheck_threads", postcheck_threads, atLeast(1) & atMost(64));
     v("self_collision", self_collision);
     v("substep_row_window", substep_row_window, nonNegative());
     v("efficiency_weight", efficiency_weight, nonNegative());

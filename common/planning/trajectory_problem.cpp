@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <iterator>
 #include <limits>
 #include <map>
 
@@ -178,24 +177,8 @@ void TrajectoryProblem::collisionTerms(const Eigen::MatrixXd& w, std::vector<Col
   const std::vector<int> own =
       frozen_substeps_.empty() ? checker_.substepCounts(w, options_.substep_length) : std::vector<int>{};
   const std::vector<int>& counts = frozen_substeps_.empty() ? own : frozen_substeps_;
-  const int first = static_cast<int>(leading_steps_.size());
-  const int segments = num_waypoints_ - 1 - first;
-  if (!workers_ || workers_->threads() == 1 || segments < 2) {
-    for (int t = first; t + 1 < num_waypoints_; ++t) appendSegmentTerms(checker_, contacts_, t, w, counts[t], terms, with_gradients);
-    return;
-  }
-  worker_contacts_.resize(workers_->threads());
-  segment_terms_.resize(segments);
-  workers_->run(segments, [&](CollisionChecker& checker, int thread, int i) {
-    segment_terms_[i].clear();
-    appendSegmentTerms(checker, worker_contacts_[thread], first + i, w, counts[first + i], segment_terms_[i],
-                       with_gradients);
-  });
-  size_t total = 0;
-  for (int i = 0; i < segments; ++i) total += segment_terms_[i].size();
-  terms.reserve(total);
-  for (int i = 0; i < segments; ++i) {
-    std::move(segment_terms_[i].begin(), segment_terms_[i].end(), std::back_inserter(terms));
+  for (int t = static_cast<int>(leading_steps_.size()); t + 1 < num_waypoints_; ++t) {
+    appendSegmentTerms(t, w, counts[t], terms, with_gradients);
   }
 }
 
@@ -213,14 +196,13 @@ void TrajectoryProblem::refreshCollisionTerms(const Eigen::MatrixXd& w, std::vec
     const int substeps = frozen_substeps_.empty()
                              ? checker_.substeps(w.row(t).transpose(), w.row(t + 1).transpose(), options_.substep_length)
                              : frozen_substeps_[t];
-    appendSegmentTerms(checker_, contacts_, t, w, substeps, terms, with_gradients);
+    appendSegmentTerms(t, w, substeps, terms, with_gradients);
   }
   for (; next != old.end(); ++next) terms.push_back(std::move(*next));
 }
 
-void TrajectoryProblem::appendSegmentTerms(CollisionChecker& checker, std::vector<Contact>& contacts, int t,
-                                           const Eigen::MatrixXd& w, int substeps, std::vector<CollisionTerm>& terms,
-                                           bool with_gradients) const {
+void TrajectoryProblem::appendSegmentTerms(int t, const Eigen::MatrixXd& w, int substeps,
+                                           std::vector<CollisionTerm>& terms, bool with_gradients) {
   static const std::vector<int> no_pairs;
   std::map<int, double> worst;  // pair → its largest value within the segment
   const size_t first = terms.size();
@@ -229,8 +211,8 @@ void TrajectoryProblem::appendSegmentTerms(CollisionChecker& checker, std::vecto
   for (int k = 1; k <= substeps; ++k) {
     const double s = static_cast<double>(k) / substeps;
     q = (1.0 - s) * q0 + s * q1;
-    checker.contacts(q, contacts, with_gradients, measured_pairs_.empty() ? no_pairs : measured_pairs_[t]);
-    for (Contact& contact : contacts) {
+    checker_.contacts(q, contacts_, with_gradients, measured_pairs_.empty() ? no_pairs : measured_pairs_[t]);
+    for (Contact& contact : contacts_) {
       const double value = margin(contact.pair) + options_.margin_buffer - contact.distance;
       const auto [it, fresh] = worst.emplace(contact.pair, value);
       if (!fresh) it->second = std::max(it->second, value);

@@ -13,7 +13,6 @@
 
 #include <phri/features/feature_set.hpp>
 #include <phri/planning/collision.hpp>
-#include <phri/planning/collision_workers.hpp>
 #include <phri/planning/planner_options.hpp>
 
 namespace phri {
@@ -79,8 +78,7 @@ class TrajectoryProblem {
   void goalResidual(const Eigen::MatrixXd& waypoints, Eigen::VectorXd& residual, Eigen::MatrixXd* jacobian);
 
   /// Collision terms of every pair within check distance, at the sub-steps within
-  /// substep_row_window of the pair's worst in each segment. With workers (spreadOver), the
-  /// segments are measured on their threads; the terms are the same, in the same order.
+  /// substep_row_window of the pair's worst in each segment.
   void collisionTerms(const Eigen::MatrixXd& waypoints, std::vector<CollisionTerm>& terms, bool with_gradients);
   /// The same for the listed segments alone (ascending): `terms` holds collisionTerms(waypoints)
   /// for every other segment and gets those segments' terms anew, in segment order, as a full
@@ -106,9 +104,6 @@ class TrajectoryProblem {
   std::vector<int> segmentsOffTheGrid(const Eigen::MatrixXd& waypoints) const;
   /// The margin (without buffer) of a pair.
   double margin(int pair) const;
-  /// Measures collisionTerms' segments on `workers`' threads (null: on the caller's alone).
-  /// The workers' thread-0 checker must be this problem's, and they must outlive it.
-  void spreadOver(CollisionWorkers* workers) { workers_ = workers; }
 
  private:
   const RobotModel& robot_;
@@ -126,14 +121,10 @@ class TrajectoryProblem {
   Eigen::VectorXd max_step_;
   std::vector<Eigen::MatrixXd> gradients_;
   std::vector<Contact> contacts_;
-  CollisionWorkers* workers_ = nullptr;
-  std::vector<std::vector<Contact>> worker_contacts_;       // per thread
-  std::vector<std::vector<CollisionTerm>> segment_terms_;   // per segment, with workers
   /// Appends segment t's terms of `waypoints` at `substeps` sub-steps (collisionTerms' work for
-  /// one segment), measured with `checker` into the buffer `contacts`.
-  void appendSegmentTerms(CollisionChecker& checker, std::vector<Contact>& contacts, int t,
-                          const Eigen::MatrixXd& waypoints, int substeps, std::vector<CollisionTerm>& terms,
-                          bool with_gradients) const;
+  /// one segment).
+  void appendSegmentTerms(int t, const Eigen::MatrixXd& waypoints, int substeps, std::vector<CollisionTerm>& terms,
+                          bool with_gradients);
   std::vector<int> frozen_substeps_;
   std::vector<std::vector<int>> measured_pairs_;  // per segment, sorted; empty: none
   std::vector<Eigen::VectorXd> leading_steps_;     // fixLeadingSteps

@@ -15,8 +15,8 @@ task: ../tasks/default.yaml     # robot, scene, features, goal; its `planner:` s
 # start_escape_depth: 0.1 (m: a start inside the safety margin by up to this, with no capsule's
 # axis inside an obstacle, gets a plan whose first segments leave it; 0: such starts are refused); start_escape_segments: 4 (segments that
 # way out may take); missed_pair_shrink: 1 (pairs a rejected step met beyond check_distance join the model and the
-# trust box is tried again; 0: the box shrinks by trust_shrink alone); collision_threads: 2 (the
-# post-check's segments and the SQP's collision terms on this many threads; 1: the planner's own).
+# trust box is tried again; 0: the box shrinks by trust_shrink alone); postcheck_threads: 2 (the
+# post-check's segments on this many threads; 1: the planner's own).
 initial_theta: {efficiency: 1.0}  # weights before any THETA (features not named: 0)
 start_delay: 1.0                # s of arm time before the first plan: the torque monitor measures its bias while the arm is still
 replan_lookahead: 1.0           # s of the tracked plan kept before a replan takes over

@@ -108,9 +108,9 @@ TEST(PlannerOptionsSection, DefaultsCrossKeyRulesAndUnknownKeys) {
   const std::string f = dir.file("f.yaml", "planner: {start_escape_segments: 0}\n");  // a way out takes a segment
   EXPECT_EQ(errorOf([&] { loadPlannerOptions(f); }), f + ": planner.start_escape_segments: must be at least 1, got 0");
   EXPECT_EQ(loadPlannerOptions(dir.file("g.yaml", "planner: {start_escape_segments: 2}\n")).start_escape_segments, 2);
-  const std::string h = dir.file("h.yaml", "planner: {collision_threads: 0}\n");  // the caller's thread at least
-  EXPECT_EQ(errorOf([&] { loadPlannerOptions(h); }), h + ": planner.collision_threads: must be in [1, 64], got 0");
-  EXPECT_EQ(loadPlannerOptions(dir.file("i.yaml", "planner: {collision_threads: 1}\n")).collision_threads, 1);
+  const std::string h = dir.file("h.yaml", "planner: {postcheck_threads: 0}\n");  // the caller's thread at least
+  EXPECT_EQ(errorOf([&] { loadPlannerOptions(h); }), h + ": planner.postcheck_threads: must be in [1, 64], got 0");
+  EXPECT_EQ(loadPlannerOptions(dir.file("i.yaml", "planner: {postcheck_threads: 1}\n")).postcheck_threads, 1);
 }
 
 }  // namespace

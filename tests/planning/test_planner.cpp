@@ -560,13 +560,13 @@ TEST(Planner, APlanThatNeedsMoreSeedsReportsProgressAtEverySeedAndStepAndIsTheSa
   EXPECT_EQ(with.trajectory.waypoints, without.trajectory.waypoints) << "reporting progress changed the plan";
 }
 
-TEST(Planner, CollisionWorkOnMoreThreadsGivesTheSamePlansAndTheSamePostChecks) {
-  // collision_threads only changes the time: a plan through a post (more seeds), its replan,
+TEST(Planner, APostCheckOnMoreThreadsGivesTheSamePlansAndTheSameChecks) {
+  // postcheck_threads only changes the time: a plan through a post (more seeds), its replan,
   // and the post-check of a path through the table, which fails at the same segment.
   const Task task = postAcrossThePathTask();
   const auto with_threads = [](int threads) {
     PlannerOptions options;
-    options.collision_threads = threads;
+    options.postcheck_threads = threads;
     return options;
   };
   Planner one(task, with_threads(1)), three(task, with_threads(3));

@@ -8,7 +8,7 @@
 //                      [--mode sqp|nlp] [--scaling]
 //                      [--inits 6] [--linear-solvers ma27,mumps] [--ipopt-timing off,on]
 //                      [--qp-presolve on,off] [--qp-warm-start off,on] [--replan-qp-warm-start off,on]
-//                      [--early-plan-from-trial off,on] [--collision-threads 1,2]
+//                      [--early-plan-from-trial off,on] [--postcheck-threads 1,2]
 //                      [--spacing-invariant on,off]
 //                      [--budgets 0,2] [--substep-windows 0,0.01,all] [--stop-fractions 1e-3,3e-3]
 //                      [--trust-boxes 0.1,0.2] [--warm-trust-boxes 0.02,0.05]
@@ -165,7 +165,7 @@ Problem makeAcrossProblem(const phri::Task& base, std::mt19937& rng, double frac
 }
 
 /// CPU time of the process, ms: on a shared machine it separates our work from waiting. The
-/// process's, not this thread's, so that the planner's collision threads count too.
+/// process's, not this thread's, so that the planner's post-check threads count too.
 double cpuMs() {
   timespec ts;
   clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
@@ -420,16 +420,16 @@ int main(int argc, char** argv) {
     } else if (arg == "--spacing-invariant") {
       onOffAxis("spacing-invariant cost", next(), [](Variant& v, bool on) { v.options.spacing_invariant_cost = on; });
 
-    } else if (arg == "--collision-threads") {
-      numberAxis("collision threads", next(), "",
-                 [](Variant& v, double value) { v.options.collision_threads = static_cast<int>(value); });
+    } else if (arg == "--postcheck-threads") {
+      numberAxis("post-check threads", next(), "",
+                 [](Variant& v, double value) { v.options.postcheck_threads = static_cast<int>(value); });
     } else if (const NumberOption* option = numberOption(arg)) {
       numberAxis(option->label, next(), option->unit,
                  [member = option->member](Variant& v, double value) { v.options.*member = value; });
     } else {
       std::cerr << "usage: phri_bench_planner [--seed N] [--problems N] [--across N] [--balls N] [--obstacle-scale X] [--mode sqp|nlp] [--inits N]"
                    " [--scaling] [--linear-solvers ma27,mumps] [--ipopt-timing off,on] [--qp-presolve on,off]"
-                   " [--qp-warm-start off,on] [--replan-qp-warm-start off,on] [--early-plan-from-trial off,on] [--collision-threads 1,2]"
+                   " [--qp-warm-start off,on] [--replan-qp-warm-start off,on] [--early-plan-from-trial off,on] [--postcheck-threads 1,2]"
                    " [--spacing-invariant on,off] [--budgets 0,2]"
                    " [--substep-windows 0,0.01,all] [--stop-fractions 1e-3,3e-3]"
                    " [--trust-boxes 0.1,0.2] [--warm-trust-boxes 0.02,0.05]"
