@@ -446,13 +446,14 @@ int main(int argc, char** argv) {
   std::mt19937 rng(seed);
   std::vector<Problem> set;
   for (int k = 0; k < problems; ++k) set.push_back(makeProblem(base, rng));
-  // Across-path problems: box and post in turn, at 0.3, 0.5 and 0.7 of the way.
-  for (int k = 0; k < across; ++k) {
+  // Obstacles across the path sit at 0.3, 0.5 and 0.7 of the way, in turns.
+  const auto along = [](int k) { return 0.3 + 0.2 * (k % 3); };
+  for (int k = 0; k < across; ++k) {  // box and post in turn
     const auto kind = (k / 3) % 2 == 1 ? AcrossObstacle::kPost : AcrossObstacle::kBox;
-    set.push_back(makeAcrossProblem(base, rng, 0.3 + 0.2 * (k % 3), kind, obstacle_scale));
+    set.push_back(makeAcrossProblem(base, rng, along(k), kind, obstacle_scale));
   }
   // Balls come last, so the sets of before keep their problems.
-  for (int k = 0; k < balls; ++k) set.push_back(makeAcrossProblem(base, rng, 0.3 + 0.2 * (k % 3), AcrossObstacle::kBall, obstacle_scale));
+  for (int k = 0; k < balls; ++k) set.push_back(makeAcrossProblem(base, rng, along(k), AcrossObstacle::kBall, obstacle_scale));
   const int total = static_cast<int>(set.size());
   const int table = base.featureSet().find("table");
 
