@@ -7,6 +7,7 @@
 #include <cmath>
 #include <random>
 
+#include <phri/planning/collision_workers.hpp>
 #include <phri/util/error.hpp>
 
 namespace phri {
@@ -52,7 +53,6 @@ Planner::Planner(const Task& task, PlannerOptions options)
       checker_(std::make_unique<CollisionChecker>(*task.robot, task.scene, collisionOptions(options))),
       qp_solver_(std::make_unique<IpoptSolver>(sqpQpSettings(options))),
       nlp_solver_(std::make_unique<IpoptSolver>(nlpSettings(options))) {
-  PHRI_EXPECT(options_.postcheck_threads >= 1, "postcheck_threads at least 1");
   postcheck_workers_ = std::make_unique<CollisionWorkers>(*checker_, task_.scene, options_.postcheck_threads);
 }
 

@@ -12,13 +12,14 @@
 #include <optional>
 #include <string>
 
-#include <phri/planning/collision_workers.hpp>
 #include <phri/planning/optimizers.hpp>
 #include <phri/planning/planner_options.hpp>
 #include <phri/planning/start_escape.hpp>
 #include <phri/task/task_file.hpp>
 
 namespace phri {
+
+class CollisionWorkers;
 
 enum class PlanStatus {
   kConverged,        ///< optimiser converged and the post-check passed
